@@ -1,0 +1,125 @@
+//! Flags shared by the subcommands: which map, which start and target.
+
+use super::bad;
+use antlab::grid::{Map, Pos, Scenario, parse_scen};
+use clap::Args;
+use std::path::{Path, PathBuf};
+
+/// Where the planning problem comes from.
+#[derive(Args, Debug, Default, Clone)]
+pub struct MapArgs {
+    /// Map file: native text (`.`/`#`/`S`/`T`), MovingAI `.map`, or a 0/1 matrix
+    #[arg(long, short = 'm', value_name = "FILE")]
+    pub map: Option<PathBuf>,
+    /// Start cell as ROW,COL (row 0 at the top); overrides the map's S
+    #[arg(long, value_name = "R,C")]
+    pub start: Option<Pos>,
+    /// Target cell as ROW,COL; overrides the map's T
+    #[arg(long, value_name = "R,C")]
+    pub target: Option<Pos>,
+    /// MovingAI .scen file: take start and target from one of its problems (see --scen-index);
+    /// the map is found by the scenario's map name beside the .scen when --map is not given
+    #[arg(long, value_name = "FILE")]
+    pub scen: Option<PathBuf>,
+    /// Which problem of the .scen file (0 = the first line after `version 1`)
+    #[arg(long, value_name = "N", requires = "scen", default_value_t = 0)]
+    pub scen_index: usize,
+}
+
+/// A resolved planning problem: the map, where it came from, and the start and target.
+#[derive(Debug, Clone)]
+pub struct Problem {
+    pub map: Map,
+    pub file: PathBuf,
+    pub start: Pos,
+    pub target: Pos,
+    /// The optimal length printed in the scenario file, when the problem came from one.
+    pub scen_optimal: Option<f64>,
+}
+
+impl MapArgs {
+    /// Loads the map and resolves start and target (flags, then scenario, then the map's
+    /// own S and T); every failure is bad input naming the file or the flag.
+    pub fn load(&self) -> anyhow::Result<Problem> {
+        let scenario = match &self.scen {
+            Some(scen) => Some(self.load_scenario(scen)?),
+            None => None,
+        };
+        let file = match (&self.map, &scenario) {
+            (Some(m), _) => m.clone(),
+            (None, Some((scen_file, s))) => scen_file
+                .parent()
+                .unwrap_or(Path::new("."))
+                .join(s.map_name()),
+            (None, None) => return Err(bad("--map FILE is required (or --scen FILE)")),
+        };
+        let map = Map::load(&file).map_err(bad)?;
+        if let Some((scen_file, s)) = &scenario {
+            s.check_against(&map.grid, &scen_file.display().to_string())
+                .map_err(bad)?;
+        }
+        let name = file.display().to_string();
+        let start = self
+            .start
+            .or(scenario.as_ref().map(|s| s.1.start))
+            .or(map.start)
+            .ok_or_else(|| {
+                bad(format!(
+                    "{name}: the map marks no start S: pass --start ROW,COL"
+                ))
+            })?;
+        let target = self
+            .target
+            .or(scenario.as_ref().map(|s| s.1.goal))
+            .or(map.target)
+            .ok_or_else(|| {
+                bad(format!(
+                    "{name}: the map marks no target T: pass --target ROW,COL"
+                ))
+            })?;
+        for (flag, p) in [("--start", start), ("--target", target)] {
+            check_endpoint(&map, &name, flag, p)?;
+        }
+        Ok(Problem {
+            map,
+            file,
+            start,
+            target,
+            scen_optimal: scenario.map(|s| s.1.optimal),
+        })
+    }
+
+    fn load_scenario(&self, scen: &Path) -> anyhow::Result<(PathBuf, Scenario)> {
+        let name = scen.display().to_string();
+        let text = std::fs::read(scen).map_err(|e| bad(format!("{name}: {e}")))?;
+        let text = antlab::grid::format::decode_utf8(&text, &name).map_err(bad)?;
+        let all = parse_scen(&text, &name).map_err(bad)?;
+        let s = all.get(self.scen_index).cloned().ok_or_else(|| {
+            bad(format!(
+                "--scen-index {}: {name} has {} problems (indices 0 to {})",
+                self.scen_index,
+                all.len(),
+                all.len().saturating_sub(1)
+            ))
+        })?;
+        Ok((scen.to_path_buf(), s))
+    }
+}
+
+/// Checks a start or target against the map, naming the flag and the map file.
+pub fn check_endpoint(map: &Map, file: &str, flag: &str, p: Pos) -> anyhow::Result<()> {
+    let g = &map.grid;
+    if !g.contains(p) {
+        return Err(bad(format!(
+            "{flag} {p}: outside the {}×{} map {file} (rows 0..{}, columns 0..{})",
+            g.rows(),
+            g.cols(),
+            g.rows() - 1,
+            g.cols() - 1
+        )));
+    }
+    if !g.is_free(p) {
+        return Err(bad(format!("{flag} {p}: on an obstacle in {file}")));
+    }
+    Ok(())
+}

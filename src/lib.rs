@@ -1,0 +1,9 @@
+//! antlab: a terminal workbench for tuning ant-colony path planners (MsAACO) on grid maps.
+//!
+//! The module tree mirrors the architecture: `grid` is the world, `search` the classical
+//! baselines, `colony` the MsAACO engine (pure, steppable, no I/O), `preset` the RON
+//! presets and file watching, `experiment` many runs at once, `tui` the workbench.
+//! Arrows point one way: `colony` and `search` use only `grid`.
+
+pub mod fsio;
+pub mod grid;

@@ -1,0 +1,59 @@
+//! The `antlab` command line: parse, dispatch, print. Each subcommand lives in `cli/`.
+
+mod cli;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "antlab",
+    version,
+    about = "A terminal workbench for tuning ant-colony (MsAACO) path planners on grid maps",
+    long_about = "antlab runs the multi-strategy adaptable ant colony (MsAACO) of Cui et al. and its \
+Table 1 variants on grid maps, next to the classical planners it is compared with (A*, Dijkstra, \
+BFS, best-first, JPS, Trace, fewest-turns).\n\nWith no subcommand it opens the workbench on the \
+bundled default map with the msaaco preset. The other subcommands are headless and print a \
+readable table, or one JSON object with --json.\n\nPositions are ROW,COL with row 0 at the top. \
+Exit code 2 means bad input; the one-line message names the file, line and column or the flag."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Open the workbench (the default when no subcommand is given)
+    Tui(cli::tui::TuiArgs),
+    /// Plan one path with a classical planner (A*, JPS, fewest-turns, ...)
+    Path(cli::path::PathArgs),
+    /// Run the ant colony once and print its best path and per-iteration statistics
+    Run(cli::run::RunArgs),
+    /// Run the colony N times (seeds seed, seed+1, ...) and summarise: a row of Tables 4-9
+    Trials(cli::trials::TrialsArgs),
+    /// Sensitivity study of one parameter (section 3.6): one row per value
+    Sweep(cli::sweep::SweepArgs),
+    /// Baselines and colony variants on one map in one table (Tables 2 and 4)
+    Compare(cli::compare::CompareArgs),
+    /// Tune parameters automatically by racing candidate settings over maps and seeds
+    Tune(cli::tune::TuneArgs),
+    /// Print the frame the workbench would show after K iterations (and optionally an SVG)
+    Render(cli::render::RenderArgs),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        None => cli::tui::run(cli::tui::TuiArgs::default()),
+        Some(Command::Tui(a)) => cli::tui::run(a),
+        Some(Command::Path(a)) => cli::path::run(a),
+        Some(Command::Run(a)) => cli::run::run(a),
+        Some(Command::Trials(a)) => cli::trials::run(a),
+        Some(Command::Sweep(a)) => cli::sweep::run(a),
+        Some(Command::Compare(a)) => cli::compare::run(a),
+        Some(Command::Tune(a)) => cli::tune::run(a),
+        Some(Command::Render(a)) => cli::render::run(a),
+    };
+    cli::exit_code(result)
+}
