@@ -6,4 +6,6 @@
 //! Arrows point one way: `colony` and `search` use only `grid`.
 
 pub mod fsio;
+pub mod colony;
 pub mod grid;
+pub mod preset;

@@ -123,3 +123,76 @@ pub fn check_endpoint(map: &Map, file: &str, flag: &str, p: Pos) -> anyhow::Resu
     }
     Ok(())
 }
+
+/// Flags of every command that runs the colony: the problem, the preset, the seed and
+/// `--set` overrides.
+#[derive(Args, Debug, Clone)]
+pub struct ColonyArgs {
+    #[command(flatten)]
+    pub map: MapArgs,
+    /// Preset: a RON file, or a shipped one by name (aco, aco1, aco2, aco3, msaaco, table3,
+    /// table5, section4-5)
+    #[arg(long, short = 'p', value_name = "FILE|NAME", default_value = "msaaco")]
+    pub preset: String,
+    /// Random seed (default: the preset's seed, else 1)
+    #[arg(long, value_name = "N")]
+    pub seed: Option<u64>,
+    /// Override a preset field, e.g. --set a=2 --set direction_guidance=false (repeatable;
+    /// names as in the preset: ants, iterations, alpha, beta, rho, q, q0_initial, a,
+    /// w_hmax, w_hmin, k, z, n, diagonal, the switches and options)
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// A problem and a validated colony configuration, ready to run.
+#[derive(Debug, Clone)]
+pub struct Setup {
+    pub problem: Problem,
+    pub preset: antlab::preset::Preset,
+    pub preset_path: Option<PathBuf>,
+    pub config: antlab::colony::Config,
+    pub seed: u64,
+}
+
+impl ColonyArgs {
+    pub fn load(&self) -> anyhow::Result<Setup> {
+        let (preset, preset_path) = antlab::preset::builtin::resolve(&self.preset).map_err(bad)?;
+        let mut config = preset.config();
+        for s in &self.set {
+            config
+                .set_assignment(s)
+                .map_err(|e| bad(format!("--set {s}: {e}")))?;
+        }
+        let problem = self.map.load()?;
+        Ok(Setup {
+            seed: self.seed.or(preset.seed).unwrap_or(1),
+            problem,
+            preset,
+            preset_path,
+            config,
+        })
+    }
+}
+
+impl Setup {
+    pub fn colony(&self) -> anyhow::Result<antlab::colony::Colony> {
+        let p = &self.problem;
+        antlab::colony::Colony::new(&p.map.grid, p.start, p.target, self.config.clone(), self.seed)
+            .map_err(bad)
+    }
+
+    /// One line naming what runs: map, size, S → T, preset, seed.
+    pub fn describe(&self) -> String {
+        let p = &self.problem;
+        format!(
+            "{} ({}×{}), S {} → T {}, preset {}, seed {}",
+            p.file.display(),
+            p.map.grid.rows(),
+            p.map.grid.cols(),
+            p.start,
+            p.target,
+            self.preset.name,
+            self.seed
+        )
+    }
+}

@@ -1,11 +1,83 @@
-//! `antlab run` (SPEC 7). Not implemented yet.
+//! `antlab run` (SPEC 7): one colony run, as a readable summary or one JSON object.
 
 use super::CliResult;
+use super::common::ColonyArgs;
+use antlab::colony::RunResult;
 use clap::Args;
+use std::time::Instant;
 
-#[derive(Args, Debug, Default)]
-pub struct RunArgs {}
+#[derive(Args, Debug)]
+#[command(after_help = "Examples:\n  antlab run --map maps/paper20.txt\n  antlab run --map maps/paper20.txt --preset aco --seed 7 --json\n  antlab run --map arena.map --start 11,1 --target 12,3 --set ants=20 --set a=2")]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub colony: ColonyArgs,
+    /// Print one JSON object (SPEC 7) instead of the summary
+    #[arg(long)]
+    pub json: bool,
+}
 
-pub fn run(_args: RunArgs) -> CliResult {
-    Err(anyhow::anyhow!("`antlab run` is not implemented yet"))
+pub fn run(args: RunArgs) -> CliResult {
+    let setup = args.colony.load()?;
+    let mut colony = setup.colony()?;
+    let clock = Instant::now();
+    let result = colony.run();
+    let seconds = clock.elapsed().as_secs_f64();
+    if args.json {
+        let mut v = serde_json::to_value(&result)?;
+        v["preset"] = setup.preset.name.clone().into();
+        v["map"] = setup.problem.file.display().to_string().into();
+        v["moves"] = colony.moves().into();
+        v["seconds"] = seconds.into();
+        println!("{}", serde_json::to_string(&v)?);
+    } else {
+        print!("{}", summary(&setup.describe(), &result, seconds, colony.moves()));
+    }
+    Ok(())
+}
+
+fn fmt_len(v: Option<f64>) -> String {
+    v.map_or("-".into(), |v| format!("{v:.4}"))
+}
+
+/// The readable report of one run.
+pub fn summary(what: &str, r: &RunResult, seconds: f64, moves: u64) -> String {
+    let mut out = format!("run: {what}\n");
+    let k = r.iterations.len();
+    if r.found {
+        out += &format!(
+            "best length  {:.6}   turns {}   converged at iteration {} of {k}\n",
+            r.best_length.unwrap_or(f64::NAN),
+            r.turns.unwrap_or(0),
+            r.convergence_iteration.unwrap_or(0)
+        );
+    } else {
+        out += &format!("no path found in {k} iterations\n");
+    }
+    let rate = if seconds > 0.0 { moves as f64 / seconds } else { 0.0 };
+    out += &format!(
+        "time         {:.2} ms   ({moves} ant moves, {:.1} M moves/s)\n",
+        seconds * 1e3,
+        rate / 1e6
+    );
+    if r.found {
+        let cells: Vec<String> = r.path.iter().map(|p| p.to_string()).collect();
+        out += &format!("path         {}\n", cells.join(" "));
+    }
+    out += "\n    k      best      mean  succeeded  dead     q0\n";
+    // Every iteration up to 10, then every tenth of the run, and the last.
+    let step = (k / 10).max(1);
+    for (i, it) in r.iterations.iter().enumerate() {
+        if i < 10 || (i + 1) % step == 0 || i + 1 == k {
+            out += &format!(
+                "{:>5} {:>9} {:>9} {:>10} {:>5} {:>6.3}\n",
+                it.k,
+                fmt_len(it.best),
+                fmt_len(it.mean),
+                it.succeeded,
+                it.dead,
+                it.q0
+            );
+        }
+    }
+    out
 }

@@ -16,8 +16,10 @@ use std::str::FromStr;
 /// Index of a cell in row-major order: `row * cols + col`.
 pub type CellIndex = usize;
 
-/// A cell position, row 0 at the top, column 0 at the left (SPEC 1).
+/// A cell position, row 0 at the top, column 0 at the left (SPEC 1). Serialised as
+/// `[row, col]`, as positions appear in files and JSON.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(from = "[usize; 2]", into = "[usize; 2]")]
 pub struct Pos {
     pub row: usize,
     pub col: usize,
@@ -26,6 +28,18 @@ pub struct Pos {
 impl Pos {
     pub const fn new(row: usize, col: usize) -> Self {
         Pos { row, col }
+    }
+}
+
+impl From<[usize; 2]> for Pos {
+    fn from([row, col]: [usize; 2]) -> Self {
+        Pos { row, col }
+    }
+}
+
+impl From<Pos> for [usize; 2] {
+    fn from(p: Pos) -> Self {
+        [p.row, p.col]
     }
 }
 

@@ -1,0 +1,727 @@
+//! The colony as a steppable state machine: one ant move, one ant, one iteration or the
+//! whole run go through the same move function, so a run is the same bit for bit however it
+//! is stepped and on however many threads its ants run.
+
+use super::ant::{
+    Ant, AntStatus, Candidates, Guidance, Marks, Walk, WalkSettings, ant_rng, guided_mask, q0,
+};
+use super::heuristic::Heuristic;
+use super::params::{Config, Deposit};
+use super::pheromone::{Pheromone, bounds};
+use crate::grid::{CellIndex, Dir, Grid, Neighbourhood, Pos, turns};
+use rayon::prelude::*;
+use serde::Serialize;
+use thiserror::Error;
+
+/// How far one call to [`Colony::step`] goes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Grain {
+    /// One ant takes one step (or meets a dead end).
+    Move,
+    /// The current ant walks until it reaches T or dies.
+    Ant,
+    /// The rest of the current iteration, pheromone update included.
+    Iteration,
+    /// Every remaining iteration.
+    Run,
+}
+
+/// Statistics of one finished iteration (SPEC 3).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct IterationStats {
+    /// 1-based iteration number.
+    pub k: usize,
+    /// Shortest path of the ants that reached T, if any did.
+    pub best: Option<f64>,
+    /// Mean length of the ants that reached T.
+    pub mean: Option<f64>,
+    /// Best length found so far, after this iteration.
+    pub best_so_far: Option<f64>,
+    pub succeeded: usize,
+    pub dead: usize,
+    /// q0 in force at the end of the iteration.
+    pub q0: f64,
+    pub tau_min: Option<f64>,
+    pub tau_max: Option<f64>,
+}
+
+/// A path found by the colony.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FoundPath {
+    pub cells: Vec<CellIndex>,
+    pub length: f64,
+    pub turns: usize,
+    /// The iteration that found it.
+    pub iteration: usize,
+}
+
+/// The outcome of a run, as `antlab run --json` prints it (SPEC 7).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RunResult {
+    pub found: bool,
+    pub best_length: Option<f64>,
+    pub turns: Option<usize>,
+    pub convergence_iteration: Option<usize>,
+    pub seed: u64,
+    pub path: Vec<Pos>,
+    pub iterations: Vec<IterationStats>,
+}
+
+/// One candidate of the moving ant, for display.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CandidateView {
+    pub cell: Pos,
+    pub dir: Dir,
+    /// Kept by direction guidance (always true when guidance is off).
+    pub guided: bool,
+    /// τ^α·η^β.
+    pub weight: f64,
+    /// Roulette probability among the candidates the ant chooses from (0 for the others).
+    pub probability: f64,
+}
+
+/// The candidates of the ant about to move.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MoveView {
+    pub ant: usize,
+    pub from: Pos,
+    pub candidates: Vec<CandidateView>,
+    /// No candidate survived guidance: the ant chooses among all by the roulette wheel.
+    pub fallback: bool,
+    pub q0: f64,
+}
+
+#[derive(Debug, Error, PartialEq)]
+pub enum ColonyError {
+    #[error("the start {0} is outside the map or on an obstacle")]
+    BadStart(Pos),
+    #[error("the target {0} is outside the map or on an obstacle")]
+    BadTarget(Pos),
+    #[error(transparent)]
+    Param(#[from] super::params::ParamError),
+}
+
+/// Ants are spread over threads only when an iteration has at least this many left;
+/// below it the thread hand-off costs more than it saves.
+const PARALLEL_MIN_ANTS: usize = 8;
+
+/// The MsAACO colony on one map.
+#[derive(Clone, Debug)]
+pub struct Colony {
+    grid: Grid,
+    nb: Neighbourhood,
+    start: Pos,
+    target: Pos,
+    start_cell: CellIndex,
+    target_cell: CellIndex,
+    config: Config,
+    seed: u64,
+    heuristic: Heuristic,
+    pheromone: Pheromone,
+    guidance: Option<Guidance>,
+    /// Iterations finished.
+    done: usize,
+    /// An iteration has begun and not yet been finished.
+    in_iteration: bool,
+    /// K and M as they were when the current iteration began (they apply per iteration).
+    iteration_total: usize,
+    iteration_ants: usize,
+    q0: f64,
+    ants: Vec<Ant>,
+    /// The ant being walked move by move (or next to go).
+    current: usize,
+    /// Visited marks: [0] for the sequential walker, the rest one per parallel chunk.
+    marks: Vec<Marks>,
+    best: Option<FoundPath>,
+    iteration_best: Option<FoundPath>,
+    stats: Vec<IterationStats>,
+    moves: u64,
+}
+
+impl Colony {
+    /// A colony ready for its first move. `config` must be valid (it is checked again).
+    pub fn new(
+        grid: &Grid,
+        start: Pos,
+        target: Pos,
+        config: Config,
+        seed: u64,
+    ) -> Result<Colony, ColonyError> {
+        if !grid.is_free(start) {
+            return Err(ColonyError::BadStart(start));
+        }
+        if !grid.is_free(target) {
+            return Err(ColonyError::BadTarget(target));
+        }
+        config.validate()?;
+        let nb = Neighbourhood::new(grid, config.params.diagonal);
+        let s = &config.strategies;
+        let heuristic = Heuristic::new(grid, start, target, &config.params, s);
+        let pheromone = Pheromone::new(
+            grid,
+            &nb,
+            start,
+            target,
+            s.nonuniform_pheromone,
+            config.params.alpha,
+        );
+        let guidance = s.direction_guidance.then(|| match s.guidance_reference {
+            super::params::GuidanceReference::Start => {
+                let (sx, sy) = paper_signs(start, target);
+                Guidance::Fixed(guided_mask(sx, sy, s.guidance_rule))
+            }
+            super::params::GuidanceReference::Current => Guidance::FromCurrent(s.guidance_rule),
+        });
+        let start_cell = grid.index(start);
+        let mut colony = Colony {
+            nb,
+            start,
+            target,
+            start_cell,
+            target_cell: grid.index(target),
+            seed,
+            heuristic,
+            pheromone,
+            guidance,
+            done: 0,
+            in_iteration: false,
+            iteration_total: config.params.iterations,
+            iteration_ants: config.params.ants,
+            q0: 0.0,
+            ants: Vec::new(),
+            current: 0,
+            marks: vec![Marks::new(grid.len())],
+            best: None,
+            iteration_best: None,
+            stats: Vec::new(),
+            moves: 0,
+            grid: grid.clone(),
+            config,
+        };
+        colony.q0 = colony.q0_for(1);
+        Ok(colony)
+    }
+
+    // ----- stepping -----------------------------------------------------------------
+
+    /// Advances the run by one grain. Returns false when the run had already finished.
+    pub fn step(&mut self, grain: Grain) -> bool {
+        if self.is_finished() {
+            return false;
+        }
+        match grain {
+            Grain::Move => self.step_move(),
+            Grain::Ant => self.finish_ant(),
+            Grain::Iteration => self.finish_iteration(),
+            Grain::Run => {
+                while !self.is_finished() {
+                    self.finish_iteration();
+                }
+            }
+        }
+        true
+    }
+
+    /// Runs to the end and returns the result.
+    pub fn run(&mut self) -> RunResult {
+        self.step(Grain::Run);
+        self.result()
+    }
+
+    fn step_move(&mut self) {
+        self.prepare_current();
+        if self.ants[self.current].status() == AntStatus::Walking {
+            self.advance_current();
+        }
+        self.retire_current_if_done();
+    }
+
+    fn finish_ant(&mut self) {
+        self.prepare_current();
+        while self.ants[self.current].status() == AntStatus::Walking {
+            self.advance_current();
+        }
+        self.retire_current_if_done();
+    }
+
+    /// Begins the iteration if none is under way and sends the current ant out from S.
+    fn prepare_current(&mut self) {
+        if !self.in_iteration {
+            self.begin_iteration();
+        }
+        let i = self.current;
+        if self.ants[i].status() == AntStatus::Waiting {
+            let rng = ant_rng(self.seed, self.done + 1, i);
+            self.ants[i].launch(rng, &mut self.marks[0], self.target_cell);
+        }
+    }
+
+    fn advance_current(&mut self) {
+        let walk = Walk {
+            nb: &self.nb,
+            pheromone: &self.pheromone,
+            heuristic: &self.heuristic,
+            settings: self.settings(),
+        };
+        walk.advance(&mut self.ants[self.current], &mut self.marks[0]);
+        self.moves += 1;
+    }
+
+    /// Moves on to the next ant once the current one is done, and closes the iteration
+    /// after the last.
+    fn retire_current_if_done(&mut self) {
+        if self.ants[self.current].is_done() {
+            self.current += 1;
+            if self.current == self.iteration_ants {
+                self.end_iteration();
+            }
+        }
+    }
+
+    fn finish_iteration(&mut self) {
+        if !self.in_iteration {
+            self.begin_iteration();
+        }
+        // The ant already under way finishes on the sequential walker first.
+        if self.ants[self.current].status() != AntStatus::Waiting {
+            self.finish_ant();
+            if !self.in_iteration {
+                return;
+            }
+        }
+        let (first, last) = (self.current, self.iteration_ants);
+        let (seed, iteration) = (self.seed, self.done + 1);
+        let walk = Walk {
+            nb: &self.nb,
+            pheromone: &self.pheromone,
+            heuristic: &self.heuristic,
+            settings: self.settings(),
+        };
+        let threads = rayon::current_num_threads();
+        let moves: u64 = if threads > 1 && last - first >= PARALLEL_MIN_ANTS {
+            // One chunk of ants per thread, each chunk with its own visited marks; every ant
+            // still draws from its own stream, so the split does not change the result.
+            let chunk = (last - first).div_ceil(threads);
+            let chunks = (last - first).div_ceil(chunk);
+            while self.marks.len() < chunks + 1 {
+                self.marks.push(Marks::new(self.grid.len()));
+            }
+            self.ants[first..last]
+                .par_chunks_mut(chunk)
+                .zip(self.marks[1..].par_iter_mut())
+                .enumerate()
+                .map(|(c, (ants, marks))| {
+                    let base = first + c * chunk;
+                    ants.iter_mut()
+                        .enumerate()
+                        .map(|(o, ant)| walk_ant(&walk, ant, marks, seed, iteration, base + o))
+                        .sum::<u64>()
+                })
+                .sum()
+        } else {
+            let marks = &mut self.marks[0];
+            self.ants[first..last]
+                .iter_mut()
+                .enumerate()
+                .map(|(o, ant)| walk_ant(&walk, ant, marks, seed, iteration, first + o))
+                .sum()
+        };
+        self.moves += moves;
+        self.current = last;
+        self.end_iteration();
+    }
+
+    fn begin_iteration(&mut self) {
+        let p = &self.config.params;
+        self.iteration_total = p.iterations;
+        self.iteration_ants = p.ants;
+        let start = self.start_cell;
+        self.ants.truncate(self.iteration_ants);
+        for a in &mut self.ants {
+            a.reset(start);
+        }
+        while self.ants.len() < self.iteration_ants {
+            self.ants.push(Ant::new(start));
+        }
+        self.current = 0;
+        self.q0 = self.q0_for(self.done + 1);
+        self.in_iteration = true;
+    }
+
+    /// The settings every move of the iteration reads.
+    fn settings(&self) -> WalkSettings {
+        WalkSettings {
+            target: self.target_cell,
+            cols: self.grid.cols(),
+            guidance: self.guidance,
+            deterministic: self.config.strategies.deterministic_transition,
+            q0: self.q0,
+            dead_end: self.config.strategies.dead_end,
+        }
+    }
+
+    fn walk(&self) -> Walk<'_> {
+        Walk {
+            nb: &self.nb,
+            pheromone: &self.pheromone,
+            heuristic: &self.heuristic,
+            settings: self.settings(),
+        }
+    }
+
+    fn end_iteration(&mut self) {
+        let k = self.done + 1;
+        let p = &self.config.params;
+        let ants = &self.ants[..self.iteration_ants];
+        let mut succeeded = 0usize;
+        let mut sum = 0.0;
+        let mut it_best: Option<usize> = None;
+        for (i, a) in ants.iter().enumerate() {
+            if a.status() == AntStatus::Arrived {
+                succeeded += 1;
+                sum += a.length();
+                if it_best.is_none_or(|b| a.length() < ants[b].length()) {
+                    it_best = Some(i);
+                }
+            }
+        }
+        let dead = ants.iter().filter(|a| a.status() == AntStatus::Dead).count();
+        self.iteration_best = it_best.map(|i| self.found(&ants[i], k));
+        if let Some(ib) = &self.iteration_best {
+            let better = match &self.best {
+                None => true,
+                Some(b) => {
+                    ib.length < b.length - 1e-9
+                        || (ib.length < b.length + 1e-9 && ib.turns < b.turns)
+                }
+            };
+            if better {
+                self.best = Some(ib.clone());
+            }
+        }
+        // Eq. 4–5: evaporate, then deposit Q/L on the depositing paths.
+        self.pheromone.evaporate(p.rho);
+        let deposit = |pher: &mut Pheromone, nb: &Neighbourhood, path: &[CellIndex], len: f64| {
+            if len > 0.0 {
+                pher.deposit(nb, path, p.q / len);
+            }
+        };
+        match self.config.strategies.deposit {
+            Deposit::All => {
+                for a in ants.iter().filter(|a| a.status() == AntStatus::Arrived) {
+                    deposit(&mut self.pheromone, &self.nb, a.path(), a.length());
+                }
+            }
+            Deposit::IterationBest => {
+                if let Some(ib) = &self.iteration_best {
+                    deposit(&mut self.pheromone, &self.nb, &ib.cells, ib.length);
+                }
+            }
+            Deposit::BestSoFar => {
+                if let Some(b) = &self.best {
+                    deposit(&mut self.pheromone, &self.nb, &b.cells, b.length);
+                }
+            }
+        }
+        // Eq. 12–13, with mpl the iteration's shortest path; without one, the last bounds.
+        if self.config.strategies.pheromone_bounds {
+            match &self.iteration_best {
+                Some(ib) if ib.length > 0.0 => {
+                    let (lo, hi) = bounds(p.rho, ib.length, p.z);
+                    self.pheromone.clamp(&self.nb, lo, hi);
+                }
+                _ => self.pheromone.clamp_again(&self.nb),
+            }
+        }
+        self.pheromone.finish_update();
+        let limits = self.pheromone.limits();
+        self.stats.push(IterationStats {
+            k,
+            best: self.iteration_best.as_ref().map(|b| b.length),
+            mean: (succeeded > 0).then(|| sum / succeeded as f64),
+            best_so_far: self.best.as_ref().map(|b| b.length),
+            succeeded,
+            dead,
+            q0: self.q0,
+            tau_min: limits.map(|l| l.0),
+            tau_max: limits.map(|l| l.1),
+        });
+        self.done = k;
+        self.in_iteration = false;
+        self.current = 0;
+    }
+
+    fn found(&self, ant: &Ant, iteration: usize) -> FoundPath {
+        let cells = ant.path().to_vec();
+        let positions: Vec<Pos> = cells.iter().map(|&c| self.grid.pos(c)).collect();
+        FoundPath {
+            turns: turns(&positions),
+            length: ant.length(),
+            cells,
+            iteration,
+        }
+    }
+
+    fn q0_for(&self, k: usize) -> f64 {
+        let p = &self.config.params;
+        let s = &self.config.strategies;
+        q0(s.q0_schedule, p.q0_initial, k, self.iteration_total, p.n)
+    }
+
+    // ----- live changes -------------------------------------------------------------
+
+    /// Applies a new configuration. Numbers apply from the next move without a reset (M and
+    /// K from the next iteration); a changed strategy, option or diagonal rule restarts the
+    /// run with the same seed. Returns true when it restarted.
+    pub fn reconfigure(&mut self, config: Config) -> Result<bool, ColonyError> {
+        config.validate()?;
+        if self.config.needs_restart(&config) {
+            *self = Colony::new(&self.grid, self.start, self.target, config, self.seed)?;
+            return Ok(true);
+        }
+        let old = std::mem::replace(&mut self.config, config);
+        let p = &self.config.params;
+        let heuristic_inputs = |q: &super::params::Params| (q.beta, q.a, q.w_hmax, q.w_hmin, q.k);
+        if heuristic_inputs(&old.params) != heuristic_inputs(p) {
+            self.heuristic = Heuristic::new(
+                &self.grid,
+                self.start,
+                self.target,
+                p,
+                &self.config.strategies,
+            );
+        }
+        self.pheromone.set_alpha(p.alpha);
+        if !self.in_iteration {
+            self.iteration_total = p.iterations;
+        }
+        self.q0 = self.q0_for(self.done + 1);
+        Ok(false)
+    }
+
+    /// Starts over from iteration 1 with `seed` (same map and configuration).
+    pub fn restart(&mut self, seed: u64) {
+        *self = Colony::new(&self.grid, self.start, self.target, self.config.clone(), seed)
+            .expect("a running colony's own settings are valid");
+    }
+
+    // ----- read-only view -----------------------------------------------------------
+
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+
+    pub fn start(&self) -> Pos {
+        self.start
+    }
+
+    pub fn target(&self) -> Pos {
+        self.target
+    }
+
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// Iterations finished so far.
+    pub fn iterations_done(&self) -> usize {
+        self.done
+    }
+
+    /// The iteration under way (or the next one), 1-based.
+    pub fn current_iteration(&self) -> usize {
+        self.done + 1
+    }
+
+    /// K in force.
+    pub fn iterations_total(&self) -> usize {
+        if self.in_iteration {
+            self.iteration_total
+        } else {
+            self.config.params.iterations
+        }
+    }
+
+    pub fn is_finished(&self) -> bool {
+        !self.in_iteration && self.done >= self.config.params.iterations
+    }
+
+    /// True between the first move of an iteration and its pheromone update.
+    pub fn in_iteration(&self) -> bool {
+        self.in_iteration
+    }
+
+    /// The ants of the iteration under way (or of the last one finished).
+    pub fn ants(&self) -> &[Ant] {
+        &self.ants[..self.ants.len().min(self.iteration_ants)]
+    }
+
+    /// Index of the ant that moves next (0 between iterations), unless the run is over.
+    pub fn current_ant(&self) -> Option<usize> {
+        if self.in_iteration {
+            (self.current < self.iteration_ants).then_some(self.current)
+        } else {
+            (!self.is_finished()).then_some(0)
+        }
+    }
+
+    /// The q0 in force.
+    pub fn q0(&self) -> f64 {
+        self.q0
+    }
+
+    pub fn pheromone(&self) -> &Pheromone {
+        &self.pheromone
+    }
+
+    pub fn neighbourhood(&self) -> &Neighbourhood {
+        &self.nb
+    }
+
+    /// Per cell, the largest τ on an edge entering it.
+    pub fn cell_pheromone(&self) -> Vec<f64> {
+        self.pheromone.cell_max(&self.nb)
+    }
+
+    pub fn best(&self) -> Option<&FoundPath> {
+        self.best.as_ref()
+    }
+
+    /// The best path of the last finished iteration.
+    pub fn iteration_best(&self) -> Option<&FoundPath> {
+        self.iteration_best.as_ref()
+    }
+
+    pub fn stats(&self) -> &[IterationStats] {
+        &self.stats
+    }
+
+    /// Ant moves made so far (steps and dead-end handling).
+    pub fn moves(&self) -> u64 {
+        self.moves
+    }
+
+    /// Positions of a path's cells.
+    pub fn positions(&self, cells: &[CellIndex]) -> Vec<Pos> {
+        cells.iter().map(|&c| self.grid.pos(c)).collect()
+    }
+
+    /// The first iteration whose best-so-far is as short as the run's final best.
+    pub fn convergence_iteration(&self) -> Option<usize> {
+        let best = self.best.as_ref()?.length;
+        self.stats
+            .iter()
+            .find(|s| s.best_so_far.is_some_and(|b| b <= best + 1e-9))
+            .map(|s| s.k)
+    }
+
+    /// The candidates of the ant about to move (None between iterations or when it has
+    /// none left).
+    pub fn next_move(&self) -> Option<MoveView> {
+        let i = self.current_ant()?;
+        let waiting = Ant::new(self.start_cell);
+        let ant = if self.in_iteration {
+            &self.ants[i]
+        } else {
+            &waiting
+        };
+        let walk = self.walk();
+        // A waiting ant is shown as if just launched at S: nothing visited but S.
+        let (cands, q0) = if ant.status() == AntStatus::Waiting {
+            let mut probe = Ant::new(self.start_cell);
+            let mut marks = Marks::new(self.grid.len());
+            probe.launch(ant_rng(0, 0, 0), &mut marks, self.target_cell);
+            if probe.status() != AntStatus::Walking {
+                return None;
+            }
+            (self.view_candidates(&walk, &probe, &walk.candidates(&probe, &marks)), self.q0)
+        } else if ant.status() == AntStatus::Walking {
+            let c = walk.candidates(ant, &self.marks[0]);
+            (self.view_candidates(&walk, ant, &c), self.q0)
+        } else {
+            return None;
+        };
+        let (candidates, fallback) = cands;
+        Some(MoveView {
+            ant: i,
+            from: self.grid.pos(ant.position()),
+            candidates,
+            fallback,
+            q0,
+        })
+    }
+
+    fn view_candidates(
+        &self,
+        walk: &Walk<'_>,
+        ant: &Ant,
+        c: &Candidates,
+    ) -> (Vec<CandidateView>, bool) {
+        let fallback = c.guided == 0;
+        let considered = |i: usize| fallback || c.guided & (1 << i) != 0;
+        let weights: Vec<f64> = (0..c.len)
+            .map(|i| walk.weight(ant, c.dirs[i], c.cells[i]))
+            .collect();
+        let total: f64 = (0..c.len).filter(|&i| considered(i)).map(|i| weights[i]).sum();
+        let out = (0..c.len)
+            .map(|i| CandidateView {
+                cell: self.grid.pos(c.cells[i]),
+                dir: Dir::from_index(c.dirs[i] as usize),
+                guided: c.guided & (1 << i) != 0,
+                weight: weights[i],
+                probability: if considered(i) && total > 0.0 {
+                    weights[i] / total
+                } else {
+                    0.0
+                },
+            })
+            .collect();
+        (out, fallback && c.len > 0)
+    }
+
+    /// The run's outcome so far.
+    pub fn result(&self) -> RunResult {
+        RunResult {
+            found: self.best.is_some(),
+            best_length: self.best.as_ref().map(|b| b.length),
+            turns: self.best.as_ref().map(|b| b.turns),
+            convergence_iteration: self.convergence_iteration(),
+            seed: self.seed,
+            path: self
+                .best
+                .as_ref()
+                .map(|b| self.positions(&b.cells))
+                .unwrap_or_default(),
+            iterations: self.stats.clone(),
+        }
+    }
+}
+
+/// Launches ant `index` of `iteration` and walks it to T or its death; returns its moves.
+fn walk_ant(
+    walk: &Walk<'_>,
+    ant: &mut Ant,
+    marks: &mut Marks,
+    seed: u64,
+    iteration: usize,
+    index: usize,
+) -> u64 {
+    ant.launch(ant_rng(seed, iteration, index), marks, walk.settings.target);
+    let mut moves = 0;
+    while ant.status() == AntStatus::Walking {
+        walk.advance(ant, marks);
+        moves += 1;
+    }
+    moves
+}
+
+/// Signs of T − S in the paper's coordinates (x right, y up).
+fn paper_signs(start: Pos, target: Pos) -> (i32, i32) {
+    let sx = (target.col as i64 - start.col as i64).signum() as i32;
+    let sy = (start.row as i64 - target.row as i64).signum() as i32;
+    (sx, sy)
+}

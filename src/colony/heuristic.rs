@@ -1,0 +1,205 @@
+//! Heuristic information η (Eq. 3) and the adaptive heuristic η' (Eq. 6–8), precomputed per
+//! cell: for a candidate j, η' depends only on j and on whether the step turns, so the
+//! engine keeps two tables of η'^β and never calls `powf` inside an ant's walk.
+
+use super::params::{Params, StartDistance, Strategies};
+use crate::grid::{CellIndex, Grid, Pos, euclidean};
+
+/// x^e, exact and fast for the common integer exponents.
+#[inline]
+pub fn pow(x: f64, e: f64) -> f64 {
+    if e == 1.0 {
+        x
+    } else if e == 0.0 {
+        1.0
+    } else if e.fract() == 0.0 && e.abs() <= 64.0 {
+        x.powi(e as i32)
+    } else {
+        x.powf(e)
+    }
+}
+
+/// H of Eq. 7: `w_hmax − (w_hmax − w_hmin)·exp(−k·d_jT / d_ST)`; G = 1 − H.
+pub fn weight_h(p: &Params, d_jt: f64, d_st: f64) -> f64 {
+    p.w_hmax - (p.w_hmax - p.w_hmin) * (-p.k * d_jt / d_st).exp()
+}
+
+/// η' of Eq. 6 (with G + H = 1): `1 / (G·d_Sj + a·c + H·d_jT)`.
+pub fn adaptive_eta(p: &Params, d_sj: f64, d_jt: f64, d_st: f64, turn: bool) -> f64 {
+    let h = weight_h(p, d_jt, d_st);
+    let g = 1.0 - h;
+    let c = if turn { 1.0 } else { 0.0 };
+    1.0 / (g * d_sj + p.a * c + h * d_jt)
+}
+
+/// Per-cell tables of η^β for one (params, strategies, start, target).
+#[derive(Clone, Debug)]
+pub struct Heuristic {
+    mode: Mode,
+}
+
+#[derive(Clone, Debug)]
+enum Mode {
+    /// Eq. 3: η = 1/d_ij, so η^β is 1 for an orthogonal and (1/√2)^β for a diagonal step.
+    Distance { diagonal_beta: f64 },
+    /// Eq. 6 with d_Sj Euclidean: η'^β per cell, for a straight and for a turning step.
+    Adaptive {
+        straight: Vec<f64>,
+        turning: Vec<f64>,
+    },
+    /// Eq. 6 with d_Sj = distance travelled: G, H and H·d_jT per cell; the rest per step.
+    Travelled {
+        g: Vec<f64>,
+        h_djt: Vec<f64>,
+        a: f64,
+        beta: f64,
+    },
+}
+
+impl Heuristic {
+    pub fn new(grid: &Grid, start: Pos, target: Pos, p: &Params, s: &Strategies) -> Self {
+        let d_st = euclidean(start, target);
+        let mode = if !s.adaptive_heuristic || d_st == 0.0 {
+            Mode::Distance {
+                diagonal_beta: pow(std::f64::consts::FRAC_1_SQRT_2, p.beta),
+            }
+        } else {
+            let cells = 0..grid.len();
+            match s.start_distance {
+                StartDistance::Euclidean => {
+                    let eta = |j: CellIndex, turn: bool| {
+                        let pj = grid.pos(j);
+                        let e = adaptive_eta(p, euclidean(start, pj), euclidean(pj, target), d_st, turn);
+                        pow(e, p.beta)
+                    };
+                    Mode::Adaptive {
+                        straight: cells.clone().map(|j| eta(j, false)).collect(),
+                        turning: cells.map(|j| eta(j, true)).collect(),
+                    }
+                }
+                StartDistance::Travelled => {
+                    let h: Vec<f64> = cells
+                        .clone()
+                        .map(|j| weight_h(p, euclidean(grid.pos(j), target), d_st))
+                        .collect();
+                    Mode::Travelled {
+                        g: h.iter().map(|h| 1.0 - h).collect(),
+                        h_djt: cells
+                            .map(|j| h[j] * euclidean(grid.pos(j), target))
+                            .collect(),
+                        a: p.a,
+                        beta: p.beta,
+                    }
+                }
+            }
+        };
+        Heuristic { mode }
+    }
+
+    /// η(i, j)^β for the step into `j` in a diagonal or orthogonal direction, turning or
+    /// not, after travelling `travelled` (the length up to and including this step).
+    #[inline]
+    pub fn eta_beta(&self, j: CellIndex, diagonal: bool, turn: bool, travelled: f64) -> f64 {
+        match &self.mode {
+            Mode::Distance { diagonal_beta } => {
+                if diagonal {
+                    *diagonal_beta
+                } else {
+                    1.0
+                }
+            }
+            Mode::Adaptive { straight, turning } => {
+                if turn {
+                    turning[j]
+                } else {
+                    straight[j]
+                }
+            }
+            Mode::Travelled { g, h_djt, a, beta } => {
+                let c = if turn { *a } else { 0.0 };
+                pow(1.0 / (g[j] * travelled + c + h_djt[j]), *beta)
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::colony::params::Variant;
+
+    const EPS: f64 = 1e-12;
+
+    #[test]
+    fn eq7_h_at_hand_computed_cells() {
+        let p = Params::default(); // w_hmax 0.9, w_hmin 0.2, k 1
+        let d_st = 19.0 * std::f64::consts::SQRT_2; // 20×20, S (0,0), T (19,19)
+        // At T: d_jT = 0 → H = w_hmin.
+        assert!((weight_h(&p, 0.0, d_st) - 0.2).abs() < EPS);
+        // At S: d_jT = d_ST → H = 0.9 − 0.7·e^−1 = 0.642484...
+        assert!((weight_h(&p, d_st, d_st) - (0.9 - 0.7 * (-1.0f64).exp())).abs() < EPS);
+        assert!((weight_h(&p, d_st, d_st) - 0.642_484_3).abs() < 1e-7);
+    }
+
+    #[test]
+    fn eq6_eta_at_hand_computed_cells() {
+        let p = Params::default();
+        let (s, t) = (Pos::new(0, 0), Pos::new(19, 19));
+        let d_st = euclidean(s, t);
+        // j = (0,1): d_Sj = 1, d_jT = √(19² + 18²) = √685.
+        let d_jt = 685f64.sqrt();
+        let h = 0.9 - 0.7 * (-d_jt / d_st).exp();
+        let expect = 1.0 / ((1.0 - h) * 1.0 + h * d_jt);
+        assert!((adaptive_eta(&p, 1.0, d_jt, d_st, false) - expect).abs() < EPS);
+        // Hand value: d_jT = 26.1725, d_ST = 26.8701, H = 0.9 − 0.7·e^(−0.974036) = 0.635712,
+        // η' = 1 / (0.364288 + 0.635712·26.1725) = 0.0588150.
+        assert!((h - 0.635_712).abs() < 1e-6, "{h}");
+        assert!((expect - 0.058_815_0).abs() < 1e-7, "{expect}");
+        // A turn adds a = 1 to the denominator.
+        let turned = 1.0 / ((1.0 - h) + 1.0 + h * d_jt);
+        assert!((adaptive_eta(&p, 1.0, d_jt, d_st, true) - turned).abs() < EPS);
+        // At T itself: H = w_hmin, η' = 1 / (0.8·d_ST).
+        assert!((adaptive_eta(&p, d_st, 0.0, d_st, false) - 1.0 / (0.8 * d_st)).abs() < EPS);
+    }
+
+    #[test]
+    fn tables_hold_eta_to_the_beta() {
+        let g = Grid::new(20, 20);
+        let (s, t) = (Pos::new(0, 0), Pos::new(19, 19));
+        let p = Params::default();
+        let st = Variant::Aco2.strategies();
+        let heur = Heuristic::new(&g, s, t, &p, &st);
+        let j = g.index(Pos::new(0, 1));
+        let d_st = euclidean(s, t);
+        let e = adaptive_eta(&p, 1.0, 685f64.sqrt(), d_st, false);
+        assert!((heur.eta_beta(j, false, false, 1.0) / e.powi(7) - 1.0).abs() < 1e-12);
+        let e_turn = adaptive_eta(&p, 1.0, 685f64.sqrt(), d_st, true);
+        assert!((heur.eta_beta(j, false, true, 1.0) / e_turn.powi(7) - 1.0).abs() < 1e-12);
+        // Plain ACO: η = 1/d_ij.
+        let plain = Heuristic::new(&g, s, t, &p, &Variant::Aco.strategies());
+        assert_eq!(plain.eta_beta(j, false, true, 1.0), 1.0);
+        assert!((plain.eta_beta(j, true, false, 1.0) - 0.5f64.powf(3.5)).abs() < EPS);
+    }
+
+    #[test]
+    fn travelled_start_distance_uses_path_length() {
+        let g = Grid::new(5, 5);
+        let (s, t) = (Pos::new(0, 0), Pos::new(4, 4));
+        let p = Params::default();
+        let mut st = Variant::Aco2.strategies();
+        st.start_distance = StartDistance::Travelled;
+        let heur = Heuristic::new(&g, s, t, &p, &st);
+        let j = g.index(Pos::new(0, 2));
+        let d_jt = euclidean(Pos::new(0, 2), t);
+        let want = adaptive_eta(&p, 3.0, d_jt, euclidean(s, t), false).powi(7);
+        assert!((heur.eta_beta(j, false, false, 3.0) / want - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn pow_special_cases() {
+        assert_eq!(pow(0.3, 1.0), 0.3);
+        assert_eq!(pow(0.3, 0.0), 1.0);
+        assert_eq!(pow(2.0, 7.0), 128.0);
+        assert!((pow(2.0, 1.1) - 2f64.powf(1.1)).abs() < EPS);
+    }
+}

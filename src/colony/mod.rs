@@ -1,0 +1,22 @@
+//! The MsAACO engine (sections 2.2 and 3): parameters and switches, the heuristic (Eq. 3,
+//! 6–8), pheromone (Eq. 4–5, 11–13), the ant's move (guidance, Eq. 2, Eq. 9–10), and the
+//! steppable run with its statistics. No I/O, no terminal, no files: a pure state machine
+//! that the TUI steps, the CLI scripts and the tests drive in isolation.
+
+pub mod ant;
+mod engine;
+pub mod heuristic;
+pub mod params;
+pub mod pheromone;
+
+pub use ant::{Ant, AntStatus};
+pub use engine::{
+    CandidateView, Colony, ColonyError, FoundPath, Grain, IterationStats, MoveView, RunResult,
+};
+pub use params::{
+    Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, ParamError, Params, Q0Schedule,
+    SetError, StartDistance, Strategies, Variant,
+};
+
+#[cfg(test)]
+mod tests;

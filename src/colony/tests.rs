@@ -1,0 +1,318 @@
+//! Engine-level tests: stepping grains and threads give the same run, guidance falls back
+//! to the roulette wheel, live changes apply without a reset, and the edge cases end well.
+
+use super::heuristic::adaptive_eta;
+use super::*;
+use crate::grid::{Diagonal, Dir, Grid, Map, MapFormat, Pos, check_path, euclidean, path_length, turns};
+
+fn map(text: &str) -> (Grid, Pos, Pos) {
+    let m = Map::parse(text, "test", MapFormat::Native).unwrap();
+    (m.grid, m.start.unwrap(), m.target.unwrap())
+}
+
+const ROOMS: &str = "\
+S.....#.....
+......#.....
+..##..#..#..
+..##.....#..
+.........#..
+#####.####..
+.....#......
+..#..#..##..
+..#.....##..
+..#..#......
+.....#.....T
+";
+
+fn colony(text: &str, config: Config, seed: u64) -> Colony {
+    let (g, s, t) = map(text);
+    Colony::new(&g, s, t, config, seed).unwrap()
+}
+
+fn small(variant: Variant) -> Config {
+    let mut c = Config::variant(variant);
+    c.params.ants = 12;
+    c.params.iterations = 15;
+    c
+}
+
+fn json(r: &RunResult) -> String {
+    serde_json::to_string(r).unwrap()
+}
+
+#[test]
+fn four_stepping_grains_give_identical_runs() {
+    for variant in Variant::ALL {
+        for dead_end in [DeadEnd::Die, DeadEnd::Backtrack] {
+            let mut config = small(variant);
+            config.strategies.dead_end = dead_end;
+            let whole = json(&colony(ROOMS, config.clone(), 42).run());
+            for grain in [Grain::Iteration, Grain::Ant, Grain::Move] {
+                let mut c = colony(ROOMS, config.clone(), 42);
+                while c.step(grain) {}
+                assert_eq!(json(&c.result()), whole, "{variant:?} {dead_end:?} by {grain:?}");
+            }
+            // Mixed: a few moves, an ant, then iterations.
+            let mut c = colony(ROOMS, config.clone(), 42);
+            for _ in 0..7 {
+                c.step(Grain::Move);
+            }
+            c.step(Grain::Ant);
+            c.step(Grain::Move);
+            while c.step(Grain::Iteration) {}
+            assert_eq!(json(&c.result()), whole, "{variant:?} mixed");
+        }
+    }
+}
+
+#[test]
+fn thread_count_does_not_change_the_run() {
+    let mut config = Config::default();
+    config.params.ants = 40;
+    config.params.iterations = 20;
+    let on = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| json(&colony(ROOMS, config.clone(), 7).run()))
+    };
+    let one = on(1);
+    assert_eq!(one, on(4));
+    assert_eq!(one, on(3));
+}
+
+#[test]
+fn different_seeds_differ() {
+    let a = json(&colony(ROOMS, small(Variant::Aco), 1).run());
+    let b = json(&colony(ROOMS, small(Variant::Aco), 2).run());
+    assert_ne!(a, b);
+}
+
+#[test]
+fn best_path_is_legal_and_measured_right() {
+    let mut found = 0;
+    for variant in Variant::ALL {
+        for rule in Diagonal::ALL {
+            for seed in 0..4 {
+                let mut config = small(variant);
+                config.params.diagonal = rule;
+                let (g, s, t) = map(ROOMS);
+                let mut c = Colony::new(&g, s, t, config, seed).unwrap();
+                let r = c.run();
+                for it in &r.iterations {
+                    assert_eq!(it.succeeded + it.dead, 12);
+                }
+                if !r.found {
+                    continue;
+                }
+                found += 1;
+                check_path(&g, &r.path, s, t, rule).unwrap();
+                let len = r.best_length.unwrap();
+                assert!((len - path_length(&r.path)).abs() < 1e-9);
+                assert_eq!(r.turns, Some(turns(&r.path)));
+                assert!(r.convergence_iteration.unwrap() >= 1);
+                assert_eq!(r.iterations.len(), 15);
+                let conv = r.convergence_iteration.unwrap();
+                assert!(r.iterations[conv - 1].best_so_far.unwrap() <= len + 1e-9);
+                if conv > 1 {
+                    assert!(r.iterations[conv - 2].best_so_far.is_none_or(|b| b > len + 1e-9));
+                }
+            }
+        }
+    }
+    // 5 variants × 4 rules × 4 seeds; plain ACO with 12 ants may miss now and then.
+    assert!(found >= 70, "only {found} of 80 runs found a path");
+}
+
+#[test]
+fn guided_candidates_and_fallback_when_all_three_are_blocked() {
+    // S at (1,1), T to the lower right: guidance keeps E, S, SE; block all three.
+    let text = "\
+.....
+.S#..
+.##..
+.....
+....T
+";
+    let mut config = Config::variant(Variant::Aco1);
+    config.params.diagonal = Diagonal::Always;
+    let mut c = colony(text, config, 3);
+    let view = c.next_move().expect("first ant waits at S");
+    assert!(view.fallback);
+    let cells: Vec<Pos> = view.candidates.iter().map(|v| v.cell).collect();
+    assert_eq!(
+        cells,
+        vec![
+            Pos::new(0, 2),
+            Pos::new(0, 1),
+            Pos::new(0, 0),
+            Pos::new(1, 0),
+            Pos::new(2, 0)
+        ]
+    );
+    assert!(view.candidates.iter().all(|v| !v.guided));
+    let total: f64 = view.candidates.iter().map(|v| v.probability).sum();
+    assert!((total - 1.0).abs() < 1e-12);
+    c.step(Grain::Move);
+    assert!(cells.contains(&c.grid().pos(c.ants()[0].position())));
+
+    // Without the block the three guided moves are the only ones with a chance.
+    let open = ".....\n.S...\n.....\n.....\n....T\n";
+    let c = colony(open, Config::variant(Variant::Aco1), 3);
+    let view = c.next_move().unwrap();
+    assert!(!view.fallback);
+    let guided: Vec<Dir> = view
+        .candidates
+        .iter()
+        .filter(|v| v.guided)
+        .map(|v| v.dir)
+        .collect();
+    assert_eq!(guided, vec![Dir::E, Dir::S, Dir::SE]);
+    for v in &view.candidates {
+        assert_eq!(v.probability > 0.0, v.guided, "{v:?}");
+    }
+}
+
+#[test]
+fn live_change_of_a_applies_to_the_next_move() {
+    let mut c = colony(ROOMS, Config::variant(Variant::Aco2), 5);
+    for _ in 0..3 {
+        c.step(Grain::Move);
+    }
+    let mut config = c.config().clone();
+    config.params.a = 4.0;
+    assert!(!c.reconfigure(config).unwrap(), "a number does not restart");
+    assert_eq!(c.current_iteration(), 1);
+    assert_eq!(c.ants()[0].path().len(), 4, "the ant kept its walk");
+    let view = c.next_move().unwrap();
+    let ant = &c.ants()[0];
+    let path = c.positions(ant.path());
+    let last = Dir::between(path[path.len() - 2], path[path.len() - 1]).unwrap();
+    let (s, t) = (c.start(), c.target());
+    let p = &c.config().params;
+    for v in &view.candidates {
+        let turn = v.dir != last;
+        let eta = adaptive_eta(p, euclidean(s, v.cell), euclidean(v.cell, t), euclidean(s, t), turn);
+        let tau = c.pheromone().tau(c.grid().index(view.from), v.dir.index());
+        let expect = tau * eta.powi(7);
+        assert!((v.weight / expect - 1.0).abs() < 1e-12, "{v:?} expected {expect}");
+    }
+    // A strategy switch restarts (same seed).
+    let mut config = c.config().clone();
+    config.strategies.deterministic_transition = true;
+    assert!(c.reconfigure(config).unwrap());
+    assert_eq!(c.moves(), 0);
+}
+
+#[test]
+fn changing_ants_takes_effect_next_iteration() {
+    let mut c = colony(ROOMS, small(Variant::MsAaco), 9);
+    c.step(Grain::Move);
+    let mut config = c.config().clone();
+    config.params.ants = 5;
+    c.reconfigure(config).unwrap();
+    assert_eq!(c.ants().len(), 12);
+    c.step(Grain::Iteration);
+    assert_eq!(c.stats()[0].succeeded + c.stats()[0].dead, 12);
+    c.step(Grain::Iteration);
+    assert_eq!(c.stats()[1].succeeded + c.stats()[1].dead, 5);
+}
+
+#[test]
+fn unreachable_target_ends_with_nothing_found() {
+    let text = "S..#...\n...#...\n...#.T.\n...#...\n";
+    for variant in Variant::ALL {
+        for dead_end in [DeadEnd::Die, DeadEnd::Backtrack] {
+            let mut config = small(variant);
+            config.strategies.dead_end = dead_end;
+            let r = colony(text, config, 1).run();
+            assert!(!r.found);
+            assert!(r.best_length.is_none() && r.path.is_empty());
+            assert_eq!(r.iterations.len(), 15);
+            assert!(r.iterations.iter().all(|i| i.dead == 12 && i.succeeded == 0));
+        }
+    }
+}
+
+#[test]
+fn start_equal_to_target_and_one_cell_map() {
+    let (g, s, _) = map("S..\n...\n..T\n");
+    let mut c = Colony::new(&g, s, s, small(Variant::MsAaco), 1).unwrap();
+    let r = c.run();
+    assert!(r.found);
+    assert_eq!(r.best_length, Some(0.0));
+    assert_eq!(r.path, vec![s]);
+    let one = Grid::new(1, 1);
+    let p = Pos::new(0, 0);
+    let r = Colony::new(&one, p, p, Config::default(), 0).unwrap().run();
+    assert_eq!(r.best_length, Some(0.0));
+    assert!(r.iterations.iter().all(|i| i.q0.is_finite()));
+}
+
+#[test]
+fn bad_endpoints_and_params_are_refused() {
+    let (g, s, _) = map("S#.\n...\n..T\n");
+    assert_eq!(
+        Colony::new(&g, s, Pos::new(0, 1), Config::default(), 0).unwrap_err(),
+        ColonyError::BadTarget(Pos::new(0, 1))
+    );
+    assert!(Colony::new(&g, Pos::new(9, 9), s, Config::default(), 0).is_err());
+    let mut config = Config::default();
+    config.params.rho = 1.0;
+    assert!(matches!(
+        Colony::new(&g, s, Pos::new(2, 2), config, 0),
+        Err(ColonyError::Param(_))
+    ));
+}
+
+#[test]
+fn pheromone_stays_finite_at_parameter_edges() {
+    let edges: Vec<(&str, &str)> = vec![
+        ("rho", "0.000001"),
+        ("rho", "0.999999"),
+        ("beta", "0"),
+        ("alpha", "0"),
+        ("q0_initial", "0"),
+        ("q0_initial", "1"),
+        ("ants", "1"),
+        ("iterations", "1"),
+        ("w_hmin", "0.9"),
+        ("q", "0"),
+        ("alpha", "50"),
+        ("beta", "50"),
+    ];
+    for variant in [Variant::Aco, Variant::MsAaco] {
+        for (name, value) in &edges {
+            let mut config = small(variant);
+            config.set(name, value).unwrap();
+            let (g, s, t) = map(ROOMS);
+            let mut c = Colony::new(&g, s, t, config, 11).unwrap();
+            let r = c.run();
+            assert!(
+                c.pheromone().edges().iter().all(|t| t.is_finite() && *t >= 0.0),
+                "{variant:?} {name}={value}"
+            );
+            if r.found {
+                check_path(&g, &r.path, s, t, Diagonal::NoCornerCut).unwrap();
+            }
+        }
+    }
+}
+
+#[test]
+fn bounds_clamp_after_each_update() {
+    let mut c = colony(ROOMS, small(Variant::MsAaco), 2);
+    c.step(Grain::Iteration);
+    let st = &c.stats()[0];
+    let (lo, hi) = (st.tau_min.unwrap(), st.tau_max.unwrap());
+    let (want_lo, want_hi) = pheromone::bounds(0.2, st.best.unwrap(), 400.0);
+    assert_eq!((lo, hi), (want_lo, want_hi));
+    let nb = c.neighbourhood();
+    for i in 0..c.grid().len() {
+        for (d, _) in nb.moves(i) {
+            let t = c.pheromone().tau(i, d);
+            assert!(t >= lo && t <= hi, "edge {i}/{d}: {t}");
+        }
+    }
+}

@@ -1,0 +1,205 @@
+//! Presets (SPEC 6): RON files holding a name, the parameters, the strategy switches and
+//! options, and an optional seed. Serde defaults let a preset hold only what it changes;
+//! every error names the file, line and column, and for a value out of range the field.
+
+pub mod builtin;
+
+use crate::colony::{Config, Params, Strategies};
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use thiserror::Error;
+
+/// The largest preset file read.
+pub const MAX_PRESET_BYTES: u64 = 1024 * 1024;
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Preset {
+    pub name: String,
+    pub params: Params,
+    pub strategies: Strategies,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+}
+
+impl Default for Preset {
+    fn default() -> Self {
+        Preset {
+            name: "msaaco".into(),
+            params: Params::default(),
+            strategies: Strategies::default(),
+            seed: None,
+        }
+    }
+}
+
+/// Why a preset could not be used.
+#[derive(Clone, Debug, Error, PartialEq, Eq)]
+pub enum PresetError {
+    #[error("{file}:{line}:{col}: {message}")]
+    At {
+        file: String,
+        line: usize,
+        col: usize,
+        message: String,
+    },
+    #[error("{file}: {message}")]
+    File { file: String, message: String },
+}
+
+impl Preset {
+    pub fn from_config(name: &str, config: &Config, seed: Option<u64>) -> Preset {
+        Preset {
+            name: name.to_string(),
+            params: config.params.clone(),
+            strategies: config.strategies.clone(),
+            seed,
+        }
+    }
+
+    pub fn config(&self) -> Config {
+        Config {
+            params: self.params.clone(),
+            strategies: self.strategies.clone(),
+        }
+    }
+
+    /// Parses and validates RON text; `file` names the source in errors.
+    pub fn parse(text: &str, file: &str) -> Result<Preset, PresetError> {
+        let preset: Preset = ron::Options::default().from_str(text).map_err(|e| {
+            let message = e.code.to_string();
+            // ron reports unknown fields and bad values with the position after the token;
+            // point at the token's start where it can be found.
+            PresetError::At {
+                file: file.to_string(),
+                line: e.span.start.line.max(1),
+                col: e.span.start.col.max(1),
+                message,
+            }
+        })?;
+        if let Err(e) = preset.config().validate() {
+            let (line, col) = field_position(text, e.field).unwrap_or((1, 1));
+            return Err(PresetError::At {
+                file: file.to_string(),
+                line,
+                col,
+                message: format!("{e}"),
+            });
+        }
+        Ok(preset)
+    }
+
+    /// Reads, parses and validates a preset file.
+    pub fn load(path: &Path) -> Result<Preset, PresetError> {
+        let file = path.display().to_string();
+        let fail = |message: String| PresetError::File {
+            file: file.clone(),
+            message,
+        };
+        let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
+        if meta.is_dir() {
+            return Err(fail("is a directory, not a preset file".into()));
+        }
+        if meta.len() > MAX_PRESET_BYTES {
+            return Err(fail(format!(
+                "file is {} bytes; the limit for a preset is {MAX_PRESET_BYTES} bytes",
+                meta.len()
+            )));
+        }
+        let bytes = std::fs::read(path).map_err(|e| fail(e.to_string()))?;
+        let text = crate::grid::format::decode_utf8(&bytes, &file).map_err(|e| match e {
+            crate::grid::MapError::Parse {
+                line, col, message, ..
+            } => PresetError::At {
+                file: file.clone(),
+                line,
+                col,
+                message: message.replace("map", "preset"),
+            },
+            crate::grid::MapError::Io { message, .. } => fail(message),
+        })?;
+        Preset::parse(&text, &file)
+    }
+
+    /// The preset as pretty RON, every field written out.
+    pub fn to_ron(&self) -> String {
+        let pretty = ron::ser::PrettyConfig::new()
+            .struct_names(false)
+            .indentor("    ".to_string());
+        let body = ron::ser::to_string_pretty(self, pretty)
+            .expect("a preset always serialises");
+        format!("// antlab preset (SPEC 6); fields left out take the MsAACO defaults.\n{body}\n")
+    }
+
+    /// Saves atomically.
+    pub fn save(&self, path: &Path) -> std::io::Result<()> {
+        crate::fsio::write_atomic(path, self.to_ron().as_bytes())
+    }
+}
+
+/// Line and column (1-based) of the first `field:` outside comments in RON text.
+fn field_position(text: &str, field: &str) -> Option<(usize, usize)> {
+    for (i, line) in text.lines().enumerate() {
+        let code = line.split("//").next().unwrap_or("");
+        let mut from = 0;
+        while let Some(off) = code[from..].find(field) {
+            let at = from + off;
+            let before_ok = code[..at]
+                .chars()
+                .next_back()
+                .is_none_or(|c| !(c.is_alphanumeric() || c == '_'));
+            let rest = code[at + field.len()..].trim_start();
+            if before_ok && rest.starts_with(':') {
+                return Some((i + 1, code[..at].chars().count() + 1));
+            }
+            from = at + field.len();
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn partial_preset_takes_defaults() {
+        let p = Preset::parse("(name: \"mine\", params: (a: 2.0))", "p.ron").unwrap();
+        assert_eq!(p.params.a, 2.0);
+        assert_eq!(p.params.beta, 7.0);
+        assert_eq!(p.strategies, Strategies::default());
+    }
+
+    #[test]
+    fn round_trip_is_exact() {
+        let mut p = Preset::default();
+        p.params.rho = 0.123456789012345;
+        p.params.diagonal = crate::grid::Diagonal::OneFree;
+        p.strategies.deposit = crate::colony::Deposit::IterationBest;
+        p.seed = Some(99);
+        let again = Preset::parse(&p.to_ron(), "p.ron").unwrap();
+        assert_eq!(again, p);
+    }
+
+    #[test]
+    fn unknown_field_named_with_position() {
+        let text = "(\n    name: \"x\",\n    params: (\n        rhoo: 0.3,\n    ),\n)\n";
+        let e = Preset::parse(text, "p.ron").unwrap_err().to_string();
+        assert!(e.starts_with("p.ron:4:"), "{e}");
+        assert!(e.contains("rhoo"), "{e}");
+    }
+
+    #[test]
+    fn out_of_range_names_field_line_and_column() {
+        let text = "(\n    params: (\n        rho: 1.0, // too much\n    ),\n)\n";
+        let e = Preset::parse(text, "p.ron").unwrap_err().to_string();
+        assert_eq!(e, "p.ron:3:9: rho = 1: must be in (0, 1)");
+    }
+
+    #[test]
+    fn field_position_skips_comments_and_longer_names() {
+        let text = "// rho: in a comment\n(params: (w_hmax: 0.9, w_hmin: 0.95))";
+        assert_eq!(field_position(text, "w_hmin"), Some((2, 24)));
+        assert_eq!(field_position(text, "rho"), None);
+    }
+}
