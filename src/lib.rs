@@ -7,3 +7,4 @@
 
 pub mod fsio;
 pub mod grid;
+pub mod search;

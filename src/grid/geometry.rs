@@ -178,7 +178,10 @@ mod tests {
             check_path(&g, &[p(1, 0), t], s, t, Diagonal::Always),
             Err(PathCheckError::WrongStart { .. })
         ));
-        assert_eq!(check_path(&g, &[], s, t, Diagonal::Always), Err(PathCheckError::Empty));
+        assert_eq!(
+            check_path(&g, &[], s, t, Diagonal::Always),
+            Err(PathCheckError::Empty)
+        );
         assert!(matches!(
             check_path(&g, &[s, p(1, 0), s, p(1, 1), t], s, t, Diagonal::Always),
             Err(PathCheckError::Revisit { .. })

@@ -416,7 +416,10 @@ mod tests {
         assert!("3".parse::<Pos>().is_err());
         assert!("-1,2".parse::<Pos>().is_err());
         assert_eq!("one_free".parse::<Diagonal>(), Ok(Diagonal::OneFree));
-        assert_eq!("no-corner-cut".parse::<Diagonal>(), Ok(Diagonal::NoCornerCut));
+        assert_eq!(
+            "no-corner-cut".parse::<Diagonal>(),
+            Ok(Diagonal::NoCornerCut)
+        );
         assert!("diagonal".parse::<Diagonal>().is_err());
     }
 }

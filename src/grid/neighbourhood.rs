@@ -85,7 +85,11 @@ mod tests {
                 let p = g.pos(i);
                 for d in Dir::ALL {
                     let expect = g.is_free(p) && g.can_step(p, d, rule);
-                    assert_eq!(n.mask(i) & (1 << d.index()) != 0, expect, "{p} {d:?} {rule}");
+                    assert_eq!(
+                        n.mask(i) & (1 << d.index()) != 0,
+                        expect,
+                        "{p} {d:?} {rule}"
+                    );
                     if expect {
                         assert_eq!(g.pos(n.neighbour(i, d.index())), g.step(p, d).unwrap());
                     }

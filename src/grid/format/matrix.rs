@@ -118,8 +118,15 @@ mod tests {
             "g.txt:2:4: row has fewer cells than the first row (line 1, 3 cells): all rows must have the same length"
         );
         let e = parse("0 1\n0 2\n", "g.txt").unwrap_err();
-        assert!(e.to_string().starts_with("g.txt:2:3: unexpected character '2'"), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("g.txt:2:3: unexpected character '2'"),
+            "{e}"
+        );
         let e = parse("0 1\n0 1 1\n", "g.txt").unwrap_err();
-        assert!(e.to_string().starts_with("g.txt:2:5: row has more cells"), "{e}");
+        assert!(
+            e.to_string().starts_with("g.txt:2:5: row has more cells"),
+            "{e}"
+        );
     }
 }

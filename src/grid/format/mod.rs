@@ -248,7 +248,10 @@ mod tests {
     #[test]
     fn invalid_utf8_names_line_and_column() {
         let err = decode_utf8(b"S..\n.\xff.\n", "bad.txt").unwrap_err();
-        assert_eq!(err.to_string(), "bad.txt:2:2: invalid UTF-8: expected a text map file");
+        assert_eq!(
+            err.to_string(),
+            "bad.txt:2:2: invalid UTF-8: expected a text map file"
+        );
     }
 
     #[test]

@@ -216,14 +216,23 @@ pub fn parse_scen(text: &str, file: &str) -> Result<Vec<Scenario>, MapError> {
         }
     }
     const FIELDS: [&str; 9] = [
-        "bucket", "map", "map_width", "map_height", "start_x", "start_y", "goal_x", "goal_y",
+        "bucket",
+        "map",
+        "map_width",
+        "map_height",
+        "start_x",
+        "start_y",
+        "goal_x",
+        "goal_y",
         "optimal_length",
     ];
     let mut out = Vec::new();
     for (n, line) in lines {
         let fields: Vec<(usize, &str)> = field_columns(line);
         if fields.len() != FIELDS.len() {
-            let col = fields.get(FIELDS.len()).map_or(line.chars().count() + 1, |f| f.0);
+            let col = fields
+                .get(FIELDS.len())
+                .map_or(line.chars().count() + 1, |f| f.0);
             return Err(MapError::at(
                 file,
                 n,
@@ -261,7 +270,12 @@ pub fn parse_scen(text: &str, file: &str) -> Result<Vec<Scenario>, MapError> {
             })?;
         let (width, height) = (int(2)?, int(3)?);
         let (sx, sy, gx, gy) = (int(4)?, int(5)?, int(6)?, int(7)?);
-        for (i, v, limit) in [(4, sx, width), (5, sy, height), (6, gx, width), (7, gy, height)] {
+        for (i, v, limit) in [
+            (4, sx, width),
+            (5, sy, height),
+            (6, gx, width),
+            (7, gy, height),
+        ] {
             if v >= limit {
                 return Err(MapError::at(
                     file,
@@ -346,13 +360,26 @@ mod tests {
     #[test]
     fn map_errors() {
         let e = parse_map("type octile\nheight 2\nwidth 3\nmap\n...\n..\n", "x.map").unwrap_err();
-        assert_eq!(e.to_string(), "x.map:6:3: row has 2 cells: the header says width 3");
+        assert_eq!(
+            e.to_string(),
+            "x.map:6:3: row has 2 cells: the header says width 3"
+        );
         let e = parse_map("type octile\nheight 100000\nwidth 100000\nmap\n", "x.map").unwrap_err();
-        assert!(e.to_string().starts_with("x.map:2:1: map is 100000×100000: too large"), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("x.map:2:1: map is 100000×100000: too large"),
+            "{e}"
+        );
         let e = parse_map("type octile\nheight 3\nwidth 1\nmap\n.\n", "x.map").unwrap_err();
-        assert_eq!(e.to_string(), "x.map:6:1: file ends after 1 rows: the header says height 3");
+        assert_eq!(
+            e.to_string(),
+            "x.map:6:1: file ends after 1 rows: the header says height 3"
+        );
         let e = parse_map("type hex\n", "x.map").unwrap_err();
-        assert!(e.to_string().starts_with("x.map:1:6: map type \"hex\""), "{e}");
+        assert!(
+            e.to_string().starts_with("x.map:1:6: map type \"hex\""),
+            "{e}"
+        );
     }
 
     #[test]
@@ -374,11 +401,21 @@ mod tests {
     #[test]
     fn scen_errors_name_the_field() {
         let e = parse_scen("version 1\n0\tm.map\t4\t4\t9\t1\t2\t2\t3\n", "a.scen").unwrap_err();
-        assert_eq!(e.to_string(), "a.scen:2:13: start_x = 9 is outside the 4×4 map");
+        assert_eq!(
+            e.to_string(),
+            "a.scen:2:13: start_x = 9 is outside the 4×4 map"
+        );
         let e = parse_scen("version 1\n0\tm.map\t4\t4\t1\n", "a.scen").unwrap_err();
-        assert!(e.to_string().starts_with("a.scen:2:14: expected 9 tab-separated fields"), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("a.scen:2:14: expected 9 tab-separated fields"),
+            "{e}"
+        );
         let e = parse_scen("hello\n", "a.scen").unwrap_err();
-        assert_eq!(e.to_string(), "a.scen:1:1: expected the header line 'version 1'");
+        assert_eq!(
+            e.to_string(),
+            "a.scen:1:1: expected the header line 'version 1'"
+        );
         let e = parse_scen("version 1\n0\tm\t4\t4\t1\t1\t2\t2\tNaN\n", "a.scen").unwrap_err();
         assert!(e.to_string().contains("optimal_length"), "{e}");
     }
