@@ -5,7 +5,8 @@
 //! presets and file watching, `experiment` many runs at once, `tui` the workbench.
 //! Arrows point one way: `colony` and `search` use only `grid`.
 
-pub mod fsio;
 pub mod colony;
+pub mod fsio;
 pub mod grid;
 pub mod preset;
+pub mod search;
