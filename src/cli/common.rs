@@ -177,8 +177,14 @@ impl ColonyArgs {
 impl Setup {
     pub fn colony(&self) -> anyhow::Result<antlab::colony::Colony> {
         let p = &self.problem;
-        antlab::colony::Colony::new(&p.map.grid, p.start, p.target, self.config.clone(), self.seed)
-            .map_err(bad)
+        antlab::colony::Colony::new(
+            &p.map.grid,
+            p.start,
+            p.target,
+            self.config.clone(),
+            self.seed,
+        )
+        .map_err(bad)
     }
 
     /// One line naming what runs: map, size, S → T, preset, seed.

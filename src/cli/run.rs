@@ -7,7 +7,9 @@ use clap::Args;
 use std::time::Instant;
 
 #[derive(Args, Debug)]
-#[command(after_help = "Examples:\n  antlab run --map maps/paper20.txt\n  antlab run --map maps/paper20.txt --preset aco --seed 7 --json\n  antlab run --map arena.map --start 11,1 --target 12,3 --set ants=20 --set a=2")]
+#[command(
+    after_help = "Examples:\n  antlab run --map maps/paper20.txt\n  antlab run --map maps/paper20.txt --preset aco --seed 7 --json\n  antlab run --map arena.map --start 11,1 --target 12,3 --set ants=20 --set a=2"
+)]
 pub struct RunArgs {
     #[command(flatten)]
     pub colony: ColonyArgs,
@@ -30,7 +32,10 @@ pub fn run(args: RunArgs) -> CliResult {
         v["seconds"] = seconds.into();
         println!("{}", serde_json::to_string(&v)?);
     } else {
-        print!("{}", summary(&setup.describe(), &result, seconds, colony.moves()));
+        print!(
+            "{}",
+            summary(&setup.describe(), &result, seconds, colony.moves())
+        );
     }
     Ok(())
 }
@@ -53,7 +58,11 @@ pub fn summary(what: &str, r: &RunResult, seconds: f64, moves: u64) -> String {
     } else {
         out += &format!("no path found in {k} iterations\n");
     }
-    let rate = if seconds > 0.0 { moves as f64 / seconds } else { 0.0 };
+    let rate = if seconds > 0.0 {
+        moves as f64 / seconds
+    } else {
+        0.0
+    };
     out += &format!(
         "time         {:.2} ms   ({moves} ant moves, {:.1} M moves/s)\n",
         seconds * 1e3,

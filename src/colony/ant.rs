@@ -260,54 +260,78 @@ impl Walk<'_> {
     /// τ^α·η^β of the step from the ant's cell in direction `d` into `j` (Eq. 2's numerator).
     #[inline]
     pub fn weight(&self, ant: &Ant, d: u8, j: CellIndex) -> f64 {
+        self.weight_from(ant.position(), ant.last_dir, ant.length, d, j)
+    }
+
+    #[inline(always)]
+    fn weight_from(
+        &self,
+        cur: CellIndex,
+        last: Option<u8>,
+        length: f64,
+        d: u8,
+        j: CellIndex,
+    ) -> f64 {
         let diagonal = d & 1 == 1;
-        let turn = ant.last_dir.is_some_and(|l| l != d);
+        // c = 1 when the step changes the direction of the step into the current cell.
+        let turn = last.is_some_and(|l| l != d);
         let step = if diagonal { SQRT_2 } else { 1.0 };
-        self.pheromone.tau_alpha(ant.position(), d as usize)
-            * self
-                .heuristic
-                .eta_beta(j, diagonal, turn, ant.length + step)
+        self.pheromone.tau_alpha(cur, d as usize)
+            * self.heuristic.eta_beta(j, diagonal, turn, length + step)
     }
 
     /// One move of a walking ant: choose and take a step, or handle the dead end.
     pub fn advance(&self, ant: &mut Ant, marks: &mut Marks) {
         debug_assert_eq!(ant.status, AntStatus::Walking);
-        let all = self.candidates(ant, marks);
-        if all.len == 0 {
+        let cur = ant.position();
+        let mask = self.nb.mask(cur);
+        let gmask = self.guidance_mask(cur);
+        // Candidates split into those direction guidance keeps (with their weights) and
+        // the others, each in direction order; the others only matter for the fallback.
+        let mut kept = [(0u8, 0usize); 8];
+        let mut weights = [0.0f64; 8];
+        let mut n = 0;
+        let mut others = [(0u8, 0usize); 8];
+        let mut m = 0;
+        for d in 0..8u8 {
+            if mask & (1 << d) == 0 {
+                continue;
+            }
+            let j = self.nb.neighbour(cur, d as usize);
+            if marks.is_visited(j, ant.generation) {
+                continue;
+            }
+            if gmask & (1 << d) != 0 {
+                kept[n] = (d, j);
+                weights[n] = self.weight_from(cur, ant.last_dir, ant.length, d, j);
+                n += 1;
+            } else {
+                others[m] = (d, j);
+                m += 1;
+            }
+        }
+        if n + m == 0 {
             self.dead_end(ant);
             return;
         }
-        // Direction guidance keeps the guided candidates; with none left the ant falls
-        // back to the roulette wheel over all of them (3.1, Fig. 3(b)).
-        let mut set = [(0u8, 0usize); 8];
-        let mut n = 0;
-        for i in 0..all.len {
-            if all.guided & (1 << i) != 0 {
-                set[n] = (all.dirs[i], all.cells[i]);
-                n += 1;
-            }
-        }
-        let fallback = n == 0;
-        if fallback {
-            for i in 0..all.len {
-                set[i] = (all.dirs[i], all.cells[i]);
-            }
-            n = all.len;
-        }
-        let mut weights = [0.0f64; 8];
-        for i in 0..n {
-            weights[i] = self.weight(ant, set[i].0, set[i].1);
-        }
-        let weights = &weights[..n];
-        // Eq. 9: with probability q0 the best candidate, else the roulette wheel. q < q0
-        // (not ≤) so that q0 = 0 never and q0 = 1 always chooses deterministically.
-        let pick = if self.settings.deterministic && !fallback && uniform(&mut ant.rng) < self.settings.q0
-        {
-            argmax(weights, &mut ant.rng)
+        let (d, j) = if n > 0 {
+            let w = &weights[..n];
+            // Eq. 9: with probability q0 the best candidate, else the roulette wheel. q < q0
+            // (not ≤) so that q0 = 0 never and q0 = 1 always chooses deterministically.
+            let pick = if self.settings.deterministic && uniform(&mut ant.rng) < self.settings.q0 {
+                argmax(w, &mut ant.rng)
+            } else {
+                roulette(w, &mut ant.rng)
+            };
+            kept[pick]
         } else {
-            roulette(weights, &mut ant.rng)
+            // No candidate survived guidance: the roulette wheel over all of them (3.1,
+            // Fig. 3(b)).
+            for (i, &(d, j)) in others[..m].iter().enumerate() {
+                weights[i] = self.weight_from(cur, ant.last_dir, ant.length, d, j);
+            }
+            others[roulette(&weights[..m], &mut ant.rng)]
         };
-        let (d, j) = set[pick];
         ant.path.push(j);
         marks.mark(j, ant.generation);
         ant.length += if d & 1 == 1 { SQRT_2 } else { 1.0 };
@@ -336,9 +360,7 @@ impl Walk<'_> {
 }
 
 fn dir_between(nb: &Neighbourhood, from: CellIndex, to: CellIndex) -> Option<u8> {
-    nb.moves(from)
-        .find(|&(_, j)| j == to)
-        .map(|(d, _)| d as u8)
+    nb.moves(from).find(|&(_, j)| j == to).map(|(d, _)| d as u8)
 }
 
 fn step_cost(nb: &Neighbourhood, from: CellIndex, to: CellIndex) -> f64 {
@@ -365,7 +387,10 @@ pub fn roulette(weights: &[f64], rng: &mut ChaCha8Rng) -> usize {
         }
     }
     // Rounding left r at the very top: the last candidate with a positive weight.
-    weights.iter().rposition(|&w| w > 0.0).unwrap_or(weights.len() - 1)
+    weights
+        .iter()
+        .rposition(|&w| w > 0.0)
+        .unwrap_or(weights.len() - 1)
 }
 
 /// Eq. 9's argmax, ties broken uniformly by the ant's random stream.
@@ -420,9 +445,15 @@ mod tests {
         assert_eq!(dirs(guided_mask(1, -1, GuidanceRule::Both)), vec![E, S, SE]);
         assert_eq!(dirs(guided_mask(1, 1, GuidanceRule::Both)), vec![E, NE, N]);
         assert_eq!(dirs(guided_mask(-1, 1, GuidanceRule::Both)), vec![N, NW, W]);
-        assert_eq!(dirs(guided_mask(-1, -1, GuidanceRule::Both)), vec![W, SW, S]);
+        assert_eq!(
+            dirs(guided_mask(-1, -1, GuidanceRule::Both)),
+            vec![W, SW, S]
+        );
         // Straight east: everything that does not go west.
-        assert_eq!(dirs(guided_mask(1, 0, GuidanceRule::Both)), vec![E, NE, N, S, SE]);
+        assert_eq!(
+            dirs(guided_mask(1, 0, GuidanceRule::Both)),
+            vec![E, NE, N, S, SE]
+        );
         // Algorithm 1's OR reading keeps five for a diagonal.
         assert_eq!(
             dirs(guided_mask(1, -1, GuidanceRule::Either)),

@@ -385,7 +385,10 @@ impl Colony {
                 }
             }
         }
-        let dead = ants.iter().filter(|a| a.status() == AntStatus::Dead).count();
+        let dead = ants
+            .iter()
+            .filter(|a| a.status() == AntStatus::Dead)
+            .count();
         self.iteration_best = it_best.map(|i| self.found(&ants[i], k));
         if let Some(ib) = &self.iteration_best {
             let better = match &self.best {
@@ -501,8 +504,14 @@ impl Colony {
 
     /// Starts over from iteration 1 with `seed` (same map and configuration).
     pub fn restart(&mut self, seed: u64) {
-        *self = Colony::new(&self.grid, self.start, self.target, self.config.clone(), seed)
-            .expect("a running colony's own settings are valid");
+        *self = Colony::new(
+            &self.grid,
+            self.start,
+            self.target,
+            self.config.clone(),
+            seed,
+        )
+        .expect("a running colony's own settings are valid");
     }
 
     // ----- read-only view -----------------------------------------------------------
@@ -638,7 +647,10 @@ impl Colony {
             if probe.status() != AntStatus::Walking {
                 return None;
             }
-            (self.view_candidates(&walk, &probe, &walk.candidates(&probe, &marks)), self.q0)
+            (
+                self.view_candidates(&walk, &probe, &walk.candidates(&probe, &marks)),
+                self.q0,
+            )
         } else if ant.status() == AntStatus::Walking {
             let c = walk.candidates(ant, &self.marks[0]);
             (self.view_candidates(&walk, ant, &c), self.q0)
@@ -666,7 +678,10 @@ impl Colony {
         let weights: Vec<f64> = (0..c.len)
             .map(|i| walk.weight(ant, c.dirs[i], c.cells[i]))
             .collect();
-        let total: f64 = (0..c.len).filter(|&i| considered(i)).map(|i| weights[i]).sum();
+        let total: f64 = (0..c.len)
+            .filter(|&i| considered(i))
+            .map(|i| weights[i])
+            .sum();
         let out = (0..c.len)
             .map(|i| CandidateView {
                 cell: self.grid.pos(c.cells[i]),

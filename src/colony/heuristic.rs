@@ -69,7 +69,13 @@ impl Heuristic {
                 StartDistance::Euclidean => {
                     let eta = |j: CellIndex, turn: bool| {
                         let pj = grid.pos(j);
-                        let e = adaptive_eta(p, euclidean(start, pj), euclidean(pj, target), d_st, turn);
+                        let e = adaptive_eta(
+                            p,
+                            euclidean(start, pj),
+                            euclidean(pj, target),
+                            d_st,
+                            turn,
+                        );
                         pow(e, p.beta)
                     };
                     Mode::Adaptive {

@@ -127,7 +127,11 @@ impl Params {
             return err("rho", self.rho.to_string(), "must be in (0, 1)");
         }
         if !(0.0..=1.0).contains(&self.q0_initial) {
-            return err("q0_initial", self.q0_initial.to_string(), "must be in [0, 1]");
+            return err(
+                "q0_initial",
+                self.q0_initial.to_string(),
+                "must be in [0, 1]",
+            );
         }
         if !(0.0..=1.0).contains(&self.w_hmin) {
             return err("w_hmin", self.w_hmin.to_string(), "must be in [0, 1]");
@@ -390,7 +394,9 @@ impl FromStr for Variant {
         Variant::ALL
             .into_iter()
             .find(|v| v.name().eq_ignore_ascii_case(s.trim()))
-            .ok_or_else(|| format!("unknown variant {s:?} (expected aco, aco1, aco2, aco3 or msaaco)"))
+            .ok_or_else(|| {
+                format!("unknown variant {s:?} (expected aco, aco1, aco2, aco3 or msaaco)")
+            })
     }
 }
 
@@ -466,10 +472,12 @@ impl Config {
 
     /// Parses `name=value` and applies it with [`Config::set`].
     pub fn set_assignment(&mut self, assignment: &str) -> Result<(), SetError> {
-        let (name, value) = assignment.split_once('=').ok_or_else(|| SetError::BadValue {
-            name: assignment.to_string(),
-            message: "expected NAME=VALUE".into(),
-        })?;
+        let (name, value) = assignment
+            .split_once('=')
+            .ok_or_else(|| SetError::BadValue {
+                name: assignment.to_string(),
+                message: "expected NAME=VALUE".into(),
+            })?;
         self.set(name, value)
     }
 
@@ -535,7 +543,12 @@ impl Config {
             "q0_schedule" => s.q0_schedule.to_string(),
             "deposit" => s.deposit.to_string(),
             "dead_end" => s.dead_end.to_string(),
-            _ => p.floats().into_iter().find(|(n, _)| *n == name)?.1.to_string(),
+            _ => p
+                .floats()
+                .into_iter()
+                .find(|(n, _)| *n == name)?
+                .1
+                .to_string(),
         })
     }
 

@@ -18,11 +18,7 @@ pub fn bounds(rho: f64, mpl: f64, z: f64) -> (f64, f64) {
 pub fn nonuniform_initial(start: Pos, target: Pos, j: Pos) -> f64 {
     let d_st = euclidean(start, target);
     let denom = euclidean(start, j) + euclidean(j, target);
-    if denom == 0.0 {
-        C0
-    } else {
-        d_st / denom * C0
-    }
+    if denom == 0.0 { C0 } else { d_st / denom * C0 }
 }
 
 #[derive(Clone, Debug)]
@@ -207,7 +203,10 @@ mod tests {
         p.finish_update();
         assert!((p.tau(0, 0) - 1.3).abs() < 1e-12);
         assert!((p.tau_alpha(0, 0) - 1.69).abs() < 1e-12);
-        assert!((p.tau(1, 4) - 0.8).abs() < 1e-12, "edge 1→0 only evaporates");
+        assert!(
+            (p.tau(1, 4) - 0.8).abs() < 1e-12,
+            "edge 1→0 only evaporates"
+        );
         p.clamp(&nb, 0.9, 1.2);
         assert_eq!(p.tau(0, 0), 1.2);
         assert_eq!(p.tau(1, 4), 0.9);

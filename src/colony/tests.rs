@@ -3,7 +3,9 @@
 
 use super::heuristic::adaptive_eta;
 use super::*;
-use crate::grid::{Diagonal, Dir, Grid, Map, MapFormat, Pos, check_path, euclidean, path_length, turns};
+use crate::grid::{
+    Diagonal, Dir, Grid, Map, MapFormat, Pos, check_path, euclidean, path_length, turns,
+};
 
 fn map(text: &str) -> (Grid, Pos, Pos) {
     let m = Map::parse(text, "test", MapFormat::Native).unwrap();
@@ -50,7 +52,11 @@ fn four_stepping_grains_give_identical_runs() {
             for grain in [Grain::Iteration, Grain::Ant, Grain::Move] {
                 let mut c = colony(ROOMS, config.clone(), 42);
                 while c.step(grain) {}
-                assert_eq!(json(&c.result()), whole, "{variant:?} {dead_end:?} by {grain:?}");
+                assert_eq!(
+                    json(&c.result()),
+                    whole,
+                    "{variant:?} {dead_end:?} by {grain:?}"
+                );
             }
             // Mixed: a few moves, an ant, then iterations.
             let mut c = colony(ROOMS, config.clone(), 42);
@@ -116,7 +122,11 @@ fn best_path_is_legal_and_measured_right() {
                 let conv = r.convergence_iteration.unwrap();
                 assert!(r.iterations[conv - 1].best_so_far.unwrap() <= len + 1e-9);
                 if conv > 1 {
-                    assert!(r.iterations[conv - 2].best_so_far.is_none_or(|b| b > len + 1e-9));
+                    assert!(
+                        r.iterations[conv - 2]
+                            .best_so_far
+                            .is_none_or(|b| b > len + 1e-9)
+                    );
                 }
             }
         }
@@ -193,10 +203,19 @@ fn live_change_of_a_applies_to_the_next_move() {
     let p = &c.config().params;
     for v in &view.candidates {
         let turn = v.dir != last;
-        let eta = adaptive_eta(p, euclidean(s, v.cell), euclidean(v.cell, t), euclidean(s, t), turn);
+        let eta = adaptive_eta(
+            p,
+            euclidean(s, v.cell),
+            euclidean(v.cell, t),
+            euclidean(s, t),
+            turn,
+        );
         let tau = c.pheromone().tau(c.grid().index(view.from), v.dir.index());
         let expect = tau * eta.powi(7);
-        assert!((v.weight / expect - 1.0).abs() < 1e-12, "{v:?} expected {expect}");
+        assert!(
+            (v.weight / expect - 1.0).abs() < 1e-12,
+            "{v:?} expected {expect}"
+        );
     }
     // A strategy switch restarts (same seed).
     let mut config = c.config().clone();
@@ -230,7 +249,11 @@ fn unreachable_target_ends_with_nothing_found() {
             assert!(!r.found);
             assert!(r.best_length.is_none() && r.path.is_empty());
             assert_eq!(r.iterations.len(), 15);
-            assert!(r.iterations.iter().all(|i| i.dead == 12 && i.succeeded == 0));
+            assert!(
+                r.iterations
+                    .iter()
+                    .all(|i| i.dead == 12 && i.succeeded == 0)
+            );
         }
     }
 }
@@ -290,7 +313,10 @@ fn pheromone_stays_finite_at_parameter_edges() {
             let mut c = Colony::new(&g, s, t, config, 11).unwrap();
             let r = c.run();
             assert!(
-                c.pheromone().edges().iter().all(|t| t.is_finite() && *t >= 0.0),
+                c.pheromone()
+                    .edges()
+                    .iter()
+                    .all(|t| t.is_finite() && *t >= 0.0),
                 "{variant:?} {name}={value}"
             );
             if r.found {

@@ -18,13 +18,10 @@ pub const BUILTIN: &[(&str, &str)] = &[
 
 /// The shipped preset called `name`.
 pub fn builtin(name: &str) -> Option<Preset> {
-    BUILTIN
-        .iter()
-        .find(|(n, _)| *n == name)
-        .map(|(n, text)| {
-            Preset::parse(text, &format!("presets/{n}.ron"))
-                .expect("shipped presets are valid (tested)")
-        })
+    BUILTIN.iter().find(|(n, _)| *n == name).map(|(n, text)| {
+        Preset::parse(text, &format!("presets/{n}.ron"))
+            .expect("shipped presets are valid (tested)")
+    })
 }
 
 /// A `--preset` argument: an existing file, else the name of a shipped preset. Returns the
@@ -59,12 +56,27 @@ mod tests {
             assert_eq!(&p.name, name);
         }
         for v in Variant::ALL {
-            assert_eq!(builtin(v.name()).unwrap().config(), Config::variant(v), "{v:?}");
+            assert_eq!(
+                builtin(v.name()).unwrap().config(),
+                Config::variant(v),
+                "{v:?}"
+            );
         }
         let t5 = builtin("table5").unwrap();
-        assert_eq!((t5.params.ants, t5.params.iterations, t5.params.alpha, t5.params.q), (60, 200, 1.1, 100.0));
+        assert_eq!(
+            (
+                t5.params.ants,
+                t5.params.iterations,
+                t5.params.alpha,
+                t5.params.q
+            ),
+            (60, 200, 1.1, 100.0)
+        );
         let s45 = builtin("section4-5").unwrap();
-        assert_eq!((s45.params.alpha, s45.params.beta, s45.params.q), (1.1, 6.0, 100.0));
+        assert_eq!(
+            (s45.params.alpha, s45.params.beta, s45.params.q),
+            (1.1, 6.0, 100.0)
+        );
         assert_eq!(builtin("table3").unwrap().params.q, 2.5);
     }
 

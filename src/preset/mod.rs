@@ -126,8 +126,7 @@ impl Preset {
         let pretty = ron::ser::PrettyConfig::new()
             .struct_names(false)
             .indentor("    ".to_string());
-        let body = ron::ser::to_string_pretty(self, pretty)
-            .expect("a preset always serialises");
+        let body = ron::ser::to_string_pretty(self, pretty).expect("a preset always serialises");
         format!("// antlab preset (SPEC 6); fields left out take the MsAACO defaults.\n{body}\n")
     }
 
