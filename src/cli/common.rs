@@ -190,14 +190,17 @@ impl Setup {
     /// One line naming what runs: map, size, S → T, preset, seed.
     pub fn describe(&self) -> String {
         let p = &self.problem;
+        let preset = match &self.preset_path {
+            Some(path) => format!("{} ({})", self.preset.name, path.display()),
+            None => self.preset.name.clone(),
+        };
         format!(
-            "{} ({}×{}), S {} → T {}, preset {}, seed {}",
+            "{} ({}×{}), S {} → T {}, preset {preset}, seed {}",
             p.file.display(),
             p.map.grid.rows(),
             p.map.grid.cols(),
             p.start,
             p.target,
-            self.preset.name,
             self.seed
         )
     }

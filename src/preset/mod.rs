@@ -3,6 +3,7 @@
 //! every error names the file, line and column, and for a value out of range the field.
 
 pub mod builtin;
+pub mod watch;
 
 use crate::colony::{Config, Params, Strategies};
 use serde::{Deserialize, Serialize};
@@ -107,17 +108,7 @@ impl Preset {
             )));
         }
         let bytes = std::fs::read(path).map_err(|e| fail(e.to_string()))?;
-        let text = crate::grid::format::decode_utf8(&bytes, &file).map_err(|e| match e {
-            crate::grid::MapError::Parse {
-                line, col, message, ..
-            } => PresetError::At {
-                file: file.clone(),
-                line,
-                col,
-                message: message.replace("map", "preset"),
-            },
-            crate::grid::MapError::Io { message, .. } => fail(message),
-        })?;
+        let text = decode_text(&bytes, &file)?;
         Preset::parse(&text, &file)
     }
 
@@ -134,6 +125,22 @@ impl Preset {
     pub fn save(&self, path: &Path) -> std::io::Result<()> {
         crate::fsio::write_atomic(path, self.to_ron().as_bytes())
     }
+}
+
+/// Decodes a preset file's bytes, naming the line and column of the first non-UTF-8 byte.
+pub(crate) fn decode_text(bytes: &[u8], file: &str) -> Result<String, PresetError> {
+    crate::grid::format::decode_utf8(bytes, file).map_err(|e| match e {
+        crate::grid::MapError::Parse { line, col, .. } => PresetError::At {
+            file: file.to_string(),
+            line,
+            col,
+            message: "invalid UTF-8: expected a RON text file".into(),
+        },
+        crate::grid::MapError::Io { message, .. } => PresetError::File {
+            file: file.to_string(),
+            message,
+        },
+    })
 }
 
 /// Line and column (1-based) of the first `field:` outside comments in RON text.

@@ -1,0 +1,200 @@
+//! Watching the loaded preset and map for changes made in another program.
+//!
+//! Editors save by writing a temporary file and renaming it over the original, which a
+//! watch on the file itself loses (the watched inode is gone). So the *parent directory*
+//! is watched, events are filtered by file name (swap and backup files never match), and
+//! bursts are debounced (one save is several events). Each settled change is read and
+//! parsed once; identical contents are not reported twice, and an empty file (an editor
+//! between truncating and writing) is not reported at all.
+
+use super::{Preset, PresetError};
+use crate::grid::{Map, MapError, format::decode_utf8};
+use notify::{RecommendedWatcher, RecursiveMode};
+use notify_debouncer_mini::{DebounceEventResult, Debouncer, new_debouncer};
+use std::path::{Path, PathBuf};
+use std::sync::mpsc::Sender;
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+/// How long a file must be quiet before its change is reported.
+pub const DEBOUNCE: Duration = Duration::from_millis(150);
+
+/// A settled change to a watched file.
+#[derive(Debug, Clone, PartialEq)]
+pub enum WatchEvent {
+    /// The preset file changed: its new contents, parsed and validated, or why not.
+    Preset(Result<Preset, PresetError>),
+    /// The preset file was deleted (the last good values stay in force).
+    PresetRemoved,
+    /// The map file changed.
+    Map(Result<Map, MapError>),
+    /// The map file was deleted.
+    MapRemoved,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Kind {
+    Preset,
+    Map,
+}
+
+#[derive(Debug)]
+struct Watched {
+    kind: Kind,
+    /// Canonical directory joined with the file name: what notify reports.
+    path: PathBuf,
+    /// The path as the user gave it, for messages.
+    display: String,
+    /// The last contents reported (None: missing).
+    last: Option<Vec<u8>>,
+}
+
+struct Shared {
+    files: Vec<Watched>,
+    tx: Sender<WatchEvent>,
+}
+
+/// Watches a preset and/or a map; dropping it stops watching.
+pub struct FileWatcher {
+    debouncer: Debouncer<RecommendedWatcher>,
+    shared: Arc<Mutex<Shared>>,
+    dirs: Vec<PathBuf>,
+}
+
+impl FileWatcher {
+    /// Starts watching; events go to `tx`. Nothing is sent for the files as they are now.
+    pub fn new(
+        preset: Option<&Path>,
+        map: Option<&Path>,
+        tx: Sender<WatchEvent>,
+    ) -> notify::Result<FileWatcher> {
+        let shared = Arc::new(Mutex::new(Shared {
+            files: Vec::new(),
+            tx,
+        }));
+        let handler_state = Arc::clone(&shared);
+        let debouncer = new_debouncer(DEBOUNCE, move |res: DebounceEventResult| {
+            let Ok(events) = res else { return };
+            let Ok(mut state) = handler_state.lock() else {
+                return;
+            };
+            let state = &mut *state;
+            for w in &mut state.files {
+                if events.iter().any(|e| e.path == w.path) {
+                    check(w, &state.tx);
+                }
+            }
+        })?;
+        let mut watcher = FileWatcher {
+            debouncer,
+            shared,
+            dirs: Vec::new(),
+        };
+        if let Some(p) = preset {
+            watcher.add(Kind::Preset, p)?;
+        }
+        if let Some(m) = map {
+            watcher.add(Kind::Map, m)?;
+        }
+        Ok(watcher)
+    }
+
+    /// Watches another map file instead of the current one (None: no map).
+    pub fn set_map(&mut self, map: Option<&Path>) -> notify::Result<()> {
+        if let Ok(mut s) = self.shared.lock() {
+            s.files.retain(|w| w.kind != Kind::Map);
+        }
+        match map {
+            Some(m) => self.add(Kind::Map, m),
+            None => Ok(()),
+        }
+    }
+
+    /// Watches another preset file instead of the current one (None: no preset file).
+    pub fn set_preset(&mut self, preset: Option<&Path>) -> notify::Result<()> {
+        if let Ok(mut s) = self.shared.lock() {
+            s.files.retain(|w| w.kind != Kind::Preset);
+        }
+        match preset {
+            Some(p) => self.add(Kind::Preset, p),
+            None => Ok(()),
+        }
+    }
+
+    fn add(&mut self, kind: Kind, file: &Path) -> notify::Result<()> {
+        let name = file.file_name().ok_or_else(|| {
+            notify::Error::generic(&format!("{}: not a file name", file.display()))
+        })?;
+        let parent = match file.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+        let dir = std::fs::canonicalize(parent).map_err(notify::Error::io)?;
+        if !self.dirs.contains(&dir) {
+            self.debouncer
+                .watcher()
+                .watch(&dir, RecursiveMode::NonRecursive)?;
+            self.dirs.push(dir.clone());
+        }
+        let watched = Watched {
+            kind,
+            path: dir.join(name),
+            display: file.display().to_string(),
+            last: std::fs::read(file).ok(),
+        };
+        if let Ok(mut s) = self.shared.lock() {
+            s.files.push(watched);
+        }
+        Ok(())
+    }
+}
+
+/// Reads a watched file after a change and reports what is new about it.
+fn check(w: &mut Watched, tx: &Sender<WatchEvent>) {
+    let event = match std::fs::read(&w.path) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            if w.last.is_none() {
+                return;
+            }
+            w.last = None;
+            match w.kind {
+                Kind::Preset => WatchEvent::PresetRemoved,
+                Kind::Map => WatchEvent::MapRemoved,
+            }
+        }
+        Err(e) => {
+            let message = e.to_string();
+            match w.kind {
+                Kind::Preset => WatchEvent::Preset(Err(PresetError::File {
+                    file: w.display.clone(),
+                    message,
+                })),
+                Kind::Map => WatchEvent::Map(Err(MapError::Io {
+                    file: w.display.clone(),
+                    message,
+                })),
+            }
+        }
+        Ok(bytes) => {
+            // An empty file is an editor between truncating and writing: wait for more.
+            if bytes.is_empty() || w.last.as_ref() == Some(&bytes) {
+                return;
+            }
+            let event = parse(w, &bytes);
+            w.last = Some(bytes);
+            event
+        }
+    };
+    let _ = tx.send(event);
+}
+
+fn parse(w: &Watched, bytes: &[u8]) -> WatchEvent {
+    match w.kind {
+        Kind::Map => WatchEvent::Map(
+            decode_utf8(bytes, &w.display).and_then(|t| Map::parse_detect(&t, &w.display)),
+        ),
+        Kind::Preset => WatchEvent::Preset(
+            super::decode_text(bytes, &w.display).and_then(|t| Preset::parse(&t, &w.display)),
+        ),
+    }
+}
