@@ -42,11 +42,9 @@ pub struct Heuristic {
 enum Mode {
     /// Eq. 3: η = 1/d_ij, so η^β is 1 for an orthogonal and (1/√2)^β for a diagonal step.
     Distance { diagonal_beta: f64 },
-    /// Eq. 6 with d_Sj Euclidean: η'^β per cell, for a straight and for a turning step.
-    Adaptive {
-        straight: Vec<f64>,
-        turning: Vec<f64>,
-    },
+    /// Eq. 6 with d_Sj Euclidean: η'^β per cell, for a straight (index 2j) and for a
+    /// turning step (2j + 1), interleaved so one move reads one cache line per candidate.
+    Adaptive { table: Vec<f64> },
     /// Eq. 6 with d_Sj = distance travelled: G, H and H·d_jT per cell; the rest per step.
     Travelled {
         g: Vec<f64>,
@@ -79,8 +77,7 @@ impl Heuristic {
                         pow(e, p.beta)
                     };
                     Mode::Adaptive {
-                        straight: cells.clone().map(|j| eta(j, false)).collect(),
-                        turning: cells.map(|j| eta(j, true)).collect(),
+                        table: cells.flat_map(|j| [eta(j, false), eta(j, true)]).collect(),
                     }
                 }
                 StartDistance::Travelled => {
@@ -104,7 +101,7 @@ impl Heuristic {
 
     /// η(i, j)^β for the step into `j` in a diagonal or orthogonal direction, turning or
     /// not, after travelling `travelled` (the length up to and including this step).
-    #[inline]
+    #[inline(always)]
     pub fn eta_beta(&self, j: CellIndex, diagonal: bool, turn: bool, travelled: f64) -> f64 {
         match &self.mode {
             Mode::Distance { diagonal_beta } => {
@@ -114,13 +111,7 @@ impl Heuristic {
                     1.0
                 }
             }
-            Mode::Adaptive { straight, turning } => {
-                if turn {
-                    turning[j]
-                } else {
-                    straight[j]
-                }
-            }
+            Mode::Adaptive { table } => table[2 * j + turn as usize],
             Mode::Travelled { g, h_djt, a, beta } => {
                 let c = if turn { *a } else { 0.0 };
                 pow(1.0 / (g[j] * travelled + c + h_djt[j]), *beta)
