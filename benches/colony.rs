@@ -46,7 +46,10 @@ fn whole_run(c: &mut Criterion) {
     let moves = moves_of(&grid, s, t, &config);
     let mut group = c.benchmark_group("msaaco_m50_k100_paper20");
     group.throughput(Throughput::Elements(moves));
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
     group.bench_function("1 thread", |b| {
         b.iter(|| {
             one.install(|| {
@@ -65,7 +68,10 @@ fn whole_run(c: &mut Criterion) {
 }
 
 fn per_step_scaling(c: &mut Criterion) {
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
     let mut config = Config::variant(Variant::MsAaco);
     config.params.ants = 20;
     config.params.iterations = 10;

@@ -43,7 +43,10 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return cli::clap_exit(e),
+    };
     let result = match cli.command {
         None => cli::tui::run(cli::tui::TuiArgs::default()),
         Some(Command::Tui(a)) => cli::tui::run(a),

@@ -33,6 +33,27 @@ pub fn bad(e: impl fmt::Display) -> anyhow::Error {
 
 pub type CliResult = anyhow::Result<()>;
 
+/// Help and version go out as clap prints them; a usage error becomes one line on stderr
+/// naming the flag, and exit code 2.
+pub fn clap_exit(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            let _ = e.print();
+            ExitCode::SUCCESS
+        }
+        _ => {
+            let text = e.render().to_string();
+            let first = text.lines().next().unwrap_or("invalid command line");
+            let first = first.strip_prefix("error: ").unwrap_or(first);
+            eprintln!("antlab: {first}");
+            ExitCode::from(2)
+        }
+    }
+}
+
 /// Prints the error (one line) and maps it to the exit code: 2 for bad input, 1 otherwise.
 pub fn exit_code(result: CliResult) -> ExitCode {
     match result {
