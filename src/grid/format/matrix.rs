@@ -12,7 +12,7 @@ pub(super) fn parse(text: &str, file: &str) -> Result<Map, MapError> {
     let mut first_row_line = 0;
     for (i, raw) in text.split('\n').enumerate() {
         let line_no = i + 1;
-        let line = raw.strip_suffix('\r').unwrap_or(raw);
+        let line = raw.trim_end_matches('\r');
         let trimmed = line.trim();
         if trimmed.is_empty() || trimmed.starts_with('%') || trimmed.starts_with(';') {
             continue;

@@ -9,7 +9,7 @@ use crate::grid::{Grid, Pos};
 fn numbered_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
     text.split('\n')
         .enumerate()
-        .map(|(i, l)| (i + 1, l.strip_suffix('\r').unwrap_or(l)))
+        .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
 }
 
 pub(super) fn parse_map(text: &str, file: &str) -> Result<Map, MapError> {

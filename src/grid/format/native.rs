@@ -17,7 +17,7 @@ pub(super) fn parse(text: &str, file: &str) -> Result<Map, MapError> {
 
     for (i, raw) in text.split('\n').enumerate() {
         let line_no = i + 1;
-        let line = raw.strip_suffix('\r').unwrap_or(raw);
+        let line = raw.trim_end_matches('\r');
         if let Some(c) = line.strip_prefix(';') {
             comments.push(Comment {
                 before_row: rows,

@@ -1,0 +1,160 @@
+//! Arbitrary input to every parser (native, MovingAI map and scen, 0/1 matrix, RON preset):
+//! never a panic, and whatever parses writes back and re-parses equal.
+
+use antlab::grid::format::decode_utf8;
+use antlab::grid::{Map, MapFormat, parse_scen, write_scen};
+use antlab::preset::Preset;
+use proptest::prelude::*;
+
+/// Lines built from the characters the map formats care about, with every kind of line
+/// ending, so that many inputs parse and the odd ones sit where parsers look.
+fn map_like() -> impl Strategy<Value = String> {
+    let cell = prop::sample::select(vec![
+        ".", ".", ".", "#", "S", "T", " ", "0", "1", "0", ",", "@", "G", "x", "\t", "\r", "é",
+    ]);
+    let line = (
+        prop::sample::select(vec!["", "", "", ";", "%", " "]),
+        prop::collection::vec(cell, 0..12),
+        prop::sample::select(vec!["\n", "\n", "\r\n", "\r\r\n", ""]),
+    )
+        .prop_map(|(head, cells, end)| format!("{head}{}{end}", cells.concat()));
+    prop::collection::vec(line, 0..10).prop_map(|v| v.concat())
+}
+
+/// Nearly valid native maps: rows of one width, comments between them, odd line endings.
+fn native_like() -> impl Strategy<Value = String> {
+    let end = || prop::sample::select(vec!["\n", "\r\n", "\r\r\n", "\n\n"]);
+    (1usize..6).prop_flat_map(move |w| {
+        let row = (
+            prop::collection::vec(prop::sample::select(vec!['.', '.', '#', 'S', 'T']), w),
+            end(),
+        )
+            .prop_map(|(cells, e)| format!("{}{e}", cells.into_iter().collect::<String>()));
+        let comment = ("[ a-z\r:é]{0,8}", end()).prop_map(|(c, e)| format!(";{c}{e}"));
+        prop::collection::vec(prop_oneof![3 => row, 1 => comment], 1..8).prop_map(|v| v.concat())
+    })
+}
+
+fn movingai_like() -> impl Strategy<Value = String> {
+    (0usize..5, 0usize..5, map_like(), any::<bool>()).prop_map(|(h, w, body, crlf)| {
+        let nl = if crlf { "\r\n" } else { "\n" };
+        format!("type octile{nl}height {h}{nl}width {w}{nl}map{nl}{body}")
+    })
+}
+
+fn scen_like() -> impl Strategy<Value = String> {
+    prop::collection::vec(
+        (
+            0u32..9,
+            "[a-z/]{0,6}(\\.map)?",
+            0usize..6,
+            0usize..6,
+            0usize..7,
+            0usize..7,
+            0usize..7,
+            0usize..7,
+            prop::sample::select(vec!["1", "3.41421", "2.00000000", "x", "-1", "1e3", "inf"]),
+        ),
+        0..5,
+    )
+    .prop_map(|lines| {
+        let mut out = String::from("version 1\n");
+        for (b, m, w, h, sx, sy, gx, gy, o) in lines {
+            out += &format!("{b}\t{m}\t{w}\t{h}\t{sx}\t{sy}\t{gx}\t{gy}\t{o}\n");
+        }
+        out
+    })
+}
+
+fn check_map_round_trip(text: &str, format: MapFormat) {
+    if let Ok(m) = Map::parse(text, "fuzz", format) {
+        let written = m.to_text();
+        let again = Map::parse(&written, "fuzz", format)
+            .unwrap_or_else(|e| panic!("written map does not parse: {e}\n{written:?}"));
+        assert_eq!(again, m, "round trip changed the map; written: {written:?}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(3000))]
+
+    #[test]
+    fn native_never_panics_and_round_trips(text in map_like()) {
+        check_map_round_trip(&text, MapFormat::Native);
+    }
+
+    #[test]
+    fn nearly_valid_native_maps_round_trip(text in native_like()) {
+        check_map_round_trip(&text, MapFormat::Native);
+    }
+
+    #[test]
+    fn matrix_never_panics_and_round_trips(text in map_like()) {
+        check_map_round_trip(&text, MapFormat::Matrix);
+    }
+
+    #[test]
+    fn movingai_never_panics_and_round_trips(text in movingai_like()) {
+        check_map_round_trip(&text, MapFormat::MovingAi);
+    }
+
+    #[test]
+    fn scen_never_panics_and_round_trips(text in scen_like()) {
+        if let Ok(s) = parse_scen(&text, "fuzz") {
+            let again = parse_scen(&write_scen(&s), "fuzz").unwrap();
+            prop_assert_eq!(again.len(), s.len());
+            for (a, b) in again.iter().zip(&s) {
+                prop_assert_eq!((&a.map, a.width, a.height, a.start, a.goal), (&b.map, b.width, b.height, b.start, b.goal));
+                prop_assert_eq!(&a.optimal_text, &b.optimal_text);
+                prop_assert!(a.optimal == b.optimal);
+            }
+        }
+    }
+
+    #[test]
+    fn arbitrary_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..200)) {
+        if let Ok(text) = decode_utf8(&bytes, "fuzz") {
+            for f in [MapFormat::Native, MapFormat::Matrix, MapFormat::MovingAi] {
+                check_map_round_trip(&text, f);
+            }
+            let _ = Map::parse_detect(&text, "fuzz.map");
+            let _ = parse_scen(&text, "fuzz");
+            let _ = Preset::parse(&text, "fuzz");
+        }
+    }
+
+    #[test]
+    fn preset_never_panics_and_round_trips(
+        a in prop::option::of(-1.0f64..10.0),
+        rho in prop::option::of(prop::sample::select(vec![0.0, 0.2, 0.999, 1.0, f64::NAN, -0.1])),
+        ants in prop::option::of(0usize..20_000),
+        field in prop::sample::select(vec!["", "w_hmin: 0.95,", "beta: 1e400,", "deposit: all,", "bogus: 1,", "diagonal: always,", "q0_schedule: linear,"]),
+        cut in 0usize..400,
+    ) {
+        let mut params = String::new();
+        if let Some(a) = a { params += &format!("a: {a:?}, "); }
+        if let Some(r) = rho { params += &format!("rho: {r:?}, "); }
+        if let Some(n) = ants { params += &format!("ants: {n}, "); }
+        if field.starts_with("deposit") || field.starts_with("q0") {
+            params = format!("params: ({params}), strategies: ({field})");
+        } else {
+            params = format!("params: ({params}{field})");
+        }
+        let text = format!("(name: \"fuzz\", {params})");
+        // Every prefix too: truncated files must fail cleanly.
+        let truncated = &text[..cut.min(text.len())];
+        for t in [text.as_str(), truncated] {
+            if let Ok(p) = Preset::parse(t, "fuzz.ron") {
+                let again = Preset::parse(&p.to_ron(), "fuzz.ron").unwrap();
+                prop_assert_eq!(again, p);
+            }
+        }
+    }
+}
+
+#[test]
+fn comment_ending_in_carriage_returns_round_trips() {
+    check_map_round_trip(";abc\r\r\nS.\n.T\n", MapFormat::Native);
+    check_map_round_trip("S.\r\r\n.T\n", MapFormat::Native);
+    check_map_round_trip("0 1\r\r\n1 0\n", MapFormat::Matrix);
+}
