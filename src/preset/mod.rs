@@ -68,13 +68,22 @@ impl Preset {
     /// Parses and validates RON text; `file` names the source in errors.
     pub fn parse(text: &str, file: &str) -> Result<Preset, PresetError> {
         let preset: Preset = ron::Options::default().from_str(text).map_err(|e| {
-            let message = e.code.to_string();
-            // ron reports unknown fields and bad values with the position after the token;
-            // point at the token's start where it can be found.
+            let (line, col) = (e.span.start.line.max(1), e.span.start.col.max(1));
+            let mut message = e.code.to_string();
+            // ron says "Expected integer" without the field: name the field before the value.
+            if let Some(field) = field_before(text, line, col)
+                && !message.contains(&format!("`{field}`"))
+            {
+                message = format!("{field}: {message}");
+            }
+            let end = offset_of(text, e.span.end.line, e.span.end.col);
+            if text[end.min(text.len())..].trim().is_empty() {
+                message = format!("the file ends early (truncated?): {message}");
+            }
             PresetError::At {
                 file: file.to_string(),
-                line: e.span.start.line.max(1),
-                col: e.span.start.col.max(1),
+                line,
+                col,
                 message,
             }
         })?;
@@ -141,6 +150,38 @@ pub(crate) fn decode_text(bytes: &[u8], file: &str) -> Result<String, PresetErro
             message,
         },
     })
+}
+
+/// The byte offset of 1-based (line, column) in `text` (clamped to its end).
+fn offset_of(text: &str, line: usize, col: usize) -> usize {
+    let mut offset = 0;
+    for (i, l) in text.split_inclusive('\n').enumerate() {
+        if i + 1 == line {
+            return offset
+                + l.char_indices()
+                    .nth(col.saturating_sub(1))
+                    .map_or(l.len(), |(b, _)| b);
+        }
+        offset += l.len();
+    }
+    text.len()
+}
+
+/// The field whose value sits at (line, col): the last `name:` before it on that line.
+fn field_before(text: &str, line: usize, col: usize) -> Option<String> {
+    let l = text.lines().nth(line.checked_sub(1)?)?;
+    let upto: String = l.chars().take(col.saturating_sub(1)).collect();
+    let colon = upto.rfind(':')?;
+    let name: String = upto[..colon]
+        .trim_end()
+        .chars()
+        .rev()
+        .take_while(|c| c.is_alphanumeric() || *c == '_')
+        .collect::<Vec<_>>()
+        .into_iter()
+        .rev()
+        .collect();
+    (!name.is_empty()).then_some(name)
 }
 
 /// Line and column (1-based) of the first `field:` outside comments in RON text.
