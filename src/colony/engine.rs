@@ -101,9 +101,10 @@ pub enum ColonyError {
     Param(#[from] super::params::ParamError),
 }
 
-/// Ants are spread over threads only when an iteration has at least this many left;
-/// below it the thread hand-off costs more than it saves.
-const PARALLEL_MIN_ANTS: usize = 8;
+/// Ants are spread over threads only when the rest of an iteration is expected to take at
+/// least this many moves (about a quarter of a millisecond); below it the hand-off between
+/// threads costs more than it saves (on a 20×20 map an ant walks ~30 moves in ~1 µs).
+const PARALLEL_MIN_MOVES: u64 = 10_000;
 
 /// The MsAACO colony on one map.
 #[derive(Clone, Debug)]
@@ -136,6 +137,9 @@ pub struct Colony {
     iteration_best: Option<FoundPath>,
     stats: Vec<IterationStats>,
     moves: u64,
+    /// Moves of the ants walked in bulk in the last iteration (a work estimate).
+    last_moves: u64,
+    parallel_min_moves: u64,
 }
 
 impl Colony {
@@ -195,6 +199,8 @@ impl Colony {
             iteration_best: None,
             stats: Vec::new(),
             moves: 0,
+            last_moves: 0,
+            parallel_min_moves: PARALLEL_MIN_MOVES,
             grid: grid.clone(),
             config,
         };
@@ -291,6 +297,7 @@ impl Colony {
         }
         let (first, last) = (self.current, self.iteration_ants);
         let (seed, iteration) = (self.seed, self.done + 1);
+        let moves_before = self.moves;
         let walk = Walk {
             nb: &self.nb,
             pheromone: &self.pheromone,
@@ -298,7 +305,14 @@ impl Colony {
             settings: self.settings(),
         };
         let threads = rayon::current_num_threads();
-        let moves: u64 = if threads > 1 && last - first >= PARALLEL_MIN_ANTS {
+        // Expected work: the last iteration's moves per ant, or the map's half-perimeter.
+        let per_ant = match self.stats.last() {
+            Some(s) if s.succeeded + s.dead > 0 => self.last_moves / (s.succeeded + s.dead) as u64,
+            _ => (self.grid.rows() + self.grid.cols()) as u64,
+        };
+        let expected = per_ant.max(1) * (last - first) as u64;
+        let moves: u64 = if threads > 1 && last - first >= 2 && expected >= self.parallel_min_moves
+        {
             // One chunk of ants per thread, each chunk with its own visited marks; every ant
             // still draws from its own stream, so the split does not change the result.
             let chunk = (last - first).div_ceil(threads);
@@ -329,6 +343,7 @@ impl Colony {
         self.moves += moves;
         self.current = last;
         self.end_iteration();
+        self.last_moves = self.moves - moves_before;
     }
 
     fn begin_iteration(&mut self) {
@@ -479,7 +494,9 @@ impl Colony {
     pub fn reconfigure(&mut self, config: Config) -> Result<bool, ColonyError> {
         config.validate()?;
         if self.config.needs_restart(&config) {
+            let threshold = self.parallel_min_moves;
             *self = Colony::new(&self.grid, self.start, self.target, config, self.seed)?;
+            self.parallel_min_moves = threshold;
             return Ok(true);
         }
         let old = std::mem::replace(&mut self.config, config);
@@ -512,6 +529,12 @@ impl Colony {
             seed,
         )
         .expect("a running colony's own settings are valid");
+    }
+
+    /// Spreads an iteration's ants over threads only when they are expected to make at
+    /// least `moves` moves (0: always, when there are threads). Results do not depend on it.
+    pub fn set_parallel_min_moves(&mut self, moves: u64) {
+        self.parallel_min_moves = moves;
     }
 
     // ----- read-only view -----------------------------------------------------------

@@ -81,11 +81,17 @@ fn thread_count_does_not_change_the_run() {
             .num_threads(threads)
             .build()
             .unwrap();
-        pool.install(|| json(&colony(ROOMS, config.clone(), 7).run()))
+        pool.install(|| {
+            let mut c = colony(ROOMS, config.clone(), 7);
+            c.set_parallel_min_moves(0); // always spread the ants over the threads
+            json(&c.run())
+        })
     };
     let one = on(1);
     assert_eq!(one, on(4));
     assert_eq!(one, on(3));
+    // The default threshold (sequential on a map this small) gives the same run.
+    assert_eq!(one, json(&colony(ROOMS, config.clone(), 7).run()));
 }
 
 #[test]
