@@ -8,10 +8,9 @@ use antlab::grid::{Diagonal, Map, Neighbourhood, Scenario, check_path, parse_sce
 use antlab::search::{Algo, plan_with};
 use std::path::PathBuf;
 
-/// Problems checked per 512×512 map (SOURCE.md's independent check used 151).
+/// Problems checked per 512×512 map and per optimal planner (SOURCE.md's independent check
+/// used 151).
 const SAMPLE_512: usize = 151;
-/// Dijkstra explores most of a 512×512 map per problem; a smaller spread keeps the file fast.
-const SAMPLE_512_DIJKSTRA: usize = 40;
 
 fn bench_dir() -> PathBuf {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/movingai");
@@ -95,17 +94,7 @@ fn every_problem() -> Vec<(Algo, Option<usize>)> {
 }
 
 fn sample_512() -> Vec<(Algo, Option<usize>)> {
-    OPTIMAL
-        .iter()
-        .map(|&a| {
-            let k = if a == Algo::Dijkstra {
-                SAMPLE_512_DIJKSTRA
-            } else {
-                SAMPLE_512
-            };
-            (a, Some(k))
-        })
-        .collect()
+    OPTIMAL.iter().map(|&a| (a, Some(SAMPLE_512))).collect()
 }
 
 #[test]
