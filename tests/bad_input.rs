@@ -241,3 +241,41 @@ fn every_broken_preset_is_refused_naming_file_and_field() {
     }
     assert!(tried >= 14, "corpus shrank: {tried} presets");
 }
+
+#[test]
+fn absurdly_large_files_are_refused_before_reading() {
+    let dir = tempfile::tempdir().unwrap();
+    // Sparse files: the size is there, the bytes are not, so nothing big is written.
+    let map = dir.path().join("huge.txt");
+    std::fs::File::create(&map)
+        .unwrap()
+        .set_len(10 * 1024 * 1024 * 1024)
+        .unwrap();
+    let e = expect_bad_input(&["path", "--map", map.to_str().unwrap()], "huge.txt");
+    assert!(
+        e.contains("the limit for a map file is 67108864 bytes"),
+        "{e}"
+    );
+    let preset = dir.path().join("huge.ron");
+    std::fs::File::create(&preset)
+        .unwrap()
+        .set_len(2 * 1024 * 1024)
+        .unwrap();
+    let paper20 = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/paper20.txt");
+    let e = expect_bad_input(
+        &[
+            "run",
+            "--map",
+            paper20.to_str().unwrap(),
+            "--preset",
+            preset.to_str().unwrap(),
+        ],
+        "huge.ron",
+    );
+    assert!(e.contains("the limit for a preset is 1048576 bytes"), "{e}");
+    // A directory is not a map.
+    expect_bad_input(
+        &["path", "--map", dir.path().to_str().unwrap()],
+        "is a directory",
+    );
+}
