@@ -286,13 +286,11 @@ impl Walk<'_> {
         let cur = ant.position();
         let mask = self.nb.mask(cur);
         let gmask = self.guidance_mask(cur);
-        // Candidates split into those direction guidance keeps (with their weights) and
-        // the others, each in direction order; the others only matter for the fallback.
+        // The candidates direction guidance keeps, with their weights, in direction order.
         let mut kept = [(0u8, 0usize); 8];
         let mut weights = [0.0f64; 8];
         let mut n = 0;
-        let mut others = [(0u8, 0usize); 8];
-        let mut m = 0;
+        let mut any = false;
         for d in 0..8u8 {
             if mask & (1 << d) == 0 {
                 continue;
@@ -301,37 +299,49 @@ impl Walk<'_> {
             if marks.is_visited(j, ant.generation) {
                 continue;
             }
+            any = true;
             if gmask & (1 << d) != 0 {
                 kept[n] = (d, j);
                 weights[n] = self.weight_from(cur, ant.last_dir, ant.length, d, j);
                 n += 1;
-            } else {
-                others[m] = (d, j);
-                m += 1;
             }
         }
-        if n + m == 0 {
+        if !any {
             self.dead_end(ant);
             return;
         }
-        let (d, j) = if n > 0 {
-            let w = &weights[..n];
-            // Eq. 9: with probability q0 the best candidate, else the roulette wheel. q < q0
-            // (not ≤) so that q0 = 0 never and q0 = 1 always chooses deterministically.
-            let pick = if self.settings.deterministic && uniform(&mut ant.rng) < self.settings.q0 {
-                argmax(w, &mut ant.rng)
-            } else {
-                roulette(w, &mut ant.rng)
-            };
-            kept[pick]
-        } else {
+        if n == 0 {
             // No candidate survived guidance: the roulette wheel over all of them (3.1,
-            // Fig. 3(b)).
-            for (i, &(d, j)) in others[..m].iter().enumerate() {
-                weights[i] = self.weight_from(cur, ant.last_dir, ant.length, d, j);
+            // Fig. 3(b)). Rare, so the candidates are gathered again only here.
+            for d in 0..8u8 {
+                if mask & (1 << d) != 0 {
+                    let j = self.nb.neighbour(cur, d as usize);
+                    if !marks.is_visited(j, ant.generation) {
+                        kept[n] = (d, j);
+                        weights[n] = self.weight_from(cur, ant.last_dir, ant.length, d, j);
+                        n += 1;
+                    }
+                }
             }
-            others[roulette(&weights[..m], &mut ant.rng)]
+            let (d, j) = kept[roulette(&weights[..n], &mut ant.rng)];
+            self.take(ant, marks, d, j);
+            return;
+        }
+        let w = &weights[..n];
+        // Eq. 9: with probability q0 the best candidate, else the roulette wheel. q < q0
+        // (not ≤) so that q0 = 0 never and q0 = 1 always chooses deterministically.
+        let pick = if self.settings.deterministic && uniform(&mut ant.rng) < self.settings.q0 {
+            argmax(w, &mut ant.rng)
+        } else {
+            roulette(w, &mut ant.rng)
         };
+        let (d, j) = kept[pick];
+        self.take(ant, marks, d, j);
+    }
+
+    /// Moves the ant one step in direction `d` into `j`.
+    #[inline(always)]
+    fn take(&self, ant: &mut Ant, marks: &mut Marks, d: u8, j: CellIndex) {
         ant.path.push(j);
         marks.mark(j, ant.generation);
         ant.length += if d & 1 == 1 { SQRT_2 } else { 1.0 };
