@@ -10,3 +10,4 @@ pub mod fsio;
 pub mod grid;
 pub mod preset;
 pub mod search;
+pub mod tui;

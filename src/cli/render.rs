@@ -1,11 +1,125 @@
-//! `antlab render` (SPEC 7). Not implemented yet.
+//! `antlab render`: the frame the workbench would show after K iterations, as plain text
+//! (ANSI colour with `--color`), drawn by the same render function as the terminal; and
+//! optionally a figure as SVG in the style of the paper's Figs. 14–32.
 
-use super::CliResult;
+use super::tui::TuiArgs;
+use super::{CliResult, bad};
+use antlab::colony::Grain;
+use antlab::search::Algo;
+use antlab::tui::svg::Figure;
+use antlab::tui::{Action, Overlay, export};
 use clap::Args;
+use std::path::PathBuf;
 
 #[derive(Args, Debug, Default)]
-pub struct RenderArgs {}
+#[command(
+    after_help = "Examples:\n  antlab render --map maps/paper20.txt --iterations 10 --overlays heat,best\n  antlab render --map maps/paper30.txt --overlays best,astar,fewest-turns --svg fig.svg\n  antlab render --iterations 3 --moves 20 --overlays ants,candidates --size 120x40 --color"
+)]
+pub struct RenderArgs {
+    #[command(flatten)]
+    pub setup: TuiArgs,
+    /// Iterations to run before drawing (default: the whole run)
+    #[arg(long, short = 'k', value_name = "K")]
+    pub iterations: Option<usize>,
+    /// Ant moves to make after the iterations (shows ants and candidates mid-iteration)
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub moves: usize,
+    /// Overlays, comma-separated: heat (or pheromone), best, iteration, ants, candidates,
+    /// and baselines by name (astar, dijkstra, bfs, best-first, jps, trace, fewest-turns);
+    /// the frame shows the last baseline, the SVG all of them
+    #[arg(
+        long,
+        value_name = "LIST",
+        default_value = "best",
+        value_delimiter = ','
+    )]
+    pub overlays: Vec<String>,
+    /// Frame size as COLSxROWS
+    #[arg(long, value_name = "WxH", default_value = "160x50")]
+    pub size: String,
+    /// Also write the figure as SVG to this file
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    /// Colour the text with ANSI escapes
+    #[arg(long)]
+    pub color: bool,
+}
 
-pub fn run(_args: RenderArgs) -> CliResult {
-    Err(anyhow::anyhow!("`antlab render` is not implemented yet"))
+pub fn run(args: RenderArgs) -> CliResult {
+    let (w, h) = antlab::tui::parse_size(&args.size).ok_or_else(|| {
+        bad(format!(
+            "--size {}: expected COLSxROWS such as 160x50",
+            args.size
+        ))
+    })?;
+    let mut app = args.setup.app()?;
+    app.ui.color = args.color;
+    app.update(Action::Resize(w as u16, h as u16));
+    // Every overlay off, then the ones asked for.
+    let o = &mut app.ui.overlays;
+    o.heat = false;
+    o.best = false;
+    o.iteration_best = false;
+    o.ants = false;
+    o.candidates = false;
+    let mut figure = Figure::default();
+    for name in args
+        .overlays
+        .iter()
+        .map(|s| s.trim())
+        .filter(|s| !s.is_empty())
+    {
+        let overlay = match name {
+            "heat" | "pheromone" => Some(Overlay::Heat),
+            "best" => Some(Overlay::Best),
+            "iteration" | "iteration-best" => Some(Overlay::IterationBest),
+            "ants" => Some(Overlay::Ants),
+            "candidates" => Some(Overlay::Candidates),
+            _ => None,
+        };
+        match overlay {
+            Some(ov) => {
+                if !app.ui.overlays.is_on(ov) {
+                    app.ui.overlays.toggle(ov);
+                }
+                match ov {
+                    Overlay::Heat => figure.heat = true,
+                    Overlay::Best => figure.best = true,
+                    Overlay::IterationBest => figure.iteration_best = true,
+                    _ => {}
+                }
+            }
+            None => {
+                let algo: Algo = name.parse().map_err(|e: String| {
+                    bad(format!(
+                        "--overlays {name}: {e} (or one of heat, best, iteration, ants, candidates)"
+                    ))
+                })?;
+                app.update(Action::ShowBaseline(Some(algo)));
+                figure.baselines.push(algo);
+            }
+        }
+    }
+    match args.iterations {
+        Some(k) => app.iterations_now(k),
+        None => app.finish_now(),
+    }
+    for _ in 0..args.moves {
+        if !app.step_raw(Grain::Move) {
+            break;
+        }
+    }
+    let buf = export::render_buffer(&app, w as u16, h as u16);
+    let text = if args.color {
+        export::to_ansi(&buf)
+    } else {
+        export::to_text(&buf)
+    };
+    print!("{text}");
+    if let Some(path) = &args.svg {
+        let svg = antlab::tui::svg::figure(&app, &figure);
+        antlab::fsio::write_atomic(path, svg.as_bytes())
+            .map_err(|e| bad(format!("--svg {}: {e}", path.display())))?;
+    }
+    Ok(())
 }

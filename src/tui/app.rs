@@ -1,0 +1,453 @@
+//! The workbench's model: the planning problem being edited, the colony running on it,
+//! the baselines computed once per map, and the UI state. [`App::update`] is the one
+//! place where any of it changes; drawing only reads it.
+
+use super::action::{Action, Overlay};
+use super::ui::{Question, Ui};
+use crate::colony::{Colony, ColonyError, Config, Grain};
+use crate::grid::{Map, MapFormat, Pos};
+use crate::preset::Preset;
+use crate::search::{self, Algo, SearchResult};
+use std::path::PathBuf;
+use std::time::Duration;
+use thiserror::Error;
+
+/// Why the workbench could not open a problem.
+#[derive(Debug, Error)]
+pub enum AppError {
+    #[error(
+        "{0}: no room for S and T (fewer than two free cells, or S/T on an obstacle or outside the map)"
+    )]
+    NoRoom(String),
+    #[error("{0}")]
+    Colony(#[from] ColonyError),
+}
+
+/// Everything the workbench opens with.
+#[derive(Clone, Debug)]
+pub struct AppSetup {
+    pub map: Map,
+    /// How the map is named in titles and messages (its file, or the bundled name).
+    pub map_name: String,
+    /// Where `w` saves; `None` for the bundled map (then `w` asks for a path).
+    pub map_path: Option<PathBuf>,
+    /// Overrides of the map's S and T.
+    pub start: Option<Pos>,
+    pub target: Option<Pos>,
+    pub preset: Preset,
+    pub preset_path: Option<PathBuf>,
+    pub config: Config,
+    pub seed: u64,
+}
+
+impl AppSetup {
+    /// The bundled default map with the given preset.
+    pub fn bundled(preset: Preset) -> AppSetup {
+        let map = Map::parse(
+            super::DEFAULT_MAP,
+            super::DEFAULT_MAP_NAME,
+            MapFormat::Native,
+        )
+        .expect("the bundled map parses (checked by a test)");
+        AppSetup {
+            map,
+            map_name: super::DEFAULT_MAP_NAME.into(),
+            map_path: None,
+            start: None,
+            target: None,
+            config: preset.config(),
+            seed: preset.seed.unwrap_or(1),
+            preset,
+            preset_path: None,
+        }
+    }
+}
+
+/// A map state to go back to with `u`.
+#[derive(Clone, Debug)]
+pub(crate) struct Snapshot {
+    pub map: Map,
+    pub start: Pos,
+    pub target: Pos,
+}
+
+/// How long the colony's work takes, so a frame never starts more than fits its budget.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Pace {
+    /// Measured wall time of the last whole iteration, if one was measured.
+    pub iteration: Option<Duration>,
+    /// Time spent so far on the iteration under way.
+    pub spent: Duration,
+}
+
+/// Undo keeps this many map states.
+pub(crate) const UNDO_DEPTH: usize = 200;
+
+pub struct App {
+    pub(crate) map: Map,
+    pub(crate) map_name: String,
+    pub(crate) map_path: Option<PathBuf>,
+    pub(crate) start: Pos,
+    pub(crate) target: Pos,
+    pub(crate) preset_name: String,
+    pub(crate) preset_path: Option<PathBuf>,
+    pub(crate) colony: Colony,
+    pub(crate) baselines: Vec<SearchResult>,
+    /// The map changed since the colony and baselines were built: they are rebuilt (same
+    /// seed) once per frame, so a mouse drag over fifty cells restarts the run once.
+    pub(crate) stale: bool,
+    /// The map has edits not saved to its file.
+    pub(crate) dirty: bool,
+    pub(crate) undo: Vec<Snapshot>,
+    pub(crate) pace: Pace,
+    pub ui: Ui,
+}
+
+impl App {
+    pub fn new(setup: AppSetup) -> Result<App, AppError> {
+        let AppSetup {
+            map,
+            map_name,
+            map_path,
+            start,
+            target,
+            preset,
+            preset_path,
+            config,
+            seed,
+        } = setup;
+        let (start, target, placed) =
+            endpoints(&map, start, target).ok_or_else(|| AppError::NoRoom(map_name.clone()))?;
+        let colony = Colony::new(&map.grid, start, target, config, seed)?;
+        let mut ui = Ui::new(start);
+        ui.color = color_wanted();
+        if placed {
+            ui.say(format!(
+                "the map marks no S/T: placed S at {start} and T at {target} (the top-left and bottom-right free cells)"
+            ));
+        } else {
+            ui.say(format!(
+                "{map_name}: preset {}, seed {seed}. space runs, n steps an iteration, ? lists every key",
+                preset.name
+            ));
+        }
+        let mut app = App {
+            baselines: Vec::new(),
+            map,
+            map_name,
+            map_path,
+            start,
+            target,
+            preset_name: preset.name,
+            preset_path,
+            colony,
+            stale: false,
+            dirty: false,
+            undo: Vec::new(),
+            pace: Pace::default(),
+            ui,
+        };
+        app.baselines = app.plan_baselines();
+        Ok(app)
+    }
+
+    /// The bundled map with the msaaco preset and seed 1: what `antlab` opens.
+    pub fn bundled() -> App {
+        let preset = crate::preset::builtin::builtin("msaaco").unwrap_or_default();
+        App::new(AppSetup::bundled(preset)).expect("the bundled map and preset are valid")
+    }
+
+    // ----- read-only view -----------------------------------------------------------
+
+    pub fn colony(&self) -> &Colony {
+        &self.colony
+    }
+
+    pub fn map(&self) -> &Map {
+        &self.map
+    }
+
+    pub fn map_name(&self) -> &str {
+        &self.map_name
+    }
+
+    pub fn start(&self) -> Pos {
+        self.start
+    }
+
+    pub fn target(&self) -> Pos {
+        self.target
+    }
+
+    pub fn preset_name(&self) -> &str {
+        &self.preset_name
+    }
+
+    pub fn preset_path(&self) -> Option<&std::path::Path> {
+        self.preset_path.as_deref()
+    }
+
+    pub fn map_path(&self) -> Option<&std::path::Path> {
+        self.map_path.as_deref()
+    }
+
+    /// The map has edits that are not saved.
+    pub fn is_dirty(&self) -> bool {
+        self.dirty
+    }
+
+    /// The map changed and the colony has not been rebuilt on it yet.
+    pub fn is_stale(&self) -> bool {
+        self.stale
+    }
+
+    pub fn should_quit(&self) -> bool {
+        self.ui.quit
+    }
+
+    /// Every baseline's result on the current map (in [`Algo::ALL`] order).
+    pub fn baselines(&self) -> &[SearchResult] {
+        &self.baselines
+    }
+
+    pub fn baseline(&self, algo: Algo) -> Option<&SearchResult> {
+        self.baselines.iter().find(|r| r.algo == algo)
+    }
+
+    // ----- the one place where things change ----------------------------------------
+
+    pub fn update(&mut self, action: Action) {
+        match action {
+            Action::Tick => self.tick(),
+            Action::ToggleRun => self.toggle_run(),
+            Action::Step(g) => self.step_now(g),
+            Action::RunToEnd => self.run_to_end(),
+            Action::Restart => self.restart(self.colony.seed(), "restarted"),
+            Action::RestartNewSeed => {
+                let seed = self.colony.seed().wrapping_add(1);
+                self.restart(seed, "restarted with a new seed");
+            }
+            Action::Faster => self.change_speed(1),
+            Action::Slower => self.change_speed(-1),
+            Action::Variant(v) => self.set_variant(v),
+            Action::SelectParam(d) => self.select_param(d),
+            Action::ChangeParam(d) => self.change_param(d),
+            Action::TypeParam => self.type_param(),
+            Action::Toggle(o) => self.toggle_overlay(o),
+            Action::CycleBaseline => self.cycle_baseline(),
+            Action::ShowBaseline(a) => self.ui.overlays.baseline = a,
+            Action::Scroll(dr, dc) => self.scroll(dr, dc),
+            Action::Zoom => self.zoom(),
+            Action::ToggleHelp => self.ui.help = !self.ui.help,
+            Action::ToggleEdit => self.toggle_edit(),
+            Action::MoveCursor(dr, dc) => self.move_cursor(dr, dc),
+            Action::ToggleObstacle => self.toggle_obstacle(),
+            Action::PutStart => self.put_endpoint(true),
+            Action::PutTarget => self.put_endpoint(false),
+            Action::Undo => self.undo_edit(),
+            Action::ClearMap => self.clear_map(),
+            Action::ToggleEraser => self.toggle_eraser(),
+            Action::NewMap => self.open_prompt(super::ui::PromptKind::NewMap, "40x40"),
+            Action::RandomMap => self.open_prompt(super::ui::PromptKind::RandomMap, "0.3"),
+            Action::Save => self.save(),
+            Action::SaveAs => {
+                let current = self
+                    .map_path
+                    .as_ref()
+                    .map(|p| p.display().to_string())
+                    .unwrap_or_else(|| "map.txt".into());
+                self.open_prompt(super::ui::PromptKind::SaveAs, &current);
+            }
+            Action::Pointer(p) => self.pointer(p),
+            Action::PromptChar(c) => {
+                if let Some(p) = &mut self.ui.prompt {
+                    p.text.push(c);
+                }
+            }
+            Action::PromptBackspace => {
+                if let Some(p) = &mut self.ui.prompt {
+                    p.text.pop();
+                }
+            }
+            Action::PromptSubmit => self.submit_prompt(),
+            Action::Cancel => self.cancel(),
+            Action::Answer(c) => self.answer(c),
+            Action::Quit => self.quit(),
+            Action::ForceQuit => self.ui.quit = true,
+            Action::Resize(w, h) => {
+                self.ui.size = (w, h);
+                self.clamp_view();
+            }
+            Action::PresetChanged(r) => self.apply_preset(r),
+            Action::PresetRemoved => self.ui.warn(
+                "the preset file was removed: the current values keep running (save it again to watch it)",
+            ),
+            Action::MapChanged(r) => self.apply_map(r),
+            Action::MapRemoved => {
+                self.ui.warn("the map file was removed: the map in the workbench is kept (w saves it again)");
+                self.dirty = true;
+            }
+        }
+    }
+
+    fn toggle_overlay(&mut self, o: Overlay) {
+        let on = self.ui.overlays.toggle(o);
+        let name = match o {
+            Overlay::Heat => "pheromone heat",
+            Overlay::Best => "best path",
+            Overlay::IterationBest => "iteration's best path",
+            Overlay::Ants => "ants",
+            Overlay::Candidates => "candidates",
+        };
+        self.ui
+            .say(format!("{name} {}", if on { "shown" } else { "hidden" }));
+    }
+
+    fn cycle_baseline(&mut self) {
+        let next = match self.ui.overlays.baseline {
+            None => Some(Algo::ALL[0]),
+            Some(a) => {
+                let i = Algo::ALL.iter().position(|&b| b == a).unwrap_or(0);
+                Algo::ALL.get(i + 1).copied()
+            }
+        };
+        self.ui.overlays.baseline = next;
+        match next.and_then(|a| self.baseline(a)) {
+            Some(r) if r.found => self.ui.say(format!(
+                "baseline {}: length {:.4}, {} turns",
+                r.algo.name(),
+                r.length,
+                r.turns
+            )),
+            Some(r) => self
+                .ui
+                .say(format!("baseline {}: T is unreachable", r.algo.name())),
+            None => self.ui.say("baseline path hidden"),
+        }
+    }
+
+    fn cancel(&mut self) {
+        if self.ui.help {
+            self.ui.help = false;
+        } else if self.ui.prompt.take().is_some() {
+            self.ui.say("cancelled");
+        } else if self.ui.question.take().is_some() {
+            self.ui.say("cancelled");
+        } else if self.ui.editor.on {
+            self.toggle_edit();
+        }
+    }
+
+    fn quit(&mut self) {
+        if self.dirty {
+            self.ui.question = Some(Question::Quit);
+        } else {
+            self.ui.quit = true;
+        }
+    }
+
+    fn answer(&mut self, c: char) {
+        let Some(q) = self.ui.question.take() else {
+            return;
+        };
+        match (q, c) {
+            (Question::Quit, 'y') => self.ui.quit = true,
+            (Question::Quit, 'w') => {
+                self.save();
+                if !self.dirty {
+                    self.ui.quit = true;
+                }
+            }
+            (Question::ReloadMap(map), 'y') => self.replace_map(*map, "reloaded the map file"),
+            (Question::ReloadMap(_), _) => self
+                .ui
+                .say("kept the edited map (the file on disk differs)"),
+            (Question::Quit, _) => self.ui.say("not quitting"),
+        }
+    }
+
+    /// Restarts the run with `seed` (after rebuilding on an edited map).
+    pub(crate) fn restart(&mut self, seed: u64, what: &str) {
+        self.sync();
+        self.colony.restart(seed);
+        self.pace.spent = Duration::ZERO;
+        self.ui.to_end = false;
+        self.ui.say(format!("{what} (seed {seed})"));
+    }
+
+    /// Builds the colony and baselines again if the map changed.
+    pub(crate) fn sync(&mut self) {
+        if !self.stale {
+            return;
+        }
+        self.stale = false;
+        match Colony::new(
+            &self.map.grid,
+            self.start,
+            self.target,
+            self.colony.config().clone(),
+            self.colony.seed(),
+        ) {
+            Ok(c) => self.colony = c,
+            // S and T are kept free by every edit, so this cannot happen; say so if it does.
+            Err(e) => self.ui.warn(format!("cannot run on this map: {e}")),
+        }
+        self.pace = Pace::default();
+        self.baselines = self.plan_baselines();
+    }
+
+    pub(crate) fn plan_baselines(&self) -> Vec<SearchResult> {
+        let rule = self.colony.config().params.diagonal;
+        let nb = crate::grid::Neighbourhood::new(&self.map.grid, rule);
+        Algo::ALL
+            .iter()
+            .map(|&a| search::plan_with(a, &self.map.grid, &nb, self.start, self.target))
+            .collect()
+    }
+
+    /// Runs the colony until its end at once, ignoring the frame budget: for tests and
+    /// `antlab render`, never for the interactive loop.
+    pub fn finish_now(&mut self) {
+        self.sync();
+        self.colony.step(Grain::Run);
+    }
+
+    /// One grain at once, outside the interface's budget (see [`App::finish_now`]);
+    /// false when the run had already finished.
+    pub fn step_raw(&mut self, grain: Grain) -> bool {
+        self.sync();
+        self.colony.step(grain)
+    }
+
+    /// Runs `k` more iterations at once (see [`App::finish_now`]).
+    pub fn iterations_now(&mut self, k: usize) {
+        self.sync();
+        for _ in 0..k {
+            if !self.colony.step(Grain::Iteration) {
+                break;
+            }
+        }
+    }
+}
+
+/// Resolves S and T: the given ones, else the map's, else the top-left and bottom-right
+/// free cells (SPEC 2). The flag is true when any was placed automatically.
+fn endpoints(map: &Map, start: Option<Pos>, target: Option<Pos>) -> Option<(Pos, Pos, bool)> {
+    let g = &map.grid;
+    let free: Vec<Pos> = (0..g.len())
+        .filter(|&i| g.is_free_index(i))
+        .map(|i| g.pos(i))
+        .collect();
+    let start_given = start.or(map.start);
+    let target_given = target.or(map.target);
+    let placed = start_given.is_none() || target_given.is_none();
+    let s = start_given.or_else(|| free.iter().copied().find(|&p| Some(p) != target_given))?;
+    let t = target_given.or_else(|| free.iter().rev().copied().find(|&p| p != s))?;
+    (s != t && g.contains(s) && g.contains(t) && g.is_free(s) && g.is_free(t))
+        .then_some((s, t, placed))
+}
+
+/// Colour unless NO_COLOR is set to a non-empty value (https://no-color.org).
+pub fn color_wanted() -> bool {
+    std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
+}

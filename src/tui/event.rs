@@ -1,0 +1,141 @@
+//! The event loop: one channel of `Tick | Key | Mouse | Resize | File` events, one
+//! `update` per event, one draw per batch. Input and file watching only send; the colony
+//! runs inside `Tick` within a frame budget, so a burst of events never waits on it.
+
+use super::app::App;
+use super::view;
+use crate::grid::{Map, MapError};
+use crate::preset::{Preset, PresetError};
+use ratatui::crossterm::event::{self as ct, KeyEvent, MouseEvent};
+use ratatui::crossterm::{cursor, execute, terminal};
+use ratatui::{Terminal, backend::CrosstermBackend};
+use std::io::{self, Stdout};
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
+use std::time::{Duration, Instant};
+
+/// A change of a watched file, as `preset::watch` reports it. It mirrors
+/// `antlab::preset::watch::WatchEvent` (being written on `main`), so the loop and
+/// [`App::handle`] stay as they are when the watcher lands.
+#[derive(Debug)]
+pub enum WatchEvent {
+    Preset(Result<Preset, PresetError>),
+    PresetRemoved,
+    Map(Result<Map, MapError>),
+    MapRemoved,
+}
+
+/// Everything the loop reacts to.
+#[derive(Debug)]
+pub enum Event {
+    Tick,
+    Key(KeyEvent),
+    Mouse(MouseEvent),
+    Resize(u16, u16),
+    File(WatchEvent),
+}
+
+/// About 30 frames per second.
+pub const TICK: Duration = Duration::from_millis(33);
+
+type Term = Terminal<CrosstermBackend<Stdout>>;
+
+/// Puts the terminal back: raw mode off, main screen, mouse capture off, cursor shown.
+/// Safe to call twice.
+pub fn restore_terminal() -> io::Result<()> {
+    terminal::disable_raw_mode()?;
+    execute!(
+        io::stdout(),
+        ct::DisableMouseCapture,
+        terminal::LeaveAlternateScreen,
+        cursor::Show
+    )
+}
+
+/// Restores the terminal when dropped, so an early return or error leaves no raw mode.
+struct Restore;
+
+impl Drop for Restore {
+    fn drop(&mut self) {
+        let _ = restore_terminal();
+    }
+}
+
+/// Raw mode, alternate screen, mouse capture, and a panic hook that restores all three
+/// before the panic message is printed (otherwise it is lost in the alternate screen).
+fn setup_terminal() -> io::Result<Term> {
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let _ = restore_terminal();
+        previous(info);
+    }));
+    terminal::enable_raw_mode()?;
+    execute!(
+        io::stdout(),
+        terminal::EnterAlternateScreen,
+        ct::EnableMouseCapture
+    )?;
+    Terminal::new(CrosstermBackend::new(io::stdout()))
+}
+
+/// Sends every terminal event into the loop's channel until the loop is gone.
+fn spawn_input(tx: Sender<Event>) {
+    std::thread::spawn(move || {
+        loop {
+            let ev = match ct::read() {
+                Ok(ct::Event::Key(k)) => Event::Key(k),
+                Ok(ct::Event::Mouse(m)) => Event::Mouse(m),
+                Ok(ct::Event::Resize(w, h)) => Event::Resize(w, h),
+                Ok(_) => continue,
+                Err(_) => break,
+            };
+            if tx.send(ev).is_err() {
+                break;
+            }
+        }
+    });
+}
+
+/// Runs the workbench until the user quits. `events` may already carry file-watch events;
+/// the sender `tx` is the one the watcher should use.
+pub fn run(app: &mut App, tx: Sender<Event>, events: Receiver<Event>) -> io::Result<()> {
+    let mut term = setup_terminal()?;
+    let _restore = Restore;
+    let size = term.size()?;
+    app.update(super::Action::Resize(size.width, size.height));
+    spawn_input(tx);
+    let mut next_tick = Instant::now();
+    loop {
+        term.draw(|f| view::draw(app, f))?;
+        if app.should_quit() {
+            break;
+        }
+        // Wait for the next event or the next frame, whichever comes first; then take
+        // everything already queued, so a burst (a mouse drag) costs one frame.
+        let wait = next_tick.saturating_duration_since(Instant::now());
+        let mut ticked = match events.recv_timeout(wait) {
+            Ok(ev) => {
+                app.handle(ev);
+                false
+            }
+            Err(RecvTimeoutError::Timeout) => true,
+            Err(RecvTimeoutError::Disconnected) => break,
+        };
+        while let Ok(ev) = events.try_recv() {
+            app.handle(ev);
+        }
+        if Instant::now() >= next_tick {
+            ticked = true;
+        }
+        if ticked {
+            app.handle(Event::Tick);
+            next_tick = Instant::now() + TICK;
+        }
+    }
+    drop(term);
+    Ok(())
+}
+
+/// A channel for the loop: give the sender to the watcher, then pass both to [`run`].
+pub fn channel() -> (Sender<Event>, Receiver<Event>) {
+    mpsc::channel()
+}
