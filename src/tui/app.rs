@@ -410,6 +410,7 @@ impl App {
     pub fn finish_now(&mut self) {
         self.sync();
         self.colony.step(Grain::Run);
+        self.say_finished();
     }
 
     /// One grain at once, outside the interface's budget (see [`App::finish_now`]);

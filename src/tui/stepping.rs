@@ -173,7 +173,7 @@ impl App {
         self.ui.say(format!("speed {}", self.ui.speed().label()));
     }
 
-    fn say_finished(&mut self) {
+    pub(crate) fn say_finished(&mut self) {
         let c = &self.colony;
         let text = match c.best() {
             Some(b) => format!(

@@ -31,7 +31,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             buf.set_stringn(
                 inner.x + 1,
                 inner.y,
-                "no iteration finished yet (n steps one, space runs)",
+                "no iteration yet (n runs one)",
                 inner.width.saturating_sub(1) as usize,
                 paint(app, Style::new().fg(Color::DarkGray)),
             );

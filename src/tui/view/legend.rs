@@ -2,6 +2,7 @@
 
 use super::map::{
     ANT, BASELINE, BEST, DISCARDED, HEAT_COLORS, HEAT_RAMP, ITERATION_BEST, MOVING_ANT, OBSTACLE,
+    TRAIL,
 };
 use super::paint;
 use crate::tui::app::App;
@@ -74,8 +75,9 @@ fn items(app: &App) -> Vec<Item> {
                 Span::styled(ANT.to_string(), st(Color::LightGreen)),
                 Span::raw(" "),
                 Span::styled(MOVING_ANT.to_string(), st(Color::Red)),
+                Span::styled(TRAIL.to_string(), st(Color::LightGreen)),
             ],
-            name: "ants, moving".into(),
+            name: "ants, moving, its trail".into(),
             on: Some(o.ants),
         },
         Item {

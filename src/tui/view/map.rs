@@ -33,6 +33,8 @@ pub const BASELINE: char = '+';
 pub const ANT: char = '¤';
 pub const MOVING_ANT: char = '@';
 pub const DISCARDED: char = '×';
+/// The cells the moving ant has visited (its tabu list).
+pub const TRAIL: char = '~';
 
 /// The panel's inside (inside its border).
 pub fn inner(area: Rect) -> Rect {
@@ -43,6 +45,7 @@ const BEST_BIT: u8 = 1;
 const ITER_BIT: u8 = 2;
 const BASE_BIT: u8 = 4;
 const ANT_BIT: u8 = 8;
+const TRAIL_BIT: u8 = 16;
 
 /// Everything drawn over the cells, gathered once per frame.
 struct Layers {
@@ -109,12 +112,18 @@ impl Layers {
         let mut candidates = Vec::new();
         if fresh && c.in_iteration() {
             if o.ants {
-                let walking = c
+                // Where each ant of the iteration is: walking, or where it died.
+                use crate::colony::AntStatus;
+                let placed: Vec<usize> = c
                     .ants()
                     .iter()
-                    .filter(|a| a.status() == crate::colony::AntStatus::Walking)
-                    .map(|a| a.position());
-                mark(&mut walking.collect::<Vec<_>>().into_iter(), ANT_BIT);
+                    .filter(|a| matches!(a.status(), AntStatus::Walking | AntStatus::Dead))
+                    .map(|a| a.position())
+                    .collect();
+                mark(&mut placed.into_iter(), ANT_BIT);
+                if let Some(a) = c.current_ant().and_then(|i| c.ants().get(i)) {
+                    mark(&mut a.path().iter().copied(), TRAIL_BIT);
+                }
             }
             if let Some(m) = c.next_move() {
                 moving = o.ants.then_some(m.from);
@@ -200,6 +209,9 @@ fn look(app: &App, l: &Layers, p: Pos) -> ([char; 2], Style) {
             s.fg(Color::LightGreen).add_modifier(Modifier::BOLD),
         );
     }
+    if m & TRAIL_BIT != 0 {
+        return ([TRAIL, base_second], s.fg(Color::LightGreen));
+    }
     if m & BEST_BIT != 0 {
         return (
             [BEST, base_second],
@@ -258,23 +270,18 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
                 Color::Gray
             }),
         ));
-    block = block.title_bottom(Line::from(format!(
-        " S {} → T {} ",
-        app.start(),
-        app.target()
-    )));
-    if vp.rows < g.rows() || vp.cols < g.cols() {
-        block = block.title_bottom(
-            Line::from(format!(
-                " rows {}–{} cols {}–{} (HJKL scroll, z zoom) ",
-                vp.row,
-                vp.row + vp.rows.saturating_sub(1),
-                vp.col,
-                vp.col + vp.cols.saturating_sub(1),
-            ))
-            .right_aligned(),
-        );
-    }
+    let bottom = if vp.rows < g.rows() || vp.cols < g.cols() {
+        format!(
+            " rows {}–{} cols {}–{} · HJKL z ",
+            vp.row,
+            vp.row + vp.rows.saturating_sub(1),
+            vp.col,
+            vp.col + vp.cols.saturating_sub(1),
+        )
+    } else {
+        format!(" S {} → T {} ", app.start(), app.target())
+    };
+    block = block.title_bottom(Line::from(bottom));
     block.render(area, buf);
     let layers = Layers::of(app);
     for dr in 0..vp.rows {

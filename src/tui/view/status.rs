@@ -19,9 +19,9 @@ fn hints(app: &App) -> &'static str {
     } else if app.ui.help {
         "any key closes the help"
     } else if app.ui.editor.on {
-        "hjkl/arrows move · x wall · s t S/T · mouse paints, right erases · E eraser · u undo · C clear · g random · n new · w W save · e done"
+        "hjkl move · x wall · s/t S/T · drag paints, right erases · E eraser · u undo · C clear · g random · n new · w save · e done"
     } else {
-        "space run · . m n N step · r R restart · +- speed · 1-5 variant · ↑↓←→⏎ tune · p b i a c o layers · e edit · ? help · q quit"
+        "space run · .mnN step · rR restart · +- speed · 1-5 variant · ↑↓←→⏎ tune · pbiaco layers · e edit · ? help · q quit"
     }
 }
 
