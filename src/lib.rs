@@ -6,6 +6,7 @@
 //! Arrows point one way: `colony` and `search` use only `grid`.
 
 pub mod colony;
+pub mod experiment;
 pub mod fsio;
 pub mod grid;
 pub mod preset;

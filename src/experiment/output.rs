@@ -1,0 +1,242 @@
+//! Machine-readable output: the JSON objects of SPEC 7 (extra fields allowed, the fixed
+//! ones exactly as specified) and the sweep's CSV.
+
+use super::Optimum;
+use super::compare::Comparison;
+use super::stats::{Spread, TrialStats};
+use super::sweep::Sweep;
+use super::trials::Trials;
+use super::tune::{Objective, Race};
+use serde_json::{Value, json};
+
+fn spread_json(s: Option<Spread>) -> Value {
+    match s {
+        Some(s) => json!({"best": s.best, "mean": s.mean, "std": s.std}),
+        None => json!({"best": null, "mean": null, "std": null}),
+    }
+}
+
+/// The SPEC 7 fields of a batch (runs, length, convergence, turns, success_rate,
+/// seconds_per_run) plus succeeded and the gaps to `optimum`.
+pub fn stats_json(s: &TrialStats, optimum: &Optimum) -> Value {
+    let gap = s.gap(optimum);
+    json!({
+        "runs": s.runs,
+        "succeeded": s.succeeded,
+        "length": spread_json(s.length),
+        "convergence": spread_json(s.convergence),
+        "turns": {"best": s.turns_best, "mean": s.turns_mean},
+        "success_rate": s.success_rate,
+        "seconds_per_run": s.seconds_per_run,
+        "gap_percent": {"best": gap.best, "mean": gap.mean},
+        "turns_gap": gap.turns,
+    })
+}
+
+fn optimum_json(o: &Optimum) -> Value {
+    json!({"length": o.length, "turns": o.turns})
+}
+
+/// `antlab trials --json`.
+pub fn trials_json(t: &Trials) -> Value {
+    let mut v = stats_json(&t.stats, &t.optimum);
+    v["optimum"] = optimum_json(&t.optimum);
+    v["requested"] = json!(t.requested);
+    v["seed"] = json!(t.seed);
+    v["interrupted"] = json!(t.interrupted);
+    v
+}
+
+/// `antlab sweep --json`: one object per value under "rows".
+pub fn sweep_json(s: &Sweep) -> Value {
+    let rows: Vec<Value> = s
+        .rows
+        .iter()
+        .map(|r| {
+            let mut v = stats_json(&r.stats, &s.optimum);
+            v["value"] = json!(r.value);
+            v
+        })
+        .collect();
+    json!({
+        "param": s.param,
+        "runs": s.runs,
+        "seed": s.seed,
+        "optimum": optimum_json(&s.optimum),
+        "interrupted": s.interrupted,
+        "rows": rows,
+    })
+}
+
+/// `antlab compare --json`: "baselines" like `antlab path --json` without the path, and
+/// "colonies" like `antlab trials --json` with a "name".
+pub fn compare_json(c: &Comparison) -> Value {
+    let baselines: Vec<Value> = c
+        .baselines
+        .iter()
+        .map(|b| {
+            json!({
+                "algo": b.algo.name(),
+                "found": b.found,
+                "length": b.found.then_some(b.length),
+                "turns": b.found.then_some(b.turns),
+                "expanded": b.expanded,
+                "seconds": b.seconds,
+            })
+        })
+        .collect();
+    let colonies: Vec<Value> = c
+        .colonies
+        .iter()
+        .map(|r| {
+            let mut v = stats_json(&r.stats, &c.optimum);
+            v["name"] = json!(r.name);
+            v
+        })
+        .collect();
+    json!({
+        "diagonal": c.rule.name(),
+        "runs": c.runs,
+        "seed": c.seed,
+        "optimum": optimum_json(&c.optimum),
+        "interrupted": c.interrupted,
+        "baselines": baselines,
+        "colonies": colonies,
+    })
+}
+
+fn objective_json(o: &Objective) -> Value {
+    let finite = |v: f64| v.is_finite().then_some(v);
+    json!({
+        "runs": o.runs,
+        "success_rate": o.success_rate,
+        "length": finite(o.length),
+        "turns": finite(o.turns),
+        "convergence": finite(o.convergence),
+    })
+}
+
+/// The race as JSON: rounds, drops and the winner.
+pub fn race_json(r: &Race) -> Value {
+    let rounds: Vec<Value> = r
+        .rounds
+        .iter()
+        .map(|round| {
+            json!({
+                "round": round.round,
+                "seed": round.seed,
+                "runs_used": round.runs_used,
+                "alive": round.alive.iter().map(|(id, o)| {
+                    let mut v = objective_json(o);
+                    v["id"] = json!(id);
+                    v
+                }).collect::<Vec<_>>(),
+                "statistic": round.test.as_ref().map(|t| t.statistic),
+                "threshold": round.test.as_ref().map(|t| t.threshold),
+                "dropped": round.dropped.iter().map(|(id, _)| id).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    let w = r.winner();
+    json!({
+        "budget": r.budget,
+        "runs_used": r.runs_used,
+        "params": r.params,
+        "instances": r.instances,
+        "candidates": r.candidates.len(),
+        "interrupted": r.interrupted,
+        "winner": {
+            "id": w.id,
+            "values": w.values.iter().map(|(p, v)| (p.clone(), json!(v))).collect::<serde_json::Map<_, _>>(),
+            "objective": objective_json(&Objective::of(&w.outcomes)),
+        },
+        "rounds": rounds,
+    })
+}
+
+/// The sweep as CSV, one line per value; an empty cell where nothing was found.
+pub fn sweep_csv(s: &Sweep) -> String {
+    let mut out = String::from(
+        "value,runs,succeeded,success_rate,length_best,length_mean,length_std,\
+turns_best,turns_mean,convergence_best,convergence_mean,convergence_std,seconds_per_run\n",
+    );
+    let opt = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+    for r in &s.rows {
+        let st = &r.stats;
+        let l = st.length;
+        let c = st.convergence;
+        let cells = [
+            r.value.to_string(),
+            st.runs.to_string(),
+            st.succeeded.to_string(),
+            st.success_rate.to_string(),
+            opt(l.map(|l| l.best)),
+            opt(l.map(|l| l.mean)),
+            opt(l.map(|l| l.std)),
+            st.turns_best.map_or(String::new(), |t| t.to_string()),
+            opt(st.turns_mean),
+            opt(c.map(|c| c.best)),
+            opt(c.map(|c| c.mean)),
+            opt(c.map(|c| c.std)),
+            st.seconds_per_run.to_string(),
+        ];
+        out += &cells.join(",");
+        out += "\n";
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::sweep::{SweepSpec, sweep};
+    use crate::experiment::testing::{paper20, small};
+    use crate::experiment::{Control, trials::trials};
+
+    #[test]
+    fn trials_json_has_the_spec_fields_and_parses_back() {
+        let t = trials(&paper20(), &small("msaaco"), 1, 4, Control::none()).unwrap();
+        let text = serde_json::to_string(&trials_json(&t)).unwrap();
+        let v: Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(v["runs"], 4);
+        for key in ["best", "mean", "std"] {
+            assert!(v["length"][key].is_f64(), "length.{key}");
+            assert!(v["convergence"][key].is_f64(), "convergence.{key}");
+        }
+        assert!(v["turns"]["best"].is_u64() && v["turns"]["mean"].is_f64());
+        assert_eq!(v["success_rate"], 1.0);
+        assert!(v["seconds_per_run"].as_f64().unwrap() > 0.0);
+        assert_eq!(v["length"]["best"].as_f64(), t.stats.length.map(|l| l.best));
+        assert!(v["optimum"]["length"].as_f64().unwrap() > 28.0);
+    }
+
+    #[test]
+    fn sweep_csv_and_json_parse_back() {
+        let spec = SweepSpec {
+            param: "a".into(),
+            from: 1.0,
+            to: 3.0,
+            step: 1.0,
+        };
+        let s = sweep(&paper20(), &small("msaaco"), &spec, 1, 3, Control::none()).unwrap();
+        let csv = sweep_csv(&s);
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines.len(), 4);
+        let header: Vec<&str> = lines[0].split(',').collect();
+        let mean_col = header.iter().position(|h| *h == "length_mean").unwrap();
+        for (line, row) in lines[1..].iter().zip(&s.rows) {
+            let cells: Vec<&str> = line.split(',').collect();
+            assert_eq!(cells.len(), header.len());
+            assert_eq!(cells[0].parse::<f64>().unwrap(), row.value);
+            let mean: f64 = cells[mean_col].parse().unwrap();
+            assert_eq!(
+                Some(mean),
+                row.stats.length.map(|l| l.mean),
+                "exact round trip"
+            );
+        }
+        let v: Value = serde_json::from_str(&sweep_json(&s).to_string()).unwrap();
+        assert_eq!(v["rows"].as_array().unwrap().len(), 3);
+        assert_eq!(v["rows"][1]["value"], 2.0);
+    }
+}

@@ -1,0 +1,354 @@
+//! Text tables for the terminal: trials, sweeps, comparisons and the race log. Columns are
+//! right-aligned numbers after left-aligned labels; a missing value prints as `-`.
+
+use super::Optimum;
+use super::compare::Comparison;
+use super::stats::{Gap, TrialStats};
+use super::sweep::Sweep;
+use super::trials::Trials;
+use super::tune::Race;
+
+/// A table of text cells: the first `labels` columns are left-aligned, the rest right.
+#[derive(Clone, Debug, Default)]
+pub struct Table {
+    pub header: Vec<String>,
+    pub rows: Vec<Vec<String>>,
+    pub labels: usize,
+}
+
+impl Table {
+    pub fn new(header: &[&str], labels: usize) -> Table {
+        Table {
+            header: header.iter().map(|h| h.to_string()).collect(),
+            rows: Vec::new(),
+            labels,
+        }
+    }
+
+    pub fn push(&mut self, row: Vec<String>) {
+        self.rows.push(row);
+    }
+
+    pub fn render(&self) -> String {
+        let cols = self.header.len();
+        let width = |c: usize| {
+            std::iter::once(&self.header)
+                .chain(&self.rows)
+                .filter_map(|r| r.get(c))
+                .map(|s| s.chars().count())
+                .max()
+                .unwrap_or(0)
+        };
+        let widths: Vec<usize> = (0..cols).map(width).collect();
+        let line = |row: &[String]| {
+            let cells: Vec<String> = row
+                .iter()
+                .enumerate()
+                .map(|(c, s)| {
+                    let w = widths.get(c).copied().unwrap_or(0);
+                    if c < self.labels {
+                        format!("{s:<w$}")
+                    } else {
+                        format!("{s:>w$}")
+                    }
+                })
+                .collect();
+            cells.join("  ").trim_end().to_string() + "\n"
+        };
+        let mut out = line(&self.header);
+        let total: usize = widths.iter().sum::<usize>() + 2 * cols.saturating_sub(1);
+        out += &"─".repeat(total);
+        out += "\n";
+        for r in &self.rows {
+            out += &line(r);
+        }
+        out
+    }
+}
+
+/// `v` with `digits` decimals, or `-`.
+pub fn num(v: Option<f64>, digits: usize) -> String {
+    match v {
+        Some(v) if v.is_finite() => format!("{v:.digits$}"),
+        _ => "-".into(),
+    }
+}
+
+fn int(v: Option<usize>) -> String {
+    v.map_or("-".into(), |v| v.to_string())
+}
+
+fn signed(v: Option<i64>) -> String {
+    v.map_or("-".into(), |v| format!("{v:+}"))
+}
+
+fn percent(rate: f64) -> String {
+    format!("{:.0}%", rate * 100.0)
+}
+
+/// One line naming the optimum the gaps are measured against.
+pub fn optimum_line(o: &Optimum) -> String {
+    match (o.length, o.turns) {
+        (Some(l), Some(t)) => format!(
+            "optimum: A* length {l:.4}, fewest-turns {t} turns (gaps are measured from these)\n"
+        ),
+        _ => "optimum: the target is unreachable (no planner finds a path)\n".into(),
+    }
+}
+
+/// The cells of a colony row: length best/mean/std, convergence best/mean/std, turns
+/// best/mean, gaps, success rate, time per run.
+fn colony_cells(s: &TrialStats, gap: &Gap) -> Vec<String> {
+    let l = s.length;
+    let c = s.convergence;
+    vec![
+        num(l.map(|l| l.best), 4),
+        num(l.map(|l| l.mean), 4),
+        num(l.map(|l| l.std), 4),
+        num(c.map(|c| c.best), 0),
+        num(c.map(|c| c.mean), 2),
+        num(c.map(|c| c.std), 2),
+        int(s.turns_best),
+        num(s.turns_mean, 2),
+        num(gap.best, 2),
+        num(gap.mean, 2),
+        signed(gap.turns),
+        percent(s.success_rate),
+        format!("{:.1} ms", s.seconds_per_run * 1e3),
+    ]
+}
+
+const COLONY_HEADER: [&str; 13] = [
+    "best",
+    "mean",
+    "std",
+    "conv best",
+    "conv mean",
+    "conv std",
+    "turns",
+    "mean turns",
+    "gap %",
+    "mean gap %",
+    "Δturns",
+    "success",
+    "time/run",
+];
+
+/// A row of Tables 4–9 for one batch of trials.
+pub fn trials_table(what: &str, t: &Trials) -> String {
+    let mut header = vec!["runs"];
+    header.extend(COLONY_HEADER);
+    let mut table = Table::new(&header, 0);
+    let mut row = vec![t.stats.runs.to_string()];
+    row.extend(colony_cells(&t.stats, &t.stats.gap(&t.optimum)));
+    table.push(row);
+    let mut out = format!("trials: {what}, seeds {}..\n", t.seed);
+    out += &optimum_line(&t.optimum);
+    out += "length: best / mean / population std over the runs that found a path; Δturns: best turns − fewest-turns' turns\n\n";
+    out += &table.render();
+    out += &interrupted_line(t.interrupted, t.stats.runs, t.requested);
+    out
+}
+
+fn interrupted_line(interrupted: bool, done: usize, asked: usize) -> String {
+    if interrupted {
+        format!("stopped early: {done} of {asked} runs finished\n")
+    } else {
+        String::new()
+    }
+}
+
+/// Section 3.6's table: one row per value.
+pub fn sweep_table(what: &str, s: &Sweep) -> String {
+    let mut table = Table::new(
+        &[
+            &s.param,
+            "success",
+            "mean length",
+            "best length",
+            "mean gap %",
+            "mean turns",
+            "best turns",
+            "mean conv",
+            "time/run",
+        ],
+        0,
+    );
+    for r in &s.rows {
+        let st = &r.stats;
+        let gap = st.gap(&s.optimum);
+        table.push(vec![
+            r.value.to_string(),
+            percent(st.success_rate),
+            num(st.length.map(|l| l.mean), 4),
+            num(st.length.map(|l| l.best), 4),
+            num(gap.mean, 2),
+            num(st.turns_mean, 2),
+            int(st.turns_best),
+            num(st.convergence.map(|c| c.mean), 2),
+            format!("{:.1} ms", st.seconds_per_run * 1e3),
+        ]);
+    }
+    let mut out = format!(
+        "sweep of {}: {what}, {} runs per value (seeds {}..)\n",
+        s.param, s.runs, s.seed
+    );
+    out += &optimum_line(&s.optimum);
+    out += "\n";
+    out += &table.render();
+    if s.interrupted {
+        out += "stopped early: rows with fewer runs are incomplete\n";
+    }
+    out
+}
+
+/// Tables 2 and 4: the baselines (one run each) and the colonies (`runs` each).
+pub fn compare_table(what: &str, c: &Comparison) -> String {
+    let mut header = vec!["algorithm", "expanded"];
+    header.extend(COLONY_HEADER);
+    let mut table = Table::new(&header, 1);
+    for b in &c.baselines {
+        let (len, turns) = if b.found {
+            (Some(b.length), Some(b.turns))
+        } else {
+            (None, None)
+        };
+        let gap = len.and_then(|l| super::stats::gap_percent(l, c.optimum.length));
+        let dturns = turns.zip(c.optimum.turns).map(|(t, o)| t as i64 - o as i64);
+        table.push(vec![
+            b.algo.name().to_string(),
+            b.expanded.to_string(),
+            num(len, 4),
+            num(len, 4),
+            num(len.map(|_| 0.0), 4),
+            "-".into(),
+            "-".into(),
+            "-".into(),
+            int(turns),
+            num(turns.map(|t| t as f64), 2),
+            num(gap, 2),
+            num(gap, 2),
+            signed(dturns),
+            percent(if b.found { 1.0 } else { 0.0 }),
+            format!("{:.3} ms", b.seconds * 1e3),
+        ]);
+    }
+    for r in &c.colonies {
+        let mut row = vec![r.name.clone(), "-".into()];
+        row.extend(colony_cells(&r.stats, &r.stats.gap(&c.optimum)));
+        table.push(row);
+    }
+    let mut out = format!(
+        "compare: {what}, diagonal {}, colonies {} runs each (seeds {}..)\n",
+        c.rule, c.runs, c.seed
+    );
+    out += &optimum_line(&c.optimum);
+    out += "baselines run once (deterministic); length best/mean/std and convergence as in Table 4\n\n";
+    out += &table.render();
+    if c.interrupted {
+        out += "stopped early: colony rows hold the runs finished so far\n";
+    }
+    out
+}
+
+/// The race log: per round the candidates alive with their mean objective, the test and
+/// who was dropped; then the winner.
+pub fn race_log(r: &Race) -> String {
+    let mut out = format!(
+        "race over {} (parameters {}), budget {} runs, {} candidates (#0 is the base)\n",
+        r.instances.join(", "),
+        r.params.join(", "),
+        r.budget,
+        r.candidates.len()
+    );
+    out += "objective: success rate, then mean length, mean turns, mean convergence iteration\n";
+    for c in &r.candidates {
+        out += &format!("  #{:<3} {}\n", c.id, values_text(&c.values));
+    }
+    for round in &r.rounds {
+        out += &format!(
+            "round {} (colony seed {}): {} alive, {} runs used\n",
+            round.round,
+            round.seed,
+            round.alive.len(),
+            round.runs_used
+        );
+        let mut alive = round.alive.clone();
+        alive.sort_by(|a, b| a.1.cmp(&b.1));
+        for (id, o) in alive {
+            out += &format!(
+                "  #{id:<3} success {:>4}  mean length {:>9}  turns {:>6}  conv {:>6}\n",
+                percent(o.success_rate),
+                num(Some(o.length), 4),
+                num(Some(o.turns), 2),
+                num(Some(o.convergence), 2)
+            );
+        }
+        match &round.test {
+            None => out += "  no test yet\n",
+            Some(t) => {
+                out += &format!(
+                    "  Friedman T = {:.3} vs χ²(0.95, {}) = {:.3}: {}\n",
+                    t.statistic,
+                    round.alive.len().saturating_sub(1),
+                    t.threshold,
+                    if t.statistic > t.threshold {
+                        format!(
+                            "differences; critical rank-sum difference {:.3}",
+                            t.critical_difference
+                        )
+                    } else {
+                        "no significant difference".into()
+                    }
+                );
+                let best = t.rank_sums.iter().copied().fold(f64::INFINITY, f64::min);
+                for (id, sum) in &round.dropped {
+                    out += &format!(
+                        "  dropped #{id}: rank sum {sum:.1} vs best {best:.1} (worse by more than {:.3})\n",
+                        t.critical_difference
+                    );
+                }
+            }
+        }
+    }
+    let w = r.winner();
+    out += &format!(
+        "winner #{}: {} after {} runs{}\n",
+        w.id,
+        values_text(&w.values),
+        r.runs_used,
+        if r.interrupted {
+            " (stopped early)"
+        } else {
+            ""
+        }
+    );
+    out
+}
+
+fn values_text(values: &[(String, f64)]) -> String {
+    values
+        .iter()
+        .map(|(p, v)| format!("{p}={v}"))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_aligns_labels_left_and_numbers_right() {
+        let mut t = Table::new(&["name", "value"], 1);
+        t.push(vec!["a".into(), "1.5".into()]);
+        t.push(vec!["longer".into(), "22.25".into()]);
+        let text = t.render();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], "name    value");
+        assert_eq!(lines[2], "a         1.5");
+        assert_eq!(lines[3], "longer  22.25");
+        assert_eq!(num(None, 2), "-");
+        assert_eq!(num(Some(f64::INFINITY), 2), "-");
+    }
+}

@@ -1,0 +1,136 @@
+//! Trials (SPEC 7 `antlab trials`): N independent runs of one configuration on one map,
+//! seeds `seed, seed + 1, …`, summarised as one row of Tables 4–9.
+
+use super::stats::TrialStats;
+use super::{
+    Control, ExperimentError, Instance, Job, Optimum, RunOutcome, Setting, check_settings,
+    run_jobs, seeds,
+};
+use crate::colony::Config;
+
+/// The runs of one trial batch and their summary.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trials {
+    pub requested: usize,
+    pub seed: u64,
+    /// The finished runs, in seed order.
+    pub outcomes: Vec<RunOutcome>,
+    pub stats: TrialStats,
+    pub optimum: Optimum,
+    /// Stopped before every run was done.
+    pub interrupted: bool,
+}
+
+/// Runs `runs` colonies of `config` on `instance` in parallel.
+pub fn trials(
+    instance: &Instance,
+    config: &Config,
+    seed: u64,
+    runs: usize,
+    control: Control<'_>,
+) -> Result<Trials, ExperimentError> {
+    let settings = [Setting {
+        instance,
+        config: config.clone(),
+    }];
+    check_settings(&settings)?;
+    let jobs: Vec<Job> = seeds(seed, runs)
+        .map(|seed| Job { setting: 0, seed })
+        .collect();
+    let (outcomes, interrupted) = finished(run_jobs(&settings, &jobs, control));
+    Ok(Trials {
+        requested: runs,
+        seed,
+        stats: TrialStats::of(&outcomes),
+        outcomes,
+        optimum: Optimum::of(instance, config),
+        interrupted,
+    })
+}
+
+/// The finished runs, and whether any was skipped by a stop request.
+pub(crate) fn finished(results: Vec<Option<RunOutcome>>) -> (Vec<RunOutcome>, bool) {
+    let total = results.len();
+    let done: Vec<RunOutcome> = results.into_iter().flatten().collect();
+    let interrupted = done.len() < total;
+    (done, interrupted)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::testing::{paper20, small};
+    use std::sync::atomic::AtomicBool;
+
+    fn on_threads(n: usize, instance: &Instance, config: &Config) -> Trials {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .unwrap()
+            .install(|| trials(instance, config, 7, 6, Control::none()).unwrap())
+    }
+
+    #[test]
+    fn identical_on_one_and_four_threads() {
+        let instance = paper20();
+        let config = small("msaaco");
+        let one = on_threads(1, &instance, &config);
+        let four = on_threads(4, &instance, &config);
+        let strip = |t: &Trials| {
+            t.outcomes
+                .iter()
+                .map(|o| (o.seed, o.length, o.turns, o.convergence))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(strip(&one), strip(&four));
+        assert_eq!(one.stats.length, four.stats.length);
+        assert_eq!(
+            one.outcomes.iter().map(|o| o.seed).collect::<Vec<_>>(),
+            (7..13).collect::<Vec<u64>>()
+        );
+        assert!(!one.interrupted);
+        assert_eq!(one.optimum, Optimum::of(&instance, &config));
+    }
+
+    #[test]
+    fn a_stop_request_keeps_what_was_finished() {
+        let stop = AtomicBool::new(true);
+        let control = Control {
+            stop: &stop,
+            on_run: &|| {},
+        };
+        let t = trials(&paper20(), &small("aco"), 1, 5, control).unwrap();
+        assert!(t.interrupted);
+        assert_eq!(t.stats.runs, 0);
+        assert_eq!(t.requested, 5);
+    }
+
+    #[test]
+    fn progress_is_called_once_per_run() {
+        let count = std::sync::atomic::AtomicUsize::new(0);
+        let bump = || {
+            count.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        };
+        let control = Control {
+            stop: &AtomicBool::new(false),
+            on_run: &bump,
+        };
+        trials(&paper20(), &small("aco1"), 1, 4, control).unwrap();
+        assert_eq!(count.into_inner(), 4);
+    }
+
+    #[test]
+    fn unreachable_target_has_zero_success_and_no_optimum() {
+        let (grid, start, target) = crate::experiment::testing::walled();
+        let instance = Instance {
+            name: "walled".into(),
+            grid,
+            start,
+            target,
+        };
+        let t = trials(&instance, &small("msaaco"), 1, 3, Control::none()).unwrap();
+        assert_eq!(t.stats.success_rate, 0.0);
+        assert_eq!(t.stats.length, None);
+        assert_eq!(t.optimum.length, None);
+    }
+}
