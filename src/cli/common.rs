@@ -1,9 +1,13 @@
 //! Flags shared by the subcommands: which map, which start and target.
 
 use super::bad;
+use antlab::experiment::Control;
 use antlab::grid::{Map, Pos, Scenario, parse_scen};
 use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Where the planning problem comes from.
 #[derive(Args, Debug, Default, Clone)]
@@ -154,15 +158,28 @@ pub struct Setup {
     pub seed: u64,
 }
 
+/// Resolves a `--preset` argument and applies the `--set` overrides to it.
+pub fn load_config(
+    preset: &str,
+    sets: &[String],
+) -> anyhow::Result<(
+    antlab::preset::Preset,
+    Option<PathBuf>,
+    antlab::colony::Config,
+)> {
+    let (preset, preset_path) = antlab::preset::builtin::resolve(preset).map_err(bad)?;
+    let mut config = preset.config();
+    for s in sets {
+        config
+            .set_assignment(s)
+            .map_err(|e| bad(format!("--set {s}: {e}")))?;
+    }
+    Ok((preset, preset_path, config))
+}
+
 impl ColonyArgs {
     pub fn load(&self) -> anyhow::Result<Setup> {
-        let (preset, preset_path) = antlab::preset::builtin::resolve(&self.preset).map_err(bad)?;
-        let mut config = preset.config();
-        for s in &self.set {
-            config
-                .set_assignment(s)
-                .map_err(|e| bad(format!("--set {s}: {e}")))?;
-        }
+        let (preset, preset_path, config) = load_config(&self.preset, &self.set)?;
         let problem = self.map.load()?;
         Ok(Setup {
             seed: self.seed.or(preset.seed).unwrap_or(1),
@@ -171,6 +188,18 @@ impl ColonyArgs {
             preset_path,
             config,
         })
+    }
+}
+
+impl Problem {
+    /// The problem as the experiment module takes it, named by its file.
+    pub fn instance(&self) -> antlab::experiment::Instance {
+        antlab::experiment::Instance {
+            name: self.file.display().to_string(),
+            grid: self.map.grid.clone(),
+            start: self.start,
+            target: self.target,
+        }
     }
 }
 
@@ -200,5 +229,71 @@ impl Setup {
             self.preset.name,
             self.seed
         )
+    }
+}
+
+/// A `--runs` value: at least one.
+pub fn check_runs(runs: usize) -> anyhow::Result<()> {
+    if runs == 0 {
+        return Err(bad("--runs 0: must be at least 1"));
+    }
+    Ok(())
+}
+
+/// The Ctrl-C flag of this process: the first call installs the handler, which asks the
+/// experiment to stop after the runs in progress (a second Ctrl-C still interrupts, since
+/// the handler only sets the flag and the runs check it between runs).
+pub fn stop_flag() -> &'static AtomicBool {
+    static STOP: AtomicBool = AtomicBool::new(false);
+    static INSTALLED: std::sync::Once = std::sync::Once::new();
+    INSTALLED.call_once(|| {
+        let first = ctrlc::set_handler(|| {
+            if STOP.swap(true, Ordering::SeqCst) {
+                // Second Ctrl-C: the user means it.
+                std::process::exit(130);
+            }
+            eprintln!("\nantlab: stopping after the runs in progress (Ctrl-C again to quit now)");
+        });
+        if let Err(e) = first {
+            eprintln!("antlab: Ctrl-C will not stop cleanly: {e}");
+        }
+    });
+    &STOP
+}
+
+/// A progress bar with an ETA on stderr, hidden when stderr is not a terminal.
+pub struct Progress {
+    bar: ProgressBar,
+}
+
+impl Progress {
+    pub fn new(total: usize, what: &str) -> Progress {
+        let bar = if std::io::stderr().is_terminal() {
+            ProgressBar::new(total as u64)
+        } else {
+            ProgressBar::hidden()
+        };
+        let style =
+            ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} runs, {per_sec}, ETA {eta}")
+                .map(|s| s.progress_chars("=> "))
+                .unwrap_or_else(|_| ProgressStyle::default_bar());
+        bar.set_style(style);
+        bar.set_message(what.to_string());
+        Progress { bar }
+    }
+
+    pub fn tick(&self) {
+        self.bar.inc(1);
+    }
+
+    /// Runs `f` with a [`Control`] that ticks this bar and watches Ctrl-C, then clears it.
+    pub fn run<T>(&self, f: impl FnOnce(Control<'_>) -> T) -> T {
+        let tick = || self.tick();
+        let out = f(Control {
+            stop: stop_flag(),
+            on_run: &tick,
+        });
+        self.bar.finish_and_clear();
+        out
     }
 }

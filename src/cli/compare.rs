@@ -1,11 +1,83 @@
-//! `antlab compare` (SPEC 7). Not implemented yet.
+//! `antlab compare` (SPEC 7): every baseline once and a set of colony presets N times each
+//! on one map, in one table like the paper's Tables 2 and 4, or as JSON.
 
-use super::CliResult;
+use super::common::{MapArgs, Progress, check_runs, load_config};
+use super::{CliResult, bad};
+use antlab::experiment::compare::{Contender, compare};
+use antlab::experiment::{output, table};
 use clap::Args;
 
-#[derive(Args, Debug, Default)]
-pub struct CompareArgs {}
+#[derive(Args, Debug)]
+#[command(after_help = "Examples:\n  \
+antlab compare --map maps/paper20.txt --runs 20\n  \
+antlab compare --map maps/paper20.txt --presets msaaco,table3,my.ron --runs 10 --json\n  \
+antlab compare --map ../shared/maps-found/rps_test1_20x20.txt --start 0,0 --target 19,19\n\n\
+The baselines use the diagonal rule of the first preset (after --set); gaps are measured \
+from the A* length and from fewest-turns' turns under that rule.")]
+pub struct CompareArgs {
+    #[command(flatten)]
+    pub map: MapArgs,
+    /// Colony presets to compare, comma-separated: files or shipped names
+    #[arg(
+        long,
+        value_name = "A,B,...",
+        value_delimiter = ',',
+        default_value = "aco,aco1,aco2,aco3,msaaco"
+    )]
+    pub presets: Vec<String>,
+    /// Runs per preset
+    #[arg(long, short = 'n', value_name = "N", default_value_t = 20)]
+    pub runs: usize,
+    /// First seed (each preset runs seeds seed, seed+1, ...)
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    pub seed: u64,
+    /// Override a field in every preset, e.g. --set ants=20 (repeatable)
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Print one JSON object instead of the table
+    #[arg(long)]
+    pub json: bool,
+}
 
-pub fn run(_args: CompareArgs) -> CliResult {
-    Err(anyhow::anyhow!("`antlab compare` is not implemented yet"))
+pub fn run(args: CompareArgs) -> CliResult {
+    check_runs(args.runs)?;
+    if args.presets.iter().all(|p| p.trim().is_empty()) {
+        return Err(bad("--presets: name at least one preset"));
+    }
+    let contenders = args
+        .presets
+        .iter()
+        .filter(|p| !p.trim().is_empty())
+        .map(|p| {
+            let (preset, _, config) = load_config(p.trim(), &args.set)?;
+            Ok(Contender {
+                name: preset.name,
+                config,
+            })
+        })
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let problem = args.map.load()?;
+    let instance = problem.instance();
+    let rule = contenders[0].config.params.diagonal;
+    let progress = Progress::new(contenders.len() * args.runs, "compare");
+    let c = progress
+        .run(|control| compare(&instance, &contenders, rule, args.seed, args.runs, control))
+        .map_err(bad)?;
+    if args.json {
+        let mut v = output::compare_json(&c);
+        v["map"] = instance.name.clone().into();
+        println!("{}", serde_json::to_string(&v)?);
+    } else {
+        let g = &problem.map.grid;
+        let what = format!(
+            "{} ({}×{}), S {} → T {}",
+            instance.name,
+            g.rows(),
+            g.cols(),
+            problem.start,
+            problem.target
+        );
+        print!("{}", table::compare_table(&what, &c));
+    }
+    Ok(())
 }

@@ -1,11 +1,100 @@
-//! `antlab sweep` (SPEC 7). Not implemented yet.
+//! `antlab sweep` (SPEC 7): section 3.6's sensitivity study of one parameter, as a table
+//! and a text plot, or JSON; optionally CSV and an SVG chart (Figs. 7–11's three panels).
 
-use super::CliResult;
+use super::common::{ColonyArgs, Progress, check_runs};
+use super::{CliResult, bad};
+use antlab::experiment::sweep::{SweepSpec, sweep};
+use antlab::experiment::{output, plot, table};
 use clap::Args;
+use std::path::{Path, PathBuf};
 
-#[derive(Args, Debug, Default)]
-pub struct SweepArgs {}
+#[derive(Args, Debug)]
+#[command(after_help = "Examples:\n  \
+antlab sweep --map maps/paper20.txt --param a --from 1 --to 9 --step 1 --runs 10\n  \
+antlab sweep --map maps/paper20.txt --param rho --from 0.1 --to 0.9 --step 0.1 --csv rho.csv --svg rho.svg\n  \
+antlab sweep --map maps/paper20.txt --param ants --from 10 --to 60 --step 10 --json\n\n\
+Every value runs with the same seeds (seed, seed+1, ...), so rows differ only by the \
+parameter. Values go from --from to --to inclusive; the last one is never past --to. \
+Every value is checked before anything runs.")]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub colony: ColonyArgs,
+    /// The parameter to vary: ants, iterations, alpha, beta, rho, q, q0_initial, a,
+    /// w_hmax, w_hmin, k, z or n
+    #[arg(long, value_name = "NAME")]
+    pub param: String,
+    /// First value
+    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    pub from: f64,
+    /// Last value (inclusive)
+    #[arg(long, value_name = "Y", allow_negative_numbers = true)]
+    pub to: f64,
+    /// Step between values
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub step: f64,
+    /// Runs per value
+    #[arg(long, short = 'n', value_name = "N", default_value_t = 10)]
+    pub runs: usize,
+    /// Also write the rows as CSV to FILE
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Also write an SVG chart (three panels: length, turns, convergence) to FILE
+    #[arg(long, value_name = "FILE")]
+    pub svg: Option<PathBuf>,
+    /// Print one JSON object instead of the table and plot
+    #[arg(long)]
+    pub json: bool,
+}
 
-pub fn run(_args: SweepArgs) -> CliResult {
-    Err(anyhow::anyhow!("`antlab sweep` is not implemented yet"))
+pub fn run(args: SweepArgs) -> CliResult {
+    check_runs(args.runs)?;
+    let setup = args.colony.load()?;
+    let spec = SweepSpec {
+        param: args.param.clone(),
+        from: args.from,
+        to: args.to,
+        step: args.step,
+    };
+    // Fail on a bad parameter or value before any run starts.
+    let values = spec.configs(&setup.config).map_err(bad)?.len();
+    let instance = setup.problem.instance();
+    let progress = Progress::new(values * args.runs, "sweep");
+    let s = progress
+        .run(|control| {
+            sweep(
+                &instance,
+                &setup.config,
+                &spec,
+                setup.seed,
+                args.runs,
+                control,
+            )
+        })
+        .map_err(bad)?;
+    if let Some(path) = &args.csv {
+        write(path, "--csv", &output::sweep_csv(&s))?;
+    }
+    if let Some(path) = &args.svg {
+        let title = format!(
+            "{}: sweep of {} ({}, {} runs per value)",
+            instance.name, s.param, setup.preset.name, s.runs
+        );
+        write(path, "--svg", &plot::svg(&s, &title))?;
+    }
+    if args.json {
+        let mut v = output::sweep_json(&s);
+        v["preset"] = setup.preset.name.clone().into();
+        v["map"] = instance.name.clone().into();
+        println!("{}", serde_json::to_string(&v)?);
+    } else {
+        print!("{}", table::sweep_table(&setup.describe(), &s));
+        println!();
+        print!("{}", plot::text_plot(&s));
+    }
+    Ok(())
+}
+
+fn write(path: &Path, flag: &str, text: &str) -> CliResult {
+    antlab::fsio::write_atomic(path, text.as_bytes())
+        .map_err(|e| bad(format!("{flag} {}: {e}", path.display())))
 }

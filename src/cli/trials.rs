@@ -1,11 +1,47 @@
-//! `antlab trials` (SPEC 7). Not implemented yet.
+//! `antlab trials` (SPEC 7): N independent colony runs (seeds seed, seed+1, …) summarised
+//! as one row of Tables 4–9, as a table or one JSON object.
 
-use super::CliResult;
+use super::common::{ColonyArgs, Progress, check_runs};
+use super::{CliResult, bad};
+use antlab::experiment::{output, table, trials};
 use clap::Args;
 
-#[derive(Args, Debug, Default)]
-pub struct TrialsArgs {}
+#[derive(Args, Debug)]
+#[command(after_help = "Examples:\n  \
+antlab trials --map maps/paper20.txt --runs 20\n  \
+antlab trials --map maps/paper20.txt --preset aco2 --runs 10 --seed 5 --json\n  \
+antlab trials --map ../shared/maps-found/rps_test1_20x20.txt --start 0,0 --target 19,19 --runs 20\n\n\
+Runs go in parallel on every core; the numbers do not depend on how many. Ctrl-C stops \
+after the runs in progress and reports those that finished.")]
+pub struct TrialsArgs {
+    #[command(flatten)]
+    pub colony: ColonyArgs,
+    /// Number of runs
+    #[arg(long, short = 'n', value_name = "N", default_value_t = 20)]
+    pub runs: usize,
+    /// Print one JSON object (SPEC 7) instead of the table
+    #[arg(long)]
+    pub json: bool,
+}
 
-pub fn run(_args: TrialsArgs) -> CliResult {
-    Err(anyhow::anyhow!("`antlab trials` is not implemented yet"))
+pub fn run(args: TrialsArgs) -> CliResult {
+    check_runs(args.runs)?;
+    let setup = args.colony.load()?;
+    let instance = setup.problem.instance();
+    let progress = Progress::new(args.runs, "trials");
+    let t = progress
+        .run(|control| trials::trials(&instance, &setup.config, setup.seed, args.runs, control))
+        .map_err(bad)?;
+    if args.json {
+        let mut v = output::trials_json(&t);
+        v["preset"] = setup.preset.name.clone().into();
+        v["map"] = instance.name.clone().into();
+        if let Some(file) = &setup.preset_path {
+            v["preset_file"] = file.display().to_string().into();
+        }
+        println!("{}", serde_json::to_string(&v)?);
+    } else {
+        print!("{}", table::trials_table(&setup.describe(), &t));
+    }
+    Ok(())
 }

@@ -31,10 +31,16 @@ pub fn spread(values: &[f64]) -> Option<Spread> {
 }
 
 /// The gap of `value` above `optimum`, in percent (`None` without an optimum).
+/// Differences within 1e-9 of the optimum are rounding (a path's length summed in another
+/// order), not a path shorter than the optimum: they count as 0.
 pub fn gap_percent(value: f64, optimum: Option<f64>) -> Option<f64> {
-    optimum
-        .filter(|o| *o > 0.0)
-        .map(|o| (value - o) / o * 100.0)
+    optimum.filter(|o| *o > 0.0).map(|o| {
+        if (value - o).abs() <= 1e-9 * o {
+            0.0
+        } else {
+            (value - o) / o * 100.0
+        }
+    })
 }
 
 /// One row of Tables 4–9.
@@ -172,5 +178,7 @@ mod tests {
         assert_eq!(gap_percent(30.0, Some(25.0)), Some(20.0));
         assert_eq!(gap_percent(25.0, Some(25.0)), Some(0.0));
         assert_eq!(gap_percent(25.0, None), None);
+        let rounded = 33.31370849898476;
+        assert_eq!(gap_percent(rounded, Some(33.31370849898477)), Some(0.0));
     }
 }
