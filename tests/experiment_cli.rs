@@ -1,0 +1,305 @@
+//! The experiment commands through the binary: `trials --json` carries SPEC 7's fields,
+//! `sweep` writes CSV/SVG that read back, `compare` lists every row, `tune` writes a preset
+//! the workbench loads, and bad flags are one line with exit code 2. Runs are kept tiny.
+
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn antlab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_antlab"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+const SMALL: [&str; 4] = ["--set", "ants=12", "--set", "iterations=15"];
+
+fn with_small<'a>(args: &[&'a str]) -> Vec<&'a str> {
+    let mut v = args.to_vec();
+    v.extend(SMALL);
+    v
+}
+
+#[test]
+fn trials_json_has_the_spec_fields() {
+    let o = antlab(&with_small(&[
+        "trials",
+        "--map",
+        "maps/paper20.txt",
+        "--runs",
+        "5",
+        "--seed",
+        "3",
+        "--json",
+    ]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["runs"], 5);
+    for group in ["length", "convergence"] {
+        for key in ["best", "mean", "std"] {
+            assert!(v[group][key].is_number(), "{group}.{key} in {v}");
+        }
+    }
+    assert!(v["turns"]["best"].is_u64() && v["turns"]["mean"].is_number());
+    assert!(v["success_rate"].is_number() && v["seconds_per_run"].is_number());
+    assert!(v["optimum"]["length"].as_f64().unwrap() > 0.0);
+    assert!(v["length"]["best"].as_f64() >= v["optimum"]["length"].as_f64());
+    assert_eq!(v["seed"], 3);
+}
+
+#[test]
+fn trials_on_an_unreachable_target_is_zero_success_and_exit_0() {
+    let o = antlab(&with_small(&[
+        "trials",
+        "--map",
+        "maps/no-path.txt",
+        "--runs",
+        "2",
+        "--json",
+    ]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["success_rate"], 0.0);
+    assert!(v["length"]["best"].is_null() && v["optimum"]["length"].is_null());
+}
+
+#[test]
+fn bad_param_and_bad_values_are_one_line_exit_2() {
+    let cases: [(&[&str], &str); 5] = [
+        (
+            &[
+                "sweep",
+                "--map",
+                "maps/paper20.txt",
+                "--param",
+                "rhoo",
+                "--from",
+                "0.1",
+                "--to",
+                "0.9",
+                "--step",
+                "0.1",
+            ],
+            "--param rhoo",
+        ),
+        (
+            &[
+                "sweep",
+                "--map",
+                "maps/paper20.txt",
+                "--param",
+                "rho",
+                "--from",
+                "0.5",
+                "--to",
+                "1",
+                "--step",
+                "0.25",
+            ],
+            "rho = 1",
+        ),
+        (
+            &["trials", "--map", "maps/paper20.txt", "--runs", "0"],
+            "--runs 0",
+        ),
+        (
+            &[
+                "compare",
+                "--map",
+                "maps/paper20.txt",
+                "--presets",
+                "msaaco,nope",
+                "--runs",
+                "1",
+            ],
+            "nope",
+        ),
+        (
+            &[
+                "tune",
+                "--maps",
+                "maps/paper20.txt",
+                "--params",
+                "a,ants",
+                "--budget",
+                "10",
+            ],
+            "--params ants",
+        ),
+    ];
+    for (args, needle) in cases {
+        let o = antlab(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        let err = stderr(&o);
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(stdout(&o).is_empty(), "nothing runs before the error");
+    }
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("experiment_cli");
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+#[test]
+fn sweep_writes_csv_and_svg_with_one_row_per_value() {
+    let csv = scratch("rho.csv");
+    let svg = scratch("rho.svg");
+    let (csv_s, svg_s) = (csv.display().to_string(), svg.display().to_string());
+    let o = antlab(&with_small(&[
+        "sweep",
+        "--map",
+        "maps/paper20.txt",
+        "--param",
+        "rho",
+        "--from",
+        "0.1",
+        "--to",
+        "0.9",
+        "--step",
+        "0.1",
+        "--runs",
+        "2",
+        "--csv",
+        &csv_s,
+        "--svg",
+        &svg_s,
+    ]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("(a) mean path length vs rho"), "{text}");
+    let rows: Vec<f64> = std::fs::read_to_string(&csv)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(rows, [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]);
+    let svg = std::fs::read_to_string(&svg).unwrap();
+    assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() == 3);
+}
+
+#[test]
+fn sweep_json_accepts_integer_params() {
+    let o = antlab(&with_small(&[
+        "sweep",
+        "--map",
+        "maps/paper20.txt",
+        "--param",
+        "ants",
+        "--from",
+        "4",
+        "--to",
+        "12",
+        "--step",
+        "4",
+        "--runs",
+        "2",
+        "--json",
+    ]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let values: Vec<f64> = v["rows"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["value"].as_f64().unwrap())
+        .collect();
+    assert_eq!(values, [4.0, 8.0, 12.0]);
+}
+
+#[test]
+fn compare_lists_every_baseline_and_preset() {
+    let o = antlab(&with_small(&[
+        "compare",
+        "--map",
+        "maps/paper20.txt",
+        "--runs",
+        "2",
+        "--presets",
+        "aco,msaaco",
+        "--json",
+    ]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let names = |key: &str, field: &str| -> Vec<String> {
+        v[key]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| r[field].as_str().unwrap().to_string())
+            .collect()
+    };
+    assert_eq!(
+        names("baselines", "algo"),
+        [
+            "astar",
+            "dijkstra",
+            "bfs",
+            "best-first",
+            "jps",
+            "trace",
+            "fewest-turns"
+        ]
+    );
+    assert_eq!(names("colonies", "name"), ["aco", "msaaco"]);
+    let table = antlab(&with_small(&[
+        "compare",
+        "--map",
+        "maps/paper20.txt",
+        "--runs",
+        "2",
+    ]));
+    let text = stdout(&table);
+    for name in ["astar", "jps", "fewest-turns", "aco1", "aco3", "msaaco"] {
+        assert!(text.contains(name), "{name} missing in\n{text}");
+    }
+}
+
+#[test]
+fn tune_writes_a_preset_the_workbench_loads_and_a_log() {
+    let out = scratch("tuned.ron");
+    let log = scratch("race.txt");
+    let (out_s, log_s) = (out.display().to_string(), log.display().to_string());
+    let o = antlab(&with_small(&[
+        "tune",
+        "--maps",
+        "maps/paper20.txt",
+        "maps/u-trap.txt",
+        "--budget",
+        "60",
+        "--candidates",
+        "6",
+        "--out",
+        &out_s,
+        "--log",
+        &log_s,
+    ]));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let preset = antlab::preset::Preset::load(&out).unwrap();
+    assert_eq!(preset.name, "tuned");
+    assert_eq!(preset.params.ants, 12, "the base's --set values are kept");
+    let log = std::fs::read_to_string(&log).unwrap();
+    assert!(log.contains("round 1") && log.contains("winner #"), "{log}");
+    let run = antlab(&[
+        "run",
+        "--map",
+        "maps/paper20.txt",
+        "--preset",
+        &out_s,
+        "--json",
+    ]);
+    assert!(run.status.success(), "{}", stderr(&run));
+}
