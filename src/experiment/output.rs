@@ -26,6 +26,7 @@ pub fn stats_json(s: &TrialStats, optimum: &Optimum) -> Value {
         "length": spread_json(s.length),
         "convergence": spread_json(s.convergence),
         "turns": {"best": s.turns_best, "mean": s.turns_mean},
+        "best_path_turns": s.best_path_turns,
         "success_rate": s.success_rate,
         "seconds_per_run": s.seconds_per_run,
         "gap_percent": {"best": gap.best, "mean": gap.mean},

@@ -65,8 +65,7 @@ pub fn text_plot(s: &Sweep) -> String {
         for i in 1..values.len() {
             if let (Some(a), Some(b)) = (values[i - 1], values[i]) {
                 let (x0, x1) = (xs[i - 1], xs[i]);
-                for x in x0 + 1..x1 {
-                    let t = (x - x0) as f64 / (x1 - x0) as f64;
+                for (x, t) in (x0 + 1..x1).map(|x| (x, (x - x0) as f64 / (x1 - x0) as f64)) {
                     canvas[row_of(a + t * (b - a))][x] = '·';
                 }
             }
@@ -214,6 +213,7 @@ mod tests {
                     }),
                     turns_best: mean.map(|m| m as usize),
                     turns_mean: mean,
+                    best_path_turns: mean.map(|m| m as usize),
                     success_rate: if mean.is_some() { 1.0 } else { 0.0 },
                     seconds_per_run: 0.0,
                 },

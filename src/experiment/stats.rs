@@ -53,6 +53,9 @@ pub struct TrialStats {
     pub convergence: Option<Spread>,
     pub turns_best: Option<usize>,
     pub turns_mean: Option<f64>,
+    /// Turns of the shortest path found (fewest turns among equally short ones): the
+    /// "turn times of the optimal path" of Tables 2 and 4, which `turns_best` need not be.
+    pub best_path_turns: Option<usize>,
     pub success_rate: f64,
     pub seconds_per_run: f64,
 }
@@ -76,6 +79,11 @@ impl TrialStats {
             turns_best: turns.iter().copied().min(),
             turns_mean: (!turns.is_empty())
                 .then(|| turns.iter().sum::<usize>() as f64 / turns.len() as f64),
+            best_path_turns: found
+                .iter()
+                .filter_map(|o| o.length.zip(o.turns))
+                .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)))
+                .map(|(_, t)| t),
             success_rate: per_run(found.len() as f64),
             seconds_per_run: per_run(outcomes.iter().map(|o| o.seconds).sum()),
         }
@@ -91,7 +99,7 @@ impl TrialStats {
                 .length
                 .and_then(|l| gap_percent(l.mean, optimum.length)),
             turns: self
-                .turns_best
+                .best_path_turns
                 .zip(optimum.turns)
                 .map(|(t, o)| t as i64 - o as i64),
         }
@@ -99,8 +107,8 @@ impl TrialStats {
 }
 
 /// How far a batch is from the optimum: best and mean length in percent above the A*
-/// length, and best turns minus fewest-turns' turns (negative: the colony found a longer
-/// path with fewer turns).
+/// length, and the turns of the best path minus fewest-turns' turns (negative: the best
+/// path is longer than the optimum but bends less).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Gap {
     pub best: Option<f64>,
@@ -137,27 +145,30 @@ mod tests {
     fn trial_stats_count_only_runs_that_found_a_path() {
         let outcomes = [
             run(true, 30.0, 5, 10),
+            run(true, 30.0, 6, 10),
             run(true, 32.0, 3, 20),
             run(false, 0.0, 0, 0),
             run(true, 31.0, 4, 30),
         ];
         let s = TrialStats::of(&outcomes);
-        assert_eq!((s.runs, s.succeeded), (4, 3));
-        assert_eq!(s.success_rate, 0.75);
+        assert_eq!((s.runs, s.succeeded), (5, 4));
+        assert_eq!(s.success_rate, 0.8);
         assert_eq!(s.seconds_per_run, 0.5);
         let l = s.length.unwrap();
-        assert_eq!((l.best, l.mean), (30.0, 31.0));
-        assert!((l.std - (2.0f64 / 3.0).sqrt()).abs() < 1e-12);
+        assert_eq!((l.best, l.mean), (30.0, 30.75));
+        // Deviations −0.75, −0.75, 1.25, 0.25: variance 2.75 / 4.
+        assert!((l.std - 0.6875f64.sqrt()).abs() < 1e-12);
         let c = s.convergence.unwrap();
-        assert_eq!((c.best, c.mean), (10.0, 20.0));
-        assert_eq!((s.turns_best, s.turns_mean), (Some(3), Some(4.0)));
+        assert_eq!((c.best, c.mean), (10.0, 17.5));
+        assert_eq!((s.turns_best, s.turns_mean), (Some(3), Some(4.5)));
+        assert_eq!(s.best_path_turns, Some(5), "the 30.0 path with fewer turns");
         let gap = s.gap(&Optimum {
             length: Some(25.0),
             turns: Some(4),
         });
         assert_eq!(gap.best, Some(20.0));
-        assert_eq!(gap.mean, Some(24.0));
-        assert_eq!(gap.turns, Some(-1));
+        assert_eq!(gap.mean, Some(23.0));
+        assert_eq!(gap.turns, Some(1));
     }
 
     #[test]

@@ -108,6 +108,7 @@ fn colony_cells(s: &TrialStats, gap: &Gap) -> Vec<String> {
         num(c.map(|c| c.best), 0),
         num(c.map(|c| c.mean), 2),
         num(c.map(|c| c.std), 2),
+        int(s.best_path_turns),
         int(s.turns_best),
         num(s.turns_mean, 2),
         num(gap.best, 2),
@@ -118,14 +119,15 @@ fn colony_cells(s: &TrialStats, gap: &Gap) -> Vec<String> {
     ]
 }
 
-const COLONY_HEADER: [&str; 13] = [
+const COLONY_HEADER: [&str; 14] = [
     "best",
     "mean",
     "std",
     "conv best",
     "conv mean",
     "conv std",
-    "turns",
+    "path turns",
+    "min turns",
     "mean turns",
     "gap %",
     "mean gap %",
@@ -133,6 +135,10 @@ const COLONY_HEADER: [&str; 13] = [
     "success",
     "time/run",
 ];
+
+const LEGEND: &str = "length and convergence: best / mean / population std over the runs \
+that found a path; path turns: turns of the shortest path found; min/mean turns: over the \
+runs' best paths; gap %: above the A* length; Δturns: path turns − fewest-turns' turns\n";
 
 /// A row of Tables 4–9 for one batch of trials.
 pub fn trials_table(what: &str, t: &Trials) -> String {
@@ -144,7 +150,8 @@ pub fn trials_table(what: &str, t: &Trials) -> String {
     table.push(row);
     let mut out = format!("trials: {what}, seeds {}..\n", t.seed);
     out += &optimum_line(&t.optimum);
-    out += "length: best / mean / population std over the runs that found a path; Δturns: best turns − fewest-turns' turns\n\n";
+    out += LEGEND;
+    out += "\n";
     out += &table.render();
     out += &interrupted_line(t.interrupted, t.stats.runs, t.requested);
     out
@@ -225,6 +232,7 @@ pub fn compare_table(what: &str, c: &Comparison) -> String {
             "-".into(),
             "-".into(),
             int(turns),
+            int(turns),
             num(turns.map(|t| t as f64), 2),
             num(gap, 2),
             num(gap, 2),
@@ -243,7 +251,9 @@ pub fn compare_table(what: &str, c: &Comparison) -> String {
         c.rule, c.runs, c.seed
     );
     out += &optimum_line(&c.optimum);
-    out += "baselines run once (deterministic); length best/mean/std and convergence as in Table 4\n\n";
+    out += "baselines run once (deterministic)\n";
+    out += LEGEND;
+    out += "\n";
     out += &table.render();
     if c.interrupted {
         out += "stopped early: colony rows hold the runs finished so far\n";
@@ -274,7 +284,7 @@ pub fn race_log(r: &Race) -> String {
             round.runs_used
         );
         let mut alive = round.alive.clone();
-        alive.sort_by(|a, b| a.1.cmp(&b.1));
+        alive.sort_by(|a, b| a.1.compare(&b.1));
         for (id, o) in alive {
             out += &format!(
                 "  #{id:<3} success {:>4}  mean length {:>9}  turns {:>6}  conv {:>6}\n",
@@ -302,6 +312,11 @@ pub fn race_log(r: &Race) -> String {
                     }
                 );
                 let best = t.rank_sums.iter().copied().fold(f64::INFINITY, f64::min);
+                for (id, sum) in &round.spared {
+                    out += &format!(
+                        "  kept #{id}: rank sum {sum:.1} is significantly worse than the best's {best:.1}, but its mean objective is better\n"
+                    );
+                }
                 for (id, sum) in &round.dropped {
                     out += &format!(
                         "  dropped #{id}: rank sum {sum:.1} vs best {best:.1} (worse by more than {:.3})\n",

@@ -7,7 +7,9 @@
 //!    seed `seed + r − 1`: the instances (blocks) are map × seed, and all survivors see the
 //!    same ones.
 //! 3. From round `first_test` on, the Friedman test of [`super::friedman`] (α = 0.05)
-//!    drops every candidate whose rank sum is significantly worse than the best's.
+//!    finds the candidates whose rank sum is significantly worse than the best-ranked's;
+//!    each is dropped unless its mean objective is better than the best-ranked's (ranks
+//!    and means can disagree, and the winner is chosen by means).
 //! 4. The race ends when the budget (total colony runs) cannot pay for another full round,
 //!    when one candidate is left, or on a stop request.
 //!
@@ -105,7 +107,7 @@ impl RunScore {
         }
     }
 
-    fn cmp(&self, other: &RunScore) -> Ordering {
+    fn compare(&self, other: &RunScore) -> Ordering {
         other
             .found
             .cmp(&self.found)
@@ -159,7 +161,7 @@ impl Objective {
 
     /// Lexicographic: higher success rate, then shorter mean length, fewer mean turns,
     /// earlier mean convergence.
-    pub fn cmp(&self, other: &Objective) -> Ordering {
+    pub fn compare(&self, other: &Objective) -> Ordering {
         other
             .success_rate
             .total_cmp(&self.success_rate)
@@ -192,6 +194,9 @@ pub struct Round {
     pub test: Option<Friedman>,
     /// (candidate id, rank sum) of those dropped after this round.
     pub dropped: Vec<(usize, f64)>,
+    /// (candidate id, rank sum) of those the test found worse but whose mean objective is
+    /// better than the best-ranked candidate's: kept (see [`confirm_by_means`]).
+    pub spared: Vec<(usize, f64)>,
     pub runs_used: usize,
 }
 
@@ -384,16 +389,21 @@ pub fn tune(
                 .collect(),
             test: None,
             dropped: Vec::new(),
+            spared: Vec::new(),
             runs_used: race.runs_used,
         };
         if round >= spec.first_test {
             let test = friedman(&rank_matrix(&candidates, &alive));
-            for &j in &test.worse {
+            let (worse, spared) = confirm_by_means(&test, &candidates, &alive);
+            for &j in &worse {
                 let c = alive[j];
                 candidates[c].dropped_after = Some(round);
                 log.dropped.push((c, test.rank_sums[j]));
             }
-            let worse = test.worse.clone();
+            log.spared = spared
+                .iter()
+                .map(|&j| (alive[j], test.rank_sums[j]))
+                .collect();
             log.test = Some(test);
             alive = alive
                 .iter()
@@ -408,11 +418,33 @@ pub fn tune(
         .iter()
         .copied()
         .min_by(|&a, &b| {
-            Objective::of(&candidates[a].outcomes).cmp(&Objective::of(&candidates[b].outcomes))
+            Objective::of(&candidates[a].outcomes).compare(&Objective::of(&candidates[b].outcomes))
         })
         .unwrap_or(0);
     race.candidates = candidates;
     Ok(race)
+}
+
+/// Splits the test's "worse" candidates (columns of `alive`) into those dropped and those
+/// spared: a candidate is dropped only when its mean objective is also worse than that of
+/// the best-ranked candidate. Ranks break length ties by turns and convergence instance
+/// by instance, so a candidate can rank worse yet have the shorter mean length; the
+/// winner is chosen by mean objective, so such a candidate must stay in the race.
+fn confirm_by_means(
+    test: &Friedman,
+    candidates: &[Candidate],
+    alive: &[usize],
+) -> (Vec<usize>, Vec<usize>) {
+    let Some(best) =
+        (0..alive.len()).min_by(|&a, &b| test.rank_sums[a].total_cmp(&test.rank_sums[b]))
+    else {
+        return (Vec::new(), Vec::new());
+    };
+    let mean = |j: usize| Objective::of(&candidates[alive[j]].outcomes);
+    let best_mean = mean(best);
+    test.worse
+        .iter()
+        .partition(|&&j| mean(j).compare(&best_mean) == Ordering::Greater)
 }
 
 /// Ranks of the alive candidates on every instance (block) they all ran.
@@ -428,7 +460,7 @@ fn rank_matrix(candidates: &[Candidate], alive: &[usize]) -> Vec<Vec<f64>> {
                 .iter()
                 .map(|&c| RunScore::of(&candidates[c].outcomes[b]))
                 .collect();
-            ranks_by(&scores, RunScore::cmp)
+            ranks_by(&scores, RunScore::compare)
         })
         .collect()
 }
@@ -506,11 +538,15 @@ mod tests {
         };
         let a = Objective::of(&[o(true, 30.0, 5), o(true, 30.0, 5)]);
         let b = Objective::of(&[o(true, 30.0, 6), o(true, 30.0, 4)]);
-        assert_eq!(a.cmp(&b), Ordering::Equal);
+        assert_eq!(a.compare(&b), Ordering::Equal);
         let c = Objective::of(&[o(true, 29.0, 9), o(false, 0.0, 0)]);
-        assert_eq!(a.cmp(&c), Ordering::Less, "a success rate of 1 beats 0.5");
         assert_eq!(
-            RunScore::of(&o(true, 30.0, 3)).cmp(&RunScore::of(&o(true, 30.0 + 1e-12, 4))),
+            a.compare(&c),
+            Ordering::Less,
+            "a success rate of 1 beats 0.5"
+        );
+        assert_eq!(
+            RunScore::of(&o(true, 30.0, 3)).compare(&RunScore::of(&o(true, 30.0 + 1e-12, 4))),
             Ordering::Less
         );
     }
@@ -532,7 +568,11 @@ mod tests {
         let control = Control::none();
         let w = evaluate(&instances, &winner.config, &race.seeds, control).unwrap();
         let b = evaluate(&instances, &base, &race.seeds, control).unwrap();
-        assert_ne!(w.cmp(&b), Ordering::Greater, "winner {w:?} vs base {b:?}");
+        assert_ne!(
+            w.compare(&b),
+            Ordering::Greater,
+            "winner {w:?} vs base {b:?}"
+        );
         // The preset round-trips as the workbench would read it.
         let preset = crate::preset::Preset::from_config("tuned", &winner.config, Some(11));
         let again = crate::preset::Preset::parse(&preset.to_ron(), "tuned.ron").unwrap();
