@@ -329,9 +329,7 @@ impl App {
     fn cancel(&mut self) {
         if self.ui.help {
             self.ui.help = false;
-        } else if self.ui.prompt.take().is_some() {
-            self.ui.say("cancelled");
-        } else if self.ui.question.take().is_some() {
+        } else if self.ui.prompt.take().is_some() || self.ui.question.take().is_some() {
             self.ui.say("cancelled");
         } else if self.ui.editor.on {
             self.toggle_edit();

@@ -15,11 +15,10 @@ pub fn render_buffer(app: &App, width: u16, height: u16) -> Buffer {
         Ok(t) => t,
         Err(never) => match never {},
     };
-    let frame = match term.draw(|f| super::view::draw(app, f)) {
+    match term.draw(|f| super::view::draw(app, f)) {
         Ok(f) => f.buffer.clone(),
         Err(never) => match never {},
-    };
-    frame
+    }
 }
 
 /// One line per row, trailing spaces removed.

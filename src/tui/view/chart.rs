@@ -31,7 +31,11 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             buf.set_stringn(
                 inner.x + 1,
                 inner.y,
-                "no iteration yet (n runs one)",
+                if stats.is_empty() {
+                    "no iteration yet (n runs one)"
+                } else {
+                    "no ant has reached T yet"
+                },
                 inner.width.saturating_sub(1) as usize,
                 paint(app, Style::new().fg(Color::DarkGray)),
             );

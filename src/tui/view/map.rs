@@ -59,7 +59,7 @@ struct Layers {
 
 /// Heat level 1..=8 of each cell (0 for none). τ spans orders of magnitude under the
 /// max–min bounds (τ_max/τ_min = z = 400), so levels are logarithmic between the smallest
-/// and the largest τ on the map; linear when they are within a factor of 4.
+/// and the largest τ on the map; linear between them when they are within a factor of 4.
 pub fn heat_levels(app: &App) -> Vec<u8> {
     let tau = app.colony().cell_pheromone();
     let max = tau.iter().copied().fold(0.0_f64, f64::max);
@@ -77,8 +77,10 @@ pub fn heat_levels(app: &App) -> Vec<u8> {
             }
             let frac = if log {
                 (t / min).ln() / (max / min).ln()
+            } else if max > min {
+                (t - min) / (max - min)
             } else {
-                t / max
+                1.0
             };
             ((frac * n).ceil() as usize).clamp(1, HEAT_RAMP.len()) as u8
         })

@@ -36,9 +36,8 @@ pub struct Areas {
 }
 
 /// The panels' rectangles for a terminal of `area`, given the map's size in cells and the
-/// cell width. Wide terminals get three columns (map and chart | statistics and legend |
-/// parameters), narrower ones two (map and chart | statistics, legend, parameters). The
-/// chart goes under the map; when the map leaves it too little room it moves to the middle.
+/// cell width. Wide terminals get three columns (map | statistics, legend, chart |
+/// parameters), narrower ones two (map over chart | statistics, legend, parameters).
 pub fn layout(area: Rect, map_rows: usize, map_cols: usize, cell_w: u16) -> Areas {
     if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
         return Areas {
@@ -64,42 +63,38 @@ pub fn layout(area: Rect, map_rows: usize, map_cols: usize, cell_w: u16) -> Area
         let [l, m] = Layout::horizontal([Constraint::Fill(1), Constraint::Length(38)]).areas(body);
         (l, m, None)
     };
-    let chart_min = 10;
-    let chart_under_map = left.height >= want_h + chart_min;
-    let (map, chart_left) = if chart_under_map {
-        let [m, c] =
-            Layout::vertical([Constraint::Length(want_h), Constraint::Fill(1)]).areas(left);
-        (m, Some(c))
-    } else if !wide {
-        let [m, c] = Layout::vertical([Constraint::Fill(1), Constraint::Length(8)]).areas(left);
-        (m, Some(c))
-    } else {
-        (left, None)
-    };
-    let (stats, legend, chart, params) = match (params, chart_left) {
-        (Some(p), Some(c)) => {
-            let [s, l] =
+    // A map shorter than its column leaves room below it: the statistics go there when
+    // the map column is wide (three columns), the chart when it is narrow.
+    let room_below = left.height.saturating_sub(want_h);
+    let (stats, legend, chart, params, map) = match params {
+        Some(p) if room_below >= 14 => {
+            let [m, s] =
+                Layout::vertical([Constraint::Length(want_h), Constraint::Fill(1)]).areas(left);
+            let [c, l] =
                 Layout::vertical([Constraint::Fill(1), Constraint::Length(legend::HEIGHT)])
                     .areas(middle);
-            (s, l, c, p)
+            (s, l, c, p, m)
         }
-        (Some(p), None) => {
+        Some(p) => {
             let [s, l, c] = Layout::vertical([
                 Constraint::Length(stats::HEIGHT),
                 Constraint::Length(legend::HEIGHT),
                 Constraint::Fill(1),
             ])
             .areas(middle);
-            (s, l, c, p)
+            (s, l, c, p, left)
         }
-        (None, c) => {
+        None => {
+            let chart_h = if room_below >= 10 { room_below } else { 8 };
+            let [m, c] =
+                Layout::vertical([Constraint::Fill(1), Constraint::Length(chart_h)]).areas(left);
             let [s, l, p] = Layout::vertical([
                 Constraint::Length(stats::HEIGHT),
                 Constraint::Length(legend::HEIGHT),
                 Constraint::Fill(1),
             ])
             .areas(middle);
-            (s, l, c.unwrap_or_default(), p)
+            (s, l, c, p, m)
         }
     };
     Areas {

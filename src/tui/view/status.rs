@@ -19,7 +19,7 @@ fn hints(app: &App) -> &'static str {
     } else if app.ui.help {
         "any key closes the help"
     } else if app.ui.editor.on {
-        "hjkl move · x wall · s/t S/T · drag paints, right erases · E eraser · u undo · C clear · g random · n new · w save · e done"
+        "hjkl move · x wall · s/t S/T · drag paints, right erases · u undo · C clear · g random · n new · w save · e done · ? more"
     } else {
         "space run · .mnN step · rR restart · +- speed · 1-5 variant · ↑↓←→⏎ tune · pbiaco layers · e edit · ? help · q quit"
     }
