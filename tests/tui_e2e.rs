@@ -337,3 +337,40 @@ fn a_changed_map_file_reloads_unless_there_are_unsaved_edits() {
     assert!(a.ui.message.error);
     assert_eq!(a.map().grid, m2.grid);
 }
+
+#[test]
+fn a_saved_preset_file_applies_live_through_the_watcher() {
+    use std::time::{Duration, Instant};
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("live.ron");
+    std::fs::write(&path, "(name: \"live\", params: (a: 1.0))\n").expect("write");
+    let preset = antlab::preset::Preset::load(&path).expect("loads");
+    let mut setup = antlab::tui::app::AppSetup::bundled(preset);
+    setup.preset_path = Some(path.clone());
+    let mut a = App::new(setup).expect("valid");
+    a.handle(Event::Resize(120, 40));
+    a.press(KeyCode::Char('n'));
+    let (tx, rx) = antlab::tui::event::channel();
+    let _watcher = antlab::tui::event::watch(&mut a, &tx).expect("watching");
+    std::thread::sleep(Duration::from_millis(200));
+    std::fs::write(&path, "(name: \"live\", params: (a: 2.5))\n").expect("write");
+    let deadline = Instant::now() + Duration::from_secs(5);
+    while a.colony().config().params.a != 2.5 && Instant::now() < deadline {
+        if let Ok(ev) = rx.recv_timeout(Duration::from_millis(100)) {
+            a.handle(ev);
+        }
+    }
+    assert_eq!(a.colony().config().params.a, 2.5, "{}", a.ui.message.text);
+    assert_eq!(a.colony().iterations_done(), 1, "applied live, no restart");
+    // A broken save shows its error with file:line:col and keeps the last good values.
+    std::fs::write(&path, "(name: \"live\", params: (rho: 7.0))\n").expect("write");
+    let deadline = Instant::now() + Duration::from_secs(5);
+    while !a.ui.message.error && Instant::now() < deadline {
+        if let Ok(ev) = rx.recv_timeout(Duration::from_millis(100)) {
+            a.handle(ev);
+        }
+    }
+    assert!(a.ui.message.text.contains("live.ron:1:"), "{}", a.ui.message.text);
+    assert_eq!(a.colony().config().params.rho, 0.2);
+    assert_eq!(a.colony().config().params.a, 2.5);
+}

@@ -83,6 +83,7 @@ impl TuiArgs {
 pub fn run(args: TuiArgs) -> CliResult {
     let mut app = args.app()?;
     let (tx, rx) = antlab::tui::event::channel();
-    antlab::tui::event::run(&mut app, tx, rx)?;
+    let watcher = antlab::tui::event::watch(&mut app, &tx);
+    antlab::tui::event::run(&mut app, tx, rx, watcher)?;
     Ok(())
 }

@@ -264,6 +264,11 @@ impl App {
             Err(e) => self.ui.warn(format!(
                 "map file not reloaded, the workbench keeps its map: {e}"
             )),
+            // Our own save comes back from the watcher: nothing changed.
+            Ok(m)
+                if m.grid == self.map.grid
+                    && m.start.is_none_or(|s| s == self.start)
+                    && m.target.is_none_or(|t| t == self.target) => {}
             Ok(m) if self.dirty => {
                 self.ui.question = Some(Question::ReloadMap(Box::new(m)));
             }

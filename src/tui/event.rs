@@ -4,8 +4,7 @@
 
 use super::app::App;
 use super::view;
-use crate::grid::{Map, MapError};
-use crate::preset::{Preset, PresetError};
+use crate::preset::watch::FileWatcher;
 use ratatui::crossterm::event::{self as ct, KeyEvent, MouseEvent};
 use ratatui::crossterm::{cursor, execute, terminal};
 use ratatui::{Terminal, backend::CrosstermBackend};
@@ -13,16 +12,7 @@ use std::io::{self, Stdout};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
 use std::time::{Duration, Instant};
 
-/// A change of a watched file, as `preset::watch` reports it. It mirrors
-/// `antlab::preset::watch::WatchEvent` (being written on `main`), so the loop and
-/// [`App::handle`] stay as they are when the watcher lands.
-#[derive(Debug)]
-pub enum WatchEvent {
-    Preset(Result<Preset, PresetError>),
-    PresetRemoved,
-    Map(Result<Map, MapError>),
-    MapRemoved,
-}
+pub use crate::preset::watch::WatchEvent;
 
 /// Everything the loop reacts to.
 #[derive(Debug)]
@@ -95,15 +85,47 @@ fn spawn_input(tx: Sender<Event>) {
     });
 }
 
-/// Runs the workbench until the user quits. `events` may already carry file-watch events;
-/// the sender `tx` is the one the watcher should use.
-pub fn run(app: &mut App, tx: Sender<Event>, events: Receiver<Event>) -> io::Result<()> {
+/// Starts watching the app's preset and map files; their changes arrive on `tx` as
+/// [`Event::File`]. None (with the reason on the status line) when watching is impossible.
+pub fn watch(app: &mut App, tx: &Sender<Event>) -> Option<FileWatcher> {
+    let (wtx, wrx) = mpsc::channel::<WatchEvent>();
+    let watcher = FileWatcher::new(app.preset_path(), app.map_path(), wtx);
+    match watcher {
+        Ok(w) => {
+            let tx = tx.clone();
+            // The watcher has its own channel type: forward into the loop's one channel.
+            std::thread::spawn(move || {
+                while let Ok(ev) = wrx.recv() {
+                    if tx.send(Event::File(ev)).is_err() {
+                        break;
+                    }
+                }
+            });
+            Some(w)
+        }
+        Err(e) => {
+            app.ui
+                .warn(format!("not watching the preset and map files: {e}"));
+            None
+        }
+    }
+}
+
+/// Runs the workbench until the user quits. `watcher`, if any, sends into `tx`'s channel
+/// (see [`watch`]) and follows the map when it is saved under a new name.
+pub fn run(
+    app: &mut App,
+    tx: Sender<Event>,
+    events: Receiver<Event>,
+    mut watcher: Option<FileWatcher>,
+) -> io::Result<()> {
     let mut term = setup_terminal()?;
     let _restore = Restore;
     let size = term.size()?;
     app.update(super::Action::Resize(size.width, size.height));
     spawn_input(tx);
     let mut next_tick = Instant::now();
+    let mut watched_map = app.map_path().map(|p| p.to_path_buf());
     loop {
         term.draw(|f| view::draw(app, f))?;
         if app.should_quit() {
@@ -129,6 +151,15 @@ pub fn run(app: &mut App, tx: Sender<Event>, events: Receiver<Event>) -> io::Res
         if ticked {
             app.handle(Event::Tick);
             next_tick = Instant::now() + TICK;
+        }
+        if let Some(w) = watcher
+            .as_mut()
+            .filter(|_| watched_map.as_deref() != app.map_path())
+        {
+            watched_map = app.map_path().map(|p| p.to_path_buf());
+            if let Err(e) = w.set_map(watched_map.as_deref()) {
+                app.ui.warn(format!("not watching the map file: {e}"));
+            }
         }
     }
     drop(term);
