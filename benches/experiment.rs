@@ -1,7 +1,6 @@
 //! Trials of 100 msaaco runs on maps/paper20.txt, on one thread and on every core:
 //! criterion reports the throughput in runs per second (elements = runs).
 
-use antlab::colony::Config;
 use antlab::experiment::{Control, Instance, trials::trials};
 use antlab::grid::Map;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -25,7 +24,7 @@ fn bench(c: &mut Criterion) {
     let instance = paper20();
     let config = antlab::preset::builtin::builtin("msaaco")
         .map(|p| p.config())
-        .unwrap_or_else(Config::default);
+        .unwrap_or_default();
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let mut group = c.benchmark_group("trials_100_msaaco_paper20");
     group.sample_size(10);

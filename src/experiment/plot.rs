@@ -65,6 +65,8 @@ pub fn text_plot(s: &Sweep) -> String {
         for i in 1..values.len() {
             if let (Some(a), Some(b)) = (values[i - 1], values[i]) {
                 let (x0, x1) = (xs[i - 1], xs[i]);
+                // x is both the column and the interpolation parameter.
+                #[allow(clippy::needless_range_loop)]
                 for x in x0 + 1..x1 {
                     let t = (x - x0) as f64 / (x1 - x0) as f64;
                     canvas[row_of(a + t * (b - a))][x] = '·';

@@ -159,6 +159,8 @@ impl Objective {
 
     /// Lexicographic: higher success rate, then shorter mean length, fewer mean turns,
     /// earlier mean convergence.
+    // Not `Ord`: the order holds floats compared with total_cmp, not a total equality.
+    #[allow(clippy::should_implement_trait)]
     pub fn cmp(&self, other: &Objective) -> Ordering {
         other
             .success_rate
