@@ -370,7 +370,11 @@ fn a_saved_preset_file_applies_live_through_the_watcher() {
             a.handle(ev);
         }
     }
-    assert!(a.ui.message.text.contains("live.ron:1:"), "{}", a.ui.message.text);
+    assert!(
+        a.ui.message.text.contains("live.ron:1:"),
+        "{}",
+        a.ui.message.text
+    );
     assert_eq!(a.colony().config().params.rho, 0.2);
     assert_eq!(a.colony().config().params.a, 2.5);
 }
