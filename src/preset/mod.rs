@@ -244,6 +244,39 @@ mod tests {
     }
 
     #[test]
+    fn every_out_of_range_field_is_named_with_its_position() {
+        let cases = [
+            ("ants", "0"),
+            ("ants", "10001"),
+            ("iterations", "0"),
+            ("iterations", "100001"),
+            ("alpha", "-0.5"),
+            ("alpha", "51.0"),
+            ("beta", "-1.0"),
+            ("beta", "inf"),
+            ("rho", "0.0"),
+            ("rho", "1.0"),
+            ("q", "-1.0"),
+            ("q0_initial", "1.5"),
+            ("a", "-2.0"),
+            ("w_hmax", "1.1"),
+            ("w_hmin", "-0.1"),
+            ("w_hmin", "0.95"),
+            ("k", "NaN"),
+            ("z", "0.5"),
+            ("n", "1.2"),
+        ];
+        for (field, value) in cases {
+            let text = format!(
+                "(\n    name: \"x\",\n    params: (\n        {field}: {value},\n    ),\n)\n"
+            );
+            let e = Preset::parse(&text, "p.ron").unwrap_err().to_string();
+            assert!(e.starts_with("p.ron:4:9: "), "{field}={value}: {e}");
+            assert!(e.contains(&format!("{field} = ")), "{field}={value}: {e}");
+        }
+    }
+
+    #[test]
     fn field_position_skips_comments_and_longer_names() {
         let text = "// rho: in a comment\n(params: (w_hmax: 0.9, w_hmin: 0.95))";
         assert_eq!(field_position(text, "w_hmin"), Some((2, 24)));
