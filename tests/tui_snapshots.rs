@@ -319,3 +319,50 @@ fn preset_with_a_switch_change_restarts_same_seed() {
         direct.best().map(|b| b.length)
     );
 }
+
+#[test]
+fn help_overlay_on_a_short_terminal_uses_two_columns() {
+    let mut a = App::bundled();
+    a.update(Action::Resize(120, 30));
+    a.press(KeyCode::Char('?'));
+    let text = export::to_text(&export::render_buffer(&a, 120, 30));
+    // Every key is on screen at once: the first and the last of the list.
+    assert!(text.contains("run / pause"), "{text}");
+    assert!(
+        text.contains("quit (q asks if edits are unsaved)"),
+        "{text}"
+    );
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn help_overlay_scrolls_when_even_columns_do_not_fit() {
+    let mut a = App::bundled();
+    a.update(Action::Resize(80, 24));
+    a.press(KeyCode::Char('?'));
+    let top = export::to_text(&export::render_buffer(&a, 80, 24));
+    assert!(top.contains("run / pause"), "{top}");
+    assert!(!top.contains("quit (q asks"), "{top}");
+    presses(&mut a, KeyCode::PageDown, 10);
+    assert!(a.ui.help, "scrolling keeps the help open");
+    let bottom = export::to_text(&export::render_buffer(&a, 80, 24));
+    assert!(bottom.contains("quit (q asks"), "{bottom}");
+    assert!(!bottom.contains("run / pause"), "{bottom}");
+    insta::assert_snapshot!(bottom);
+    // Scrolling stops at the end; another key closes the help as before.
+    let at_end = a.ui.help_scroll;
+    a.press(KeyCode::Down);
+    assert_eq!(a.ui.help_scroll, at_end);
+    a.press(KeyCode::Up);
+    assert_eq!(a.ui.help_scroll, at_end - 1);
+    a.press(KeyCode::Char('x'));
+    assert!(!a.ui.help);
+}
+
+#[test]
+fn preset_picker_lists_shipped_presets_and_files() {
+    let mut a = app();
+    a.press(KeyCode::Char('O'));
+    a.press(KeyCode::Down);
+    insta::assert_snapshot!(frame(&a));
+}

@@ -82,8 +82,18 @@ impl TuiArgs {
 
 pub fn run(args: TuiArgs) -> CliResult {
     let mut app = args.app()?;
+    // Test hook for tests/tui_pty.rs: with ANTLAB_TEST_PANIC=1 the key `!` panics, to check
+    // that the panic hook restores the terminal. Read once here; unset, `!` does nothing.
+    if std::env::var_os("ANTLAB_TEST_PANIC").is_some_and(|v| v == "1") {
+        app.enable_test_panic();
+    }
     let (tx, rx) = antlab::tui::event::channel();
     let watcher = antlab::tui::event::watch(&mut app, &tx);
     antlab::tui::event::run(&mut app, tx, rx, watcher)?;
+    if let Some(sig) = app.terminated_by() {
+        // The terminal is restored and the watcher stopped; exit as a shell expects of a
+        // process ended by a signal.
+        std::process::exit(128 + sig);
+    }
     Ok(())
 }

@@ -126,6 +126,18 @@ pub enum Action {
     RandomMap,
     Save,
     SaveAs,
+    /// `P`: save the current parameters as a preset (asks for the path).
+    SavePreset,
+    /// `O`: open the preset picker.
+    OpenPresets,
+    /// Move the picker's selection by this many rows.
+    PickerMove(i32),
+    /// `Enter` in the picker: load the chosen preset.
+    PickerChoose,
+    /// Scroll the help overlay by this many rows.
+    HelpScroll(i32),
+    /// The pty tests' panic (see `App::enable_test_panic`); never produced otherwise.
+    TestPanic,
     Pointer(Pointer),
     /// Typing into the prompt.
     PromptChar(char),
@@ -138,6 +150,8 @@ pub enum Action {
     Quit,
     /// Ctrl-C: quit now.
     ForceQuit,
+    /// A signal (SIGTERM, SIGHUP, SIGINT) of this number: quit now.
+    Terminated(i32),
     Resize(u16, u16),
     PresetChanged(Result<Preset, PresetError>),
     PresetRemoved,

@@ -100,6 +100,13 @@ pub struct App {
     pub(crate) dirty: bool,
     pub(crate) undo: Vec<Snapshot>,
     pub(crate) pace: Pace,
+    /// The preset last written by `P`: when the watcher brings it back, it is our own
+    /// save and is not applied again (as [`App::apply_map`] does for map saves).
+    pub(crate) own_preset_save: Option<Preset>,
+    /// `!` panics (see [`App::enable_test_panic`]).
+    pub(crate) test_panic: bool,
+    /// The signal that ended the workbench, if one did.
+    pub(crate) terminated_by: Option<i32>,
     pub ui: Ui,
 }
 
@@ -145,6 +152,9 @@ impl App {
             dirty: false,
             undo: Vec::new(),
             pace: Pace::default(),
+            own_preset_save: None,
+            test_panic: false,
+            terminated_by: None,
             ui,
         };
         app.baselines = app.plan_baselines();
@@ -191,6 +201,12 @@ impl App {
         self.map_path.as_deref()
     }
 
+    /// Makes `!` panic, for the pseudo-terminal tests of the panic hook (the binary calls
+    /// this only when `ANTLAB_TEST_PANIC=1`; nothing else does).
+    pub fn enable_test_panic(&mut self) {
+        self.test_panic = true;
+    }
+
     /// The map has edits that are not saved.
     pub fn is_dirty(&self) -> bool {
         self.dirty
@@ -199,6 +215,11 @@ impl App {
     /// The map changed and the colony has not been rebuilt on it yet.
     pub fn is_stale(&self) -> bool {
         self.stale
+    }
+
+    /// The signal that ended the workbench (its number), if one did.
+    pub fn terminated_by(&self) -> Option<i32> {
+        self.terminated_by
     }
 
     pub fn should_quit(&self) -> bool {
@@ -238,7 +259,11 @@ impl App {
             Action::ShowBaseline(a) => self.ui.overlays.baseline = a,
             Action::Scroll(dr, dc) => self.scroll(dr, dc),
             Action::Zoom => self.zoom(),
-            Action::ToggleHelp => self.ui.help = !self.ui.help,
+            Action::ToggleHelp => {
+                self.ui.help = !self.ui.help;
+                self.ui.help_scroll = 0;
+            }
+            Action::HelpScroll(d) => self.scroll_help(d),
             Action::ToggleEdit => self.toggle_edit(),
             Action::MoveCursor(dr, dc) => self.move_cursor(dr, dc),
             Action::ToggleObstacle => self.toggle_obstacle(),
@@ -258,6 +283,11 @@ impl App {
                     .unwrap_or_else(|| "map.txt".into());
                 self.open_prompt(super::ui::PromptKind::SaveAs, &current);
             }
+            Action::SavePreset => self.ask_preset_path(),
+            Action::OpenPresets => self.open_picker(),
+            Action::PickerMove(d) => self.move_picker(d),
+            Action::PickerChoose => self.choose_preset(),
+            Action::TestPanic => panic!("ANTLAB_TEST_PANIC test hook: `!` pressed"),
             Action::Pointer(p) => self.pointer(p),
             Action::PromptChar(c) => {
                 if let Some(p) = &mut self.ui.prompt {
@@ -274,11 +304,15 @@ impl App {
             Action::Answer(c) => self.answer(c),
             Action::Quit => self.quit(),
             Action::ForceQuit => self.ui.quit = true,
+            Action::Terminated(n) => {
+                self.terminated_by = Some(n);
+                self.ui.quit = true;
+            }
             Action::Resize(w, h) => {
                 self.ui.size = (w, h);
                 self.clamp_view();
             }
-            Action::PresetChanged(r) => self.apply_preset(r),
+            Action::PresetChanged(r) => self.preset_file_changed(r),
             Action::PresetRemoved => self.ui.warn(
                 "the preset file was removed: the current values keep running (save it again to watch it)",
             ),
@@ -326,9 +360,19 @@ impl App {
         }
     }
 
+    /// Scrolls the help, as far as the current terminal size leaves rows hidden.
+    fn scroll_help(&mut self, delta: i32) {
+        let (w, h) = self.ui.size;
+        let max = super::view::help::layout(ratatui::layout::Rect::new(0, 0, w, h)).max_scroll();
+        self.ui.help_scroll = (self.ui.help_scroll as i32 + delta).clamp(0, max as i32) as u16;
+    }
+
     fn cancel(&mut self) {
         if self.ui.help {
             self.ui.help = false;
+        } else if self.ui.picker.take().is_some() {
+            self.ui
+                .say("no preset loaded: the current values keep running");
         } else if self.ui.prompt.take().is_some() || self.ui.question.take().is_some() {
             self.ui.say("cancelled");
         } else if self.ui.editor.on {

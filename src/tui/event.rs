@@ -22,6 +22,8 @@ pub enum Event {
     Mouse(MouseEvent),
     Resize(u16, u16),
     File(WatchEvent),
+    /// SIGTERM, SIGHUP or SIGINT arrived (its number): quit now, restoring the terminal.
+    Signal(i32),
 }
 
 /// About 30 frames per second.
@@ -85,6 +87,25 @@ fn spawn_input(tx: Sender<Event>) {
     });
 }
 
+/// Turns SIGTERM, SIGHUP and SIGINT into [`Event::Signal`] on the loop's channel, so the
+/// loop ends normally and the terminal is restored (the default action would kill the
+/// process in raw mode on the alternate screen). signal-hook rather than ctrlc: it tells
+/// which signal came (the exit status is 128 + its number, as a shell expects), it can be
+/// unregistered when the loop ends, and crossterm already depends on it.
+fn spawn_signals(tx: Sender<Event>) -> io::Result<signal_hook::iterator::Handle> {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+    let mut signals = signal_hook::iterator::Signals::new([SIGTERM, SIGHUP, SIGINT])?;
+    let handle = signals.handle();
+    std::thread::spawn(move || {
+        for sig in signals.forever() {
+            if tx.send(Event::Signal(sig)).is_err() {
+                break;
+            }
+        }
+    });
+    Ok(handle)
+}
+
 /// Starts watching the app's preset and map files; their changes arrive on `tx` as
 /// [`Event::File`]. None (with the reason on the status line) when watching is impossible.
 pub fn watch(app: &mut App, tx: &Sender<Event>) -> Option<FileWatcher> {
@@ -111,7 +132,8 @@ pub fn watch(app: &mut App, tx: &Sender<Event>) -> Option<FileWatcher> {
     }
 }
 
-/// Runs the workbench until the user quits. `watcher`, if any, sends into `tx`'s channel
+/// Runs the workbench until the user quits or a signal ends it
+/// ([`App::terminated_by`]). `watcher`, if any, sends into `tx`'s channel
 /// (see [`watch`]) and follows the map when it is saved under a new name.
 pub fn run(
     app: &mut App,
@@ -123,9 +145,11 @@ pub fn run(
     let _restore = Restore;
     let size = term.size()?;
     app.update(super::Action::Resize(size.width, size.height));
+    let signals = spawn_signals(tx.clone())?;
     spawn_input(tx);
     let mut next_tick = Instant::now();
     let mut watched_map = app.map_path().map(|p| p.to_path_buf());
+    let mut watched_preset = app.preset_path().map(|p| p.to_path_buf());
     loop {
         term.draw(|f| view::draw(app, f))?;
         if app.should_quit() {
@@ -161,7 +185,18 @@ pub fn run(
                 app.ui.warn(format!("not watching the map file: {e}"));
             }
         }
+        // A preset saved with `P` or loaded with `O` is the one watched from now on.
+        if let Some(w) = watcher
+            .as_mut()
+            .filter(|_| watched_preset.as_deref() != app.preset_path())
+        {
+            watched_preset = app.preset_path().map(|p| p.to_path_buf());
+            if let Err(e) = w.set_preset(watched_preset.as_deref()) {
+                app.ui.warn(format!("not watching the preset file: {e}"));
+            }
+        }
     }
+    signals.close();
     drop(term);
     Ok(())
 }

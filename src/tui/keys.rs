@@ -23,6 +23,7 @@ impl App {
                 WatchEvent::Map(r) => Action::MapChanged(r),
                 WatchEvent::MapRemoved => Action::MapRemoved,
             }),
+            Event::Signal(n) => Some(Action::Terminated(n)),
         };
         if let Some(a) = action {
             self.update(a);
@@ -52,6 +53,9 @@ pub fn key_action(app: &App, k: KeyEvent) -> Option<Action> {
     if ctrl && matches!(k.code, KeyCode::Char('c')) {
         return Some(Action::ForceQuit);
     }
+    if app.test_panic && k.code == KeyCode::Char('!') {
+        return Some(Action::TestPanic);
+    }
     if app.ui.question.is_some() {
         return Some(match k.code {
             KeyCode::Char(c) => Action::Answer(c.to_ascii_lowercase()),
@@ -68,9 +72,24 @@ pub fn key_action(app: &App, k: KeyEvent) -> Option<Action> {
             _ => return None,
         });
     }
+    if app.ui.picker.is_some() {
+        return Some(match k.code {
+            KeyCode::Up | KeyCode::Char('k') => Action::PickerMove(-1),
+            KeyCode::Down | KeyCode::Char('j') => Action::PickerMove(1),
+            KeyCode::PageUp => Action::PickerMove(-10),
+            KeyCode::PageDown => Action::PickerMove(10),
+            KeyCode::Enter => Action::PickerChoose,
+            KeyCode::Esc => Action::Cancel,
+            _ => return None,
+        });
+    }
     if app.ui.help {
         return Some(match k.code {
             KeyCode::Char('q') => Action::Quit,
+            KeyCode::Up => Action::HelpScroll(-1),
+            KeyCode::Down => Action::HelpScroll(1),
+            KeyCode::PageUp => Action::HelpScroll(-10),
+            KeyCode::PageDown => Action::HelpScroll(10),
             _ => Action::ToggleHelp,
         });
     }
@@ -92,6 +111,8 @@ fn common_key(k: KeyEvent) -> Option<Action> {
         KeyCode::Char('e') => Action::ToggleEdit,
         KeyCode::Char('w') => Action::Save,
         KeyCode::Char('W') => Action::SaveAs,
+        KeyCode::Char('P') => Action::SavePreset,
+        KeyCode::Char('O') => Action::OpenPresets,
         KeyCode::Char('z') => Action::Zoom,
         KeyCode::Char('p') => Action::Toggle(Overlay::Heat),
         KeyCode::Char('b') => Action::Toggle(Overlay::Best),

@@ -13,6 +13,7 @@ mod editing;
 pub mod event;
 pub mod export;
 pub mod keys;
+pub mod presets;
 mod stepping;
 pub mod svg;
 mod tuning;

@@ -113,6 +113,7 @@ impl App {
             PromptKind::SaveAs => self.save_as(text.trim()),
             PromptKind::NewMap => self.new_map_from(&text),
             PromptKind::RandomMap => self.random_map_from(&text),
+            PromptKind::SavePreset => self.save_preset_to(text.trim()),
         }
     }
 
@@ -173,13 +174,23 @@ impl App {
     /// only when a switch changed); a broken file shows its error and the last good values
     /// keep running.
     pub fn apply_preset(&mut self, preset: Result<Preset, PresetError>) {
+        self.apply_preset_as(preset, "reloaded");
+    }
+
+    /// [`App::apply_preset`], saying `done` ("reloaded", "loaded") in the message; true
+    /// when the preset was valid (applied, or equal to the running values).
+    pub(crate) fn apply_preset_as(
+        &mut self,
+        preset: Result<Preset, PresetError>,
+        done: &str,
+    ) -> bool {
         let preset = match preset {
             Ok(p) => p,
             Err(e) => {
                 self.ui.warn(format!(
                     "preset not applied, the last good values keep running: {e}"
                 ));
-                return;
+                return false;
             }
         };
         let next = preset.config();
@@ -187,7 +198,7 @@ impl App {
             self.ui.warn(format!(
                 "preset not applied, the last good values keep running: {e}"
             ));
-            return;
+            return false;
         }
         let old = self.colony.config().clone();
         let changes: Vec<String> = Config::NAMES
@@ -200,10 +211,11 @@ impl App {
         self.preset_name = preset.name.clone();
         if changes.is_empty() {
             self.ui
-                .say(format!("preset {} reloaded: nothing changed", preset.name));
-            return;
+                .say(format!("preset {} {done}: nothing changed", preset.name));
+            return true;
         }
-        let what = format!("preset {} reloaded: {}", preset.name, changes.join(", "));
+        let what = format!("preset {} {done}: {}", preset.name, changes.join(", "));
         self.apply_config(next, &what);
+        true
     }
 }

@@ -66,6 +66,33 @@ pub enum PromptKind {
     NewMap,
     /// Obstacle density of a random map.
     RandomMap,
+    /// Where to save the current parameters as a preset.
+    SavePreset,
+}
+
+/// One preset the picker offers.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum PresetEntry {
+    /// A preset compiled into the binary ([`crate::preset::builtin::BUILTIN`]).
+    Shipped(&'static str),
+    /// A `*.ron` file found in a `presets/` directory.
+    File(std::path::PathBuf),
+}
+
+impl PresetEntry {
+    pub fn label(&self) -> String {
+        match self {
+            PresetEntry::Shipped(name) => format!("{name} (shipped)"),
+            PresetEntry::File(path) => path.display().to_string(),
+        }
+    }
+}
+
+/// The preset picker (`O`): what it lists and which row is chosen.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Picker {
+    pub entries: Vec<PresetEntry>,
+    pub selected: usize,
 }
 
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -121,6 +148,9 @@ pub struct Ui {
     pub prompt: Option<Prompt>,
     pub question: Option<Question>,
     pub help: bool,
+    /// The first row of the help shown when it does not fit the terminal.
+    pub help_scroll: u16,
+    pub picker: Option<Picker>,
     pub running: bool,
     /// `N` was pressed: run at full speed until the run ends.
     pub to_end: bool,
@@ -149,6 +179,8 @@ impl Ui {
             prompt: None,
             question: None,
             help: false,
+            help_scroll: 0,
+            picker: None,
             running: false,
             to_end: false,
             speed: Speed::DEFAULT_LEVEL,

@@ -3,10 +3,11 @@
 //! and the app, so the mouse hit-tests in `update` use exactly the rectangles drawn.
 
 mod chart;
-mod help;
+pub(crate) mod help;
 mod legend;
 pub mod map;
 mod params;
+mod picker;
 mod stats;
 mod status;
 
@@ -247,6 +248,7 @@ impl Widget for &App {
         if self.ui.help {
             help::render(self, area, buf);
         }
+        picker::render(self, area, buf);
     }
 }
 

@@ -16,8 +16,10 @@ fn hints(app: &App) -> &'static str {
         "answer with the keys named above · Esc cancels"
     } else if app.ui.prompt.is_some() {
         "Enter applies · Esc cancels · Backspace deletes"
+    } else if app.ui.picker.is_some() {
+        "↑↓ choose · Enter loads · Esc cancels"
     } else if app.ui.help {
-        "any key closes the help"
+        "↑↓ PgUp PgDn scroll · any other key closes the help"
     } else if app.ui.editor.on {
         "hjkl move · x wall · s/t S/T · drag paints, right erases · u undo · C clear · g random · n new · w save · e done · ? more"
     } else {
@@ -46,6 +48,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             PromptKind::SaveAs => "save the map as: ".into(),
             PromptKind::NewMap => "new map size (ROWSxCOLS): ".into(),
             PromptKind::RandomMap => "random obstacles, density 0–0.9: ".into(),
+            PromptKind::SavePreset => "save the parameters as a preset: ".into(),
         };
         (
             format!("{label}{}▏", p.text),
