@@ -1,0 +1,247 @@
+//! The real binary in a real pseudo-terminal (issue 7): however the workbench ends — `q`,
+//! Ctrl-C, SIGTERM, or a panic — it leaves the alternate screen, turns mouse capture off and
+//! shows the cursor again, and a panic's message comes after that restore (not lost in the
+//! alternate screen). Every wait has a deadline, so a broken build fails instead of hanging.
+//! Skipped, loudly, only when no pseudo-terminal can be opened at all.
+#![cfg(unix)]
+
+use expectrl::Session;
+use expectrl::process::unix::{Signal, WaitStatus};
+use expectrl::session::{OsProcess, OsStream};
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+const WAIT: Duration = Duration::from_secs(10);
+/// What crossterm 0.29 writes for LeaveAlternateScreen, DisableMouseCapture (all five
+/// modes, reverse order of enabling) and cursor::Show.
+const LEAVE_ALT: &str = "\x1b[?1049l";
+const MOUSE_OFF: [&str; 5] = [
+    "\x1b[?1006l",
+    "\x1b[?1015l",
+    "\x1b[?1003l",
+    "\x1b[?1002l",
+    "\x1b[?1000l",
+];
+const SHOW_CURSOR: &str = "\x1b[?25h";
+
+struct Pty {
+    session: Session<OsProcess, OsStream>,
+    /// Everything the program wrote so far.
+    out: Vec<u8>,
+    eof: bool,
+}
+
+/// `antlab tui --map maps/paper20.txt` in a 120×40 pty (set by `stty` before `exec`, so the
+/// first frame already has that size); None when no pty can be opened at all.
+fn spawn(test_panic: bool) -> Option<Pty> {
+    let mut cmd = Command::new("sh");
+    cmd.arg("-c")
+        .arg("stty cols 120 rows 40 && exec \"$0\" \"$@\"")
+        .arg(env!("CARGO_BIN_EXE_antlab"))
+        .args(["tui", "--map", "maps/paper20.txt"])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("TERM", "xterm-256color")
+        .env_remove("NO_COLOR");
+    if test_panic {
+        cmd.env("ANTLAB_TEST_PANIC", "1");
+    } else {
+        cmd.env_remove("ANTLAB_TEST_PANIC");
+    }
+    match Session::spawn(cmd) {
+        Ok(session) => Some(Pty {
+            session,
+            out: Vec::new(),
+            eof: false,
+        }),
+        Err(e) => {
+            // Only a missing pty device is a reason to skip; anything else is a failure.
+            if std::fs::OpenOptions::new()
+                .read(true)
+                .write(true)
+                .open("/dev/ptmx")
+                .is_err()
+            {
+                eprintln!("\n!!!!! SKIPPED: cannot open a pseudo-terminal here ({e}) !!!!!\n");
+                return None;
+            }
+            panic!("spawning antlab in a pty failed: {e}");
+        }
+    }
+}
+
+impl Pty {
+    /// Reads what is available (non-blocking); EIO means the child closed the pty.
+    fn pump(&mut self) {
+        let mut buf = [0u8; 8192];
+        loop {
+            match self.session.try_read(&mut buf) {
+                Ok(0) => {
+                    self.eof = true;
+                    return;
+                }
+                Ok(n) => self.out.extend_from_slice(&buf[..n]),
+                Err(e) if e.kind() == std::io::ErrorKind::WouldBlock => return,
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+                Err(_) => {
+                    self.eof = true;
+                    return;
+                }
+            }
+        }
+    }
+
+    /// Waits until the output from `from` on contains `needle`.
+    fn expect(&mut self, from: usize, needle: &str) {
+        let deadline = Instant::now() + WAIT;
+        while Instant::now() < deadline {
+            self.pump();
+            if find(&self.out[from.min(self.out.len())..], needle).is_some() {
+                return;
+            }
+            if self.eof {
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        panic!(
+            "no {needle:?} within {WAIT:?}; output so far:\n{}",
+            self.tail()
+        );
+    }
+
+    /// The last part of the output, for failure messages.
+    fn tail(&self) -> String {
+        let from = self.out.len().saturating_sub(3000);
+        String::from_utf8_lossy(&self.out[from..]).into_owned()
+    }
+
+    fn send(&mut self, bytes: &str) {
+        use std::io::Write;
+        self.session
+            .write_all(bytes.as_bytes())
+            .expect("write to the pty");
+        self.session.flush().expect("flush the pty");
+    }
+
+    /// Reads until the program exits and returns its exit code.
+    fn exit_code(&mut self) -> i32 {
+        let deadline = Instant::now() + WAIT;
+        while Instant::now() < deadline {
+            self.pump();
+            match self.session.get_process().status() {
+                Ok(WaitStatus::Exited(_, code)) => {
+                    // Whatever was still buffered in the pty.
+                    std::thread::sleep(Duration::from_millis(50));
+                    self.pump();
+                    return code;
+                }
+                Ok(WaitStatus::Signaled(_, sig, _)) => {
+                    panic!("killed by {sig:?}; output:\n{}", self.tail())
+                }
+                _ => std::thread::sleep(Duration::from_millis(10)),
+            }
+        }
+        panic!(
+            "antlab did not exit within {WAIT:?}; output:\n{}",
+            self.tail()
+        );
+    }
+
+    /// Waits for the first frame (the statistics panel's title) and returns where the
+    /// output ends at that point.
+    fn first_frame(&mut self) -> usize {
+        self.expect(0, "statistics");
+        self.out.len()
+    }
+}
+
+fn find(hay: &[u8], needle: &str) -> Option<usize> {
+    hay.windows(needle.len())
+        .position(|w| w == needle.as_bytes())
+}
+
+/// The restore sequences all appear in `out[from..]`; returns where the last one ends.
+fn assert_restored(out: &[u8], from: usize) -> usize {
+    let tail = &out[from.min(out.len())..];
+    let text = String::from_utf8_lossy(tail);
+    let mut last = 0;
+    for seq in [LEAVE_ALT, SHOW_CURSOR].into_iter().chain(MOUSE_OFF) {
+        let at = find(tail, seq).unwrap_or_else(|| panic!("no {seq:?} after the end in {text:?}"));
+        last = last.max(at + seq.len());
+    }
+    from + last
+}
+
+#[test]
+fn a_panic_restores_the_terminal_before_its_message() {
+    let Some(mut pty) = spawn(true) else { return };
+    let mut mark = pty.first_frame();
+    pty.send("n");
+    pty.expect(mark, "one iteration");
+    mark = pty.out.len();
+    pty.send("!");
+    let code = pty.exit_code();
+    assert_ne!(code, 0, "a panic exits non-zero");
+    assert_eq!(code, 101, "the standard panic exit code");
+    let restored_at = assert_restored(&pty.out, mark);
+    let message = find(&pty.out[mark..], "ANTLAB_TEST_PANIC test hook")
+        .map(|i| mark + i)
+        .unwrap_or_else(|| {
+            panic!(
+                "no panic message in {:?}",
+                String::from_utf8_lossy(&pty.out[mark..])
+            )
+        });
+    assert!(
+        restored_at <= message,
+        "the panic message comes after the whole restore (main screen, mouse off, cursor)"
+    );
+}
+
+#[test]
+fn without_the_variable_bang_does_nothing_and_q_quits_cleanly() {
+    let Some(mut pty) = spawn(false) else { return };
+    let mut mark = pty.first_frame();
+    pty.send("!");
+    pty.send("n");
+    // The run advanced: `!` was no panic.
+    pty.expect(mark, "one iteration");
+    mark = pty.out.len();
+    pty.send("q");
+    assert_eq!(pty.exit_code(), 0);
+    assert_restored(&pty.out, mark);
+    assert!(find(&pty.out, "panicked").is_none());
+}
+
+#[test]
+fn ctrl_c_quits_and_restores() {
+    let Some(mut pty) = spawn(false) else { return };
+    let mark = pty.first_frame();
+    pty.send("\x03");
+    assert_eq!(pty.exit_code(), 0);
+    assert_restored(&pty.out, mark);
+}
+
+#[test]
+fn sigterm_restores_and_exits_with_128_plus_15() {
+    let Some(mut pty) = spawn(false) else { return };
+    let mark = pty.first_frame();
+    pty.session
+        .get_process_mut()
+        .signal(Signal::SIGTERM)
+        .expect("send SIGTERM");
+    assert_eq!(pty.exit_code(), 128 + 15);
+    assert_restored(&pty.out, mark);
+}
+
+#[test]
+fn sighup_restores_and_exits_with_128_plus_1() {
+    let Some(mut pty) = spawn(false) else { return };
+    let mark = pty.first_frame();
+    pty.session
+        .get_process_mut()
+        .signal(Signal::SIGHUP)
+        .expect("send SIGHUP");
+    assert_eq!(pty.exit_code(), 128 + 1);
+    assert_restored(&pty.out, mark);
+}
