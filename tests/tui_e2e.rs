@@ -378,3 +378,79 @@ fn a_saved_preset_file_applies_live_through_the_watcher() {
     assert_eq!(a.colony().config().params.rho, 0.2);
     assert_eq!(a.colony().config().params.a, 2.5);
 }
+
+#[test]
+fn tiny_sizes_show_the_notice_and_the_frame_comes_back() {
+    let mut a = app();
+    for (w, h) in [(1, 1), (0, 0), (5, 3)] {
+        a.handle(Event::Resize(w, h));
+        assert!(a.areas().too_small, "{w}×{h}");
+        let text = export::to_text(&export::render_buffer(&a, w.max(1), h.max(1)));
+        assert!(text.starts_with('T'), "{w}×{h}: the notice, got {text:?}");
+    }
+    let wide = export::to_text(&export::render_buffer(&a, 100, 10));
+    assert!(wide.contains("terminal is too small"), "{wide}");
+    a.handle(Event::Resize(120, 40));
+    assert!(!a.areas().too_small);
+    let text = export::to_text(&export::render_buffer(&a, 120, 40));
+    assert!(text.contains("statistics"), "{text}");
+    assert!(!text.contains("too small"), "{text}");
+}
+
+#[test]
+fn a_burst_of_5000_mouse_events_is_handled_and_the_next_key_works() {
+    let mut a = app();
+    a.press(KeyCode::Char('e'));
+    let g = a.map().grid.clone();
+    let vp = a.viewport();
+    // A stroke along row 3 from column 2 to 8, one drag event per cell.
+    let row = 3;
+    let cells: Vec<Pos> = (2..=8).map(|c| Pos::new(row, c)).collect();
+    let screen: Vec<(u16, u16)> = cells
+        .iter()
+        .map(|&p| vp.screen_of(p).expect("on screen"))
+        .collect();
+    assert!(
+        cells.iter().filter(|&&p| g.is_free(p)).count() >= 2,
+        "the stroke crosses free cells, so painting shows"
+    );
+    let mut sent = 0;
+    while sent < 5000 {
+        let (x0, y0) = screen[0];
+        a.handle(mouse(MouseEventKind::Down(MouseButton::Left), x0, y0));
+        for &(x, y) in &screen[1..] {
+            a.handle(mouse(MouseEventKind::Drag(MouseButton::Left), x, y));
+        }
+        a.handle(mouse(MouseEventKind::Up(MouseButton::Left), x0, y0));
+        // Outside the map: the parameter panel's bottom, the status line, beyond the
+        // terminal; a drag that leaves the map; the wheel both ways.
+        a.handle(mouse(MouseEventKind::Down(MouseButton::Left), 119, 39));
+        a.handle(mouse(MouseEventKind::Up(MouseButton::Left), 119, 39));
+        a.handle(mouse(MouseEventKind::Down(MouseButton::Left), 500, 500));
+        a.handle(mouse(MouseEventKind::Drag(MouseButton::Left), u16::MAX, 0));
+        a.handle(mouse(
+            MouseEventKind::Up(MouseButton::Left),
+            u16::MAX,
+            u16::MAX,
+        ));
+        a.handle(mouse(MouseEventKind::ScrollDown, 10, 10));
+        a.handle(mouse(MouseEventKind::ScrollUp, u16::MAX, u16::MAX));
+        sent += screen.len() + 1 + 7;
+    }
+    a.press(KeyCode::Enter); // leave edit mode
+    a.press(KeyCode::Char('n'));
+    assert_eq!(
+        a.colony().iterations_done(),
+        1,
+        "the key after the burst ran"
+    );
+    // Exactly the stroke was painted (S and T are never covered); nothing else changed.
+    for i in 0..g.len() {
+        let p = g.pos(i);
+        let painted = cells.contains(&p) && p != a.start() && p != a.target();
+        let expected = if painted { false } else { g.is_free(p) };
+        assert_eq!(a.map().grid.is_free(p), expected, "{p}");
+    }
+    let text = export::to_text(&export::render_buffer(&a, 120, 40));
+    assert!(text.contains("statistics"), "{text}");
+}
