@@ -62,11 +62,11 @@ fn files_in(dir: &Path) -> Vec<PathBuf> {
 fn p_saves_the_running_values_and_seed_and_the_echo_changes_nothing() {
     let dir = tempfile::tempdir().expect("temp dir");
     let mut a = app_with(None);
-    // A shipped preset: the path offered is presets/<name>.ron.
+    // A shipped preset: the path offered is presets/my-<name>.ron (never the shipped file).
     a.press(KeyCode::Char('P'));
     assert_eq!(
         a.ui.prompt.as_ref().map(|p| p.text.as_str()),
-        Some("presets/msaaco.ron")
+        Some("presets/my-msaaco.ron")
     );
     a.press(KeyCode::Esc);
     a.set_param("a", "2.5");

@@ -41,10 +41,50 @@ pub struct Problem {
     pub scen_optimal: Option<f64>,
 }
 
+/// A map loaded from the flags, with the start and target that override the map's own S
+/// and T (from the flags, else the scenario; each checked against the map).
+#[derive(Debug, Clone)]
+pub struct LoadedMap {
+    pub map: Map,
+    pub file: PathBuf,
+    pub start: Option<Pos>,
+    pub target: Option<Pos>,
+    pub scen_optimal: Option<f64>,
+}
+
 impl MapArgs {
+    /// True when a map was named (by `--map` or through `--scen`).
+    pub fn names_a_map(&self) -> bool {
+        self.map.is_some() || self.scen.is_some()
+    }
+
     /// Loads the map and resolves start and target (flags, then scenario, then the map's
     /// own S and T); every failure is bad input naming the file or the flag.
     pub fn load(&self) -> anyhow::Result<Problem> {
+        let m = self.load_map()?;
+        let name = m.file.display().to_string();
+        let start = m.start.or(m.map.start).ok_or_else(|| {
+            bad(format!(
+                "{name}: the map marks no start S: pass --start ROW,COL"
+            ))
+        })?;
+        let target = m.target.or(m.map.target).ok_or_else(|| {
+            bad(format!(
+                "{name}: the map marks no target T: pass --target ROW,COL"
+            ))
+        })?;
+        Ok(Problem {
+            map: m.map,
+            file: m.file,
+            start,
+            target,
+            scen_optimal: m.scen_optimal,
+        })
+    }
+
+    /// [`MapArgs::load`] without requiring a start and a target (the workbench places
+    /// missing ones itself).
+    pub fn load_map(&self) -> anyhow::Result<LoadedMap> {
         let scenario = match &self.scen {
             Some(scen) => Some(self.load_scenario(scen)?),
             None => None,
@@ -63,28 +103,14 @@ impl MapArgs {
                 .map_err(bad)?;
         }
         let name = file.display().to_string();
-        let start = self
-            .start
-            .or(scenario.as_ref().map(|s| s.1.start))
-            .or(map.start)
-            .ok_or_else(|| {
-                bad(format!(
-                    "{name}: the map marks no start S: pass --start ROW,COL"
-                ))
-            })?;
-        let target = self
-            .target
-            .or(scenario.as_ref().map(|s| s.1.goal))
-            .or(map.target)
-            .ok_or_else(|| {
-                bad(format!(
-                    "{name}: the map marks no target T: pass --target ROW,COL"
-                ))
-            })?;
+        let start = self.start.or(scenario.as_ref().map(|s| s.1.start));
+        let target = self.target.or(scenario.as_ref().map(|s| s.1.goal));
         for (flag, p) in [("--start", start), ("--target", target)] {
-            check_endpoint(&map, &name, flag, p)?;
+            if let Some(p) = p {
+                check_endpoint(&map, &name, flag, p)?;
+            }
         }
-        Ok(Problem {
+        Ok(LoadedMap {
             map,
             file,
             start,
@@ -128,8 +154,8 @@ pub fn check_endpoint(map: &Map, file: &str, flag: &str, p: Pos) -> anyhow::Resu
     Ok(())
 }
 
-/// Flags of every command that runs the colony: the problem, the preset, the seed and
-/// `--set` overrides.
+/// Flags of every command that runs the colony (the workbench included): the problem, the
+/// preset, the seed and `--set` overrides.
 #[derive(Args, Debug, Clone)]
 pub struct ColonyArgs {
     #[command(flatten)]
@@ -175,6 +201,18 @@ pub fn load_config(
             .map_err(|e| bad(format!("--set {s}: {e}")))?;
     }
     Ok((preset, preset_path, config))
+}
+
+impl Default for ColonyArgs {
+    /// What `antlab` alone uses: no map named (the workbench's bundled one), msaaco.
+    fn default() -> Self {
+        ColonyArgs {
+            map: MapArgs::default(),
+            preset: "msaaco".into(),
+            seed: None,
+            set: Vec::new(),
+        }
+    }
 }
 
 impl ColonyArgs {

@@ -1,76 +1,55 @@
 //! `antlab` / `antlab tui` (SPEC 7): open the workbench on a map (default: the bundled
 //! paper20 map) with a preset (default: msaaco).
 
-use super::common::check_endpoint;
+use super::common::{ColonyArgs, load_config};
 use super::{CliResult, bad};
-use antlab::grid::{Map, Pos};
 use antlab::tui::app::{App, AppSetup};
 use clap::Args;
-use std::path::PathBuf;
 
 #[derive(Args, Debug, Default, Clone)]
 #[command(
-    after_help = "Examples:\n  antlab\n  antlab tui --map maps/paper30.txt --preset aco3 --seed 7\n  antlab tui --map arena.map --start 11,1 --target 12,3\n\nPress ? in the workbench for every key."
+    after_help = "Without --map (or --scen) the workbench opens the bundled paper20 map. A map \
+without S/T gets them on its top-left and bottom-right free cells (--start/--target override).\n\n\
+Examples:\n  antlab\n  antlab tui --map maps/paper30.txt --preset aco3 --seed 7\n  antlab tui --map arena.map --start 11,1 --target 12,3\n\nPress ? in the workbench for every key."
 )]
 pub struct TuiArgs {
-    /// Map file: native text, MovingAI `.map` or a 0/1 matrix (default: the bundled
-    /// paper20 map). A map without S/T gets them on its top-left and bottom-right free cells
-    #[arg(long, short = 'm', value_name = "FILE")]
-    pub map: Option<PathBuf>,
-    /// Start cell as ROW,COL (row 0 at the top); overrides the map's S
-    #[arg(long, value_name = "R,C")]
-    pub start: Option<Pos>,
-    /// Target cell as ROW,COL; overrides the map's T
-    #[arg(long, value_name = "R,C")]
-    pub target: Option<Pos>,
-    /// Preset: a RON file, or a shipped one by name (aco, aco1, aco2, aco3, msaaco,
-    /// table3, table5, section4-5); default msaaco
-    #[arg(long, short = 'p', value_name = "FILE|NAME")]
-    pub preset: Option<String>,
-    /// Random seed (default: the preset's seed, else 1)
-    #[arg(long, value_name = "N")]
-    pub seed: Option<u64>,
-    /// Override a preset field, e.g. --set a=2 (repeatable; names as in the preset)
-    #[arg(long = "set", value_name = "NAME=VALUE")]
-    pub set: Vec<String>,
+    #[command(flatten)]
+    pub colony: ColonyArgs,
 }
 
 impl TuiArgs {
     /// Loads the map and preset named by the flags; every failure is bad input.
     pub fn setup(&self) -> anyhow::Result<AppSetup> {
-        let name = self.preset.as_deref().unwrap_or("msaaco");
-        let (preset, preset_path) = antlab::preset::builtin::resolve(name).map_err(bad)?;
-        let mut setup = match &self.map {
-            None => AppSetup::bundled(preset.clone()),
-            Some(path) => {
-                let map = Map::load(path).map_err(bad)?;
-                AppSetup {
-                    map,
-                    map_name: path.display().to_string(),
-                    map_path: Some(path.clone()),
-                    start: None,
-                    target: None,
-                    config: preset.config(),
-                    seed: 1,
-                    preset: preset.clone(),
-                    preset_path: None,
+        let c = &self.colony;
+        let (preset, preset_path, config) = load_config(&c.preset, &c.set)?;
+        let seed = c.seed.or(preset.seed).unwrap_or(1);
+        let mut setup = if c.map.names_a_map() {
+            let m = c.map.load_map()?;
+            AppSetup {
+                map_name: m.file.display().to_string(),
+                map_path: Some(m.file),
+                map: m.map,
+                start: m.start,
+                target: m.target,
+                config,
+                seed,
+                preset,
+                preset_path: None,
+            }
+        } else {
+            let mut s = AppSetup::bundled(preset);
+            s.config = config;
+            s.seed = seed;
+            // --start/--target still apply to the bundled map.
+            for (flag, p) in [("--start", c.map.start), ("--target", c.map.target)] {
+                if let Some(p) = p {
+                    super::common::check_endpoint(&s.map, &s.map_name, flag, p)?;
                 }
             }
+            s.start = c.map.start;
+            s.target = c.map.target;
+            s
         };
-        for s in &self.set {
-            setup
-                .config
-                .set_assignment(s)
-                .map_err(|e| bad(format!("--set {s}: {e}")))?;
-        }
-        for (flag, p) in [("--start", self.start), ("--target", self.target)] {
-            if let Some(p) = p {
-                check_endpoint(&setup.map, &setup.map_name, flag, p)?;
-            }
-        }
-        setup.start = self.start;
-        setup.target = self.target;
-        setup.seed = self.seed.or(preset.seed).unwrap_or(1);
         setup.preset_path = preset_path;
         Ok(setup)
     }
@@ -82,6 +61,12 @@ impl TuiArgs {
 
 pub fn run(args: TuiArgs) -> CliResult {
     let mut app = args.app()?;
+    use std::io::IsTerminal;
+    if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
+        return Err(anyhow::anyhow!(
+            "the workbench needs a terminal (stdin and stdout); `antlab render` prints its frame as text"
+        ));
+    }
     // Test hook for tests/tui_pty.rs: with ANTLAB_TEST_PANIC=1 the key `!` panics, to check
     // that the panic hook restores the terminal. Read once here; unset, `!` does nothing.
     if std::env::var_os("ANTLAB_TEST_PANIC").is_some_and(|v| v == "1") {

@@ -13,11 +13,12 @@ pub const PRESET_DIR: &str = "presets";
 
 impl App {
     /// `P`: asks where to save, prefilled with the loaded preset file, else
-    /// `presets/<name>.ron`.
+    /// `presets/my-<name>.ron` (not `presets/<name>.ron`: run from the repository, Enter would
+    /// overwrite the shipped preset of that name).
     pub(crate) fn ask_preset_path(&mut self) {
         let current = match &self.preset_path {
             Some(p) => p.display().to_string(),
-            None => format!("{PRESET_DIR}/{}.ron", self.preset_name),
+            None => format!("{PRESET_DIR}/my-{}.ron", self.preset_name),
         };
         self.open_prompt(PromptKind::SavePreset, &current);
     }
