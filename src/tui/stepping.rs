@@ -132,13 +132,21 @@ impl App {
         }
     }
 
-    pub(crate) fn toggle_run(&mut self) {
+    /// Whether the colony may start running now; says why not when it may not.
+    fn may_run(&mut self) -> bool {
         if self.ui.editor.on {
             self.ui.warn("leave edit mode (e) to run the colony");
-            return;
+            return false;
         }
         if self.colony.is_finished() {
             self.say_finished();
+            return false;
+        }
+        true
+    }
+
+    pub(crate) fn toggle_run(&mut self) {
+        if !self.may_run() {
             return;
         }
         self.ui.running = !self.ui.running;
@@ -152,12 +160,7 @@ impl App {
     }
 
     pub(crate) fn run_to_end(&mut self) {
-        if self.ui.editor.on {
-            self.ui.warn("leave edit mode (e) to run the colony");
-            return;
-        }
-        if self.colony.is_finished() {
-            self.say_finished();
+        if !self.may_run() {
             return;
         }
         self.ui.running = true;

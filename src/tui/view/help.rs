@@ -3,7 +3,7 @@
 
 use crate::tui::app::App;
 use ratatui::buffer::Buffer;
-use ratatui::layout::{Constraint, Flex, Layout, Rect};
+use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, Paragraph, Widget};
@@ -89,12 +89,7 @@ pub(crate) fn layout(area: Rect) -> HelpLayout {
     let rows = tallest(&columns);
     let w = (n * COLUMN_W + (n - 1) * GAP + 2).min(area.width);
     let h = (rows + 2).min(area.height);
-    let [v] = Layout::vertical([Constraint::Length(h)])
-        .flex(Flex::Center)
-        .areas(area);
-    let [popup] = Layout::horizontal([Constraint::Length(w)])
-        .flex(Flex::Center)
-        .areas(v);
+    let popup = super::centered(area, w, h);
     HelpLayout {
         popup,
         columns,

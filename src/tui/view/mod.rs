@@ -256,3 +256,15 @@ impl Widget for &App {
 pub fn draw(app: &App, frame: &mut ratatui::Frame) {
     frame.render_widget(app, frame.area());
 }
+
+/// A `w`×`h` rectangle centred in `area` (clipped to it), for pop-ups.
+pub(crate) fn centered(area: Rect, w: u16, h: u16) -> Rect {
+    use ratatui::layout::{Constraint, Flex, Layout};
+    let [v] = Layout::vertical([Constraint::Length(h)])
+        .flex(Flex::Center)
+        .areas(area);
+    let [popup] = Layout::horizontal([Constraint::Length(w)])
+        .flex(Flex::Center)
+        .areas(v);
+    popup
+}

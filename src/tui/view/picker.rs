@@ -2,7 +2,7 @@
 
 use crate::tui::app::App;
 use ratatui::buffer::Buffer;
-use ratatui::layout::{Constraint, Flex, Layout, Rect};
+use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::widgets::{Block, Clear, List, ListState, StatefulWidget, Widget};
 
@@ -18,12 +18,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         .min(area.width);
     // Leave the status line below free: a broken file's error shows there.
     let h = (labels.len() as u16 + 2).min(area.height.saturating_sub(4).max(3));
-    let [v] = Layout::vertical([Constraint::Length(h)])
-        .flex(Flex::Center)
-        .areas(area);
-    let [popup] = Layout::horizontal([Constraint::Length(w)])
-        .flex(Flex::Center)
-        .areas(v);
+    let popup = super::centered(area, w, h);
     Clear.render(popup, buf);
     // Without colour (NO_COLOR) the chosen row is shown reversed instead.
     let highlight = if app.ui.color {
