@@ -286,42 +286,19 @@ impl Walk<'_> {
         let cur = ant.position();
         let mask = self.nb.mask(cur);
         let gmask = self.guidance_mask(cur);
-        // The candidates direction guidance keeps, with their weights, in direction order.
+        // The candidates direction guidance keeps, with their weights, in direction order:
+        // only the allowed, guided directions are visited (three of eight for a diagonal
+        // S→T), the others only when none of these is free.
         let mut kept = [(0u8, 0usize); 8];
         let mut weights = [0.0f64; 8];
-        let mut n = 0;
-        let mut any = false;
-        for d in 0..8u8 {
-            if mask & (1 << d) == 0 {
-                continue;
-            }
-            let j = self.nb.neighbour(cur, d as usize);
-            if marks.is_visited(j, ant.generation) {
-                continue;
-            }
-            any = true;
-            if gmask & (1 << d) != 0 {
-                kept[n] = (d, j);
-                weights[n] = self.weight_from(cur, ant.last_dir, ant.length, d, j);
-                n += 1;
-            }
-        }
-        if !any {
-            self.dead_end(ant);
-            return;
-        }
+        let mut n = self.gather(ant, marks, cur, mask & gmask, &mut kept, &mut weights);
         if n == 0 {
             // No candidate survived guidance: the roulette wheel over all of them (3.1,
-            // Fig. 3(b)). Rare, so the candidates are gathered again only here.
-            for d in 0..8u8 {
-                if mask & (1 << d) != 0 {
-                    let j = self.nb.neighbour(cur, d as usize);
-                    if !marks.is_visited(j, ant.generation) {
-                        kept[n] = (d, j);
-                        weights[n] = self.weight_from(cur, ant.last_dir, ant.length, d, j);
-                        n += 1;
-                    }
-                }
+            // Fig. 3(b)); with none at all the ant is at a dead end.
+            n = self.gather(ant, marks, cur, mask & !gmask, &mut kept, &mut weights);
+            if n == 0 {
+                self.dead_end(ant);
+                return;
             }
             let (d, j) = kept[roulette(&weights[..n], &mut ant.rng)];
             self.take(ant, marks, d, j);
@@ -337,6 +314,33 @@ impl Walk<'_> {
         };
         let (d, j) = kept[pick];
         self.take(ant, marks, d, j);
+    }
+
+    /// The unvisited neighbours in the directions of `dirs` (a bit set), in direction order,
+    /// with their weights; returns how many.
+    #[inline(always)]
+    fn gather(
+        &self,
+        ant: &Ant,
+        marks: &Marks,
+        cur: CellIndex,
+        dirs: u8,
+        kept: &mut [(u8, CellIndex); 8],
+        weights: &mut [f64; 8],
+    ) -> usize {
+        let mut n = 0;
+        let mut bits = dirs;
+        while bits != 0 {
+            let d = bits.trailing_zeros() as u8;
+            bits &= bits - 1;
+            let j = self.nb.neighbour(cur, d as usize);
+            if !marks.is_visited(j, ant.generation) {
+                kept[n] = (d, j);
+                weights[n] = self.weight_from(cur, ant.last_dir, ant.length, d, j);
+                n += 1;
+            }
+        }
+        n
     }
 
     /// Moves the ant one step in direction `d` into `j`.
