@@ -4,8 +4,9 @@
 //! watch on the file itself loses (the watched inode is gone). So the *parent directory*
 //! is watched, events are filtered by file name (swap and backup files never match), and
 //! bursts are debounced (one save is several events). Each settled change is read and
-//! parsed once; identical contents are not reported twice, and an empty file (an editor
-//! between truncating and writing) is not reported at all.
+//! parsed once; identical contents are not reported twice, an empty file (an editor
+//! between truncating and writing) is not reported at all, and a file that does not parse
+//! is read again while it is still changing before its error is reported.
 
 use super::{Preset, PresetError};
 use crate::grid::{Map, MapError, format::decode_utf8};
@@ -180,12 +181,46 @@ fn check(w: &mut Watched, tx: &Sender<WatchEvent>) {
             if bytes.is_empty() || w.last.as_ref() == Some(&bytes) {
                 return;
             }
-            let event = parse(w, &bytes);
+            let (bytes, event) = settle(w, bytes);
+            if w.last.as_ref() == Some(&bytes) {
+                return;
+            }
             w.last = Some(bytes);
             event
         }
     };
     let _ = tx.send(event);
+}
+
+/// How often, and how long apart, a file that does not parse is read again before its
+/// error is reported: a slow writer (an IDE writing in pieces on a busy machine) may still
+/// be at it after the debounce.
+const SETTLE_TRIES: u32 = 4;
+const SETTLE_PAUSE: Duration = Duration::from_millis(100);
+
+/// Parses the file; while it does not parse, waits and reads it again (up to
+/// `SETTLE_TRIES` times), so a half-written file is reported only if it stays broken.
+fn settle(w: &Watched, mut bytes: Vec<u8>) -> (Vec<u8>, WatchEvent) {
+    let mut event = parse(w, &bytes);
+    for _ in 0..SETTLE_TRIES {
+        if !is_error(&event) {
+            break;
+        }
+        std::thread::sleep(SETTLE_PAUSE);
+        match std::fs::read(&w.path) {
+            Ok(again) if again != bytes && !again.is_empty() => {
+                event = parse(w, &again);
+                bytes = again;
+            }
+            Ok(_) => {}
+            Err(_) => break,
+        }
+    }
+    (bytes, event)
+}
+
+fn is_error(event: &WatchEvent) -> bool {
+    matches!(event, WatchEvent::Preset(Err(_)) | WatchEvent::Map(Err(_)))
 }
 
 fn parse(w: &Watched, bytes: &[u8]) -> WatchEvent {
