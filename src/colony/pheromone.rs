@@ -69,7 +69,12 @@ impl Pheromone {
 
     #[inline]
     pub fn tau_alpha(&self, cell: CellIndex, dir: usize) -> f64 {
-        self.tau_alpha[cell * 8 + dir]
+        // With α = 1 (the paper's default) τ^α is τ: no cache to keep up to date.
+        if self.alpha == 1.0 {
+            self.tau[cell * 8 + dir]
+        } else {
+            self.tau_alpha[cell * 8 + dir]
+        }
     }
 
     /// All edges, index `cell·8 + direction`.
@@ -93,7 +98,9 @@ impl Pheromone {
     fn refresh_alpha(&mut self) {
         let a = self.alpha;
         self.tau_alpha.clear();
-        self.tau_alpha.extend(self.tau.iter().map(|&t| pow(t, a)));
+        if a != 1.0 {
+            self.tau_alpha.extend(self.tau.iter().map(|&t| pow(t, a)));
+        }
     }
 
     /// Eq. 4's first term: τ ← (1 − ρ)·τ on every edge.
