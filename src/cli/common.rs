@@ -167,11 +167,17 @@ pub struct ColonyArgs {
     /// Random seed (default: the preset's seed, else 1)
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
-    /// Override a preset field, e.g. --set a=2 --set direction_guidance=false (repeatable;
-    /// names as in the preset: ants, iterations, alpha, beta, rho, q, q0_initial, a,
-    /// w_hmax, w_hmin, k, z, n, diagonal, the switches and options)
-    #[arg(long = "set", value_name = "NAME=VALUE")]
+    #[arg(long = "set", value_name = "NAME=VALUE", help = set_help())]
     pub set: Vec<String>,
+}
+
+/// `--set`'s help: the registry's names.
+pub fn set_help() -> String {
+    format!(
+        "Override a preset field, e.g. --set a=2 --set direction_guidance=false (repeatable; \
+names as in the preset: {})",
+        antlab::colony::registry::NAMES.join(", ")
+    )
 }
 
 /// A problem and a validated colony configuration, ready to run.

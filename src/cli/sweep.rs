@@ -19,9 +19,10 @@ Every value is checked before anything runs.")]
 pub struct SweepArgs {
     #[command(flatten)]
     pub colony: ColonyArgs,
-    /// The parameter to vary: ants, iterations, alpha, beta, rho, q, q0_initial, a,
-    /// w_hmax, w_hmin, k, z or n
-    #[arg(long, value_name = "NAME")]
+    #[arg(long, value_name = "NAME", help = format!(
+        "The parameter to vary: {}",
+        antlab::experiment::sweep::numeric_params().join(", ")
+    ))]
     pub param: String,
     /// First value
     #[arg(long, value_name = "X", allow_negative_numbers = true)]

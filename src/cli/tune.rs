@@ -3,7 +3,7 @@
 
 use super::common::{Progress, check_endpoint, load_config};
 use super::{CliResult, bad};
-use antlab::experiment::tune::{DEFAULT_PARAMS, Objective, TuneSpec, evaluate, tune};
+use antlab::experiment::tune::{DEFAULT_PARAMS, Objective, TuneSpec, evaluate, ranges_text, tune};
 use antlab::experiment::{Control, Instance, output, table};
 use antlab::grid::{Map, Pos};
 use antlab::preset::Preset;
@@ -11,17 +11,7 @@ use clap::Args;
 use std::path::{Path, PathBuf};
 
 #[derive(Args, Debug)]
-#[command(after_help = "Examples:\n  \
-antlab tune --maps maps/paper20.txt --budget 400\n  \
-antlab tune --maps maps/paper20.txt ../shared/maps-found/rps_test1_20x20.txt --budget 400 --log race.txt\n  \
-antlab tune --maps a.txt b.txt --params a,rho,beta --preset table3 --out mine.ron\n\n\
-Candidates: the base preset plus random draws of --params (ranges: a 0..9, w_hmax 0.1..1, \
-w_hmin 0..0.9, q0_initial 0..1, rho 0.05..0.95, alpha 0.5..3, beta 1..15, k 0..5, n 0.1..1). \
-Round r runs every survivor once per map with seed --seed + r - 1; from round 3 on a \
-Friedman test (alpha = 0.05) with Conover's post-hoc drops candidates worse than the best. \
-Objective: success rate, then mean length, mean turns, mean convergence iteration. \
-A map without S or T uses --start/--target, else its top-left and bottom-right free cells \
-(first and last free cell in reading order).")]
+#[command(after_help = after_help())]
 pub struct TuneArgs {
     /// Maps to tune on (each is one instance per round)
     #[arg(long, value_name = "FILE", num_args = 1.., required = true)]
@@ -59,6 +49,29 @@ pub struct TuneArgs {
     /// Print the race as one JSON object on stdout
     #[arg(long)]
     pub json: bool,
+}
+
+fn after_help() -> String {
+    format!(
+        "Examples:\n  \
+antlab tune --maps maps/paper20.txt --budget 400\n  \
+antlab tune --maps maps/paper20.txt ../shared/maps-found/rps_test1_20x20.txt --budget 400 --log race.txt\n  \
+antlab tune --maps a.txt b.txt --params a,rho,beta,deposit --preset table3 --out mine.ron\n\n\
+Candidates: the base preset plus random draws of --params from the parameter registry: \
+switches and options among their values ({}), numbers from their tuning ranges ({}). A \
+parameter that matters only under a switch that is off in a draw keeps the base value. \
+Round r runs every survivor once per map with seed --seed + r - 1; from round 3 on a \
+Friedman test (alpha = 0.05) with Conover's post-hoc drops candidates worse than the best. \
+Objective: success rate, then mean length, mean turns, mean convergence iteration. \
+A map without S or T uses --start/--target, else its top-left and bottom-right free cells \
+(first and last free cell in reading order).",
+        antlab::colony::registry::tunable()
+            .filter(|p| !p.is_number())
+            .map(|p| p.name)
+            .collect::<Vec<_>>()
+            .join(", "),
+        ranges_text()
+    )
 }
 
 pub fn run(args: TuneArgs) -> CliResult {

@@ -390,16 +390,32 @@ impl Colony {
         let ants = &self.ants[..self.iteration_ants];
         let mut succeeded = 0usize;
         let mut sum = 0.0;
-        let mut it_best: Option<usize> = None;
+        // The iteration best by `best_tiebreak` (SPEC 3); turns are counted only on ties.
+        let tiebreak = self.config.strategies.best_tiebreak;
+        let path_turns = |a: &Ant| cell_turns(&self.grid, a.path());
+        let mut it_best: Option<(usize, Option<usize>)> = None;
         for (i, a) in ants.iter().enumerate() {
             if a.status() == AntStatus::Arrived {
                 succeeded += 1;
                 sum += a.length();
-                if it_best.is_none_or(|b| a.length() < ants[b].length()) {
-                    it_best = Some(i);
+                let replaces = match &mut it_best {
+                    None => true,
+                    Some((b, b_turns)) => {
+                        let best = &ants[*b];
+                        tiebreak.replaces(
+                            a.length(),
+                            || path_turns(a),
+                            best.length(),
+                            || *b_turns.get_or_insert_with(|| path_turns(best)),
+                        )
+                    }
+                };
+                if replaces {
+                    it_best = Some((i, None));
                 }
             }
         }
+        let it_best = it_best.map(|(i, _)| i);
         let dead = ants
             .iter()
             .filter(|a| a.status() == AntStatus::Dead)
@@ -408,10 +424,7 @@ impl Colony {
         if let Some(ib) = &self.iteration_best {
             let better = match &self.best {
                 None => true,
-                Some(b) => {
-                    ib.length < b.length - 1e-9
-                        || (ib.length < b.length + 1e-9 && ib.turns < b.turns)
-                }
+                Some(b) => tiebreak.replaces(ib.length, || ib.turns, b.length, || b.turns),
             };
             if better {
                 self.best = Some(ib.clone());
@@ -755,6 +768,21 @@ fn walk_ant(
         moves += 1;
     }
     moves
+}
+
+/// Turns of a path given by its cells (as [`turns`] counts them), without allocating.
+fn cell_turns(grid: &Grid, cells: &[CellIndex]) -> usize {
+    let step = |a: CellIndex, b: CellIndex| {
+        let (p, q) = (grid.pos(a), grid.pos(b));
+        (
+            q.row as isize - p.row as isize,
+            q.col as isize - p.col as isize,
+        )
+    };
+    cells
+        .windows(3)
+        .filter(|w| step(w[0], w[1]) != step(w[1], w[2]))
+        .count()
 }
 
 /// Signs of T − S in the paper's coordinates (x right, y up).

@@ -8,15 +8,17 @@ mod engine;
 pub mod heuristic;
 pub mod params;
 pub mod pheromone;
+pub mod registry;
 
 pub use ant::{Ant, AntStatus};
 pub use engine::{
     CandidateView, Colony, ColonyError, FoundPath, Grain, IterationStats, MoveView, RunResult,
 };
 pub use params::{
-    Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, ParamError, Params, Q0Schedule,
-    SetError, StartDistance, Strategies, Variant,
+    BestTiebreak, Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, ParamError, Params,
+    Q0Schedule, SetError, StartDistance, Strategies, Variant,
 };
+pub use registry::{PARAMS, ParamSpec, Value};
 
 #[cfg(test)]
 mod tests;

@@ -1,17 +1,12 @@
-//! The colony's numbers and switches, named as SPEC 6 names them, with their valid ranges.
-//! Parameters are validated here, once, at the edge (preset, CLI, TUI); the engine trusts
-//! what it is given.
+//! The colony's numbers, switches and options as types, named as SPEC 6 names them. Their
+//! ranges, meanings and every other fact about a name live in [`super::registry`], which
+//! validates them once, at the edge (preset, CLI, TUI); the engine trusts what it is given.
 
 use crate::grid::Diagonal;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
 use thiserror::Error;
-
-/// Largest colony the engine accepts (M), so a typo cannot exhaust memory.
-pub const MAX_ANTS: usize = 10_000;
-/// Largest number of iterations (K).
-pub const MAX_ITERATIONS: usize = 100_000;
 
 /// The numeric parameters of section 3.6 and SPEC 6. Defaults are the paper's.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -77,120 +72,6 @@ pub struct ParamError {
     pub allowed: String,
 }
 
-impl Params {
-    /// Checks every range of SPEC 6 (and the size limits); the first violation is returned.
-    pub fn validate(&self) -> Result<(), ParamError> {
-        let err = |field: &'static str, value: String, allowed: &str| {
-            Err(ParamError {
-                field,
-                value,
-                allowed: allowed.to_string(),
-            })
-        };
-        if self.ants == 0 || self.ants > MAX_ANTS {
-            return err(
-                "ants",
-                self.ants.to_string(),
-                &format!("must be between 1 and {MAX_ANTS}"),
-            );
-        }
-        if self.iterations == 0 || self.iterations > MAX_ITERATIONS {
-            return err(
-                "iterations",
-                self.iterations.to_string(),
-                &format!("must be between 1 and {MAX_ITERATIONS}"),
-            );
-        }
-        for (field, v) in self.floats() {
-            if !v.is_finite() {
-                return err(field, v.to_string(), "must be a finite number");
-            }
-        }
-        for (field, v) in [
-            ("alpha", self.alpha),
-            ("beta", self.beta),
-            ("q", self.q),
-            ("a", self.a),
-            ("k", self.k),
-        ] {
-            if v < 0.0 {
-                return err(field, v.to_string(), "must be ≥ 0");
-            }
-        }
-        // Exponents above this only overflow τ^α·η^β to infinity or zero.
-        for (field, v) in [("alpha", self.alpha), ("beta", self.beta)] {
-            if v > 50.0 {
-                return err(field, v.to_string(), "must be ≤ 50");
-            }
-        }
-        if !(self.rho > 0.0 && self.rho < 1.0) {
-            return err("rho", self.rho.to_string(), "must be in (0, 1)");
-        }
-        if !(0.0..=1.0).contains(&self.q0_initial) {
-            return err(
-                "q0_initial",
-                self.q0_initial.to_string(),
-                "must be in [0, 1]",
-            );
-        }
-        if !(0.0..=1.0).contains(&self.w_hmin) {
-            return err("w_hmin", self.w_hmin.to_string(), "must be in [0, 1]");
-        }
-        if !(0.0..=1.0).contains(&self.w_hmax) {
-            return err("w_hmax", self.w_hmax.to_string(), "must be in [0, 1]");
-        }
-        if self.w_hmin > self.w_hmax {
-            return err(
-                "w_hmin",
-                self.w_hmin.to_string(),
-                &format!("must be ≤ w_hmax ({})", self.w_hmax),
-            );
-        }
-        if self.z < 1.0 {
-            return err("z", self.z.to_string(), "must be ≥ 1");
-        }
-        if !(0.0..=1.0).contains(&self.n) {
-            return err("n", self.n.to_string(), "must be in [0, 1]");
-        }
-        Ok(())
-    }
-
-    /// Every floating-point parameter with its SPEC 6 name.
-    pub fn floats(&self) -> [(&'static str, f64); 11] {
-        [
-            ("alpha", self.alpha),
-            ("beta", self.beta),
-            ("rho", self.rho),
-            ("q", self.q),
-            ("q0_initial", self.q0_initial),
-            ("a", self.a),
-            ("w_hmax", self.w_hmax),
-            ("w_hmin", self.w_hmin),
-            ("k", self.k),
-            ("z", self.z),
-            ("n", self.n),
-        ]
-    }
-
-    /// A mutable reference to the floating-point parameter called `name`.
-    pub fn float_mut(&mut self, name: &str) -> Option<&mut f64> {
-        Some(match name {
-            "alpha" => &mut self.alpha,
-            "beta" => &mut self.beta,
-            "rho" => &mut self.rho,
-            "q" => &mut self.q,
-            "q0_initial" => &mut self.q0_initial,
-            "a" => &mut self.a,
-            "w_hmax" => &mut self.w_hmax,
-            "w_hmin" => &mut self.w_hmin,
-            "k" => &mut self.k,
-            "z" => &mut self.z,
-            "n" => &mut self.n,
-            _ => return None,
-        })
-    }
-}
-
 /// Declares an option enum with its SPEC names (kebab-case on the command line, snake_case
 /// in RON), `Display`, `FromStr` and the list of its values.
 macro_rules! option_enum {
@@ -202,6 +83,8 @@ macro_rules! option_enum {
 
         impl $name {
             pub const ALL: &'static [$name] = &[$($name::$variant),+];
+            /// The command-line names of [`Self::ALL`], in order.
+            pub const NAMES: &'static [&'static str] = &[$($text),+];
 
             pub const fn name(self) -> &'static str {
                 match self { $($name::$variant => $text),+ }
@@ -292,6 +175,35 @@ option_enum!(
     }
 );
 
+option_enum!(
+    /// Which of two best paths of equal length (within 1e-9) is kept, for the iteration
+    /// best and the best so far (SPEC 3).
+    BestTiebreak {
+        /// The one with fewer turns (then the earlier one).
+        FewerTurns => "fewer-turns",
+        /// The earlier one: the lower ant index, the earlier iteration.
+        First => "first",
+    }
+);
+
+impl BestTiebreak {
+    /// True when a path of (`length`, `turns`) replaces the kept one of (`best_length`,
+    /// `best_turns`) under this rule. `turns` is only asked for on a tie, so the caller
+    /// can count them lazily.
+    pub fn replaces(
+        self,
+        length: f64,
+        turns: impl FnOnce() -> usize,
+        best_length: f64,
+        best_turns: impl FnOnce() -> usize,
+    ) -> bool {
+        if length < best_length - 1e-9 {
+            return true;
+        }
+        self == BestTiebreak::FewerTurns && length <= best_length + 1e-9 && turns() < best_turns()
+    }
+}
+
 /// The four strategies and their options (SPEC 3). The default is MsAACO.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -312,6 +224,7 @@ pub struct Strategies {
     pub q0_schedule: Q0Schedule,
     pub deposit: Deposit,
     pub dead_end: DeadEnd,
+    pub best_tiebreak: BestTiebreak,
 }
 
 impl Default for Strategies {
@@ -371,6 +284,7 @@ impl Variant {
                 Deposit::All
             },
             dead_end: DeadEnd::Die,
+            best_tiebreak: BestTiebreak::FewerTurns,
         }
     }
 
@@ -411,7 +325,7 @@ pub struct Config {
 /// A `name=value` assignment that could not be applied.
 #[derive(Clone, Debug, Error, PartialEq)]
 pub enum SetError {
-    #[error("unknown parameter {0:?} (expected one of: {names})", names = Config::NAMES.join(", "))]
+    #[error("unknown parameter {0:?} (expected one of: {names})", names = super::registry::NAMES.join(", "))]
     Unknown(String),
     #[error("{name}: {message}")]
     BadValue { name: String, message: String },
@@ -420,147 +334,17 @@ pub enum SetError {
 }
 
 impl Config {
-    /// Every name `set` accepts, in SPEC 6 order.
-    pub const NAMES: &'static [&'static str] = &[
-        "ants",
-        "iterations",
-        "alpha",
-        "beta",
-        "rho",
-        "q",
-        "q0_initial",
-        "a",
-        "w_hmax",
-        "w_hmin",
-        "k",
-        "z",
-        "n",
-        "diagonal",
-        "direction_guidance",
-        "adaptive_heuristic",
-        "deterministic_transition",
-        "nonuniform_pheromone",
-        "pheromone_bounds",
-        "guidance_rule",
-        "guidance_reference",
-        "start_distance",
-        "q0_schedule",
-        "deposit",
-        "dead_end",
-    ];
-
     pub fn variant(v: Variant) -> Config {
         Config {
             params: Params::default(),
             strategies: v.strategies(),
         }
     }
-
-    pub fn validate(&self) -> Result<(), ParamError> {
-        self.params.validate()
-    }
-
-    /// Applies one `name=value` (as `--set` and the TUI's typed values do) and validates
-    /// the result; on any error `self` is left unchanged.
-    pub fn set(&mut self, name: &str, value: &str) -> Result<(), SetError> {
-        let mut next = self.clone();
-        next.assign(name.trim(), value.trim())?;
-        next.validate()?;
-        *self = next;
-        Ok(())
-    }
-
-    /// Parses `name=value` and applies it with [`Config::set`].
-    pub fn set_assignment(&mut self, assignment: &str) -> Result<(), SetError> {
-        let (name, value) = assignment
-            .split_once('=')
-            .ok_or_else(|| SetError::BadValue {
-                name: assignment.to_string(),
-                message: "expected NAME=VALUE".into(),
-            })?;
-        self.set(name, value)
-    }
-
-    fn assign(&mut self, name: &str, value: &str) -> Result<(), SetError> {
-        let bad = |message: String| SetError::BadValue {
-            name: name.to_string(),
-            message,
-        };
-        let p = &mut self.params;
-        let s = &mut self.strategies;
-        let int = |v: &str| {
-            v.parse::<usize>()
-                .map_err(|_| bad(format!("expected a whole number, got {v:?}")))
-        };
-        let boolean = |v: &str| match v {
-            "true" | "on" | "yes" | "1" => Ok(true),
-            "false" | "off" | "no" | "0" => Ok(false),
-            _ => Err(bad(format!("expected true or false, got {v:?}"))),
-        };
-        match name {
-            "ants" => p.ants = int(value)?,
-            "iterations" => p.iterations = int(value)?,
-            "diagonal" => p.diagonal = value.parse().map_err(bad)?,
-            "direction_guidance" => s.direction_guidance = boolean(value)?,
-            "adaptive_heuristic" => s.adaptive_heuristic = boolean(value)?,
-            "deterministic_transition" => s.deterministic_transition = boolean(value)?,
-            "nonuniform_pheromone" => s.nonuniform_pheromone = boolean(value)?,
-            "pheromone_bounds" => s.pheromone_bounds = boolean(value)?,
-            "guidance_rule" => s.guidance_rule = value.parse().map_err(bad)?,
-            "guidance_reference" => s.guidance_reference = value.parse().map_err(bad)?,
-            "start_distance" => s.start_distance = value.parse().map_err(bad)?,
-            "q0_schedule" => s.q0_schedule = value.parse().map_err(bad)?,
-            "deposit" => s.deposit = value.parse().map_err(bad)?,
-            "dead_end" => s.dead_end = value.parse().map_err(bad)?,
-            _ => {
-                let slot = p
-                    .float_mut(name)
-                    .ok_or_else(|| SetError::Unknown(name.to_string()))?;
-                *slot = value
-                    .parse::<f64>()
-                    .map_err(|_| bad(format!("expected a number, got {value:?}")))?;
-            }
-        }
-        Ok(())
-    }
-
-    /// The value of `name` as text (for the TUI's panel and error messages).
-    pub fn get(&self, name: &str) -> Option<String> {
-        let p = &self.params;
-        let s = &self.strategies;
-        Some(match name {
-            "ants" => p.ants.to_string(),
-            "iterations" => p.iterations.to_string(),
-            "diagonal" => p.diagonal.to_string(),
-            "direction_guidance" => s.direction_guidance.to_string(),
-            "adaptive_heuristic" => s.adaptive_heuristic.to_string(),
-            "deterministic_transition" => s.deterministic_transition.to_string(),
-            "nonuniform_pheromone" => s.nonuniform_pheromone.to_string(),
-            "pheromone_bounds" => s.pheromone_bounds.to_string(),
-            "guidance_rule" => s.guidance_rule.to_string(),
-            "guidance_reference" => s.guidance_reference.to_string(),
-            "start_distance" => s.start_distance.to_string(),
-            "q0_schedule" => s.q0_schedule.to_string(),
-            "deposit" => s.deposit.to_string(),
-            "dead_end" => s.dead_end.to_string(),
-            _ => p
-                .floats()
-                .into_iter()
-                .find(|(n, _)| *n == name)?
-                .1
-                .to_string(),
-        })
-    }
-
-    /// True when going from `self` to `other` needs a restart (a strategy switch or option,
-    /// or the diagonal rule, changed); numbers alone apply live (SPEC 3).
-    pub fn needs_restart(&self, other: &Config) -> bool {
-        self.strategies != other.strategies || self.params.diagonal != other.params.diagonal
-    }
 }
 
 #[cfg(test)]
 mod tests {
+    use super::super::registry::Value;
     use super::*;
 
     #[test]
@@ -611,16 +395,35 @@ mod tests {
         assert!(c.set("alpha", "-1").is_err());
         assert!(c.set("deposit", "some").is_err());
         assert_eq!(c, before, "a refused value changes nothing");
-        assert_eq!(c.get("a").as_deref(), Some("2.5"));
-        assert_eq!(c.get("deposit").as_deref(), Some("iteration-best"));
+        assert_eq!(c.value("a"), Some(Value::Float(2.5)));
+        assert_eq!(c.value("deposit"), Some(Value::Choice("iteration-best")));
     }
 
     #[test]
     fn every_name_can_be_read() {
         let c = Config::default();
         for name in Config::NAMES {
-            assert!(c.get(name).is_some(), "{name}");
+            assert!(c.value(name).is_some(), "{name}");
         }
+    }
+
+    #[test]
+    fn tiebreak_rules() {
+        let (ft, first) = (BestTiebreak::FewerTurns, BestTiebreak::First);
+        assert!(
+            ft.replaces(10.0, || 3, 10.0 + 1e-12, || 4),
+            "fewer turns wins a tie"
+        );
+        assert!(
+            !first.replaces(10.0, || 3, 10.0 + 1e-12, || 4),
+            "first keeps"
+        );
+        assert!(
+            !ft.replaces(10.0, || 4, 10.0, || 4),
+            "equal: the earlier stays"
+        );
+        assert!(first.replaces(9.0, || 9, 10.0, || 1), "shorter always wins");
+        assert!(!ft.replaces(10.1, || 0, 10.0, || 9), "longer never wins");
     }
 
     #[test]

@@ -348,3 +348,87 @@ fn bounds_clamp_after_each_update() {
         }
     }
 }
+
+/// (index, length, turns) of every ant of the last iteration that reached T.
+fn arrived(c: &Colony) -> Vec<(usize, f64, usize)> {
+    c.ants()
+        .iter()
+        .enumerate()
+        .filter(|(_, a)| a.status() == AntStatus::Arrived)
+        .map(|(i, a)| (i, a.length(), turns(&c.positions(a.path()))))
+        .collect()
+}
+
+/// An open 3×4 room from (0,0) to (1,3): many shortest paths (one diagonal, two straight
+/// steps) with one or two turns, so equal-length ties are common.
+const TIES: &str = "S...\n...T\n....\n";
+
+#[test]
+fn iteration_best_breaks_length_ties_by_the_rule() {
+    let mut first_bends_more = 0;
+    for seed in 0..30 {
+        for rule in [BestTiebreak::FewerTurns, BestTiebreak::First] {
+            let mut config = small(Variant::Aco);
+            config.params.ants = 20;
+            config.strategies.best_tiebreak = rule;
+            let mut c = colony(TIES, config, seed);
+            c.step(Grain::Iteration);
+            let all = arrived(&c);
+            let shortest = all.iter().map(|a| a.1).fold(f64::INFINITY, f64::min);
+            let tied: Vec<_> = all.iter().filter(|a| a.1 <= shortest + 1e-9).collect();
+            let fewest = tied.iter().map(|a| a.2).min().unwrap();
+            let ib = c.iteration_best().unwrap();
+            assert!(ib.length <= shortest + 1e-9);
+            match rule {
+                BestTiebreak::FewerTurns => assert_eq!(ib.turns, fewest, "seed {seed}"),
+                BestTiebreak::First => {
+                    assert_eq!(ib.cells, c.ants()[tied[0].0].path(), "seed {seed}")
+                }
+            }
+            if tied[0].2 > fewest {
+                first_bends_more += 1;
+            }
+        }
+    }
+    assert!(
+        first_bends_more > 0,
+        "no tie where the first ant bends more: the test would not see the rule"
+    );
+}
+
+#[test]
+fn best_so_far_breaks_length_ties_by_the_rule() {
+    let mut later_bends_less = 0;
+    for seed in 0..20 {
+        for rule in [BestTiebreak::FewerTurns, BestTiebreak::First] {
+            let mut config = small(Variant::Aco);
+            config.params.ants = 3;
+            config.strategies.best_tiebreak = rule;
+            let mut c = colony(TIES, config, seed);
+            let mut bests = Vec::new();
+            while c.step(Grain::Iteration) {
+                if let Some(ib) = c.iteration_best() {
+                    bests.push(ib.clone());
+                }
+            }
+            let best = c.best().unwrap();
+            let tied: Vec<_> = bests
+                .iter()
+                .filter(|b| b.length <= best.length + 1e-9)
+                .collect();
+            let fewest = tied.iter().map(|b| b.turns).min().unwrap();
+            match rule {
+                BestTiebreak::FewerTurns => {
+                    assert_eq!(best.turns, fewest, "seed {seed}");
+                    let first_fewest = tied.iter().find(|b| b.turns == fewest).unwrap();
+                    assert_eq!(best.iteration, first_fewest.iteration, "seed {seed}");
+                }
+                BestTiebreak::First => assert_eq!(best.iteration, tied[0].iteration),
+            }
+            if tied[0].turns > fewest {
+                later_bends_less += 1;
+            }
+        }
+    }
+    assert!(later_bends_less > 0, "no later equal path with fewer turns");
+}

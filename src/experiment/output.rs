@@ -148,7 +148,7 @@ pub fn race_json(r: &Race) -> Value {
         "interrupted": r.interrupted,
         "winner": {
             "id": w.id,
-            "values": w.values.iter().map(|(p, v)| (p.clone(), json!(v))).collect::<serde_json::Map<_, _>>(),
+            "values": w.values.iter().map(|(p, v)| (p.to_string(), json!(v))).collect::<serde_json::Map<_, _>>(),
             "objective": objective_json(&Objective::of(&w.outcomes)),
         },
         "rounds": rounds,

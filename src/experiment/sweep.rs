@@ -8,6 +8,7 @@ use super::{
     Control, ExperimentError, Instance, Job, Optimum, Setting, check_settings, run_jobs, seeds,
 };
 use crate::colony::Config;
+use crate::colony::registry::{self, Value};
 
 /// The most values one sweep may have (a typo in --step should not start a week of runs).
 pub const MAX_VALUES: usize = 10_000;
@@ -21,20 +22,10 @@ pub struct SweepSpec {
     pub step: f64,
 }
 
-/// The numeric parameters a sweep can step: M and K (whole numbers) and every float.
+/// The numeric parameters a sweep can step: M and K (whole numbers) and every float, as
+/// the parameter registry lists them.
 pub fn numeric_params() -> Vec<&'static str> {
-    let mut names = vec!["ants", "iterations"];
-    names.extend(
-        crate::colony::Params::default()
-            .floats()
-            .iter()
-            .map(|(n, _)| *n),
-    );
-    names
-}
-
-fn is_integer_param(name: &str) -> bool {
-    matches!(name, "ants" | "iterations")
+    registry::numbers().map(|p| p.name).collect()
 }
 
 impl SweepSpec {
@@ -79,31 +70,21 @@ impl SweepSpec {
     /// One validated configuration per value: `base` with the parameter set to it. Every
     /// value is checked before anything runs (rho = 1 is an error here, not after an hour).
     pub fn configs(&self, base: &Config) -> Result<Vec<(f64, Config)>, ExperimentError> {
-        let names = numeric_params();
-        if !names.contains(&self.param.as_str()) {
-            return Err(ExperimentError::Spec(format!(
-                "--param {}: not a numeric parameter (expected one of: {})",
-                self.param,
-                names.join(", ")
-            )));
-        }
+        let param = registry::numbers()
+            .find(|p| p.name == self.param)
+            .ok_or_else(|| {
+                ExperimentError::Spec(format!(
+                    "--param {}: not a numeric parameter (expected one of: {})",
+                    self.param,
+                    numeric_params().join(", ")
+                ))
+            })?;
         self.values()?
             .into_iter()
             .map(|v| {
-                let text = if is_integer_param(&self.param) {
-                    if v.fract() != 0.0 || v < 0.0 {
-                        return Err(ExperimentError::Spec(format!(
-                            "--param {}: takes whole numbers, but the sweep reaches {v}",
-                            self.param
-                        )));
-                    }
-                    format!("{v:.0}")
-                } else {
-                    v.to_string()
-                };
                 let mut config = base.clone();
-                config.set(&self.param, &text).map_err(|e| {
-                    ExperimentError::Spec(format!("--param {} at {text}: {e}", self.param))
+                config.set_value(param.name, Value::Float(v)).map_err(|e| {
+                    ExperimentError::Spec(format!("--param {} at {v}: {e}", self.param))
                 })?;
                 Ok((v, config))
             })

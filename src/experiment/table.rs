@@ -341,7 +341,7 @@ pub fn race_log(r: &Race) -> String {
     out
 }
 
-fn values_text(values: &[(String, f64)]) -> String {
+fn values_text(values: &[(&str, crate::colony::Value)]) -> String {
     values
         .iter()
         .map(|(p, v)| format!("{p}={v}"))

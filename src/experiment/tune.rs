@@ -1,8 +1,11 @@
 //! Automatic configuration by racing, in the spirit of F-race / irace.
 //!
-//! 1. Sample candidates: the base configuration first, then `n − 1` random ones, each
-//!    tuned parameter drawn uniformly from its [`range`] (rounded to 3 decimals) by a
-//!    ChaCha8 stream of the tuning seed; `w_hmin > w_hmax` draws are swapped.
+//! 1. Sample candidates: the base configuration first, then `n − 1` random ones drawn by a
+//!    ChaCha8 stream of the tuning seed from the parameter registry's search domains: a
+//!    switch or option uniformly among its values, a number uniformly (or log-uniformly) in
+//!    its tuning range, rounded to 3 decimals. A parameter whose registry condition fails
+//!    in the draw (Eq. 6–7's weights without `adaptive_heuristic`, …) keeps the base value,
+//!    and a draw with a forbidden combination (`w_hmin > w_hmax`) is drawn again.
 //! 2. Round r (r = 1, 2, …) runs every surviving candidate once on every map with colony
 //!    seed `seed + r − 1`: the instances (blocks) are map × seed, and all survivors see the
 //!    same ones.
@@ -25,32 +28,47 @@ use super::{
 };
 use crate::colony::Config;
 use crate::colony::ant::uniform;
+use crate::colony::registry::{self, Domain, ParamSpec, Scale, Value};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 use std::cmp::Ordering;
 
-/// The parameters `tune` may vary, with the interval it samples them from. The paper's
-/// section 3.6 steps a over [1, 9] and the others over [0.1, 0.9]; a = 0 (no turn
-/// penalty) and q0_initial and w_hmax up to 1 are also legal, so they are included.
-pub const RANGES: &[(&str, f64, f64)] = &[
-    ("a", 0.0, 9.0),
-    ("w_hmax", 0.1, 1.0),
-    ("w_hmin", 0.0, 0.9),
-    ("q0_initial", 0.0, 1.0),
-    ("rho", 0.05, 0.95),
-    ("alpha", 0.5, 3.0),
-    ("beta", 1.0, 15.0),
-    ("k", 0.0, 5.0),
-    ("n", 0.1, 1.0),
-];
-
-/// The interval `tune` samples `name` from.
-pub fn range(name: &str) -> Option<(f64, f64)> {
-    RANGES
+/// The parameters `tune` may vary and where it draws them from, checked against the
+/// parameter registry: every name must have a search domain there.
+pub fn space(names: &[String]) -> Result<Vec<&'static ParamSpec>, ExperimentError> {
+    if names.is_empty() {
+        return Err(ExperimentError::Spec(
+            "--params: name at least one parameter".into(),
+        ));
+    }
+    names
         .iter()
-        .find(|(n, _, _)| *n == name)
-        .map(|&(_, lo, hi)| (lo, hi))
+        .map(|n| {
+            registry::tunable().find(|p| p.name == n).ok_or_else(|| {
+                let names: Vec<&str> = registry::tunable().map(|p| p.name).collect();
+                ExperimentError::Spec(format!(
+                    "--params {n}: cannot be tuned (expected some of: {})",
+                    names.join(", ")
+                ))
+            })
+        })
+        .collect()
+}
+
+/// The tuning ranges of the numeric parameters, for `tune --help`: `a 0..9, rho 0.05..0.95, …`.
+pub fn ranges_text() -> String {
+    registry::tunable()
+        .filter_map(|p| match p.domain()? {
+            Domain::Numeric { lo, hi, scale, .. } => Some(format!(
+                "{} {lo}..{hi}{}",
+                p.name,
+                if scale == Scale::Log { " (log)" } else { "" }
+            )),
+            Domain::Categorical(_) => None,
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// The default parameters to tune: section 3.6's five.
@@ -177,7 +195,7 @@ pub struct Candidate {
     pub id: usize,
     pub config: Config,
     /// The tuned parameters' values, in `TuneSpec::params` order.
-    pub values: Vec<(String, f64)>,
+    pub values: Vec<(&'static str, Value)>,
     /// One outcome per instance raced so far.
     pub outcomes: Vec<RunOutcome>,
     /// The round after which it was dropped, if it was.
@@ -227,28 +245,9 @@ pub fn sample(
     spec: &TuneSpec,
     maps: usize,
 ) -> Result<Vec<Candidate>, ExperimentError> {
-    if spec.params.is_empty() {
-        return Err(ExperimentError::Spec(
-            "--params: name at least one parameter".into(),
-        ));
-    }
-    for p in &spec.params {
-        if range(p).is_none() {
-            let names: Vec<&str> = RANGES.iter().map(|r| r.0).collect();
-            return Err(ExperimentError::Spec(format!(
-                "--params {p}: cannot be tuned (expected some of: {})",
-                names.join(", ")
-            )));
-        }
-    }
-    let values_of = |c: &Config| -> Vec<(String, f64)> {
-        spec.params
-            .iter()
-            .map(|p| {
-                let v = c.get(p).and_then(|t| t.parse().ok()).unwrap_or(f64::NAN);
-                (p.clone(), v)
-            })
-            .collect()
+    let space = space(&spec.params)?;
+    let values_of = |c: &Config| -> Vec<(&'static str, Value)> {
+        space.iter().map(|p| (p.name, p.get(c))).collect()
     };
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
     rng.set_stream(0x7475_6e65); // "tune": apart from every colony's streams
@@ -268,22 +267,7 @@ pub fn sample(
                 "could not sample valid candidates from the parameter ranges".into(),
             ));
         }
-        let mut draws: Vec<(String, f64)> = spec
-            .params
-            .iter()
-            .map(|p| {
-                let (lo, hi) = range(p).unwrap_or((0.0, 1.0));
-                let v = lo + uniform(&mut rng) * (hi - lo);
-                (p.clone(), (v * 1000.0).round() / 1000.0)
-            })
-            .collect();
-        order_weights(&mut draws, base);
-        let mut config = base.clone();
-        for (p, v) in &draws {
-            if let Some(slot) = config.params.float_mut(p) {
-                *slot = *v;
-            }
-        }
+        let config = draw(base, &space, &mut rng);
         if config.validate().is_ok() {
             candidates.push(Candidate {
                 id: candidates.len(),
@@ -297,22 +281,46 @@ pub fn sample(
     Ok(candidates)
 }
 
-/// Makes a draw respect w_hmin ≤ w_hmax (Eq. 7): swaps the two when both were drawn,
-/// else keeps the drawn one on its side of the base's other weight.
-fn order_weights(draws: &mut [(String, f64)], base: &Config) {
-    let find = |d: &[(String, f64)], n: &str| d.iter().position(|(p, _)| p == n);
-    match (find(draws, "w_hmin"), find(draws, "w_hmax")) {
-        (Some(lo), Some(hi)) => {
-            if draws[lo].1 > draws[hi].1 {
-                let (a, b) = (draws[lo].1, draws[hi].1);
-                draws[lo].1 = b;
-                draws[hi].1 = a;
-            }
+/// One random configuration: `base` with the parameters of `space` drawn. Switches and
+/// options first, so each number's condition is judged on the drawn switches; a number
+/// whose condition fails keeps the base value (it would change nothing).
+fn draw(base: &Config, space: &[&'static ParamSpec], rng: &mut ChaCha8Rng) -> Config {
+    let mut config = base.clone();
+    let (categorical, numeric): (Vec<&&ParamSpec>, Vec<&&ParamSpec>) =
+        space.iter().partition(|p| !p.is_number());
+    for p in categorical.into_iter().chain(numeric) {
+        if !p.is_active(&config) {
+            continue;
         }
-        (Some(lo), None) => draws[lo].1 = draws[lo].1.min(base.params.w_hmax),
-        (None, Some(hi)) => draws[hi].1 = draws[hi].1.max(base.params.w_hmin),
-        (None, None) => {}
+        let value = match p.domain() {
+            Some(Domain::Numeric {
+                lo,
+                hi,
+                scale,
+                integer,
+            }) => {
+                let u = uniform(rng);
+                let v = match scale {
+                    Scale::Linear => lo + u * (hi - lo),
+                    Scale::Log => (lo.ln() + u * (hi.ln() - lo.ln())).exp(),
+                };
+                Value::Float(if integer {
+                    v.round()
+                } else {
+                    (v * 1000.0).round() / 1000.0
+                })
+            }
+            Some(Domain::Categorical(values)) => {
+                let i = ((uniform(rng) * values.len() as f64) as usize).min(values.len() - 1);
+                values[i]
+            }
+            None => continue,
+        };
+        // The pair constraints are checked on the whole draw by the caller; a value the
+        // registry refuses alone (never, inside a tuning range) keeps the base's.
+        let _ = p.put(&mut config, value);
     }
+    config
 }
 
 /// Races candidates sampled around `base` on `instances` (see the module doc).
@@ -515,15 +523,46 @@ mod tests {
             assert!(c.config.validate().is_ok());
             assert!(c.config.params.w_hmin <= c.config.params.w_hmax);
             for (p, v) in &c.values {
-                let (lo, hi) = range(p).unwrap();
+                let Some(Domain::Numeric { lo, hi, .. }) = registry::find(p).unwrap().domain()
+                else {
+                    panic!("{p} is numeric");
+                };
                 if c.id > 0 {
-                    assert!((lo..=hi).contains(v), "{p} = {v}");
+                    assert!((lo..=hi).contains(&v.as_f64().unwrap()), "{p} = {v}");
                 }
             }
         }
         let mut bad = spec.clone();
         bad.params = vec!["ants".into()];
         assert!(sample(&base, &bad, 1).is_err());
+    }
+
+    #[test]
+    fn categorical_and_conditional_draws_follow_the_registry() {
+        let base = small("aco"); // adaptive_heuristic off
+        let names = ["a", "adaptive_heuristic", "deposit", "w_hmin", "w_hmax"];
+        let mut spec = TuneSpec::new(names.iter().map(|s| s.to_string()).collect(), 400, 3);
+        spec.candidates = Some(40);
+        let all = sample(&base, &spec, 1).unwrap();
+        let mut deposits = std::collections::HashSet::new();
+        for c in &all {
+            assert!(
+                c.config.params.w_hmin <= c.config.params.w_hmax,
+                "never forbidden"
+            );
+            if !c.config.strategies.adaptive_heuristic {
+                assert_eq!(c.config.params.a, base.params.a, "inactive: kept #{}", c.id);
+                assert_eq!(c.config.params.w_hmax, base.params.w_hmax);
+            }
+            deposits.insert(c.config.strategies.deposit);
+        }
+        assert_eq!(deposits.len(), 3, "every deposit rule is drawn");
+        assert!(
+            all.iter()
+                .any(|c| c.config.strategies.adaptive_heuristic
+                    && c.config.params.a != base.params.a),
+            "active weights are drawn"
+        );
     }
 
     #[test]

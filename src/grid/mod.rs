@@ -166,15 +166,13 @@ impl Diagonal {
         Diagonal::Always,
         Diagonal::Never,
     ];
+    /// The names of [`Diagonal::ALL`], in order.
+    pub const NAMES: [&'static str; 4] = ["no-corner-cut", "one-free", "always", "never"];
 
     /// The name used on the command line and in JSON.
     pub const fn name(self) -> &'static str {
-        match self {
-            Diagonal::NoCornerCut => "no-corner-cut",
-            Diagonal::OneFree => "one-free",
-            Diagonal::Always => "always",
-            Diagonal::Never => "never",
-        }
+        // ALL and NAMES follow the declaration order.
+        Diagonal::NAMES[self as usize]
     }
 }
 

@@ -1,100 +1,38 @@
 //! Live tuning: choosing a parameter, stepping or typing its value, switching variants,
-//! and presets reloaded from disk. Every change is validated by `Config::set` and applied
+//! and presets reloaded from disk. The list, the steps and the choices are the parameter
+//! registry's; every change is a typed value validated by `Config::set_value` and applied
 //! with `Colony::reconfigure`: numbers from the next move, switches by a restart with the
 //! same seed. A refused value is never applied.
 
 use super::app::App;
 use super::ui::{Prompt, PromptKind};
-use crate::colony::{
-    Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, Q0Schedule, StartDistance, Variant,
-};
-use crate::grid::Diagonal;
+use crate::colony::registry::{self, Effect, PARAMS, ParamSpec, Value};
+use crate::colony::{Config, Variant};
 use crate::preset::{Preset, PresetError};
 
-/// The step of `←`/`→` for a numeric parameter.
-pub fn step_of(name: &str) -> Option<f64> {
-    Some(match name {
-        "ants" => 5.0,
-        "iterations" => 10.0,
-        "alpha" => 0.1,
-        "beta" => 0.5,
-        "rho" | "q0_initial" | "w_hmax" | "w_hmin" | "n" => 0.05,
-        "q" | "a" => 0.5,
-        "k" => 0.1,
-        "z" => 50.0,
-        _ => return None,
-    })
-}
-
-/// The values of an option, in the order `←`/`→` cycles them.
-pub fn choices_of(name: &str) -> Option<Vec<&'static str>> {
-    fn names<T: Copy>(all: &[T], name: fn(T) -> &'static str) -> Vec<&'static str> {
-        all.iter().map(|&v| name(v)).collect()
-    }
-    Some(match name {
-        "diagonal" => names(&Diagonal::ALL, Diagonal::name),
-        "guidance_rule" => names(GuidanceRule::ALL, GuidanceRule::name),
-        "guidance_reference" => names(GuidanceReference::ALL, GuidanceReference::name),
-        "start_distance" => names(StartDistance::ALL, StartDistance::name),
-        "q0_schedule" => names(Q0Schedule::ALL, Q0Schedule::name),
-        "deposit" => names(Deposit::ALL, Deposit::name),
-        "dead_end" => names(DeadEnd::ALL, DeadEnd::name),
-        "direction_guidance"
-        | "adaptive_heuristic"
-        | "deterministic_transition"
-        | "nonuniform_pheromone"
-        | "pheromone_bounds" => vec!["false", "true"],
-        _ => return None,
-    })
-}
-
-/// True for the on/off strategy switches.
-pub fn is_switch(name: &str) -> bool {
-    choices_of(name).is_some_and(|c| c == ["false", "true"])
-}
-
-/// A number as typed back into `Config::set`: rounded to kill float noise (0.1 + 0.2).
-fn number(v: f64) -> String {
-    let r = (v * 1e9).round() / 1e9;
-    format!("{r}")
-}
-
 impl App {
-    pub(crate) fn selected_name(&self) -> &'static str {
-        Config::NAMES[self.ui.selected.min(Config::NAMES.len() - 1)]
+    pub(crate) fn selected_spec(&self) -> &'static ParamSpec {
+        &PARAMS[self.ui.selected.min(PARAMS.len() - 1)]
     }
 
     pub(crate) fn select_param(&mut self, delta: i32) {
-        let n = Config::NAMES.len() as i32;
+        let n = PARAMS.len() as i32;
         self.ui.selected = (self.ui.selected as i32 + delta).rem_euclid(n) as usize;
     }
 
     /// `←`/`→`: one step down or up (numbers), the previous or next value (options), a
     /// toggle (switches).
     pub(crate) fn change_param(&mut self, dir: i32) {
-        let name = self.selected_name();
-        let config = self.colony.config();
-        let Some(current) = config.get(name) else {
-            return;
-        };
-        let value = if let Some(step) = step_of(name) {
-            let v: f64 = current.parse().unwrap_or(0.0);
-            number(v + step * dir as f64)
-        } else if let Some(choices) = choices_of(name) {
-            let i = choices.iter().position(|&c| c == current).unwrap_or(0) as i32;
-            let n = choices.len() as i32;
-            choices[(i + dir).rem_euclid(n) as usize].to_string()
-        } else {
-            return;
-        };
-        self.set_param(name, &value);
+        let spec = self.selected_spec();
+        let value = spec.stepped(self.colony.config(), dir);
+        self.set_param_value(spec.name, value);
     }
 
     /// `Enter`: type a value for the selected parameter (prefilled with the current one).
     pub(crate) fn type_param(&mut self) {
-        let name = self.selected_name();
-        let current = self.colony.config().get(name).unwrap_or_default();
-        self.open_prompt(PromptKind::Param(name), &current);
+        let spec = self.selected_spec();
+        let current = spec.get(self.colony.config()).to_string();
+        self.open_prompt(PromptKind::Param(spec.name), &current);
     }
 
     pub(crate) fn open_prompt(&mut self, kind: PromptKind, text: &str) {
@@ -117,18 +55,33 @@ impl App {
         }
     }
 
+    /// Parses a typed `name = value` and applies it live, or refuses it with the reason.
+    pub fn set_param(&mut self, name: &str, text: &str) {
+        match registry::lookup(name).and_then(|spec| spec.parse(text)) {
+            Ok(value) => self.set_param_value(name, value),
+            Err(e) => self.refuse(name, e),
+        }
+    }
+
     /// Validates `name = value` and applies it live, or refuses it with the reason.
-    pub fn set_param(&mut self, name: &str, value: &str) {
+    pub fn set_param_value(&mut self, name: &str, value: Value) {
         let mut next = self.colony.config().clone();
-        match next.set(name, value) {
+        match next.set_value(name, value) {
             Ok(()) => {
-                let shown = next.get(name).unwrap_or_else(|| value.to_string());
+                let shown = next.value(name).unwrap_or(value);
                 self.apply_config(next, &format!("{name} = {shown}"));
             }
-            Err(e) => self.ui.warn(format!("refused: {e} (kept {name} = {})", {
-                self.colony.config().get(name).unwrap_or_default()
-            })),
+            Err(e) => self.refuse(name, e),
         }
+    }
+
+    fn refuse(&mut self, name: &str, e: impl std::fmt::Display) {
+        let kept = self
+            .colony
+            .config()
+            .value(name)
+            .map_or(String::new(), |v| v.to_string());
+        self.ui.warn(format!("refused: {e} (kept {name} = {kept})"));
     }
 
     /// `1`–`5`: the Table 1 variant's switches, keeping every number.
@@ -154,7 +107,12 @@ impl App {
             }
             Ok(false) => self.ui.say(format!(
                 "{what}: applied from the next move (no reset){}",
-                if matches!(what.split(' ').next(), Some("ants" | "iterations")) {
+                if what
+                    .split(' ')
+                    .next()
+                    .and_then(registry::find)
+                    .is_some_and(|p| p.effect == Effect::NextIteration)
+                {
                     "; M and K count from the next iteration"
                 } else {
                     ""
@@ -201,12 +159,9 @@ impl App {
             return false;
         }
         let old = self.colony.config().clone();
-        let changes: Vec<String> = Config::NAMES
-            .iter()
-            .filter_map(|&n| {
-                let (a, b) = (old.get(n)?, next.get(n)?);
-                (a != b).then(|| format!("{n} {a} → {b}"))
-            })
+        let changes: Vec<String> = registry::differences(&old, &next)
+            .into_iter()
+            .map(|(p, a, b)| format!("{} {a} → {b}", p.name))
             .collect();
         self.preset_name = preset.name.clone();
         if changes.is_empty() {

@@ -2,9 +2,9 @@
 //! switches as check boxes. A list taller than the panel scrolls with the selection.
 
 use super::paint;
-use crate::colony::{Config, Variant};
+use crate::colony::Variant;
+use crate::colony::registry::{PARAMS, Value};
 use crate::tui::app::App;
-use crate::tui::tuning::{choices_of, is_switch};
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Margin, Rect};
 use ratatui::style::{Color, Modifier, Style};
@@ -17,7 +17,7 @@ const HEADER: u16 = 1;
 /// The first list row shown and how many fit: a pure function of the selection and the
 /// panel's height, so the mouse hit-test agrees with the drawing.
 fn window(selected: usize, inner: Rect) -> (usize, usize) {
-    let n = Config::NAMES.len();
+    let n = PARAMS.len();
     let rows = (inner.height.saturating_sub(HEADER + 1) as usize).clamp(1, n);
     let first = selected.saturating_sub(rows / 2).min(n - rows);
     (first, rows)
@@ -57,20 +57,17 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     );
     let (first, rows) = window(app.ui.selected, inner);
     let w = inner.width as usize;
-    for (k, &name) in Config::NAMES.iter().enumerate().skip(first).take(rows) {
+    for (k, spec) in PARAMS.iter().enumerate().skip(first).take(rows) {
+        let name = spec.name;
         let y = inner.y + HEADER + (k - first) as u16;
         let selected = k == app.ui.selected;
-        let value = config.get(name).unwrap_or_default();
-        let shown = if is_switch(name) {
-            if value == "true" {
-                "[x]".to_string()
-            } else {
-                "[ ]".to_string()
-            }
-        } else if choices_of(name).is_some() && selected {
+        let value = spec.get(config);
+        let shown = if let Value::Bool(on) = value {
+            if on { "[x]" } else { "[ ]" }.to_string()
+        } else if !spec.is_number() && selected {
             format!("‹{value}›")
         } else {
-            value
+            value.to_string()
         };
         let marker = if selected { "▶ " } else { "  " };
         let vw = shown.chars().count();
@@ -88,7 +85,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
                 .add_modifier(Modifier::BOLD)
         } else if selected {
             Style::new().add_modifier(Modifier::REVERSED | Modifier::BOLD)
-        } else if is_switch(name) {
+        } else if spec.is_switch() {
             paint(app, Style::new().fg(Color::LightBlue))
         } else {
             Style::new()
