@@ -1,23 +1,15 @@
 //! Trials of 100 msaaco runs on maps/paper20.txt, on one thread and on every core:
 //! criterion reports the throughput in runs per second (elements = runs).
 
-use antlab::experiment::{Control, Instance, trials::trials};
-use antlab::grid::Map;
+use antlab::experiment::{Control, trials::trials};
+use antlab::grid::Problem;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use std::path::Path;
 use std::time::Duration;
 
 const RUNS: usize = 100;
 
-fn paper20() -> Instance {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/paper20.txt");
-    let map = Map::load(&path).expect("maps/paper20.txt loads");
-    Instance {
-        name: "paper20".into(),
-        grid: map.grid,
-        start: map.start.expect("paper20 has S"),
-        target: map.target.expect("paper20 has T"),
-    }
+fn paper20() -> Problem {
+    Problem::bundled()
 }
 
 fn bench(c: &mut Criterion) {

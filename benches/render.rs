@@ -20,8 +20,8 @@ fn app_60() -> App {
     }
     let preset = antlab::preset::builtin::builtin("msaaco").expect("shipped");
     let mut setup = AppSetup::bundled(preset);
-    setup.map = Map::new(g, Some(Pos::new(0, 0)), Some(Pos::new(59, 59)));
-    setup.map_name = "bench60".into();
+    let map = Map::new(g, Some(Pos::new(0, 0)), Some(Pos::new(59, 59)));
+    setup.problem = antlab::grid::Problem::unsaved(map, "bench60").expect("valid");
     let mut app = App::new(setup).expect("valid");
     app.update(Action::Resize(160, 50));
     app.update(Action::Toggle(Overlay::Heat));

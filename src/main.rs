@@ -12,14 +12,19 @@ use std::process::ExitCode;
     about = "A terminal workbench for tuning ant-colony (MsAACO) path planners on grid maps",
     long_about = "antlab runs the multi-strategy adaptable ant colony (MsAACO) of Cui et al. and its \
 Table 1 variants on grid maps, next to the classical planners it is compared with (A*, Dijkstra, \
-BFS, best-first, JPS, Trace, fewest-turns).\n\nWith no subcommand it opens the workbench on the \
-bundled default map with the msaaco preset. The other subcommands are headless and print a \
+BFS, best-first, JPS, Trace, fewest-turns).\n\nWith no subcommand it opens the workbench (on the \
+bundled default map with the msaaco preset unless --map and --preset say otherwise). The other subcommands are headless and print a \
 readable table, or one JSON object with --json.\n\nPositions are ROW,COL with row 0 at the top. \
 Exit code 2 means bad input; the one-line message names the file, line and column or the flag."
 )]
+#[command(args_conflicts_with_subcommands = true)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// With no subcommand: the workbench's flags (`antlab --map F --preset P` is
+    /// `antlab tui --map F --preset P`).
+    #[command(flatten)]
+    tui: cli::tui::TuiArgs,
 }
 
 #[derive(Subcommand)]
@@ -48,7 +53,7 @@ fn main() -> ExitCode {
         Err(e) => return cli::clap_exit(e),
     };
     let result = match cli.command {
-        None => cli::tui::run(cli::tui::TuiArgs::default()),
+        None => cli::tui::run(cli.tui),
         Some(Command::Tui(a)) => cli::tui::run(a),
         Some(Command::Path(a)) => cli::path::run(a),
         Some(Command::Run(a)) => cli::run::run(a),

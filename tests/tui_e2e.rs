@@ -297,8 +297,7 @@ fn a_map_without_s_and_t_gets_them_on_corner_free_cells() {
     .expect("parses");
     let preset = antlab::preset::builtin::builtin("msaaco").expect("shipped");
     let mut setup = antlab::tui::app::AppSetup::bundled(preset);
-    setup.map = map;
-    setup.map_name = "plain.txt".into();
+    setup.problem = antlab::grid::Problem::unsaved(map, "plain.txt").expect("room for S and T");
     let a = App::new(setup).expect("room for S and T");
     assert_eq!(a.start(), Pos::new(0, 1));
     assert_eq!(a.target(), Pos::new(2, 2));

@@ -219,8 +219,7 @@ fn map_100() -> Map {
 fn app_100() -> App {
     let preset = antlab::preset::builtin::builtin("msaaco").expect("shipped");
     let mut setup = AppSetup::bundled(preset);
-    setup.map = map_100();
-    setup.map_name = "pillars100".into();
+    setup.problem = antlab::grid::Problem::unsaved(map_100(), "pillars100").expect("valid");
     let mut a = App::new(setup).expect("valid");
     a.ui.color = true;
     a.update(Action::Resize(W, H));

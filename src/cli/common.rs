@@ -2,17 +2,18 @@
 
 use super::bad;
 use antlab::experiment::Control;
-use antlab::grid::{Map, Pos, Scenario, parse_scen};
+use antlab::grid::{Diagonal, Endpoints, Pos, Problem, ProblemSpec};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Where the planning problem comes from.
 #[derive(Args, Debug, Default, Clone)]
 pub struct MapArgs {
     /// Map file: native text (`.`/`#`/`S`/`T`), MovingAI `.map`, or a 0/1 matrix
+    /// (default: the bundled paper20 map)
     #[arg(long, short = 'm', value_name = "FILE")]
     pub map: Option<PathBuf>,
     /// Start cell as ROW,COL (row 0 at the top); overrides the map's S
@@ -30,128 +31,27 @@ pub struct MapArgs {
     pub scen_index: usize,
 }
 
-/// A resolved planning problem: the map, where it came from, and the start and target.
-#[derive(Debug, Clone)]
-pub struct Problem {
-    pub map: Map,
-    pub file: PathBuf,
-    pub start: Pos,
-    pub target: Pos,
-    /// The optimal length printed in the scenario file, when the problem came from one.
-    pub scen_optimal: Option<f64>,
-}
-
-/// A map loaded from the flags, with the start and target that override the map's own S
-/// and T (from the flags, else the scenario; each checked against the map).
-#[derive(Debug, Clone)]
-pub struct LoadedMap {
-    pub map: Map,
-    pub file: PathBuf,
-    pub start: Option<Pos>,
-    pub target: Option<Pos>,
-    pub scen_optimal: Option<f64>,
-}
-
 impl MapArgs {
-    /// True when a map was named (by `--map` or through `--scen`).
-    pub fn names_a_map(&self) -> bool {
-        self.map.is_some() || self.scen.is_some()
-    }
-
-    /// Loads the map and resolves start and target (flags, then scenario, then the map's
-    /// own S and T); every failure is bad input naming the file or the flag.
-    pub fn load(&self) -> anyhow::Result<Problem> {
-        let m = self.load_map()?;
-        let name = m.file.display().to_string();
-        let start = m.start.or(m.map.start).ok_or_else(|| {
-            bad(format!(
-                "{name}: the map marks no start S: pass --start ROW,COL"
-            ))
-        })?;
-        let target = m.target.or(m.map.target).ok_or_else(|| {
-            bad(format!(
-                "{name}: the map marks no target T: pass --target ROW,COL"
-            ))
-        })?;
-        Ok(Problem {
-            map: m.map,
-            file: m.file,
-            start,
-            target,
-            scen_optimal: m.scen_optimal,
-        })
-    }
-
-    /// [`MapArgs::load`] without requiring a start and a target (the workbench places
-    /// missing ones itself).
-    pub fn load_map(&self) -> anyhow::Result<LoadedMap> {
-        let scenario = match &self.scen {
-            Some(scen) => Some(self.load_scenario(scen)?),
-            None => None,
-        };
-        let file = match (&self.map, &scenario) {
-            (Some(m), _) => m.clone(),
-            (None, Some((scen_file, s))) => scen_file
-                .parent()
-                .unwrap_or(Path::new("."))
-                .join(s.map_name()),
-            (None, None) => return Err(bad("--map FILE is required (or --scen FILE)")),
-        };
-        let map = Map::load(&file).map_err(bad)?;
-        if let Some((scen_file, s)) = &scenario {
-            s.check_against(&map.grid, &scen_file.display().to_string())
-                .map_err(bad)?;
+    /// The problem the flags name (the bundled map without --map or --scen), under the
+    /// diagonal rule `diagonal`; start and target from the flags, the scenario, the map's
+    /// own S and T, then `endpoints`. Every failure is bad input naming the file or flag.
+    pub fn load_with(&self, diagonal: Diagonal, endpoints: Endpoints) -> anyhow::Result<Problem> {
+        ProblemSpec {
+            map: self.map.clone(),
+            scen: self.scen.clone(),
+            scen_index: self.scen_index,
+            start: self.start,
+            target: self.target,
+            diagonal,
         }
-        let name = file.display().to_string();
-        let start = self.start.or(scenario.as_ref().map(|s| s.1.start));
-        let target = self.target.or(scenario.as_ref().map(|s| s.1.goal));
-        for (flag, p) in [("--start", start), ("--target", target)] {
-            if let Some(p) = p {
-                check_endpoint(&map, &name, flag, p)?;
-            }
-        }
-        Ok(LoadedMap {
-            map,
-            file,
-            start,
-            target,
-            scen_optimal: scenario.map(|s| s.1.optimal),
-        })
+        .load(endpoints)
+        .map_err(bad)
     }
 
-    fn load_scenario(&self, scen: &Path) -> anyhow::Result<(PathBuf, Scenario)> {
-        let name = scen.display().to_string();
-        let text = std::fs::read(scen).map_err(|e| bad(format!("{name}: {e}")))?;
-        let text = antlab::grid::format::decode_utf8(&text, &name).map_err(bad)?;
-        let all = parse_scen(&text, &name).map_err(bad)?;
-        let s = all.get(self.scen_index).cloned().ok_or_else(|| {
-            bad(format!(
-                "--scen-index {}: {name} has {} problems (indices 0 to {})",
-                self.scen_index,
-                all.len(),
-                all.len().saturating_sub(1)
-            ))
-        })?;
-        Ok((scen.to_path_buf(), s))
+    /// [`MapArgs::load_with`] requiring a start and a target.
+    pub fn load(&self, diagonal: Diagonal) -> anyhow::Result<Problem> {
+        self.load_with(diagonal, Endpoints::Require)
     }
-}
-
-/// Checks a start or target against the map, naming the flag and the map file.
-pub fn check_endpoint(map: &Map, file: &str, flag: &str, p: Pos) -> anyhow::Result<()> {
-    let g = &map.grid;
-    if !g.contains(p) {
-        return Err(bad(format!(
-            "{flag} {p}: outside the {}×{} map {file} (rows 0..{}, columns 0..{})",
-            g.rows(),
-            g.cols(),
-            g.rows() - 1,
-            g.cols() - 1
-        )));
-    }
-    if !g.is_free(p) {
-        return Err(bad(format!("{flag} {p}: on an obstacle in {file}")));
-    }
-    Ok(())
 }
 
 /// Flags of every command that runs the colony (the workbench included): the problem, the
@@ -224,7 +124,7 @@ impl Default for ColonyArgs {
 impl ColonyArgs {
     pub fn load(&self) -> anyhow::Result<Setup> {
         let (preset, preset_path, config) = load_config(&self.preset, &self.set)?;
-        let problem = self.map.load()?;
+        let problem = self.map.load(config.params.diagonal)?;
         Ok(Setup {
             seed: self.seed.or(preset.seed).unwrap_or(1),
             problem,
@@ -235,47 +135,37 @@ impl ColonyArgs {
     }
 }
 
-impl Problem {
-    /// The problem as the experiment module takes it, named by its file.
-    pub fn instance(&self) -> antlab::experiment::Instance {
-        antlab::experiment::Instance {
-            name: self.file.display().to_string(),
-            grid: self.map.grid.clone(),
-            start: self.start,
-            target: self.target,
-        }
-    }
-}
-
 impl Setup {
     pub fn colony(&self) -> anyhow::Result<antlab::colony::Colony> {
         let p = &self.problem;
-        antlab::colony::Colony::new(
-            &p.map.grid,
-            p.start,
-            p.target,
-            self.config.clone(),
-            self.seed,
-        )
-        .map_err(bad)
+        antlab::colony::Colony::new(p.grid(), p.start, p.target, self.config.clone(), self.seed)
+            .map_err(bad)
+    }
+
+    /// How results name the preset: a shipped one by name, a file by its path.
+    pub fn preset_label(&self) -> String {
+        antlab::preset::label(&self.preset, self.preset_path.as_deref())
     }
 
     /// One line naming what runs: map, size, S → T, preset, seed.
     pub fn describe(&self) -> String {
-        let p = &self.problem;
-        let preset = match &self.preset_path {
-            Some(path) => format!("{} ({})", self.preset.name, path.display()),
-            None => self.preset.name.clone(),
-        };
         format!(
-            "{} ({}×{}), S {} → T {}, preset {preset}, seed {}",
-            p.file.display(),
-            p.map.grid.rows(),
-            p.map.grid.cols(),
-            p.start,
-            p.target,
+            "{}, preset {}, seed {}",
+            self.problem.describe(),
+            self.preset_label(),
             self.seed
         )
+    }
+
+    /// The JSON fields that record what ran: the preset's label and file, every value in
+    /// force, the map (path and hash).
+    pub fn provenance(&self, v: &mut serde_json::Value) {
+        v["preset_name"] = self.preset_label().into();
+        if let Some(file) = &self.preset_path {
+            v["preset_file"] = file.display().to_string().into();
+        }
+        v["preset"] = antlab::experiment::output::config_json(&self.config);
+        v["map"] = antlab::experiment::output::map_json(&self.problem);
     }
 }
 
@@ -335,7 +225,7 @@ impl Progress {
 
     /// Runs `f` with a [`Control`] that ticks this bar and watches Ctrl-C, then clears it.
     pub fn run<T>(&self, f: impl FnOnce(Control<'_>) -> T) -> T {
-        let tick = || self.tick();
+        let tick = |_| self.tick();
         let out = f(Control {
             stop: stop_flag(),
             on_run: &tick,

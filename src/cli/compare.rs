@@ -2,7 +2,7 @@
 //! on one map, in one table like the paper's Tables 2 and 4, or as JSON.
 
 use super::common::{MapArgs, Progress, check_runs, load_config};
-use super::{CliResult, bad};
+use super::{CliResult, bad, emit};
 use antlab::experiment::compare::{Contender, compare};
 use antlab::experiment::{output, table};
 use clap::Args;
@@ -49,35 +49,25 @@ pub fn run(args: CompareArgs) -> CliResult {
         .iter()
         .filter(|p| !p.trim().is_empty())
         .map(|p| {
-            let (preset, _, config) = load_config(p.trim(), &args.set)?;
+            let (preset, file, config) = load_config(p.trim(), &args.set)?;
             Ok(Contender {
-                name: preset.name,
+                name: antlab::preset::label(&preset, file.as_deref()),
+                file,
                 config,
             })
         })
         .collect::<anyhow::Result<Vec<_>>>()?;
-    let problem = args.map.load()?;
-    let instance = problem.instance();
     let rule = contenders[0].config.params.diagonal;
+    let problem = args.map.load(rule)?;
     let progress = Progress::new(contenders.len() * args.runs, "compare");
     let c = progress
-        .run(|control| compare(&instance, &contenders, rule, args.seed, args.runs, control))
+        .run(|control| compare(&problem, &contenders, rule, args.seed, args.runs, control))
         .map_err(bad)?;
     if args.json {
         let mut v = output::compare_json(&c);
-        v["map"] = instance.name.clone().into();
-        println!("{}", serde_json::to_string(&v)?);
+        v["map"] = output::map_json(&problem);
+        emit(&format!("{}\n", serde_json::to_string(&v)?))
     } else {
-        let g = &problem.map.grid;
-        let what = format!(
-            "{} ({}×{}), S {} → T {}",
-            instance.name,
-            g.rows(),
-            g.cols(),
-            problem.start,
-            problem.target
-        );
-        print!("{}", table::compare_table(&what, &c));
+        emit(&table::compare_table(&problem.describe(), &c))
     }
-    Ok(())
 }

@@ -26,6 +26,37 @@ impl fmt::Display for BadInput {
 
 impl std::error::Error for BadInput {}
 
+/// Stdout was closed by its reader (`antlab … | head -0`): not a failure. Like a Unix
+/// tool, antlab stops at once, prints nothing more and exits with code 0.
+#[derive(Debug)]
+pub struct ClosedPipe;
+
+impl fmt::Display for ClosedPipe {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("standard output was closed")
+    }
+}
+
+impl std::error::Error for ClosedPipe {}
+
+/// Writes `text` to stdout (every command's output goes through here, never `print!`,
+/// which panics on a closed pipe); a closed pipe is [`ClosedPipe`].
+pub fn emit(text: &str) -> CliResult {
+    write_to(&mut std::io::stdout().lock(), text)
+}
+
+/// [`emit`] for stderr (the race log).
+pub fn emit_err(text: &str) -> CliResult {
+    write_to(&mut std::io::stderr().lock(), text)
+}
+
+fn write_to(out: &mut impl std::io::Write, text: &str) -> CliResult {
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(anyhow::Error::new(ClosedPipe)),
+        other => Ok(other?),
+    }
+}
+
 /// Wraps any displayable error as bad input.
 pub fn bad(e: impl fmt::Display) -> anyhow::Error {
     anyhow::Error::new(BadInput(e.to_string()))
@@ -48,7 +79,7 @@ pub fn clap_exit(e: clap::Error) -> ExitCode {
             let text = e.render().to_string();
             let first = text.lines().next().unwrap_or("invalid command line");
             let first = first.strip_prefix("error: ").unwrap_or(first);
-            eprintln!("antlab: {first}");
+            let _ = emit_err(&format!("antlab: {first}\n"));
             ExitCode::from(2)
         }
     }
@@ -58,9 +89,10 @@ pub fn clap_exit(e: clap::Error) -> ExitCode {
 pub fn exit_code(result: CliResult) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.downcast_ref::<ClosedPipe>().is_some() => ExitCode::SUCCESS,
         Err(e) => {
             let one_line = e.to_string().replace('\n', " ");
-            eprintln!("antlab: {one_line}");
+            let _ = emit_err(&format!("antlab: {one_line}\n"));
             if e.downcast_ref::<BadInput>().is_some() {
                 ExitCode::from(2)
             } else {

@@ -1,9 +1,10 @@
 //! `antlab path` (SPEC 7): plan one path with a classical baseline and print it as a table
 //! row or as one JSON object (an array with `--algo all`).
 
-use super::CliResult;
-use super::common::{MapArgs, Problem};
-use antlab::grid::{Diagonal, Neighbourhood};
+use super::common::MapArgs;
+use super::{CliResult, emit};
+use antlab::experiment::output::map_json;
+use antlab::grid::{Diagonal, Neighbourhood, Problem};
 use antlab::search::{Algo, SearchResult, plan_with};
 use clap::Args;
 use serde_json::{Value, json};
@@ -68,8 +69,8 @@ impl AlgoChoice {
 }
 
 pub fn run(args: PathArgs) -> CliResult {
-    let problem = args.problem.load()?;
-    let grid = &problem.map.grid;
+    let problem = args.problem.load(args.diagonal)?;
+    let grid = problem.grid();
     let nb = Neighbourhood::new(grid, args.diagonal);
     let results: Vec<SearchResult> = args
         .algo
@@ -86,11 +87,10 @@ pub fn run(args: PathArgs) -> CliResult {
             (AlgoChoice::One(_), [one]) => one.clone(),
             _ => Value::Array(objects),
         };
-        println!("{out}");
+        emit(&format!("{out}\n"))
     } else {
-        print!("{}", table(&results, &problem, args.diagonal));
+        emit(&table(&results, &problem, args.diagonal))
     }
-    Ok(())
 }
 
 /// The SPEC 7 object: algo, found, length, turns, expanded, path (only when found), plus
@@ -111,25 +111,17 @@ fn to_json(r: &SearchResult, p: &Problem, rule: Diagonal) -> Value {
         let cells: Vec<[usize; 2]> = r.path.iter().map(|q| [q.row, q.col]).collect();
         v["path"] = json!(cells);
     }
-    if let Some(opt) = p.scen_optimal {
-        v["scen_optimal"] = json!(opt);
+    if let Some(scen) = &p.source.scenario {
+        v["scen_optimal"] = json!(scen.optimal);
     }
+    v["map"] = map_json(p);
     v
 }
 
 fn table(results: &[SearchResult], p: &Problem, rule: Diagonal) -> String {
-    let g = &p.map.grid;
-    let mut out = format!(
-        "{} ({}×{}), start {} → target {}, diagonal {}\n",
-        p.file.display(),
-        g.rows(),
-        g.cols(),
-        p.start,
-        p.target,
-        rule
-    );
-    if let Some(opt) = p.scen_optimal {
-        out += &format!("scenario optimum: {opt}\n");
+    let mut out = format!("{}, diagonal {rule}\n", p.describe());
+    if let Some(scen) = &p.source.scenario {
+        out += &format!("scenario optimum: {}\n", scen.optimal);
     }
     out += &format!(
         "{:<13} {:<5} {:>12} {:>6} {:>9} {:>11}\n",

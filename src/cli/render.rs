@@ -115,11 +115,10 @@ pub fn run(args: RenderArgs) -> CliResult {
     } else {
         export::to_text(&buf)
     };
-    print!("{text}");
     if let Some(path) = &args.svg {
         let svg = antlab::tui::svg::figure(&app, &figure);
         antlab::fsio::write_atomic(path, svg.as_bytes())
             .map_err(|e| bad(format!("--svg {}: {e}", path.display())))?;
     }
-    Ok(())
+    super::emit(&text)
 }

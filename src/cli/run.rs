@@ -1,7 +1,7 @@
 //! `antlab run` (SPEC 7): one colony run, as a readable summary or one JSON object.
 
-use super::CliResult;
 use super::common::ColonyArgs;
+use super::{CliResult, emit};
 use antlab::colony::RunResult;
 use clap::Args;
 use std::time::Instant;
@@ -26,18 +26,26 @@ pub fn run(args: RunArgs) -> CliResult {
     let seconds = clock.elapsed().as_secs_f64();
     if args.json {
         let mut v = serde_json::to_value(&result)?;
-        v["preset"] = setup.preset.name.clone().into();
-        v["map"] = setup.problem.file.display().to_string().into();
+        // SPEC 7's order: … seed, preset, map, path, iterations.
+        let tail: Vec<(String, serde_json::Value)> = ["path", "iterations"]
+            .iter()
+            .filter_map(|&k| Some((k.to_string(), v.as_object_mut()?.shift_remove(k)?)))
+            .collect();
+        setup.provenance(&mut v);
+        for (k, x) in tail {
+            v[k] = x;
+        }
         v["moves"] = colony.moves().into();
         v["seconds"] = seconds.into();
-        println!("{}", serde_json::to_string(&v)?);
+        emit(&format!("{}\n", serde_json::to_string(&v)?))
     } else {
-        print!(
-            "{}",
-            summary(&setup.describe(), &result, seconds, colony.moves())
-        );
+        emit(&summary(
+            &setup.describe(),
+            &result,
+            seconds,
+            colony.moves(),
+        ))
     }
-    Ok(())
 }
 
 fn fmt_len(v: Option<f64>) -> String {

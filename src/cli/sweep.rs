@@ -2,7 +2,7 @@
 //! and a text plot, or JSON; optionally CSV and an SVG chart (Figs. 7–11's three panels).
 
 use super::common::{ColonyArgs, Progress, check_runs};
-use super::{CliResult, bad};
+use super::{CliResult, bad, emit};
 use antlab::experiment::sweep::{SweepSpec, sweep};
 use antlab::experiment::{output, plot, table};
 use clap::Args;
@@ -58,12 +58,11 @@ pub fn run(args: SweepArgs) -> CliResult {
     };
     // Fail on a bad parameter or value before any run starts.
     let values = spec.configs(&setup.config).map_err(bad)?.len();
-    let instance = setup.problem.instance();
     let progress = Progress::new(values * args.runs, "sweep");
     let s = progress
         .run(|control| {
             sweep(
-                &instance,
+                &setup.problem,
                 &setup.config,
                 &spec,
                 setup.seed,
@@ -78,21 +77,24 @@ pub fn run(args: SweepArgs) -> CliResult {
     if let Some(path) = &args.svg {
         let title = format!(
             "{}: sweep of {} ({}, {} runs per value)",
-            instance.name, s.param, setup.preset.name, s.runs
+            setup.problem.name(),
+            s.param,
+            setup.preset_label(),
+            s.runs
         );
         write(path, "--svg", &plot::svg(&s, &title))?;
     }
     if args.json {
         let mut v = output::sweep_json(&s);
-        v["preset"] = setup.preset.name.clone().into();
-        v["map"] = instance.name.clone().into();
-        println!("{}", serde_json::to_string(&v)?);
+        setup.provenance(&mut v);
+        emit(&format!("{}\n", serde_json::to_string(&v)?))
     } else {
-        print!("{}", table::sweep_table(&setup.describe(), &s));
-        println!();
-        print!("{}", plot::text_plot(&s));
+        emit(&format!(
+            "{}\n{}",
+            table::sweep_table(&setup.describe(), &s),
+            plot::text_plot(&s)
+        ))
     }
-    Ok(())
 }
 
 fn write(path: &Path, flag: &str, text: &str) -> CliResult {

@@ -2,7 +2,7 @@
 //! as one row of Tables 4–9, as a table or one JSON object.
 
 use super::common::{ColonyArgs, Progress, check_runs};
-use super::{CliResult, bad};
+use super::{CliResult, bad, emit};
 use antlab::experiment::{output, table, trials};
 use clap::Args;
 
@@ -27,21 +27,23 @@ pub struct TrialsArgs {
 pub fn run(args: TrialsArgs) -> CliResult {
     check_runs(args.runs)?;
     let setup = args.colony.load()?;
-    let instance = setup.problem.instance();
     let progress = Progress::new(args.runs, "trials");
     let t = progress
-        .run(|control| trials::trials(&instance, &setup.config, setup.seed, args.runs, control))
+        .run(|control| {
+            trials::trials(
+                &setup.problem,
+                &setup.config,
+                setup.seed,
+                args.runs,
+                control,
+            )
+        })
         .map_err(bad)?;
     if args.json {
         let mut v = output::trials_json(&t);
-        v["preset"] = setup.preset.name.clone().into();
-        v["map"] = instance.name.clone().into();
-        if let Some(file) = &setup.preset_path {
-            v["preset_file"] = file.display().to_string().into();
-        }
-        println!("{}", serde_json::to_string(&v)?);
+        setup.provenance(&mut v);
+        emit(&format!("{}\n", serde_json::to_string(&v)?))
     } else {
-        print!("{}", table::trials_table(&setup.describe(), &t));
+        emit(&table::trials_table(&setup.describe(), &t))
     }
-    Ok(())
 }

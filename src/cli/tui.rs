@@ -3,6 +3,7 @@
 
 use super::common::{ColonyArgs, load_config};
 use super::{CliResult, bad};
+use antlab::grid::Endpoints;
 use antlab::tui::app::{App, AppSetup};
 use clap::Args;
 
@@ -18,40 +19,19 @@ pub struct TuiArgs {
 }
 
 impl TuiArgs {
-    /// Loads the map and preset named by the flags; every failure is bad input.
+    /// Loads the map and preset named by the flags (the bundled map without --map); a map
+    /// without S/T gets them placed. Every failure is bad input.
     pub fn setup(&self) -> anyhow::Result<AppSetup> {
         let c = &self.colony;
         let (preset, preset_path, config) = load_config(&c.preset, &c.set)?;
-        let seed = c.seed.or(preset.seed).unwrap_or(1);
-        let mut setup = if c.map.names_a_map() {
-            let m = c.map.load_map()?;
-            AppSetup {
-                map_name: m.file.display().to_string(),
-                map_path: Some(m.file),
-                map: m.map,
-                start: m.start,
-                target: m.target,
-                config,
-                seed,
-                preset,
-                preset_path: None,
-            }
-        } else {
-            let mut s = AppSetup::bundled(preset);
-            s.config = config;
-            s.seed = seed;
-            // --start/--target still apply to the bundled map.
-            for (flag, p) in [("--start", c.map.start), ("--target", c.map.target)] {
-                if let Some(p) = p {
-                    super::common::check_endpoint(&s.map, &s.map_name, flag, p)?;
-                }
-            }
-            s.start = c.map.start;
-            s.target = c.map.target;
-            s
-        };
-        setup.preset_path = preset_path;
-        Ok(setup)
+        let problem = c.map.load_with(config.params.diagonal, Endpoints::Place)?;
+        Ok(AppSetup {
+            problem,
+            seed: c.seed.or(preset.seed).unwrap_or(1),
+            preset,
+            preset_path,
+            config,
+        })
     }
 
     pub fn app(&self) -> anyhow::Result<App> {

@@ -1,14 +1,14 @@
 //! `antlab tune`: automatic configuration by racing (F-race style) candidate parameter
 //! sets over maps × seeds; writes the winner as a preset and the race log.
 
-use super::common::{Progress, check_endpoint, load_config};
-use super::{CliResult, bad};
+use super::common::{MapArgs, Progress, load_config};
+use super::{CliResult, bad, emit, emit_err};
 use antlab::experiment::tune::{DEFAULT_PARAMS, Objective, TuneSpec, evaluate, ranges_text, tune};
-use antlab::experiment::{Control, Instance, output, table};
-use antlab::grid::{Map, Pos};
+use antlab::experiment::{Control, output, table};
+use antlab::grid::{Endpoints, Pos};
 use antlab::preset::Preset;
 use clap::Args;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 #[derive(Args, Debug)]
 #[command(after_help = after_help())]
@@ -75,11 +75,20 @@ A map without S or T uses --start/--target, else its top-left and bottom-right f
 }
 
 pub fn run(args: TuneArgs) -> CliResult {
-    let (base_preset, _, base) = load_config(&args.preset, &args.set)?;
+    let (base_preset, base_file, base) = load_config(&args.preset, &args.set)?;
+    // A map without S or T gets them on its first and last free cells.
     let instances = args
         .maps
         .iter()
-        .map(|f| instance(f, args.start, args.target))
+        .map(|f| {
+            MapArgs {
+                map: Some(f.clone()),
+                start: args.start,
+                target: args.target,
+                ..MapArgs::default()
+            }
+            .load_with(base.params.diagonal, Endpoints::Place)
+        })
         .collect::<anyhow::Result<Vec<_>>>()?;
     let mut spec = TuneSpec::new(args.params.clone(), args.budget, args.seed);
     spec.candidates = args.candidates;
@@ -94,7 +103,7 @@ pub fn run(args: TuneArgs) -> CliResult {
     match &args.log {
         Some(path) => antlab::fsio::write_atomic(path, log.as_bytes())
             .map_err(|e| bad(format!("--log {}: {e}", path.display())))?,
-        None => eprint!("{log}"),
+        None => emit_err(&log)?,
     }
     let winner = race.winner();
     let preset = Preset::from_config("tuned", &winner.config, None);
@@ -113,7 +122,9 @@ pub fn run(args: TuneArgs) -> CliResult {
         let mut v = output::race_json(&race);
         v["out"] = args.out.display().to_string().into();
         v["base"] = serde_json::to_value(base_obj)?;
-        println!("{}", serde_json::to_string(&v)?);
+        v["base_preset"] = antlab::preset::label(&base_preset, base_file.as_deref()).into();
+        v["maps"] = instances.iter().map(output::map_json).collect();
+        emit(&format!("{}\n", serde_json::to_string(&v)?))
     } else {
         let show = |o: &Objective| {
             format!(
@@ -124,51 +135,25 @@ pub fn run(args: TuneArgs) -> CliResult {
                 o.convergence
             )
         };
-        println!(
-            "tuned on {} over {} rounds ({} runs of {} budget); wrote {}",
-            race.instances.join(", "),
-            race.rounds.len(),
-            race.runs_used,
-            race.budget,
-            args.out.display()
-        );
         let values: Vec<String> = winner
             .values
             .iter()
             .map(|(p, v)| format!("{p}={v}"))
             .collect();
-        println!("winner #{}: {}", winner.id, values.join(" "));
-        println!("  winner on its {} runs: {}", won.runs, show(&won));
-        println!(
-            "  base {} on the same: {}",
-            base_preset.name,
+        emit(&format!(
+            "tuned on {} over {} rounds ({} runs of {} budget); wrote {}\n\
+             winner #{}: {}\n  winner on its {} runs: {}\n  base {} on the same: {}\n",
+            race.instances.join(", "),
+            race.rounds.len(),
+            race.runs_used,
+            race.budget,
+            args.out.display(),
+            winner.id,
+            values.join(" "),
+            won.runs,
+            show(&won),
+            antlab::preset::label(&base_preset, base_file.as_deref()),
             show(&base_obj)
-        );
+        ))
     }
-    Ok(())
-}
-
-/// One tuning instance: the map with --start/--target, else its S and T, else its
-/// top-left and bottom-right free cells.
-fn instance(file: &Path, start: Option<Pos>, target: Option<Pos>) -> anyhow::Result<Instance> {
-    let map = Map::load(file).map_err(bad)?;
-    let name = file.display().to_string();
-    let g = &map.grid;
-    let free: Vec<Pos> = (0..g.len())
-        .map(|i| g.pos(i))
-        .filter(|p| g.is_free(*p))
-        .collect();
-    let (Some(&first), Some(&last)) = (free.first(), free.last()) else {
-        return Err(bad(format!("{name}: the map has no free cell")));
-    };
-    let start = start.or(map.start).unwrap_or(first);
-    let target = target.or(map.target).unwrap_or(last);
-    check_endpoint(&map, &name, "--start", start)?;
-    check_endpoint(&map, &name, "--target", target)?;
-    Ok(Instance {
-        name,
-        grid: map.grid,
-        start,
-        target,
-    })
 }

@@ -2,25 +2,30 @@
 //! presets N times each, on one map, in one table.
 
 use super::stats::TrialStats;
-use super::trials::finished;
-use super::{
-    Control, ExperimentError, Instance, Job, Optimum, Setting, check_settings, run_jobs, seeds,
-};
+use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, run_batch};
 use crate::colony::Config;
 use crate::grid::{Diagonal, Neighbourhood};
 use crate::search::{Algo, SearchResult, plan_with};
+use std::path::PathBuf;
 
 /// A named colony configuration to compare.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Contender {
+    /// The row's label: a shipped preset's name, a file preset's path
+    /// ([`crate::preset::label`]).
     pub name: String,
+    /// The preset file, when it came from one.
+    pub file: Option<PathBuf>,
     pub config: Config,
 }
 
-/// A colony row: its name and its trials' summary.
+/// A colony row: its contender and its trials' summary.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ColonyRow {
     pub name: String,
+    pub file: Option<PathBuf>,
+    /// What ran.
+    pub config: Config,
     pub stats: TrialStats,
 }
 
@@ -39,53 +44,40 @@ pub struct Comparison {
 /// Runs every baseline of [`Algo::ALL`] under `rule` and every contender `runs` times
 /// (seeds `seed, seed + 1, …` for each, so the colonies meet the same random streams).
 pub fn compare(
-    instance: &Instance,
+    problem: &Problem,
     contenders: &[Contender],
     rule: Diagonal,
     seed: u64,
     runs: usize,
     control: Control<'_>,
 ) -> Result<Comparison, ExperimentError> {
-    let settings: Vec<Setting<'_>> = contenders
+    let arms: Vec<Arm<'_>> = contenders
         .iter()
-        .map(|c| Setting {
-            instance,
-            config: c.config.clone(),
-        })
+        .map(|c| Arm::new(problem, c.config.clone(), seed, runs))
         .collect();
-    check_settings(&settings)?;
-    let nb = Neighbourhood::new(&instance.grid, rule);
+    // Checked (inside the batch) before the baselines run, so errors come first.
+    let results = run_batch(&arms, Keep::default(), control)?;
+    let nb = Neighbourhood::new(problem.grid(), rule);
     let baselines: Vec<SearchResult> = Algo::ALL
         .iter()
-        .map(|&a| plan_with(a, &instance.grid, &nb, instance.start, instance.target))
+        .map(|&a| plan_with(a, problem.grid(), &nb, problem.start, problem.target))
         .collect();
-    let jobs: Vec<Job> = (0..settings.len())
-        .flat_map(|setting| seeds(seed, runs).map(move |seed| Job { setting, seed }))
-        .collect();
-    let results = run_jobs(&settings, &jobs, control);
-    let mut interrupted = false;
+    let interrupted = results.iter().any(|r| r.interrupted);
     let colonies = contenders
         .iter()
-        .zip(results.chunks(runs.max(1)))
-        .map(|(c, chunk)| {
-            let (outcomes, stopped) = finished(chunk.to_vec());
-            interrupted |= stopped;
-            ColonyRow {
-                name: c.name.clone(),
-                stats: TrialStats::of(&outcomes),
-            }
+        .zip(results)
+        .map(|(c, done)| ColonyRow {
+            name: c.name.clone(),
+            file: c.file.clone(),
+            config: c.config.clone(),
+            stats: TrialStats::of(&done.outcomes),
         })
         .collect();
-    let mut reference = contenders
-        .first()
-        .map(|c| c.config.clone())
-        .unwrap_or_default();
-    reference.params.diagonal = rule;
     Ok(Comparison {
         rule,
         baselines,
         colonies,
-        optimum: Optimum::of(instance, &reference),
+        optimum: Optimum::of(problem, rule),
         runs,
         seed,
         interrupted,
@@ -104,6 +96,7 @@ mod tests {
             .iter()
             .map(|v| Contender {
                 name: v.name().into(),
+                file: None,
                 config: small(v.name()),
             })
             .collect();

@@ -3,6 +3,9 @@
 //! report them. Uses `colony`, `search`, `preset` and `grid`; knows nothing of terminals —
 //! progress and Ctrl-C reach it through [`Control`].
 //!
+//! Every batch of colony runs goes through one function, [`run_batch`]: arms (a problem,
+//! a configuration, seeds) in, each arm's finished runs out, in seed order.
+//!
 //! Reproducibility: run `i` of a batch uses seed `seed + i` and results are collected in
 //! job order, so every number here is the same on 1 thread or 64.
 
@@ -17,21 +20,22 @@ pub mod trials;
 pub mod tune;
 
 use crate::colony::{Colony, ColonyError, Config};
-use crate::grid::{Grid, Pos};
+use crate::grid::Diagonal;
+pub use crate::grid::Problem;
 use crate::search::{Algo, plan};
 use rayon::prelude::*;
 use serde::Serialize;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 use thiserror::Error;
 
-/// One planning problem: a grid with its start and target, and a name for reports.
-#[derive(Clone, Debug)]
-pub struct Instance {
-    pub name: String,
-    pub grid: Grid,
-    pub start: Pos,
-    pub target: Pos,
+/// Progress of a batch, reported after every finished run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Tick {
+    /// Runs finished so far (in any order: runs finish in parallel).
+    pub done: usize,
+    /// Runs in the batch.
+    pub total: usize,
 }
 
 /// How a caller watches and stops a long experiment: `stop` is checked before every run
@@ -39,7 +43,7 @@ pub struct Instance {
 #[derive(Clone, Copy)]
 pub struct Control<'a> {
     pub stop: &'a AtomicBool,
-    pub on_run: &'a (dyn Fn() + Sync),
+    pub on_run: &'a (dyn Fn(Tick) + Sync),
 }
 
 static NEVER: AtomicBool = AtomicBool::new(false);
@@ -49,7 +53,7 @@ impl Control<'static> {
     pub fn none() -> Control<'static> {
         Control {
             stop: &NEVER,
-            on_run: &|| {},
+            on_run: &|_| {},
         }
     }
 }
@@ -60,7 +64,7 @@ impl Control<'_> {
     }
 }
 
-/// What an experiment keeps of one colony run (the per-iteration statistics are dropped).
+/// What an experiment keeps of one colony run.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct RunOutcome {
     pub seed: u64,
@@ -69,6 +73,10 @@ pub struct RunOutcome {
     pub turns: Option<usize>,
     pub convergence: Option<usize>,
     pub seconds: f64,
+    /// The best length so far after each iteration (`None` before the first success),
+    /// when the batch asked for it ([`Keep::curve`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub curve: Option<Vec<Option<f64>>>,
 }
 
 /// Why an experiment could not start.
@@ -83,8 +91,9 @@ pub enum ExperimentError {
     Spec(String),
 }
 
-/// The best a planner can do on an instance (SPEC 7's "gap to the optimum"): the A* length
-/// and the turns of fewest-turns (the fewest turns among shortest paths).
+/// The best a planner can do on a problem (SPEC 7's "gap to the optimum"): the A* length,
+/// and the fewest turns *among the shortest paths* (fewest-turns' answer). A longer path
+/// can have fewer turns, so the turns are a reference only for paths of the optimal length.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Optimum {
     pub length: Option<f64>,
@@ -92,23 +101,10 @@ pub struct Optimum {
 }
 
 impl Optimum {
-    /// Both references under the colony's own diagonal rule.
-    pub fn of(instance: &Instance, config: &Config) -> Optimum {
-        let rule = config.params.diagonal;
-        let astar = plan(
-            Algo::AStar,
-            &instance.grid,
-            instance.start,
-            instance.target,
-            rule,
-        );
-        let fewest = plan(
-            Algo::FewestTurns,
-            &instance.grid,
-            instance.start,
-            instance.target,
-            rule,
-        );
+    /// Both references under `rule` (the colony's own diagonal rule, for a fair gap).
+    pub fn of(problem: &Problem, rule: Diagonal) -> Optimum {
+        let solve = |algo| plan(algo, problem.grid(), problem.start, problem.target, rule);
+        let (astar, fewest) = (solve(Algo::AStar), solve(Algo::FewestTurns));
         Optimum {
             length: astar.found.then_some(astar.length),
             turns: fewest.found.then_some(fewest.turns),
@@ -116,63 +112,96 @@ impl Optimum {
     }
 }
 
-/// One colony run to do: which (instance, configuration) pair and which seed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct Job {
-    pub setting: usize,
-    pub seed: u64,
-}
-
-/// An instance paired with a configuration, checked once before any run starts.
-pub(crate) struct Setting<'a> {
-    pub instance: &'a Instance,
+/// One arm of a batch: a configuration on a problem, run once per seed.
+#[derive(Clone, Debug)]
+pub struct Arm<'a> {
+    pub problem: &'a Problem,
     pub config: Config,
+    pub seeds: Vec<u64>,
 }
 
-/// Checks that every setting can make a colony, so errors surface before any run.
-pub(crate) fn check_settings(settings: &[Setting<'_>]) -> Result<(), ExperimentError> {
-    for s in settings {
-        let i = s.instance;
-        Colony::new(&i.grid, i.start, i.target, s.config.clone(), 0).map_err(|source| {
+impl<'a> Arm<'a> {
+    /// `runs` seeds from `seed`: `seed, seed + 1, …` (see [`seeds`]).
+    pub fn new(problem: &'a Problem, config: Config, seed: u64, runs: usize) -> Arm<'a> {
+        Arm {
+            problem,
+            config,
+            seeds: seeds(seed, runs).collect(),
+        }
+    }
+}
+
+/// What a batch keeps of each run beyond its summary.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Keep {
+    /// The per-iteration best-so-far curve ([`RunOutcome::curve`]); off keeps trials cheap.
+    pub curve: bool,
+}
+
+/// The runs of one arm that finished, in seed order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArmRuns {
+    pub outcomes: Vec<RunOutcome>,
+    /// Some runs were skipped by a stop request.
+    pub interrupted: bool,
+}
+
+/// The batch runner every experiment uses (trials, sweep, compare, tune, a workbench
+/// verdict, a report): all (arm, seed) runs of all arms in one parallel pool, results per
+/// arm in seed order — the same numbers on 1 thread or 64. Every arm is checked before any
+/// run starts. `control.stop` is read before each run (a run under way finishes);
+/// `control.on_run` is called after each.
+pub fn run_batch(
+    arms: &[Arm<'_>],
+    keep: Keep,
+    control: Control<'_>,
+) -> Result<Vec<ArmRuns>, ExperimentError> {
+    for arm in arms {
+        let p = arm.problem;
+        Colony::new(p.grid(), p.start, p.target, arm.config.clone(), 0).map_err(|source| {
             ExperimentError::Colony {
-                instance: i.name.clone(),
+                instance: p.name().to_string(),
                 source,
             }
         })?;
     }
-    Ok(())
-}
-
-/// Runs every job in parallel and returns the outcomes in job order; a job skipped because
-/// of a stop request is `None`. Settings must have passed [`check_settings`].
-pub(crate) fn run_jobs(
-    settings: &[Setting<'_>],
-    jobs: &[Job],
-    control: Control<'_>,
-) -> Vec<Option<RunOutcome>> {
-    jobs.par_iter()
-        .map(|job| {
+    let jobs: Vec<(usize, u64)> = arms
+        .iter()
+        .enumerate()
+        .flat_map(|(a, arm)| arm.seeds.iter().map(move |&s| (a, s)))
+        .collect();
+    let total = jobs.len();
+    let done = AtomicUsize::new(0);
+    let results: Vec<Option<RunOutcome>> = jobs
+        .par_iter()
+        .map(|&(a, seed)| {
             if control.stopped() {
                 return None;
             }
-            let s = &settings[job.setting];
-            let outcome = run_one(s.instance, &s.config, job.seed);
-            (control.on_run)();
+            let outcome = run_one(&arms[a], seed, keep);
+            let done = done.fetch_add(1, Ordering::Relaxed) + 1;
+            (control.on_run)(Tick { done, total });
             outcome
         })
-        .collect()
+        .collect();
+    let mut results = results.into_iter();
+    Ok(arms
+        .iter()
+        .map(|arm| {
+            let chunk: Vec<Option<RunOutcome>> = results.by_ref().take(arm.seeds.len()).collect();
+            let interrupted = chunk.iter().any(Option::is_none);
+            ArmRuns {
+                outcomes: chunk.into_iter().flatten().collect(),
+                interrupted,
+            }
+        })
+        .collect())
 }
 
-fn run_one(instance: &Instance, config: &Config, seed: u64) -> Option<RunOutcome> {
+fn run_one(arm: &Arm<'_>, seed: u64, keep: Keep) -> Option<RunOutcome> {
     let clock = Instant::now();
-    let mut colony = Colony::new(
-        &instance.grid,
-        instance.start,
-        instance.target,
-        config.clone(),
-        seed,
-    )
-    .ok()?;
+    let p = arm.problem;
+    let mut colony = Colony::new(p.grid(), p.start, p.target, arm.config.clone(), seed).ok()?;
     let r = colony.run();
     Some(RunOutcome {
         seed,
@@ -181,6 +210,9 @@ fn run_one(instance: &Instance, config: &Config, seed: u64) -> Option<RunOutcome
         turns: r.turns,
         convergence: r.convergence_iteration,
         seconds: clock.elapsed().as_secs_f64(),
+        curve: keep
+            .curve
+            .then(|| r.iterations.iter().map(|i| i.best_so_far).collect()),
     })
 }
 
@@ -192,20 +224,11 @@ pub fn seeds(seed: u64, runs: usize) -> impl Iterator<Item = u64> {
 /// Small problems and configurations shared by the experiment tests.
 #[cfg(test)]
 pub(crate) mod testing {
-    use super::Instance;
     use crate::colony::Config;
-    use crate::grid::{Grid, Map, Pos};
-    use std::path::Path;
+    use crate::grid::{Grid, Map, Pos, Problem};
 
-    pub fn paper20() -> Instance {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/paper20.txt");
-        let map = Map::load(&path).unwrap();
-        Instance {
-            name: "paper20".into(),
-            grid: map.grid,
-            start: map.start.unwrap(),
-            target: map.target.unwrap(),
-        }
+    pub fn paper20() -> Problem {
+        Problem::bundled()
     }
 
     /// A shipped preset made small: 12 ants, 15 iterations.
@@ -216,12 +239,13 @@ pub(crate) mod testing {
         c
     }
 
-    /// A 5×5 grid whose target (4,4) is walled in.
-    pub fn walled() -> (Grid, Pos, Pos) {
+    /// A 5×5 grid from (0,0) to (4,4) whose target is walled in.
+    pub fn walled() -> Problem {
         let mut g = Grid::new(5, 5);
         for p in [Pos::new(3, 3), Pos::new(3, 4), Pos::new(4, 3)] {
             g.set_blocked(p, true);
         }
-        (g, Pos::new(0, 0), Pos::new(4, 4))
+        let map = Map::new(g, Some(Pos::new(0, 0)), Some(Pos::new(4, 4)));
+        Problem::unsaved(map, "walled").unwrap()
     }
 }

@@ -1,13 +1,48 @@
 //! Machine-readable output: the JSON objects of SPEC 7 (extra fields allowed, the fixed
 //! ones exactly as specified) and the sweep's CSV.
 
-use super::Optimum;
 use super::compare::Comparison;
 use super::stats::{Spread, TrialStats};
 use super::sweep::Sweep;
 use super::trials::Trials;
 use super::tune::{Objective, Race};
+use super::{Optimum, Problem};
+use crate::colony::{Config, registry};
 use serde_json::{Value, json};
+
+/// Every parameter, switch and option in force, by its registry name (SPEC 7's run
+/// `"preset"`): enough to run it again with `--set`.
+pub fn config_json(config: &Config) -> Value {
+    let values: serde_json::Map<String, Value> = registry::PARAMS
+        .iter()
+        .map(|p| (p.name.to_string(), json!(p.get(config))))
+        .collect();
+    Value::Object(values)
+}
+
+/// What the results ran on (SPEC 7's run `"map"`): the file (null for the bundled map),
+/// its name, the SHA-256 of its bytes, size, start, target, and the `.scen` problem.
+pub fn map_json(p: &Problem) -> Value {
+    let s = &p.source;
+    let mut v = json!({
+        "path": s.path.as_ref().map(|f| f.display().to_string()),
+        "hash": s.hash,
+        "hash_algorithm": "sha256",
+        "name": s.name,
+        "rows": p.grid().rows(),
+        "cols": p.grid().cols(),
+        "start": [p.start.row, p.start.col],
+        "target": [p.target.row, p.target.col],
+    });
+    if let Some(scen) = &s.scenario {
+        v["scenario"] = json!({
+            "file": scen.file.display().to_string(),
+            "index": scen.index,
+            "optimal": scen.optimal,
+        });
+    }
+    v
+}
 
 fn spread_json(s: Option<Spread>) -> Value {
     match s {
@@ -17,7 +52,9 @@ fn spread_json(s: Option<Spread>) -> Value {
 }
 
 /// The SPEC 7 fields of a batch (runs, length, convergence, turns, success_rate,
-/// seconds_per_run) plus succeeded and the gaps to `optimum`.
+/// seconds_per_run) plus succeeded and the gaps to `optimum`. `turns_gap` is the best
+/// path's turns above the fewest among shortest paths, and only when the best path is a
+/// shortest one (else null: a longer path is not measured against shortest paths' turns).
 pub fn stats_json(s: &TrialStats, optimum: &Optimum) -> Value {
     let gap = s.gap(optimum);
     json!({
@@ -34,8 +71,18 @@ pub fn stats_json(s: &TrialStats, optimum: &Optimum) -> Value {
     })
 }
 
+/// The optimum: the A* length and the fewest turns among the shortest paths (kept as
+/// "turns" too, its old name; a longer path may well have fewer).
 fn optimum_json(o: &Optimum) -> Value {
-    json!({"length": o.length, "turns": o.turns})
+    json!({
+        "length": o.length,
+        "turns": o.turns,
+        "fewest_turns_among_shortest": o.turns,
+    })
+}
+
+fn seeds_json(seed: u64, runs: usize) -> Value {
+    json!(super::seeds(seed, runs).collect::<Vec<_>>())
 }
 
 /// `antlab trials --json`.
@@ -44,7 +91,9 @@ pub fn trials_json(t: &Trials) -> Value {
     v["optimum"] = optimum_json(&t.optimum);
     v["requested"] = json!(t.requested);
     v["seed"] = json!(t.seed);
+    v["seeds"] = seeds_json(t.seed, t.requested);
     v["interrupted"] = json!(t.interrupted);
+    v["preset"] = config_json(&t.config);
     v
 }
 
@@ -56,6 +105,7 @@ pub fn sweep_json(s: &Sweep) -> Value {
         .map(|r| {
             let mut v = stats_json(&r.stats, &s.optimum);
             v["value"] = json!(r.value);
+            v["preset"] = config_json(&r.config);
             v
         })
         .collect();
@@ -63,6 +113,7 @@ pub fn sweep_json(s: &Sweep) -> Value {
         "param": s.param,
         "runs": s.runs,
         "seed": s.seed,
+        "seeds": seeds_json(s.seed, s.runs),
         "optimum": optimum_json(&s.optimum),
         "interrupted": s.interrupted,
         "rows": rows,
@@ -92,6 +143,11 @@ pub fn compare_json(c: &Comparison) -> Value {
         .map(|r| {
             let mut v = stats_json(&r.stats, &c.optimum);
             v["name"] = json!(r.name);
+            if let Some(file) = &r.file {
+                v["preset_file"] = json!(file.display().to_string());
+            }
+            v["preset"] = config_json(&r.config);
+            v["seeds"] = seeds_json(c.seed, c.runs);
             v
         })
         .collect();
@@ -150,7 +206,9 @@ pub fn race_json(r: &Race) -> Value {
             "id": w.id,
             "values": w.values.iter().map(|(p, v)| (p.to_string(), json!(v))).collect::<serde_json::Map<_, _>>(),
             "objective": objective_json(&Objective::of(&w.outcomes)),
+            "preset": config_json(&w.config),
         },
+        "seeds": r.seeds,
         "rounds": rounds,
     })
 }

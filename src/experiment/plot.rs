@@ -198,6 +198,7 @@ mod tests {
             .iter()
             .map(|&(value, mean)| SweepRow {
                 value,
+                config: Default::default(),
                 stats: TrialStats {
                     runs: 2,
                     succeeded: if mean.is_some() { 2 } else { 0 },

@@ -89,26 +89,35 @@ impl TrialStats {
         }
     }
 
-    /// Gap of the best and the mean length to the optimum length, in percent.
+    /// Gap of the best and the mean length to the optimum length, in percent, and of the
+    /// best path's turns to the fewest among shortest paths (when it is a shortest path).
     pub fn gap(&self, optimum: &Optimum) -> Gap {
+        let best = self
+            .length
+            .and_then(|l| gap_percent(l.best, optimum.length));
         Gap {
-            best: self
-                .length
-                .and_then(|l| gap_percent(l.best, optimum.length)),
+            best,
             mean: self
                 .length
                 .and_then(|l| gap_percent(l.mean, optimum.length)),
-            turns: self
-                .best_path_turns
-                .zip(optimum.turns)
-                .map(|(t, o)| t as i64 - o as i64),
+            turns: turns_gap(self.best_path_turns, best, optimum),
         }
     }
 }
 
+/// A path's turns minus the fewest turns among shortest paths — only for a path of the
+/// optimal length (`length_gap` 0). fewest-turns' figure is the fewest among *shortest*
+/// paths: a longer path can bend less, and a negative "gap" to it would mislead.
+pub fn turns_gap(turns: Option<usize>, length_gap: Option<f64>, optimum: &Optimum) -> Option<i64> {
+    turns
+        .zip(optimum.turns)
+        .filter(|_| length_gap == Some(0.0))
+        .map(|(t, o)| t as i64 - o as i64)
+}
+
 /// How far a batch is from the optimum: best and mean length in percent above the A*
-/// length, and the turns of the best path minus fewest-turns' turns (negative: the best
-/// path is longer than the optimum but bends less).
+/// length, and (see [`turns_gap`]) the turns of the best path above the fewest among
+/// shortest paths when it is itself a shortest path.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Gap {
     pub best: Option<f64>,
@@ -128,6 +137,7 @@ mod tests {
             turns: found.then_some(turns),
             convergence: found.then_some(convergence),
             seconds: 0.5,
+            curve: None,
         }
     }
 
@@ -168,7 +178,12 @@ mod tests {
         });
         assert_eq!(gap.best, Some(20.0));
         assert_eq!(gap.mean, Some(23.0));
-        assert_eq!(gap.turns, Some(1));
+        assert_eq!(gap.turns, None, "a longer path has no turns gap");
+        let gap = s.gap(&Optimum {
+            length: Some(30.0),
+            turns: Some(4),
+        });
+        assert_eq!(gap.turns, Some(1), "a shortest path with 5 turns, fewest 4");
     }
 
     #[test]

@@ -3,10 +3,7 @@
 //! iteration and success rate (Figs. 7–11).
 
 use super::stats::TrialStats;
-use super::trials::finished;
-use super::{
-    Control, ExperimentError, Instance, Job, Optimum, Setting, check_settings, run_jobs, seeds,
-};
+use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, run_batch};
 use crate::colony::Config;
 use crate::colony::registry::{self, Value};
 
@@ -101,6 +98,8 @@ fn tidy(v: f64) -> f64 {
 #[derive(Clone, Debug, PartialEq)]
 pub struct SweepRow {
     pub value: f64,
+    /// What ran for this value.
+    pub config: Config,
     pub stats: TrialStats,
 }
 
@@ -117,7 +116,7 @@ pub struct Sweep {
 /// Runs the sweep: every value gets the same seeds `seed, seed + 1, …`, so the rows differ
 /// only by the parameter. All (value, run) pairs share one parallel pool.
 pub fn sweep(
-    instance: &Instance,
+    problem: &Problem,
     base: &Config,
     spec: &SweepSpec,
     seed: u64,
@@ -125,29 +124,19 @@ pub fn sweep(
     control: Control<'_>,
 ) -> Result<Sweep, ExperimentError> {
     let configs = spec.configs(base)?;
-    let settings: Vec<Setting<'_>> = configs
+    let arms: Vec<Arm<'_>> = configs
         .iter()
-        .map(|(_, config)| Setting {
-            instance,
-            config: config.clone(),
-        })
+        .map(|(_, config)| Arm::new(problem, config.clone(), seed, runs))
         .collect();
-    check_settings(&settings)?;
-    let jobs: Vec<Job> = (0..settings.len())
-        .flat_map(|setting| seeds(seed, runs).map(move |seed| Job { setting, seed }))
-        .collect();
-    let results = run_jobs(&settings, &jobs, control);
-    let mut interrupted = false;
+    let results = run_batch(&arms, Keep::default(), control)?;
+    let interrupted = results.iter().any(|r| r.interrupted);
     let rows = configs
-        .iter()
-        .zip(results.chunks(runs.max(1)))
-        .map(|((value, _), chunk)| {
-            let (outcomes, stopped) = finished(chunk.to_vec());
-            interrupted |= stopped;
-            SweepRow {
-                value: *value,
-                stats: TrialStats::of(&outcomes),
-            }
+        .into_iter()
+        .zip(results)
+        .map(|((value, config), done)| SweepRow {
+            value,
+            config,
+            stats: TrialStats::of(&done.outcomes),
         })
         .collect();
     Ok(Sweep {
@@ -155,7 +144,7 @@ pub fn sweep(
         runs,
         seed,
         rows,
-        optimum: Optimum::of(instance, base),
+        optimum: Optimum::of(problem, base.params.diagonal),
         interrupted,
     })
 }

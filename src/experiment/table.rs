@@ -90,7 +90,8 @@ fn percent(rate: f64) -> String {
 pub fn optimum_line(o: &Optimum) -> String {
     match (o.length, o.turns) {
         (Some(l), Some(t)) => format!(
-            "optimum: A* length {l:.4}, fewest-turns {t} turns (gaps are measured from these)\n"
+            "optimum: A* length {l:.4}; fewest turns among shortest paths {t} (length gaps \
+are measured from the A* length, Δturns from {t} for best paths of that length only)\n"
         ),
         _ => "optimum: the target is unreachable (no planner finds a path)\n".into(),
     }
@@ -138,7 +139,9 @@ const COLONY_HEADER: [&str; 14] = [
 
 const LEGEND: &str = "length and convergence: best / mean / population std over the runs \
 that found a path; path turns: turns of the shortest path found; min/mean turns: over the \
-runs' best paths; gap %: above the A* length; Δturns: path turns − fewest-turns' turns\n";
+runs' best paths; gap %: above the A* length; Δturns: path turns − the fewest turns among \
+shortest paths, shown only when the shortest path found is a shortest path (a longer path may \
+bend less)\n";
 
 /// A row of Tables 4–9 for one batch of trials.
 pub fn trials_table(what: &str, t: &Trials) -> String {
@@ -221,7 +224,7 @@ pub fn compare_table(what: &str, c: &Comparison) -> String {
             (None, None)
         };
         let gap = len.and_then(|l| super::stats::gap_percent(l, c.optimum.length));
-        let dturns = turns.zip(c.optimum.turns).map(|(t, o)| t as i64 - o as i64);
+        let dturns = super::stats::turns_gap(turns, gap, &c.optimum);
         table.push(vec![
             b.algo.name().to_string(),
             b.expanded.to_string(),

@@ -2,10 +2,7 @@
 //! seeds `seed, seed + 1, …`, summarised as one row of Tables 4–9.
 
 use super::stats::TrialStats;
-use super::{
-    Control, ExperimentError, Instance, Job, Optimum, RunOutcome, Setting, check_settings,
-    run_jobs, seeds,
-};
+use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, RunOutcome, run_batch};
 use crate::colony::Config;
 
 /// The runs of one trial batch and their summary.
@@ -13,6 +10,8 @@ use crate::colony::Config;
 pub struct Trials {
     pub requested: usize,
     pub seed: u64,
+    /// What ran (every parameter, switch and option).
+    pub config: Config,
     /// The finished runs, in seed order.
     pub outcomes: Vec<RunOutcome>,
     pub stats: TrialStats,
@@ -21,39 +20,25 @@ pub struct Trials {
     pub interrupted: bool,
 }
 
-/// Runs `runs` colonies of `config` on `instance` in parallel.
+/// Runs `runs` colonies of `config` on `problem` in parallel (seeds `seed, seed + 1, …`).
 pub fn trials(
-    instance: &Instance,
+    problem: &Problem,
     config: &Config,
     seed: u64,
     runs: usize,
     control: Control<'_>,
 ) -> Result<Trials, ExperimentError> {
-    let settings = [Setting {
-        instance,
-        config: config.clone(),
-    }];
-    check_settings(&settings)?;
-    let jobs: Vec<Job> = seeds(seed, runs)
-        .map(|seed| Job { setting: 0, seed })
-        .collect();
-    let (outcomes, interrupted) = finished(run_jobs(&settings, &jobs, control));
+    let arm = Arm::new(problem, config.clone(), seed, runs);
+    let done = run_batch(&[arm], Keep::default(), control)?.remove(0);
     Ok(Trials {
         requested: runs,
         seed,
-        stats: TrialStats::of(&outcomes),
-        outcomes,
-        optimum: Optimum::of(instance, config),
-        interrupted,
+        config: config.clone(),
+        stats: TrialStats::of(&done.outcomes),
+        outcomes: done.outcomes,
+        optimum: Optimum::of(problem, config.params.diagonal),
+        interrupted: done.interrupted,
     })
-}
-
-/// The finished runs, and whether any was skipped by a stop request.
-pub(crate) fn finished(results: Vec<Option<RunOutcome>>) -> (Vec<RunOutcome>, bool) {
-    let total = results.len();
-    let done: Vec<RunOutcome> = results.into_iter().flatten().collect();
-    let interrupted = done.len() < total;
-    (done, interrupted)
 }
 
 #[cfg(test)]
@@ -62,7 +47,7 @@ mod tests {
     use crate::experiment::testing::{paper20, small};
     use std::sync::atomic::AtomicBool;
 
-    fn on_threads(n: usize, instance: &Instance, config: &Config) -> Trials {
+    fn on_threads(n: usize, instance: &Problem, config: &Config) -> Trials {
         rayon::ThreadPoolBuilder::new()
             .num_threads(n)
             .build()
@@ -89,7 +74,7 @@ mod tests {
             (7..13).collect::<Vec<u64>>()
         );
         assert!(!one.interrupted);
-        assert_eq!(one.optimum, Optimum::of(&instance, &config));
+        assert_eq!(one.optimum, Optimum::of(&instance, config.params.diagonal));
     }
 
     #[test]
@@ -97,7 +82,7 @@ mod tests {
         let stop = AtomicBool::new(true);
         let control = Control {
             stop: &stop,
-            on_run: &|| {},
+            on_run: &|_| {},
         };
         let t = trials(&paper20(), &small("aco"), 1, 5, control).unwrap();
         assert!(t.interrupted);
@@ -108,7 +93,8 @@ mod tests {
     #[test]
     fn progress_is_called_once_per_run() {
         let count = std::sync::atomic::AtomicUsize::new(0);
-        let bump = || {
+        let bump = |t: crate::experiment::Tick| {
+            assert_eq!(t.total, 4);
             count.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         };
         let control = Control {
@@ -121,13 +107,7 @@ mod tests {
 
     #[test]
     fn unreachable_target_has_zero_success_and_no_optimum() {
-        let (grid, start, target) = crate::experiment::testing::walled();
-        let instance = Instance {
-            name: "walled".into(),
-            grid,
-            start,
-            target,
-        };
+        let instance = crate::experiment::testing::walled();
         let t = trials(&instance, &small("msaaco"), 1, 3, Control::none()).unwrap();
         assert_eq!(t.stats.success_rate, 0.0);
         assert_eq!(t.stats.length, None);

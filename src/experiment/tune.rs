@@ -23,9 +23,7 @@
 //! mean convergence iteration.
 
 use super::friedman::{Friedman, friedman, ranks_by};
-use super::{
-    Control, ExperimentError, Instance, Job, RunOutcome, Setting, check_settings, run_jobs,
-};
+use super::{Arm, Control, ExperimentError, Keep, Problem, RunOutcome, run_batch};
 use crate::colony::Config;
 use crate::colony::ant::uniform;
 use crate::colony::registry::{self, Domain, ParamSpec, Scale, Value};
@@ -325,7 +323,7 @@ fn draw(base: &Config, space: &[&'static ParamSpec], rng: &mut ChaCha8Rng) -> Co
 
 /// Races candidates sampled around `base` on `instances` (see the module doc).
 pub fn tune(
-    instances: &[Instance],
+    instances: &[Problem],
     base: &Config,
     spec: &TuneSpec,
     control: Control<'_>,
@@ -336,16 +334,13 @@ pub fn tune(
         ));
     }
     let mut candidates = sample(base, spec, instances.len())?;
-    let settings: Vec<Setting<'_>> = candidates
-        .iter()
-        .flat_map(|c| {
-            instances.iter().map(|instance| Setting {
-                instance,
-                config: c.config.clone(),
-            })
-        })
-        .collect();
-    check_settings(&settings)?;
+    // Every candidate on every map is checked before the first round.
+    let everyone: Vec<usize> = (0..candidates.len()).collect();
+    run_batch(
+        &race_arms(instances, &candidates, &everyone, &[]),
+        Keep::default(),
+        control,
+    )?;
     let m = instances.len();
     let mut race = Race {
         params: spec.params.clone(),
@@ -356,9 +351,9 @@ pub fn tune(
         winner: 0,
         seeds: Vec::new(),
         interrupted: false,
-        instances: instances.iter().map(|i| i.name.clone()).collect(),
+        instances: instances.iter().map(|i| i.name().to_string()).collect(),
     };
-    let mut alive: Vec<usize> = (0..candidates.len()).collect();
+    let mut alive = everyone;
     while alive.len() > 1 && race.runs_used + alive.len() * m <= spec.budget {
         if control.stopped() {
             race.interrupted = true;
@@ -366,27 +361,21 @@ pub fn tune(
         }
         let round = race.rounds.len() + 1;
         let seed = spec.seed.wrapping_add(round as u64 - 1);
-        let jobs: Vec<Job> = alive
-            .iter()
-            .flat_map(|&c| {
-                (0..m).map(move |i| Job {
-                    setting: c * m + i,
-                    seed,
-                })
-            })
-            .collect();
-        let results = run_jobs(&settings, &jobs, control);
-        if results.iter().any(Option::is_none) {
+        let arms = race_arms(instances, &candidates, &alive, &[seed]);
+        let results = run_batch(&arms, Keep::default(), control)?;
+        if results.iter().any(|r| r.interrupted) {
             // A round is used whole or not at all, so every survivor has the same blocks.
             race.interrupted = true;
             break;
         }
         race.runs_used += results.len();
         race.seeds.push(seed);
-        for (&c, chunk) in alive.iter().zip(results.chunks(m)) {
-            candidates[c]
-                .outcomes
-                .extend(chunk.iter().flatten().cloned());
+        let finished: Vec<Vec<RunOutcome>> = results
+            .chunks(m)
+            .map(|chunk| chunk.iter().flat_map(|r| r.outcomes.clone()).collect())
+            .collect();
+        for (&c, outcomes) in alive.iter().zip(finished) {
+            candidates[c].outcomes.extend(outcomes);
         }
         let mut log = Round {
             round,
@@ -433,6 +422,25 @@ pub fn tune(
     Ok(race)
 }
 
+/// The batch of a round: every candidate of `alive` on every map, with `seeds`.
+fn race_arms<'a>(
+    instances: &'a [Problem],
+    candidates: &[Candidate],
+    alive: &[usize],
+    seeds: &[u64],
+) -> Vec<Arm<'a>> {
+    alive
+        .iter()
+        .flat_map(|&c| {
+            instances.iter().map(move |problem| Arm {
+                problem,
+                config: candidates[c].config.clone(),
+                seeds: seeds.to_vec(),
+            })
+        })
+        .collect()
+}
+
 /// Splits the test's "worse" candidates (columns of `alive`) into those dropped and those
 /// spared: a candidate is dropped only when its mean objective is also worse than that of
 /// the best-ranked candidate. Ranks break length ties by turns and convergence instance
@@ -476,26 +484,22 @@ fn rank_matrix(candidates: &[Candidate], alive: &[usize]) -> Vec<Vec<f64>> {
 /// Runs `config` on `instances` with the given colony seeds (one run per map and seed),
 /// the way the race did: for checking a winner against the base on the same instances.
 pub fn evaluate(
-    instances: &[Instance],
+    instances: &[Problem],
     config: &Config,
     seeds: &[u64],
     control: Control<'_>,
 ) -> Result<Objective, ExperimentError> {
-    let settings: Vec<Setting<'_>> = instances
+    let arms: Vec<Arm<'_>> = instances
         .iter()
-        .map(|instance| Setting {
-            instance,
+        .map(|problem| Arm {
+            problem,
             config: config.clone(),
+            seeds: seeds.to_vec(),
         })
         .collect();
-    check_settings(&settings)?;
-    let jobs: Vec<Job> = seeds
-        .iter()
-        .flat_map(|&seed| (0..instances.len()).map(move |setting| Job { setting, seed }))
-        .collect();
-    let outcomes: Vec<RunOutcome> = run_jobs(&settings, &jobs, control)
+    let outcomes: Vec<RunOutcome> = run_batch(&arms, Keep::default(), control)?
         .into_iter()
-        .flatten()
+        .flat_map(|r| r.outcomes)
         .collect();
     Ok(Objective::of(&outcomes))
 }
@@ -574,6 +578,7 @@ mod tests {
             turns: Some(turns),
             convergence: Some(1),
             seconds: 0.0,
+            curve: None,
         };
         let a = Objective::of(&[o(true, 30.0, 5), o(true, 30.0, 5)]);
         let b = Objective::of(&[o(true, 30.0, 6), o(true, 30.0, 4)]);

@@ -136,6 +136,15 @@ impl Preset {
     }
 }
 
+/// How results label a preset (issue 10 #6): a shipped preset by its name, a file by its
+/// path — two files may carry the same internal `name` (a copy of msaaco.ron edited).
+pub fn label(preset: &Preset, file: Option<&Path>) -> String {
+    match file {
+        Some(path) => path.display().to_string(),
+        None => preset.name.clone(),
+    }
+}
+
 /// Decodes a preset file's bytes, naming the line and column of the first non-UTF-8 byte.
 pub(crate) fn decode_text(bytes: &[u8], file: &str) -> Result<String, PresetError> {
     crate::grid::format::decode_utf8(bytes, file).map_err(|e| match e {

@@ -5,7 +5,7 @@
 use super::action::{Action, Overlay};
 use super::ui::{Question, Ui};
 use crate::colony::{Colony, ColonyError, Config, Grain};
-use crate::grid::{Map, MapFormat, Pos};
+use crate::grid::{Map, Pos, Problem};
 use crate::preset::Preset;
 use crate::search::{self, Algo, SearchResult};
 use std::path::PathBuf;
@@ -15,10 +15,6 @@ use thiserror::Error;
 /// Why the workbench could not open a problem.
 #[derive(Debug, Error)]
 pub enum AppError {
-    #[error(
-        "{0}: no room for S and T (fewer than two free cells, or S/T on an obstacle or outside the map)"
-    )]
-    NoRoom(String),
     #[error("{0}")]
     Colony(#[from] ColonyError),
 }
@@ -26,14 +22,10 @@ pub enum AppError {
 /// Everything the workbench opens with.
 #[derive(Clone, Debug)]
 pub struct AppSetup {
-    pub map: Map,
-    /// How the map is named in titles and messages (its file, or the bundled name).
-    pub map_name: String,
-    /// Where `w` saves; `None` for the bundled map (then `w` asks for a path).
-    pub map_path: Option<PathBuf>,
-    /// Overrides of the map's S and T.
-    pub start: Option<Pos>,
-    pub target: Option<Pos>,
+    /// The map, S and T (placed when the map marks none), its name (titles, messages) and
+    /// its file (where `w` saves; none for the bundled map: then `w` asks for a path).
+    /// Its `diagonal` is not used: the configuration's rule applies.
+    pub problem: Problem,
     pub preset: Preset,
     pub preset_path: Option<PathBuf>,
     pub config: Config,
@@ -43,18 +35,8 @@ pub struct AppSetup {
 impl AppSetup {
     /// The bundled default map with the given preset.
     pub fn bundled(preset: Preset) -> AppSetup {
-        let map = Map::parse(
-            super::DEFAULT_MAP,
-            super::DEFAULT_MAP_NAME,
-            MapFormat::Native,
-        )
-        .expect("the bundled map parses (checked by a test)");
         AppSetup {
-            map,
-            map_name: super::DEFAULT_MAP_NAME.into(),
-            map_path: None,
-            start: None,
-            target: None,
+            problem: Problem::bundled(),
             config: preset.config(),
             seed: preset.seed.unwrap_or(1),
             preset,
@@ -113,18 +95,20 @@ pub struct App {
 impl App {
     pub fn new(setup: AppSetup) -> Result<App, AppError> {
         let AppSetup {
-            map,
-            map_name,
-            map_path,
-            start,
-            target,
+            problem,
             preset,
             preset_path,
             config,
             seed,
         } = setup;
-        let (start, target, placed) =
-            endpoints(&map, start, target).ok_or_else(|| AppError::NoRoom(map_name.clone()))?;
+        let Problem {
+            map,
+            start,
+            target,
+            source,
+            ..
+        } = problem;
+        let (map_name, map_path, placed) = (source.name, source.path, source.placed);
         let colony = Colony::new(&map.grid, start, target, config, seed)?;
         let mut ui = Ui::new(start);
         ui.color = color_wanted();
@@ -471,23 +455,6 @@ impl App {
             }
         }
     }
-}
-
-/// Resolves S and T: the given ones, else the map's, else the top-left and bottom-right
-/// free cells (SPEC 2). The flag is true when any was placed automatically.
-fn endpoints(map: &Map, start: Option<Pos>, target: Option<Pos>) -> Option<(Pos, Pos, bool)> {
-    let g = &map.grid;
-    let free: Vec<Pos> = (0..g.len())
-        .filter(|&i| g.is_free_index(i))
-        .map(|i| g.pos(i))
-        .collect();
-    let start_given = start.or(map.start);
-    let target_given = target.or(map.target);
-    let placed = start_given.is_none() || target_given.is_none();
-    let s = start_given.or_else(|| free.iter().copied().find(|&p| Some(p) != target_given))?;
-    let t = target_given.or_else(|| free.iter().rev().copied().find(|&p| p != s))?;
-    (s != t && g.contains(s) && g.contains(t) && g.is_free(s) && g.is_free(t))
-        .then_some((s, t, placed))
 }
 
 /// Colour unless NO_COLOR is set to a non-empty value (https://no-color.org).

@@ -26,6 +26,6 @@ pub use editing::{bresenham, parse_size};
 pub use event::{Event, WatchEvent};
 
 /// The bundled default map, compiled in so `antlab` works from any directory.
-pub const DEFAULT_MAP: &str = include_str!("../../maps/paper20.txt");
+pub const DEFAULT_MAP: &str = crate::grid::problem::BUNDLED_MAP;
 /// How the bundled map is named in titles and messages.
-pub const DEFAULT_MAP_NAME: &str = "paper20 (bundled)";
+pub const DEFAULT_MAP_NAME: &str = crate::grid::problem::BUNDLED_NAME;

@@ -93,6 +93,11 @@ impl Map {
 
     /// Reads and parses a map file of any supported format.
     pub fn load(path: &Path) -> Result<Map, MapError> {
+        Map::load_with_bytes(path).map(|(map, _)| map)
+    }
+
+    /// [`Map::load`], also returning the file's bytes (to hash them).
+    pub fn load_with_bytes(path: &Path) -> Result<(Map, Vec<u8>), MapError> {
         let file = path.display().to_string();
         let io = |e: std::io::Error| MapError::Io {
             file: file.clone(),
@@ -118,7 +123,7 @@ impl Map {
         }
         let bytes = std::fs::read(path).map_err(io)?;
         let text = decode_utf8(&bytes, &file)?;
-        Map::parse_detect(&text, &file)
+        Ok((Map::parse_detect(&text, &file)?, bytes))
     }
 
     /// The map in its own format's text.
