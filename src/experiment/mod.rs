@@ -221,6 +221,64 @@ pub fn seeds(seed: u64, runs: usize) -> impl Iterator<Item = u64> {
     (0..runs as u64).map(move |i| seed.wrapping_add(i))
 }
 
+#[cfg(test)]
+mod tests {
+    use super::testing::{paper20, small};
+    use super::*;
+
+    #[test]
+    fn batch_keeps_arm_and_seed_order_and_curves_on_request() {
+        let p = paper20();
+        let arms = [
+            Arm::new(&p, small("aco"), 5, 3),
+            Arm::new(&p, small("msaaco"), 5, 2),
+        ];
+        let ticks = AtomicUsize::new(0);
+        let on_run = |t: Tick| {
+            assert_eq!(t.total, 5);
+            ticks.fetch_add(1, Ordering::Relaxed);
+        };
+        let control = Control {
+            stop: &AtomicBool::new(false),
+            on_run: &on_run,
+        };
+        let runs = run_batch(&arms, Keep { curve: true }, control).unwrap();
+        assert_eq!(ticks.into_inner(), 5);
+        let seeds: Vec<Vec<u64>> = runs
+            .iter()
+            .map(|r| r.outcomes.iter().map(|o| o.seed).collect())
+            .collect();
+        assert_eq!(seeds, [vec![5, 6, 7], vec![5, 6]]);
+        // Each curve is the colony's own best-so-far, iteration by iteration.
+        let o = &runs[1].outcomes[0];
+        let mut colony = Colony::new(p.grid(), p.start, p.target, small("msaaco"), 5).unwrap();
+        let r = colony.run();
+        let curve: Vec<Option<f64>> = r.iterations.iter().map(|i| i.best_so_far).collect();
+        assert_eq!(o.curve.as_ref(), Some(&curve));
+        assert_eq!(o.length, r.best_length);
+        let cheap = run_batch(&arms[..1], Keep::default(), Control::none()).unwrap();
+        assert!(cheap[0].outcomes.iter().all(|o| o.curve.is_none()));
+        assert_eq!(cheap[0].outcomes[0].length, runs[0].outcomes[0].length);
+    }
+
+    #[test]
+    fn a_stopped_batch_reports_each_arm_interrupted_and_a_bad_arm_fails_first() {
+        let p = paper20();
+        let stop = AtomicBool::new(true);
+        let control = Control {
+            stop: &stop,
+            on_run: &|_| {},
+        };
+        let arms = [Arm::new(&p, small("aco"), 1, 2)];
+        let runs = run_batch(&arms, Keep::default(), control).unwrap();
+        assert!(runs[0].interrupted && runs[0].outcomes.is_empty());
+        let mut bad = small("aco");
+        bad.params.rho = 2.0;
+        let e = run_batch(&[Arm::new(&p, bad, 1, 1)], Keep::default(), Control::none());
+        assert!(matches!(e, Err(ExperimentError::Colony { .. })));
+    }
+}
+
 /// Small problems and configurations shared by the experiment tests.
 #[cfg(test)]
 pub(crate) mod testing {
