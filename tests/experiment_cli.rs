@@ -1,6 +1,7 @@
 //! The experiment commands through the binary: `trials --json` carries SPEC 7's fields,
 //! `sweep` writes CSV/SVG that read back, `compare` lists every row, `tune` writes a preset
-//! the workbench loads, and bad flags are one line with exit code 2. Runs are kept tiny.
+//! the workbench loads, `compare --reference` pairs rows like single runs, and bad flags are
+//! one line with exit code 2. Runs are kept tiny.
 
 use serde_json::Value;
 use std::path::PathBuf;
@@ -302,4 +303,124 @@ fn tune_writes_a_preset_the_workbench_loads_and_a_log() {
         "--json",
     ]);
     assert!(run.status.success(), "{}", stderr(&run));
+}
+
+/// `compare --reference`: every other colony row carries the paired tests, and its
+/// wins/losses/ties agree with the single runs (`antlab run --seed S`) of both presets.
+const TINY: [&str; 4] = ["--set", "ants=10", "--set", "iterations=12"];
+
+fn json(o: &Output) -> Value {
+    assert!(o.status.success(), "{}", stderr(o));
+    serde_json::from_slice(&o.stdout).expect("one JSON object")
+}
+
+#[test]
+fn compare_reference_pairs_every_other_row_like_single_runs() {
+    let mut args = vec![
+        "compare",
+        "--map",
+        "maps/paper30.txt",
+        "--presets",
+        "aco2",
+        "--reference",
+        "msaaco",
+        "--runs",
+        "6",
+        "--seed",
+        "4",
+        "--json",
+    ];
+    args.extend(TINY);
+    let v = json(&antlab(&args));
+    assert_eq!(v["reference"], "msaaco");
+    let rows = v["colonies"].as_array().unwrap();
+    let names: Vec<&str> = rows.iter().map(|r| r["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["msaaco", "aco2"], "the reference is added first");
+    assert!(
+        rows[0].get("paired").is_none(),
+        "the reference is not paired with itself"
+    );
+    let paired = &rows[1]["paired"];
+    // Per seed, from single runs of each preset.
+    let single = |preset: &str, seed: u64| {
+        let seed = seed.to_string();
+        let mut a = vec![
+            "run",
+            "--map",
+            "maps/paper30.txt",
+            "--preset",
+            preset,
+            "--seed",
+            &seed,
+            "--json",
+        ];
+        a.extend(TINY);
+        json(&antlab(&a))
+    };
+    let mut expect = [[0usize; 3]; 3];
+    for seed in 4..10 {
+        let (r, b) = (single("aco2", seed), single("msaaco", seed));
+        for (m, key) in ["best_length", "turns", "convergence_iteration"]
+            .iter()
+            .enumerate()
+        {
+            let value = |v: &Value| {
+                v["found"]
+                    .as_bool()
+                    .unwrap()
+                    .then(|| v[key].as_f64().unwrap())
+            };
+            let k = match (value(&r), value(&b)) {
+                (Some(x), Some(y)) if (x - y).abs() < 1e-9 => 2,
+                (Some(x), Some(y)) => usize::from(x > y),
+                (None, Some(_)) => 1,
+                (Some(_), None) => 0,
+                (None, None) => 2,
+            };
+            expect[m][k] += 1;
+        }
+    }
+    for (m, metric) in ["length", "turns", "convergence"].iter().enumerate() {
+        let t = &paired[metric];
+        let got = ["wins", "losses", "ties"].map(|k| t[k].as_u64().unwrap() as usize);
+        assert_eq!(got, expect[m], "{metric}: {t}");
+        let p = t["p"].as_f64().unwrap();
+        assert!((0.0..=1.0).contains(&p), "{metric}: p = {p}");
+        assert_eq!(t["n"].as_u64().unwrap() as usize, 6 - expect[m][2]);
+        assert_eq!(t["method"], "exact");
+    }
+    assert_eq!(paired["seeds"], 6);
+}
+
+#[test]
+fn the_table_shows_the_paired_block_and_a_bad_reference_is_exit_2() {
+    let mut args = vec![
+        "compare",
+        "--presets",
+        "aco,msaaco",
+        "--reference",
+        "msaaco",
+        "--runs",
+        "3",
+    ];
+    args.extend(TINY);
+    let o = antlab(&args);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("paired with msaaco seed by seed"), "{text}");
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("aco ") && l.contains('/'));
+    assert!(line.is_some_and(|l| l.matches("p ").count() == 3), "{text}");
+    assert!(
+        text.contains("  aco is ")
+            || text.contains("  aco has ")
+            || text.contains("  aco converges"),
+        "{text}"
+    );
+    let o = antlab(&["compare", "--reference", "nosuch", "--runs", "2"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("nosuch"), "{err}");
 }

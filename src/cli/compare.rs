@@ -11,7 +11,8 @@ use clap::Args;
 #[command(after_help = "Examples:\n  \
 antlab compare --map maps/paper20.txt --runs 20\n  \
 antlab compare --map maps/paper20.txt --presets msaaco,table3,my.ron --runs 10 --json\n  \
-antlab compare --map ../shared/maps-found/rps_test1_20x20.txt --start 0,0 --target 19,19\n\n\
+antlab compare --map ../shared/maps-found/rps_test1_20x20.txt --start 0,0 --target 19,19\n  \
+antlab compare --map maps/paper20.txt --presets msaaco,my.ron --reference msaaco --runs 20\n\n\
 The baselines use the diagonal rule of the first preset (after --set); gaps are measured \
 from the A* length and from fewest-turns' turns under that rule.")]
 pub struct CompareArgs {
@@ -31,6 +32,11 @@ pub struct CompareArgs {
     /// First seed (each preset runs seeds seed, seed+1, ...)
     #[arg(long, value_name = "N", default_value_t = 1)]
     pub seed: u64,
+    /// Pair every other colony row with this preset seed by seed: wins/losses/ties and a
+    /// two-sided Wilcoxon signed-rank p for length, turns and convergence iteration (added
+    /// as the first colony row when it is not among --presets)
+    #[arg(long, value_name = "FILE|NAME")]
+    pub reference: Option<String>,
     /// Override a field in every preset, e.g. --set ants=20 (repeatable)
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
@@ -44,25 +50,42 @@ pub fn run(args: CompareArgs) -> CliResult {
     if args.presets.iter().all(|p| p.trim().is_empty()) {
         return Err(bad("--presets: name at least one preset"));
     }
-    let contenders = args
+    let contender = |p: &str| {
+        let (preset, file, config) = load_config(p, &args.set)?;
+        Ok(Contender {
+            name: antlab::preset::label(&preset, file.as_deref()),
+            file,
+            config,
+        })
+    };
+    let mut contenders = args
         .presets
         .iter()
         .filter(|p| !p.trim().is_empty())
-        .map(|p| {
-            let (preset, file, config) = load_config(p.trim(), &args.set)?;
-            Ok(Contender {
-                name: antlab::preset::label(&preset, file.as_deref()),
-                file,
-                config,
-            })
-        })
+        .map(|p| contender(p.trim()))
         .collect::<anyhow::Result<Vec<_>>>()?;
     let rule = contenders[0].config.params.diagonal;
+    let reference = match &args.reference {
+        None => None,
+        Some(r) => {
+            let r = contender(r.trim())?;
+            Some(match contenders.iter().position(|c| c.name == r.name) {
+                Some(i) => i,
+                None => {
+                    contenders.insert(0, r);
+                    0
+                }
+            })
+        }
+    };
     let problem = args.map.load(rule)?;
     let progress = Progress::new(contenders.len() * args.runs, "compare");
-    let c = progress
+    let mut c = progress
         .run(|control| compare(&problem, &contenders, rule, args.seed, args.runs, control))
         .map_err(bad)?;
+    if let Some(i) = reference {
+        c.pair_against(i).map_err(bad)?;
+    }
     if args.json {
         let mut v = output::compare_json(&c);
         v["map"] = output::map_json(&problem);

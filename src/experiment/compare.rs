@@ -1,8 +1,9 @@
 //! Comparisons (Tables 2 and 4): every classical baseline once and any set of colony
 //! presets N times each, on one map, in one table.
 
+use super::paired::{Paired, PairingError, paired};
 use super::stats::TrialStats;
-use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, run_batch};
+use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, RunOutcome, run_batch};
 use crate::colony::Config;
 use crate::grid::{Diagonal, Neighbourhood};
 use crate::search::{Algo, SearchResult, plan_with};
@@ -27,6 +28,11 @@ pub struct ColonyRow {
     /// What ran.
     pub config: Config,
     pub stats: TrialStats,
+    /// The finished runs, in seed order.
+    pub outcomes: Vec<RunOutcome>,
+    /// The paired tests against the reference row ([`Comparison::pair_against`]); `None`
+    /// for the reference itself and without one.
+    pub paired: Option<Paired>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -39,6 +45,25 @@ pub struct Comparison {
     pub runs: usize,
     pub seed: u64,
     pub interrupted: bool,
+    /// The row every other one is paired with, by name.
+    pub reference: Option<String>,
+}
+
+impl Comparison {
+    /// Pairs every other colony row with row `reference` seed by seed (see
+    /// [`super::paired`]: wins/losses/ties and Wilcoxon signed-rank tests).
+    pub fn pair_against(&mut self, reference: usize) -> Result<(), PairingError> {
+        let base = self.colonies[reference].outcomes.clone();
+        for (i, row) in self.colonies.iter_mut().enumerate() {
+            row.paired = if i == reference {
+                None
+            } else {
+                Some(paired(&base, &row.outcomes)?)
+            };
+        }
+        self.reference = Some(self.colonies[reference].name.clone());
+        Ok(())
+    }
 }
 
 /// Runs every baseline of [`Algo::ALL`] under `rule` and every contender `runs` times
@@ -71,6 +96,8 @@ pub fn compare(
             file: c.file.clone(),
             config: c.config.clone(),
             stats: TrialStats::of(&done.outcomes),
+            outcomes: done.outcomes,
+            paired: None,
         })
         .collect();
     Ok(Comparison {
@@ -81,6 +108,7 @@ pub fn compare(
         runs,
         seed,
         interrupted,
+        reference: None,
     })
 }
 
@@ -125,5 +153,42 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn pairing_against_a_row_is_the_paired_test_of_its_own_runs() {
+        let p = paper20();
+        let contenders: Vec<Contender> = ["msaaco", "aco2"]
+            .iter()
+            .map(|n| Contender {
+                name: n.to_string(),
+                file: None,
+                config: small(n),
+            })
+            .collect();
+        let mut c = compare(
+            &p,
+            &contenders,
+            Diagonal::NoCornerCut,
+            3,
+            5,
+            Control::none(),
+        )
+        .unwrap();
+        c.pair_against(0).unwrap();
+        assert_eq!(c.reference.as_deref(), Some("msaaco"));
+        assert_eq!(c.colonies[0].paired, None);
+        // The same seeds run on their own, then paired: the same numbers.
+        let alone = |n: &str| {
+            let arm = Arm::new(&p, small(n), 3, 5);
+            run_batch(&[arm], Keep::default(), Control::none())
+                .unwrap()
+                .remove(0)
+                .outcomes
+        };
+        let direct = paired(&alone("msaaco"), &alone("aco2")).unwrap();
+        assert_eq!(c.colonies[1].paired.as_ref(), Some(&direct));
+        let t = &direct.length;
+        assert_eq!(t.wins + t.losses + t.ties, 5);
     }
 }

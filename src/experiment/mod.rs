@@ -12,6 +12,7 @@
 pub mod compare;
 pub mod friedman;
 pub mod output;
+pub mod paired;
 pub mod plot;
 pub mod stats;
 pub mod sweep;

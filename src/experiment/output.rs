@@ -148,10 +148,14 @@ pub fn compare_json(c: &Comparison) -> Value {
             }
             v["preset"] = config_json(&r.config);
             v["seeds"] = seeds_json(c.seed, c.runs);
+            if let Some(p) = &r.paired {
+                v["paired"] = json!(p);
+            }
             v
         })
         .collect();
     json!({
+        "reference": c.reference,
         "diagonal": c.rule.name(),
         "runs": c.runs,
         "seed": c.seed,

@@ -258,10 +258,38 @@ pub fn compare_table(what: &str, c: &Comparison) -> String {
     out += LEGEND;
     out += "\n";
     out += &table.render();
+    out += &paired_table(c);
     if c.interrupted {
         out += "stopped early: colony rows hold the runs finished so far\n";
     }
     out
+}
+
+/// With a reference: every other colony row's wins/losses/ties and two-sided Wilcoxon
+/// signed-rank p per metric, then the sentence that says it.
+fn paired_table(c: &Comparison) -> String {
+    use super::paired::{Metric, p_text};
+    let Some(reference) = &c.reference else {
+        return String::new();
+    };
+    let mut table = Table::new(&["vs reference", "length", "turns", "convergence"], 1);
+    let mut sentences = String::new();
+    for r in &c.colonies {
+        let Some(p) = &r.paired else { continue };
+        let mut row = vec![r.name.clone()];
+        row.extend(Metric::ALL.iter().map(|&m| {
+            let t = p.get(m);
+            format!("{}/{}/{}  {}", t.wins, t.losses, t.ties, p_text(t.p()))
+        }));
+        table.push(row);
+        sentences += &format!("  {}\n", p.sentence(&r.name));
+    }
+    format!(
+        "\npaired with {reference} seed by seed: wins/losses/ties (a win is a seed where the \
+row is better; a failed run is worse than any success) and the two-sided Wilcoxon \
+signed-rank p\n\n{}{sentences}",
+        table.render()
+    )
 }
 
 /// The race log: per round the candidates alive with their mean objective, the test and

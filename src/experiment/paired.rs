@@ -1,0 +1,615 @@
+//! Paired statistics: two configurations run on the same seeds, compared seed by seed —
+//! wins, losses and ties, and the two-sided Wilcoxon signed-rank test, for the best
+//! length, the turns of the best path and the convergence iteration. `antlab compare
+//! --reference` and the workbench's verdict both go through [`verdict`], so their numbers
+//! are the same for the same runs.
+//!
+//! Conventions, for every metric (smaller is better for all three):
+//! - the difference of a pair is `row − reference`: negative means the row is better;
+//! - a failed run counts as worse than any success: a row that fails where the reference
+//!   succeeds differs by +∞ (the largest |difference| of all, tied with the other failures),
+//!   a row that succeeds where the reference fails by −∞, and two failures tie;
+//! - zero differences (ties) are dropped before ranking (Wilcoxon's own rule, scipy's
+//!   `zero_method="wilcox"`); length differences are rounded to 1e-9 first, so two paths
+//!   of the same length summed in another order tie;
+//! - |differences| that are equal share their average rank.
+//!
+//! The p-value is two-sided: `min(1, 2·min(P(W⁺ ≤ w), P(W⁺ ≥ w)))`, W⁺ the rank sum of
+//! the positive differences. For up to [`EXACT_MAX`] = 50 non-zero differences it is exact:
+//! the permutation distribution of W⁺ over all 2ⁿ sign assignments of the observed ranks
+//! (counted by dynamic programming over doubled ranks, which are whole numbers also with
+//! ties), so ties need no correction. Above 50 it is the normal approximation with the tie
+//! correction of the variance, `n(n+1)(2n+1)/24 − Σ(t³ − t)/48` over groups of t tied
+//! ranks, and a continuity correction of 0.5. Without ties the exact p-values are those of
+//! scipy's `wilcoxon(d)` (which is exact up to n = 50 as well).
+
+use super::RunOutcome;
+use super::friedman::ranks_by;
+use serde::Serialize;
+use std::collections::HashMap;
+use thiserror::Error;
+
+/// Up to this many non-zero differences the p-value is exact; above, normal.
+pub const EXACT_MAX: usize = 50;
+
+/// How a p-value was computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// The exact permutation distribution (n ≤ [`EXACT_MAX`]).
+    Exact,
+    /// The normal approximation with tie and continuity corrections.
+    Normal,
+}
+
+/// The two-sided Wilcoxon signed-rank test of some differences.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SignedRank {
+    /// Two-sided p-value; 1 when every difference is zero.
+    pub p: f64,
+    pub method: Method,
+    /// Non-zero differences (the test's n).
+    pub n: usize,
+    /// Rank sum of the positive differences (W⁺).
+    pub w_plus: f64,
+    /// Rank sum of the negative differences (W⁻ = n(n+1)/2 − W⁺).
+    pub w_minus: f64,
+}
+
+/// The two-sided signed-rank test of `differences` (zeros, and NaNs, which have no sign,
+/// are dropped; ±∞ rank above every finite value).
+pub fn signed_rank(differences: &[f64]) -> SignedRank {
+    let d: Vec<f64> = differences
+        .iter()
+        .copied()
+        .filter(|d| *d != 0.0 && !d.is_nan())
+        .collect();
+    let n = d.len();
+    let abs: Vec<f64> = d.iter().map(|d| d.abs()).collect();
+    let ranks = ranks_by(&abs, |a, b| a.total_cmp(b));
+    let w_plus: f64 = d
+        .iter()
+        .zip(&ranks)
+        .filter(|(d, _)| **d > 0.0)
+        .map(|(_, r)| r)
+        .sum();
+    let w_minus = (n * (n + 1)) as f64 / 2.0 - w_plus;
+    let (p, method) = if n <= EXACT_MAX {
+        // Average ranks are whole or half numbers: doubled, they are whole.
+        let doubled: Vec<usize> = ranks.iter().map(|r| (2.0 * r).round() as usize).collect();
+        (
+            exact_p(&doubled, (2.0 * w_plus).round() as usize),
+            Method::Exact,
+        )
+    } else {
+        (normal_p(w_plus, n, tie_term(&ranks), true), Method::Normal)
+    };
+    SignedRank {
+        n,
+        w_plus,
+        w_minus,
+        p,
+        method,
+    }
+}
+
+/// Exact two-sided p of the positive (doubled) rank sum `observed` among all 2ⁿ sign
+/// assignments of the (doubled) ranks `doubled`.
+fn exact_p(doubled: &[usize], observed: usize) -> f64 {
+    let total: usize = doubled.iter().sum();
+    // ways[s]: sign assignments whose positive doubled ranks sum to s. At most 2⁵⁰ for
+    // n ≤ 50, well inside u64.
+    let mut ways = vec![0u64; total + 1];
+    ways[0] = 1;
+    let mut reach = 0;
+    for &r in doubled {
+        reach += r;
+        for s in (r..=reach).rev() {
+            ways[s] += ways[s - r];
+        }
+    }
+    let all = 2f64.powi(doubled.len() as i32);
+    let below: u64 = ways[..=observed.min(total)].iter().sum();
+    let above: u64 = ways[observed.min(total)..].iter().sum();
+    (2.0 * below.min(above) as f64 / all).min(1.0)
+}
+
+/// Σ(t³ − t) over the groups of t equal ranks.
+fn tie_term(ranks: &[f64]) -> f64 {
+    let mut groups: HashMap<u64, usize> = HashMap::new();
+    for r in ranks {
+        *groups.entry(r.to_bits()).or_default() += 1;
+    }
+    groups
+        .values()
+        .map(|&t| {
+            let t = t as f64;
+            t * t * t - t
+        })
+        .sum()
+}
+
+/// Two-sided p of W⁺ = `w_plus` under the normal approximation with the tie correction
+/// `tie_term` (Σ(t³ − t)) and, when `continuity`, the continuity correction.
+fn normal_p(w_plus: f64, n: usize, tie_term: f64, continuity: bool) -> f64 {
+    let n = n as f64;
+    let mean = n * (n + 1.0) / 4.0;
+    let var = n * (n + 1.0) * (2.0 * n + 1.0) / 24.0 - tie_term / 48.0;
+    if var <= 0.0 {
+        return 1.0;
+    }
+    let shift = if continuity { 0.5 } else { 0.0 };
+    let z = ((w_plus - mean).abs() - shift).max(0.0) / var.sqrt();
+    libm::erfc(z / std::f64::consts::SQRT_2).min(1.0)
+}
+
+/// What is compared seed by seed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Metric {
+    /// The best path's length.
+    Length,
+    /// The best path's turns.
+    Turns,
+    /// The convergence iteration.
+    Convergence,
+}
+
+impl Metric {
+    pub const ALL: [Metric; 3] = [Metric::Length, Metric::Turns, Metric::Convergence];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Metric::Length => "length",
+            Metric::Turns => "turns",
+            Metric::Convergence => "convergence",
+        }
+    }
+
+    /// The run's value, `None` when it found no path.
+    fn value(self, o: &RunOutcome) -> Option<f64> {
+        if !o.found {
+            return None;
+        }
+        match self {
+            Metric::Length => o.length,
+            Metric::Turns => o.turns.map(|t| t as f64),
+            Metric::Convergence => o.convergence.map(|c| c as f64),
+        }
+    }
+
+    /// `row − reference` of one pair, failures counting as worse than any success.
+    fn difference(self, row: &RunOutcome, reference: &RunOutcome) -> f64 {
+        match (self.value(row), self.value(reference)) {
+            (Some(a), Some(b)) => ((a - b) * 1e9).round() / 1e9,
+            (None, Some(_)) => f64::INFINITY,
+            (Some(_), None) => f64::NEG_INFINITY,
+            (None, None) => 0.0,
+        }
+    }
+
+    /// How a sentence says "better", "worse" and "the same" of this metric.
+    fn words(self) -> [&'static str; 3] {
+        match self {
+            Metric::Length => ["is shorter", "is longer", "has the same length"],
+            Metric::Turns => ["has fewer turns", "has more turns", "has the same turns"],
+            Metric::Convergence => [
+                "converges earlier",
+                "converges later",
+                "converges at the same iteration",
+            ],
+        }
+    }
+}
+
+/// One metric over the pairs: wins (seeds where the row is better than the reference),
+/// losses, ties, and the signed-rank test.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct PairedTest {
+    /// The signed-rank test of `row − reference` (its `p` is the two-sided p-value).
+    #[serde(flatten)]
+    pub test: SignedRank,
+    pub wins: usize,
+    pub losses: usize,
+    pub ties: usize,
+}
+
+impl PairedTest {
+    /// The two-sided p-value.
+    pub fn p(&self) -> f64 {
+        self.test.p
+    }
+
+    fn of(metric: Metric, pairs: &[(&RunOutcome, &RunOutcome)]) -> PairedTest {
+        let d: Vec<f64> = pairs
+            .iter()
+            .map(|(row, reference)| metric.difference(row, reference))
+            .collect();
+        let test = signed_rank(&d);
+        PairedTest {
+            wins: d.iter().filter(|d| **d < 0.0).count(),
+            losses: d.iter().filter(|d| **d > 0.0).count(),
+            ties: d.iter().filter(|d| **d == 0.0).count(),
+            test,
+        }
+    }
+}
+
+/// A row against a reference over the seeds both ran.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Paired {
+    /// Seeds both ran (the pairs).
+    pub seeds: usize,
+    /// Runs of either side whose seed the other side lacks (left out).
+    pub unpaired: usize,
+    /// Pairs where the row / the reference found a path.
+    pub row_found: usize,
+    pub reference_found: usize,
+    pub length: PairedTest,
+    pub turns: PairedTest,
+    pub convergence: PairedTest,
+}
+
+/// Two runs with the same seed on one side: they cannot be paired.
+#[derive(Debug, Error, PartialEq, Eq)]
+pub enum PairingError {
+    #[error("seed {seed} appears twice among the {side}'s runs")]
+    DuplicateSeed { seed: u64, side: &'static str },
+}
+
+fn by_seed<'a>(
+    runs: &'a [RunOutcome],
+    side: &'static str,
+) -> Result<HashMap<u64, &'a RunOutcome>, PairingError> {
+    let mut map = HashMap::new();
+    for o in runs {
+        if map.insert(o.seed, o).is_some() {
+            return Err(PairingError::DuplicateSeed { seed: o.seed, side });
+        }
+    }
+    Ok(map)
+}
+
+/// Pairs `row`'s runs with `reference`'s by seed (in `row`'s order; runs without a partner
+/// are counted as unpaired) and compares them.
+pub fn paired(reference: &[RunOutcome], row: &[RunOutcome]) -> Result<Paired, PairingError> {
+    let refs = by_seed(reference, "reference")?;
+    by_seed(row, "row")?;
+    let pairs: Vec<(&RunOutcome, &RunOutcome)> = row
+        .iter()
+        .filter_map(|o| refs.get(&o.seed).map(|r| (o, *r)))
+        .collect();
+    let test = |m| PairedTest::of(m, &pairs);
+    Ok(Paired {
+        seeds: pairs.len(),
+        unpaired: reference.len() + row.len() - 2 * pairs.len(),
+        row_found: pairs.iter().filter(|(o, _)| o.found).count(),
+        reference_found: pairs.iter().filter(|(_, r)| r.found).count(),
+        length: test(Metric::Length),
+        turns: test(Metric::Turns),
+        convergence: test(Metric::Convergence),
+    })
+}
+
+/// A row's comparison with the reference and the sentence that says it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Verdict {
+    pub paired: Paired,
+    pub sentence: String,
+}
+
+/// [`paired`] and [`Paired::sentence`] in one call: what the workbench's verdict and
+/// `compare --reference` show for `row` (named `name`) against `reference`.
+pub fn verdict(
+    reference: &[RunOutcome],
+    row: &[RunOutcome],
+    name: &str,
+) -> Result<Verdict, PairingError> {
+    let paired = paired(reference, row)?;
+    let sentence = paired.sentence(name);
+    Ok(Verdict { paired, sentence })
+}
+
+impl Paired {
+    pub fn get(&self, m: Metric) -> &PairedTest {
+        match m {
+            Metric::Length => &self.length,
+            Metric::Turns => &self.turns,
+            Metric::Convergence => &self.convergence,
+        }
+    }
+
+    /// One plain sentence: "B is shorter on 14 of 20 seeds, p = 0.004; has fewer turns on
+    /// 9 of 20 seeds, p = 0.41; converges later on 12 of 20 seeds, p = 0.03." The direction
+    /// of each clause is the test's (which rank sum is larger), the count the seeds that go
+    /// that way.
+    pub fn sentence(&self, name: &str) -> String {
+        let n = self.seeds;
+        if n == 0 {
+            return format!("{name} shares no seed with the reference: nothing to compare.");
+        }
+        let mut clauses = Vec::new();
+        if self.row_found < n || self.reference_found < n {
+            clauses.push(format!(
+                "finds a path on {} of {n} seeds (the reference on {})",
+                self.row_found, self.reference_found
+            ));
+        }
+        for m in Metric::ALL {
+            let t = self.get(m);
+            let [better, worse, same] = m.words();
+            let w = &t.test;
+            clauses.push(if t.ties == n {
+                format!("{same} on all {n} seeds")
+            } else if w.w_minus > w.w_plus {
+                format!("{better} on {} of {n} seeds, {}", t.wins, p_text(t.p()))
+            } else if w.w_plus > w.w_minus {
+                format!("{worse} on {} of {n} seeds, {}", t.losses, p_text(t.p()))
+            } else {
+                let worse = worse.rsplit(' ').next().unwrap_or(worse);
+                format!(
+                    "{better} on {} and {worse} on {} of {n} seeds, {}",
+                    t.wins,
+                    t.losses,
+                    p_text(t.p())
+                )
+            });
+        }
+        format!("{name} {}.", clauses.join("; "))
+    }
+}
+
+/// "p = 0.03", "p = 0.004", "p < 0.001", "p = 1".
+pub fn p_text(p: f64) -> String {
+    if p < 0.001 {
+        "p < 0.001".into()
+    } else if p < 0.01 {
+        format!("p = {p:.3}")
+    } else if p < 0.995 {
+        format!("p = {p:.2}")
+    } else {
+        "p = 1".into()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every 2ⁿ sign assignment of `ranks` counted one by one: an independent check of
+    /// the dynamic programme (small n only).
+    fn brute_force_p(ranks: &[f64], w_plus: f64) -> f64 {
+        let n = ranks.len();
+        let (mut below, mut above) = (0u64, 0u64);
+        for mask in 0u64..(1 << n) {
+            let s: f64 = (0..n)
+                .filter(|i| mask >> i & 1 == 1)
+                .map(|i| ranks[i])
+                .sum();
+            below += u64::from(s <= w_plus + 1e-9);
+            above += u64::from(s >= w_plus - 1e-9);
+        }
+        (2.0 * below.min(above) as f64 / (1u64 << n) as f64).min(1.0)
+    }
+
+    #[test]
+    fn scipy_documented_corn_example_exact_and_normal() {
+        // scipy.stats.wilcoxon's docstring (Fisher's cross- vs self-fertilised corn,
+        // Wilcoxon 1945): wilcoxon(d) → (24.0, 0.041259765625), exact;
+        // wilcoxon(d, method='approx') → (24.0, 0.04088813291185591), no continuity
+        // correction (scipy's default there).
+        let d = [
+            6., 8., 14., 16., 23., 24., 28., 29., 41., -48., 49., 56., 60., -67., 75.,
+        ];
+        let t = signed_rank(&d);
+        assert_eq!((t.n, t.w_minus, t.w_plus), (15, 24.0, 96.0));
+        assert_eq!(t.method, Method::Exact);
+        assert_eq!(t.p, 0.041259765625);
+        let normal = normal_p(t.w_plus, t.n, 0.0, false);
+        assert!((normal - 0.04088813291185591).abs() < 1e-12, "{normal}");
+        // By hand, with the continuity correction: mean 15·16/4 = 60, variance
+        // 15·16·31/24 = 310, z = (|96 − 60| − 0.5)/√310 = 2.01627, and a normal table's
+        // Φ(2.0163) = 0.978114 gives 2·(1 − Φ(z)) = 0.04377.
+        let corrected = normal_p(t.w_plus, t.n, 0.0, true);
+        assert!((corrected - 0.04377).abs() < 1e-5, "{corrected}");
+    }
+
+    #[test]
+    #[allow(clippy::approx_constant)] // 3.14 is a patient's score, not π
+    fn r_documented_depression_example() {
+        // R's ?wilcox.test (Hollander & Wolfe 1973, p. 29): paired x − y, alternative
+        // "greater" gives V = 40, p = 0.01953 (exact, 10/512); two-sided is twice that.
+        let x = [1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30];
+        let y = [0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 1.29];
+        let d: Vec<f64> = x.iter().zip(&y).map(|(a, b)| a - b).collect();
+        let t = signed_rank(&d);
+        assert_eq!(t.w_plus, 40.0);
+        assert_eq!(t.p, 20.0 / 512.0);
+    }
+
+    #[test]
+    fn hand_worked_small_cases() {
+        // Five positive differences: W⁻ = 0 happens for one of 32 sign patterns; two-sided
+        // p = 2/32.
+        assert_eq!(signed_rank(&[1., 2., 3., 4., 5.]).p, 0.0625);
+        // Zeros are dropped: the same as above.
+        let t = signed_rank(&[0., 1., 2., 0., 3., 4., 5.]);
+        assert_eq!((t.n, t.p), (5, 0.0625));
+        // Nothing but zeros: no evidence either way.
+        let t = signed_rank(&[0., 0.]);
+        assert_eq!((t.n, t.p), (0, 1.0));
+        // A symmetric sample sits at the centre: p = 1.
+        assert_eq!(signed_rank(&[1., -1., 2., -2.]).p, 1.0);
+        // Ties: |d| = 1, 1, 2 get ranks 1.5, 1.5, 3; all positive, W⁺ = 6 is the maximum,
+        // reached by one of 8 sign patterns: p = 2/8.
+        let t = signed_rank(&[1., 1., 2.]);
+        assert_eq!((t.w_plus, t.p), (6.0, 0.25));
+    }
+
+    #[test]
+    fn exact_matches_brute_force_with_ties_and_infinities() {
+        let samples: [&[f64]; 4] = [
+            &[3., -1., 4., 1., -5., 9., 2., -6., 5., 3., 5.],
+            &[
+                1.,
+                1.,
+                1.,
+                -1.,
+                2.,
+                2.,
+                -3.,
+                f64::INFINITY,
+                f64::INFINITY,
+                0.5,
+            ],
+            &[
+                -2.,
+                -2.,
+                -2.,
+                -2.,
+                7.,
+                f64::NEG_INFINITY,
+                1.,
+                1.,
+                0.25,
+                -0.25,
+                3.,
+                8.,
+            ],
+            &[
+                0.1, 0.2, -0.3, 0.4, -0.5, 0.6, 0.7, -0.8, 0.9, 1.0, 1.1, -1.2, 1.3, 1.4,
+            ],
+        ];
+        for d in samples {
+            let t = signed_rank(d);
+            let nonzero: Vec<f64> = d.iter().copied().filter(|v| *v != 0.0).collect();
+            let abs: Vec<f64> = nonzero.iter().map(|v| v.abs()).collect();
+            let ranks = ranks_by(&abs, |a, b| a.total_cmp(b));
+            assert_eq!(t.p, brute_force_p(&ranks, t.w_plus), "{d:?}");
+            assert_eq!(t.w_plus + t.w_minus, (t.n * (t.n + 1)) as f64 / 2.0);
+        }
+    }
+
+    #[test]
+    fn tie_correction_is_the_variance_of_the_tied_ranks() {
+        // Under the null each rank joins W⁺ with probability ½: Var W⁺ = Σ r²/4. The
+        // closed form n(n+1)(2n+1)/24 − Σ(t³ − t)/48 must equal it for any tie pattern.
+        let abs = [1., 1., 2., 3., 3., 3., 4., 5., 5., 5., 5., 6.];
+        let ranks = ranks_by(&abs, |a: &f64, b: &f64| a.total_cmp(b));
+        let direct: f64 = ranks.iter().map(|r| r * r).sum::<f64>() / 4.0;
+        let n = ranks.len() as f64;
+        let closed = n * (n + 1.0) * (2.0 * n + 1.0) / 24.0 - tie_term(&ranks) / 48.0;
+        assert!((direct - closed).abs() < 1e-9, "{direct} vs {closed}");
+        assert_eq!(
+            tie_term(&ranks),
+            (8 - 2) as f64 + (27 - 3) as f64 + (64 - 4) as f64
+        );
+    }
+
+    #[test]
+    fn normal_approximation_above_fifty_is_close_to_the_exact_distribution() {
+        // 60 differences with ties: the normal p (used above 50) against the exact
+        // permutation p of the same ranks (the dynamic programme run past its limit).
+        let d: Vec<f64> = (1..=60)
+            .map(|i| {
+                let m = ((i * 7) % 13) as f64;
+                if i % 3 == 0 { -m - 1.0 } else { m + 1.0 }
+            })
+            .collect();
+        let t = signed_rank(&d);
+        assert_eq!((t.n, t.method), (60, Method::Normal));
+        let abs: Vec<f64> = d.iter().map(|v| v.abs()).collect();
+        let ranks = ranks_by(&abs, |a, b| a.total_cmp(b));
+        let doubled: Vec<usize> = ranks.iter().map(|r| (2.0 * r) as usize).collect();
+        let exact = exact_p(&doubled, (2.0 * t.w_plus) as usize);
+        assert!(t.p > 0.001 && t.p < 0.5, "a telling sample: {}", t.p);
+        assert!(
+            (t.p - exact).abs() < 0.01,
+            "normal {} vs exact {exact}",
+            t.p
+        );
+    }
+
+    fn run(seed: u64, length: Option<f64>, turns: usize, convergence: usize) -> RunOutcome {
+        RunOutcome {
+            seed,
+            found: length.is_some(),
+            length,
+            turns: length.map(|_| turns),
+            convergence: length.map(|_| convergence),
+            seconds: 0.0,
+            curve: None,
+        }
+    }
+
+    #[test]
+    fn wins_losses_and_ties_count_failures_as_worse() {
+        let reference = [
+            run(1, Some(30.0), 5, 10),
+            run(2, Some(30.0), 5, 10),
+            run(3, None, 0, 0),
+            run(4, Some(31.0), 4, 8),
+            run(5, None, 0, 0),
+        ];
+        // Row: seed 1 shorter, 2 the same length summed differently, 3 found where the
+        // reference failed, 4 failed where it found, 5 both failed.
+        let row = [
+            run(1, Some(29.0), 6, 12),
+            run(2, Some(30.000000000000004), 5, 9),
+            run(3, Some(40.0), 9, 50),
+            run(4, None, 0, 0),
+            run(5, None, 0, 0),
+        ];
+        let p = paired(&reference, &row).unwrap();
+        assert_eq!(
+            (p.seeds, p.unpaired, p.row_found, p.reference_found),
+            (5, 0, 3, 3)
+        );
+        let wlt = |t: &PairedTest| (t.wins, t.losses, t.ties);
+        assert_eq!(wlt(&p.length), (2, 1, 2));
+        assert_eq!(wlt(&p.turns), (1, 2, 2));
+        assert_eq!(wlt(&p.convergence), (2, 2, 1));
+        // Length: d = −1, +∞ (4), −∞ (3): ranks 1, 2.5, 2.5 → W⁺ = 2.5.
+        assert_eq!(p.length.test.w_plus, 2.5);
+        assert_eq!(p.length.test.n, 3);
+    }
+
+    #[test]
+    fn pairs_by_seed_and_refuses_duplicates() {
+        let reference = [run(1, Some(30.0), 5, 10), run(2, Some(30.0), 5, 10)];
+        let row = [run(2, Some(29.0), 5, 10), run(3, Some(29.0), 5, 10)];
+        let p = paired(&reference, &row).unwrap();
+        assert_eq!((p.seeds, p.unpaired), (1, 2));
+        assert_eq!(p.length.wins, 1);
+        let twice = [run(1, Some(30.0), 5, 10), run(1, Some(31.0), 5, 10)];
+        assert_eq!(
+            paired(&reference, &twice).unwrap_err().to_string(),
+            "seed 1 appears twice among the row's runs"
+        );
+    }
+
+    #[test]
+    fn the_sentence_says_direction_count_and_p() {
+        let reference: Vec<RunOutcome> = (0..10).map(|s| run(s, Some(30.0), 5, 10)).collect();
+        let row: Vec<RunOutcome> = (0..10)
+            .map(|s| run(s, Some(if s < 8 { 29.0 } else { 31.0 }), 5, 10 + s as usize))
+            .collect();
+        let v = verdict(&reference, &row, "B").unwrap();
+        // Length: eight −1 and two +1: ranks all 5.5, W⁺ = 11; exact two-sided p is
+        // 2·P(W⁺ ≤ 11) = 2·(1 + 10 + 45)/1024 (at most two of ten signs positive).
+        assert_eq!(v.paired.length.p(), 2.0 * 56.0 / 1024.0);
+        assert_eq!(
+            v.sentence,
+            "B is shorter on 8 of 10 seeds, p = 0.11; has the same turns on all 10 seeds; \
+converges later on 9 of 10 seeds, p = 0.004."
+        );
+        let failing: Vec<RunOutcome> = (0..10).map(|s| run(s, None, 0, 0)).collect();
+        let v = verdict(&reference, &failing, "C").unwrap();
+        assert!(
+            v.sentence.starts_with("C finds a path on 0 of 10 seeds (the reference on 10); is longer on 10 of 10 seeds, p = 0.002"),
+            "{}",
+            v.sentence
+        );
+        assert_eq!(p_text(0.0004), "p < 0.001");
+        assert_eq!(p_text(1.0), "p = 1");
+    }
+}
