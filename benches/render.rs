@@ -3,7 +3,7 @@
 
 use antlab::grid::{Grid, Map, Pos};
 use antlab::tui::app::AppSetup;
-use antlab::tui::{Action, App, Overlay, export};
+use antlab::tui::{Action, App, Command, Overlay, export};
 use criterion::{Criterion, criterion_group, criterion_main};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -23,8 +23,8 @@ fn app_60() -> App {
     setup.map = Map::new(g, Some(Pos::new(0, 0)), Some(Pos::new(59, 59)));
     setup.map_name = "bench60".into();
     let mut app = App::new(setup).expect("valid");
-    app.update(Action::Resize(160, 50));
-    app.update(Action::Toggle(Overlay::Heat));
+    app.dispatch(Action::Resize(160, 50));
+    app.dispatch(Action::Command(Command::Toggle(Overlay::Heat)));
     app.iterations_now(5);
     app
 }

@@ -67,7 +67,10 @@ fn answer_prompt(a: &mut App, s: &str) {
 fn rows_with(buf: &Buffer, fg: Color, cols: std::ops::Range<u16>) -> Vec<u16> {
     let mut rows = Vec::new();
     for y in 0..buf.area.height {
-        if cols.clone().any(|x| buf[(x, y)].fg == fg && buf[(x, y)].symbol() != " ") {
+        if cols
+            .clone()
+            .any(|x| buf[(x, y)].fg == fg && buf[(x, y)].symbol() != " ")
+        {
             rows.push(y);
         }
     }
@@ -78,7 +81,10 @@ fn rows_with(buf: &Buffer, fg: Color, cols: std::ops::Range<u16>) -> Vec<u16> {
 fn cols_with(buf: &Buffer, fg: Color, rows: std::ops::Range<u16>) -> Vec<u16> {
     let mut cols = Vec::new();
     for x in 0..buf.area.width {
-        if rows.clone().any(|y| buf[(x, y)].fg == fg && buf[(x, y)].symbol() != " ") {
+        if rows
+            .clone()
+            .any(|y| buf[(x, y)].fg == fg && buf[(x, y)].symbol() != " ")
+        {
             cols.push(x);
         }
     }
@@ -196,9 +202,18 @@ fn d04_a_best_so_far_equal_to_the_optimum_is_drawn_on_its_row() {
     let left_plot = chart.x + 8..chart.x + 12;
     let best_rows = rows_with(&buf, Color::Cyan, right);
     let opt_rows = rows_with(&buf, Color::Green, left_plot);
-    let lowest_best = best_rows.iter().max().expect("best so far drawn on the right");
-    let opt_row = opt_rows.iter().max().expect("the optimum line drawn on the left");
-    assert_eq!(lowest_best, opt_row, "best {best_rows:?}, optimum {opt_rows:?}");
+    let lowest_best = best_rows
+        .iter()
+        .max()
+        .expect("best so far drawn on the right");
+    let opt_row = opt_rows
+        .iter()
+        .max()
+        .expect("the optimum line drawn on the left");
+    assert_eq!(
+        lowest_best, opt_row,
+        "best {best_rows:?}, optimum {opt_rows:?}"
+    );
 }
 
 // ----- 5 -------------------------------------------------------------------------------
@@ -254,7 +269,10 @@ fn d06_a_file_preset_is_labelled_by_its_path_and_the_title_follows_the_variant_k
         .lines()
         .find(|l| l.contains("parameters"))
         .expect("the parameter panel");
-    assert!(title.contains("aco ") && !title.contains("msaaco"), "{title}");
+    assert!(
+        title.contains("aco ") && !title.contains("msaaco"),
+        "{title}"
+    );
 }
 
 // ----- 8 -------------------------------------------------------------------------------
@@ -284,11 +302,7 @@ fn d09_the_status_line_and_the_statistics_agree_on_the_iteration() {
     let mut a = app(120, 40);
     a.press(KeyCode::Char('n'));
     assert_eq!(a.colony().iterations_done(), 1);
-    assert!(
-        a.ui.message.text.contains("1/100"),
-        "{}",
-        a.ui.message.text
-    );
+    assert!(a.ui.message.text.contains("1/100"), "{}", a.ui.message.text);
     let t = text(&a, 120, 40);
     assert!(t.contains("iteration  1/100"), "{t}");
     assert!(!t.contains("2/100"), "{t}");
@@ -303,10 +317,7 @@ fn d10_the_q0_row_shows_the_q0_in_force() {
     a.set_param("q0_initial", "0.9");
     let q0 = a.colony().q0();
     let t = text(&a, 120, 40);
-    let row = t
-        .lines()
-        .find(|l| l.contains("│q0 "))
-        .expect("the q0 row");
+    let row = t.lines().find(|l| l.contains("│q0 ")).expect("the q0 row");
     assert!(row.contains(&format!("{q0:.3}")), "{q0}: {row}");
 }
 
@@ -351,7 +362,14 @@ fn d12_render_refuses_sizes_below_the_minimum_and_prints_no_interactive_hints() 
         .expect("runs");
     assert!(out.status.success());
     let t = String::from_utf8_lossy(&out.stdout);
-    for hint in ["space run", "? help", "press", "r restarts", "(n runs one)", "Enter type"] {
+    for hint in [
+        "space run",
+        "? help",
+        "press",
+        "r restarts",
+        "(n runs one)",
+        "Enter type",
+    ] {
         assert!(!t.contains(hint), "{hint:?} in\n{t}");
     }
 }
@@ -368,7 +386,10 @@ fn d14_a_sure_move_is_not_99_and_one_candidate_is_singular() {
     let t = text(&a, 120, 40);
     let row = t.lines().find(|l| l.contains('@')).expect("the map row");
     assert!(!row.contains("99"), "{row}");
-    assert!(t.contains("1 candidate,") || t.contains("1 candidate "), "{t}");
+    assert!(
+        t.contains("1 candidate,") || t.contains("1 candidate "),
+        "{t}"
+    );
     assert!(!t.contains("1 candidates"), "{t}");
 }
 
@@ -393,10 +414,19 @@ fn d15_the_heat_legend_shows_all_eight_levels_and_its_scale() {
     press_n(&mut a, KeyCode::Char('n'), 3);
     let t = text(&a, 120, 40);
     assert!(t.contains("·:-=+*#%"), "{t}");
-    assert!(t.contains("log"), "{t}");
     let tau = a.colony().cell_pheromone();
     let max = tau.iter().copied().fold(0.0, f64::max);
-    assert!(t.contains(&format!("{max:.3}")), "the top value {max}: {t}");
+    let min = tau
+        .iter()
+        .copied()
+        .filter(|&x| x > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    // The levels are logarithmic when τ spans more than a factor of 4, else linear.
+    let scale = if max / min > 4.0 { "log" } else { "linear" };
+    assert!(
+        t.contains(&format!("τ {scale} {min:.3}…{max:.3}")),
+        "{scale} {min}…{max}: {t}"
+    );
 }
 
 // ----- 16 ------------------------------------------------------------------------------
@@ -410,11 +440,7 @@ fn d16_a_drag_shows_the_cell_under_the_cursor() {
     let (x1, y1) = vp.screen_of(Pos::new(16, 8)).expect("on screen");
     a.handle(mouse(MouseEventKind::Down(MouseButton::Left), x0, y0));
     a.handle(mouse(MouseEventKind::Drag(MouseButton::Left), x1, y1));
-    assert!(
-        a.ui.message.text.contains("16,8"),
-        "{}",
-        a.ui.message.text
-    );
+    assert!(a.ui.message.text.contains("16,8"), "{}", a.ui.message.text);
 }
 
 // ----- 17 ------------------------------------------------------------------------------

@@ -196,12 +196,12 @@ fn quitting_with_unsaved_edits_asks_and_save_as_writes_the_map() {
     a.press(KeyCode::Char('x'));
     a.press(KeyCode::Char('q'));
     assert!(!a.should_quit(), "asks first");
-    assert!(a.ui.question.is_some());
+    assert!(a.ui.mode.question().is_some());
     a.press(KeyCode::Char('n'));
     assert!(!a.should_quit());
     // The bundled map has no file: w asks for a path.
     a.press(KeyCode::Char('w'));
-    assert!(a.ui.prompt.is_some());
+    assert!(a.ui.mode.prompt().is_some());
     for _ in 0..20 {
         a.press(KeyCode::Backspace);
     }
@@ -326,7 +326,7 @@ fn a_changed_map_file_reloads_unless_there_are_unsaved_edits() {
     let mut m2 = m.clone();
     m2.grid.set_blocked(Pos::new(5, 0), true);
     a.apply_map(Ok(m2.clone()));
-    assert!(a.ui.question.is_some());
+    assert!(a.ui.mode.question().is_some());
     assert_ne!(a.map().grid, m2.grid);
     a.press(KeyCode::Char('y'));
     assert_eq!(a.map().grid, m2.grid);

@@ -4,7 +4,7 @@
 
 use antlab::preset::Preset;
 use antlab::tui::app::AppSetup;
-use antlab::tui::ui::PresetEntry;
+use antlab::tui::mode::{PickerKind, PresetEntry};
 use antlab::tui::{App, Event, WatchEvent};
 use ratatui::crossterm::event::KeyCode;
 use std::path::{Path, PathBuf};
@@ -34,19 +34,26 @@ fn save_as(a: &mut App, path: &str) {
 /// `O`, move to the entry `want`, Enter.
 fn pick(a: &mut App, want: &PresetEntry) {
     a.press(KeyCode::Char('O'));
-    let picker = a.ui.picker.as_ref().expect("the picker is open");
-    let i = picker
-        .entries
+    let entries = presets(a);
+    let i = entries
         .iter()
         .position(|e| e == want)
-        .unwrap_or_else(|| panic!("{want:?} not in {:?}", picker.entries));
-    for _ in 0..picker.entries.len() {
+        .unwrap_or_else(|| panic!("{want:?} not in {entries:?}"));
+    for _ in 0..entries.len() {
         a.press(KeyCode::Up);
     }
     for _ in 0..i {
         a.press(KeyCode::Down);
     }
     a.press(KeyCode::Enter);
+}
+
+/// The preset picker's rows (it must be open).
+fn presets(a: &App) -> Vec<PresetEntry> {
+    match a.ui.mode.picker().map(|p| &p.kind) {
+        Some(PickerKind::Presets(e)) => e.clone(),
+        other => panic!("the preset picker is not open: {other:?}"),
+    }
 }
 
 fn files_in(dir: &Path) -> Vec<PathBuf> {
@@ -65,7 +72,7 @@ fn p_saves_the_running_values_and_seed_and_the_echo_changes_nothing() {
     // A shipped preset: the path offered is presets/my-<name>.ron (never the shipped file).
     a.press(KeyCode::Char('P'));
     assert_eq!(
-        a.ui.prompt.as_ref().map(|p| p.text.as_str()),
+        a.ui.mode.prompt().map(|p| p.text.as_str()),
         Some("presets/my-msaaco.ron")
     );
     a.press(KeyCode::Esc);
@@ -89,7 +96,7 @@ fn p_saves_the_running_values_and_seed_and_the_echo_changes_nothing() {
     // Now the loaded file is what `P` offers.
     a.press(KeyCode::Char('P'));
     assert_eq!(
-        a.ui.prompt.as_ref().map(|p| p.text.clone()),
+        a.ui.mode.prompt().map(|p| p.text.clone()),
         Some(path.display().to_string())
     );
     a.press(KeyCode::Enter);
@@ -141,34 +148,27 @@ fn o_picks_shipped_presets_and_files_and_a_broken_file_keeps_the_values() {
     std::fs::write(&broken, "(name: \"broken\",\n params: (rho: 7.0))\n").expect("write");
     let mut a = app_with(Some(&mine));
     a.press(KeyCode::Char('O'));
-    let picker = a.ui.picker.clone().expect("open");
+    let entries = presets(&a);
+    let selected = a.ui.mode.picker().expect("open").selected;
     for (name, _) in antlab::preset::builtin::BUILTIN {
-        assert!(
-            picker.entries.contains(&PresetEntry::Shipped(name)),
-            "{name}"
-        );
+        assert!(entries.contains(&PresetEntry::Shipped(name)), "{name}");
     }
     for f in [&broken, &mine, &other] {
-        assert!(
-            picker.entries.contains(&PresetEntry::File(f.clone())),
-            "{f:?}"
-        );
+        assert!(entries.contains(&PresetEntry::File(f.clone())), "{f:?}");
     }
     assert!(
-        picker
-            .entries
-            .contains(&PresetEntry::File(PathBuf::from("presets/aco.ron"))),
+        entries.contains(&PresetEntry::File(PathBuf::from("presets/aco.ron"))),
         "the presets/ directory beside the working directory"
     );
     assert_eq!(
-        picker.entries[picker.selected],
+        entries[selected],
         PresetEntry::File(mine.clone()),
         "the loaded preset is chosen"
     );
     // Esc cancels.
     a.press(KeyCode::Down);
     a.press(KeyCode::Esc);
-    assert!(a.ui.picker.is_none());
+    assert!(a.ui.mode.picker().is_none());
     assert_eq!(a.colony().config().params.a, 2.5);
     a.press(KeyCode::Char('n'));
     // A broken file: its error with file:line:col, the values kept.

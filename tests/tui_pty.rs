@@ -31,6 +31,13 @@ struct Pty {
     eof: bool,
 }
 
+/// An empty configuration folder for the binary (no keys.ron), the same for every test.
+fn config_dir() -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("antlab-pty-config-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary config folder");
+    dir
+}
+
 /// `antlab tui --map maps/paper20.txt` in a 120×40 pty (set by `stty` before `exec`, so the
 /// first frame already has that size); None when no pty can be opened at all.
 fn spawn(test_panic: bool) -> Option<Pty> {
@@ -41,6 +48,8 @@ fn spawn(test_panic: bool) -> Option<Pty> {
         .args(["tui", "--map", "maps/paper20.txt"])
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .env("TERM", "xterm-256color")
+        // Never the real user's keys.ron: an empty configuration folder.
+        .env("XDG_CONFIG_HOME", config_dir())
         .env_remove("NO_COLOR");
     if test_panic {
         cmd.env("ANTLAB_TEST_PANIC", "1");

@@ -17,7 +17,7 @@ const H: u16 = 40;
 fn app() -> App {
     let mut a = App::bundled();
     a.ui.color = true;
-    a.update(Action::Resize(W, H));
+    a.dispatch(Action::Resize(W, H));
     a
 }
 
@@ -181,7 +181,7 @@ fn help_overlay() {
 #[test]
 fn too_small_terminal() {
     let mut a = app();
-    a.update(Action::Resize(60, 20));
+    a.dispatch(Action::Resize(60, 20));
     insta::assert_snapshot!(export::to_text(&export::render_buffer(&a, 60, 20)));
 }
 
@@ -223,7 +223,7 @@ fn app_100() -> App {
     setup.map_name = "pillars100".into();
     let mut a = App::new(setup).expect("valid");
     a.ui.color = true;
-    a.update(Action::Resize(W, H));
+    a.dispatch(Action::Resize(W, H));
     a
 }
 
@@ -320,43 +320,95 @@ fn preset_with_a_switch_change_restarts_same_seed() {
     );
 }
 
+/// The frame of `a` at `w`×`h`.
+fn frame_at(a: &mut App, w: u16, h: u16) -> String {
+    a.dispatch(Action::Resize(w, h));
+    export::to_text(&export::render_buffer(a, w, h))
+}
+
 #[test]
-fn help_overlay_on_a_short_terminal_uses_two_columns() {
+fn help_overlay_at_160x50_shows_every_key_at_once() {
     let mut a = App::bundled();
-    a.update(Action::Resize(120, 30));
     a.press(KeyCode::Char('?'));
-    let text = export::to_text(&export::render_buffer(&a, 120, 30));
-    // Every key is on screen at once: the first and the last of the list.
+    let text = frame_at(&mut a, 160, 50);
+    // The first and the last line of the help, and no scrolling.
     assert!(text.contains("run / pause"), "{text}");
-    assert!(
-        text.contains("quit (q asks if edits are unsaved)"),
-        "{text}"
-    );
+    assert!(text.contains("no, and close the question"), "{text}");
+    assert!(!text.contains("rows 1–"), "{text}");
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn start_screen_at_80x24() {
+    insta::assert_snapshot!(frame_at(&mut App::bundled(), 80, 24));
+}
+
+#[test]
+fn start_screen_at_160x50() {
+    insta::assert_snapshot!(frame_at(&mut App::bundled(), 160, 50));
+}
+
+#[test]
+fn help_at_80x24_starts_at_the_top_and_says_it_scrolls() {
+    let mut a = App::bundled();
+    a.press(KeyCode::Char('?'));
+    let text = frame_at(&mut a, 80, 24);
+    assert!(text.contains("run / pause"), "{text}");
+    assert!(text.contains("rows 1–"), "{text}");
+    insta::assert_snapshot!(text);
+}
+
+/// The workbench after a broken save of a preset file with a long path.
+fn preset_error_app() -> App {
+    let mut a = App::bundled();
+    presses(&mut a, KeyCode::Char('n'), 2);
+    let file = "/home/someone/experiments/2024-06/presets/my-long-preset-name.ron";
+    let err = Preset::parse("(name: \"mine\",\n params: (rho: 1.5))", file).unwrap_err();
+    a.apply_preset(Err(err));
+    a
+}
+
+#[test]
+fn preset_error_at_80x24_keeps_its_position() {
+    let mut a = preset_error_app();
+    let text = frame_at(&mut a, 80, 24);
+    assert!(text.contains("my-long-preset-name.ron:2:"), "{text}");
+    insta::assert_snapshot!(text);
+}
+
+#[test]
+fn preset_error_at_160x50() {
+    let mut a = preset_error_app();
+    let text = frame_at(&mut a, 160, 50);
+    assert!(text.contains("my-long-preset-name.ron:2:"), "{text}");
     insta::assert_snapshot!(text);
 }
 
 #[test]
 fn help_overlay_scrolls_when_even_columns_do_not_fit() {
     let mut a = App::bundled();
-    a.update(Action::Resize(80, 24));
+    a.dispatch(Action::Resize(80, 24));
     a.press(KeyCode::Char('?'));
     let top = export::to_text(&export::render_buffer(&a, 80, 24));
     assert!(top.contains("run / pause"), "{top}");
-    assert!(!top.contains("quit (q asks"), "{top}");
+    assert!(!top.contains("no, and close the question"), "{top}");
     presses(&mut a, KeyCode::PageDown, 10);
-    assert!(a.ui.help, "scrolling keeps the help open");
+    assert!(
+        a.ui.mode.help_scroll().is_some(),
+        "scrolling keeps the help open"
+    );
     let bottom = export::to_text(&export::render_buffer(&a, 80, 24));
-    assert!(bottom.contains("quit (q asks"), "{bottom}");
+    assert!(bottom.contains("no, and close the question"), "{bottom}");
     assert!(!bottom.contains("run / pause"), "{bottom}");
     insta::assert_snapshot!(bottom);
     // Scrolling stops at the end; another key closes the help as before.
-    let at_end = a.ui.help_scroll;
+    let at_end = a.ui.mode.help_scroll().expect("open");
     a.press(KeyCode::Down);
-    assert_eq!(a.ui.help_scroll, at_end);
+    assert_eq!(a.ui.mode.help_scroll(), Some(at_end));
     a.press(KeyCode::Up);
-    assert_eq!(a.ui.help_scroll, at_end - 1);
+    assert_eq!(a.ui.mode.help_scroll(), Some(at_end - 1));
     a.press(KeyCode::Char('x'));
-    assert!(!a.ui.help);
+    assert!(a.ui.mode.help_scroll().is_none());
 }
 
 #[test]

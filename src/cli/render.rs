@@ -34,7 +34,7 @@ pub struct RenderArgs {
         value_delimiter = ','
     )]
     pub overlays: Vec<String>,
-    /// Frame size as COLSxROWS
+    /// Frame size as COLSxROWS (at least the workbench's 80x24)
     #[arg(long, value_name = "WxH", default_value = "160x50")]
     pub size: String,
     /// Also write the figure as SVG to this file
@@ -52,16 +52,23 @@ pub fn run(args: RenderArgs) -> CliResult {
             args.size
         ))
     })?;
+    let (min_w, min_h) = (
+        antlab::tui::MIN_WIDTH as usize,
+        antlab::tui::MIN_HEIGHT as usize,
+    );
+    if w < min_w || h < min_h {
+        return Err(bad(format!(
+            "--size {}: the workbench's frame needs at least {min_w}x{min_h}",
+            args.size
+        )));
+    }
     let mut app = args.setup.app()?;
     app.ui.color = args.color;
-    app.update(Action::Resize(w as u16, h as u16));
+    // A printed frame: no key hints (nobody can press them).
+    app.ui.interactive = false;
+    app.dispatch(Action::Resize(w as u16, h as u16));
     // Every overlay off, then the ones asked for.
-    let o = &mut app.ui.overlays;
-    o.heat = false;
-    o.best = false;
-    o.iteration_best = false;
-    o.ants = false;
-    o.candidates = false;
+    app.ui.overlays = antlab::tui::ui::Overlays::none();
     let mut figure = Figure::default();
     for name in args
         .overlays
@@ -95,7 +102,7 @@ pub fn run(args: RenderArgs) -> CliResult {
                         "--overlays {name}: {e} (or one of heat, best, iteration, ants, candidates)"
                     ))
                 })?;
-                app.update(Action::ShowBaseline(Some(algo)));
+                app.dispatch(Action::ShowBaseline(Some(algo)));
                 figure.baselines.push(algo);
             }
         }
@@ -109,6 +116,16 @@ pub fn run(args: RenderArgs) -> CliResult {
             break;
         }
     }
+    let c = app.colony();
+    let summary = format!(
+        "{} · preset {} · seed {} · {} of {} iterations",
+        app.map_name(),
+        app.preset_label(),
+        c.seed(),
+        c.iterations_done(),
+        c.iterations_total()
+    );
+    app.ui.say(summary);
     let buf = export::render_buffer(&app, w as u16, h as u16);
     let text = if args.color {
         export::to_ansi(&buf)

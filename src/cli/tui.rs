@@ -4,12 +4,15 @@
 use super::common::{ColonyArgs, load_config};
 use super::{CliResult, bad};
 use antlab::tui::app::{App, AppSetup};
+use antlab::tui::keymap::config as keys;
 use clap::Args;
 
 #[derive(Args, Debug, Default, Clone)]
 #[command(
     after_help = "Without --map (or --scen) the workbench opens the bundled paper20 map. A map \
 without S/T gets them on its top-left and bottom-right free cells (--start/--target override).\n\n\
+Keys: press ? in the workbench; change them in $XDG_CONFIG_HOME/antlab/keys.ron (else \
+~/.config/antlab/keys.ron), e.g. {\"normal.run\": \"ctrl-r\"} (README: the key table).\n\n\
 Examples:\n  antlab\n  antlab tui --map maps/paper30.txt --preset aco3 --seed 7\n  antlab tui --map arena.map --start 11,1 --target 12,3\n\nPress ? in the workbench for every key."
 )]
 pub struct TuiArgs {
@@ -61,6 +64,17 @@ impl TuiArgs {
 
 pub fn run(args: TuiArgs) -> CliResult {
     let mut app = args.app()?;
+    // The user's keys.ron ($XDG_CONFIG_HOME/antlab, else ~/.config/antlab): a typo is bad
+    // input; overrides that collide are dropped and named on the status line.
+    if let Some(dir) = keys::default_dir()
+        && let Some(loaded) = keys::load(&dir, app.keymap()).map_err(bad)?
+    {
+        let message = loaded.message();
+        app.set_keymap(loaded.keymap);
+        if let Some(m) = message {
+            app.ui.warn(m);
+        }
+    }
     use std::io::IsTerminal;
     if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
         return Err(anyhow::anyhow!(

@@ -1,22 +1,27 @@
-//! What can happen to the workbench: every key, mouse event, tick and file change becomes
-//! one [`Action`] that [`crate::tui::App::update`] applies.
+//! What can happen to the workbench. A key becomes a [`Command`] through the keymap; a
+//! mouse event, a tick, a file change, a finished save or a background job's report is an
+//! [`Action`] of its own. [`crate::tui::App::update`] applies one action at a time.
 
+use super::jobs::JobEvent;
+use super::mode::{Listing, SaveError};
 use crate::colony::{Grain, Variant};
+use crate::grid::{Map, MapError, Scenario};
 use crate::preset::{Preset, PresetError};
 use crate::search::Algo;
+use std::path::PathBuf;
 
 /// A layer drawn over the map, each toggled by a key and named in the legend.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Overlay {
-    /// Pheromone heat: per cell the largest τ entering it (`p`).
+    /// Pheromone heat: per cell the largest τ entering it.
     Heat,
-    /// The best path so far (`b`).
+    /// The best path so far.
     Best,
-    /// The best path of the last finished iteration (`i`).
+    /// The best path of the last finished iteration.
     IterationBest,
-    /// Where each ant of the iteration is (`a`).
+    /// Where each ant of the iteration is.
     Ants,
-    /// The moving ant's candidates and which survived direction guidance (`c`).
+    /// The moving ant's candidates and which survived direction guidance.
     Candidates,
 }
 
@@ -82,15 +87,55 @@ pub enum Pointer {
     },
 }
 
-/// Everything [`crate::tui::App::update`] understands.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Action {
-    /// A frame passed: run the colony within the frame budget when running.
-    Tick,
+/// An answer to the question on the status line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Answer {
+    Yes,
+    No,
+    /// Save the map first (the quit question).
+    SaveFirst,
+}
+
+/// What a key binding does: the keymap ([`crate::tui::keymap`]) maps a key in a mode to
+/// one of these, and nothing else produces them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Command {
+    // Every mode.
+    /// Quit now, unsaved edits or not.
+    ForceQuit,
+    /// Give the terminal back and stop (like any terminal program); redraw on resume.
+    Suspend,
+    /// Draw the whole screen again.
+    Redraw,
+    // The map screen, in normal and edit mode.
+    Help,
+    /// Quit, asking first when the map has unsaved edits.
+    Quit,
+    ToggleEdit,
+    SaveMap,
+    SaveMapAs,
+    /// Save the running parameters and seed as a preset (asks for the path).
+    SavePreset,
+    OpenPresets,
+    OpenMaps,
+    Zoom,
+    Toggle(Overlay),
+    /// No baseline → A* → … → fewest-turns → none.
+    CycleBaseline,
+    /// Scroll the map view by rows and columns.
+    Scroll(i32, i32),
+    /// Close what is open, leave edit mode, or cancel the newest background job.
+    Cancel,
+    /// Release the mouse to the terminal (to select and copy text) or take it back.
+    MouseCapture,
+    /// The messages shown so far, newest first.
+    Messages,
+    /// The pty tests' panic (only when `App::enable_test_panic` was called).
+    TestPanic,
+    // Normal mode.
     ToggleRun,
-    /// One grain now (`.` move, `m` ant, `n` iteration).
     Step(Grain),
-    /// `N`: run to the end (within the frame budget, so the interface stays live).
+    /// Run to the end (within the frame budget, so the interface stays live).
     RunToEnd,
     Restart,
     RestartNewSeed,
@@ -99,20 +144,11 @@ pub enum Action {
     Variant(Variant),
     /// Move the parameter selection by this many rows.
     SelectParam(i32),
-    /// `←`/`→`: change the selected parameter by one step down/up.
+    /// Change the selected parameter by one step down (-1) or up (+1).
     ChangeParam(i32),
-    /// `Enter`: type a value for the selected parameter.
+    /// Type a value for the selected parameter.
     TypeParam,
-    Toggle(Overlay),
-    /// `o`: no baseline → A* → … → fewest-turns → none.
-    CycleBaseline,
-    /// Show exactly this baseline (used by `antlab render`).
-    ShowBaseline(Option<Algo>),
-    /// Scroll the map view by rows/cols.
-    Scroll(i32, i32),
-    Zoom,
-    ToggleHelp,
-    ToggleEdit,
+    // Edit mode.
     MoveCursor(i32, i32),
     ToggleObstacle,
     PutStart,
@@ -120,41 +156,67 @@ pub enum Action {
     Undo,
     ClearMap,
     ToggleEraser,
-    /// Prompt for a new map's size.
     NewMap,
-    /// Prompt for a random map's obstacle density.
     RandomMap,
-    Save,
-    SaveAs,
-    /// `P`: save the current parameters as a preset (asks for the path).
-    SavePreset,
-    /// `O`: open the preset picker.
-    OpenPresets,
-    /// Move the picker's selection by this many rows.
-    PickerMove(i32),
-    /// `Enter` in the picker: load the chosen preset.
-    PickerChoose,
-    /// Scroll the help overlay by this many rows.
+    // The help.
     HelpScroll(i32),
-    /// The pty tests' panic (see `App::enable_test_panic`); never produced otherwise.
-    TestPanic,
-    Pointer(Pointer),
-    /// Typing into the prompt.
-    PromptChar(char),
-    PromptBackspace,
+    CloseHelp,
+    // A list (a picker, the messages).
+    PickerMove(i32),
+    PickerChoose,
+    // The prompt.
     PromptSubmit,
-    Cancel,
-    /// An answer to the question on the status line (`y`, `n`, `w`).
-    Answer(char),
-    /// `q`: quit, asking first when the map has unsaved edits.
-    Quit,
-    /// Ctrl-C: quit now.
-    ForceQuit,
+    PromptBackspace,
+    PromptClear,
+    // A question.
+    Answer(Answer),
+}
+
+/// Everything [`crate::tui::App::update`] understands.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Action {
+    /// A key's command.
+    Command(Command),
+    /// A character typed into the prompt.
+    Type(char),
+    /// A frame passed: run the colony within the frame budget when running.
+    Tick,
+    Pointer(Pointer),
+    Resize(u16, u16),
     /// A signal (SIGTERM, SIGHUP, SIGINT) of this number: quit now.
     Terminated(i32),
-    Resize(u16, u16),
+    /// Validate `name = value` and apply it live (what typing a value does).
+    SetParam {
+        name: String,
+        value: String,
+    },
+    /// Show exactly this baseline (used by `antlab render`).
+    ShowBaseline(Option<Algo>),
+    // What the file watcher reports.
     PresetChanged(Result<Preset, PresetError>),
     PresetRemoved,
-    MapChanged(Result<crate::grid::Map, crate::grid::MapError>),
+    MapChanged(Result<Map, MapError>),
     MapRemoved,
+    // What the effects the loop ran report back.
+    MapSaved {
+        path: PathBuf,
+        result: Result<(), SaveError>,
+        then_quit: bool,
+    },
+    PresetSaved {
+        path: PathBuf,
+        preset: Preset,
+        result: Result<(), SaveError>,
+    },
+    PresetLoaded {
+        path: PathBuf,
+        result: Result<Preset, PresetError>,
+    },
+    MapLoaded {
+        path: PathBuf,
+        result: Result<(Map, Vec<Scenario>), String>,
+    },
+    Listed(Listing),
+    /// A background job's progress or result.
+    Job(JobEvent),
 }

@@ -1,13 +1,21 @@
 //! The workbench's model: the planning problem being edited, the colony running on it,
-//! the baselines computed once per map, and the UI state. [`App::update`] is the one
-//! place where any of it changes; drawing only reads it.
+//! the baselines, and the UI state. [`App::update`] is the one place where any of it
+//! changes; it does no I/O — saves, loads, background jobs and terminal actions come back
+//! from it as [`Effect`]s for the caller to run ([`App::apply`] runs them with a
+//! [`Host`]). Drawing only reads the app.
 
-use super::action::{Action, Overlay};
-use super::ui::{Question, Ui};
+use super::action::{Action, Answer, Command, Overlay};
+use super::effect::{self, Effect, Host, Inline, TerminalEffect};
+use super::event::{Event, WatchEvent};
+use super::jobs::{JobContext, JobEvent, JobId, JobResult, Running};
+use super::keymap::{Key, Keymap};
+use super::mode::{Base, Mode, Question};
+use super::ui::{Run, Ui};
 use crate::colony::{Colony, ColonyError, Config, Grain};
-use crate::grid::{Map, MapFormat, Pos};
+use crate::grid::{Grid, Map, MapFormat, Pos};
 use crate::preset::Preset;
 use crate::search::{self, Algo, SearchResult};
+use std::collections::{HashMap, VecDeque};
 use std::path::PathBuf;
 use std::time::Duration;
 use thiserror::Error;
@@ -63,12 +71,22 @@ impl AppSetup {
     }
 }
 
-/// A map state to go back to with `u`.
+/// A map state to go back to with undo.
 #[derive(Clone, Debug)]
 pub(crate) struct Snapshot {
     pub map: Map,
     pub start: Pos,
     pub target: Pos,
+}
+
+/// What the map's file holds (or the bundled map), to tell whether the map differs.
+#[derive(Clone, Debug)]
+pub(crate) struct Saved {
+    pub grid: Grid,
+    pub start: Pos,
+    pub target: Pos,
+    /// Cells that differ from `grid` now; None when the sizes differ.
+    pub differing: Option<usize>,
 }
 
 /// How long the colony's work takes, so a frame never starts more than fits its budget.
@@ -78,6 +96,26 @@ pub(crate) struct Pace {
     pub iteration: Option<Duration>,
     /// Time spent so far on the iteration under way.
     pub spent: Duration,
+}
+
+/// Where the ants of this run died, counted at the end of each iteration.
+#[derive(Clone, Debug, Default)]
+pub struct Deaths {
+    /// Deaths per cell.
+    pub cells: HashMap<usize, u32>,
+    pub total: u64,
+    /// Iterations counted.
+    pub iterations: usize,
+}
+
+impl Deaths {
+    /// The `n` cells where most ants died, most first (ties by cell order).
+    pub fn worst(&self, n: usize) -> Vec<(usize, u32)> {
+        let mut v: Vec<(usize, u32)> = self.cells.iter().map(|(&c, &k)| (c, k)).collect();
+        v.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+        v.truncate(n);
+        v
+    }
 }
 
 /// Undo keeps this many map states.
@@ -91,22 +129,38 @@ pub struct App {
     pub(crate) target: Pos,
     pub(crate) preset_name: String,
     pub(crate) preset_path: Option<PathBuf>,
+    /// The strategy switches of the preset loaded, to tell when a variant key changed them.
+    pub(crate) preset_strategies: crate::colony::Strategies,
     pub(crate) colony: Colony,
     pub(crate) baselines: Vec<SearchResult>,
-    /// The map changed since the colony and baselines were built: they are rebuilt (same
-    /// seed) once per frame, so a mouse drag over fifty cells restarts the run once.
+    /// Bumped by every change of the map (or the diagonal rule): a baselines job planned
+    /// for an older generation reports too late and is ignored.
+    pub(crate) generation: u64,
+    /// The generation the baselines are of.
+    pub(crate) baselines_of: u64,
+    /// The map changed since the colony was built: it is rebuilt (same seed) once per
+    /// frame, so a mouse drag over fifty cells restarts the run once.
     pub(crate) stale: bool,
-    /// The map has edits not saved to its file.
-    pub(crate) dirty: bool,
+    /// What the map's file holds; None for a map that has no file yet.
+    pub(crate) saved: Option<Saved>,
     pub(crate) undo: Vec<Snapshot>,
     pub(crate) pace: Pace,
-    /// The preset last written by `P`: when the watcher brings it back, it is our own
-    /// save and is not applied again (as [`App::apply_map`] does for map saves).
+    pub(crate) deaths: Deaths,
+    /// Random maps drawn so far (each draw differs).
+    pub(crate) random_draws: u64,
+    /// The density typed for the last random map (offered again).
+    pub(crate) last_density: Option<String>,
+    /// The preset last written: when the watcher brings it back, it is our own save and is
+    /// not applied again (as [`App::apply_map`] does for map saves).
     pub(crate) own_preset_save: Option<Preset>,
-    /// `!` panics (see [`App::enable_test_panic`]).
+    /// The panic key panics (see [`App::enable_test_panic`]).
     pub(crate) test_panic: bool,
     /// The signal that ended the workbench, if one did.
     pub(crate) terminated_by: Option<i32>,
+    pub(crate) keymap: Keymap,
+    /// Effects asked for by the action being applied; [`App::update`] hands them out.
+    pub(crate) pending: Vec<Effect>,
+    pub(crate) next_job: u64,
     pub ui: Ui,
 }
 
@@ -128,43 +182,89 @@ impl App {
         let colony = Colony::new(&map.grid, start, target, config, seed)?;
         let mut ui = Ui::new(start);
         ui.color = color_wanted();
-        if placed {
-            ui.say(format!(
-                "the map marks no S/T: placed S at {start} and T at {target} (the top-left and bottom-right free cells)"
-            ));
-        } else {
-            ui.say(format!(
-                "{map_name}: preset {}, seed {seed}. space runs, n steps an iteration, ? lists every key",
-                preset.name
-            ));
-        }
+        let saved = Some(Saved {
+            grid: map.grid.clone(),
+            start,
+            target,
+            differing: Some(0),
+        });
         let mut app = App {
             baselines: Vec::new(),
+            generation: 0,
+            baselines_of: 0,
             map,
             map_name,
             map_path,
             start,
             target,
-            preset_name: preset.name,
+            preset_name: preset.name.clone(),
+            preset_strategies: preset.strategies.clone(),
             preset_path,
             colony,
             stale: false,
-            dirty: false,
+            saved,
             undo: Vec::new(),
             pace: Pace::default(),
+            deaths: Deaths::default(),
+            random_draws: 0,
+            last_density: None,
             own_preset_save: None,
             test_panic: false,
             terminated_by: None,
+            keymap: Keymap::defaults(),
+            pending: Vec::new(),
+            next_job: 0,
             ui,
         };
-        app.baselines = app.plan_baselines();
+        app.baselines = plan_baselines(
+            &app.map.grid,
+            app.start,
+            app.target,
+            app.colony.config().params.diagonal,
+            &JobContext::inline(),
+        );
+        if placed {
+            app.ui.say(format!(
+                "the map marks no S/T: placed S at {start} and T at {target} (the top-left and bottom-right free cells)"
+            ));
+        } else {
+            app.greet();
+        }
         Ok(app)
+    }
+
+    fn greet(&mut self) {
+        let text = format!(
+            "{} · preset {} · seed {} — {} lists every key",
+            self.map_name,
+            self.preset_label(),
+            self.colony.seed(),
+            self.key(Command::Help),
+        );
+        self.ui.say(text);
     }
 
     /// The bundled map with the msaaco preset and seed 1: what `antlab` opens.
     pub fn bundled() -> App {
         let preset = crate::preset::builtin::builtin("msaaco").unwrap_or_default();
         App::new(AppSetup::bundled(preset)).expect("the bundled map and preset are valid")
+    }
+
+    /// Uses `keymap` (the defaults with a user's `keys.ron`) from now on.
+    pub fn set_keymap(&mut self, keymap: Keymap) {
+        self.keymap = keymap;
+        if self.ui.message.text.ends_with("lists every key") {
+            self.greet();
+        }
+    }
+
+    pub fn keymap(&self) -> &Keymap {
+        &self.keymap
+    }
+
+    /// The key of a command as shown, for messages ("e edits the map").
+    pub fn key(&self, command: Command) -> String {
+        self.keymap.label(command)
     }
 
     // ----- read-only view -----------------------------------------------------------
@@ -193,6 +293,20 @@ impl App {
         &self.preset_name
     }
 
+    /// How titles and messages name the preset: its file when it came from one, else its
+    /// (shipped) name.
+    pub fn preset_label(&self) -> String {
+        match &self.preset_path {
+            Some(p) => p.display().to_string(),
+            None => self.preset_name.clone(),
+        }
+    }
+
+    /// True when the running switches are no longer the loaded preset's (a variant key).
+    pub fn switches_changed(&self) -> bool {
+        self.colony.config().strategies != self.preset_strategies
+    }
+
     pub fn preset_path(&self) -> Option<&std::path::Path> {
         self.preset_path.as_deref()
     }
@@ -201,20 +315,28 @@ impl App {
         self.map_path.as_deref()
     }
 
-    /// Makes `!` panic, for the pseudo-terminal tests of the panic hook (the binary calls
-    /// this only when `ANTLAB_TEST_PANIC=1`; nothing else does).
+    /// Makes the panic key panic, for the pseudo-terminal tests of the panic hook (the
+    /// binary calls this only when `ANTLAB_TEST_PANIC=1`; nothing else does).
     pub fn enable_test_panic(&mut self) {
         self.test_panic = true;
     }
 
-    /// The map has edits that are not saved.
+    /// The map differs from its file (or has none yet).
     pub fn is_dirty(&self) -> bool {
-        self.dirty
+        match &self.saved {
+            None => true,
+            Some(s) => s.differing != Some(0) || s.start != self.start || s.target != self.target,
+        }
     }
 
     /// The map changed and the colony has not been rebuilt on it yet.
     pub fn is_stale(&self) -> bool {
         self.stale
+    }
+
+    /// The baselines are being planned again for the map as it is now.
+    pub fn baselines_pending(&self) -> bool {
+        self.baselines_of != self.generation
     }
 
     /// The signal that ended the workbench (its number), if one did.
@@ -226,7 +348,7 @@ impl App {
         self.ui.quit
     }
 
-    /// Every baseline's result on the current map (in [`Algo::ALL`] order).
+    /// Every baseline's result (in [`Algo::ALL`] order) for the map as it was last planned.
     pub fn baselines(&self) -> &[SearchResult] {
         &self.baselines
     }
@@ -235,93 +357,306 @@ impl App {
         self.baselines.iter().find(|r| r.algo == algo)
     }
 
+    /// Where this run's ants died so far.
+    pub fn deaths(&self) -> &Deaths {
+        &self.deaths
+    }
+
+    // ----- events in, effects out ---------------------------------------------------
+
+    /// The action of an event of the loop in the current mode (None: it does nothing).
+    pub fn action_of(&self, event: Event) -> Option<Action> {
+        Some(match event {
+            Event::Tick => Action::Tick,
+            Event::Key(k) => return self.key_action(Key::of_event(&k)?),
+            Event::Mouse(m) => Action::Pointer(super::mouse::pointer_of(m)?),
+            Event::Resize(w, h) => Action::Resize(w, h),
+            Event::File(f) => match f {
+                WatchEvent::Preset(r) => Action::PresetChanged(r),
+                WatchEvent::PresetRemoved => Action::PresetRemoved,
+                WatchEvent::Map(r) => Action::MapChanged(r),
+                WatchEvent::MapRemoved => Action::MapRemoved,
+            },
+            Event::Signal(n) => Action::Terminated(n),
+            Event::Job(j) => Action::Job(j),
+        })
+    }
+
+    /// What a key does in the current mode: its binding, else text for a prompt, else
+    /// closing the help (any unbound key closes it).
+    fn key_action(&self, key: Key) -> Option<Action> {
+        let mode = self.ui.mode.scope();
+        match self.keymap.command(mode, key) {
+            Some(Command::TestPanic) if !self.test_panic => None,
+            Some(c) => Some(Action::Command(c)),
+            None => match &self.ui.mode {
+                Mode::Prompt { .. } => key.typed_char().map(Action::Type),
+                Mode::Help { .. } => Some(Action::Command(Command::CloseHelp)),
+                _ => None,
+            },
+        }
+    }
+
+    /// Applies `action` and then every effect it asks for, with `host` running them,
+    /// until nothing more comes back. What the event loop does with each event.
+    pub fn apply(&mut self, action: Action, host: &mut dyn Host) {
+        let mut queue = VecDeque::from([action]);
+        while let Some(a) = queue.pop_front() {
+            for e in self.update(a) {
+                if let Some(next) = effect::run(e, host) {
+                    queue.push_back(next);
+                }
+            }
+        }
+    }
+
+    /// [`App::apply`] with every effect run at once on this thread (jobs to their end;
+    /// the terminal untouched): for tests, scripts and `antlab render`.
+    pub fn dispatch(&mut self, action: Action) {
+        self.apply(action, &mut Inline);
+    }
+
+    /// Handles one event of the loop the way the loop does, effects run inline.
+    pub fn handle(&mut self, event: Event) {
+        if let Some(a) = self.action_of(event) {
+            self.dispatch(a);
+        }
+    }
+
+    /// Presses a key (for tests and scripts): the same path as a real key press.
+    pub fn press(&mut self, code: ratatui::crossterm::event::KeyCode) {
+        self.handle(Event::Key(ratatui::crossterm::event::KeyEvent::new(
+            code,
+            ratatui::crossterm::event::KeyModifiers::NONE,
+        )));
+    }
+
+    /// Types a string key by key.
+    pub fn type_str(&mut self, s: &str) {
+        for c in s.chars() {
+            self.press(ratatui::crossterm::event::KeyCode::Char(c));
+        }
+    }
+
+    /// Asks for `effect` (run by whoever applies the action; see [`App::update`]).
+    pub(crate) fn effect(&mut self, effect: Effect) {
+        self.pending.push(effect);
+    }
+
+    /// Starts a background job; its result comes back to [`App::job_finished`].
+    pub(crate) fn spawn_job(
+        &mut self,
+        what: &'static str,
+        work: impl FnOnce(&JobContext) -> JobResult + Send + 'static,
+    ) -> JobId {
+        self.next_job += 1;
+        let id = JobId(self.next_job);
+        self.ui.jobs.push(Running {
+            id,
+            what,
+            done: 0,
+            total: 0,
+            cancelling: false,
+        });
+        self.effect(Effect::Spawn(super::jobs::Job {
+            id,
+            what,
+            work: Box::new(work),
+        }));
+        id
+    }
+
+    /// Cancels a running job (its result is dropped when it comes).
+    pub(crate) fn cancel_job(&mut self, id: JobId) {
+        if let Some(j) = self.ui.jobs.iter_mut().find(|j| j.id == id) {
+            j.cancelling = true;
+            self.effect(Effect::Cancel(id));
+        }
+    }
+
+    fn job_event(&mut self, ev: JobEvent) {
+        match ev {
+            JobEvent::Progress { id, done, total } => {
+                if let Some(j) = self.ui.jobs.iter_mut().find(|j| j.id == id) {
+                    (j.done, j.total) = (done, total);
+                }
+            }
+            JobEvent::Done { id, result } => {
+                let Some(i) = self.ui.jobs.iter().position(|j| j.id == id) else {
+                    return;
+                };
+                let job = self.ui.jobs.remove(i);
+                if job.cancelling {
+                    if !matches!(result, JobResult::Baselines { .. }) {
+                        self.ui.say(format!("cancelled: {}", job.what));
+                    }
+                    return;
+                }
+                self.job_finished(result);
+            }
+        }
+    }
+
+    /// A background job's result.
+    fn job_finished(&mut self, result: JobResult) {
+        match result {
+            JobResult::Baselines {
+                generation,
+                results,
+            } => {
+                if generation == self.generation {
+                    self.baselines = results;
+                    self.baselines_of = generation;
+                }
+            }
+            JobResult::Cancelled => {}
+        }
+    }
+
     // ----- the one place where things change ----------------------------------------
 
-    pub fn update(&mut self, action: Action) {
+    /// Applies one action and returns the effects it asks for (saves, loads, jobs,
+    /// terminal actions), in order, for the caller to run. Nothing else changes the app,
+    /// and `update` itself touches no file, thread or terminal; the one outside thing it
+    /// reads is the clock, for the colony's per-frame time budget on [`Action::Tick`].
+    #[must_use = "the effects must be run (App::apply does)"]
+    pub fn update(&mut self, action: Action) -> Vec<Effect> {
         match action {
+            Action::Command(c) => self.command(c),
+            Action::Type(c) => {
+                if let Mode::Prompt { prompt, .. } = &mut self.ui.mode {
+                    prompt.text.push(c);
+                }
+            }
             Action::Tick => self.tick(),
-            Action::ToggleRun => self.toggle_run(),
-            Action::Step(g) => self.step_now(g),
-            Action::RunToEnd => self.run_to_end(),
-            Action::Restart => self.restart(self.colony.seed(), "restarted"),
-            Action::RestartNewSeed => {
-                let seed = self.colony.seed().wrapping_add(1);
-                self.restart(seed, "restarted with a new seed");
-            }
-            Action::Faster => self.change_speed(1),
-            Action::Slower => self.change_speed(-1),
-            Action::Variant(v) => self.set_variant(v),
-            Action::SelectParam(d) => self.select_param(d),
-            Action::ChangeParam(d) => self.change_param(d),
-            Action::TypeParam => self.type_param(),
-            Action::Toggle(o) => self.toggle_overlay(o),
-            Action::CycleBaseline => self.cycle_baseline(),
-            Action::ShowBaseline(a) => self.ui.overlays.baseline = a,
-            Action::Scroll(dr, dc) => self.scroll(dr, dc),
-            Action::Zoom => self.zoom(),
-            Action::ToggleHelp => {
-                self.ui.help = !self.ui.help;
-                self.ui.help_scroll = 0;
-            }
-            Action::HelpScroll(d) => self.scroll_help(d),
-            Action::ToggleEdit => self.toggle_edit(),
-            Action::MoveCursor(dr, dc) => self.move_cursor(dr, dc),
-            Action::ToggleObstacle => self.toggle_obstacle(),
-            Action::PutStart => self.put_endpoint(true),
-            Action::PutTarget => self.put_endpoint(false),
-            Action::Undo => self.undo_edit(),
-            Action::ClearMap => self.clear_map(),
-            Action::ToggleEraser => self.toggle_eraser(),
-            Action::NewMap => self.open_prompt(super::ui::PromptKind::NewMap, "40x40"),
-            Action::RandomMap => self.open_prompt(super::ui::PromptKind::RandomMap, "0.3"),
-            Action::Save => self.save(),
-            Action::SaveAs => {
-                let current = self
-                    .map_path
-                    .as_ref()
-                    .map(|p| p.display().to_string())
-                    .unwrap_or_else(|| "map.txt".into());
-                self.open_prompt(super::ui::PromptKind::SaveAs, &current);
-            }
-            Action::SavePreset => self.ask_preset_path(),
-            Action::OpenPresets => self.open_picker(),
-            Action::PickerMove(d) => self.move_picker(d),
-            Action::PickerChoose => self.choose_preset(),
-            Action::TestPanic => panic!("ANTLAB_TEST_PANIC test hook: `!` pressed"),
             Action::Pointer(p) => self.pointer(p),
-            Action::PromptChar(c) => {
-                if let Some(p) = &mut self.ui.prompt {
-                    p.text.push(c);
-                }
-            }
-            Action::PromptBackspace => {
-                if let Some(p) = &mut self.ui.prompt {
-                    p.text.pop();
-                }
-            }
-            Action::PromptSubmit => self.submit_prompt(),
-            Action::Cancel => self.cancel(),
-            Action::Answer(c) => self.answer(c),
-            Action::Quit => self.quit(),
-            Action::ForceQuit => self.ui.quit = true,
-            Action::Terminated(n) => {
-                self.terminated_by = Some(n);
-                self.ui.quit = true;
-            }
             Action::Resize(w, h) => {
                 self.ui.size = (w, h);
                 self.clamp_view();
             }
-            Action::PresetChanged(r) => self.preset_file_changed(r),
-            Action::PresetRemoved => self.ui.warn(
-                "the preset file was removed: the current values keep running (save it again to watch it)",
-            ),
-            Action::MapChanged(r) => self.apply_map(r),
-            Action::MapRemoved => {
-                self.ui.warn("the map file was removed: the map in the workbench is kept (w saves it again)");
-                self.dirty = true;
+            Action::Terminated(n) => {
+                self.terminated_by = Some(n);
+                self.ui.quit = true;
             }
+            Action::SetParam { name, value } => self.set_param_now(&name, &value),
+            Action::ShowBaseline(a) => self.ui.overlays.baseline = a,
+            Action::PresetChanged(r) => self.preset_file_changed(r),
+            Action::PresetRemoved => self.ui.warn(format!(
+                "the preset file was removed: the current values keep running ({} saves them again)",
+                self.key(Command::SavePreset)
+            )),
+            Action::MapChanged(r) => self.map_file_changed(r),
+            Action::MapRemoved => {
+                self.ui.warn(format!(
+                    "the map file was removed: the map in the workbench is kept ({} saves it again)",
+                    self.key(Command::SaveMap)
+                ));
+                self.saved = None;
+            }
+            Action::MapSaved {
+                path,
+                result,
+                then_quit,
+            } => self.map_saved(path, result, then_quit),
+            Action::PresetSaved {
+                path,
+                preset,
+                result,
+            } => self.preset_saved(path, preset, result),
+            Action::PresetLoaded { path, result } => self.preset_loaded(path, result),
+            Action::MapLoaded { path, result } => self.map_loaded(path, result),
+            Action::Listed(l) => self.listed(l),
+            Action::Job(ev) => self.job_event(ev),
         }
+        std::mem::take(&mut self.pending)
+    }
+
+    /// What a key's command does.
+    fn command(&mut self, c: Command) {
+        match c {
+            Command::ForceQuit => self.ui.quit = true,
+            Command::Suspend => self.effect(Effect::Terminal(TerminalEffect::Suspend {
+                mouse: self.ui.mouse,
+            })),
+            Command::Redraw => self.effect(Effect::Terminal(TerminalEffect::Redraw)),
+            Command::Help => {
+                self.ui.mode = Mode::Help {
+                    scroll: 0,
+                    back: self.ui.mode.base(),
+                }
+            }
+            Command::CloseHelp => self.close_popup(),
+            Command::HelpScroll(d) => self.scroll_help(d),
+            Command::Quit => self.quit(),
+            Command::ToggleEdit => self.toggle_edit(),
+            Command::SaveMap => self.save(),
+            Command::SaveMapAs => self.ask_save_as(),
+            Command::SavePreset => self.ask_preset_path(),
+            Command::OpenPresets => self.open_presets(),
+            Command::OpenMaps => self.open_maps(),
+            Command::Zoom => self.zoom(),
+            Command::Toggle(o) => self.toggle_overlay(o),
+            Command::CycleBaseline => self.cycle_baseline(),
+            Command::Scroll(dr, dc) => self.scroll(dr, dc),
+            Command::Cancel => self.cancel(),
+            Command::MouseCapture => self.toggle_mouse(),
+            Command::Messages => self.open_messages(),
+            Command::TestPanic => {
+                if self.test_panic {
+                    panic!("ANTLAB_TEST_PANIC test hook: `!` pressed");
+                }
+            }
+            Command::ToggleRun => self.toggle_run(),
+            Command::Step(g) => self.step_now(g),
+            Command::RunToEnd => self.run_to_end(),
+            Command::Restart => self.restart(self.colony.seed(), "restarted"),
+            Command::RestartNewSeed => {
+                let seed = self.colony.seed().wrapping_add(1);
+                self.restart(seed, "restarted with a new seed");
+            }
+            Command::Faster => self.change_speed(1),
+            Command::Slower => self.change_speed(-1),
+            Command::Variant(v) => self.set_variant(v),
+            Command::SelectParam(d) => self.select_param(d),
+            Command::ChangeParam(d) => self.change_param(d),
+            Command::TypeParam => self.type_param(),
+            Command::MoveCursor(dr, dc) => self.move_cursor(dr, dc),
+            Command::ToggleObstacle => self.toggle_obstacle(),
+            Command::PutStart => self.put_endpoint(true),
+            Command::PutTarget => self.put_endpoint(false),
+            Command::Undo => self.undo_edit(),
+            Command::ClearMap => self.clear_map(),
+            Command::ToggleEraser => self.toggle_eraser(),
+            Command::NewMap => self.open_prompt(super::mode::PromptKind::NewMap, "40x40"),
+            Command::RandomMap => self.ask_random_map(),
+            Command::PickerMove(d) => self.move_picker(d),
+            Command::PickerChoose => self.choose(),
+            Command::PromptSubmit => self.submit_prompt(),
+            Command::PromptBackspace => {
+                if let Mode::Prompt { prompt, .. } = &mut self.ui.mode {
+                    prompt.text.pop();
+                }
+            }
+            Command::PromptClear => {
+                if let Mode::Prompt { prompt, .. } = &mut self.ui.mode {
+                    prompt.text.clear();
+                }
+            }
+            Command::Answer(a) => self.answer(a),
+        }
+    }
+
+    /// Back to normal or edit mode, whichever is under the pop-up.
+    pub(crate) fn close_popup(&mut self) {
+        self.ui.mode = Mode::of(self.ui.mode.base());
+    }
+
+    /// Opens a question over the current mode (replacing any other pop-up).
+    pub(crate) fn ask(&mut self, question: Question) {
+        self.ui.mode = Mode::Question {
+            question,
+            back: self.ui.mode.base(),
+        };
     }
 
     fn toggle_overlay(&mut self, o: Overlay) {
@@ -363,48 +698,128 @@ impl App {
     /// Scrolls the help, as far as the current terminal size leaves rows hidden.
     fn scroll_help(&mut self, delta: i32) {
         let (w, h) = self.ui.size;
-        let max = super::view::help::layout(ratatui::layout::Rect::new(0, 0, w, h)).max_scroll();
-        self.ui.help_scroll = (self.ui.help_scroll as i32 + delta).clamp(0, max as i32) as u16;
-    }
-
-    fn cancel(&mut self) {
-        if self.ui.help {
-            self.ui.help = false;
-        } else if self.ui.picker.take().is_some() {
-            self.ui
-                .say("no preset loaded: the current values keep running");
-        } else if self.ui.prompt.take().is_some() || self.ui.question.take().is_some() {
-            self.ui.say("cancelled");
-        } else if self.ui.editor.on {
-            self.toggle_edit();
+        let sections = super::view::help::section_rows(&self.keymap);
+        let max = super::layout::help_layout(ratatui::layout::Rect::new(0, 0, w, h), &sections)
+            .max_scroll();
+        if let Mode::Help { scroll, .. } = &mut self.ui.mode {
+            *scroll = (*scroll as i32 + delta).clamp(0, max as i32) as u16;
         }
     }
 
+    fn cancel(&mut self) {
+        match &self.ui.mode {
+            Mode::Picker { .. } => {
+                self.close_popup();
+                self.ui.say("closed, nothing chosen");
+            }
+            Mode::Prompt { .. } | Mode::Question { .. } => {
+                self.close_popup();
+                self.ui.say("cancelled");
+            }
+            Mode::Help { .. } => self.close_popup(),
+            Mode::Edit => self.toggle_edit(),
+            Mode::Normal => {
+                // The newest background job the user started (baselines replan themselves).
+                if let Some(id) = self
+                    .ui
+                    .jobs
+                    .iter()
+                    .rev()
+                    .find(|j| !j.cancelling && j.what != BASELINES_JOB)
+                    .map(|j| j.id)
+                {
+                    self.cancel_job(id);
+                    self.ui.say("cancelling the background job");
+                }
+            }
+        }
+    }
+
+    fn toggle_mouse(&mut self) {
+        self.ui.mouse = !self.ui.mouse;
+        self.effect(Effect::Terminal(TerminalEffect::MouseCapture(
+            self.ui.mouse,
+        )));
+        let key = self.key(Command::MouseCapture);
+        if self.ui.mouse {
+            self.ui.say(format!(
+                "mouse captured again: clicks and drags paint the map ({key} frees it)"
+            ));
+        } else {
+            self.ui.say(format!(
+                "mouse freed: select and copy text with it ({key} takes it back)"
+            ));
+        }
+    }
+
+    fn open_messages(&mut self) {
+        let mut all = vec![self.ui.message.text.clone()];
+        all.extend(self.ui.history.iter().map(|m| m.text.clone()));
+        all.retain(|m| !m.is_empty());
+        self.ui.mode = Mode::Picker {
+            picker: super::mode::Picker {
+                kind: super::mode::PickerKind::Messages(all),
+                selected: 0,
+            },
+            back: self.ui.mode.base(),
+        };
+    }
+
     fn quit(&mut self) {
-        if self.dirty {
-            self.ui.question = Some(Question::Quit);
+        if self.is_dirty() {
+            self.ask(Question::Quit);
         } else {
             self.ui.quit = true;
         }
     }
 
-    fn answer(&mut self, c: char) {
-        let Some(q) = self.ui.question.take() else {
+    fn answer(&mut self, a: Answer) {
+        let Mode::Question { question, .. } = &self.ui.mode else {
             return;
         };
-        match (q, c) {
-            (Question::Quit, 'y') => self.ui.quit = true,
-            (Question::Quit, 'w') => {
-                self.save();
-                if !self.dirty {
-                    self.ui.quit = true;
-                }
+        let question = question.clone();
+        match (question, a) {
+            (Question::Quit, Answer::Yes) => self.ui.quit = true,
+            (Question::Quit, Answer::SaveFirst) => {
+                self.close_popup();
+                self.save_then(true);
             }
-            (Question::ReloadMap(map), 'y') => self.replace_map(*map, "reloaded the map file"),
-            (Question::ReloadMap(_), _) => self
-                .ui
-                .say("kept the edited map (the file on disk differs)"),
-            (Question::Quit, _) => self.ui.say("not quitting"),
+            (Question::Quit, Answer::No) => {
+                self.close_popup();
+                self.ui.say("not quitting");
+            }
+            (Question::ReloadMap(map), Answer::Yes) => {
+                self.close_popup();
+                self.replace_map(*map, "reloaded the map file");
+            }
+            (Question::ReloadMap(_), Answer::No) => {
+                self.close_popup();
+                self.ui
+                    .say("kept the edited map (the file on disk differs)");
+            }
+            (Question::ReplaceMapFile(path), Answer::Yes) => {
+                self.close_popup();
+                self.save_map_to(path, true, false);
+            }
+            (Question::ReplacePresetFile(path), Answer::Yes) => {
+                self.close_popup();
+                self.save_preset_to_path(path, true);
+            }
+            (Question::ReplaceMapFile(p) | Question::ReplacePresetFile(p), Answer::No) => {
+                self.close_popup();
+                self.ui
+                    .say(format!("not saved: {} kept as it was", p.display()));
+            }
+            (Question::DiscardEdits(new), Answer::Yes) => {
+                self.close_popup();
+                self.open_new_map(*new);
+            }
+            (Question::DiscardEdits(_), Answer::No) => {
+                self.close_popup();
+                self.ui.say("kept the edited map");
+            }
+            // An answer this question does not take: keep asking.
+            (_, Answer::SaveFirst) => {}
         }
     }
 
@@ -412,12 +827,22 @@ impl App {
     pub(crate) fn restart(&mut self, seed: u64, what: &str) {
         self.sync();
         self.colony.restart(seed);
-        self.pace.spent = Duration::ZERO;
-        self.ui.to_end = false;
+        self.run_reset();
+        self.ui.run = Run::Paused;
         self.ui.say(format!("{what} (seed {seed})"));
     }
 
-    /// Builds the colony and baselines again if the map changed.
+    /// Forgets what was measured about the run (after a restart or a rebuild).
+    pub(crate) fn run_reset(&mut self) {
+        self.pace = Pace::default();
+        self.deaths = Deaths::default();
+        if self.ui.run == Run::ToEnd {
+            self.ui.run = Run::Running;
+        }
+    }
+
+    /// Builds the colony again if the map changed, and plans the baselines anew in the
+    /// background.
     pub(crate) fn sync(&mut self) {
         if !self.stale {
             return;
@@ -434,24 +859,55 @@ impl App {
             // S and T are kept free by every edit, so this cannot happen; say so if it does.
             Err(e) => self.ui.warn(format!("cannot run on this map: {e}")),
         }
-        self.pace = Pace::default();
-        self.baselines = self.plan_baselines();
+        self.run_reset();
+        self.replan_baselines();
     }
 
-    pub(crate) fn plan_baselines(&self) -> Vec<SearchResult> {
-        let rule = self.colony.config().params.diagonal;
-        let nb = crate::grid::Neighbourhood::new(&self.map.grid, rule);
-        Algo::ALL
+    /// Plans every baseline for the map as it is now, on a background thread (a large map
+    /// takes a while); the previous planning, if still running, is cancelled.
+    pub(crate) fn replan_baselines(&mut self) {
+        self.generation += 1;
+        let old: Vec<JobId> = self
+            .ui
+            .jobs
             .iter()
-            .map(|&a| search::plan_with(a, &self.map.grid, &nb, self.start, self.target))
-            .collect()
+            .filter(|j| j.what == BASELINES_JOB && !j.cancelling)
+            .map(|j| j.id)
+            .collect();
+        for id in old {
+            self.cancel_job(id);
+        }
+        let (grid, start, target) = (self.map.grid.clone(), self.start, self.target);
+        let rule = self.colony.config().params.diagonal;
+        let generation = self.generation;
+        self.spawn_job(BASELINES_JOB, move |ctx| {
+            let results = plan_baselines(&grid, start, target, rule, ctx);
+            if ctx.cancelled() {
+                JobResult::Cancelled
+            } else {
+                JobResult::Baselines {
+                    generation,
+                    results,
+                }
+            }
+        });
+    }
+
+    /// Runs any effects left by direct calls (outside [`App::update`]) at once.
+    fn settle(&mut self) {
+        for e in std::mem::take(&mut self.pending) {
+            if let Some(a) = effect::run(e, &mut Inline) {
+                self.dispatch(a);
+            }
+        }
     }
 
     /// Runs the colony until its end at once, ignoring the frame budget: for tests and
     /// `antlab render`, never for the interactive loop.
     pub fn finish_now(&mut self) {
         self.sync();
-        self.colony.step(Grain::Run);
+        while self.step_colony(Grain::Iteration) {}
+        self.settle();
         self.say_finished();
     }
 
@@ -459,33 +915,100 @@ impl App {
     /// false when the run had already finished.
     pub fn step_raw(&mut self, grain: Grain) -> bool {
         self.sync();
-        self.colony.step(grain)
+        let stepped = match grain {
+            Grain::Run => {
+                let mut any = false;
+                while self.step_colony(Grain::Iteration) {
+                    any = true;
+                }
+                any
+            }
+            g => self.step_colony(g),
+        };
+        self.settle();
+        stepped
     }
 
     /// Runs `k` more iterations at once (see [`App::finish_now`]).
     pub fn iterations_now(&mut self, k: usize) {
         self.sync();
         for _ in 0..k {
-            if !self.colony.step(Grain::Iteration) {
+            if !self.step_colony(Grain::Iteration) {
                 break;
             }
         }
+        self.settle();
     }
+
+    /// Validates `name = value` and applies it live, or refuses it with the reason (what
+    /// typing a value does).
+    pub fn set_param(&mut self, name: &str, value: &str) {
+        self.dispatch(Action::SetParam {
+            name: name.into(),
+            value: value.into(),
+        });
+    }
+
+    /// A preset file changed on disk (what the watcher reports).
+    pub fn apply_preset(&mut self, preset: Result<Preset, crate::preset::PresetError>) {
+        self.dispatch(Action::PresetChanged(preset));
+    }
+
+    /// The map file changed on disk (what the watcher reports).
+    pub fn apply_map(&mut self, map: Result<Map, crate::grid::MapError>) {
+        self.dispatch(Action::MapChanged(map));
+    }
+}
+
+/// What the baselines job is called on the status line.
+pub(crate) const BASELINES_JOB: &str = "planning the baselines";
+
+/// Every baseline on `grid` (in [`Algo::ALL`] order); stops early when cancelled.
+fn plan_baselines(
+    grid: &Grid,
+    start: Pos,
+    target: Pos,
+    rule: crate::grid::Diagonal,
+    ctx: &JobContext,
+) -> Vec<SearchResult> {
+    let nb = crate::grid::Neighbourhood::new(grid, rule);
+    let mut out = Vec::new();
+    for (i, &a) in Algo::ALL.iter().enumerate() {
+        if ctx.cancelled() {
+            break;
+        }
+        out.push(search::plan_with(a, grid, &nb, start, target));
+        ctx.progress(i as u64 + 1, Algo::ALL.len() as u64);
+    }
+    out
 }
 
 /// Resolves S and T: the given ones, else the map's, else the top-left and bottom-right
 /// free cells (SPEC 2). The flag is true when any was placed automatically.
-fn endpoints(map: &Map, start: Option<Pos>, target: Option<Pos>) -> Option<(Pos, Pos, bool)> {
+pub(crate) fn endpoints(
+    map: &Map,
+    start: Option<Pos>,
+    target: Option<Pos>,
+) -> Option<(Pos, Pos, bool)> {
     let g = &map.grid;
-    let free: Vec<Pos> = (0..g.len())
-        .filter(|&i| g.is_free_index(i))
-        .map(|i| g.pos(i))
-        .collect();
     let start_given = start.or(map.start);
     let target_given = target.or(map.target);
     let placed = start_given.is_none() || target_given.is_none();
-    let s = start_given.or_else(|| free.iter().copied().find(|&p| Some(p) != target_given))?;
-    let t = target_given.or_else(|| free.iter().rev().copied().find(|&p| p != s))?;
+    let first_free = |skip: Option<Pos>| {
+        (0..g.len())
+            .filter(|&i| g.is_free_index(i))
+            .map(|i| g.pos(i))
+            .find(|&p| Some(p) != skip)
+    };
+    let last_free = |skip: Pos| {
+        (0..g.len())
+            .rev()
+            .filter(|&i| g.is_free_index(i))
+            .map(|i| g.pos(i))
+            .find(|&p| p != skip)
+    };
+    let s = start_given.or_else(|| first_free(target_given))?;
+    let t = target_given.or_else(|| last_free(s))?;
     (s != t && g.contains(s) && g.contains(t) && g.is_free(s) && g.is_free(t))
         .then_some((s, t, placed))
 }
@@ -493,4 +1016,14 @@ fn endpoints(map: &Map, start: Option<Pos>, target: Option<Pos>) -> Option<(Pos,
 /// Colour unless NO_COLOR is set to a non-empty value (https://no-color.org).
 pub fn color_wanted() -> bool {
     std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
+}
+
+impl Base {
+    /// The word the status line uses for it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Base::Normal => "normal",
+            Base::Edit => "edit",
+        }
+    }
 }

@@ -1,14 +1,20 @@
-//! The event loop: one channel of `Tick | Key | Mouse | Resize | File` events, one
-//! `update` per event, one draw per batch. Input and file watching only send; the colony
-//! runs inside `Tick` within a frame budget, so a burst of events never waits on it.
+//! The event loop: one channel of `Tick | Key | Mouse | Resize | File | Job | Signal`
+//! events, one `update` per event, one draw per batch. Input, the file watcher and the
+//! background jobs only send; the colony runs inside `Tick` within a frame budget, so a
+//! burst of events never waits on it. The loop is the [`Host`] that runs the effects
+//! `update` returns: file work at once, jobs on their own threads, the terminal's own
+//! actions (suspend, redraw, mouse capture) on the terminal.
 
 use super::app::App;
+use super::effect::{Host, TerminalEffect};
+use super::jobs::{Flags, Job, JobEvent, JobId};
 use super::view;
 use crate::preset::watch::FileWatcher;
 use ratatui::crossterm::event::{self as ct, KeyEvent, MouseEvent};
 use ratatui::crossterm::{cursor, execute, terminal};
 use ratatui::{Terminal, backend::CrosstermBackend};
 use std::io::{self, Stdout};
+use std::path::Path;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
 use std::time::{Duration, Instant};
 
@@ -22,6 +28,8 @@ pub enum Event {
     Mouse(MouseEvent),
     Resize(u16, u16),
     File(WatchEvent),
+    /// A background job's progress or result.
+    Job(JobEvent),
     /// SIGTERM, SIGHUP or SIGINT arrived (its number): quit now, restoring the terminal.
     Signal(i32),
 }
@@ -52,20 +60,25 @@ impl Drop for Restore {
     }
 }
 
-/// Raw mode, alternate screen, mouse capture, and a panic hook that restores all three
-/// before the panic message is printed (otherwise it is lost in the alternate screen).
+/// Raw mode, the alternate screen and (when `mouse`) mouse capture.
+fn enter_terminal(mouse: bool) -> io::Result<()> {
+    terminal::enable_raw_mode()?;
+    execute!(io::stdout(), terminal::EnterAlternateScreen)?;
+    if mouse {
+        execute!(io::stdout(), ct::EnableMouseCapture)?;
+    }
+    Ok(())
+}
+
+/// [`enter_terminal`], and a panic hook that restores the terminal before the panic
+/// message is printed (otherwise it is lost in the alternate screen).
 fn setup_terminal() -> io::Result<Term> {
     let previous = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
         let _ = restore_terminal();
         previous(info);
     }));
-    terminal::enable_raw_mode()?;
-    execute!(
-        io::stdout(),
-        terminal::EnterAlternateScreen,
-        ct::EnableMouseCapture
-    )?;
+    enter_terminal(true)?;
     Terminal::new(CrosstermBackend::new(io::stdout()))
 }
 
@@ -132,72 +145,142 @@ pub fn watch(app: &mut App, tx: &Sender<Event>) -> Option<FileWatcher> {
     }
 }
 
+/// The loop's side of the effects: the terminal, the watcher, the jobs' threads.
+struct LoopHost {
+    term: Term,
+    tx: Sender<Event>,
+    watcher: Option<FileWatcher>,
+    flags: Flags,
+    /// Warnings from effects, shown on the status line after the batch.
+    warnings: Vec<String>,
+}
+
+impl Host for LoopHost {
+    fn spawn(&mut self, job: Job) -> Option<super::action::Action> {
+        let cancel = self.flags.add(job.id);
+        let tx = self.tx.clone();
+        super::jobs::spawn_thread(job, cancel, move |ev| {
+            let _ = tx.send(Event::Job(ev));
+        });
+        None
+    }
+
+    fn cancel(&mut self, id: JobId) {
+        self.flags.cancel(id);
+    }
+
+    fn terminal(&mut self, t: TerminalEffect) {
+        let done = match t {
+            TerminalEffect::Redraw => self.term.clear(),
+            TerminalEffect::MouseCapture(on) => {
+                if on {
+                    execute!(io::stdout(), ct::EnableMouseCapture)
+                } else {
+                    execute!(io::stdout(), ct::DisableMouseCapture)
+                }
+            }
+            TerminalEffect::Suspend { mouse } => suspend(&mut self.term, mouse),
+        };
+        if let Err(e) = done {
+            self.warnings.push(format!("terminal: {e}"));
+        }
+    }
+
+    fn watch_map(&mut self, path: Option<&Path>) {
+        if let Some(w) = self.watcher.as_mut()
+            && let Err(e) = w.set_map(path)
+        {
+            self.warnings
+                .push(format!("not watching the map file: {e}"));
+        }
+    }
+
+    fn watch_preset(&mut self, path: Option<&Path>) {
+        if let Some(w) = self.watcher.as_mut()
+            && let Err(e) = w.set_preset(path)
+        {
+            self.warnings
+                .push(format!("not watching the preset file: {e}"));
+        }
+    }
+}
+
+/// Ctrl-Z: the terminal back to the shell, stop like any terminal program (SIGTSTP, so
+/// the shell's job control takes over), and on `fg` take the terminal again and redraw
+/// everything, with mouse capture as it was.
+fn suspend(term: &mut Term, mouse: bool) -> io::Result<()> {
+    restore_terminal()?;
+    // Stops here until SIGCONT. Without job control (an orphaned process group) the
+    // kernel discards SIGTSTP and this returns at once: the screen simply comes back.
+    signal_hook::low_level::raise(signal_hook::consts::SIGTSTP)?;
+    enter_terminal(mouse)?;
+    term.clear()
+}
+
 /// Runs the workbench until the user quits or a signal ends it
 /// ([`App::terminated_by`]). `watcher`, if any, sends into `tx`'s channel
-/// (see [`watch`]) and follows the map when it is saved under a new name.
+/// (see [`watch`]); the app's effects retarget it when a file is saved under a new name.
 pub fn run(
     app: &mut App,
     tx: Sender<Event>,
     events: Receiver<Event>,
-    mut watcher: Option<FileWatcher>,
+    watcher: Option<FileWatcher>,
 ) -> io::Result<()> {
-    let mut term = setup_terminal()?;
+    let term = setup_terminal()?;
     let _restore = Restore;
-    let size = term.size()?;
-    app.update(super::Action::Resize(size.width, size.height));
+    let mut host = LoopHost {
+        term,
+        tx: tx.clone(),
+        watcher,
+        flags: Flags::default(),
+        warnings: Vec::new(),
+    };
+    let size = host.term.size()?;
+    app.apply(super::Action::Resize(size.width, size.height), &mut host);
     let signals = spawn_signals(tx.clone())?;
     spawn_input(tx);
     let mut next_tick = Instant::now();
-    let mut watched_map = app.map_path().map(|p| p.to_path_buf());
-    let mut watched_preset = app.preset_path().map(|p| p.to_path_buf());
     loop {
-        term.draw(|f| view::draw(app, f))?;
+        host.term.draw(|f| view::draw(app, f))?;
         if app.should_quit() {
             break;
         }
         // Wait for the next event or the next frame, whichever comes first; then take
         // everything already queued, so a burst (a mouse drag) costs one frame.
         let wait = next_tick.saturating_duration_since(Instant::now());
+        let mut batch = Vec::new();
         let mut ticked = match events.recv_timeout(wait) {
             Ok(ev) => {
-                app.handle(ev);
+                batch.push(ev);
                 false
             }
             Err(RecvTimeoutError::Timeout) => true,
             Err(RecvTimeoutError::Disconnected) => break,
         };
         while let Ok(ev) = events.try_recv() {
-            app.handle(ev);
+            batch.push(ev);
         }
         if Instant::now() >= next_tick {
             ticked = true;
         }
         if ticked {
-            app.handle(Event::Tick);
+            batch.push(Event::Tick);
             next_tick = Instant::now() + TICK;
         }
-        if let Some(w) = watcher
-            .as_mut()
-            .filter(|_| watched_map.as_deref() != app.map_path())
-        {
-            watched_map = app.map_path().map(|p| p.to_path_buf());
-            if let Err(e) = w.set_map(watched_map.as_deref()) {
-                app.ui.warn(format!("not watching the map file: {e}"));
+        for ev in batch {
+            if let Event::Job(JobEvent::Done { id, .. }) = &ev {
+                host.flags.finished(*id);
+            }
+            if let Some(a) = app.action_of(ev) {
+                app.apply(a, &mut host);
             }
         }
-        // A preset saved with `P` or loaded with `O` is the one watched from now on.
-        if let Some(w) = watcher
-            .as_mut()
-            .filter(|_| watched_preset.as_deref() != app.preset_path())
-        {
-            watched_preset = app.preset_path().map(|p| p.to_path_buf());
-            if let Err(e) = w.set_preset(watched_preset.as_deref()) {
-                app.ui.warn(format!("not watching the preset file: {e}"));
-            }
+        for w in host.warnings.drain(..) {
+            app.ui.warn(w);
         }
     }
     signals.close();
-    drop(term);
+    drop(host);
     Ok(())
 }
 

@@ -1,18 +1,19 @@
-//! Presets from the workbench (issue 5): `P` saves the running parameters and seed as a
-//! preset file, `O` picks another preset (shipped, or a `*.ron` in a `presets/`
-//! directory) and applies it like a live reload. The file just saved or loaded becomes the
-//! watched preset; the event loop follows [`App::preset_path`].
+//! Presets from the workbench: save the running parameters and seed as a preset file,
+//! pick another preset (shipped, or a `*.ron` in a `presets/` folder) and apply it like a
+//! live reload. The file just saved or loaded becomes the watched preset.
 
+use super::action::Command;
 use super::app::App;
-use super::ui::{Picker, PresetEntry, PromptKind};
+use super::effect::Effect;
+use super::mode::{PresetEntry, PromptKind, Question, SaveError};
 use crate::preset::{Preset, PresetError, builtin};
 use std::path::{Path, PathBuf};
 
-/// The directory the picker lists beside the working directory.
+/// The folder the picker lists beside the working directory.
 pub const PRESET_DIR: &str = "presets";
 
 impl App {
-    /// `P`: asks where to save, prefilled with the loaded preset file, else
+    /// Asks where to save, prefilled with the loaded preset file, else
     /// `presets/my-<name>.ron` (not `presets/<name>.ron`: run from the repository, Enter would
     /// overwrite the shipped preset of that name).
     pub(crate) fn ask_preset_path(&mut self) {
@@ -23,44 +24,67 @@ impl App {
         self.open_prompt(PromptKind::SavePreset, &current);
     }
 
-    /// Writes the running parameters and seed to `path` (atomically); the preset is named
-    /// after the file. Refuses, writing nothing, a directory or a path it cannot write.
+    /// Saves the running parameters and seed to the typed path; another file already
+    /// there is replaced only after a question.
     pub(crate) fn save_preset_to(&mut self, path: &str) {
         if path.is_empty() {
             self.ui.warn("preset not saved: an empty path");
             return;
         }
         let path = PathBuf::from(path);
-        if path.is_dir() {
-            self.ui.warn(format!(
-                "preset not saved: {} is a directory (type a file name, e.g. {}/mine.ron)",
-                path.display(),
-                path.display()
-            ));
-            return;
-        }
+        let replace = self.preset_path.as_deref() == Some(path.as_path());
+        self.save_preset_to_path(path, replace);
+    }
+
+    /// The preset of the running values, named after the file it goes to.
+    fn preset_for(&self, path: &Path) -> Preset {
         let name = path
             .file_stem()
             .and_then(|s| s.to_str())
             .filter(|s| !s.is_empty())
             .unwrap_or(&self.preset_name)
             .to_string();
-        let seed = self.colony.seed();
-        let preset = Preset::from_config(&name, self.colony.config(), Some(seed));
-        if let Err(e) = preset.save(&path) {
-            self.ui.warn(format!(
-                "preset not saved: {}: {e} (nothing written)",
-                path.display()
-            ));
-            return;
+        Preset::from_config(&name, self.colony.config(), Some(self.colony.seed()))
+    }
+
+    pub(crate) fn save_preset_to_path(&mut self, path: PathBuf, replace: bool) {
+        let preset = self.preset_for(&path);
+        self.effect(Effect::SavePreset {
+            path,
+            preset,
+            replace,
+        });
+    }
+
+    /// What the save reported.
+    pub(crate) fn preset_saved(
+        &mut self,
+        path: PathBuf,
+        preset: Preset,
+        result: Result<(), SaveError>,
+    ) {
+        let shown = path.display().to_string();
+        match result {
+            Ok(()) => {
+                self.ui.say(format!(
+                    "saved preset {} (seed {}) to {shown}; watching it",
+                    preset.name,
+                    preset.seed.unwrap_or_default()
+                ));
+                self.preset_name = preset.name.clone();
+                self.preset_strategies = preset.strategies.clone();
+                self.preset_path = Some(path.clone());
+                self.own_preset_save = Some(preset);
+                self.effect(Effect::WatchPreset(Some(path)));
+            }
+            Err(SaveError::Exists) => self.ask(Question::ReplacePresetFile(path)),
+            Err(SaveError::IsDirectory) => self.ui.warn(format!(
+                "preset not saved: {shown} is a directory (type a file name, e.g. {shown}/mine.ron)"
+            )),
+            Err(e) => self
+                .ui
+                .warn(format!("preset not saved: {shown}: {e} (nothing written)")),
         }
-        self.ui.say(format!(
-            "saved preset {name} (seed {seed}) to {}; watching it",
-            path.display()
-        ));
-        self.preset_name = name;
-        self.preset_path = Some(path);
-        self.own_preset_save = Some(preset);
     }
 
     /// The watched preset file changed: our own save comes back unchanged and is ignored;
@@ -73,105 +97,51 @@ impl App {
             return;
         }
         self.own_preset_save = None;
-        self.apply_preset(preset);
+        self.reload_preset(preset);
     }
 
-    /// `O`: lists the shipped presets and the `*.ron` files of `presets/` (and of the
-    /// loaded preset file's directory), the loaded one chosen.
-    pub(crate) fn open_picker(&mut self) {
-        let mut dirs = vec![PathBuf::from(PRESET_DIR)];
-        if let Some(dir) = self.preset_path.as_deref().and_then(Path::parent) {
-            let dir = if dir.as_os_str().is_empty() {
-                Path::new(".")
-            } else {
-                dir
-            };
-            dirs.push(dir.to_path_buf());
-        }
-        let entries = preset_entries(&dirs);
-        let selected = entries
-            .iter()
-            .position(|e| match (e, &self.preset_path) {
-                (PresetEntry::File(f), Some(p)) => same_file(f, p),
-                (PresetEntry::Shipped(n), None) => *n == self.preset_name,
-                _ => false,
-            })
-            .unwrap_or(0);
-        self.ui.picker = Some(Picker { entries, selected });
+    /// Lists the shipped presets and the `*.ron` files of `presets/` (and of the loaded
+    /// preset file's folder) for the picker, the loaded one chosen.
+    pub(crate) fn open_presets(&mut self) {
+        self.effect(Effect::ListPresets {
+            dirs: super::files::folders(PRESET_DIR, self.preset_path.as_deref()),
+            current: self.preset_path.clone(),
+            shipped: self.preset_path.is_none().then(|| self.preset_name.clone()),
+        });
     }
 
-    pub(crate) fn move_picker(&mut self, delta: i32) {
-        if let Some(p) = &mut self.ui.picker {
-            let last = p.entries.len().saturating_sub(1) as i64;
-            p.selected = (p.selected as i64 + delta as i64).clamp(0, last) as usize;
-        }
-    }
-
-    /// `Enter` in the picker: applies the chosen preset like a live reload (numbers live,
-    /// a switch restarts with the same seed). A broken file shows its error and keeps the
-    /// current values; a loaded file becomes the watched preset.
-    pub(crate) fn choose_preset(&mut self) {
-        let Some(picker) = self.ui.picker.take() else {
-            return;
-        };
-        let Some(entry) = picker.entries.get(picker.selected) else {
-            return;
-        };
+    /// A preset chosen in the picker: a shipped one applies at once, a file is read first.
+    pub(crate) fn choose_preset(&mut self, entry: PresetEntry) {
         match entry {
             PresetEntry::Shipped(name) => {
                 if let Some(p) = builtin::builtin(name)
                     && self.apply_preset_as(Ok(p), "loaded")
                 {
                     self.preset_path = None;
+                    self.effect(Effect::WatchPreset(None));
+                }
+                self.own_preset_save = None;
+            }
+            PresetEntry::File(path) => self.effect(Effect::LoadPreset(path)),
+        }
+    }
+
+    /// A preset file read for the picker: applied like a live reload (numbers live, a
+    /// switch restarts with the same seed) and watched from now on; a broken file shows
+    /// its error and keeps the current values.
+    pub(crate) fn preset_loaded(&mut self, path: PathBuf, result: Result<Preset, PresetError>) {
+        self.own_preset_save = None;
+        match result {
+            Ok(p) => {
+                if self.apply_preset_as(Ok(p), "loaded") {
+                    self.preset_path = Some(path.clone());
+                    self.effect(Effect::WatchPreset(Some(path)));
                 }
             }
-            PresetEntry::File(path) => match Preset::load(path) {
-                Ok(p) => {
-                    if self.apply_preset_as(Ok(p), "loaded") {
-                        self.preset_path = Some(path.clone());
-                    }
-                }
-                Err(e) => self.ui.warn(format!(
-                    "preset not loaded, the current values keep running: {e}"
-                )),
-            },
+            Err(e) => self.ui.warn(format!(
+                "{e} — preset not loaded, the current values keep running ({} lists the presets again)",
+                self.key(Command::OpenPresets)
+            )),
         }
-        self.own_preset_save = None;
-    }
-}
-
-/// The shipped presets, then every `*.ron` file of `dirs` (sorted by path, each file
-/// once even when two directories are the same one).
-fn preset_entries(dirs: &[PathBuf]) -> Vec<PresetEntry> {
-    let mut entries: Vec<PresetEntry> = builtin::BUILTIN
-        .iter()
-        .map(|(n, _)| PresetEntry::Shipped(n))
-        .collect();
-    let mut seen: Vec<PathBuf> = Vec::new();
-    for dir in dirs {
-        let Ok(canonical) = std::fs::canonicalize(dir) else {
-            continue;
-        };
-        if seen.contains(&canonical) {
-            continue;
-        }
-        seen.push(canonical);
-        let Ok(read) = std::fs::read_dir(dir) else {
-            continue;
-        };
-        let mut files: Vec<PathBuf> = read
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "ron") && !p.is_dir())
-            .collect();
-        files.sort();
-        entries.extend(files.into_iter().map(PresetEntry::File));
-    }
-    entries
-}
-
-fn same_file(a: &Path, b: &Path) -> bool {
-    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
-        (Ok(a), Ok(b)) => a == b,
-        _ => a == b,
     }
 }

@@ -1,20 +1,56 @@
 //! Running the colony from the interface: single steps on a key, and a per-frame time
 //! budget while running, so a frame never waits long for the colony (a 200×200 map with
-//! M = 100 included).
+//! M = 100 included). Every step goes through [`App::step_colony`], which also counts
+//! where the ants of each finished iteration died.
 
-use super::action::Speed;
+use super::action::{Command, Speed};
 use super::app::App;
-use crate::colony::Grain;
+use super::ui::Run;
+use crate::colony::{AntStatus, Grain};
 use std::time::{Duration, Instant};
 
 /// Wall time the colony may use per frame while running (the loop draws at ~30 fps).
 pub const FRAME_BUDGET: Duration = Duration::from_millis(8);
 
 impl App {
+    /// One grain of the colony (never more than one iteration); false when the run had
+    /// already finished. Counts the deaths of an iteration that ends.
+    pub(crate) fn step_colony(&mut self, grain: Grain) -> bool {
+        debug_assert!(
+            grain != Grain::Run,
+            "a whole run is stepped iteration by iteration"
+        );
+        let before = self.colony.iterations_done();
+        let stepped = self.colony.step(grain);
+        if self.colony.iterations_done() > before {
+            self.count_deaths();
+        }
+        stepped
+    }
+
+    /// The ants of the iteration just finished that died, by cell.
+    fn count_deaths(&mut self) {
+        let done = self.colony.iterations_done();
+        if done != self.deaths.iterations + 1 {
+            // The run was restarted since the last count.
+            self.deaths = Default::default();
+            if done != 1 {
+                return;
+            }
+        }
+        self.deaths.iterations = done;
+        for ant in self.colony.ants() {
+            if ant.status() == AntStatus::Dead {
+                *self.deaths.cells.entry(ant.position()).or_insert(0) += 1;
+                self.deaths.total += 1;
+            }
+        }
+    }
+
     /// One frame passed: rebuild on an edited map, and run within the budget.
     pub(crate) fn tick(&mut self) {
         self.sync();
-        if !self.ui.running || self.ui.editor.on {
+        if !self.ui.running() || self.ui.mode.is_editing() {
             return;
         }
         let deadline = Instant::now() + FRAME_BUDGET;
@@ -32,8 +68,7 @@ impl App {
         }
         self.follow_moving_ant();
         if self.colony.is_finished() {
-            self.ui.running = false;
-            self.ui.to_end = false;
+            self.ui.run = Run::Paused;
             self.say_finished();
         }
     }
@@ -42,7 +77,7 @@ impl App {
         for _ in 0..n {
             let t = Instant::now();
             let before = self.colony.iterations_done();
-            if !self.colony.step(grain) {
+            if !self.step_colony(grain) {
                 break;
             }
             self.account(t, before);
@@ -61,7 +96,7 @@ impl App {
         let fits = self.pace.iteration.is_some_and(|d| d <= remaining);
         if fits && !self.colony.in_iteration() {
             let t = Instant::now();
-            if !self.colony.step(Grain::Iteration) {
+            if !self.step_colony(Grain::Iteration) {
                 return false;
             }
             self.pace.iteration = Some(t.elapsed());
@@ -70,7 +105,7 @@ impl App {
         }
         loop {
             let t = Instant::now();
-            if !self.colony.step(Grain::Ant) {
+            if !self.step_colony(Grain::Ant) {
                 return false;
             }
             self.account(t, before);
@@ -92,19 +127,21 @@ impl App {
         }
     }
 
-    /// `.`, `m`, `n`: one grain now. A single move or ant is always quick; an iteration
+    /// One move, ant or iteration now. A single move or ant is always quick; an iteration
     /// on a huge map may take a while, which is what the key asks for.
     pub(crate) fn step_now(&mut self, grain: Grain) {
         self.sync();
-        if self.ui.editor.on {
-            self.ui.warn("leave edit mode (e) to step the colony");
+        if self.ui.mode.is_editing() {
+            self.ui.warn(format!(
+                "leave edit mode ({}) to step the colony",
+                self.key(Command::ToggleEdit)
+            ));
             return;
         }
-        self.ui.running = false;
-        self.ui.to_end = false;
+        self.ui.run = Run::Paused;
         let t = Instant::now();
         let before = self.colony.iterations_done();
-        if !self.colony.step(grain) {
+        if !self.step_colony(grain) {
             self.say_finished();
             return;
         }
@@ -124,18 +161,33 @@ impl App {
         if self.colony.is_finished() {
             self.say_finished();
         } else {
-            self.ui.say(format!(
-                "{what}: iteration {}/{}",
-                self.colony.current_iteration(),
-                self.colony.iterations_total()
-            ));
+            // The statistics' k/K, so the two never disagree.
+            self.ui
+                .say(format!("{what}: iteration {}", self.iteration_label()));
+        }
+    }
+
+    /// `k/K`: the iterations finished, or `k/K under way` for the one being walked.
+    pub(crate) fn iteration_label(&self) -> String {
+        let c = &self.colony;
+        if c.in_iteration() {
+            format!(
+                "{}/{} under way",
+                c.current_iteration(),
+                c.iterations_total()
+            )
+        } else {
+            format!("{}/{}", c.iterations_done(), c.iterations_total())
         }
     }
 
     /// Whether the colony may start running now; says why not when it may not.
     fn may_run(&mut self) -> bool {
-        if self.ui.editor.on {
-            self.ui.warn("leave edit mode (e) to run the colony");
+        if self.ui.mode.is_editing() {
+            self.ui.warn(format!(
+                "leave edit mode ({}) to run the colony",
+                self.key(Command::ToggleEdit)
+            ));
             return false;
         }
         if self.colony.is_finished() {
@@ -149,13 +201,13 @@ impl App {
         if !self.may_run() {
             return;
         }
-        self.ui.running = !self.ui.running;
-        self.ui.to_end = false;
-        if self.ui.running {
+        if self.ui.running() {
+            self.ui.run = Run::Paused;
+            self.ui.say("paused");
+        } else {
+            self.ui.run = Run::Running;
             self.ui
                 .say(format!("running at {}", self.ui.speed().label()));
-        } else {
-            self.ui.say("paused");
         }
     }
 
@@ -163,29 +215,42 @@ impl App {
         if !self.may_run() {
             return;
         }
-        self.ui.running = true;
-        self.ui.to_end = true;
-        self.ui
-            .say("running to the end at full speed (space pauses)");
+        self.ui.run = Run::ToEnd;
+        self.ui.say(format!(
+            "running to the end at full speed ({} pauses)",
+            self.key(Command::ToggleRun)
+        ));
     }
 
     pub(crate) fn change_speed(&mut self, delta: i32) {
         let last = Speed::LEVELS.len() as i32 - 1;
-        self.ui.to_end = false;
+        if self.ui.run == Run::ToEnd {
+            self.ui.run = Run::Running;
+        }
         self.ui.speed = (self.ui.speed as i32 + delta).clamp(0, last) as usize;
         self.ui.say(format!("speed {}", self.ui.speed().label()));
     }
 
     pub(crate) fn say_finished(&mut self) {
         let c = &self.colony;
+        let keys = format!(
+            " — {} restarts, {} with a new seed",
+            self.key(Command::Restart),
+            self.key(Command::RestartNewSeed)
+        );
+        let keys = if self.ui.interactive {
+            keys.as_str()
+        } else {
+            ""
+        };
         let text = match c.best() {
             Some(b) => format!(
-                "run finished: best {:.4} ({} turns), converged at iteration {} — r restarts, R with a new seed",
+                "run finished: best {:.4} ({} turns), converged at iteration {}{keys}",
                 b.length,
                 b.turns,
                 c.convergence_iteration().unwrap_or(b.iteration)
             ),
-            None => "run finished: no ant reached T — r restarts, R with a new seed".into(),
+            None => format!("run finished: no ant reached T{keys}"),
         };
         self.ui.say(text);
     }

@@ -4,7 +4,7 @@
 //! same seed. A refused value is never applied.
 
 use super::app::App;
-use super::ui::{Prompt, PromptKind};
+use super::mode::{Mode, Prompt, PromptKind};
 use crate::colony::{
     Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, Q0Schedule, StartDistance, Variant,
 };
@@ -87,7 +87,7 @@ impl App {
         } else {
             return;
         };
-        self.set_param(name, &value);
+        self.set_param_now(name, &value);
     }
 
     /// `Enter`: type a value for the selected parameter (prefilled with the current one).
@@ -98,27 +98,33 @@ impl App {
     }
 
     pub(crate) fn open_prompt(&mut self, kind: PromptKind, text: &str) {
-        self.ui.prompt = Some(Prompt {
-            kind,
-            text: text.to_string(),
-        });
+        self.ui.mode = Mode::Prompt {
+            prompt: Prompt {
+                kind,
+                text: text.to_string(),
+            },
+            back: self.ui.mode.base(),
+        };
     }
 
     pub(crate) fn submit_prompt(&mut self) {
-        let Some(Prompt { kind, text }) = self.ui.prompt.take() else {
+        let Mode::Prompt { prompt, .. } = &self.ui.mode else {
             return;
         };
+        let Prompt { kind, text } = prompt.clone();
+        self.close_popup();
         match kind {
-            PromptKind::Param(name) => self.set_param(name, &text),
+            PromptKind::Param(name) => self.set_param_now(name, &text),
             PromptKind::SaveAs => self.save_as(text.trim()),
             PromptKind::NewMap => self.new_map_from(&text),
             PromptKind::RandomMap => self.random_map_from(&text),
             PromptKind::SavePreset => self.save_preset_to(text.trim()),
+            PromptKind::OpenMap => self.open_map_path(text.trim()),
         }
     }
 
     /// Validates `name = value` and applies it live, or refuses it with the reason.
-    pub fn set_param(&mut self, name: &str, value: &str) {
+    pub(crate) fn set_param_now(&mut self, name: &str, value: &str) {
         let mut next = self.colony.config().clone();
         match next.set(name, value) {
             Ok(()) => {
@@ -146,8 +152,7 @@ impl App {
         let seed = self.colony.seed();
         match self.colony.reconfigure(next) {
             Ok(true) => {
-                self.pace = Default::default();
-                self.ui.to_end = false;
+                self.run_reset();
                 self.ui.say(format!(
                     "{what}: a switch changed, so the run restarted (same seed {seed})"
                 ));
@@ -166,18 +171,18 @@ impl App {
             }
         }
         if diagonal_changed {
-            self.baselines = self.plan_baselines();
+            self.replan_baselines();
         }
     }
 
     /// A preset file changed on disk: apply it like key presses (numbers live, a restart
     /// only when a switch changed); a broken file shows its error and the last good values
     /// keep running.
-    pub fn apply_preset(&mut self, preset: Result<Preset, PresetError>) {
+    pub(crate) fn reload_preset(&mut self, preset: Result<Preset, PresetError>) {
         self.apply_preset_as(preset, "reloaded");
     }
 
-    /// [`App::apply_preset`], saying `done` ("reloaded", "loaded") in the message; true
+    /// [`App::reload_preset`], saying `done` ("reloaded", "loaded") in the message; true
     /// when the preset was valid (applied, or equal to the running values).
     pub(crate) fn apply_preset_as(
         &mut self,
@@ -187,8 +192,9 @@ impl App {
         let preset = match preset {
             Ok(p) => p,
             Err(e) => {
+                // The position first: a long path must not push it off the line.
                 self.ui.warn(format!(
-                    "preset not applied, the last good values keep running: {e}"
+                    "{e} — preset not applied, the last good values keep running"
                 ));
                 return false;
             }
@@ -196,7 +202,8 @@ impl App {
         let next = preset.config();
         if let Err(e) = next.validate() {
             self.ui.warn(format!(
-                "preset not applied, the last good values keep running: {e}"
+                "preset {}: {e} — not applied, the last good values keep running",
+                preset.name
             ));
             return false;
         }
@@ -209,6 +216,7 @@ impl App {
             })
             .collect();
         self.preset_name = preset.name.clone();
+        self.preset_strategies = preset.strategies.clone();
         if changes.is_empty() {
             self.ui
                 .say(format!("preset {} {done}: nothing changed", preset.name));

@@ -1,11 +1,14 @@
-//! What the interface shows, apart from the domain: overlays, the selected parameter, the
-//! mode (editing, a prompt, a question), the map viewport, speed and the status message.
-//! The mouse's hit-test rectangles are not stored here: they come from
-//! [`crate::tui::view::layout`], a pure function of the terminal size kept in [`Ui::size`].
+//! What the interface shows, apart from the domain: the mode, overlays, the selected
+//! parameter, the map cursor and viewport, speed, the messages, the background jobs. The
+//! mouse's hit-test rectangles are not stored here: they come from
+//! [`crate::tui::layout`], a pure function of the terminal size kept in [`Ui::size`].
 
 use super::action::{Overlay, Speed};
+use super::jobs::Running;
+use super::mode::Mode;
 use crate::grid::Pos;
 use crate::search::Algo;
+use std::collections::VecDeque;
 
 /// Which overlays are on.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -54,60 +57,18 @@ impl Overlays {
         *slot = !*slot;
         *slot
     }
-}
 
-/// What a line typed on the status line is for.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum PromptKind {
-    /// A value for the parameter of this name.
-    Param(&'static str),
-    SaveAs,
-    /// `ROWSxCOLS` of a new empty map.
-    NewMap,
-    /// Obstacle density of a random map.
-    RandomMap,
-    /// Where to save the current parameters as a preset.
-    SavePreset,
-}
-
-/// One preset the picker offers.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum PresetEntry {
-    /// A preset compiled into the binary ([`crate::preset::builtin::BUILTIN`]).
-    Shipped(&'static str),
-    /// A `*.ron` file found in a `presets/` directory.
-    File(std::path::PathBuf),
-}
-
-impl PresetEntry {
-    pub fn label(&self) -> String {
-        match self {
-            PresetEntry::Shipped(name) => format!("{name} (shipped)"),
-            PresetEntry::File(path) => path.display().to_string(),
+    /// Every overlay off (what `antlab render` starts from).
+    pub fn none() -> Overlays {
+        Overlays {
+            heat: false,
+            best: false,
+            iteration_best: false,
+            ants: false,
+            candidates: false,
+            baseline: None,
         }
     }
-}
-
-/// The preset picker (`O`): what it lists and which row is chosen.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Picker {
-    pub entries: Vec<PresetEntry>,
-    pub selected: usize,
-}
-
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Prompt {
-    pub kind: PromptKind,
-    pub text: String,
-}
-
-/// A question on the status line waiting for an answer.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Question {
-    /// Quit with unsaved map edits? (y quit, w save and quit, n stay)
-    Quit,
-    /// The map file changed on disk while the map has unsaved edits: reload it?
-    ReloadMap(Box<crate::grid::Map>),
 }
 
 /// The message on the status line and whether it reports a problem.
@@ -117,12 +78,11 @@ pub struct Message {
     pub error: bool,
 }
 
-/// The map's editing state.
+/// The map editor's tools (edit mode itself is [`Mode::Edit`]).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Editor {
-    pub on: bool,
     pub cursor: Pos,
-    /// The left button erases instead of painting (`E`).
+    /// The left button erases instead of painting.
     pub eraser: bool,
     /// The last cell of a mouse drag (for the Bresenham line to the next one) and whether
     /// the drag erases.
@@ -138,78 +98,105 @@ pub struct View {
     pub zoomed_out: bool,
 }
 
+/// Whether the colony runs by itself.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Run {
+    #[default]
+    Paused,
+    Running,
+    /// Running at full speed until the run ends.
+    ToEnd,
+}
+
+/// Messages kept for the message list.
+pub const HISTORY: usize = 200;
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Ui {
+    pub mode: Mode,
     pub overlays: Overlays,
-    /// Index into [`crate::colony::Config::NAMES`].
+    /// Index into the parameter list.
     pub selected: usize,
     pub editor: Editor,
     pub view: View,
-    pub prompt: Option<Prompt>,
-    pub question: Option<Question>,
-    pub help: bool,
-    /// The first row of the help shown when it does not fit the terminal.
-    pub help_scroll: u16,
-    pub picker: Option<Picker>,
-    pub running: bool,
-    /// `N` was pressed: run at full speed until the run ends.
-    pub to_end: bool,
+    pub run: Run,
     /// Index into [`Speed::LEVELS`].
     pub speed: usize,
     pub message: Message,
+    /// Earlier messages, newest first.
+    pub history: VecDeque<Message>,
+    /// The background jobs waiting to report.
+    pub jobs: Vec<Running>,
     /// The terminal size (columns, rows); layouts and hit-tests derive from it.
     pub size: (u16, u16),
     /// Colour on (off with NO_COLOR): glyphs carry all meaning, colour only helps.
     pub color: bool,
+    /// False for a frame printed by `antlab render`: no key hints.
+    pub interactive: bool,
+    /// The mouse is captured (clicks paint); off, the terminal selects text.
+    pub mouse: bool,
     pub quit: bool,
 }
 
 impl Ui {
     pub fn new(start: Pos) -> Ui {
         Ui {
+            mode: Mode::Normal,
             overlays: Overlays::default(),
             selected: 0,
             editor: Editor {
-                on: false,
                 cursor: start,
                 eraser: false,
                 drag: None,
             },
             view: View::default(),
-            prompt: None,
-            question: None,
-            help: false,
-            help_scroll: 0,
-            picker: None,
-            running: false,
-            to_end: false,
+            run: Run::Paused,
             speed: Speed::DEFAULT_LEVEL,
             message: Message::default(),
+            history: VecDeque::new(),
+            jobs: Vec::new(),
             size: (120, 40),
             color: true,
+            interactive: true,
+            mouse: true,
             quit: false,
         }
     }
 
     pub fn speed(&self) -> Speed {
-        if self.to_end {
+        if self.run == Run::ToEnd {
             Speed::Max
         } else {
             Speed::LEVELS[self.speed.min(Speed::LEVELS.len() - 1)]
         }
     }
 
+    pub fn running(&self) -> bool {
+        self.run != Run::Paused
+    }
+
     pub fn say(&mut self, text: impl Into<String>) {
-        self.message = Message {
+        self.show(Message {
             text: text.into(),
             error: false,
-        };
+        });
     }
 
     pub fn warn(&mut self, text: impl Into<String>) {
-        self.message = Message {
+        self.show(Message {
             text: text.into(),
             error: true,
-        };
+        });
+    }
+
+    fn show(&mut self, m: Message) {
+        if m == self.message {
+            return;
+        }
+        let old = std::mem::replace(&mut self.message, m);
+        if !old.text.is_empty() {
+            self.history.push_front(old);
+            self.history.truncate(HISTORY);
+        }
     }
 }

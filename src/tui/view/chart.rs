@@ -1,17 +1,69 @@
-//! The convergence chart: best-so-far and the iteration mean, per iteration.
+//! The convergence chart: best-so-far and the iteration mean per iteration, over the
+//! optimum. Its legend is in the title (so it hides no data); every line is drawn at the
+//! same resolution (Braille) so equal values land on the same row; the y axis starts at
+//! the optimum (no path is shorter); the x axis spans the iterations so far, growing to K.
 
-use super::paint;
+use super::{fit_end, paint};
+use crate::tui::action::Command;
 use crate::tui::app::App;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
-use ratatui::text::Line;
-use ratatui::widgets::{Axis, Block, Chart, Dataset, GraphType, LegendPosition, Widget};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Axis, Block, Chart, Dataset, GraphType, Widget};
+
+/// The smallest 1, 2 or 5 × 10ⁿ at least `v` (the x axis's end).
+fn nice_ceil(v: f64) -> f64 {
+    let v = v.max(1.0);
+    let p = 10f64.powf(v.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * p)
+        .find(|&x| x >= v - 1e-9)
+        .unwrap_or(10.0 * p)
+}
+
+/// The title: what the chart is, the colours of its lines, and K; shortened to fit.
+fn title(app: &App, area: Rect, kk: usize, optimum: bool) -> Line<'static> {
+    let room = (area.width as usize).saturating_sub(4);
+    let t = super::title_style(app);
+    let swatch = |c: Color| paint(app, Style::new().fg(c));
+    let mut items: Vec<(&str, &str, Color)> = vec![
+        ("best so far", "best", Color::Cyan),
+        ("mean", "mean", Color::Yellow),
+    ];
+    if optimum {
+        items.push(("optimum (A*)", "A*", Color::Green));
+    }
+    let k = format!("K={kk}");
+    for (long, named) in [(true, true), (false, true), (false, false)] {
+        let mut spans = vec![Span::styled(if named { " convergence ·" } else { "" }, t)];
+        for (i, &(l, s, c)) in items.iter().enumerate() {
+            spans.push(Span::styled(if i > 0 { " · " } else { " " }, t));
+            spans.push(Span::styled("━ ", swatch(c)));
+            spans.push(Span::styled(if long { l } else { s }, t));
+        }
+        spans.push(Span::styled(format!(" · {k} "), t));
+        let w: usize = spans.iter().map(|s| s.content.chars().count()).sum();
+        if w <= room + 2 {
+            return Line::from(spans);
+        }
+    }
+    Line::styled(
+        format!(" {} ", fit_end(&format!("convergence · {k}"), room)),
+        t,
+    )
+}
 
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let c = app.colony();
     let stats = c.stats();
+    let kk = c.iterations_total().max(1);
+    let optimum = app
+        .baseline(crate::search::Algo::AStar)
+        .filter(|r| r.found)
+        .map(|r| r.length);
     let best: Vec<(f64, f64)> = stats
         .iter()
         .filter_map(|s| Some((s.k as f64, s.best_so_far?)))
@@ -20,90 +72,79 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         .iter()
         .filter_map(|s| Some((s.k as f64, s.mean?)))
         .collect();
-    let block = Block::bordered().title(Line::styled(
-        " convergence: path length per iteration ",
-        super::title_style(app),
-    ));
+    let block = Block::bordered().title(title(app, area, kk, optimum.is_some()));
     if best.is_empty() && mean.is_empty() {
         let inner = block.inner(area);
         block.render(area, buf);
         if inner.height > 0 {
+            let text = if !stats.is_empty() {
+                "no ant has reached T yet".to_string()
+            } else if app.ui.interactive {
+                format!(
+                    "no iteration yet ({} runs one)",
+                    app.key(Command::Step(crate::colony::Grain::Iteration))
+                )
+            } else {
+                "no iteration yet".into()
+            };
             buf.set_stringn(
                 inner.x + 1,
                 inner.y,
-                if stats.is_empty() {
-                    "no iteration yet (n runs one)"
-                } else {
-                    "no ant has reached T yet"
-                },
+                text,
                 inner.width.saturating_sub(1) as usize,
                 paint(app, Style::new().fg(Color::DarkGray)),
             );
         }
         return;
     }
-    let optimum = app
-        .baseline(crate::search::Algo::AStar)
-        .filter(|r| r.found)
-        .map(|r| r.length);
-    let lo = best
-        .iter()
-        .chain(&mean)
-        .map(|p| p.1)
-        .chain(optimum)
-        .fold(f64::INFINITY, f64::min);
-    let hi = best
-        .iter()
-        .chain(&mean)
-        .map(|p| p.1)
-        .fold(f64::NEG_INFINITY, f64::max);
-    let (lo, hi) = if hi - lo < 1e-9 {
-        (lo - 1.0, hi + 1.0)
+    let values = || best.iter().chain(&mean).map(|p| p.1);
+    let hi = values().fold(f64::NEG_INFINITY, f64::max);
+    // No path is shorter than the optimum: the axis starts there, so a best-so-far equal to
+    // it lies on the bottom row with the optimum's line.
+    let lo = optimum.unwrap_or_else(|| values().fold(f64::INFINITY, f64::min));
+    let hi = if hi - lo < 1e-9 {
+        lo + 1.0
     } else {
-        (lo, hi)
+        hi + (hi - lo) * 0.05
     };
-    let pad = (hi - lo) * 0.05;
-    let (lo, hi) = ((lo - pad).max(0.0), hi + pad);
-    let kk = c.iterations_total().max(1) as f64;
-    let opt_line: Vec<(f64, f64)> = optimum.map_or(Vec::new(), |o| vec![(1.0, o), (kk, o)]);
-    let mut sets = vec![
-        Dataset::default()
-            .name("mean")
-            .marker(Marker::Dot)
-            .graph_type(GraphType::Line)
-            .style(paint(app, Style::new().fg(Color::Yellow)))
-            .data(&mean),
-        Dataset::default()
-            .name("best so far")
-            .marker(Marker::Braille)
-            .graph_type(GraphType::Line)
-            .style(paint(app, Style::new().fg(Color::Cyan)))
-            .data(&best),
-    ];
+    let lo = if optimum.is_some() {
+        lo
+    } else {
+        (lo - (hi - lo) * 0.05).max(0.0)
+    };
+    // The iterations so far, growing to K (the early ones are what a tuner watches).
+    let done = stats.last().map_or(1, |s| s.k);
+    let x_end = nice_ceil(done as f64).min(kk as f64).max(done as f64);
+    // From 0 on round scales (0 5 10), else from the first iteration (1 2).
+    let x_start = if x_end >= 10.0 || x_end <= 1.0 {
+        0.0
+    } else {
+        1.0
+    };
+    let opt_line: Vec<(f64, f64)> = optimum.map_or(Vec::new(), |o| vec![(x_start, o), (x_end, o)]);
+    // Drawn bottom-up: the optimum, the mean, then the best so far on top.
+    let mut sets = Vec::new();
     if !opt_line.is_empty() {
-        sets.push(
-            Dataset::default()
-                .name("optimum (A*)")
-                .marker(Marker::Dot)
-                .graph_type(GraphType::Line)
-                .style(paint(app, Style::new().fg(Color::Green)))
-                .data(&opt_line),
-        );
+        sets.push(dataset(app, Color::Green, &opt_line));
     }
+    sets.push(dataset(app, Color::Yellow, &mean));
+    sets.push(dataset(app, Color::Cyan, &best));
     let gray = paint(app, Style::new().fg(Color::Gray));
+    // Whole iterations only: the middle label where the middle is one.
+    let mid = (x_start + x_end) / 2.0;
+    let mut x_labels = vec![format!("{x_start:.0}")];
+    if mid.fract() == 0.0 {
+        x_labels.push(format!("{mid:.0}"));
+    }
+    x_labels.push(format!("{x_end:.0}"));
     Chart::new(sets)
         .block(block)
-        .legend_position(Some(LegendPosition::TopRight))
-        .hidden_legend_constraints((
-            ratatui::layout::Constraint::Percentage(60),
-            ratatui::layout::Constraint::Percentage(60),
-        ))
+        .legend_position(None)
         .x_axis(
             Axis::default()
-                .title("k")
                 .style(gray)
-                .bounds([0.0, kk])
-                .labels(["0".to_string(), format!("{}", kk / 2.0), format!("{kk}")]),
+                .bounds([x_start, x_end])
+                .labels(x_labels),
         )
         .y_axis(Axis::default().style(gray).bounds([lo, hi]).labels([
             format!("{lo:.1}"),
@@ -111,4 +152,27 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             format!("{hi:.1}"),
         ]))
         .render(area, buf);
+}
+
+fn dataset<'a>(app: &App, color: Color, data: &'a [(f64, f64)]) -> Dataset<'a> {
+    Dataset::default()
+        .marker(Marker::Braille)
+        .graph_type(GraphType::Line)
+        .style(paint(app, Style::new().fg(color)))
+        .data(data)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::nice_ceil;
+
+    #[test]
+    fn the_axis_ends_on_a_round_number() {
+        assert_eq!(nice_ceil(6.0), 10.0);
+        assert_eq!(nice_ceil(1.0), 1.0);
+        assert_eq!(nice_ceil(15.0), 20.0);
+        assert_eq!(nice_ceil(20.0), 20.0);
+        assert_eq!(nice_ceil(51.0), 100.0);
+        assert_eq!(nice_ceil(0.0), 1.0);
+    }
 }

@@ -1,23 +1,21 @@
 //! The legend: every overlay with its key, its glyph and whether it is on.
 
 use super::map::{
-    ANT, BASELINE, BEST, DISCARDED, HEAT_COLORS, HEAT_RAMP, ITERATION_BEST, MOVING_ANT, OBSTACLE,
-    TRAIL,
+    ANT, BASELINE, BEST, DEAD_ANT, DISCARDED, HEAT_COLORS, HEAT_RAMP, ITERATION_BEST, MOVING_ANT,
+    OBSTACLE, SURE, TRAIL, heat_scale,
 };
 use super::paint;
+use crate::tui::action::{Command, Overlay};
 use crate::tui::app::App;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Paragraph, Widget};
-
-/// Rows the panel takes (borders included).
-pub const HEIGHT: u16 = 6;
+use ratatui::widgets::{Paragraph, Widget};
 
 /// One legend entry: key, glyph spans, name, on/off (None: always shown).
 struct Item {
-    key: &'static str,
+    key: String,
     glyph: Vec<Span<'static>>,
     name: String,
     on: Option<bool>,
@@ -38,30 +36,44 @@ impl Item {
 fn items(app: &App) -> Vec<Item> {
     let o = &app.ui.overlays;
     let st = |c: Color| paint(app, Style::new().fg(c).add_modifier(Modifier::BOLD));
+    let key = |c: Command| {
+        if app.ui.interactive {
+            app.key(c)
+        } else {
+            String::new()
+        }
+    };
     let heat: Vec<Span> = HEAT_RAMP
         .iter()
         .zip(HEAT_COLORS)
-        .step_by(2)
         .map(|(&ch, col)| Span::styled(ch.to_string(), paint(app, Style::new().fg(col))))
         .collect();
+    // The scale the levels are drawn on: log (or linear) between the least and the most
+    // pheromone on the map.
+    let scale = match o.heat.then(|| heat_scale(app)).flatten() {
+        Some((lo, hi, true)) => format!("τ log {lo:.3}…{hi:.3}"),
+        Some((lo, hi, false)) => format!("τ linear {lo:.3}…{hi:.3}"),
+        None => "heat τ (log scale)".into(),
+    };
     let baseline = o
         .baseline
         .map_or("baseline".to_string(), |a| format!("baseline {}", a.name()));
+    let sure: String = SURE.iter().collect();
     vec![
         Item {
-            key: "p",
+            key: key(Command::Toggle(Overlay::Heat)),
             glyph: heat,
-            name: "heat (τ)".into(),
+            name: scale,
             on: Some(o.heat),
         },
         Item {
-            key: "b",
+            key: key(Command::Toggle(Overlay::Best)),
             glyph: vec![Span::styled(BEST.to_string(), st(Color::Yellow))],
             name: "best".into(),
             on: Some(o.best),
         },
         Item {
-            key: "i",
+            key: key(Command::Toggle(Overlay::IterationBest)),
             glyph: vec![Span::styled(
                 ITERATION_BEST.to_string(),
                 st(Color::LightCyan),
@@ -70,34 +82,37 @@ fn items(app: &App) -> Vec<Item> {
             on: Some(o.iteration_best),
         },
         Item {
-            key: "a",
+            key: key(Command::Toggle(Overlay::Ants)),
             glyph: vec![
                 Span::styled(ANT.to_string(), st(Color::LightGreen)),
+                Span::styled(DEAD_ANT.to_string(), st(Color::Magenta)),
                 Span::raw(" "),
                 Span::styled(MOVING_ANT.to_string(), st(Color::Red)),
                 Span::styled(TRAIL.to_string(), st(Color::LightGreen)),
             ],
-            name: "ants, moving, its trail".into(),
+            name: "ant, dead, moving, trail".into(),
             on: Some(o.ants),
         },
         Item {
-            key: "c",
+            key: key(Command::Toggle(Overlay::Candidates)),
             glyph: vec![
                 Span::styled("37", st(Color::LightGreen)),
                 Span::raw(" "),
+                Span::styled(sure, st(Color::LightGreen)),
+                Span::raw(" "),
                 Span::styled(format!("{DISCARDED}{DISCARDED}"), st(Color::Red)),
             ],
-            name: "candidate %, cut by guidance".into(),
+            name: "chance %, sure, cut".into(),
             on: Some(o.candidates),
         },
         Item {
-            key: "o",
+            key: key(Command::CycleBaseline),
             glyph: vec![Span::styled(BASELINE.to_string(), st(Color::LightMagenta))],
             name: baseline,
             on: Some(o.baseline.is_some()),
         },
         Item {
-            key: "",
+            key: String::new(),
             glyph: vec![Span::styled(
                 format!("{OBSTACLE}{OBSTACLE}"),
                 paint(app, Style::new().fg(Color::Gray)),
@@ -109,10 +124,7 @@ fn items(app: &App) -> Vec<Item> {
 }
 
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
-    let block = Block::bordered().title(Line::styled(
-        " legend (key glyph name) ",
-        super::title_style(app),
-    ));
+    let block = super::panel(app, area, "legend (key glyph name)");
     let width = block.inner(area).width as usize;
     let mut lines: Vec<Line> = Vec::new();
     let mut current: Vec<Span> = Vec::new();
@@ -130,7 +142,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         let dim = it.on == Some(false);
         if !it.key.is_empty() {
             current.push(Span::styled(
-                it.key,
+                it.key.clone(),
                 Style::new().add_modifier(Modifier::BOLD | Modifier::UNDERLINED),
             ));
             current.push(Span::raw(" "));

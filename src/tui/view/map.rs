@@ -2,9 +2,11 @@
 //! with the overlays drawn as glyphs, so they read without colour and in snapshots;
 //! colour only reinforces them.
 
-use super::{Viewport, paint};
+use super::paint;
 use crate::grid::Pos;
+use crate::tui::action::Command;
 use crate::tui::app::App;
+use crate::tui::layout::Viewport;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Margin, Rect};
 use ratatui::style::{Color, Modifier, Style};
@@ -31,6 +33,10 @@ pub const BEST: char = '●';
 pub const ITERATION_BEST: char = '○';
 pub const BASELINE: char = '+';
 pub const ANT: char = '¤';
+/// Where an ant of the iteration died.
+pub const DEAD_ANT: char = '†';
+/// A candidate the ant moves to for sure (a chance that would read 100).
+pub const SURE: [char; 2] = ['!', '!'];
 pub const MOVING_ANT: char = '@';
 pub const DISCARDED: char = '×';
 /// The cells the moving ant has visited (its tabu list).
@@ -46,6 +52,57 @@ const ITER_BIT: u8 = 2;
 const BASE_BIT: u8 = 4;
 const ANT_BIT: u8 = 8;
 const TRAIL_BIT: u8 = 16;
+const DEAD_BIT: u8 = 32;
+
+/// One candidate of the moving ant and its chance of being the next cell.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Odds {
+    pub cell: Pos,
+    /// Survived direction guidance (or the guidance fell back to all candidates).
+    pub kept: bool,
+    /// The chance of this move: Eq. 9's greedy choice with probability q0, else Eq. 2's
+    /// roulette wheel.
+    pub chance: f64,
+    /// The greedy (argmax) candidate the ant takes with probability q0.
+    pub greedy: bool,
+}
+
+/// The moving ant's candidates with the chance of each, and the q0 in force (0 when the
+/// deterministic transition is off or the guidance fell back to the roulette wheel).
+pub fn odds(app: &App) -> Option<(Vec<Odds>, f64)> {
+    let c = app.colony();
+    let m = c.next_move()?;
+    let greedy_on = c.config().strategies.deterministic_transition && !m.fallback;
+    let q0 = if greedy_on { m.q0 } else { 0.0 };
+    let considered = |k: &crate::colony::CandidateView| k.guided || m.fallback;
+    let best = m
+        .candidates
+        .iter()
+        .filter(|k| considered(k))
+        .map(|k| k.weight)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let ties = m
+        .candidates
+        .iter()
+        .filter(|k| considered(k) && k.weight == best)
+        .count()
+        .max(1);
+    let odds = m
+        .candidates
+        .iter()
+        .map(|k| {
+            let greedy = q0 > 0.0 && considered(k) && k.weight == best;
+            let chance = (1.0 - q0) * k.probability + if greedy { q0 / ties as f64 } else { 0.0 };
+            Odds {
+                cell: k.cell,
+                kept: considered(k),
+                chance,
+                greedy,
+            }
+        })
+        .collect();
+    Some((odds, q0))
+}
 
 /// Everything drawn over the cells, gathered once per frame.
 struct Layers {
@@ -53,8 +110,8 @@ struct Layers {
     /// Heat level per cell (0 = none), when the heat overlay is on.
     heat: Option<Vec<u8>>,
     moving: Option<Pos>,
-    /// The moving ant's candidates: cell, survived guidance, probability.
-    candidates: Vec<(Pos, bool, f64)>,
+    /// The moving ant's candidates.
+    candidates: Vec<Odds>,
 }
 
 /// Heat level 1..=8 of each cell (0 for none). τ spans orders of magnitude under the
@@ -62,14 +119,8 @@ struct Layers {
 /// and the largest τ on the map; linear between them when they are within a factor of 4.
 pub fn heat_levels(app: &App) -> Vec<u8> {
     let tau = app.colony().cell_pheromone();
-    let max = tau.iter().copied().fold(0.0_f64, f64::max);
-    let min = tau
-        .iter()
-        .copied()
-        .filter(|&t| t > 0.0)
-        .fold(f64::INFINITY, f64::min);
+    let (min, max, log) = scale_of(&tau);
     let n = HEAT_RAMP.len() as f64;
-    let log = max > 0.0 && max / min > 4.0;
     tau.iter()
         .map(|&t| {
             if !(max > 0.0 && t > 0.0) {
@@ -85,6 +136,23 @@ pub fn heat_levels(app: &App) -> Vec<u8> {
             ((frac * n).ceil() as usize).clamp(1, HEAT_RAMP.len()) as u8
         })
         .collect()
+}
+
+/// The least and the most pheromone on the map and whether the heat levels are
+/// logarithmic between them (see [`heat_levels`]); None when there is no pheromone.
+pub fn heat_scale(app: &App) -> Option<(f64, f64, bool)> {
+    let (min, max, log) = scale_of(&app.colony().cell_pheromone());
+    (max > 0.0).then_some((min, max, log))
+}
+
+fn scale_of(tau: &[f64]) -> (f64, f64, bool) {
+    let max = tau.iter().copied().fold(0.0_f64, f64::max);
+    let min = tau
+        .iter()
+        .copied()
+        .filter(|&t| t > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    (min, max, max > 0.0 && max / min > 4.0)
 }
 
 impl Layers {
@@ -114,15 +182,16 @@ impl Layers {
         let mut candidates = Vec::new();
         if fresh && c.in_iteration() {
             if o.ants {
-                // Where each ant of the iteration is: walking, or where it died.
+                // Where each ant of the iteration is walking, and where they died.
                 use crate::colony::AntStatus;
-                let placed: Vec<usize> = c
-                    .ants()
-                    .iter()
-                    .filter(|a| matches!(a.status(), AntStatus::Walking | AntStatus::Dead))
-                    .map(|a| a.position())
-                    .collect();
-                mark(&mut placed.into_iter(), ANT_BIT);
+                let at = |s: AntStatus| {
+                    c.ants()
+                        .iter()
+                        .filter(move |a| a.status() == s)
+                        .map(|a| a.position())
+                };
+                mark(&mut at(AntStatus::Walking), ANT_BIT);
+                mark(&mut at(AntStatus::Dead), DEAD_BIT);
                 if let Some(a) = c.current_ant().and_then(|i| c.ants().get(i)) {
                     mark(&mut a.path().iter().copied(), TRAIL_BIT);
                 }
@@ -130,11 +199,7 @@ impl Layers {
             if let Some(m) = c.next_move() {
                 moving = o.ants.then_some(m.from);
                 if o.candidates {
-                    candidates = m
-                        .candidates
-                        .iter()
-                        .map(|k| (k.cell, k.guided || m.fallback, k.probability))
-                        .collect();
+                    candidates = odds(app).map(|(v, _)| v).unwrap_or_default();
                 }
             }
         }
@@ -147,6 +212,17 @@ impl Layers {
     }
 }
 
+/// A chance as two characters: `07`, `37`, `99`, and [`SURE`] for a certain move.
+pub fn chance_glyphs(chance: f64) -> [char; 2] {
+    if chance >= 0.9995 {
+        return SURE;
+    }
+    let pct = ((chance * 100.0).round() as u32).min(99);
+    let d = format!("{pct:02}");
+    let mut ch = d.chars();
+    [ch.next().unwrap_or('0'), ch.next().unwrap_or('0')]
+}
+
 /// What one cell shows: two characters and a style.
 fn look(app: &App, l: &Layers, p: Pos) -> ([char; 2], Style) {
     let g = &app.map().grid;
@@ -157,7 +233,7 @@ fn look(app: &App, l: &Layers, p: Pos) -> ([char; 2], Style) {
     } else {
         ' '
     };
-    if app.ui.editor.on && app.ui.editor.cursor == p {
+    if app.ui.mode.is_editing() && app.ui.editor.cursor == p {
         return (
             ['[', ']'],
             s.fg(Color::Yellow)
@@ -188,23 +264,29 @@ fn look(app: &App, l: &Layers, p: Pos) -> ([char; 2], Style) {
                 .add_modifier(Modifier::BOLD),
         );
     }
-    if let Some(&(_, kept, prob)) = l.candidates.iter().find(|c| c.0 == p) {
-        if !kept {
+    if let Some(k) = l.candidates.iter().find(|c| c.cell == p) {
+        if !k.kept {
             return ([DISCARDED, DISCARDED], s.fg(Color::Red));
         }
-        let pct = (prob * 100.0).round().clamp(0.0, 99.0) as u32;
-        let d = format!("{pct:02}");
-        let mut ch = d.chars();
-        let a = ch.next().unwrap_or('0');
-        let b = ch.next().unwrap_or('0');
-        return (
-            [a, b],
+        let chars = chance_glyphs(k.chance);
+        let look = if k.greedy {
+            s.fg(Color::Black)
+                .bg(Color::Yellow)
+                .add_modifier(Modifier::BOLD | Modifier::UNDERLINED)
+        } else {
             s.fg(Color::Black)
                 .bg(Color::LightGreen)
-                .add_modifier(Modifier::BOLD),
-        );
+                .add_modifier(Modifier::BOLD)
+        };
+        return (chars, look);
     }
     let m = l.marks[i];
+    if m & DEAD_BIT != 0 && m & ANT_BIT == 0 {
+        return (
+            [DEAD_ANT, base_second],
+            s.fg(Color::Magenta).add_modifier(Modifier::BOLD),
+        );
+    }
     if m & ANT_BIT != 0 {
         return (
             [ANT, base_second],
@@ -248,41 +330,60 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     }
     let g = &app.map().grid;
     let vp: Viewport = app.viewport_in(area);
-    let mut title = format!(
-        " {}{} {}×{} ",
-        app.map_name(),
+    let editing = app.ui.mode.is_editing();
+    let mut tail = format!(
+        "{} {}×{}",
         if app.is_dirty() { " *" } else { "" },
         g.rows(),
-        g.cols(),
+        g.cols()
     );
-    if app.ui.editor.on {
-        title.push_str(if app.ui.editor.eraser {
-            "· EDIT (erase) "
+    if editing {
+        tail.push_str(if app.ui.editor.eraser {
+            " · EDIT (erase)"
         } else {
-            "· EDIT "
+            " · EDIT"
         });
     }
+    // The name gives way first (keeping its end: the file name), then the rest.
+    let room = (area.width as usize).saturating_sub(4);
+    let name_room = room.saturating_sub(tail.chars().count());
+    let title = super::fit_end(
+        &format!(
+            "{}{tail}",
+            super::fit_start(app.map_name(), name_room.max(8))
+        ),
+        room,
+    );
     let mut block = Block::bordered()
-        .title(Line::styled(title, super::title_style(app)))
+        .title(Line::styled(format!(" {title} "), super::title_style(app)))
         .border_style(paint(
             app,
-            Style::new().fg(if app.ui.editor.on {
-                Color::Yellow
-            } else {
-                Color::Gray
-            }),
+            Style::new().fg(if editing { Color::Yellow } else { Color::Gray }),
         ));
     let bottom = if vp.rows < g.rows() || vp.cols < g.cols() {
+        let keys = if app.ui.interactive {
+            format!(
+                " · {}{}{}{} {}",
+                app.key(Command::Scroll(0, -5)),
+                app.key(Command::Scroll(5, 0)),
+                app.key(Command::Scroll(-5, 0)),
+                app.key(Command::Scroll(0, 5)),
+                app.key(Command::Zoom)
+            )
+        } else {
+            String::new()
+        };
         format!(
-            " rows {}–{} cols {}–{} · HJKL z ",
+            "rows {}–{} cols {}–{}{keys}",
             vp.row,
             vp.row + vp.rows.saturating_sub(1),
             vp.col,
             vp.col + vp.cols.saturating_sub(1),
         )
     } else {
-        format!(" S {} → T {} ", app.start(), app.target())
+        format!("S {} → T {}", app.start(), app.target())
     };
+    let bottom = format!(" {} ", super::fit_end(&bottom, room));
     block = block.title_bottom(Line::from(bottom));
     block.render(area, buf);
     let layers = Layers::of(app);

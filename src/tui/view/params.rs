@@ -1,43 +1,42 @@
 //! The parameter panel: every SPEC 6 name with its value, the selected one highlighted,
 //! switches as check boxes. A list taller than the panel scrolls with the selection.
 
-use super::paint;
+use super::{fit_start, paint};
 use crate::colony::{Config, Variant};
+use crate::tui::action::Command;
 use crate::tui::app::App;
+use crate::tui::layout::{PARAMS_HEADER as HEADER, param_window};
 use crate::tui::tuning::{choices_of, is_switch};
 use ratatui::buffer::Buffer;
-use ratatui::layout::{Margin, Rect};
+use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Widget};
 
-/// Rows above the list (the variant line).
-const HEADER: u16 = 1;
-
-/// The first list row shown and how many fit: a pure function of the selection and the
-/// panel's height, so the mouse hit-test agrees with the drawing.
-fn window(selected: usize, inner: Rect) -> (usize, usize) {
-    let n = Config::NAMES.len();
-    let rows = (inner.height.saturating_sub(HEADER + 1) as usize).clamp(1, n);
-    let first = selected.saturating_sub(rows / 2).min(n - rows);
-    (first, rows)
-}
-
-/// The parameter under a click, if any.
-pub fn param_at(app: &App, area: Rect, x: u16, y: u16) -> Option<usize> {
-    let inner = area.inner(Margin::new(1, 1));
-    if x < inner.x || x >= inner.right() || y < inner.y + HEADER {
-        return None;
+/// The panel's title: the variant running and where the values came from (a file preset
+/// by its path), shortened to fit.
+fn title(app: &App, area: Rect) -> String {
+    let config = app.colony().config();
+    let variant = Variant::of(&config.strategies).map_or("custom switches", |v| v.name());
+    let source = app.preset_label();
+    let room = (area.width as usize).saturating_sub(4);
+    if source == variant {
+        return format!("parameters · {variant}");
     }
-    let (first, rows) = window(app.ui.selected, inner);
-    let row = (y - inner.y - HEADER) as usize;
-    (row < rows).then_some(first + row)
+    let head = format!("parameters · {variant} · ");
+    let head = if head.chars().count() + 8 > room {
+        format!("{variant} · ")
+    } else {
+        head
+    };
+    let left = room.saturating_sub(head.chars().count());
+    format!("{head}{}", fit_start(&source, left))
 }
 
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let config = app.colony().config();
     let block = Block::bordered().title(Line::styled(
-        format!(" parameters · preset {} ", app.preset_name()),
+        format!(" {} ", title(app, area)),
         super::title_style(app),
     ));
     let inner = block.inner(area);
@@ -45,9 +44,17 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     if inner.height == 0 || inner.width < 10 {
         return;
     }
-    let variant = Variant::of(&config.strategies)
-        .map(|v| format!("variant {} (1–5 switch)", v.name()))
-        .unwrap_or_else(|| "variant: custom switches (1–5 presets)".into());
+    let keys = format!(
+        "{}–{}",
+        app.key(Command::Variant(Variant::Aco)),
+        app.key(Command::Variant(Variant::MsAaco))
+    );
+    let variant = match Variant::of(&config.strategies) {
+        Some(v) if app.ui.interactive => format!("variant {} ({keys} switch)", v.name()),
+        Some(v) => format!("variant {}", v.name()),
+        None if app.ui.interactive => format!("variant: custom switches ({keys} presets)"),
+        None => "variant: custom switches".into(),
+    };
     buf.set_stringn(
         inner.x,
         inner.y,
@@ -55,7 +62,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         inner.width as usize,
         paint(app, Style::new().fg(Color::Gray)),
     );
-    let (first, rows) = window(app.ui.selected, inner);
+    let (first, rows, hint) = param_window(area, app.ui.selected, Config::NAMES.len());
     let w = inner.width as usize;
     for (k, &name) in Config::NAMES.iter().enumerate().skip(first).take(rows) {
         let y = inner.y + HEADER + (k - first) as u16;
@@ -103,11 +110,20 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         buf.set_line(inner.x, y, &line, inner.width);
     }
     let hint_y = inner.y + HEADER + rows as u16;
-    if hint_y < inner.bottom() {
+    if hint && app.ui.interactive && hint_y < inner.bottom() {
+        let k = |c| app.key(c);
+        let text = format!(
+            "{}{} choose · {}{} change · {} type",
+            k(Command::SelectParam(-1)),
+            k(Command::SelectParam(1)),
+            k(Command::ChangeParam(-1)),
+            k(Command::ChangeParam(1)),
+            k(Command::TypeParam)
+        );
         buf.set_stringn(
             inner.x,
             hint_y,
-            "↑↓ choose · ←→ change · Enter type",
+            text,
             w,
             paint(app, Style::new().fg(Color::DarkGray)),
         );

@@ -1,24 +1,27 @@
-//! The preset picker (`O`): the shipped presets and the `presets/*.ron` files, one chosen.
+//! A list pop-up: the preset picker, the map picker, a `.scen` file's problems, the
+//! messages. Its keys are on the status line (the list's hints).
 
+use super::fit_end;
 use crate::tui::app::App;
+use crate::tui::layout::list_popup;
+use crate::tui::mode::Picker;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::widgets::{Block, Clear, List, ListState, StatefulWidget, Widget};
 
-pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
-    let Some(picker) = &app.ui.picker else {
-        return;
-    };
-    let labels: Vec<String> = picker.entries.iter().map(|e| e.label()).collect();
-    let title = " load a preset (↑↓ choose · Enter loads · Esc cancels) ";
-    let widest = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0) as u16;
-    let w = (widest + 4)
-        .max(title.chars().count() as u16 + 2)
-        .min(area.width);
-    // Leave the status line below free: a broken file's error shows there.
-    let h = (labels.len() as u16 + 2).min(area.height.saturating_sub(4).max(3));
-    let popup = super::centered(area, w, h);
+pub fn render(app: &App, picker: &Picker, area: Rect, buf: &mut Buffer) {
+    let labels = picker.labels();
+    let title = format!(" {} ", picker.title());
+    let widest = labels
+        .iter()
+        .map(|l| l.chars().count())
+        .chain([title.chars().count()])
+        .max()
+        .unwrap_or(0) as u16;
+    let popup = list_popup(area, widest, labels.len().max(1));
+    let room = (popup.width as usize).saturating_sub(4);
+    let labels: Vec<String> = labels.into_iter().map(|l| fit_end(&l, room)).collect();
     Clear.render(popup, buf);
     // Without colour (NO_COLOR) the chosen row is shown reversed instead.
     let highlight = if app.ui.color {
@@ -27,10 +30,14 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         Style::new().add_modifier(Modifier::REVERSED)
     }
     .add_modifier(Modifier::BOLD);
-    let list = List::new(labels)
-        .block(Block::bordered().title(title))
-        .highlight_symbol("▶ ")
-        .highlight_style(highlight);
+    let list = List::new(if labels.is_empty() {
+        vec!["(nothing here)".to_string()]
+    } else {
+        labels
+    })
+    .block(Block::bordered().title(fit_end(&title, room + 2)))
+    .highlight_symbol("▶ ")
+    .highlight_style(highlight);
     let mut state = ListState::default().with_selected(Some(picker.selected));
     StatefulWidget::render(list, popup, buf, &mut state);
 }

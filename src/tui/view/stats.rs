@@ -1,23 +1,26 @@
 //! The statistics panel: iteration `k/K`, the best path's length and turns, convergence,
-//! the last iteration's numbers, and the gap to the optimum (A*) and to the fewest turns
-//! (fewest-turns), computed once per map.
+//! the last iteration's numbers, where ants died, the q0 in force, the optimum (A*) and
+//! the fewest turns a shortest path can have (fewest-turns), the moving ant's choice.
+//! When the panel is short the least important rows give way first.
 
+use super::map::odds;
 use super::paint;
+use crate::colony::AntStatus;
 use crate::search::Algo;
 use crate::tui::app::App;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Paragraph, Widget};
+use ratatui::widgets::{Paragraph, Widget};
 
-/// Rows the panel takes when it shares its column (borders included).
-pub const HEIGHT: u16 = 17;
+/// Width of the row labels.
+const LABEL_W: usize = 11;
 
-fn row<'a>(app: &App, label: &'a str, value: String) -> Line<'a> {
+fn row(app: &App, label: &str, value: String) -> Line<'static> {
     Line::from(vec![
         Span::styled(
-            format!("{label:<11}"),
+            format!("{label:<LABEL_W$}"),
             paint(app, Style::new().fg(Color::Gray)),
         ),
         Span::styled(value, Style::new().add_modifier(Modifier::BOLD)),
@@ -28,105 +31,199 @@ fn len(v: Option<f64>) -> String {
     v.map_or("—".into(), |v| format!("{v:.4}"))
 }
 
-fn lines(app: &App) -> Vec<Line<'static>> {
+fn plural(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
+}
+
+/// Where ants died in this run (iterations finished, and the one under way), worst first.
+fn deaths(app: &App) -> (u64, Vec<(usize, u32)>) {
     let c = app.colony();
-    let state = if app.ui.editor.on {
+    let d = app.deaths();
+    let mut cells = d.cells.clone();
+    let mut total = d.total;
+    if c.in_iteration() {
+        for a in c.ants().iter().filter(|a| a.status() == AntStatus::Dead) {
+            *cells.entry(a.position()).or_insert(0) += 1;
+            total += 1;
+        }
+    }
+    let mut v: Vec<(usize, u32)> = cells.into_iter().collect();
+    v.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+    (total, v)
+}
+
+/// The rows with their priority (0 is kept longest when the panel is short).
+fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
+    let c = app.colony();
+    let state = if app.ui.mode.is_editing() {
         "editing"
     } else if c.is_finished() {
         "finished"
-    } else if app.ui.running {
+    } else if app.ui.running() {
         "running"
     } else {
         "paused"
     };
-    let k = if c.in_iteration() {
-        format!(
-            "{}/{} under way",
-            c.current_iteration(),
-            c.iterations_total()
-        )
-    } else {
-        format!("{}/{}", c.iterations_done(), c.iterations_total())
-    };
+    let k = app.iteration_label();
     let mut out = vec![
-        row(app, "iteration", format!("{k} · {state}")),
-        row(app, "speed", app.ui.speed().label()),
+        (0, row(app, "iteration", format!("{k} · {state}"))),
+        (8, row(app, "speed", app.ui.speed().label())),
     ];
-    match c.best() {
-        Some(b) => {
-            out.push(row(
-                app,
-                "best",
-                format!("{:.4} · {} turns", b.length, b.turns),
-            ));
-        }
-        None => out.push(row(app, "best", "— (none reached T yet)".into())),
-    }
-    out.push(row(
-        app,
-        "converged",
-        c.convergence_iteration()
-            .map_or("—".into(), |k| format!("at iteration {k}")),
+    let best = c.best();
+    out.push((
+        0,
+        match best {
+            Some(b) => row(app, "best", format!("{:.4} · {} turns", b.length, b.turns)),
+            None => row(app, "best", "— (none reached T yet)".into()),
+        },
+    ));
+    out.push((
+        4,
+        row(
+            app,
+            "converged",
+            c.convergence_iteration()
+                .map_or("—".into(), |k| format!("at iteration {k}")),
+        ),
     ));
     let p = &c.config().params;
     match c.stats().last() {
         Some(s) => {
-            out.push(row(
-                app,
-                "last iter",
-                format!("best {} (k={})", len(s.best), s.k),
+            out.push((
+                5,
+                row(
+                    app,
+                    "last iter",
+                    format!("best {} (k={})", len(s.best), s.k),
+                ),
             ));
-            out.push(row(app, "", format!("mean {}", len(s.mean))));
-            out.push(row(
-                app,
-                "ants",
-                format!("{} at T · {} dead · M {}", s.succeeded, s.dead, p.ants),
+            out.push((6, row(app, "", format!("mean {}", len(s.mean)))));
+            out.push((
+                4,
+                row(
+                    app,
+                    "ants",
+                    format!("{} at T · {} dead · M {}", s.succeeded, s.dead, p.ants),
+                ),
             ));
-            out.push(row(app, "q0", format!("{:.3}", s.q0)));
-            if let (Some(lo), Some(hi)) = (s.tau_min, s.tau_max) {
-                out.push(row(app, "τ bounds", format!("{lo:.4} … {hi:.4}")));
-            }
         }
         None => {
-            out.push(row(app, "last iter", "— (n runs one)".into()));
-            out.push(row(app, "ants", format!("M {}", p.ants)));
-            out.push(row(app, "q0", format!("{:.3}", c.q0())));
-        }
-    }
-    let best = c.best();
-    match app.baseline(Algo::AStar).filter(|r| r.found) {
-        Some(opt) => {
-            out.push(row(app, "optimum", format!("{:.4} (A*)", opt.length)));
-            if let Some(b) = best {
-                let gap = (b.length - opt.length) / opt.length.max(1e-12) * 100.0;
-                out.push(row(app, "gap", format!("{gap:+.2} % length")));
-            }
-        }
-        None => out.push(row(app, "optimum", "none: T unreachable".into())),
-    }
-    if let Some(ft) = app.baseline(Algo::FewestTurns).filter(|r| r.found) {
-        let gap = best.map_or(String::new(), |b| {
-            format!(" · gap {:+}", b.turns as i64 - ft.turns as i64)
-        });
-        out.push(row(app, "fewest", format!("{} turns{gap}", ft.turns)));
-    }
-    if let Some(m) = c.next_move().filter(|_| c.in_iteration()) {
-        let guided = m.candidates.iter().filter(|k| k.guided).count();
-        out.push(row(app, "moving ant", format!("#{} at {}", m.ant, m.from)));
-        out.push(row(
-            app,
-            "",
-            if m.fallback {
-                format!("{} candidates, none guided: roulette", m.candidates.len())
+            let hint = if app.ui.interactive {
+                format!(
+                    "— ({} runs one)",
+                    app.key(crate::tui::Command::Step(crate::colony::Grain::Iteration))
+                )
             } else {
-                format!("{} candidates, {guided} guided", m.candidates.len())
-            },
+                "—".into()
+            };
+            out.push((5, row(app, "last iter", hint)));
+            out.push((4, row(app, "ants", format!("M {}", p.ants))));
+        }
+    }
+    let (died, worst) = deaths(app);
+    if died > 0 {
+        let g = &app.map().grid;
+        let mut v = format!("{died}");
+        for (i, (cell, n)) in worst.iter().enumerate() {
+            let part = format!(
+                "{} {n} at {}",
+                if i == 0 { ":" } else { " ·" },
+                g.pos(*cell)
+            );
+            if v.chars().count() + part.chars().count() > width.saturating_sub(LABEL_W) {
+                break;
+            }
+            v.push_str(&part);
+        }
+        out.push((2, row(app, "died", v)));
+    }
+    // The q0 in force now (a change of q0_initial applies from the next move).
+    out.push((3, row(app, "q0", format!("{:.3}", c.q0()))));
+    if let Some(s) = c.stats().last()
+        && let (Some(lo), Some(hi)) = (s.tau_min, s.tau_max)
+    {
+        out.push((7, row(app, "τ bounds", format!("{lo:.4} … {hi:.4}"))));
+    }
+    let planning = app.baselines_pending();
+    match app.baseline(Algo::AStar) {
+        Some(opt) if opt.found => {
+            let gap = best.map_or(String::new(), |b| {
+                let g = (b.length - opt.length) / opt.length.max(1e-12) * 100.0;
+                format!(" · {g:+.2}%")
+            });
+            let stale = if planning { " (planning…)" } else { "" };
+            out.push((
+                1,
+                row(
+                    app,
+                    "optimum",
+                    format!("{:.4} (A*){gap}{stale}", opt.length),
+                ),
+            ));
+        }
+        Some(_) => out.push((1, row(app, "optimum", "none: T unreachable".into()))),
+        None => out.push((1, row(app, "optimum", "planning…".into()))),
+    }
+    // Fewest-turns is the fewest turns among the shortest paths: a longer path may turn
+    // less, so it is no bound on the colony's turns, and no "gap" to it is shown.
+    if let Some(ft) = app.baseline(Algo::FewestTurns).filter(|r| r.found) {
+        let on_best = match (best, app.baseline(Algo::AStar)) {
+            (Some(b), Some(opt)) if (b.length - opt.length).abs() < 1e-9 => {
+                format!(" (best: {})", b.turns)
+            }
+            _ => String::new(),
+        };
+        out.push((
+            2,
+            row(
+                app,
+                "shortest",
+                format!("{} at fewest{on_best}", plural(ft.turns, "turn", "turns")),
+            ),
         ));
     }
-    out.push(row(
-        app,
-        "moves",
-        format!("{} · seed {}", c.moves(), c.seed()),
+    if c.in_iteration()
+        && let Some(m) = c.next_move()
+    {
+        let guided = m.candidates.iter().filter(|k| k.guided).count();
+        let n = plural(m.candidates.len(), "candidate", "candidates");
+        out.push((
+            3,
+            row(app, "moving ant", format!("#{} at {} · {n}", m.ant, m.from)),
+        ));
+        out.push((
+            3,
+            row(
+                app,
+                "",
+                if m.fallback {
+                    "none guided: roulette over all".into()
+                } else {
+                    format!("{guided} guided")
+                },
+            ),
+        ));
+        if let Some((odds, q0)) = odds(app)
+            && q0 > 0.0
+        {
+            let greedy: Vec<String> = odds
+                .iter()
+                .filter(|o| o.greedy)
+                .map(|o| o.cell.to_string())
+                .collect();
+            out.push((
+                3,
+                row(
+                    app,
+                    "",
+                    format!("greedy {} with q0 {q0:.3}", greedy.join(" or ")),
+                ),
+            ));
+        }
+    }
+    out.push((
+        8,
+        row(app, "moves", format!("{} · seed {}", c.moves(), c.seed())),
     ));
     if let Some(r) = app.ui.overlays.baseline.and_then(|a| app.baseline(a)) {
         let v = if r.found {
@@ -134,15 +231,28 @@ fn lines(app: &App) -> Vec<Line<'static>> {
         } else {
             format!("{}: no path", r.algo.name())
         };
-        out.push(row(app, "baseline", v));
+        out.push((5, row(app, "baseline", v)));
     }
     out
 }
 
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
-    let mut lines = lines(app);
-    let block = Block::bordered().title(Line::styled(" statistics ", super::title_style(app)));
-    let room = block.inner(area).height as usize;
+    let block = super::panel(app, area, "statistics");
+    let inner = block.inner(area);
+    let room = inner.height as usize;
+    let all = lines(app, inner.width as usize);
+    // When the rows do not fit, the least important give way (keeping their order).
+    let mut order: Vec<usize> = (0..all.len()).collect();
+    order.sort_by_key(|&i| (all[i].0, i));
+    let mut keep = vec![false; all.len()];
+    for &i in order.iter().take(room) {
+        keep[i] = true;
+    }
+    let mut lines: Vec<Line> = all
+        .into_iter()
+        .zip(keep)
+        .filter_map(|((_, l), k)| k.then_some(l))
+        .collect();
     // With room to spare, the last iterations as a small table.
     let stats = app.colony().stats();
     if room > lines.len() + 3 && !stats.is_empty() {

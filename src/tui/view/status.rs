@@ -1,93 +1,181 @@
-//! The status line: the last message (or the prompt, or a question) and the key hints of
-//! the current mode; and the notice shown instead of everything on a too-small terminal.
+//! The status line: the message (or the prompt, or a question) and the key hints of the
+//! current mode, from the keymap; a message longer than the line goes on into the hints'
+//! row instead of losing its end. And the notice shown instead of everything on a
+//! too-small terminal.
 
 use super::paint;
-use super::{MIN_HEIGHT, MIN_WIDTH};
-use crate::tui::app::App;
-use crate::tui::ui::{PromptKind, Question};
+use crate::tui::action::{Answer, Command};
+use crate::tui::app::{App, BASELINES_JOB};
+use crate::tui::layout::{MIN_HEIGHT, MIN_WIDTH};
+use crate::tui::mode::{Mode, PromptKind, Question};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
-fn hints(app: &App) -> &'static str {
-    if app.ui.question.is_some() {
-        "answer with the keys named above · Esc cancels"
-    } else if app.ui.prompt.is_some() {
-        "Enter applies · Esc cancels · Backspace deletes"
-    } else if app.ui.picker.is_some() {
-        "↑↓ choose · Enter loads · Esc cancels"
-    } else if app.ui.help {
-        "↑↓ PgUp PgDn scroll · any other key closes the help"
-    } else if app.ui.editor.on {
-        "hjkl move · x wall · s/t S/T · drag paints, right erases · u undo · C clear · g random · n new · w save · e done · ? more"
-    } else {
-        "space run · .mnN step · rR restart · +- speed · 1-5 variant · ↑↓←→⏎ tune · pbiaco layers · e edit · ? help · q quit"
+/// The question's text with the keys that answer it.
+fn question_text(app: &App, q: &Question) -> String {
+    let yes = app.key(Command::Answer(Answer::Yes));
+    let no = app.key(Command::Answer(Answer::No));
+    match q {
+        Question::Quit => format!(
+            "unsaved map edits: {yes} quit without saving · {} save and quit · {no} stay",
+            app.key(Command::Answer(Answer::SaveFirst))
+        ),
+        Question::ReloadMap(_) => format!(
+            "the map file changed on disk but the map has unsaved edits: {yes} reload it (edits lost) · {no} keep the edits"
+        ),
+        Question::ReplaceMapFile(p) => format!(
+            "{} is already there: {yes} replace it with this map · {no} keep it",
+            p.display()
+        ),
+        Question::ReplacePresetFile(p) => format!(
+            "{} is already there: {yes} replace it with the preset · {no} keep it",
+            p.display()
+        ),
+        Question::DiscardEdits(new) => format!(
+            "open {}? the map's unsaved edits would be lost: {yes} open it · {no} keep editing",
+            new.path.display()
+        ),
     }
 }
 
+fn prompt_label(kind: &PromptKind) -> String {
+    match kind {
+        PromptKind::Param(name) => format!("{name} = "),
+        PromptKind::SaveAs => "save the map as: ".into(),
+        PromptKind::NewMap => "new map size (ROWSxCOLS): ".into(),
+        PromptKind::RandomMap => "random obstacles, density 0–0.9: ".into(),
+        PromptKind::SavePreset => "save the parameters as a preset: ".into(),
+        PromptKind::OpenMap => "open the map file: ".into(),
+    }
+}
+
+/// The hints of the mode that fit `width`: the least important dropped first.
+fn hints(app: &App, width: usize) -> String {
+    let all = app.keymap().hints(app.ui.mode.scope());
+    let texts: Vec<String> = all.iter().map(|(k, l, _)| format!("{k} {l}")).collect();
+    let mut by_priority: Vec<usize> = (0..all.len()).collect();
+    by_priority.sort_by_key(|&i| (all[i].2, i));
+    let mut keep = vec![false; all.len()];
+    let mut used = 0;
+    for i in by_priority {
+        let w = texts[i].chars().count() + 3;
+        if used + w <= width {
+            keep[i] = true;
+            used += w;
+        }
+    }
+    texts
+        .into_iter()
+        .zip(keep)
+        .filter_map(|(t, k)| k.then_some(t))
+        .collect::<Vec<_>>()
+        .join(" · ")
+}
+
+/// The background jobs, for the hint row: what runs, how far, and how to cancel it.
+fn jobs(app: &App) -> Option<String> {
+    let j = app.ui.jobs.last()?;
+    let progress = if j.total > 0 {
+        format!(" {}/{}", j.done, j.total)
+    } else {
+        String::new()
+    };
+    let cancel = if j.what == BASELINES_JOB || j.cancelling {
+        String::new()
+    } else {
+        format!(" · {} cancels", app.key(Command::Cancel))
+    };
+    Some(format!("[{}{progress}…{cancel}]", j.what))
+}
+
+/// `text` cut into lines of at most `width` characters, at spaces where possible.
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest: Vec<char> = text.chars().collect();
+    while rest.len() > width && width > 0 {
+        let cut = rest[..width]
+            .iter()
+            .rposition(|&c| c == ' ')
+            .filter(|&i| i > width / 2)
+            .unwrap_or(width);
+        out.push(rest[..cut].iter().collect());
+        rest = rest[cut..].to_vec();
+        while rest.first() == Some(&' ') {
+            rest.remove(0);
+        }
+    }
+    out.push(rest.into_iter().collect());
+    out
+}
+
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
-    let (text, style) = if let Some(q) = &app.ui.question {
-        let t = match q {
-            Question::Quit => "unsaved map edits: y quit without saving · w save and quit · n stay".to_string(),
-            Question::ReloadMap(_) => {
-                "the map file changed on disk but the map has unsaved edits: y reload it (edits lost) · n keep the edits".to_string()
-            }
-        };
-        (
-            t,
+    let (text, style) = match &app.ui.mode {
+        Mode::Question { question, .. } => (
+            question_text(app, question),
             Style::new()
                 .fg(Color::Black)
                 .bg(Color::Yellow)
                 .add_modifier(Modifier::BOLD),
-        )
-    } else if let Some(p) = &app.ui.prompt {
-        let label = match &p.kind {
-            PromptKind::Param(name) => format!("{name} = "),
-            PromptKind::SaveAs => "save the map as: ".into(),
-            PromptKind::NewMap => "new map size (ROWSxCOLS): ".into(),
-            PromptKind::RandomMap => "random obstacles, density 0–0.9: ".into(),
-            PromptKind::SavePreset => "save the parameters as a preset: ".into(),
-        };
-        (
-            format!("{label}{}▏", p.text),
+        ),
+        Mode::Prompt { prompt, .. } => (
+            format!("{}{}▏", prompt_label(&prompt.kind), prompt.text),
             Style::new().fg(Color::White).bg(Color::Blue),
-        )
-    } else if app.ui.message.error {
-        (
+        ),
+        _ if app.ui.message.error => (
             app.ui.message.text.clone(),
             Style::new()
                 .fg(Color::LightRed)
                 .add_modifier(Modifier::BOLD),
-        )
-    } else {
-        (app.ui.message.text.clone(), Style::new().fg(Color::White))
+        ),
+        _ => (app.ui.message.text.clone(), Style::new().fg(Color::White)),
     };
     let style = paint(app, style);
-    let top = Rect { height: 1, ..area };
-    buf.set_style(top, style);
-    buf.set_stringn(
-        area.x,
-        area.y,
-        format!(" {text}"),
-        area.width as usize,
-        style,
-    );
-    if area.height > 1 {
-        let hint = Line::from(vec![Span::styled(
-            format!(" {}", hints(app)),
-            paint(app, Style::new().fg(Color::DarkGray)),
-        )]);
-        buf.set_line(area.x, area.y + 1, &hint, area.width);
+    let width = area.width as usize;
+    let mut lines = wrap(&format!(" {text}"), width);
+    let hint_row = area.height > 1;
+    let gray = paint(app, Style::new().fg(Color::DarkGray));
+    // A message of two lines takes the hints' row; a longer one ends in an ellipsis and
+    // the messages list shows it whole.
+    if lines.len() > 2 {
+        let more = format!("… ({} shows it all)", app.key(Command::Messages));
+        let keep = width.saturating_sub(more.chars().count());
+        lines[1] = lines[1].chars().take(keep).collect::<String>() + &more;
+        lines.truncate(2);
+    }
+    for (i, l) in lines.iter().enumerate().take(area.height as usize) {
+        let row = Rect {
+            y: area.y + i as u16,
+            height: 1,
+            ..area
+        };
+        buf.set_style(row, style);
+        buf.set_stringn(area.x, row.y, l, width, style);
+    }
+    if hint_row && lines.len() == 1 && app.ui.interactive {
+        let mut spans = Vec::new();
+        let mut room = width.saturating_sub(1);
+        if let Some(j) = jobs(app) {
+            room = room.saturating_sub(j.chars().count() + 1);
+            spans.push(Span::styled(
+                format!(" {j}"),
+                paint(app, Style::new().fg(Color::Yellow)),
+            ));
+        }
+        spans.push(Span::styled(format!(" {}", hints(app, room)), gray));
+        buf.set_line(area.x, area.y + 1, &Line::from(spans), area.width);
     }
 }
 
 /// Drawn instead of the panels when the terminal is below the minimum.
-pub fn too_small(area: Rect, buf: &mut Buffer) {
+pub fn too_small(app: &App, area: Rect, buf: &mut Buffer) {
     let text = format!(
-        "The terminal is too small: {}×{}. antlab needs at least {MIN_WIDTH}×{MIN_HEIGHT}. Enlarge the window (or press q to quit).",
-        area.width, area.height
+        "The terminal is too small: {}×{}. antlab needs at least {MIN_WIDTH}×{MIN_HEIGHT}. Enlarge the window (or press {} to quit).",
+        area.width,
+        area.height,
+        app.key(Command::Quit)
     );
     Paragraph::new(text)
         .wrap(Wrap { trim: true })

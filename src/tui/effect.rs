@@ -1,0 +1,256 @@
+//! What [`crate::tui::App::update`] asks the world to do: write and read files, start and
+//! cancel background jobs, act on the terminal. `update` only returns these; the event
+//! loop runs them (and tests run them inline), and what they report comes back to
+//! `update` as an [`Action`]. So `update` stays a function of the app and the action.
+
+use super::action::Action;
+use super::jobs::{Job, JobContext, JobEvent, JobId};
+use super::mode::{Listing, MapEntry, PresetEntry, SaveError};
+use crate::grid::{Map, parse_scen};
+use crate::preset::{Preset, builtin};
+use std::path::{Path, PathBuf};
+
+/// Something for the loop to do.
+#[derive(Debug)]
+pub enum Effect {
+    /// Write `map` to `path` atomically; unless `replace`, refuse when a file is there.
+    SaveMap {
+        path: PathBuf,
+        map: Map,
+        replace: bool,
+        then_quit: bool,
+    },
+    SavePreset {
+        path: PathBuf,
+        preset: Preset,
+        replace: bool,
+    },
+    LoadPreset(PathBuf),
+    /// Read a map and, for a MovingAI map, the `.scen` beside it.
+    LoadMap(PathBuf),
+    /// The shipped presets and the `*.ron` of these folders; `current` is the loaded file.
+    ListPresets {
+        dirs: Vec<PathBuf>,
+        current: Option<PathBuf>,
+        shipped: Option<String>,
+    },
+    /// The map files of these folders; `current` is the loaded map.
+    ListMaps {
+        dirs: Vec<PathBuf>,
+        current: Option<PathBuf>,
+    },
+    Spawn(Job),
+    Cancel(JobId),
+    /// Watch this map file (or none) for changes from now on.
+    WatchMap(Option<PathBuf>),
+    WatchPreset(Option<PathBuf>),
+    Terminal(TerminalEffect),
+}
+
+/// What only the loop that owns the terminal can do.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TerminalEffect {
+    /// Restore the terminal, stop (SIGTSTP), and set it up again (mouse capture as
+    /// `mouse` says) and redraw on resume.
+    Suspend {
+        mouse: bool,
+    },
+    Redraw,
+    /// Mouse capture on or off.
+    MouseCapture(bool),
+}
+
+/// Where effects run: the event loop (threads, the terminal, the watcher) or a test.
+pub trait Host {
+    /// Runs a job: on a thread, reporting through the loop's channel (None here), or at
+    /// once (its result returned).
+    fn spawn(&mut self, job: Job) -> Option<Action>;
+    fn cancel(&mut self, id: JobId);
+    fn terminal(&mut self, t: TerminalEffect);
+    fn watch_map(&mut self, path: Option<&Path>);
+    fn watch_preset(&mut self, path: Option<&Path>);
+}
+
+/// Runs one effect with `host`; returns what it reports back to `update`.
+pub fn run(effect: Effect, host: &mut dyn Host) -> Option<Action> {
+    match effect {
+        Effect::SaveMap {
+            path,
+            map,
+            replace,
+            then_quit,
+        } => {
+            let result = check_target(&path, replace)
+                .and_then(|()| map.save(&path).map_err(|e| SaveError::Io(e.to_string())));
+            Some(Action::MapSaved {
+                path,
+                result,
+                then_quit,
+            })
+        }
+        Effect::SavePreset {
+            path,
+            preset,
+            replace,
+        } => {
+            let result = check_target(&path, replace)
+                .and_then(|()| preset.save(&path).map_err(|e| SaveError::Io(e.to_string())));
+            Some(Action::PresetSaved {
+                path,
+                preset,
+                result,
+            })
+        }
+        Effect::LoadPreset(path) => {
+            let result = Preset::load(&path);
+            Some(Action::PresetLoaded { path, result })
+        }
+        Effect::LoadMap(path) => {
+            let result = load_map(&path);
+            Some(Action::MapLoaded { path, result })
+        }
+        Effect::ListPresets {
+            dirs,
+            current,
+            shipped,
+        } => Some(Action::Listed(list_presets(
+            &dirs,
+            current.as_deref(),
+            shipped.as_deref(),
+        ))),
+        Effect::ListMaps { dirs, current } => {
+            Some(Action::Listed(list_maps(&dirs, current.as_deref())))
+        }
+        Effect::Spawn(job) => host.spawn(job),
+        Effect::Cancel(id) => {
+            host.cancel(id);
+            None
+        }
+        Effect::WatchMap(p) => {
+            host.watch_map(p.as_deref());
+            None
+        }
+        Effect::WatchPreset(p) => {
+            host.watch_preset(p.as_deref());
+            None
+        }
+        Effect::Terminal(t) => {
+            host.terminal(t);
+            None
+        }
+    }
+}
+
+/// Runs effects at once, on the calling thread: jobs run to the end before `run` returns,
+/// terminal and watcher effects are dropped. What tests, scripts and `antlab render` use.
+pub struct Inline;
+
+impl Host for Inline {
+    fn spawn(&mut self, job: Job) -> Option<Action> {
+        let result = (job.work)(&JobContext::inline());
+        Some(Action::Job(JobEvent::Done { id: job.id, result }))
+    }
+    fn cancel(&mut self, _: JobId) {}
+    fn terminal(&mut self, _: TerminalEffect) {}
+    fn watch_map(&mut self, _: Option<&Path>) {}
+    fn watch_preset(&mut self, _: Option<&Path>) {}
+}
+
+/// A save may go ahead: `path` is not a directory, and no file is there unless replacing
+/// was agreed to (or it is the file loaded).
+fn check_target(path: &Path, replace: bool) -> Result<(), SaveError> {
+    if path.is_dir() {
+        return Err(SaveError::IsDirectory);
+    }
+    if !replace && path.exists() {
+        return Err(SaveError::Exists);
+    }
+    Ok(())
+}
+
+/// A map file and, for a MovingAI map, the problems of the `.scen` beside it (`X.map.scen`
+/// or `X.scen`); a broken `.scen` is an error, a missing one just no problems.
+fn load_map(path: &Path) -> Result<(Map, Vec<crate::grid::Scenario>), String> {
+    let map = Map::load(path).map_err(|e| e.to_string())?;
+    let mut problems = Vec::new();
+    if map.format == crate::grid::MapFormat::MovingAi {
+        let beside = [
+            PathBuf::from(format!("{}.scen", path.display())),
+            path.with_extension("scen"),
+        ];
+        if let Some(scen) = beside.iter().find(|p| p.is_file()) {
+            let name = scen.display().to_string();
+            let bytes = std::fs::read(scen).map_err(|e| format!("{name}: {e}"))?;
+            let text =
+                crate::grid::format::decode_utf8(&bytes, &name).map_err(|e| e.to_string())?;
+            problems = parse_scen(&text, &name).map_err(|e| e.to_string())?;
+            // Only the problems that fit this map (a .scen may list several maps).
+            problems.retain(|s| s.check_against(&map.grid, &name).is_ok());
+        }
+    }
+    Ok((map, problems))
+}
+
+/// The `*.ext` files of `dirs`, sorted, each once (two names for one folder count once).
+fn files(dirs: &[PathBuf], wanted: &dyn Fn(&Path) -> bool) -> Vec<PathBuf> {
+    let mut seen: Vec<PathBuf> = Vec::new();
+    let mut out = Vec::new();
+    for dir in dirs {
+        let Ok(canonical) = std::fs::canonicalize(dir) else {
+            continue;
+        };
+        if seen.contains(&canonical) {
+            continue;
+        }
+        seen.push(canonical);
+        let Ok(read) = std::fs::read_dir(dir) else {
+            continue;
+        };
+        let mut found: Vec<PathBuf> = read
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.is_file() && wanted(p))
+            .collect();
+        found.sort();
+        out.extend(found);
+    }
+    out
+}
+
+fn same_file(a: &Path, b: &Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => a == b,
+    }
+}
+
+fn list_presets(dirs: &[PathBuf], current: Option<&Path>, shipped: Option<&str>) -> Listing {
+    let mut entries: Vec<PresetEntry> = builtin::BUILTIN
+        .iter()
+        .map(|(n, _)| PresetEntry::Shipped(n))
+        .collect();
+    let is_ron = |p: &Path| p.extension().is_some_and(|x| x == "ron");
+    entries.extend(files(dirs, &is_ron).into_iter().map(PresetEntry::File));
+    let current = entries.iter().position(|e| match (e, current) {
+        (PresetEntry::File(f), Some(p)) => same_file(f, p),
+        (PresetEntry::Shipped(n), None) => Some(*n) == shipped,
+        _ => false,
+    });
+    Listing::Presets { entries, current }
+}
+
+/// Map files by extension: native `.txt`, MovingAI `.map`, matrices `.csv`/`.mat`/`.dat`.
+fn is_map_file(p: &Path) -> bool {
+    p.extension()
+        .and_then(|x| x.to_str())
+        .is_some_and(|x| matches!(x, "txt" | "map" | "csv" | "mat" | "dat"))
+}
+
+fn list_maps(dirs: &[PathBuf], current: Option<&Path>) -> Listing {
+    let mut entries = vec![MapEntry::Typed];
+    entries.extend(files(dirs, &is_map_file).into_iter().map(MapEntry::File));
+    let current = entries.iter().position(|e| match (e, current) {
+        (MapEntry::File(f), Some(p)) => same_file(f, p),
+        _ => false,
+    });
+    Listing::Maps { entries, current }
+}

@@ -1,0 +1,337 @@
+//! `keys.ron`: a user's changes to the default keys, read at start from
+//! `$XDG_CONFIG_HOME/antlab/keys.ron`, else `~/.config/antlab/keys.ron` (gitui's
+//! `key_bindings.ron` is the model). It names only the bindings it changes, by the names
+//! of the README's key table, each with one key or a list (an empty list unbinds):
+//!
+//! ```ron
+//! {
+//!     "normal.run": "ctrl-r",
+//!     "edit.toggle_obstacle": ["x", "space", "enter"],
+//! }
+//! ```
+//!
+//! A typo (an unknown name, a key that does not parse, broken RON) is an error naming
+//! the file, line and column. Overrides that collide with other bindings are dropped and
+//! the workbench says so at start, in one line.
+
+use super::{Key, Keymap};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use thiserror::Error;
+
+pub const FILE: &str = "keys.ron";
+
+/// The largest keys file read.
+const MAX_BYTES: u64 = 256 * 1024;
+
+#[derive(Debug, Error, PartialEq, Eq)]
+pub enum KeysError {
+    #[error("{file}:{line}:{col}: {message}")]
+    At {
+        file: String,
+        line: usize,
+        col: usize,
+        message: String,
+    },
+    #[error("{file}: {message}")]
+    File { file: String, message: String },
+}
+
+/// The user's configuration folder for antlab: `$XDG_CONFIG_HOME/antlab` when that is an
+/// absolute path (the XDG rule), else `$HOME/.config/antlab`; None without either.
+pub fn default_dir() -> Option<PathBuf> {
+    config_dir(
+        std::env::var_os("XDG_CONFIG_HOME").map(PathBuf::from),
+        std::env::var_os("HOME").map(PathBuf::from),
+    )
+}
+
+/// [`default_dir`] from given variables (for tests).
+pub fn config_dir(xdg: Option<PathBuf>, home: Option<PathBuf>) -> Option<PathBuf> {
+    match xdg.filter(|p| p.is_absolute()) {
+        Some(x) => Some(x.join("antlab")),
+        None => home
+            .filter(|h| !h.as_os_str().is_empty())
+            .map(|h| h.join(".config").join("antlab")),
+    }
+}
+
+/// What a `keys.ron` gave: the keymap in force and the overrides dropped for colliding.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Loaded {
+    pub keymap: Keymap,
+    pub file: PathBuf,
+    /// How many bindings the file changed (after dropping the colliding ones).
+    pub changed: usize,
+    pub dropped: Vec<String>,
+}
+
+impl Loaded {
+    /// The one line the workbench shows at start, if any.
+    pub fn message(&self) -> Option<String> {
+        (!self.dropped.is_empty()).then(|| {
+            format!(
+                "{}: {} (the other {} changes apply)",
+                self.file.display(),
+                self.dropped.join("; "),
+                self.changed
+            )
+        })
+    }
+}
+
+/// Reads `dir/keys.ron` over `base`; Ok(None) when there is no such file.
+pub fn load(dir: &Path, base: &Keymap) -> Result<Option<Loaded>, KeysError> {
+    let path = dir.join(FILE);
+    let file = path.display().to_string();
+    let fail = |message: String| KeysError::File {
+        file: file.clone(),
+        message,
+    };
+    let meta = match std::fs::metadata(&path) {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(fail(e.to_string())),
+    };
+    if meta.is_dir() {
+        return Err(fail("is a directory, not a keys file".into()));
+    }
+    if meta.len() > MAX_BYTES {
+        return Err(fail(format!(
+            "file is {} bytes; the limit is {MAX_BYTES}",
+            meta.len()
+        )));
+    }
+    let bytes = std::fs::read(&path).map_err(|e| fail(e.to_string()))?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        let (line, col) = line_col(&String::from_utf8_lossy(e.as_bytes()), at);
+        KeysError::At {
+            file: file.clone(),
+            line,
+            col,
+            message: "not UTF-8".into(),
+        }
+    })?;
+    let (keymap, changed, dropped) = parse(&text, &file, base)?;
+    Ok(Some(Loaded {
+        keymap,
+        file: path,
+        changed,
+        dropped,
+    }))
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum Keys {
+    One(String),
+    Many(Vec<String>),
+}
+
+/// Applies the overrides of `text` to `base`: the keymap, how many bindings changed, and
+/// the overrides dropped for colliding (see [`Keymap::with_overrides`]).
+pub fn parse(
+    text: &str,
+    file: &str,
+    base: &Keymap,
+) -> Result<(Keymap, usize, Vec<String>), KeysError> {
+    let map: BTreeMap<String, Keys> = ron::Options::default().from_str(text).map_err(|e| {
+        KeysError::At {
+            file: file.to_string(),
+            line: e.span.start.line.max(1),
+            col: e.span.start.col.max(1),
+            message: format!(
+                "{} (keys.ron is a map of binding names to keys: {{\"normal.run\": \"ctrl-r\"}})",
+                e.code
+            ),
+        }
+    })?;
+    let at = |needle: &str, message: String| {
+        let (line, col) = find(text, needle).unwrap_or((1, 1));
+        KeysError::At {
+            file: file.to_string(),
+            line,
+            col,
+            message,
+        }
+    };
+    let mut overrides = Vec::new();
+    let mut errors = Vec::new();
+    for (name, keys) in map {
+        let quoted = format!("\"{name}\"");
+        if base.find(&name).is_none() {
+            let suffix = name.rsplit('.').next().unwrap_or(&name);
+            let like: Vec<String> = base
+                .bindings()
+                .iter()
+                .filter(|b| b.name == suffix)
+                .map(|b| b.full_name())
+                .collect();
+            let hint = if like.is_empty() {
+                "names are scope.name, as in the README's key table (e.g. normal.run)".to_string()
+            } else {
+                format!("did you mean {}?", like.join(" or "))
+            };
+            errors.push(at(&quoted, format!("unknown binding {quoted}: {hint}")));
+            continue;
+        }
+        let spelled = match keys {
+            Keys::One(k) => vec![k],
+            Keys::Many(v) => v,
+        };
+        let mut parsed = Vec::new();
+        for k in spelled {
+            match Key::parse(&k) {
+                Ok(key) => parsed.push(key),
+                Err(e) => errors.push(at(&quoted, format!("{name}: {e}"))),
+            }
+        }
+        overrides.push((name, parsed));
+    }
+    // The first mistake in the file, as a reader would find it.
+    if let Some(first) = errors.into_iter().min_by_key(|e| match e {
+        KeysError::At { line, col, .. } => (*line, *col),
+        KeysError::File { .. } => (0, 0),
+    }) {
+        return Err(first);
+    }
+    let (keymap, dropped) = base.with_overrides(&overrides);
+    let changed = base
+        .bindings()
+        .iter()
+        .zip(keymap.bindings())
+        .filter(|(a, b)| a.keys != b.keys)
+        .count();
+    Ok((keymap, changed, dropped))
+}
+
+/// 1-based line and column of the byte offset `at`.
+fn line_col(text: &str, at: usize) -> (usize, usize) {
+    let before = &text[..at.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, col)
+}
+
+/// Where `needle` first appears outside a `//` comment.
+fn find(text: &str, needle: &str) -> Option<(usize, usize)> {
+    let mut offset = 0;
+    for line in text.split_inclusive('\n') {
+        let code = line.split("//").next().unwrap_or(line);
+        if let Some(i) = code.find(needle) {
+            return Some(line_col(text, offset + i));
+        }
+        offset += line.len();
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tui::action::Command;
+    use crate::tui::keymap::Scope;
+
+    #[test]
+    fn only_the_named_bindings_change() {
+        let base = Keymap::defaults();
+        let (k, changed, dropped) = parse(
+            "// mine\n{\n  \"normal.run\": \"ctrl-r\",\n  \"edit.toggle_obstacle\": [\"x\", \"enter\"],\n  \"edit.done\": [\"ctrl-d\"],\n}\n",
+            "keys.ron",
+            &base,
+        )
+        .expect("parses");
+        assert!(dropped.is_empty(), "{dropped:?}");
+        assert_eq!(changed, 3);
+        let key = |s: &str| Key::parse(s).unwrap();
+        assert_eq!(
+            k.command(Scope::Normal, key("ctrl-r")),
+            Some(Command::ToggleRun)
+        );
+        assert_eq!(k.command(Scope::Normal, key("space")), None);
+        assert_eq!(
+            k.command(Scope::Edit, key("enter")),
+            Some(Command::ToggleObstacle)
+        );
+        assert_eq!(
+            k.command(Scope::Normal, key("n")),
+            base.command(Scope::Normal, key("n"))
+        );
+    }
+
+    #[test]
+    fn mistakes_name_the_line_and_column() {
+        let base = Keymap::defaults();
+        let err = parse("{\n  \"normal.rn\": \"x\",\n}", "k.ron", &base).unwrap_err();
+        assert!(
+            matches!(
+                &err,
+                KeysError::At {
+                    line: 2,
+                    col: 3,
+                    ..
+                }
+            ),
+            "{err}"
+        );
+        assert!(err.to_string().contains("normal.rn"), "{err}");
+        let err = parse("{\n\n  \"run\": \"x\"}", "k.ron", &base).unwrap_err();
+        assert!(err.to_string().contains("did you mean normal.run"), "{err}");
+        let err = parse("{\"normal.run\": \"ctrl-\"}", "k.ron", &base).unwrap_err();
+        assert!(
+            matches!(
+                &err,
+                KeysError::At {
+                    line: 1,
+                    col: 2,
+                    ..
+                }
+            ),
+            "{err}"
+        );
+        let err = parse("{\"normal.run\": 3}", "k.ron", &base).unwrap_err();
+        assert!(matches!(err, KeysError::At { .. }), "{err}");
+        let err = parse("{\"normal.run\": \"x\"", "k.ron", &base).unwrap_err();
+        assert!(matches!(err, KeysError::At { line: 1, .. }), "{err}");
+    }
+
+    #[test]
+    fn a_colliding_override_is_dropped_and_reported_in_one_line() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(
+            dir.path().join(FILE),
+            "{\"normal.run\": \"n\", \"normal.restart\": \"ctrl-t\"}",
+        )
+        .unwrap();
+        let base = Keymap::defaults();
+        let loaded = load(dir.path(), &base).unwrap().expect("a file");
+        let m = loaded.message().expect("a message");
+        assert_eq!(m.lines().count(), 1);
+        assert!(
+            m.contains("normal.run") && m.contains("normal.step_iteration"),
+            "{m}"
+        );
+        assert_eq!(loaded.changed, 1, "the restart override stands");
+        let key = |s: &str| Key::parse(s).unwrap();
+        assert_eq!(
+            loaded.keymap.command(Scope::Normal, key("space")),
+            Some(Command::ToggleRun)
+        );
+        assert_eq!(
+            loaded.keymap.command(Scope::Normal, key("ctrl-t")),
+            Some(Command::Restart)
+        );
+        assert!(load(&dir.path().join("none"), &base).unwrap().is_none());
+    }
+
+    #[test]
+    fn the_folder_follows_xdg_then_home() {
+        let p = |s: &str| Some(PathBuf::from(s));
+        assert_eq!(config_dir(p("/x"), p("/h")), p("/x/antlab"));
+        assert_eq!(config_dir(p("relative"), p("/h")), p("/h/.config/antlab"));
+        assert_eq!(config_dir(None, p("/h")), p("/h/.config/antlab"));
+        assert_eq!(config_dir(None, None), None);
+    }
+}
