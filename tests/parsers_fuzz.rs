@@ -1,10 +1,80 @@
-//! Arbitrary input to every parser (native, MovingAI map and scen, 0/1 matrix, RON preset):
-//! never a panic, and whatever parses writes back and re-parses equal.
+//! Arbitrary input to every parser (native, MovingAI map and scen, 0/1 matrix, RON preset,
+//! the workbench's keys.ron and key names): never a panic, and whatever parses writes back
+//! and re-parses equal.
+//!
+//! 3,000 cases per test by default; `PROPTEST_CASES=N` runs N per test (the long run in
+//! the README: `PROPTEST_CASES=125000 cargo test --release --test parsers_fuzz`).
 
 use antlab::grid::format::decode_utf8;
 use antlab::grid::{Map, MapFormat, parse_scen, write_scen};
 use antlab::preset::Preset;
+use antlab::tui::keymap::{Key, Keymap, config as keys};
 use proptest::prelude::*;
+use std::sync::OnceLock;
+
+/// Cases per test: `PROPTEST_CASES` when set, else 3,000.
+fn cases() -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(3000)
+}
+
+fn keymap() -> &'static Keymap {
+    static K: OnceLock<Keymap> = OnceLock::new();
+    K.get_or_init(Keymap::defaults)
+}
+
+/// keys.ron-like text: maps of binding names (real and not) to key spellings (good and
+/// broken), with comments, odd spacing and cuts.
+fn keys_like() -> impl Strategy<Value = String> {
+    let name = prop::sample::select(vec![
+        "normal.run",
+        "edit.toggle_obstacle",
+        "global.redraw",
+        "prompt.apply",
+        "normal.rn",
+        "run",
+        "list.close",
+        "question.yes",
+        "",
+        "screen.quit",
+        "help.close",
+    ]);
+    let key = prop::sample::select(vec![
+        "x",
+        "ctrl-x",
+        "space",
+        "n",
+        "f13",
+        "ctrl-",
+        "shift-n",
+        "alt-ctrl-d",
+        "é",
+        "",
+        "up",
+        "pgdn",
+        "ctrl-c",
+        "l",
+        "?",
+        "-",
+    ]);
+    let value = prop_oneof![
+        key.clone().prop_map(|k| format!("{k:?}")),
+        prop::collection::vec(key, 0..3).prop_map(|v| format!("{v:?}")),
+        Just("3".to_string()),
+    ];
+    let entry = (name, value).prop_map(|(n, v)| format!("{n:?}: {v}"));
+    (
+        prop::collection::vec(entry, 0..5),
+        prop::sample::select(vec!["", "// mine\n", "\n\n"]),
+        0usize..200,
+    )
+        .prop_map(|(entries, head, cut)| {
+            let text = format!("{head}{{{}}}", entries.join(",\n "));
+            text.chars().take(cut.max(1)).collect()
+        })
+}
 
 /// Lines built from the characters the map formats care about, with every kind of line
 /// ending, so that many inputs parse and the odd ones sit where parsers look.
@@ -76,7 +146,21 @@ fn check_map_round_trip(text: &str, format: MapFormat) {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(3000))]
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+
+    #[test]
+    fn keys_ron_never_panics_and_overrides_never_collide(text in keys_like()) {
+        if let Ok((k, _, _)) = keys::parse(&text, "keys.ron", keymap()) {
+            prop_assert!(k.collisions().is_empty(), "{:?}", k.collisions());
+        }
+    }
+
+    #[test]
+    fn key_names_never_panic_and_print_back(s in "[a-zA-Z -]{0,12}|.{0,4}") {
+        if let Ok(k) = Key::parse(&s) {
+            prop_assert_eq!(Key::parse(&k.to_string()), Ok(k));
+        }
+    }
 
     #[test]
     fn native_never_panics_and_round_trips(text in map_like()) {
@@ -120,6 +204,7 @@ proptest! {
             let _ = Map::parse_detect(&text, "fuzz.map");
             let _ = parse_scen(&text, "fuzz");
             let _ = Preset::parse(&text, "fuzz");
+            let _ = keys::parse(&text, "fuzz", keymap());
         }
     }
 

@@ -351,10 +351,10 @@ fn a_saved_preset_file_applies_live_through_the_watcher() {
     a.handle(Event::Resize(120, 40));
     a.press(KeyCode::Char('n'));
     let (tx, rx) = antlab::tui::event::channel();
+    // The watch is in place when `watch` returns: no sleep before the change.
     let _watcher = antlab::tui::event::watch(&mut a, &tx).expect("watching");
-    std::thread::sleep(Duration::from_millis(200));
     std::fs::write(&path, "(name: \"live\", params: (a: 2.5))\n").expect("write");
-    let deadline = Instant::now() + Duration::from_secs(5);
+    let deadline = Instant::now() + Duration::from_secs(20);
     while a.colony().config().params.a != 2.5 && Instant::now() < deadline {
         if let Ok(ev) = rx.recv_timeout(Duration::from_millis(100)) {
             a.handle(ev);
@@ -364,7 +364,7 @@ fn a_saved_preset_file_applies_live_through_the_watcher() {
     assert_eq!(a.colony().iterations_done(), 1, "applied live, no restart");
     // A broken save shows its error with file:line:col and keeps the last good values.
     std::fs::write(&path, "(name: \"live\", params: (rho: 7.0))\n").expect("write");
-    let deadline = Instant::now() + Duration::from_secs(5);
+    let deadline = Instant::now() + Duration::from_secs(20);
     while !a.ui.message.error && Instant::now() < deadline {
         if let Ok(ev) = rx.recv_timeout(Duration::from_millis(100)) {
             a.handle(ev);

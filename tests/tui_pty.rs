@@ -41,21 +41,34 @@ fn config_dir() -> std::path::PathBuf {
 /// `antlab tui --map maps/paper20.txt` in a 120×40 pty (set by `stty` before `exec`, so the
 /// first frame already has that size); None when no pty can be opened at all.
 fn spawn(test_panic: bool) -> Option<Pty> {
+    spawn_with(test_panic, &config_dir())
+}
+
+/// [`spawn`] with `config` as `$XDG_CONFIG_HOME` (where `antlab/keys.ron` is read).
+fn spawn_with(test_panic: bool, config: &std::path::Path) -> Option<Pty> {
     let mut cmd = Command::new("sh");
     cmd.arg("-c")
         .arg("stty cols 120 rows 40 && exec \"$0\" \"$@\"")
         .arg(env!("CARGO_BIN_EXE_antlab"))
-        .args(["tui", "--map", "maps/paper20.txt"])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .env("TERM", "xterm-256color")
-        // Never the real user's keys.ron: an empty configuration folder.
-        .env("XDG_CONFIG_HOME", config_dir())
-        .env_remove("NO_COLOR");
+        .args(["tui", "--map", "maps/paper20.txt"]);
+    environment(&mut cmd, config);
     if test_panic {
         cmd.env("ANTLAB_TEST_PANIC", "1");
-    } else {
-        cmd.env_remove("ANTLAB_TEST_PANIC");
     }
+    start(cmd)
+}
+
+/// The environment of every spawned workbench: its terminal type, colour, and never the
+/// real user's keys.ron.
+fn environment(cmd: &mut Command, config: &std::path::Path) {
+    cmd.current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env("TERM", "xterm-256color")
+        .env("XDG_CONFIG_HOME", config)
+        .env_remove("ANTLAB_TEST_PANIC")
+        .env_remove("NO_COLOR");
+}
+
+fn start(cmd: Command) -> Option<Pty> {
     match Session::spawn(cmd) {
         Ok(session) => Some(Pty {
             session,
@@ -253,4 +266,91 @@ fn sighup_restores_and_exits_with_128_plus_1() {
         .expect("send SIGHUP");
     assert_eq!(pty.exit_code(), 128 + 1);
     assert_restored(&pty.out, mark);
+}
+
+#[test]
+fn ctrl_l_redraws_the_whole_screen() {
+    let Some(mut pty) = spawn(false) else { return };
+    let mark = pty.first_frame();
+    pty.send("\x0c");
+    // ratatui's clear: erase the screen, then the frame again.
+    pty.expect(mark, "\x1b[2J");
+    let at = pty.out.len();
+    pty.expect(mark, "statistics");
+    assert!(at > mark);
+    pty.send("q");
+    assert_eq!(pty.exit_code(), 0);
+}
+
+#[test]
+fn y_frees_the_mouse_for_copying_and_takes_it_back() {
+    let Some(mut pty) = spawn(false) else { return };
+    let mut mark = pty.first_frame();
+    pty.send("Y");
+    for seq in MOUSE_OFF {
+        pty.expect(mark, seq);
+    }
+    mark = pty.out.len();
+    pty.send("Y");
+    pty.expect(mark, "\x1b[?1000h");
+    pty.send("q");
+    assert_eq!(pty.exit_code(), 0);
+}
+
+#[test]
+fn a_colliding_keys_ron_is_reported_at_start_and_the_rest_applies() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::create_dir_all(dir.path().join("antlab")).expect("mkdir");
+    std::fs::write(
+        dir.path().join("antlab/keys.ron"),
+        "{\"normal.run\": \"n\", \"screen.quit\": \"ctrl-q\"}",
+    )
+    .expect("write");
+    let Some(mut pty) = spawn_with(false, dir.path()) else {
+        return;
+    };
+    let mark = pty.first_frame();
+    pty.expect(0, "normal.run and normal.step_iteration");
+    // The other override applies: q is no longer quit, ctrl-q is.
+    pty.send("q");
+    pty.send("n");
+    pty.expect(mark, "one iteration");
+    pty.send("\x11");
+    assert_eq!(pty.exit_code(), 0);
+}
+
+#[test]
+fn ctrl_z_suspends_like_any_terminal_program_and_fg_resumes() {
+    // A shell with job control in the pty, as a user has; antlab runs as its job.
+    let mut cmd = Command::new("bash");
+    cmd.args(["--norc", "--noprofile", "-i"]);
+    environment(&mut cmd, &config_dir());
+    cmd.env("PS1", "PROMPT> ");
+    let Some(mut pty) = start(cmd) else { return };
+    pty.expect(0, "PROMPT> ");
+    pty.send(&format!(
+        "stty cols 120 rows 40; {} tui --map maps/paper20.txt\n",
+        env!("CARGO_BIN_EXE_antlab")
+    ));
+    let mut mark = pty.first_frame();
+    pty.send("n");
+    pty.expect(mark, "one iteration");
+    mark = pty.out.len();
+    pty.send("\x1a");
+    // The terminal is given back (main screen, mouse off, cursor shown) and the shell
+    // reports the job stopped.
+    pty.expect(mark, "Stopped");
+    assert_restored(&pty.out, mark);
+    mark = pty.out.len();
+    pty.send("fg\n");
+    // Back on the alternate screen, redrawn whole, the run where it was.
+    pty.expect(mark, "\x1b[?1049h");
+    pty.expect(mark, "statistics");
+    pty.expect(mark, "1/100");
+    mark = pty.out.len();
+    pty.send("q");
+    pty.expect(mark, "PROMPT> ");
+    assert_restored(&pty.out, mark);
+    pty.send("exit\n");
+    assert_eq!(pty.exit_code(), 0);
 }

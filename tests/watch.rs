@@ -1,6 +1,11 @@
 //! The file watcher with real files in a temporary directory and the real notify backend:
-//! saves the way vim, an IDE and `>>` do each arrive once, within a second; a broken write
-//! gives exactly one error; fixing it, and deleting and re-creating the file, recover.
+//! saves the way vim, an IDE and `>>` do each arrive once; a broken write gives exactly one
+//! error; fixing it, and deleting and re-creating the file, recover.
+//!
+//! Every wait is for an event, with a deadline long enough for a loaded machine. "Nothing
+//! else came" is checked by order, not by sleeping: after the events a test expects, it
+//! writes a sentinel value and the very next event must be the sentinel's — a duplicate
+//! or a stray report would arrive before it.
 
 use antlab::preset::watch::{FileWatcher, WatchEvent};
 use antlab::preset::{Preset, PresetError};
@@ -8,26 +13,30 @@ use std::fs;
 use std::io::Write;
 use std::path::Path;
 use std::sync::mpsc::{Receiver, channel};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
-/// Long enough after the debounce to be sure no second event is coming.
-const QUIET: Duration = Duration::from_millis(700);
+/// How long an expected event may take (the debounce is 150 ms; a busy CI machine is slow).
+const DEADLINE: Duration = Duration::from_secs(20);
 
 fn preset_text(a: f64) -> String {
     format!("(name: \"live\", params: (a: {a:?}, rho: 0.3))\n")
 }
 
-/// The one event that must arrive within a second, and then silence.
-fn one_event(rx: &Receiver<WatchEvent>) -> WatchEvent {
-    let t = Instant::now();
-    let ev = rx
-        .recv_timeout(Duration::from_secs(1))
-        .expect("no event within a second");
-    assert!(t.elapsed() < Duration::from_secs(1));
-    if let Ok(extra) = rx.recv_timeout(QUIET) {
-        panic!("a second event for one save: {extra:?} after {ev:?}");
-    }
-    ev
+/// The next event, waiting at most [`DEADLINE`].
+fn next_event(rx: &Receiver<WatchEvent>) -> WatchEvent {
+    rx.recv_timeout(DEADLINE)
+        .unwrap_or_else(|e| panic!("no event within {DEADLINE:?}: {e}"))
+}
+
+/// Writes the preset with `a = sentinel` and checks that it is the next event: nothing
+/// was reported in between.
+fn expect_only_sentinel(rx: &Receiver<WatchEvent>, path: &Path, sentinel: f64) {
+    fs::write(path, preset_text(sentinel)).unwrap();
+    assert_eq!(
+        preset_a(next_event(rx)),
+        sentinel,
+        "an extra event came first"
+    );
 }
 
 fn preset_a(ev: WatchEvent) -> f64 {
@@ -73,23 +82,26 @@ fn vim_ide_and_append_saves_arrive_once() {
     let (_dir, path) = setup();
     let (tx, rx) = channel();
     let _w = FileWatcher::new(Some(&path), None, tx).unwrap();
-    assert!(
-        rx.recv_timeout(QUIET).is_err(),
-        "nothing before the first change"
-    );
+    // Nothing is reported for the file as it was: the first event is the first change.
+    expect_only_sentinel(&rx, &path, 1.5);
 
     vim_save(&path, &preset_text(2.0));
-    assert_eq!(preset_a(one_event(&rx)), 2.0);
+    assert_eq!(preset_a(next_event(&rx)), 2.0);
 
+    // Truncated and written in two pieces: one event, with the whole file.
     ide_save(&path, &preset_text(3.5));
-    assert_eq!(preset_a(one_event(&rx)), 3.5);
+    assert_eq!(preset_a(next_event(&rx)), 3.5);
+    expect_only_sentinel(&rx, &path, 3.25);
+    ide_save(&path, &preset_text(3.5));
+    assert_eq!(preset_a(next_event(&rx)), 3.5);
 
     // A plain append (`>>`): RON cannot take a second value after the preset, so append a
     // comment; the contents change, and the (same) values arrive once.
     let mut f = fs::OpenOptions::new().append(true).open(&path).unwrap();
     f.write_all(b"// tuned by hand\n").unwrap();
     drop(f);
-    assert_eq!(preset_a(one_event(&rx)), 3.5);
+    assert_eq!(preset_a(next_event(&rx)), 3.5);
+    expect_only_sentinel(&rx, &path, 9.0);
 }
 
 #[test]
@@ -99,7 +111,7 @@ fn broken_write_gives_one_error_and_a_fix_recovers() {
     let _w = FileWatcher::new(Some(&path), None, tx).unwrap();
 
     vim_save(&path, "(name: \"live\", params: (a: 2.0, rho: 1.5))\n");
-    match one_event(&rx) {
+    match next_event(&rx) {
         WatchEvent::Preset(Err(PresetError::At {
             line, col, message, ..
         })) => {
@@ -110,10 +122,12 @@ fn broken_write_gives_one_error_and_a_fix_recovers() {
     }
     // A half-written file (truncated RON).
     ide_save(&path, "(name: \"live\", params: (a: ");
-    assert!(matches!(one_event(&rx), WatchEvent::Preset(Err(_))));
+    assert!(matches!(next_event(&rx), WatchEvent::Preset(Err(_))));
 
+    // The fix is the very next event: the broken write gave exactly one error.
     vim_save(&path, &preset_text(4.0));
-    assert_eq!(preset_a(one_event(&rx)), 4.0);
+    assert_eq!(preset_a(next_event(&rx)), 4.0);
+    expect_only_sentinel(&rx, &path, 4.5);
 }
 
 #[test]
@@ -122,9 +136,10 @@ fn delete_and_recreate_recovers() {
     let (tx, rx) = channel();
     let _w = FileWatcher::new(Some(&path), None, tx).unwrap();
     fs::remove_file(&path).unwrap();
-    assert_eq!(one_event(&rx), WatchEvent::PresetRemoved);
+    assert_eq!(next_event(&rx), WatchEvent::PresetRemoved);
     fs::write(&path, preset_text(5.0)).unwrap();
-    assert_eq!(preset_a(one_event(&rx)), 5.0);
+    assert_eq!(preset_a(next_event(&rx)), 5.0);
+    expect_only_sentinel(&rx, &path, 5.5);
 }
 
 #[test]
@@ -136,27 +151,32 @@ fn map_changes_are_reported_and_other_files_ignored() {
     fs::write(&preset, Preset::default().to_ron()).unwrap();
     let (tx, rx) = channel();
     let mut w = FileWatcher::new(Some(&preset), Some(&map), tx).unwrap();
+    // A file beside them that is not watched, then the map: the map's is the first event.
     fs::write(dir.path().join("other.txt"), "S.\n.T\n").unwrap();
-    assert!(
-        rx.recv_timeout(QUIET).is_err(),
-        "an unwatched file was reported"
-    );
-
     fs::write(&map, "S.#\n...\n..T\n").unwrap();
-    match one_event(&rx) {
+    match next_event(&rx) {
         WatchEvent::Map(Ok(m)) => assert!(!m.grid.is_free(antlab::grid::Pos::new(0, 2))),
         other => panic!("{other:?}"),
     }
     fs::write(&map, "S.#\n..\n..T\n").unwrap();
-    match one_event(&rx) {
+    match next_event(&rx) {
         WatchEvent::Map(Err(e)) => assert!(e.to_string().contains("m.txt:2:3"), "{e}"),
         other => panic!("{other:?}"),
     }
-    // Switching to another map file stops reports about the old one.
+    // Switching to another map file stops reports about the old one: after a change of
+    // the old file, the next event is the new file's.
     let other = dir.path().join("other.txt");
     w.set_map(Some(&other)).unwrap();
     fs::write(&map, "S..\n...\n..T\n").unwrap();
-    assert!(rx.recv_timeout(QUIET).is_err());
     fs::write(&other, "S#\n.T\n").unwrap();
-    assert!(matches!(one_event(&rx), WatchEvent::Map(Ok(_))));
+    match next_event(&rx) {
+        WatchEvent::Map(Ok(m)) => assert_eq!(m.grid.rows(), 2, "the new file's map"),
+        other => panic!("{other:?}"),
+    }
+    // And nothing about the old file came after it in the same batch.
+    fs::write(&other, "S.\n.T\n").unwrap();
+    match next_event(&rx) {
+        WatchEvent::Map(Ok(m)) => assert!(m.grid.is_free(antlab::grid::Pos::new(0, 1))),
+        other => panic!("{other:?}"),
+    }
 }

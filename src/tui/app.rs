@@ -487,7 +487,8 @@ impl App {
                 };
                 let job = self.ui.jobs.remove(i);
                 if job.cancelling {
-                    if !matches!(result, JobResult::Baselines { .. }) {
+                    // Superseded baselines say nothing: newer ones are on their way.
+                    if job.what != BASELINES_JOB || self.ui.jobs.is_empty() {
                         self.ui.say(format!("cancelled: {}", job.what));
                     }
                     return;
@@ -719,17 +720,10 @@ impl App {
             Mode::Help { .. } => self.close_popup(),
             Mode::Edit => self.toggle_edit(),
             Mode::Normal => {
-                // The newest background job the user started (baselines replan themselves).
-                if let Some(id) = self
-                    .ui
-                    .jobs
-                    .iter()
-                    .rev()
-                    .find(|j| !j.cancelling && j.what != BASELINES_JOB)
-                    .map(|j| j.id)
-                {
+                if let Some(j) = self.ui.jobs.iter().rev().find(|j| !j.cancelling) {
+                    let (id, what) = (j.id, j.what);
                     self.cancel_job(id);
-                    self.ui.say("cancelling the background job");
+                    self.ui.say(format!("cancelling: {what}"));
                 }
             }
         }

@@ -171,7 +171,7 @@ impl Host for LoopHost {
 
     fn terminal(&mut self, t: TerminalEffect) {
         let done = match t {
-            TerminalEffect::Redraw => self.term.clear(),
+            TerminalEffect::Redraw => redraw(&mut self.term),
             TerminalEffect::MouseCapture(on) => {
                 if on {
                     execute!(io::stdout(), ct::EnableMouseCapture)
@@ -214,7 +214,18 @@ fn suspend(term: &mut Term, mouse: bool) -> io::Result<()> {
     // kernel discards SIGTSTP and this returns at once: the screen simply comes back.
     signal_hook::low_level::raise(signal_hook::consts::SIGTSTP)?;
     enter_terminal(mouse)?;
-    term.clear()
+    redraw(term)
+}
+
+/// Clears the screen and makes the next frame draw every cell. Not `Terminal::clear`: it
+/// asks the terminal for the cursor position and waits for the answer, which the input
+/// thread may read first (and a terminal that never answers stalls it for seconds).
+fn redraw(term: &mut Term) -> io::Result<()> {
+    execute!(io::stdout(), terminal::Clear(terminal::ClearType::All))?;
+    // Both buffers blank, as the screen now is: the next draw writes everything drawn.
+    term.swap_buffers();
+    term.swap_buffers();
+    Ok(())
 }
 
 /// Runs the workbench until the user quits or a signal ends it

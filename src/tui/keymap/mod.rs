@@ -464,6 +464,20 @@ mod tests {
     }
 
     #[test]
+    fn names_are_snake_case() {
+        for b in Keymap::defaults().bindings() {
+            assert!(
+                !b.name.is_empty()
+                    && b.name
+                        .chars()
+                        .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_'),
+                "{}",
+                b.full_name()
+            );
+        }
+    }
+
+    #[test]
     fn names_are_unique() {
         let k = Keymap::defaults();
         let mut names: Vec<String> = k.bindings().iter().map(Binding::full_name).collect();

@@ -65,103 +65,26 @@ impl Row {
 
 const VARIANTS: &str = "variants aco aco1 aco2 aco3 msaaco";
 
+#[rustfmt::skip]
 pub const TABLE: &[Section] = &[
     Section {
         title: "Running",
         scope: Scope::Normal,
         rows: &[
             row("run", &["space"], Command::ToggleRun, "run / pause").hint(1, "run"),
-            row(
-                "step_move",
-                &["."],
-                Command::Step(Grain::Move),
-                "one move of the current ant",
-            )
-            .hint(2, "step"),
-            row(
-                "step_ant",
-                &["m"],
-                Command::Step(Grain::Ant),
-                "one ant (walks to T or dies)",
-            )
-            .hint(2, "step"),
-            row(
-                "step_iteration",
-                &["n"],
-                Command::Step(Grain::Iteration),
-                "one iteration",
-            )
-            .hint(2, "step"),
-            row(
-                "run_to_end",
-                &["N"],
-                Command::RunToEnd,
-                "run to the end (stays responsive)",
-            )
-            .hint(2, "step"),
-            row(
-                "restart",
-                &["r"],
-                Command::Restart,
-                "restart: same seed / a new seed",
-            )
-            .hint(3, "restart"),
-            row(
-                "restart_new_seed",
-                &["R"],
-                Command::RestartNewSeed,
-                "restart: same seed / a new seed",
-            )
-            .hint(3, "restart"),
-            row(
-                "faster / slower",
-                &["+", "="],
-                Command::Faster,
-                "faster / slower",
-            )
-            .hint(5, "speed"),
-            row(
-                "faster / slower",
-                &["-"],
-                Command::Slower,
-                "faster / slower",
-            )
-            .hint(5, "speed"),
-            row(
-                "variant_aco",
-                &["1"],
-                Command::Variant(Variant::Aco),
-                VARIANTS,
-            )
-            .hint(4, "variant"),
-            row(
-                "variant_aco1",
-                &["2"],
-                Command::Variant(Variant::Aco1),
-                VARIANTS,
-            )
-            .hint(4, "variant"),
-            row(
-                "variant_aco2",
-                &["3"],
-                Command::Variant(Variant::Aco2),
-                VARIANTS,
-            )
-            .hint(4, "variant"),
-            row(
-                "variant_aco3",
-                &["4"],
-                Command::Variant(Variant::Aco3),
-                VARIANTS,
-            )
-            .hint(4, "variant"),
-            row(
-                "variant_msaaco",
-                &["5"],
-                Command::Variant(Variant::MsAaco),
-                VARIANTS,
-            )
-            .hint(4, "variant"),
+            row("step_move", &["."], Command::Step(Grain::Move), "one move of the current ant").hint(2, "step"),
+            row("step_ant", &["m"], Command::Step(Grain::Ant), "one ant (walks to T or dies)").hint(2, "step"),
+            row("step_iteration", &["n"], Command::Step(Grain::Iteration), "one iteration").hint(2, "step"),
+            row("run_to_end", &["N"], Command::RunToEnd, "run to the end (stays responsive)").hint(2, "step"),
+            row("restart", &["r"], Command::Restart, "restart: same seed / a new seed").hint(3, "restart"),
+            row("restart_new_seed", &["R"], Command::RestartNewSeed, "restart: same seed / a new seed").hint(3, "restart"),
+            row("faster", &["+", "="], Command::Faster, "faster / slower").hint(5, "speed"),
+            row("slower", &["-"], Command::Slower, "faster / slower").hint(5, "speed"),
+            row("variant_aco", &["1"], Command::Variant(Variant::Aco), VARIANTS).hint(4, "variant"),
+            row("variant_aco1", &["2"], Command::Variant(Variant::Aco1), VARIANTS).hint(4, "variant"),
+            row("variant_aco2", &["3"], Command::Variant(Variant::Aco2), VARIANTS).hint(4, "variant"),
+            row("variant_aco3", &["4"], Command::Variant(Variant::Aco3), VARIANTS).hint(4, "variant"),
+            row("variant_msaaco", &["5"], Command::Variant(Variant::MsAaco), VARIANTS).hint(4, "variant"),
         ],
         notes: &[],
     },
@@ -169,41 +92,11 @@ pub const TABLE: &[Section] = &[
         title: "Tuning",
         scope: Scope::Normal,
         rows: &[
-            row(
-                "param_previous",
-                &["up"],
-                Command::SelectParam(-1),
-                "choose a parameter",
-            )
-            .hint(2, "tune"),
-            row(
-                "param_next",
-                &["down"],
-                Command::SelectParam(1),
-                "choose a parameter",
-            )
-            .hint(2, "tune"),
-            row(
-                "value_down",
-                &["left"],
-                Command::ChangeParam(-1),
-                "change it (a switch restarts the run)",
-            )
-            .hint(2, "tune"),
-            row(
-                "value_up",
-                &["right"],
-                Command::ChangeParam(1),
-                "change it (a switch restarts the run)",
-            )
-            .hint(2, "tune"),
-            row(
-                "type_value",
-                &["enter"],
-                Command::TypeParam,
-                "type a value (Esc cancels)",
-            )
-            .hint(2, "tune"),
+            row("param_previous", &["up"], Command::SelectParam(-1), "choose a parameter").hint(2, "tune"),
+            row("param_next", &["down"], Command::SelectParam(1), "choose a parameter").hint(2, "tune"),
+            row("value_down", &["left"], Command::ChangeParam(-1), "change it (a switch restarts the run)").hint(2, "tune"),
+            row("value_up", &["right"], Command::ChangeParam(1), "change it (a switch restarts the run)").hint(2, "tune"),
+            row("type_value", &["enter"], Command::TypeParam, "type a value (Esc cancels)").hint(2, "tune"),
         ],
         notes: &[],
     },
@@ -211,30 +104,10 @@ pub const TABLE: &[Section] = &[
         title: "Scrolling the map",
         scope: Scope::Normal,
         rows: &[
-            row(
-                "scroll_left",
-                &["H"],
-                Command::Scroll(0, -5),
-                "scroll the map (also the wheel)",
-            ),
-            row(
-                "scroll_down",
-                &["J"],
-                Command::Scroll(5, 0),
-                "scroll the map (also the wheel)",
-            ),
-            row(
-                "scroll_up",
-                &["K"],
-                Command::Scroll(-5, 0),
-                "scroll the map (also the wheel)",
-            ),
-            row(
-                "scroll_right",
-                &["L"],
-                Command::Scroll(0, 5),
-                "scroll the map (also the wheel)",
-            ),
+            row("scroll_left", &["H"], Command::Scroll(0, -5), "scroll the map (also the wheel)"),
+            row("scroll_down", &["J"], Command::Scroll(5, 0), "scroll the map (also the wheel)"),
+            row("scroll_up", &["K"], Command::Scroll(-5, 0), "scroll the map (also the wheel)"),
+            row("scroll_right", &["L"], Command::Scroll(0, 5), "scroll the map (also the wheel)"),
         ],
         notes: &[],
     },
@@ -242,101 +115,22 @@ pub const TABLE: &[Section] = &[
         title: "Editing (edit mode)",
         scope: Scope::Edit,
         rows: &[
-            row(
-                "cursor_up",
-                &["up", "k"],
-                Command::MoveCursor(-1, 0),
-                "move the cursor",
-            )
-            .hint(1, "move"),
-            row(
-                "cursor_down",
-                &["down", "j"],
-                Command::MoveCursor(1, 0),
-                "move the cursor",
-            )
-            .hint(1, "move"),
-            row(
-                "cursor_left",
-                &["left", "h"],
-                Command::MoveCursor(0, -1),
-                "move the cursor",
-            )
-            .hint(1, "move"),
-            row(
-                "cursor_right",
-                &["right", "l"],
-                Command::MoveCursor(0, 1),
-                "move the cursor",
-            )
-            .hint(1, "move"),
-            row(
-                "cursor_up_10",
-                &["K"],
-                Command::MoveCursor(-10, 0),
-                "move the cursor 10 cells",
-            ),
-            row(
-                "cursor_down_10",
-                &["J"],
-                Command::MoveCursor(10, 0),
-                "move the cursor 10 cells",
-            ),
-            row(
-                "cursor_left_10",
-                &["H"],
-                Command::MoveCursor(0, -10),
-                "move the cursor 10 cells",
-            ),
-            row(
-                "cursor_right_10",
-                &["L"],
-                Command::MoveCursor(0, 10),
-                "move the cursor 10 cells",
-            ),
-            row(
-                "toggle_obstacle",
-                &["x", "space"],
-                Command::ToggleObstacle,
-                "toggle an obstacle",
-            )
-            .hint(2, "wall"),
-            row(
-                "put_start",
-                &["s"],
-                Command::PutStart,
-                "put S / T on the cursor",
-            )
-            .hint(3, "put S/T"),
-            row(
-                "put_target",
-                &["t"],
-                Command::PutTarget,
-                "put S / T on the cursor",
-            )
-            .hint(3, "put S/T"),
+            row("cursor_up", &["up", "k"], Command::MoveCursor(-1, 0), "move the cursor").hint(1, "move"),
+            row("cursor_down", &["down", "j"], Command::MoveCursor(1, 0), "move the cursor").hint(1, "move"),
+            row("cursor_left", &["left", "h"], Command::MoveCursor(0, -1), "move the cursor").hint(1, "move"),
+            row("cursor_right", &["right", "l"], Command::MoveCursor(0, 1), "move the cursor").hint(1, "move"),
+            row("cursor_up_10", &["K"], Command::MoveCursor(-10, 0), "move the cursor 10 cells"),
+            row("cursor_down_10", &["J"], Command::MoveCursor(10, 0), "move the cursor 10 cells"),
+            row("cursor_left_10", &["H"], Command::MoveCursor(0, -10), "move the cursor 10 cells"),
+            row("cursor_right_10", &["L"], Command::MoveCursor(0, 10), "move the cursor 10 cells"),
+            row("toggle_obstacle", &["x", "space"], Command::ToggleObstacle, "toggle an obstacle").hint(2, "wall"),
+            row("put_start", &["s"], Command::PutStart, "put S / T on the cursor").hint(3, "put S/T"),
+            row("put_target", &["t"], Command::PutTarget, "put S / T on the cursor").hint(3, "put S/T"),
             row("undo", &["u"], Command::Undo, "undo").hint(3, "undo"),
             row("clear", &["C"], Command::ClearMap, "clear every obstacle").hint(6, "clear"),
-            row(
-                "eraser",
-                &["E"],
-                Command::ToggleEraser,
-                "mouse tool: paint or erase",
-            ),
-            row(
-                "new_map",
-                &["n"],
-                Command::NewMap,
-                "new empty map (asks ROWSxCOLS)",
-            )
-            .hint(5, "new"),
-            row(
-                "random_map",
-                &["g"],
-                Command::RandomMap,
-                "random obstacles (asks the density)",
-            )
-            .hint(5, "random"),
+            row("eraser", &["E"], Command::ToggleEraser, "mouse tool: paint or erase"),
+            row("new_map", &["n"], Command::NewMap, "new empty map (asks ROWSxCOLS)").hint(5, "new"),
+            row("random_map", &["g"], Command::RandomMap, "random obstacles (asks the density)").hint(5, "random"),
             row("done", &["enter"], Command::ToggleEdit, "leave edit mode").hint(1, "done"),
         ],
         notes: &[("mouse", "drag paints; right button, shift erase")],
@@ -345,66 +139,15 @@ pub const TABLE: &[Section] = &[
         title: "Overlays and view",
         scope: Scope::Screen,
         rows: &[
-            row(
-                "heat",
-                &["p"],
-                Command::Toggle(Overlay::Heat),
-                "pheromone heat",
-            )
-            .hint(6, "layers"),
-            row(
-                "best",
-                &["b"],
-                Command::Toggle(Overlay::Best),
-                "best path so far",
-            )
-            .hint(6, "layers"),
-            row(
-                "iteration_best",
-                &["i"],
-                Command::Toggle(Overlay::IterationBest),
-                "the last iteration's best path",
-            )
-            .hint(6, "layers"),
-            row(
-                "ants",
-                &["a"],
-                Command::Toggle(Overlay::Ants),
-                "ants: walking, dead, the moving one",
-            )
-            .hint(6, "layers"),
-            row(
-                "candidates",
-                &["c"],
-                Command::Toggle(Overlay::Candidates),
-                "the moving ant's candidates, chance %",
-            )
-            .hint(6, "layers"),
-            row(
-                "baseline",
-                &["o"],
-                Command::CycleBaseline,
-                "cycle a baseline path (A*, JPS, …)",
-            )
-            .hint(6, "layers"),
-            row(
-                "zoom",
-                &["z"],
-                Command::Zoom,
-                "zoom: 2 or 1 characters per cell",
-            ),
-            row(
-                "page_up",
-                &["pgup"],
-                Command::Scroll(-10, 0),
-                "scroll the map by a page",
-            ),
-            row(
-                "page_down",
-                &["pgdn"],
-                Command::Scroll(10, 0),
-                "scroll the map by a page",
-            ),
+            row("heat", &["p"], Command::Toggle(Overlay::Heat), "pheromone heat").hint(6, "layers"),
+            row("best", &["b"], Command::Toggle(Overlay::Best), "best path so far").hint(6, "layers"),
+            row("iteration_best", &["i"], Command::Toggle(Overlay::IterationBest), "the last iteration's best path").hint(6, "layers"),
+            row("ants", &["a"], Command::Toggle(Overlay::Ants), "ants: walking, dead, the moving one").hint(6, "layers"),
+            row("candidates", &["c"], Command::Toggle(Overlay::Candidates), "the moving ant's candidates, chance %").hint(6, "layers"),
+            row("baseline", &["o"], Command::CycleBaseline, "cycle a baseline path (A*, JPS, …)").hint(6, "layers"),
+            row("zoom", &["z"], Command::Zoom, "zoom: 2 or 1 characters per cell"),
+            row("page_up", &["pgup"], Command::Scroll(-10, 0), "scroll the map by a page"),
+            row("page_down", &["pgdn"], Command::Scroll(10, 0), "scroll the map by a page"),
         ],
         notes: &[],
     },
@@ -412,39 +155,11 @@ pub const TABLE: &[Section] = &[
         title: "Files",
         scope: Scope::Screen,
         rows: &[
-            row(
-                "save_map",
-                &["w"],
-                Command::SaveMap,
-                "save the map (atomic)",
-            )
-            .hint(7, "save"),
-            row(
-                "save_map_as",
-                &["W"],
-                Command::SaveMapAs,
-                "save as (asks before replacing a file)",
-            ),
-            row(
-                "open_map",
-                &["M"],
-                Command::OpenMaps,
-                "open a map: maps/, its folder, .scen",
-            )
-            .hint(8, "map"),
-            row(
-                "save_preset",
-                &["P"],
-                Command::SavePreset,
-                "save parameters and seed as a preset",
-            ),
-            row(
-                "open_preset",
-                &["O"],
-                Command::OpenPresets,
-                "load a preset: shipped, presets/*.ron",
-            )
-            .hint(8, "preset"),
+            row("save_map", &["w"], Command::SaveMap, "save the map (atomic)").hint(7, "save"),
+            row("save_map_as", &["W"], Command::SaveMapAs, "save as (asks before replacing a file)"),
+            row("open_map", &["M"], Command::OpenMaps, "open a map: maps/, its folder, .scen").hint(8, "map"),
+            row("save_preset", &["P"], Command::SavePreset, "save parameters and seed as a preset"),
+            row("open_preset", &["O"], Command::OpenPresets, "load a preset: shipped, presets/*.ron").hint(8, "preset"),
         ],
         notes: &[],
     },
@@ -452,41 +167,12 @@ pub const TABLE: &[Section] = &[
         title: "Always",
         scope: Scope::Screen,
         rows: &[
-            row(
-                "edit",
-                &["e"],
-                Command::ToggleEdit,
-                "enter / leave edit mode",
-            )
-            .hint(1, "edit"),
+            row("edit", &["e"], Command::ToggleEdit, "enter / leave edit mode").hint(1, "edit"),
             row("help", &["?", "f1"], Command::Help, "this help").hint(0, "help"),
-            row(
-                "messages",
-                &["v"],
-                Command::Messages,
-                "every message so far, in full",
-            )
-            .hint(9, "messages"),
-            row(
-                "mouse",
-                &["Y"],
-                Command::MouseCapture,
-                "free the mouse to select and copy text",
-            )
-            .hint(9, "mouse"),
-            row(
-                "cancel",
-                &["esc"],
-                Command::Cancel,
-                "leave edit mode; cancel a running job",
-            ),
-            row(
-                "quit",
-                &["q"],
-                Command::Quit,
-                "quit (asks if there are unsaved edits)",
-            )
-            .hint(0, "quit"),
+            row("messages", &["v"], Command::Messages, "every message so far, in full").hint(9, "messages"),
+            row("mouse", &["Y"], Command::MouseCapture, "free the mouse to select and copy text").hint(9, "mouse"),
+            row("cancel", &["esc"], Command::Cancel, "leave edit mode; cancel a running job"),
+            row("quit", &["q"], Command::Quit, "quit (asks if there are unsaved edits)").hint(0, "quit"),
             row("test_panic", &["!"], Command::TestPanic, ""),
         ],
         notes: &[],
@@ -495,18 +181,8 @@ pub const TABLE: &[Section] = &[
         title: "Anywhere",
         scope: Scope::Global,
         rows: &[
-            row(
-                "force_quit",
-                &["ctrl-c"],
-                Command::ForceQuit,
-                "quit now, unsaved edits or not",
-            ),
-            row(
-                "suspend",
-                &["ctrl-z"],
-                Command::Suspend,
-                "suspend (the shell's fg resumes)",
-            ),
+            row("force_quit", &["ctrl-c"], Command::ForceQuit, "quit now, unsaved edits or not"),
+            row("suspend", &["ctrl-z"], Command::Suspend, "suspend (the shell's fg resumes)"),
             row("redraw", &["ctrl-l"], Command::Redraw, "redraw the screen"),
         ],
         notes: &[],
@@ -515,41 +191,11 @@ pub const TABLE: &[Section] = &[
         title: "In this help",
         scope: Scope::Help,
         rows: &[
-            row(
-                "up",
-                &["up", "k"],
-                Command::HelpScroll(-1),
-                "scroll when it does not fit",
-            )
-            .hint(1, "scroll"),
-            row(
-                "down",
-                &["down", "j"],
-                Command::HelpScroll(1),
-                "scroll when it does not fit",
-            )
-            .hint(1, "scroll"),
-            row(
-                "page_up",
-                &["pgup"],
-                Command::HelpScroll(-10),
-                "scroll when it does not fit",
-            )
-            .hint(1, "scroll"),
-            row(
-                "page_down",
-                &["pgdn"],
-                Command::HelpScroll(10),
-                "scroll when it does not fit",
-            )
-            .hint(1, "scroll"),
-            row(
-                "close",
-                &["esc", "?", "enter"],
-                Command::CloseHelp,
-                "close (so does any other key)",
-            )
-            .hint(0, "close"),
+            row("up", &["up", "k"], Command::HelpScroll(-1), "scroll when it does not fit").hint(1, "scroll"),
+            row("down", &["down", "j"], Command::HelpScroll(1), "scroll when it does not fit").hint(1, "scroll"),
+            row("page_up", &["pgup"], Command::HelpScroll(-10), "scroll when it does not fit").hint(1, "scroll"),
+            row("page_down", &["pgdn"], Command::HelpScroll(10), "scroll when it does not fit").hint(1, "scroll"),
+            row("close", &["esc", "?", "enter"], Command::CloseHelp, "close (so does any other key)").hint(0, "close"),
             row("quit", &["q"], Command::Quit, "quit").hint(0, "quit"),
         ],
         notes: &[],
@@ -559,51 +205,13 @@ pub const TABLE: &[Section] = &[
         scope: Scope::Picker,
         rows: &[
             row("up", &["up", "k"], Command::PickerMove(-1), "choose a row").hint(1, "choose"),
-            row(
-                "down",
-                &["down", "j"],
-                Command::PickerMove(1),
-                "choose a row",
-            )
-            .hint(1, "choose"),
-            row(
-                "page_up",
-                &["pgup"],
-                Command::PickerMove(-10),
-                "by a page, to the first or the last",
-            ),
-            row(
-                "page_down",
-                &["pgdn"],
-                Command::PickerMove(10),
-                "by a page, to the first or the last",
-            ),
-            row(
-                "first",
-                &["home"],
-                Command::PickerMove(i32::MIN),
-                "by a page, to the first or the last",
-            ),
-            row(
-                "last",
-                &["end"],
-                Command::PickerMove(i32::MAX),
-                "by a page, to the first or the last",
-            ),
-            row(
-                "choose",
-                &["enter"],
-                Command::PickerChoose,
-                "open the chosen row",
-            )
-            .hint(0, "open"),
-            row(
-                "close",
-                &["esc", "q"],
-                Command::Cancel,
-                "close, choosing nothing",
-            )
-            .hint(0, "close"),
+            row("down", &["down", "j"], Command::PickerMove(1), "choose a row").hint(1, "choose"),
+            row("page_up", &["pgup"], Command::PickerMove(-10), "by a page, to the first or the last"),
+            row("page_down", &["pgdn"], Command::PickerMove(10), "by a page, to the first or the last"),
+            row("first", &["home"], Command::PickerMove(i32::MIN), "by a page, to the first or the last"),
+            row("last", &["end"], Command::PickerMove(i32::MAX), "by a page, to the first or the last"),
+            row("choose", &["enter"], Command::PickerChoose, "open the chosen row").hint(0, "open"),
+            row("close", &["esc", "q"], Command::Cancel, "close, choosing nothing").hint(0, "close"),
         ],
         notes: &[],
     },
@@ -613,13 +221,7 @@ pub const TABLE: &[Section] = &[
         rows: &[
             row("apply", &["enter"], Command::PromptSubmit, "apply").hint(0, "apply"),
             row("cancel", &["esc"], Command::Cancel, "cancel").hint(0, "cancel"),
-            row(
-                "backspace",
-                &["backspace"],
-                Command::PromptBackspace,
-                "delete a character",
-            )
-            .hint(1, "delete"),
+            row("backspace", &["backspace"], Command::PromptBackspace, "delete a character").hint(1, "delete"),
             row("clear", &["ctrl-u"], Command::PromptClear, "clear the line").hint(2, "clear"),
         ],
         notes: &[],
@@ -630,19 +232,8 @@ pub const TABLE: &[Section] = &[
         rows: &[
             row("yes", &["y"], Command::Answer(Answer::Yes), "yes"),
             row("no", &["n"], Command::Answer(Answer::No), "no"),
-            row(
-                "save_first",
-                &["w"],
-                Command::Answer(Answer::SaveFirst),
-                "save the map first, then quit",
-            ),
-            row(
-                "cancel",
-                &["esc"],
-                Command::Cancel,
-                "no, and close the question",
-            )
-            .hint(0, "cancel"),
+            row("save_first", &["w"], Command::Answer(Answer::SaveFirst), "save the map first, then quit"),
+            row("cancel", &["esc"], Command::Cancel, "no, and close the question").hint(0, "cancel"),
         ],
         notes: &[],
     },

@@ -5,7 +5,7 @@
 
 use super::paint;
 use crate::tui::action::{Answer, Command};
-use crate::tui::app::{App, BASELINES_JOB};
+use crate::tui::app::App;
 use crate::tui::layout::{MIN_HEIGHT, MIN_WIDTH};
 use crate::tui::mode::{Mode, PromptKind, Question};
 use ratatui::buffer::Buffer;
@@ -83,7 +83,7 @@ fn jobs(app: &App) -> Option<String> {
     } else {
         String::new()
     };
-    let cancel = if j.what == BASELINES_JOB || j.cancelling {
+    let cancel = if j.cancelling {
         String::new()
     } else {
         format!(" · {} cancels", app.key(Command::Cancel))
