@@ -1,13 +1,15 @@
-//! What can happen to the workbench. A key becomes a [`Command`] through the keymap; a
-//! mouse event, a tick, a file change, a finished save or a background job's report is an
-//! [`Action`] of its own. [`crate::tui::App::update`] applies one action at a time.
+//! What can happen to the workbench. The loop receives [`Event`]s; a key becomes a
+//! [`Command`] through the keymap; a mouse event, a tick, a file change, a finished save
+//! or a background job's report is an [`Action`] of its own. [`crate::tui::App::update`] applies one action at a time.
 
 use super::jobs::JobEvent;
 use super::mode::{Listing, SaveError};
 use crate::colony::{Grain, Variant};
 use crate::grid::{Map, MapError, Scenario};
+use crate::preset::watch::WatchEvent;
 use crate::preset::{Preset, PresetError};
 use crate::search::Algo;
+use ratatui::crossterm::event::{KeyEvent, MouseEvent};
 use std::path::PathBuf;
 
 /// A layer drawn over the map, each toggled by a key and named in the legend.
@@ -219,4 +221,19 @@ pub enum Action {
     Listed(Listing),
     /// A background job's progress or result.
     Job(JobEvent),
+}
+
+/// Everything the event loop reacts to, as it arrives: the app turns each into an
+/// [`Action`] ([`crate::tui::App::action_of`]).
+#[derive(Debug)]
+pub enum Event {
+    Tick,
+    Key(KeyEvent),
+    Mouse(MouseEvent),
+    Resize(u16, u16),
+    File(WatchEvent),
+    /// A background job's progress or result.
+    Job(JobEvent),
+    /// SIGTERM, SIGHUP or SIGINT arrived (its number): quit now, restoring the terminal.
+    Signal(i32),
 }

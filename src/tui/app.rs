@@ -4,16 +4,16 @@
 //! from it as [`Effect`]s for the caller to run ([`App::apply`] runs them with a
 //! [`Host`]). Drawing only reads the app.
 
-use super::action::{Action, Answer, Command, Overlay};
+use super::action::{Action, Answer, Command, Event, Overlay};
 use super::effect::{self, Effect, Host, Inline, TerminalEffect};
-use super::event::{Event, WatchEvent};
 use super::jobs::{JobContext, JobEvent, JobId, JobResult, Running};
-use super::keymap::{Key, Keymap};
+use super::keymap::{Key, Keymap, Scope};
 use super::mode::{Base, Mode, Question};
 use super::ui::{Run, Ui};
 use crate::colony::{Colony, ColonyError, Config, Grain};
 use crate::grid::{Grid, Map, MapFormat, Pos};
 use crate::preset::Preset;
+use crate::preset::watch::WatchEvent;
 use crate::search::{self, Algo, SearchResult};
 use std::collections::{HashMap, VecDeque};
 use std::path::PathBuf;
@@ -385,7 +385,7 @@ impl App {
     /// What a key does in the current mode: its binding, else text for a prompt, else
     /// closing the help (any unbound key closes it).
     fn key_action(&self, key: Key) -> Option<Action> {
-        let mode = self.ui.mode.scope();
+        let mode = Scope::of(&self.ui.mode);
         match self.keymap.command(mode, key) {
             Some(Command::TestPanic) if !self.test_panic => None,
             Some(c) => Some(Action::Command(c)),
@@ -423,18 +423,16 @@ impl App {
         }
     }
 
-    /// Presses a key (for tests and scripts): the same path as a real key press.
+    /// Presses a key without modifiers (for tests and scripts): the same path as a real
+    /// key press.
     pub fn press(&mut self, code: ratatui::crossterm::event::KeyCode) {
-        self.handle(Event::Key(ratatui::crossterm::event::KeyEvent::new(
-            code,
-            ratatui::crossterm::event::KeyModifiers::NONE,
-        )));
+        self.handle(Event::Key(code.into()));
     }
 
     /// Types a string key by key.
     pub fn type_str(&mut self, s: &str) {
         for c in s.chars() {
-            self.press(ratatui::crossterm::event::KeyCode::Char(c));
+            self.handle(Event::Key(Key::typed(c).event()));
         }
     }
 
@@ -533,6 +531,10 @@ impl App {
             Action::Pointer(p) => self.pointer(p),
             Action::Resize(w, h) => {
                 self.ui.size = (w, h);
+                // A large map opens where S is (until the view is moved).
+                if self.ui.view == Default::default() {
+                    self.ensure_visible(self.start);
+                }
                 self.clamp_view();
             }
             Action::Terminated(n) => {
@@ -699,7 +701,7 @@ impl App {
     /// Scrolls the help, as far as the current terminal size leaves rows hidden.
     fn scroll_help(&mut self, delta: i32) {
         let (w, h) = self.ui.size;
-        let sections = super::view::help::section_rows(&self.keymap);
+        let sections = self.keymap.help_rows();
         let max = super::layout::help_layout(ratatui::layout::Rect::new(0, 0, w, h), &sections)
             .max_scroll();
         if let Mode::Help { scroll, .. } = &mut self.ui.mode {

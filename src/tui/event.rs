@@ -10,7 +10,7 @@ use super::effect::{Host, TerminalEffect};
 use super::jobs::{Flags, Job, JobEvent, JobId};
 use super::view;
 use crate::preset::watch::FileWatcher;
-use ratatui::crossterm::event::{self as ct, KeyEvent, MouseEvent};
+use ratatui::crossterm::event as ct;
 use ratatui::crossterm::{cursor, execute, terminal};
 use ratatui::{Terminal, backend::CrosstermBackend};
 use std::io::{self, Stdout};
@@ -18,21 +18,8 @@ use std::path::Path;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
 use std::time::{Duration, Instant};
 
+pub use super::action::Event;
 pub use crate::preset::watch::WatchEvent;
-
-/// Everything the loop reacts to.
-#[derive(Debug)]
-pub enum Event {
-    Tick,
-    Key(KeyEvent),
-    Mouse(MouseEvent),
-    Resize(u16, u16),
-    File(WatchEvent),
-    /// A background job's progress or result.
-    Job(JobEvent),
-    /// SIGTERM, SIGHUP or SIGINT arrived (its number): quit now, restoring the terminal.
-    Signal(i32),
-}
 
 /// About 30 frames per second.
 pub const TICK: Duration = Duration::from_millis(33);

@@ -120,8 +120,10 @@ pub fn layout(area: Rect, map_rows: usize, map_cols: usize, cell_w: u16, params:
             (a.stats, a.legend, a.chart) = (r[0], r[1], r[2]);
         }
     } else {
+        // The map as wide as it needs (at least 42), the side column gets the rest.
+        let map_w = want_w.clamp(42, body.width.saturating_sub(SIDE_W).max(42));
         let [left, right] =
-            Layout::horizontal([Constraint::Fill(1), Constraint::Length(SIDE_W)]).areas(body);
+            Layout::horizontal([Constraint::Length(map_w), Constraint::Fill(1)]).areas(body);
         let room_below = left.height.saturating_sub(want_h);
         let chart_h = if room_below >= 10 {
             room_below

@@ -39,10 +39,11 @@ pub mod ui;
 pub mod view;
 mod viewport;
 
+pub use action::Event;
 pub use action::{Action, Command, Overlay, Speed};
 pub use app::{App, AppError};
 pub use edits::{bresenham, parse_size};
-pub use event::{Event, WatchEvent};
+pub use event::WatchEvent;
 pub use layout::{MIN_HEIGHT, MIN_WIDTH};
 
 /// The bundled default map, compiled in so `antlab` works from any directory.

@@ -1,9 +1,8 @@
 //! The workbench's modal state as one value: normal or edit mode, or one pop-up over one of
 //! them (the help, a prompt, a question, a list). Two pop-ups at once cannot be written
-//! down; which keys act follows from the mode alone ([`Mode::scope`]), and so do the
+//! down; which keys act follows from the mode alone (`keymap::Scope::of`), and so do the
 //! hints on the status line.
 
-use super::keymap::Scope;
 use crate::grid::{Map, Pos, Scenario};
 use std::path::PathBuf;
 
@@ -32,18 +31,6 @@ pub enum Mode {
 }
 
 impl Mode {
-    /// The keymap scope whose bindings act in this mode.
-    pub fn scope(&self) -> Scope {
-        match self {
-            Mode::Normal => Scope::Normal,
-            Mode::Edit => Scope::Edit,
-            Mode::Help { .. } => Scope::Help,
-            Mode::Prompt { .. } => Scope::Prompt,
-            Mode::Question { .. } => Scope::Question,
-            Mode::Picker { .. } => Scope::Picker,
-        }
-    }
-
     /// Normal or edit mode, under any pop-up.
     pub fn base(&self) -> Base {
         match self {

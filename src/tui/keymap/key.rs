@@ -43,6 +43,14 @@ const NAMED: &[(&[&str], KeyCode, &str)] = &[
 ];
 
 impl Key {
+    /// The key that types `c` (for scripts and tests that type text).
+    pub fn typed(c: char) -> Key {
+        Key {
+            code: KeyCode::Char(c),
+            mods: KeyModifiers::NONE,
+        }
+    }
+
     /// The key of a terminal event, or None for a release (a press and its repeats act).
     pub fn of_event(e: &KeyEvent) -> Option<Key> {
         if e.kind == KeyEventKind::Release {

@@ -15,6 +15,7 @@ pub use key::Key;
 pub use table::{Hint, TABLE};
 
 use crate::tui::action::Command;
+use crate::tui::mode::Mode;
 use std::collections::HashMap;
 
 /// Where a binding acts.
@@ -34,6 +35,18 @@ pub enum Scope {
 }
 
 impl Scope {
+    /// The scope whose bindings act in `mode`.
+    pub fn of(mode: &Mode) -> Scope {
+        match mode {
+            Mode::Normal => Scope::Normal,
+            Mode::Edit => Scope::Edit,
+            Mode::Help { .. } => Scope::Help,
+            Mode::Prompt { .. } => Scope::Prompt,
+            Mode::Question { .. } => Scope::Question,
+            Mode::Picker { .. } => Scope::Picker,
+        }
+    }
+
     /// The scopes of the modes a user can be in.
     pub const MODES: [Scope; 6] = [
         Scope::Normal,
@@ -371,6 +384,11 @@ impl Keymap {
         }
         out.retain(|s| !s.lines.is_empty());
         out
+    }
+
+    /// Rows of each help section (its title and its lines), for the help's layout.
+    pub fn help_rows(&self) -> Vec<usize> {
+        self.help().iter().map(|s| s.lines.len() + 1).collect()
     }
 
     /// The status-line hints of a mode, in display order: (keys, label, priority). The

@@ -62,7 +62,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let kk = c.iterations_total().max(1);
     let optimum = app
         .baseline(crate::search::Algo::AStar)
-        .filter(|r| r.found)
+        .filter(|r| r.found && !app.baselines_pending())
         .map(|r| r.length);
     let best: Vec<(f64, f64)> = stats
         .iter()

@@ -4,7 +4,7 @@
 
 use super::fit_end;
 use crate::tui::app::App;
-use crate::tui::keymap::{HelpSection, Keymap};
+use crate::tui::keymap::HelpSection;
 use crate::tui::layout::{HELP_COLUMN_W, help_layout};
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -14,11 +14,6 @@ use ratatui::widgets::{Block, Clear, Paragraph, Widget};
 
 /// Width of the keys column.
 const KEYS_W: usize = 18;
-
-/// Rows per section (its title and its lines), as the layout needs them.
-pub(crate) fn section_rows(keymap: &Keymap) -> Vec<usize> {
-    keymap.help().iter().map(|s| s.lines.len() + 1).collect()
-}
 
 /// Every row of the help, sections one after another.
 fn rows(sections: &[HelpSection]) -> Vec<Line<'static>> {
@@ -42,8 +37,7 @@ fn rows(sections: &[HelpSection]) -> Vec<Line<'static>> {
 
 pub fn render(app: &App, scroll: u16, area: Rect, buf: &mut Buffer) {
     let sections = app.keymap().help();
-    let sizes: Vec<usize> = sections.iter().map(|s| s.lines.len() + 1).collect();
-    let l = help_layout(area, &sizes);
+    let l = help_layout(area, &app.keymap().help_rows());
     let scroll = scroll.min(l.max_scroll());
     Clear.render(l.popup, buf);
     // How to scroll and close is on the status line (the help's own hints).

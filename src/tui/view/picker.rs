@@ -1,14 +1,25 @@
 //! A list pop-up: the preset picker, the map picker, a `.scen` file's problems, the
-//! messages. Its keys are on the status line (the list's hints).
+//! messages (each in full, wrapped). Its keys are on the status line (the list's hints).
 
 use super::fit_end;
 use crate::tui::app::App;
 use crate::tui::layout::list_popup;
-use crate::tui::mode::Picker;
+use crate::tui::mode::{Picker, PickerKind};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
-use ratatui::widgets::{Block, Clear, List, ListState, StatefulWidget, Widget};
+use ratatui::text::{Line, Text};
+use ratatui::widgets::{Block, Clear, List, ListItem, ListState, StatefulWidget, Widget};
+
+/// `text` in lines of at most `width` characters.
+fn wrapped(text: &str, width: usize) -> Text<'static> {
+    let chars: Vec<char> = text.chars().collect();
+    let lines: Vec<Line> = chars
+        .chunks(width.max(1))
+        .map(|c| Line::raw(c.iter().collect::<String>()))
+        .collect();
+    Text::from(lines)
+}
 
 pub fn render(app: &App, picker: &Picker, area: Rect, buf: &mut Buffer) {
     let labels = picker.labels();
@@ -19,9 +30,32 @@ pub fn render(app: &App, picker: &Picker, area: Rect, buf: &mut Buffer) {
         .chain([title.chars().count()])
         .max()
         .unwrap_or(0) as u16;
+    let wrap = matches!(picker.kind, PickerKind::Messages(_));
     let popup = list_popup(area, widest, labels.len().max(1));
     let room = (popup.width as usize).saturating_sub(4);
-    let labels: Vec<String> = labels.into_iter().map(|l| fit_end(&l, room)).collect();
+    // Wrapped rows take as many lines as they need.
+    let popup = if wrap {
+        let lines = labels
+            .iter()
+            .map(|l| l.chars().count().div_ceil(room.max(1)).max(1))
+            .sum::<usize>();
+        list_popup(area, widest, lines)
+    } else {
+        popup
+    };
+    let items: Vec<ListItem> = if labels.is_empty() {
+        vec![ListItem::new("(nothing here)")]
+    } else if wrap {
+        labels
+            .iter()
+            .map(|l| ListItem::new(wrapped(l, room)))
+            .collect()
+    } else {
+        labels
+            .iter()
+            .map(|l| ListItem::new(fit_end(l, room)))
+            .collect()
+    };
     Clear.render(popup, buf);
     // Without colour (NO_COLOR) the chosen row is shown reversed instead.
     let highlight = if app.ui.color {
@@ -30,14 +64,10 @@ pub fn render(app: &App, picker: &Picker, area: Rect, buf: &mut Buffer) {
         Style::new().add_modifier(Modifier::REVERSED)
     }
     .add_modifier(Modifier::BOLD);
-    let list = List::new(if labels.is_empty() {
-        vec!["(nothing here)".to_string()]
-    } else {
-        labels
-    })
-    .block(Block::bordered().title(fit_end(&title, room + 2)))
-    .highlight_symbol("▶ ")
-    .highlight_style(highlight);
+    let list = List::new(items)
+        .block(Block::bordered().title(fit_end(&title, room + 2)))
+        .highlight_symbol("▶ ")
+        .highlight_style(highlight);
     let mut state = ListState::default().with_selected(Some(picker.selected));
     StatefulWidget::render(list, popup, buf, &mut state);
 }

@@ -144,21 +144,22 @@ fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
     {
         out.push((7, row(app, "τ bounds", format!("{lo:.4} … {hi:.4}"))));
     }
+    // While the baselines are planned again for an edited map the old ones are not shown
+    // against the new run.
     let planning = app.baselines_pending();
     match app.baseline(Algo::AStar) {
+        Some(opt) if planning => out.push((
+            1,
+            row(app, "optimum", format!("planning… (was {:.4})", opt.length)),
+        )),
         Some(opt) if opt.found => {
             let gap = best.map_or(String::new(), |b| {
                 let g = (b.length - opt.length) / opt.length.max(1e-12) * 100.0;
                 format!(" · {g:+.2}%")
             });
-            let stale = if planning { " (planning…)" } else { "" };
             out.push((
                 1,
-                row(
-                    app,
-                    "optimum",
-                    format!("{:.4} (A*){gap}{stale}", opt.length),
-                ),
+                row(app, "optimum", format!("{:.4} (A*){gap}", opt.length)),
             ));
         }
         Some(_) => out.push((1, row(app, "optimum", "none: T unreachable".into()))),
@@ -166,21 +167,19 @@ fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
     }
     // Fewest-turns is the fewest turns among the shortest paths: a longer path may turn
     // less, so it is no bound on the colony's turns, and no "gap" to it is shown.
-    if let Some(ft) = app.baseline(Algo::FewestTurns).filter(|r| r.found) {
-        let on_best = match (best, app.baseline(Algo::AStar)) {
-            (Some(b), Some(opt)) if (b.length - opt.length).abs() < 1e-9 => {
-                format!(" (best: {})", b.turns)
-            }
-            _ => String::new(),
-        };
-        out.push((
-            2,
-            row(
-                app,
-                "shortest",
-                format!("{} at fewest{on_best}", plural(ft.turns, "turn", "turns")),
-            ),
-        ));
+    if let Some(ft) = app
+        .baseline(Algo::FewestTurns)
+        .filter(|r| r.found && !planning)
+    {
+        let mut v = format!("{} at fewest", plural(ft.turns, "turn", "turns"));
+        // The colony's best turns, when it is itself a shortest path (and it fits).
+        if let (Some(b), Some(opt)) = (best, app.baseline(Algo::AStar))
+            && (b.length - opt.length).abs() < 1e-9
+            && LABEL_W + v.chars().count() + 10 <= width
+        {
+            v.push_str(&format!(" · best {}", b.turns));
+        }
+        out.push((2, row(app, "shortest", v)));
     }
     if c.in_iteration()
         && let Some(m) = c.next_move()

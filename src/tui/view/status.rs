@@ -6,6 +6,7 @@
 use super::paint;
 use crate::tui::action::{Answer, Command};
 use crate::tui::app::App;
+use crate::tui::keymap::Scope;
 use crate::tui::layout::{MIN_HEIGHT, MIN_WIDTH};
 use crate::tui::mode::{Mode, PromptKind, Question};
 use ratatui::buffer::Buffer;
@@ -54,7 +55,7 @@ fn prompt_label(kind: &PromptKind) -> String {
 
 /// The hints of the mode that fit `width`: the least important dropped first.
 fn hints(app: &App, width: usize) -> String {
-    let all = app.keymap().hints(app.ui.mode.scope());
+    let all = app.keymap().hints(Scope::of(&app.ui.mode));
     let texts: Vec<String> = all.iter().map(|(k, l, _)| format!("{k} {l}")).collect();
     let mut by_priority: Vec<usize> = (0..all.len()).collect();
     by_priority.sort_by_key(|&i| (all[i].2, i));
