@@ -2,14 +2,14 @@
 //! drives the workbench as a user does — keys and mouse events through `App::handle`, the
 //! frame drawn by the same function as the terminal — and checks what the user sees.
 
+mod common;
 use antlab::grid::{Map, MapFormat, Pos};
 use antlab::preset::Preset;
 use antlab::tui::app::AppSetup;
 use antlab::tui::{App, Event, export};
+use common::mouse;
 use ratatui::buffer::Buffer;
-use ratatui::crossterm::event::{
-    KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
-};
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEventKind};
 use ratatui::style::Color;
 
 fn sized(mut a: App, w: u16, h: u16) -> App {
@@ -45,15 +45,6 @@ fn ctrl(a: &mut App, c: char) {
         KeyCode::Char(c),
         KeyModifiers::CONTROL,
     )));
-}
-
-fn mouse(kind: MouseEventKind, x: u16, y: u16) -> Event {
-    Event::Mouse(MouseEvent {
-        kind,
-        column: x,
-        row: y,
-        modifiers: KeyModifiers::NONE,
-    })
 }
 
 /// Replaces the prompt's prefilled text with `s` and presses Enter.
@@ -403,6 +394,31 @@ fn d14_with_q0_the_greedy_candidate_and_q0_are_shown() {
     let t = text(&a, 120, 40);
     assert!(t.contains("greedy"), "{t}");
     assert!(t.contains(&format!("q0 {:.3}", m.q0)), "{t}");
+    // On the map the greedy (argmax) candidate stands out; its chance includes q0.
+    let kept: Vec<_> = m
+        .candidates
+        .iter()
+        .filter(|c| c.guided || m.fallback)
+        .collect();
+    let best = kept
+        .iter()
+        .map(|c| c.weight)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let greedy = kept.iter().find(|c| c.weight == best).expect("a candidate");
+    let buf = export::render_buffer(&a, 120, 40);
+    let (x, y) = a.viewport().screen_of(greedy.cell).expect("on screen");
+    assert_eq!(buf[(x, y)].bg, Color::Yellow, "the greedy candidate's cell");
+    let others = kept.iter().filter(|c| c.weight != best);
+    for c in others {
+        let (x, y) = a.viewport().screen_of(c.cell).expect("on screen");
+        assert_eq!(buf[(x, y)].bg, Color::LightGreen, "{}", c.cell);
+    }
+    let chance = (1.0 - m.q0) * greedy.probability + m.q0;
+    let shown = format!("{:02}", (chance * 100.0).round() as u32);
+    assert_eq!(
+        format!("{}{}", buf[(x, y)].symbol(), buf[(x + 1, y)].symbol()),
+        shown
+    );
 }
 
 // ----- 15 ------------------------------------------------------------------------------

@@ -2,25 +2,16 @@
 //! same code the terminal loop runs: paint a wall with the mouse and watch the colony
 //! route around it, tune `a` with the keys, save, quit, and survive abuse.
 
+mod common;
 use antlab::grid::{Map, Pos};
 use antlab::tui::{App, Event, export};
-use ratatui::crossterm::event::{
-    KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
-};
+use common::mouse;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEventKind};
 
 fn app() -> App {
     let mut a = App::bundled();
     a.handle(Event::Resize(120, 40));
     a
-}
-
-fn mouse(kind: MouseEventKind, x: u16, y: u16) -> Event {
-    Event::Mouse(MouseEvent {
-        kind,
-        column: x,
-        row: y,
-        modifiers: KeyModifiers::NONE,
-    })
 }
 
 /// Types `value` into the parameter `name` with the keys: select it, Enter, replace, Enter.

@@ -310,7 +310,9 @@ fn a_colliding_keys_ron_is_reported_at_start_and_the_rest_applies() {
         return;
     };
     let mark = pty.first_frame();
-    pty.expect(0, "normal.run and normal.step_iteration");
+    // (Words, not phrases: the frame's diff may move the cursor over an unchanged space.)
+    pty.expect(0, "normal.step_iteration");
+    pty.expect(0, "keeps");
     // The other override applies: q is no longer quit, ctrl-q is.
     pty.send("q");
     pty.send("n");

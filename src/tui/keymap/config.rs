@@ -71,11 +71,15 @@ impl Loaded {
     /// The one line the workbench shows at start, if any.
     pub fn message(&self) -> Option<String> {
         (!self.dropped.is_empty()).then(|| {
+            let others = match self.changed {
+                0 => "no other change".to_string(),
+                1 => "1 other change applies".to_string(),
+                n => format!("{n} other changes apply"),
+            };
             format!(
-                "{}: {} (the other {} changes apply)",
+                "{}: {} ({others})",
                 self.file.display(),
                 self.dropped.join("; "),
-                self.changed
             )
         })
     }

@@ -267,7 +267,7 @@ impl Keymap {
                 Collision::SameKey { first, second, .. } => vec![first.clone(), second.clone()],
                 Collision::TakesText { binding, .. } => vec![binding.clone()],
             };
-            let mut reverted = false;
+            let mut kept = Vec::new();
             for name in &involved {
                 if let Some(&i) = changed
                     .iter()
@@ -275,27 +275,16 @@ impl Keymap {
                 {
                     map.bindings[i].keys = self.bindings[i].keys.clone();
                     changed.retain(|&j| j != i);
-                    reverted = true;
+                    let keys: Vec<String> =
+                        self.bindings[i].keys.iter().map(Key::to_string).collect();
+                    kept.push(format!("{name} keeps {}", keys.join(" ")));
                 }
             }
-            dropped.push(format!(
-                "{c}, so {} kept {}",
-                involved
-                    .iter()
-                    .filter(|n| self.find(n).is_some())
-                    .cloned()
-                    .collect::<Vec<_>>()
-                    .join(" and "),
-                if involved.len() > 1 {
-                    "their default keys"
-                } else {
-                    "its default keys"
-                }
-            ));
-            if !reverted {
+            if kept.is_empty() {
                 // Cannot happen (only overrides can collide); stop rather than loop.
                 break;
             }
+            dropped.push(format!("{c}: {}", kept.join(", ")));
         }
         (map, dropped)
     }

@@ -96,7 +96,7 @@ pub const TABLE: &[Section] = &[
             row("param_next", &["down"], Command::SelectParam(1), "choose a parameter").hint(2, "tune"),
             row("value_down", &["left"], Command::ChangeParam(-1), "change it (a switch restarts the run)").hint(2, "tune"),
             row("value_up", &["right"], Command::ChangeParam(1), "change it (a switch restarts the run)").hint(2, "tune"),
-            row("type_value", &["enter"], Command::TypeParam, "type a value (Esc cancels)").hint(2, "tune"),
+            row("type_value", &["enter"], Command::TypeParam, "type a value").hint(2, "tune"),
         ],
         notes: &[],
     },
