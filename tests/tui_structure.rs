@@ -360,7 +360,7 @@ fn keys_ron_changes_the_keys_the_help_and_the_hints() {
 }
 
 #[test]
-fn every_panel_keeps_the_map_modified_mark_and_undo_brings_it_back_exactly() {
+fn the_modified_mark_goes_when_undo_brings_the_file_back() {
     // Modified is against the file: paint a stroke, undo it, and the mark is gone.
     let mut a = app();
     a.press(KeyCode::Char('e'));

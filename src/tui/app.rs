@@ -4,17 +4,17 @@
 //! from it as [`Effect`]s for the caller to run ([`App::apply`] runs them with a
 //! [`Host`]). Drawing only reads the app.
 
-use super::action::{Action, Answer, Command, Event, Overlay};
-use super::effect::{self, Effect, Host, Inline, TerminalEffect};
-use super::jobs::{JobContext, JobEvent, JobId, JobResult, Running};
+use super::action::{Action, Command, Event};
+use super::effect::{self, Effect, Host, Inline};
+use super::jobs::JobContext;
 use super::keymap::{Key, Keymap, Scope};
-use super::mode::{Base, Mode, Question};
+use super::mode::Mode;
 use super::ui::{Run, Ui};
 use crate::colony::{Colony, ColonyError, Config, Grain};
 use crate::grid::{Grid, Map, MapFormat, Pos};
 use crate::preset::Preset;
 use crate::preset::watch::WatchEvent;
-use crate::search::{self, Algo, SearchResult};
+use crate::search::{Algo, SearchResult};
 use std::collections::{HashMap, VecDeque};
 use std::path::PathBuf;
 use std::time::Duration;
@@ -216,7 +216,7 @@ impl App {
             next_job: 0,
             ui,
         };
-        app.baselines = plan_baselines(
+        app.baselines = super::background::plan_baselines(
             &app.map.grid,
             app.start,
             app.target,
@@ -441,77 +441,6 @@ impl App {
         self.pending.push(effect);
     }
 
-    /// Starts a background job; its result comes back to [`App::job_finished`].
-    pub(crate) fn spawn_job(
-        &mut self,
-        what: &'static str,
-        work: impl FnOnce(&JobContext) -> JobResult + Send + 'static,
-    ) -> JobId {
-        self.next_job += 1;
-        let id = JobId(self.next_job);
-        self.ui.jobs.push(Running {
-            id,
-            what,
-            done: 0,
-            total: 0,
-            cancelling: false,
-        });
-        self.effect(Effect::Spawn(super::jobs::Job {
-            id,
-            what,
-            work: Box::new(work),
-        }));
-        id
-    }
-
-    /// Cancels a running job (its result is dropped when it comes).
-    pub(crate) fn cancel_job(&mut self, id: JobId) {
-        if let Some(j) = self.ui.jobs.iter_mut().find(|j| j.id == id) {
-            j.cancelling = true;
-            self.effect(Effect::Cancel(id));
-        }
-    }
-
-    fn job_event(&mut self, ev: JobEvent) {
-        match ev {
-            JobEvent::Progress { id, done, total } => {
-                if let Some(j) = self.ui.jobs.iter_mut().find(|j| j.id == id) {
-                    (j.done, j.total) = (done, total);
-                }
-            }
-            JobEvent::Done { id, result } => {
-                let Some(i) = self.ui.jobs.iter().position(|j| j.id == id) else {
-                    return;
-                };
-                let job = self.ui.jobs.remove(i);
-                if job.cancelling {
-                    // Superseded baselines say nothing: newer ones are on their way.
-                    if job.what != BASELINES_JOB || self.ui.jobs.is_empty() {
-                        self.ui.say(format!("cancelled: {}", job.what));
-                    }
-                    return;
-                }
-                self.job_finished(result);
-            }
-        }
-    }
-
-    /// A background job's result.
-    fn job_finished(&mut self, result: JobResult) {
-        match result {
-            JobResult::Baselines {
-                generation,
-                results,
-            } => {
-                if generation == self.generation {
-                    self.baselines = results;
-                    self.baselines_of = generation;
-                }
-            }
-            JobResult::Cancelled => {}
-        }
-    }
-
     // ----- the one place where things change ----------------------------------------
 
     /// Applies one action and returns the effects it asks for (saves, loads, jobs,
@@ -574,251 +503,6 @@ impl App {
         std::mem::take(&mut self.pending)
     }
 
-    /// What a key's command does.
-    fn command(&mut self, c: Command) {
-        match c {
-            Command::ForceQuit => self.ui.quit = true,
-            Command::Suspend => self.effect(Effect::Terminal(TerminalEffect::Suspend {
-                mouse: self.ui.mouse,
-            })),
-            Command::Redraw => self.effect(Effect::Terminal(TerminalEffect::Redraw)),
-            Command::Help => {
-                self.ui.mode = Mode::Help {
-                    scroll: 0,
-                    back: self.ui.mode.base(),
-                }
-            }
-            Command::CloseHelp => self.close_popup(),
-            Command::HelpScroll(d) => self.scroll_help(d),
-            Command::Quit => self.quit(),
-            Command::ToggleEdit => self.toggle_edit(),
-            Command::SaveMap => self.save(),
-            Command::SaveMapAs => self.ask_save_as(),
-            Command::SavePreset => self.ask_preset_path(),
-            Command::OpenPresets => self.open_presets(),
-            Command::OpenMaps => self.open_maps(),
-            Command::Zoom => self.zoom(),
-            Command::Toggle(o) => self.toggle_overlay(o),
-            Command::CycleBaseline => self.cycle_baseline(),
-            Command::Scroll(dr, dc) => self.scroll(dr, dc),
-            Command::Cancel => self.cancel(),
-            Command::MouseCapture => self.toggle_mouse(),
-            Command::Messages => self.open_messages(),
-            Command::TestPanic => {
-                if self.test_panic {
-                    panic!("ANTLAB_TEST_PANIC test hook: `!` pressed");
-                }
-            }
-            Command::ToggleRun => self.toggle_run(),
-            Command::Step(g) => self.step_now(g),
-            Command::RunToEnd => self.run_to_end(),
-            Command::Restart => self.restart(self.colony.seed(), "restarted"),
-            Command::RestartNewSeed => {
-                let seed = self.colony.seed().wrapping_add(1);
-                self.restart(seed, "restarted with a new seed");
-            }
-            Command::Faster => self.change_speed(1),
-            Command::Slower => self.change_speed(-1),
-            Command::Variant(v) => self.set_variant(v),
-            Command::SelectParam(d) => self.select_param(d),
-            Command::ChangeParam(d) => self.change_param(d),
-            Command::TypeParam => self.type_param(),
-            Command::MoveCursor(dr, dc) => self.move_cursor(dr, dc),
-            Command::ToggleObstacle => self.toggle_obstacle(),
-            Command::PutStart => self.put_endpoint(true),
-            Command::PutTarget => self.put_endpoint(false),
-            Command::Undo => self.undo_edit(),
-            Command::ClearMap => self.clear_map(),
-            Command::ToggleEraser => self.toggle_eraser(),
-            Command::NewMap => self.open_prompt(super::mode::PromptKind::NewMap, "40x40"),
-            Command::RandomMap => self.ask_random_map(),
-            Command::PickerMove(d) => self.move_picker(d),
-            Command::PickerChoose => self.choose(),
-            Command::PromptSubmit => self.submit_prompt(),
-            Command::PromptBackspace => {
-                if let Mode::Prompt { prompt, .. } = &mut self.ui.mode {
-                    prompt.text.pop();
-                }
-            }
-            Command::PromptClear => {
-                if let Mode::Prompt { prompt, .. } = &mut self.ui.mode {
-                    prompt.text.clear();
-                }
-            }
-            Command::Answer(a) => self.answer(a),
-        }
-    }
-
-    /// Back to normal or edit mode, whichever is under the pop-up.
-    pub(crate) fn close_popup(&mut self) {
-        self.ui.mode = Mode::of(self.ui.mode.base());
-    }
-
-    /// Opens a question over the current mode (replacing any other pop-up).
-    pub(crate) fn ask(&mut self, question: Question) {
-        self.ui.mode = Mode::Question {
-            question,
-            back: self.ui.mode.base(),
-        };
-    }
-
-    fn toggle_overlay(&mut self, o: Overlay) {
-        let on = self.ui.overlays.toggle(o);
-        let name = match o {
-            Overlay::Heat => "pheromone heat",
-            Overlay::Best => "best path",
-            Overlay::IterationBest => "iteration's best path",
-            Overlay::Ants => "ants",
-            Overlay::Candidates => "candidates",
-        };
-        self.ui
-            .say(format!("{name} {}", if on { "shown" } else { "hidden" }));
-    }
-
-    fn cycle_baseline(&mut self) {
-        let next = match self.ui.overlays.baseline {
-            None => Some(Algo::ALL[0]),
-            Some(a) => {
-                let i = Algo::ALL.iter().position(|&b| b == a).unwrap_or(0);
-                Algo::ALL.get(i + 1).copied()
-            }
-        };
-        self.ui.overlays.baseline = next;
-        match next.and_then(|a| self.baseline(a)) {
-            Some(r) if r.found => self.ui.say(format!(
-                "baseline {}: length {:.4}, {} turns",
-                r.algo.name(),
-                r.length,
-                r.turns
-            )),
-            Some(r) => self
-                .ui
-                .say(format!("baseline {}: T is unreachable", r.algo.name())),
-            None => self.ui.say("baseline path hidden"),
-        }
-    }
-
-    /// Scrolls the help, as far as the current terminal size leaves rows hidden.
-    fn scroll_help(&mut self, delta: i32) {
-        let (w, h) = self.ui.size;
-        let sections = self.keymap.help_rows();
-        let max = super::layout::help_layout(ratatui::layout::Rect::new(0, 0, w, h), &sections)
-            .max_scroll();
-        if let Mode::Help { scroll, .. } = &mut self.ui.mode {
-            *scroll = (*scroll as i32 + delta).clamp(0, max as i32) as u16;
-        }
-    }
-
-    fn cancel(&mut self) {
-        match &self.ui.mode {
-            Mode::Picker { .. } => {
-                self.close_popup();
-                self.ui.say("closed, nothing chosen");
-            }
-            Mode::Prompt { .. } | Mode::Question { .. } => {
-                self.close_popup();
-                self.ui.say("cancelled");
-            }
-            Mode::Help { .. } => self.close_popup(),
-            Mode::Edit => self.toggle_edit(),
-            Mode::Normal => {
-                if let Some(j) = self.ui.jobs.iter().rev().find(|j| !j.cancelling) {
-                    let (id, what) = (j.id, j.what);
-                    self.cancel_job(id);
-                    self.ui.say(format!("cancelling: {what}"));
-                }
-            }
-        }
-    }
-
-    fn toggle_mouse(&mut self) {
-        self.ui.mouse = !self.ui.mouse;
-        self.effect(Effect::Terminal(TerminalEffect::MouseCapture(
-            self.ui.mouse,
-        )));
-        let key = self.key(Command::MouseCapture);
-        if self.ui.mouse {
-            self.ui.say(format!(
-                "mouse captured again: clicks and drags paint the map ({key} frees it)"
-            ));
-        } else {
-            self.ui.say(format!(
-                "mouse freed: select and copy text with it ({key} takes it back)"
-            ));
-        }
-    }
-
-    fn open_messages(&mut self) {
-        let mut all = vec![self.ui.message.text.clone()];
-        all.extend(self.ui.history.iter().map(|m| m.text.clone()));
-        all.retain(|m| !m.is_empty());
-        self.ui.mode = Mode::Picker {
-            picker: super::mode::Picker {
-                kind: super::mode::PickerKind::Messages(all),
-                selected: 0,
-            },
-            back: self.ui.mode.base(),
-        };
-    }
-
-    fn quit(&mut self) {
-        if self.is_dirty() {
-            self.ask(Question::Quit);
-        } else {
-            self.ui.quit = true;
-        }
-    }
-
-    fn answer(&mut self, a: Answer) {
-        let Mode::Question { question, .. } = &self.ui.mode else {
-            return;
-        };
-        let question = question.clone();
-        match (question, a) {
-            (Question::Quit, Answer::Yes) => self.ui.quit = true,
-            (Question::Quit, Answer::SaveFirst) => {
-                self.close_popup();
-                self.save_then(true);
-            }
-            (Question::Quit, Answer::No) => {
-                self.close_popup();
-                self.ui.say("not quitting");
-            }
-            (Question::ReloadMap(map), Answer::Yes) => {
-                self.close_popup();
-                self.replace_map(*map, "reloaded the map file");
-            }
-            (Question::ReloadMap(_), Answer::No) => {
-                self.close_popup();
-                self.ui
-                    .say("kept the edited map (the file on disk differs)");
-            }
-            (Question::ReplaceMapFile(path), Answer::Yes) => {
-                self.close_popup();
-                self.save_map_to(path, true, false);
-            }
-            (Question::ReplacePresetFile(path), Answer::Yes) => {
-                self.close_popup();
-                self.save_preset_to_path(path, true);
-            }
-            (Question::ReplaceMapFile(p) | Question::ReplacePresetFile(p), Answer::No) => {
-                self.close_popup();
-                self.ui
-                    .say(format!("not saved: {} kept as it was", p.display()));
-            }
-            (Question::DiscardEdits(new), Answer::Yes) => {
-                self.close_popup();
-                self.open_new_map(*new);
-            }
-            (Question::DiscardEdits(_), Answer::No) => {
-                self.close_popup();
-                self.ui.say("kept the edited map");
-            }
-            // An answer this question does not take: keep asking.
-            (_, Answer::SaveFirst) => {}
-        }
-    }
-
     /// Restarts the run with `seed` (after rebuilding on an edited map).
     pub(crate) fn restart(&mut self, seed: u64, what: &str) {
         self.sync();
@@ -857,36 +541,6 @@ impl App {
         }
         self.run_reset();
         self.replan_baselines();
-    }
-
-    /// Plans every baseline for the map as it is now, on a background thread (a large map
-    /// takes a while); the previous planning, if still running, is cancelled.
-    pub(crate) fn replan_baselines(&mut self) {
-        self.generation += 1;
-        let old: Vec<JobId> = self
-            .ui
-            .jobs
-            .iter()
-            .filter(|j| j.what == BASELINES_JOB && !j.cancelling)
-            .map(|j| j.id)
-            .collect();
-        for id in old {
-            self.cancel_job(id);
-        }
-        let (grid, start, target) = (self.map.grid.clone(), self.start, self.target);
-        let rule = self.colony.config().params.diagonal;
-        let generation = self.generation;
-        self.spawn_job(BASELINES_JOB, move |ctx| {
-            let results = plan_baselines(&grid, start, target, rule, ctx);
-            if ctx.cancelled() {
-                JobResult::Cancelled
-            } else {
-                JobResult::Baselines {
-                    generation,
-                    results,
-                }
-            }
-        });
     }
 
     /// Runs any effects left by direct calls (outside [`App::update`]) at once.
@@ -956,29 +610,6 @@ impl App {
     }
 }
 
-/// What the baselines job is called on the status line.
-pub(crate) const BASELINES_JOB: &str = "planning the baselines";
-
-/// Every baseline on `grid` (in [`Algo::ALL`] order); stops early when cancelled.
-fn plan_baselines(
-    grid: &Grid,
-    start: Pos,
-    target: Pos,
-    rule: crate::grid::Diagonal,
-    ctx: &JobContext,
-) -> Vec<SearchResult> {
-    let nb = crate::grid::Neighbourhood::new(grid, rule);
-    let mut out = Vec::new();
-    for (i, &a) in Algo::ALL.iter().enumerate() {
-        if ctx.cancelled() {
-            break;
-        }
-        out.push(search::plan_with(a, grid, &nb, start, target));
-        ctx.progress(i as u64 + 1, Algo::ALL.len() as u64);
-    }
-    out
-}
-
 /// Resolves S and T: the given ones, else the map's, else the top-left and bottom-right
 /// free cells (SPEC 2). The flag is true when any was placed automatically.
 pub(crate) fn endpoints(
@@ -1012,14 +643,4 @@ pub(crate) fn endpoints(
 /// Colour unless NO_COLOR is set to a non-empty value (https://no-color.org).
 pub fn color_wanted() -> bool {
     std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
-}
-
-impl Base {
-    /// The word the status line uses for it.
-    pub fn name(self) -> &'static str {
-        match self {
-            Base::Normal => "normal",
-            Base::Edit => "edit",
-        }
-    }
 }

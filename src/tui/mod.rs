@@ -20,6 +20,8 @@
 
 pub mod action;
 pub mod app;
+mod background;
+mod commands;
 pub mod edits;
 pub mod effect;
 pub mod event;

@@ -8,7 +8,7 @@ use crate::tui::action::Command;
 use crate::tui::app::App;
 use crate::tui::layout::Viewport;
 use ratatui::buffer::Buffer;
-use ratatui::layout::{Margin, Rect};
+use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Widget};
@@ -41,11 +41,6 @@ pub const MOVING_ANT: char = '@';
 pub const DISCARDED: char = '×';
 /// The cells the moving ant has visited (its tabu list).
 pub const TRAIL: char = '~';
-
-/// The panel's inside (inside its border).
-pub fn inner(area: Rect) -> Rect {
-    area.inner(Margin::new(1, 1))
-}
 
 const BEST_BIT: u8 = 1;
 const ITER_BIT: u8 = 2;
