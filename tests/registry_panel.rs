@@ -9,11 +9,11 @@ use antlab::tui::{Action, App, export};
 fn every_registry_entry_steps_from_the_panel_and_round_trips_a_preset() {
     for (i, spec) in PARAMS.iter().enumerate() {
         let mut app = App::bundled();
-        app.update(Action::Resize(160, 50));
+        app.dispatch(Action::Resize(160, 50));
         let before = app.colony().config().clone();
         app.ui.selected = i;
         let want = spec.stepped(&before, 1);
-        app.update(Action::ChangeParam(1));
+        app.dispatch(Action::Command(antlab::tui::Command::ChangeParam(1)));
         let after = app.colony().config().clone();
         assert_eq!(spec.get(&after), want, "{}", spec.name);
         let changed = antlab::colony::registry::differences(&before, &after);

@@ -342,7 +342,7 @@ pub fn check_endpoint(
 
 /// The given start and target, a missing one on the first (start) or last (target) free
 /// cell in reading order; `None` when they would coincide or there is no room.
-fn place(grid: &Grid, start: Option<Pos>, target: Option<Pos>) -> Option<(Pos, Pos)> {
+pub fn place(grid: &Grid, start: Option<Pos>, target: Option<Pos>) -> Option<(Pos, Pos)> {
     let mut free = (0..grid.len())
         .filter(|&i| grid.is_free_index(i))
         .map(|i| grid.pos(i));

@@ -1,24 +1,61 @@
-//! The preset picker (`O`): the shipped presets and the `presets/*.ron` files, one chosen.
+//! A list pop-up: the preset picker, the map picker, a `.scen` file's problems, the
+//! messages (each in full, wrapped). Its keys are on the status line (the list's hints).
 
+use super::fit_end;
 use crate::tui::app::App;
+use crate::tui::layout::list_popup;
+use crate::tui::mode::{Picker, PickerKind};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
-use ratatui::widgets::{Block, Clear, List, ListState, StatefulWidget, Widget};
+use ratatui::text::{Line, Text};
+use ratatui::widgets::{Block, Clear, List, ListItem, ListState, StatefulWidget, Widget};
 
-pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
-    let Some(picker) = &app.ui.picker else {
-        return;
+/// `text` in lines of at most `width` characters.
+fn wrapped(text: &str, width: usize) -> Text<'static> {
+    let chars: Vec<char> = text.chars().collect();
+    let lines: Vec<Line> = chars
+        .chunks(width.max(1))
+        .map(|c| Line::raw(c.iter().collect::<String>()))
+        .collect();
+    Text::from(lines)
+}
+
+pub fn render(app: &App, picker: &Picker, area: Rect, buf: &mut Buffer) {
+    let labels = picker.labels();
+    let title = format!(" {} ", picker.title());
+    let widest = labels
+        .iter()
+        .map(|l| l.chars().count())
+        .chain([title.chars().count()])
+        .max()
+        .unwrap_or(0) as u16;
+    let wrap = matches!(picker.kind, PickerKind::Messages(_));
+    let popup = list_popup(area, widest, labels.len().max(1));
+    let room = (popup.width as usize).saturating_sub(4);
+    // Wrapped rows take as many lines as they need.
+    let popup = if wrap {
+        let lines = labels
+            .iter()
+            .map(|l| l.chars().count().div_ceil(room.max(1)).max(1))
+            .sum::<usize>();
+        list_popup(area, widest, lines)
+    } else {
+        popup
     };
-    let labels: Vec<String> = picker.entries.iter().map(|e| e.label()).collect();
-    let title = " load a preset (↑↓ choose · Enter loads · Esc cancels) ";
-    let widest = labels.iter().map(|l| l.chars().count()).max().unwrap_or(0) as u16;
-    let w = (widest + 4)
-        .max(title.chars().count() as u16 + 2)
-        .min(area.width);
-    // Leave the status line below free: a broken file's error shows there.
-    let h = (labels.len() as u16 + 2).min(area.height.saturating_sub(4).max(3));
-    let popup = super::centered(area, w, h);
+    let items: Vec<ListItem> = if labels.is_empty() {
+        vec![ListItem::new("(nothing here)")]
+    } else if wrap {
+        labels
+            .iter()
+            .map(|l| ListItem::new(wrapped(l, room)))
+            .collect()
+    } else {
+        labels
+            .iter()
+            .map(|l| ListItem::new(fit_end(l, room)))
+            .collect()
+    };
     Clear.render(popup, buf);
     // Without colour (NO_COLOR) the chosen row is shown reversed instead.
     let highlight = if app.ui.color {
@@ -27,8 +64,8 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         Style::new().add_modifier(Modifier::REVERSED)
     }
     .add_modifier(Modifier::BOLD);
-    let list = List::new(labels)
-        .block(Block::bordered().title(title))
+    let list = List::new(items)
+        .block(Block::bordered().title(fit_end(&title, room + 2)))
         .highlight_symbol("▶ ")
         .highlight_style(highlight);
     let mut state = ListState::default().with_selected(Some(picker.selected));
