@@ -77,13 +77,32 @@ fn svg_is_xml_with_one_polyline_per_drawn_path() {
             "best"
         ]
     );
-    // 20×20 cells: 400 cell rectangles at most, obstacles black, S and T as circles.
-    assert_eq!(
-        doc.descendants()
-            .filter(|n| n.has_tag_name("circle"))
-            .count(),
-        2
+    // S and T as circles; a title, a legend entry per path, labelled axes.
+    let ids: Vec<&str> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("circle"))
+        .filter_map(|n| n.attribute("id"))
+        .collect();
+    assert_eq!(ids, ["start", "target"]);
+    let texts: Vec<String> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text().map(str::to_string))
+        .collect();
+    assert!(
+        texts
+            .iter()
+            .any(|t| t.starts_with("msaaco on ") && t.contains("iteration 8/100"))
     );
+    for name in ["astar", "fewest-turns", "jps", "colony best"] {
+        assert!(
+            texts
+                .iter()
+                .any(|t| t.starts_with(&format!("{name}: length "))),
+            "{name}: {texts:?}"
+        );
+    }
+    assert!(texts.iter().any(|t| t == "x (cells)") && texts.iter().any(|t| t == "y (cells)"));
     assert!(doc.descendants().any(|n| n.attribute("id") == Some("heat")));
     let best = polylines
         .last()

@@ -62,7 +62,7 @@ pub fn stats_json(s: &TrialStats, optimum: &Optimum) -> Value {
         "succeeded": s.succeeded,
         "length": spread_json(s.length),
         "convergence": spread_json(s.convergence),
-        "turns": {"best": s.turns_best, "mean": s.turns_mean},
+        "turns": {"best": s.turns_best, "mean": s.turns_mean, "std": s.turns_std},
         "best_path_turns": s.best_path_turns,
         "success_rate": s.success_rate,
         "seconds_per_run": s.seconds_per_run,

@@ -1,12 +1,15 @@
 //! Plots of a sweep, like the paper's Figs. 7–11: three panels, (a) mean length, (b) mean
-//! turns, (c) mean convergence iteration, each against the swept value.
+//! turns, (c) mean convergence iteration, each against the swept value — as text for the
+//! terminal, and as an SVG figure with error bars (drawn by [`crate::figure::chart`]).
 //!
 //! The terminal plot is drawn by hand as plain text rather than through ratatui's
 //! `TestBackend`: it is the same on any terminal and in a file or a pipe, needs no escape
 //! codes, is trivially snapshot-tested, and keeps `experiment` free of terminal crates
 //! (STYLE: only `tui` knows about terminals).
 
+use super::stats::TrialStats;
 use super::sweep::Sweep;
+use crate::figure::chart::{self, Chart, Panel, Point, Series, Spread};
 
 /// Height of one text panel in rows.
 const ROWS: usize = 8;
@@ -92,98 +95,78 @@ pub fn text_plot(s: &Sweep) -> String {
     out
 }
 
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
+/// The x axis label of a swept parameter: its symbol and unit (counts for M and K, none
+/// for the others: every other parameter of Eqs. 2–13 is a pure number).
+pub fn param_axis(name: &str) -> String {
+    let symbol = crate::colony::registry::find(name).map_or(name, |p| p.symbol);
+    let named = if symbol == name || symbol.is_empty() {
+        name.to_string()
+    } else {
+        format!("{symbol} ({name})")
+    };
+    match name {
+        "ants" => format!("{named}, ants per iteration"),
+        "iterations" => format!("{named}, iterations"),
+        _ => format!("{named}, dimensionless"),
+    }
 }
 
-/// The sweep as an SVG line chart: three panels side by side (Fig. 7 a/b/c).
-pub fn svg(s: &Sweep, title: &str) -> String {
-    const PANEL_W: f64 = 300.0;
-    const PANEL_H: f64 = 240.0;
-    const LEFT: f64 = 55.0;
-    const TOP: f64 = 50.0;
-    const PLOT_W: f64 = PANEL_W - LEFT - 15.0;
-    const PLOT_H: f64 = PANEL_H - 70.0;
-    let width = 3.0 * PANEL_W;
-    let height = TOP + PANEL_H;
-    let mut out = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" \
-viewBox=\"0 0 {width} {height}\" font-family=\"sans-serif\" font-size=\"11\">\n\
-<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
-<text x=\"{}\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">{}</text>\n",
-        width / 2.0,
-        esc(title)
-    );
-    let xs: Vec<f64> = s.rows.iter().map(|r| r.value).collect();
-    let (x_lo, x_hi) = match (xs.first(), xs.last()) {
-        (Some(a), Some(b)) if (b - a).abs() > 0.0 => (a.min(*b), a.max(*b)),
-        (Some(a), _) => (a - 1.0, a + 1.0),
-        _ => (0.0, 1.0),
-    };
-    for (p, (name, values)) in series(s).iter().enumerate() {
-        let ox = p as f64 * PANEL_W + LEFT;
-        let oy = TOP + 20.0;
-        let x_of = |x: f64| ox + (x - x_lo) / (x_hi - x_lo) * PLOT_W;
-        out += &format!(
-            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\" font-size=\"12\">{}</text>\n",
-            ox + PLOT_W / 2.0,
-            TOP + 5.0,
-            esc(name)
-        );
-        out += &format!(
-            "<rect x=\"{ox}\" y=\"{oy}\" width=\"{PLOT_W}\" height=\"{PLOT_H}\" fill=\"none\" stroke=\"#888\"/>\n"
-        );
-        out += &format!(
-            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n",
-            ox + PLOT_W / 2.0,
-            oy + PLOT_H + 32.0,
-            esc(&s.param)
-        );
-        let step = (xs.len() / 10).max(1);
-        for (i, x) in xs.iter().enumerate() {
-            if i % step == 0 || i + 1 == xs.len() {
-                out += &format!(
-                    "<text x=\"{:.1}\" y=\"{}\" text-anchor=\"middle\">{x}</text>\n",
-                    x_of(*x),
-                    oy + PLOT_H + 15.0
-                );
-            }
-        }
-        let Some((lo, hi)) = y_range(values) else {
-            out += &format!(
-                "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">no path found</text>\n",
-                ox + PLOT_W / 2.0,
-                oy + PLOT_H / 2.0
-            );
-            continue;
-        };
-        let y_of = |v: f64| oy + (hi - v) / (hi - lo) * PLOT_H;
-        for v in [lo, (lo + hi) / 2.0, hi] {
-            out += &format!(
-                "<text x=\"{}\" y=\"{:.1}\" text-anchor=\"end\">{v:.2}</text>\n",
-                ox - 5.0,
-                y_of(v) + 4.0
-            );
-        }
-        let points: Vec<String> = xs
+/// Figs. 7–11: three panels — (a) best length, (b) turns of the best path, (c) convergence
+/// iteration — each a line per sweep (the same parameter on several maps, say) with ± one
+/// population standard deviation as error bars.
+pub fn sweeps_chart(title: &str, sweeps: &[(&str, &Sweep)]) -> Chart {
+    let param = sweeps.first().map_or("value", |(_, s)| s.param.as_str());
+    let runs = sweeps.first().map_or(0, |(_, s)| s.runs);
+    type Pick = fn(&TrialStats) -> Option<(f64, Option<f64>)>;
+    let panels: [(&str, &str, Pick); 3] = [
+        ("(a) path length", "mean best length (cells)", |st| {
+            st.length.map(|l| (l.mean, Some(l.std)))
+        }),
+        ("(b) turns", "mean turns of the best path", |st| {
+            st.turns_mean.map(|m| (m, st.turns_std))
+        }),
+        ("(c) convergence", "mean convergence iteration", |st| {
+            st.convergence.map(|c| (c.mean, Some(c.std)))
+        }),
+    ];
+    Chart {
+        title: title.to_string(),
+        panels: panels
             .iter()
-            .zip(values)
-            .filter_map(|(x, v)| v.map(|v| format!("{:.1},{:.1}", x_of(*x), y_of(v))))
-            .collect();
-        out += &format!(
-            "<polyline points=\"{}\" fill=\"none\" stroke=\"#1f4e9c\" stroke-width=\"1.5\"/>\n",
-            points.join(" ")
-        );
-        for pt in &points {
-            if let Some((x, y)) = pt.split_once(',') {
-                out += &format!("<circle cx=\"{x}\" cy=\"{y}\" r=\"3\" fill=\"#1f4e9c\"/>\n");
-            }
-        }
+            .map(|(t, y, pick)| Panel {
+                title: t.to_string(),
+                x_label: param_axis(param),
+                y_label: y.to_string(),
+                spread: Spread::Bars,
+                series: sweeps
+                    .iter()
+                    .map(|(name, s)| Series {
+                        name: name.to_string(),
+                        points: s
+                            .rows
+                            .iter()
+                            .map(|r| {
+                                pick(&r.stats).map(|(y, spread)| Point {
+                                    x: r.value,
+                                    y,
+                                    spread,
+                                })
+                            })
+                            .collect(),
+                    })
+                    .collect(),
+            })
+            .collect(),
+        caption: Some(format!(
+            "points: mean over the runs that found a path ({runs} runs per value, the same \
+seeds for every value); error bars: ± 1 population standard deviation"
+        )),
     }
-    out += "</svg>\n";
-    out
+}
+
+/// The sweep as an SVG chart: three panels side by side (Fig. 7 a/b/c), one line.
+pub fn svg(s: &Sweep, title: &str) -> String {
+    chart::svg(&sweeps_chart(title, &[("mean ± std", s)]))
 }
 
 #[cfg(test)]
@@ -205,15 +188,16 @@ mod tests {
                     length: mean.map(|m| Spread {
                         best: m,
                         mean: m,
-                        std: 0.0,
+                        std: 1.0,
                     }),
                     convergence: mean.map(|m| Spread {
                         best: m,
                         mean: m,
-                        std: 0.0,
+                        std: 1.0,
                     }),
                     turns_best: mean.map(|m| m as usize),
                     turns_mean: mean,
+                    turns_std: mean.map(|_| 0.5),
                     best_path_turns: mean.map(|m| m as usize),
                     success_rate: if mean.is_some() { 1.0 } else { 0.0 },
                     seconds_per_run: 0.0,
@@ -252,12 +236,22 @@ mod tests {
         let s = sweep_of(&[(0.1, Some(30.0)), (0.2, None), (0.3, Some(32.0))]);
         let svg = svg(&s, "sweep of a <test>");
         assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
-        assert_eq!(svg.matches("<polyline").count(), 3);
+        assert_eq!(
+            svg.matches("<polyline").count(),
+            6,
+            "each panel's line breaks at the value where nothing was found"
+        );
         assert_eq!(
             svg.matches("<circle").count(),
-            6,
-            "two found values × three panels"
+            6 + 1,
+            "two found values × three panels, and the legend's marker"
         );
+        assert_eq!(
+            svg.matches("class=\"error-bar\"").count(),
+            6,
+            "an error bar at each found value"
+        );
+        assert!(svg.contains("a, dimensionless"), "the x axis says its unit");
         assert!(svg.contains("&lt;test&gt;"));
     }
 }

@@ -53,6 +53,8 @@ pub struct TrialStats {
     pub convergence: Option<Spread>,
     pub turns_best: Option<usize>,
     pub turns_mean: Option<f64>,
+    /// Population standard deviation of the runs' best-path turns (error bars).
+    pub turns_std: Option<f64>,
     /// Turns of the shortest path found (fewest turns among equally short ones): the
     /// "turn times of the optimal path" of Tables 2 and 4, which `turns_best` need not be.
     pub best_path_turns: Option<usize>,
@@ -69,6 +71,7 @@ impl TrialStats {
             .filter_map(|o| o.convergence.map(|c| c as f64))
             .collect();
         let turns: Vec<usize> = found.iter().filter_map(|o| o.turns).collect();
+        let turns_f: Vec<f64> = turns.iter().map(|&t| t as f64).collect();
         let runs = outcomes.len();
         let per_run = |total: f64| if runs == 0 { 0.0 } else { total / runs as f64 };
         TrialStats {
@@ -79,6 +82,7 @@ impl TrialStats {
             turns_best: turns.iter().copied().min(),
             turns_mean: (!turns.is_empty())
                 .then(|| turns.iter().sum::<usize>() as f64 / turns.len() as f64),
+            turns_std: spread(&turns_f).map(|s| s.std),
             best_path_turns: found
                 .iter()
                 .filter_map(|o| o.length.zip(o.turns))
@@ -171,6 +175,8 @@ mod tests {
         let c = s.convergence.unwrap();
         assert_eq!((c.best, c.mean), (10.0, 17.5));
         assert_eq!((s.turns_best, s.turns_mean), (Some(3), Some(4.5)));
+        // Turns 5, 6, 3, 4 around 4.5: variance (0.25 + 2.25 + 2.25 + 0.25) / 4.
+        assert_eq!(s.turns_std, Some(1.25f64.sqrt()));
         assert_eq!(s.best_path_turns, Some(5), "the 30.0 path with fewer turns");
         let gap = s.gap(&Optimum {
             length: Some(25.0),

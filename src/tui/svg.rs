@@ -1,19 +1,14 @@
-//! A figure in the style of the paper's Figs. 14–32: the grid with black obstacles, S and
-//! T as dots, the best path as a polyline, optional baseline paths (one `<polyline>` per
-//! drawn path) and optional pheromone heat as cell fill opacity.
-//!
-//! Hand-written rather than through an SVG crate: the figure is a few rectangles, circles
-//! and polylines, and writing them directly keeps the output byte-stable and the
-//! dependency tree small.
+//! A figure of the workbench's current state in the style of the paper's Figs. 14–32 (`antlab
+//! render --svg`): the grid with black obstacles, S and T as labelled dots, the colony's best
+//! path, optionally the iteration's best and baseline paths (one `<polyline>` each, with a
+//! legend entry) and pheromone heat as cell fill opacity; a title naming preset, map, seed and
+//! iteration. The drawing itself is [`crate::figure::map`]; this file only says what to draw.
 
 use super::app::App;
 use super::view::map::heat_levels;
-use crate::grid::Pos;
+use crate::figure::map::{MapFigure, PathLayer, svg};
+use crate::figure::{Marker, Style, style};
 use crate::search::Algo;
-use std::fmt::Write;
-
-/// Pixels per cell.
-const CELL: usize = 20;
 
 /// What the figure draws besides the grid.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -24,137 +19,77 @@ pub struct Figure {
     pub baselines: Vec<Algo>,
 }
 
-/// Colours of the baselines' polylines, in [`Algo::ALL`] order.
-const BASELINE_COLORS: [&str; 7] = [
-    "#1f77b4", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#ff7f0e",
-];
+/// The colony's best path: solid, thick, red (the paper draws its own path in red).
+const BEST: Style = Style {
+    color: "#d62728",
+    dash: "",
+    marker: Marker::Circle,
+};
 
-fn centre(p: Pos) -> (usize, usize) {
-    (p.col * CELL + CELL / 2, p.row * CELL + CELL / 2)
-}
-
-fn polyline(out: &mut String, id: &str, points: &[Pos], color: &str, width: f64, dash: &str) {
-    let pts: Vec<String> = points
-        .iter()
-        .map(|&p| {
-            let (x, y) = centre(p);
-            format!("{x},{y}")
-        })
-        .collect();
-    let _ = writeln!(
-        out,
-        r#"<polyline id="{id}" points="{}" fill="none" stroke="{color}" stroke-width="{width}" stroke-linejoin="round"{dash}/>"#,
-        pts.join(" ")
-    );
+/// A path's legend text: its name, length and turns.
+fn label(name: &str, length: f64, turns: usize) -> String {
+    format!("{name}: length {length:.2}, {turns} turns")
 }
 
 /// The figure of the app's current state.
 pub fn figure(app: &App, what: &Figure) -> String {
     let g = &app.map().grid;
-    let (w, h) = (g.cols() * CELL, g.rows() * CELL);
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}">"#
-    );
-    let _ = writeln!(
-        out,
-        "<title>{} — {} {}×{}, seed {}</title>",
-        xml_escape(app.preset_name()),
-        xml_escape(app.map_name()),
-        g.rows(),
-        g.cols(),
-        app.colony().seed()
-    );
-    let _ = writeln!(out, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
-    if what.heat {
-        let levels = heat_levels(app);
-        out.push_str("<g id=\"heat\" fill=\"#d62728\">\n");
-        for (i, &l) in levels.iter().enumerate() {
-            if l > 0 && g.is_free_index(i) {
-                let p = g.pos(i);
-                let _ = writeln!(
-                    out,
-                    r#"<rect x="{}" y="{}" width="{CELL}" height="{CELL}" fill-opacity="{:.3}"/>"#,
-                    p.col * CELL,
-                    p.row * CELL,
-                    l as f64 / 8.0 * 0.8
-                );
-            }
-        }
-        out.push_str("</g>\n");
-    }
-    out.push_str("<g id=\"obstacles\" fill=\"black\">\n");
-    for i in (0..g.len()).filter(|&i| !g.is_free_index(i)) {
-        let p = g.pos(i);
-        let _ = writeln!(
-            out,
-            r#"<rect x="{}" y="{}" width="{CELL}" height="{CELL}"/>"#,
-            p.col * CELL,
-            p.row * CELL
-        );
-    }
-    out.push_str("</g>\n<g id=\"grid\" stroke=\"#bbbbbb\" stroke-width=\"0.5\">\n");
-    for c in 0..=g.cols() {
-        let _ = writeln!(
-            out,
-            r#"<line x1="{0}" y1="0" x2="{0}" y2="{h}"/>"#,
-            c * CELL
-        );
-    }
-    for r in 0..=g.rows() {
-        let _ = writeln!(
-            out,
-            r#"<line x1="0" y1="{0}" x2="{w}" y2="{0}"/>"#,
-            r * CELL
-        );
-    }
-    out.push_str("</g>\n");
+    let c = app.colony();
+    let mut paths = Vec::new();
     for &a in &what.baselines {
         if let Some(r) = app.baseline(a).filter(|r| r.found) {
             let i = Algo::ALL.iter().position(|&b| b == a).unwrap_or(0);
-            polyline(
-                &mut out,
-                &format!("baseline-{}", a.name()),
-                &r.path,
-                BASELINE_COLORS[i],
-                2.0,
-                r#" stroke-dasharray="6 3""#,
-            );
+            paths.push(PathLayer {
+                id: format!("baseline-{}", a.name()),
+                label: label(a.name(), r.length, r.turns),
+                cells: r.path.clone(),
+                style: style(1 + i),
+                width: 2.0,
+            });
         }
     }
-    let c = app.colony();
     if let Some(b) = c.iteration_best().filter(|_| what.iteration_best) {
-        polyline(
-            &mut out,
-            "iteration-best",
-            &c.positions(&b.cells),
-            "#17becf",
-            2.0,
-            "",
-        );
+        paths.push(PathLayer {
+            id: "iteration-best".into(),
+            label: label("iteration best", b.length, b.turns),
+            cells: c.positions(&b.cells),
+            style: style(6),
+            width: 2.0,
+        });
     }
     if let Some(b) = c.best().filter(|_| what.best) {
-        polyline(&mut out, "best", &c.positions(&b.cells), "#d62728", 3.0, "");
+        paths.push(PathLayer {
+            id: "best".into(),
+            label: label("colony best", b.length, b.turns),
+            cells: c.positions(&b.cells),
+            style: BEST,
+            width: 3.0,
+        });
     }
-    for (id, p, color) in [
-        ("start", app.start(), "#2ca02c"),
-        ("target", app.target(), "#d62728"),
-    ] {
-        let (x, y) = centre(p);
-        let _ = writeln!(
-            out,
-            r#"<circle id="{id}" cx="{x}" cy="{y}" r="{}" fill="{color}" stroke="black"/>"#,
-            CELL * 2 / 5
-        );
-    }
-    out.push_str("</svg>\n");
-    out
-}
-
-fn xml_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+    let heat = what.heat.then(|| {
+        heat_levels(app)
+            .iter()
+            .map(|&l| l as f64 / 8.0)
+            .collect::<Vec<f64>>()
+    });
+    svg(&MapFigure {
+        title: format!(
+            "{} on {} ({}×{}), seed {}, iteration {}/{}",
+            app.preset_name(),
+            app.map_name(),
+            g.rows(),
+            g.cols(),
+            c.seed(),
+            c.iterations_done(),
+            c.iterations_total()
+        ),
+        grid: g,
+        start: app.start(),
+        target: app.target(),
+        heat,
+        paths,
+        caption: what
+            .heat
+            .then(|| "red shade: largest pheromone τ on an edge into the cell".to_string()),
+    })
 }
