@@ -45,6 +45,10 @@ enum Command {
     Tune(cli::tune::TuneArgs),
     /// Print the frame the workbench would show after K iterations (and optionally an SVG)
     Render(cli::render::RenderArgs),
+    /// The paper's experiment section for some maps: tables, figures and data in a folder
+    Report(cli::report::ReportArgs),
+    /// Combine the partial results of `--shard I/N` runs into the single-machine output
+    Merge(cli::merge::MergeArgs),
 }
 
 fn main() -> ExitCode {
@@ -62,6 +66,8 @@ fn main() -> ExitCode {
         Some(Command::Compare(a)) => cli::compare::run(a),
         Some(Command::Tune(a)) => cli::tune::run(a),
         Some(Command::Render(a)) => cli::render::run(a),
+        Some(Command::Report(a)) => cli::report::run(a),
+        Some(Command::Merge(a)) => cli::merge::run(a),
     };
     cli::exit_code(result)
 }

@@ -1,9 +1,11 @@
 //! `antlab compare` (SPEC 7): every baseline once and a set of colony presets N times each
 //! on one map, in one table like the paper's Tables 2 and 4, or as JSON.
 
-use super::common::{MapArgs, Progress, check_runs, load_config};
+use super::common::{MapArgs, check_runs, load_config};
+use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit};
-use antlab::experiment::compare::{Contender, compare};
+use antlab::experiment::Keep;
+use antlab::experiment::compare::{Contender, compare_with};
 use antlab::experiment::{output, table};
 use clap::Args;
 
@@ -43,9 +45,19 @@ pub struct CompareArgs {
     /// Print one JSON object instead of the table
     #[arg(long)]
     pub json: bool,
+    /// Run only the I-th of N disjoint slices of the runs and print them as a partial JSON
+    /// (combine the N parts with `antlab merge`)
+    #[arg(long, value_name = "I/N", value_parser = super::shard::parse_shard)]
+    pub shard: Option<antlab::experiment::shard::Shard>,
 }
 
 pub fn run(args: CompareArgs) -> CliResult {
+    let source = Source::Here(args.shard);
+    run_with(args, &source)
+}
+
+/// `compare` with its runs from `source` (here, or merged shards).
+pub fn run_with(args: CompareArgs, source: &Source<'_>) -> CliResult {
     check_runs(args.runs)?;
     if args.presets.iter().all(|p| p.trim().is_empty()) {
         return Err(bad("--presets: name at least one preset"));
@@ -79,10 +91,20 @@ pub fn run(args: CompareArgs) -> CliResult {
         }
     };
     let problem = args.map.load(rule)?;
-    let progress = Progress::new(contenders.len() * args.runs, "compare");
-    let mut c = progress
-        .run(|control| compare(&problem, &contenders, rule, args.seed, args.runs, control))
-        .map_err(bad)?;
+    let total = contenders.len() * args.runs;
+    let done = campaign("compare", source, total, |c| {
+        let seeds = (args.seed, args.runs);
+        compare_with(
+            &problem,
+            &contenders,
+            rule,
+            seeds,
+            Keep::default(),
+            &mut |a, k| c.run(a, k),
+        )
+        .map_err(bad)
+    })?;
+    let Some(mut c) = done else { return Ok(()) };
     if let Some(i) = reference {
         c.pair_against(i).map_err(bad)?;
     }

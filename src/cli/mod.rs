@@ -3,9 +3,12 @@
 
 pub mod common;
 pub mod compare;
+pub mod merge;
 pub mod path;
 pub mod render;
+pub mod report;
 pub mod run;
+pub mod shard;
 pub mod sweep;
 pub mod trials;
 pub mod tui;

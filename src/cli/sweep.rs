@@ -1,9 +1,10 @@
 //! `antlab sweep` (SPEC 7): section 3.6's sensitivity study of one parameter, as a table
 //! and a text plot, or JSON; optionally CSV and an SVG chart (Figs. 7–11's three panels).
 
-use super::common::{ColonyArgs, Progress, check_runs};
+use super::common::{ColonyArgs, check_runs};
+use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit};
-use antlab::experiment::sweep::{SweepSpec, sweep};
+use antlab::experiment::sweep::{SweepSpec, sweep_with};
 use antlab::experiment::{output, plot, table};
 use clap::Args;
 use std::path::{Path, PathBuf};
@@ -45,9 +46,19 @@ pub struct SweepArgs {
     /// Print one JSON object instead of the table and plot
     #[arg(long)]
     pub json: bool,
+    /// Run only the I-th of N disjoint slices of the runs and print them as a partial JSON
+    /// (combine the N parts with `antlab merge`)
+    #[arg(long, value_name = "I/N", value_parser = super::shard::parse_shard)]
+    pub shard: Option<antlab::experiment::shard::Shard>,
 }
 
 pub fn run(args: SweepArgs) -> CliResult {
+    let source = Source::Here(args.shard);
+    run_with(args, &source)
+}
+
+/// `sweep` with its runs from `source` (here, or merged shards).
+pub fn run_with(args: SweepArgs, source: &Source<'_>) -> CliResult {
     check_runs(args.runs)?;
     let setup = args.colony.load()?;
     let spec = SweepSpec {
@@ -58,19 +69,14 @@ pub fn run(args: SweepArgs) -> CliResult {
     };
     // Fail on a bad parameter or value before any run starts.
     let values = spec.configs(&setup.config).map_err(bad)?.len();
-    let progress = Progress::new(values * args.runs, "sweep");
-    let s = progress
-        .run(|control| {
-            sweep(
-                &setup.problem,
-                &setup.config,
-                &spec,
-                setup.seed,
-                args.runs,
-                control,
-            )
+    let done = campaign("sweep", source, values * args.runs, |c| {
+        let (p, config) = (&setup.problem, &setup.config);
+        sweep_with(p, config, &spec, setup.seed, args.runs, &mut |a, k| {
+            c.run(a, k)
         })
-        .map_err(bad)?;
+        .map_err(bad)
+    })?;
+    let Some(s) = done else { return Ok(()) };
     if let Some(path) = &args.csv {
         write(path, "--csv", &output::sweep_csv(&s))?;
     }

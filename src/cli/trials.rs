@@ -1,7 +1,8 @@
 //! `antlab trials` (SPEC 7): N independent colony runs (seeds seed, seed+1, …) summarised
 //! as one row of Tables 4–9, as a table or one JSON object.
 
-use super::common::{ColonyArgs, Progress, check_runs};
+use super::common::{ColonyArgs, check_runs};
+use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit};
 use antlab::experiment::{output, table, trials};
 use clap::Args;
@@ -22,23 +23,26 @@ pub struct TrialsArgs {
     /// Print one JSON object (SPEC 7) instead of the table
     #[arg(long)]
     pub json: bool,
+    /// Run only the I-th of N disjoint slices of the runs and print them as a partial JSON
+    /// (combine the N parts with `antlab merge`)
+    #[arg(long, value_name = "I/N", value_parser = super::shard::parse_shard)]
+    pub shard: Option<antlab::experiment::shard::Shard>,
 }
 
 pub fn run(args: TrialsArgs) -> CliResult {
+    let source = Source::Here(args.shard);
+    run_with(args, &source)
+}
+
+/// `trials` with its runs from `source` (here, or merged shards).
+pub fn run_with(args: TrialsArgs, source: &Source<'_>) -> CliResult {
     check_runs(args.runs)?;
     let setup = args.colony.load()?;
-    let progress = Progress::new(args.runs, "trials");
-    let t = progress
-        .run(|control| {
-            trials::trials(
-                &setup.problem,
-                &setup.config,
-                setup.seed,
-                args.runs,
-                control,
-            )
-        })
-        .map_err(bad)?;
+    let done = campaign("trials", source, args.runs, |c| {
+        let (p, config) = (&setup.problem, &setup.config);
+        trials::trials_with(p, config, setup.seed, args.runs, &mut |a, k| c.run(a, k)).map_err(bad)
+    })?;
+    let Some(t) = done else { return Ok(()) };
     if args.json {
         let mut v = output::trials_json(&t);
         setup.provenance(&mut v);

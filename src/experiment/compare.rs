@@ -3,7 +3,7 @@
 
 use super::paired::{Paired, PairingError, paired};
 use super::stats::TrialStats;
-use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, RunOutcome, run_batch};
+use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, RunOutcome, Runner, run_batch};
 use crate::colony::Config;
 use crate::grid::{Diagonal, Neighbourhood};
 use crate::search::{Algo, SearchResult, plan_with};
@@ -76,12 +76,33 @@ pub fn compare(
     runs: usize,
     control: Control<'_>,
 ) -> Result<Comparison, ExperimentError> {
+    let mut run = |arms: &[Arm<'_>], keep| run_batch(arms, keep, control);
+    compare_with(
+        problem,
+        contenders,
+        rule,
+        (seed, runs),
+        Keep::default(),
+        &mut run,
+    )
+}
+
+/// [`compare`] keeping `keep` of each run (curves for a report), its batch run by `run` (a
+/// shard's slice, or the shards' runs merged); `seeds` is (first seed, runs).
+pub fn compare_with(
+    problem: &Problem,
+    contenders: &[Contender],
+    rule: Diagonal,
+    (seed, runs): (u64, usize),
+    keep: Keep,
+    run: &mut Runner<'_>,
+) -> Result<Comparison, ExperimentError> {
     let arms: Vec<Arm<'_>> = contenders
         .iter()
         .map(|c| Arm::new(problem, c.config.clone(), seed, runs))
         .collect();
     // Checked (inside the batch) before the baselines run, so errors come first.
-    let results = run_batch(&arms, Keep::default(), control)?;
+    let results = run(&arms, keep)?;
     let nb = Neighbourhood::new(problem.grid(), rule);
     let baselines: Vec<SearchResult> = Algo::ALL
         .iter()

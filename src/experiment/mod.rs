@@ -14,6 +14,8 @@ pub mod friedman;
 pub mod output;
 pub mod paired;
 pub mod plot;
+pub mod report;
+pub mod shard;
 pub mod stats;
 pub mod sweep;
 pub mod table;
@@ -25,7 +27,7 @@ use crate::grid::Diagonal;
 pub use crate::grid::Problem;
 use crate::search::{Algo, plan};
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 use thiserror::Error;
@@ -65,8 +67,8 @@ impl Control<'_> {
     }
 }
 
-/// What an experiment keeps of one colony run.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+/// What an experiment keeps of one colony run (read back from a shard's partial JSON).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunOutcome {
     pub seed: u64,
     pub found: bool,
@@ -76,7 +78,7 @@ pub struct RunOutcome {
     pub seconds: f64,
     /// The best length so far after each iteration (`None` before the first success),
     /// when the batch asked for it ([`Keep::curve`]).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub curve: Option<Vec<Option<f64>>>,
 }
 
@@ -157,6 +159,22 @@ pub fn run_batch(
     keep: Keep,
     control: Control<'_>,
 ) -> Result<Vec<ArmRuns>, ExperimentError> {
+    run_selected(arms, keep, control, &|_| true)
+}
+
+/// How an experiment gets its batches run: [`run_batch`] with a [`Control`], or a shard's
+/// slice of the jobs, or the runs read back from the shards ([`shard::Jobs`]).
+pub type Runner<'r> = dyn FnMut(&[Arm<'_>], Keep) -> Result<Vec<ArmRuns>, ExperimentError> + 'r;
+
+/// [`run_batch`] restricted to the jobs `select` accepts — job `j` is the `j`-th (arm,
+/// seed) pair, arms in order, seeds in order — for a shard of a campaign. Jobs not selected
+/// are neither run nor counted as interrupted.
+pub fn run_selected(
+    arms: &[Arm<'_>],
+    keep: Keep,
+    control: Control<'_>,
+    select: &(dyn Fn(usize) -> bool + Sync),
+) -> Result<Vec<ArmRuns>, ExperimentError> {
     for arm in arms {
         let p = arm.problem;
         Colony::new(p.grid(), p.start, p.target, arm.config.clone(), 0).map_err(|source| {
@@ -166,30 +184,36 @@ pub fn run_batch(
             }
         })?;
     }
-    let jobs: Vec<(usize, u64)> = arms
+    let jobs: Vec<(usize, u64, bool)> = arms
         .iter()
         .enumerate()
         .flat_map(|(a, arm)| arm.seeds.iter().map(move |&s| (a, s)))
+        .enumerate()
+        .map(|(j, (a, s))| (a, s, select(j)))
         .collect();
-    let total = jobs.len();
+    let total = jobs.iter().filter(|j| j.2).count();
     let done = AtomicUsize::new(0);
-    let results: Vec<Option<RunOutcome>> = jobs
+    let results: Vec<Option<Option<RunOutcome>>> = jobs
         .par_iter()
-        .map(|&(a, seed)| {
-            if control.stopped() {
+        .map(|&(a, seed, selected)| {
+            if !selected {
                 return None;
+            }
+            if control.stopped() {
+                return Some(None);
             }
             let outcome = run_one(&arms[a], seed, keep);
             let done = done.fetch_add(1, Ordering::Relaxed) + 1;
             (control.on_run)(Tick { done, total });
-            outcome
+            Some(outcome)
         })
         .collect();
     let mut results = results.into_iter();
     Ok(arms
         .iter()
         .map(|arm| {
-            let chunk: Vec<Option<RunOutcome>> = results.by_ref().take(arm.seeds.len()).collect();
+            let chunk: Vec<Option<RunOutcome>> =
+                results.by_ref().take(arm.seeds.len()).flatten().collect();
             let interrupted = chunk.iter().any(Option::is_none);
             ArmRuns {
                 outcomes: chunk.into_iter().flatten().collect(),

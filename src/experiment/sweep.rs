@@ -3,7 +3,7 @@
 //! iteration and success rate (Figs. 7–11).
 
 use super::stats::TrialStats;
-use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, run_batch};
+use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, Runner, run_batch};
 use crate::colony::Config;
 use crate::colony::registry::{self, Value};
 
@@ -123,12 +123,26 @@ pub fn sweep(
     runs: usize,
     control: Control<'_>,
 ) -> Result<Sweep, ExperimentError> {
+    sweep_with(problem, base, spec, seed, runs, &mut |arms, keep| {
+        run_batch(arms, keep, control)
+    })
+}
+
+/// [`sweep`] with its batch run by `run` (a shard's slice, or the shards' runs merged).
+pub fn sweep_with(
+    problem: &Problem,
+    base: &Config,
+    spec: &SweepSpec,
+    seed: u64,
+    runs: usize,
+    run: &mut Runner<'_>,
+) -> Result<Sweep, ExperimentError> {
     let configs = spec.configs(base)?;
     let arms: Vec<Arm<'_>> = configs
         .iter()
         .map(|(_, config)| Arm::new(problem, config.clone(), seed, runs))
         .collect();
-    let results = run_batch(&arms, Keep::default(), control)?;
+    let results = run(&arms, Keep::default())?;
     let interrupted = results.iter().any(|r| r.interrupted);
     let rows = configs
         .into_iter()

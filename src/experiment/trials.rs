@@ -2,7 +2,7 @@
 //! seeds `seed, seed + 1, …`, summarised as one row of Tables 4–9.
 
 use super::stats::TrialStats;
-use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, RunOutcome, run_batch};
+use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, RunOutcome, Runner, run_batch};
 use crate::colony::Config;
 
 /// The runs of one trial batch and their summary.
@@ -28,8 +28,21 @@ pub fn trials(
     runs: usize,
     control: Control<'_>,
 ) -> Result<Trials, ExperimentError> {
+    trials_with(problem, config, seed, runs, &mut |arms, keep| {
+        run_batch(arms, keep, control)
+    })
+}
+
+/// [`trials`] with its batch run by `run` (a shard's slice, or the shards' runs merged).
+pub fn trials_with(
+    problem: &Problem,
+    config: &Config,
+    seed: u64,
+    runs: usize,
+    run: &mut Runner<'_>,
+) -> Result<Trials, ExperimentError> {
     let arm = Arm::new(problem, config.clone(), seed, runs);
-    let done = run_batch(&[arm], Keep::default(), control)?.remove(0);
+    let done = run(&[arm], Keep::default())?.remove(0);
     Ok(Trials {
         requested: runs,
         seed,

@@ -60,7 +60,13 @@ const DENSE: usize = 25;
 
 /// The chart as SVG text.
 pub fn svg(chart: &Chart) -> String {
-    let width = (chart.panels.len().max(1) as f64 * PANEL_W).max(420.0);
+    // One panel alone gets the width of two: a convergence plot needs room along x.
+    let panel_w = if chart.panels.len() == 1 {
+        2.0 * PANEL_W
+    } else {
+        PANEL_W
+    };
+    let width = chart.panels.len().max(1) as f64 * panel_w;
     let names: Vec<String> = chart
         .panels
         .first()
@@ -73,20 +79,25 @@ pub fn svg(chart: &Chart) -> String {
         .collect();
     let mut body = String::new();
     for (p, panel) in chart.panels.iter().enumerate() {
-        draw_panel(&mut body, panel, p as f64 * PANEL_W, &names);
+        draw_panel(&mut body, panel, (p as f64 * panel_w, panel_w), &names);
     }
     let legend_y = TOP + PANEL_H + 6.0;
     let legend_h = legend(&mut body, &entries, (20.0, legend_y), width - 40.0, true);
     let mut height = legend_y + legend_h + 8.0;
-    if let Some(c) = &chart.caption {
+    for line in chart
+        .caption
+        .iter()
+        .flat_map(|c| wrap(c, ((width - 40.0) / 6.2) as usize))
+    {
         let _ = writeln!(
             body,
             r##"<text x="20" y="{}" font-size="11" fill="#333333">{}</text>"##,
             num(height + 6.0),
-            esc(c)
+            esc(&line)
         );
-        height += 20.0;
+        height += 15.0;
     }
+    height += 5.0;
     let mut out = header(width, height.ceil(), &chart.title);
     let _ = writeln!(
         out,
@@ -99,10 +110,10 @@ pub fn svg(chart: &Chart) -> String {
     out
 }
 
-fn draw_panel(out: &mut String, panel: &Panel, left: f64, names: &[String]) {
+fn draw_panel(out: &mut String, panel: &Panel, (left, w): (f64, f64), names: &[String]) {
     let ox = left + LEFT;
     let oy = TOP + PANEL_TITLE;
-    let pw = PANEL_W - LEFT - RIGHT;
+    let pw = w - LEFT - RIGHT;
     let ph = PANEL_H - PANEL_TITLE - BOTTOM;
     let _ = writeln!(
         out,
@@ -298,6 +309,23 @@ fn draw_panel(out: &mut String, panel: &Panel, left: f64, names: &[String]) {
     );
 }
 
+/// `text` in lines of at most `width` characters, broken at spaces.
+pub fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines = vec![String::new()];
+    for word in text.split(' ') {
+        let last = lines.last_mut().expect("never empty");
+        if !last.is_empty() && last.chars().count() + 1 + word.chars().count() > width {
+            lines.push(word.to_string());
+        } else {
+            if !last.is_empty() {
+                last.push(' ');
+            }
+            last.push_str(word);
+        }
+    }
+    lines
+}
+
 /// The unbroken runs of a series (split where a point is missing).
 fn runs(points: &[Option<Point>]) -> Vec<Vec<Point>> {
     let mut out: Vec<Vec<Point>> = vec![Vec::new()];
@@ -322,6 +350,12 @@ mod tests {
             y,
             spread: Some(s),
         })
+    }
+
+    #[test]
+    fn captions_wrap_at_spaces() {
+        assert_eq!(wrap("aa bb cc dd", 5), ["aa bb", "cc dd"]);
+        assert_eq!(wrap("long-word x", 4), ["long-word", "x"]);
     }
 
     #[test]

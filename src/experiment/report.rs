@@ -1,0 +1,1004 @@
+//! The paper's experiment section regenerated for some maps (`antlab report`): per map the
+//! Table 2/4 comparison (baselines, the colony presets, paired tests against a reference),
+//! the convergence curves (Figs. 15, 18) and the best paths on the map (Figs. 14, 16, 17);
+//! then section 3.6's sensitivity study (Figs. 7–11) on every map. [`Report::files`] gives
+//! every file of the report: `index.md`, SVG figures and the CSV/JSON behind each of them.
+//!
+//! Reproducible: the same inputs give the same bytes on 1 thread or 64 — the runs are
+//! deterministic and the files hold no clock reading; wall-clock times go to
+//! [`Report::timing`] (`timing.json`) only. A report stopped early is still a valid
+//! report: it says which runs are missing.
+
+use super::compare::{Comparison, Contender, compare_with};
+use super::output::{config_json, map_json};
+use super::paired::{Metric, p_text};
+use super::stats::{TrialStats, spread};
+use super::sweep::{Sweep, SweepRow, SweepSpec};
+use super::{Arm, ExperimentError, Keep, Optimum, Problem, RunOutcome, Runner};
+use crate::colony::registry::{self, Value};
+use crate::colony::{Colony, Config};
+use crate::figure::chart::{self, Chart, Panel, Point, Series, Spread};
+use crate::figure::map::{MapFigure, PathLayer};
+use crate::figure::style;
+use crate::grid::Pos;
+use crate::search::Algo;
+use serde_json::{Value as Json, json};
+use std::fmt::Write;
+
+/// What to report on.
+#[derive(Clone, Debug)]
+pub struct ReportSpec {
+    pub maps: Vec<Problem>,
+    /// The colony rows of every comparison (default: the five Table 1 variants).
+    pub contenders: Vec<Contender>,
+    /// Which contender the others are paired with, and the base of the sensitivity study.
+    pub reference: usize,
+    /// Runs per preset and map in the comparisons (seeds seed..seed+runs−1).
+    pub runs: usize,
+    /// Runs per value in the sensitivity study (seeds seed..seed+sweep_runs−1).
+    pub sweep_runs: usize,
+    pub seed: u64,
+    /// The parameters of the sensitivity study and their ranges.
+    pub sensitivity: Vec<SweepSpec>,
+    /// The command line that regenerates the report (written into it).
+    pub command: String,
+}
+
+/// Section 3.6's ranges: a over [1, 9] by 1; w_hmax, w_hmin, q0_initial and ρ over
+/// [0.1, 0.9] by 0.1.
+pub fn paper_sensitivity() -> Vec<SweepSpec> {
+    let range = |param: &str, from, to, step| SweepSpec {
+        param: param.into(),
+        from,
+        to,
+        step,
+    };
+    vec![
+        range("a", 1.0, 9.0, 1.0),
+        range("w_hmax", 0.1, 0.9, 0.1),
+        range("w_hmin", 0.1, 0.9, 0.1),
+        range("q0_initial", 0.1, 0.9, 0.1),
+        range("rho", 0.1, 0.9, 0.1),
+    ]
+}
+
+/// The best run of a preset on a map, and its path (run again from its seed).
+#[derive(Clone, Debug, PartialEq)]
+pub struct BestRun {
+    pub seed: u64,
+    pub length: f64,
+    pub turns: usize,
+    pub cells: Vec<Pos>,
+}
+
+/// One map's part of the report.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MapResult {
+    pub comparison: Comparison,
+    /// Per contender, its best run (shortest, then fewest turns, then the first seed).
+    pub best: Vec<Option<BestRun>>,
+}
+
+/// One parameter of the sensitivity study: a sweep per map.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sensitivity {
+    pub param: String,
+    /// Values of the range that the reference cannot take, and why (w_hmax = 0.1 is below
+    /// w_hmin = 0.2, which SPEC 6 refuses).
+    pub skipped: Vec<(f64, String)>,
+    pub sweeps: Vec<Sweep>,
+}
+
+/// A finished (or stopped) report.
+#[derive(Clone, Debug)]
+pub struct Report {
+    pub spec: ReportSpec,
+    pub maps: Vec<MapResult>,
+    pub sensitivity: Vec<Sensitivity>,
+}
+
+/// How many runs a report makes: comparisons, then the sensitivity study.
+pub fn job_count(spec: &ReportSpec) -> usize {
+    let per_map = spec.contenders.len() * spec.runs;
+    let values: usize = spec
+        .sensitivity
+        .iter()
+        .map(|s| sensitivity_values(spec, s).map_or(0, |(v, _)| v.len()))
+        .sum();
+    spec.maps.len() * (per_map + values * spec.sweep_runs)
+}
+
+/// The values a sweep runs (with their configurations) and those it cannot, with why.
+type Values = (Vec<(f64, Config)>, Vec<(f64, String)>);
+
+/// The values of `s` the reference can take (each with its configuration) and the others.
+fn sensitivity_values(spec: &ReportSpec, s: &SweepSpec) -> Result<Values, ExperimentError> {
+    let base = &spec.contenders[spec.reference].config;
+    let param = registry::numbers()
+        .find(|p| p.name == s.param)
+        .ok_or_else(|| ExperimentError::Spec(format!("{}: not a numeric parameter", s.param)))?;
+    let (mut ok, mut skipped) = (Vec::new(), Vec::new());
+    for v in s.values()? {
+        let mut c = base.clone();
+        match c.set_value(param.name, Value::Float(v)) {
+            Ok(()) => ok.push((v, c)),
+            Err(e) => skipped.push((v, e.to_string())),
+        }
+    }
+    Ok((ok, skipped))
+}
+
+/// Runs the report: each map's comparison (with curves), then the whole sensitivity study
+/// in one batch. A stop request leaves the rest of the batches empty (marked missing).
+pub fn run(spec: ReportSpec, run: &mut Runner<'_>) -> Result<Report, ExperimentError> {
+    let mut maps = Vec::new();
+    for problem in &spec.maps {
+        let rule = spec.contenders[0].config.params.diagonal;
+        let mut c = compare_with(
+            problem,
+            &spec.contenders,
+            rule,
+            (spec.seed, spec.runs),
+            Keep { curve: true },
+            run,
+        )?;
+        c.pair_against(spec.reference)
+            .map_err(|e| ExperimentError::Spec(e.to_string()))?;
+        let best = c
+            .colonies
+            .iter()
+            .map(|row| best_run(problem, &row.config, &row.outcomes))
+            .collect();
+        maps.push(MapResult {
+            comparison: c,
+            best,
+        });
+    }
+    let mut plans = Vec::new();
+    for s in &spec.sensitivity {
+        plans.push((s, sensitivity_values(&spec, s)?));
+    }
+    let mut arms = Vec::new();
+    for (_, (values, _)) in &plans {
+        for problem in &spec.maps {
+            for (_, config) in values {
+                arms.push(Arm::new(
+                    problem,
+                    config.clone(),
+                    spec.seed,
+                    spec.sweep_runs,
+                ));
+            }
+        }
+    }
+    let mut results = run(&arms, Keep::default())?.into_iter();
+    let mut sensitivity = Vec::new();
+    for (s, (values, skipped)) in plans {
+        let sweeps = spec
+            .maps
+            .iter()
+            .map(|problem| {
+                let rows: Vec<(SweepRow, bool)> = values
+                    .iter()
+                    .zip(results.by_ref())
+                    .map(|((value, config), done)| {
+                        let row = SweepRow {
+                            value: *value,
+                            config: config.clone(),
+                            stats: TrialStats::of(&done.outcomes),
+                        };
+                        (row, done.interrupted)
+                    })
+                    .collect();
+                Sweep {
+                    param: s.param.clone(),
+                    runs: spec.sweep_runs,
+                    seed: spec.seed,
+                    interrupted: rows.iter().any(|r| r.1),
+                    rows: rows.into_iter().map(|r| r.0).collect(),
+                    optimum: Optimum::of(problem, problem.diagonal),
+                }
+            })
+            .collect();
+        sensitivity.push(Sensitivity {
+            param: s.param.clone(),
+            skipped,
+            sweeps,
+        });
+    }
+    Ok(Report {
+        spec,
+        maps,
+        sensitivity,
+    })
+}
+
+/// The shortest run (then fewest turns, then the first seed), run again for its path.
+fn best_run(problem: &Problem, config: &Config, runs: &[RunOutcome]) -> Option<BestRun> {
+    let o = runs
+        .iter()
+        .filter(|o| o.found)
+        .filter_map(|o| Some((o, o.length?, o.turns?)))
+        .min_by(|a, b| a.1.total_cmp(&b.1).then(a.2.cmp(&b.2)))?
+        .0;
+    let mut colony = Colony::new(
+        problem.grid(),
+        problem.start,
+        problem.target,
+        config.clone(),
+        o.seed,
+    )
+    .ok()?;
+    let r = colony.run();
+    Some(BestRun {
+        seed: o.seed,
+        length: r.best_length?,
+        turns: r.turns?,
+        cells: r.path,
+    })
+}
+
+/// "33.3137 ± 0.2537".
+fn pm(mean: Option<f64>, std: Option<f64>, digits: usize) -> String {
+    match (mean, std) {
+        (Some(m), Some(s)) => format!("{m:.digits$} ± {s:.digits$}"),
+        (Some(m), None) => format!("{m:.digits$}"),
+        _ => "—".into(),
+    }
+}
+
+fn opt<T: ToString>(v: Option<T>) -> String {
+    v.map_or(String::new(), |v| v.to_string())
+}
+
+/// Removes every wall-clock field (`seconds`, `seconds_per_run`) from `v`, returning them
+/// by path so that they can go to `timing.json` instead.
+fn strip_timing(v: &mut Json, path: &str, out: &mut serde_json::Map<String, Json>) {
+    match v {
+        Json::Object(map) => {
+            for key in ["seconds", "seconds_per_run"] {
+                if let Some(t) = map.remove(key) {
+                    out.insert(format!("{path}{key}"), t);
+                }
+            }
+            for (k, child) in map.iter_mut() {
+                strip_timing(child, &format!("{path}{k}."), out);
+            }
+        }
+        Json::Array(items) => {
+            for (i, child) in items.iter_mut().enumerate() {
+                strip_timing(child, &format!("{path}{i}."), out);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// One iteration of a convergence curve over seeds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurvePoint {
+    /// k, from 1.
+    pub iteration: usize,
+    /// Mean and population std of the best length so far over the runs that had found a
+    /// path by iteration k.
+    pub mean_std: Option<(f64, f64)>,
+    /// How many had.
+    pub found: usize,
+}
+
+/// The convergence curve of some runs kept with their curves.
+pub fn curve(runs: &[RunOutcome]) -> Vec<CurvePoint> {
+    let k = runs
+        .iter()
+        .filter_map(|o| o.curve.as_ref().map(Vec::len))
+        .max()
+        .unwrap_or(0);
+    (0..k)
+        .map(|i| {
+            let v: Vec<f64> = runs
+                .iter()
+                .filter_map(|o| o.curve.as_ref()?.get(i).copied().flatten())
+                .collect();
+            CurvePoint {
+                iteration: i + 1,
+                mean_std: spread(&v).map(|s| (s.mean, s.std)),
+                found: v.len(),
+            }
+        })
+        .collect()
+}
+
+impl Report {
+    /// Runs made, and runs the report asked for.
+    pub fn runs(&self) -> (usize, usize) {
+        let done: usize = self
+            .maps
+            .iter()
+            .map(|m| {
+                m.comparison
+                    .colonies
+                    .iter()
+                    .map(|r| r.stats.runs)
+                    .sum::<usize>()
+            })
+            .sum::<usize>()
+            + self
+                .sensitivity
+                .iter()
+                .flat_map(|s| &s.sweeps)
+                .flat_map(|s| &s.rows)
+                .map(|r| r.stats.runs)
+                .sum::<usize>();
+        (done, job_count(&self.spec))
+    }
+
+    /// What a stopped report lacks, one line each (empty when complete).
+    pub fn missing(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        let want = self.spec.runs;
+        for (m, p) in self.maps.iter().zip(&self.spec.maps) {
+            for r in &m.comparison.colonies {
+                if r.stats.runs < want {
+                    out.push(format!(
+                        "comparison, {} on {}: {} of {want} runs",
+                        r.name,
+                        p.name(),
+                        r.stats.runs
+                    ));
+                }
+            }
+        }
+        for s in &self.sensitivity {
+            for (sw, p) in s.sweeps.iter().zip(&self.spec.maps) {
+                let short: Vec<String> = sw
+                    .rows
+                    .iter()
+                    .filter(|r| r.stats.runs < sw.runs)
+                    .map(|r| format!("{} ({} of {})", r.value, r.stats.runs, sw.runs))
+                    .collect();
+                if !short.is_empty() {
+                    out.push(format!(
+                        "sensitivity of {} on {}: values {}",
+                        s.param,
+                        p.name(),
+                        short.join(", ")
+                    ));
+                }
+            }
+        }
+        out
+    }
+
+    fn slug(&self, i: usize) -> String {
+        let stem = |p: &Problem| {
+            let name = p.name();
+            let base = name.rsplit(['/', '\\']).next().unwrap_or(name);
+            base.split('.').next().unwrap_or(base).to_string()
+        };
+        let mine = stem(&self.spec.maps[i]);
+        if self.spec.maps.iter().filter(|p| stem(p) == mine).count() > 1 {
+            format!("{}-{mine}", i + 1)
+        } else {
+            mine
+        }
+    }
+
+    /// Every file of the report but `timing.json`: (file name, contents).
+    pub fn files(&self) -> Vec<(String, String)> {
+        let mut files = Vec::new();
+        for (i, m) in self.maps.iter().enumerate() {
+            let slug = self.slug(i);
+            let p = &self.spec.maps[i];
+            files.push((format!("{slug}-comparison.csv"), comparison_csv(m)));
+            let mut v = super::output::compare_json(&m.comparison);
+            v["map"] = map_json(p);
+            strip_timing(&mut v, "", &mut serde_json::Map::new());
+            files.push((format!("{slug}-comparison.json"), pretty(&v)));
+            files.push((format!("{slug}-convergence.csv"), curves_csv(m)));
+            files.push((
+                format!("{slug}-convergence.svg"),
+                chart::svg(&convergence_chart(p, m, self.spec.runs)),
+            ));
+            files.push((format!("{slug}-paths.json"), pretty(&paths_json(p, m))));
+            files.push((format!("{slug}-paths.svg"), paths_svg(p, m)));
+        }
+        for s in &self.sensitivity {
+            files.push((
+                format!("sensitivity-{}.csv", s.param),
+                sensitivity_csv(self, s),
+            ));
+            files.push((
+                format!("sensitivity-{}.svg", s.param),
+                self.sensitivity_svg(s),
+            ));
+        }
+        files.push(("sensitivity.json".into(), pretty(&self.sensitivity_json())));
+        files.push(("report.json".into(), pretty(&self.header_json())));
+        let index = self.index(&files);
+        files.insert(0, ("index.md".into(), index));
+        files
+    }
+
+    fn sensitivity_svg(&self, s: &Sensitivity) -> String {
+        let names: Vec<String> = self
+            .spec
+            .maps
+            .iter()
+            .map(|p| p.name().to_string())
+            .collect();
+        let pairs: Vec<(&str, &Sweep)> = names.iter().map(String::as_str).zip(&s.sweeps).collect();
+        let reference = &self.spec.contenders[self.spec.reference].name;
+        let mut c = super::plot::sweeps_chart(
+            &format!("Influence of {} ({reference}, section 3.6)", s.param),
+            &pairs,
+        );
+        if !s.skipped.is_empty() {
+            let values: Vec<String> = s.skipped.iter().map(|(v, _)| v.to_string()).collect();
+            c.caption = c
+                .caption
+                .map(|t| format!("{t}; not run: {} = {}", s.param, values.join(", ")));
+        }
+        chart::svg(&c)
+    }
+
+    fn sensitivity_json(&self) -> Json {
+        let mut v = json!(
+            self.sensitivity
+                .iter()
+                .map(|s| {
+                    json!({
+                        "param": s.param,
+                        "skipped": s.skipped.iter().map(|(v, why)| json!({"value": v, "reason": why})).collect::<Vec<_>>(),
+                        "maps": s.sweeps.iter().zip(&self.spec.maps).map(|(sw, p)| {
+                            let mut v = super::output::sweep_json(sw);
+                            v["map"] = json!(p.name());
+                            if let Some(rows) = v["rows"].as_array_mut() {
+                                for r in rows {
+                                    r.as_object_mut().map(|o| o.remove("preset"));
+                                }
+                            }
+                            v
+                        }).collect::<Vec<_>>(),
+                    })
+                })
+                .collect::<Vec<_>>()
+        );
+        strip_timing(&mut v, "", &mut serde_json::Map::new());
+        json!({
+            "base": self.spec.contenders[self.spec.reference].name,
+            "base_preset": config_json(&self.spec.contenders[self.spec.reference].config),
+            "parameters": v,
+        })
+    }
+
+    /// The reproducibility header: version, command, seeds, maps (with hashes), presets.
+    fn header_json(&self) -> Json {
+        let s = &self.spec;
+        let (done, total) = self.runs();
+        json!({
+            "antlab_version": env!("CARGO_PKG_VERSION"),
+            "command": s.command,
+            "seed": s.seed,
+            "comparison_seeds": super::seeds(s.seed, s.runs).collect::<Vec<_>>(),
+            "sensitivity_seeds": super::seeds(s.seed, s.sweep_runs).collect::<Vec<_>>(),
+            "maps": s.maps.iter().map(map_json).collect::<Vec<_>>(),
+            "reference": s.contenders[s.reference].name,
+            "presets": s.contenders.iter().map(|c| json!({
+                "name": c.name,
+                "file": c.file.as_ref().map(|f| f.display().to_string()),
+                "preset": config_json(&c.config),
+            })).collect::<Vec<_>>(),
+            "sensitivity": s.sensitivity.iter().map(|r| json!({
+                "param": r.param, "from": r.from, "to": r.to, "step": r.step,
+            })).collect::<Vec<_>>(),
+            "runs": {"done": done, "planned": total},
+            "complete": done == total,
+            "missing": self.missing(),
+        })
+    }
+
+    /// Wall-clock figures: threads, the total, and each row's time per run.
+    pub fn timing(&self, threads: usize, wall_seconds: f64) -> Json {
+        let mut rows = serde_json::Map::new();
+        for (i, m) in self.maps.iter().enumerate() {
+            let mut v = super::output::compare_json(&m.comparison);
+            strip_timing(&mut v, &format!("{}.", self.slug(i)), &mut rows);
+        }
+        for s in &self.sensitivity {
+            for (sw, p) in s.sweeps.iter().zip(&self.spec.maps) {
+                for r in &sw.rows {
+                    rows.insert(
+                        format!(
+                            "sensitivity.{}.{}.{}.seconds_per_run",
+                            s.param,
+                            p.name(),
+                            r.value
+                        ),
+                        json!(r.stats.seconds_per_run),
+                    );
+                }
+            }
+        }
+        let (done, _) = self.runs();
+        json!({
+            "threads": threads,
+            "wall_seconds": wall_seconds,
+            "runs": done,
+            "note": "wall-clock time varies from machine to machine and run to run; nothing else in the report does",
+            "seconds": rows,
+        })
+    }
+
+    /// index.md: the header, then per map the table and figures, then the sensitivity study.
+    fn index(&self, files: &[(String, String)]) -> String {
+        let s = &self.spec;
+        let (done, total) = self.runs();
+        let names: Vec<&str> = s.maps.iter().map(Problem::name).collect();
+        let mut out = format!("# antlab report: {}\n\n", names.join(", "));
+        out += "The experiment section of the MsAACO paper (Cui et al., *Knowledge-Based Systems* \
+288, 2024) regenerated on these maps: the comparison of Tables 2 and 4, the convergence \
+curves and best paths of Figs. 14–18, and the sensitivity study of section 3.6 (Figs. 7–11).\n\n";
+        let missing = self.missing();
+        if missing.is_empty() {
+            let _ = writeln!(out, "Complete: {done} colony runs.\n");
+        } else {
+            let _ = writeln!(
+                out,
+                "**PARTIAL REPORT (stopped early): {done} of {total} colony runs.** Missing:\n"
+            );
+            for m in &missing {
+                let _ = writeln!(out, "- {m}");
+            }
+            out += "\nRun the command below again for the complete report.\n\n";
+        }
+        out += "## Reproducibility\n\n";
+        let _ = writeln!(out, "- antlab {}", env!("CARGO_PKG_VERSION"));
+        let _ = writeln!(out, "- regenerate with: `{}`", s.command);
+        let _ = writeln!(
+            out,
+            "- seeds: {}..{} for every preset on every map (comparisons); {}..{} for every \
+value (sensitivity); run i of a batch uses seed + i",
+            s.seed,
+            s.seed + s.runs as u64 - 1,
+            s.seed,
+            s.seed + s.sweep_runs as u64 - 1
+        );
+        let _ = writeln!(
+            out,
+            "- paired tests against **{}**; sensitivity study on {}",
+            s.contenders[s.reference].name, s.contenders[s.reference].name
+        );
+        out += "- wall-clock times (per run, total, threads) are in [timing.json](timing.json): \
+they are the only figures that change from run to run\n\n";
+        out += "| map | file | size | S | T | SHA-256 |\n|---|---|---|---|---|---|\n";
+        for p in &s.maps {
+            let g = p.grid();
+            let _ = writeln!(
+                out,
+                "| {} | {} | {}×{} | {} | {} | `{}` |",
+                p.name(),
+                p.source
+                    .path
+                    .as_ref()
+                    .map_or("(bundled)".to_string(), |f| f.display().to_string()),
+                g.rows(),
+                g.cols(),
+                p.start,
+                p.target,
+                p.source.hash
+            );
+        }
+        out += "\nEvery parameter, switch and option of every preset:\n\n";
+        let _ = write!(out, "| parameter |");
+        for c in &s.contenders {
+            let _ = write!(out, " {} |", c.name);
+        }
+        out += "\n|---|";
+        out += &"---|".repeat(s.contenders.len());
+        out += "\n";
+        for p in registry::PARAMS {
+            let _ = write!(out, "| `{}` |", p.name);
+            for c in &s.contenders {
+                let _ = write!(out, " {} |", p.get(&c.config));
+            }
+            out += "\n";
+        }
+        out += "\n";
+        for (i, m) in self.maps.iter().enumerate() {
+            self.map_section(&mut out, i, m);
+        }
+        self.sensitivity_section(&mut out);
+        out += "## Files\n\n";
+        for (name, _) in files {
+            let _ = writeln!(out, "- [{name}]({name})");
+        }
+        out += "- [timing.json](timing.json)\n";
+        out
+    }
+
+    fn map_section(&self, out: &mut String, i: usize, m: &MapResult) {
+        let p = &self.spec.maps[i];
+        let c = &m.comparison;
+        let slug = self.slug(i);
+        let reference = c.reference.as_deref().unwrap_or("-");
+        let _ = writeln!(out, "## {}. {}\n", i + 1, p.describe());
+        let _ = writeln!(
+            out,
+            "Diagonal rule {}. {}",
+            c.rule,
+            super::table::optimum_line(&c.optimum)
+        );
+        let _ = writeln!(
+            out,
+            "Baselines run once (deterministic); each colony preset {} times (seeds {}..{}). \
+Length, turns and convergence: mean ± population std over the runs that found a path; \
+\"best\" the shortest; \"path turns\" the turns of the shortest path found (fewest among equally \
+short ones). Paired: wins/losses/ties against {reference} seed by seed (a failed run is worse \
+than any success) and the two-sided Wilcoxon signed-rank p.\n",
+            c.runs,
+            c.seed,
+            c.seed + c.runs as u64 - 1
+        );
+        out.push_str("| algorithm | success | length | best length | turns | path turns | convergence | length vs ref | turns vs ref | convergence vs ref |\n");
+        out.push_str("|---|---|---|---|---|---|---|---|---|---|\n");
+        for b in &c.baselines {
+            let (l, t) = if b.found {
+                (format!("{:.4}", b.length), b.turns.to_string())
+            } else {
+                ("—".into(), "—".into())
+            };
+            let _ = writeln!(
+                out,
+                "| {} | {} | {l} | {l} | {t} | {t} | — | | | |",
+                b.algo.name(),
+                if b.found { "100%" } else { "0%" }
+            );
+        }
+        for r in &c.colonies {
+            let st = &r.stats;
+            let paired = |metric| {
+                r.paired.as_ref().map_or("(reference)".to_string(), |p| {
+                    let t = p.get(metric);
+                    format!("{}/{}/{}, {}", t.wins, t.losses, t.ties, p_text(t.p()))
+                })
+            };
+            let _ = writeln!(
+                out,
+                "| {} | {:.0}% ({}/{}) | {} | {} | {} | {} | {} | {} | {} | {} |",
+                r.name,
+                st.success_rate * 100.0,
+                st.succeeded,
+                st.runs,
+                pm(st.length.map(|l| l.mean), st.length.map(|l| l.std), 4),
+                st.length.map_or("—".into(), |l| format!("{:.4}", l.best)),
+                pm(st.turns_mean, st.turns_std, 2),
+                st.best_path_turns.map_or("—".into(), |t| t.to_string()),
+                pm(
+                    st.convergence.map(|c| c.mean),
+                    st.convergence.map(|c| c.std),
+                    2
+                ),
+                paired(Metric::Length),
+                paired(Metric::Turns),
+                paired(Metric::Convergence),
+            );
+        }
+        out.push('\n');
+        for r in &c.colonies {
+            if let Some(p) = &r.paired {
+                let _ = writeln!(out, "- {}", p.sentence(&r.name));
+            }
+        }
+        let _ = writeln!(
+            out,
+            "\nData: [{slug}-comparison.csv]({slug}-comparison.csv), \
+[{slug}-comparison.json]({slug}-comparison.json).\n"
+        );
+        let _ = writeln!(
+            out,
+            "![Convergence curves on {0}]({1}-convergence.svg)\n\nConvergence (cf. Figs. 15 \
+and 18): best length so far per iteration, mean over the runs that had found a path by then, \
+band ± 1 std. Data: [{1}-convergence.csv]({1}-convergence.csv).\n",
+            p.name(),
+            slug
+        );
+        let _ = writeln!(
+            out,
+            "![Best paths on {0}]({1}-paths.svg)\n\nBest paths (cf. Figs. 14, 16 and 17): each \
+preset's best run (shortest, then fewest turns, then the first seed) and A*. Data: \
+[{1}-paths.json]({1}-paths.json).\n",
+            p.name(),
+            slug
+        );
+    }
+
+    fn sensitivity_section(&self, out: &mut String) {
+        let s = &self.spec;
+        let _ = writeln!(
+            out,
+            "## {}. Sensitivity of the main parameters (section 3.6, Figs. 7–11)\n",
+            s.maps.len() + 1
+        );
+        let _ = writeln!(
+            out,
+            "Each parameter of {} varied alone over the paper's range, everything else held; {} \
+runs per value (seeds {}..{}) on every map. Points: mean over the runs that found a path; error \
+bars ± 1 population std.\n",
+            s.contenders[s.reference].name,
+            s.sweep_runs,
+            s.seed,
+            s.seed + s.sweep_runs as u64 - 1
+        );
+        for sens in &self.sensitivity {
+            let _ = writeln!(
+                out,
+                "### {}\n\n![Influence of {0}](sensitivity-{0}.svg)\n",
+                sens.param
+            );
+            for (v, why) in &sens.skipped {
+                let _ = writeln!(out, "Not run: {} = {v} ({why}).\n", sens.param);
+            }
+            let _ = writeln!(
+                out,
+                "| map | {} | success | length | turns | convergence |\n|---|---|---|---|---|---|",
+                sens.param
+            );
+            for (sw, p) in sens.sweeps.iter().zip(&s.maps) {
+                for r in &sw.rows {
+                    let st = &r.stats;
+                    let _ = writeln!(
+                        out,
+                        "| {} | {} | {:.0}% | {} | {} | {} |",
+                        p.name(),
+                        r.value,
+                        st.success_rate * 100.0,
+                        pm(st.length.map(|l| l.mean), st.length.map(|l| l.std), 4),
+                        pm(st.turns_mean, st.turns_std, 2),
+                        pm(
+                            st.convergence.map(|c| c.mean),
+                            st.convergence.map(|c| c.std),
+                            2
+                        ),
+                    );
+                }
+            }
+            let _ = writeln!(
+                out,
+                "\nData: [sensitivity-{0}.csv](sensitivity-{0}.csv), \
+[sensitivity.json](sensitivity.json).\n",
+                sens.param
+            );
+        }
+    }
+}
+
+fn pretty(v: &Json) -> String {
+    serde_json::to_string_pretty(v).unwrap_or_default() + "\n"
+}
+
+fn comparison_csv(m: &MapResult) -> String {
+    let mut out = String::from(
+        "algorithm,kind,runs,succeeded,success_rate,length_mean,length_std,length_best,\
+turns_mean,turns_std,best_path_turns,convergence_mean,convergence_std,\
+length_wins,length_losses,length_ties,length_p,turns_wins,turns_losses,turns_ties,turns_p,\
+convergence_wins,convergence_losses,convergence_ties,convergence_p\n",
+    );
+    let c = &m.comparison;
+    for b in &c.baselines {
+        let (l, t) = if b.found {
+            (b.length.to_string(), b.turns.to_string())
+        } else {
+            (String::new(), String::new())
+        };
+        let _ = writeln!(
+            out,
+            "{},baseline,1,{},{},{l},0,{l},{t},0,{t},,,,,,,,,,,,,,",
+            b.algo.name(),
+            u8::from(b.found),
+            u8::from(b.found)
+        );
+    }
+    for r in &c.colonies {
+        let st = &r.stats;
+        let mut cells = vec![
+            r.name.clone(),
+            "colony".into(),
+            st.runs.to_string(),
+            st.succeeded.to_string(),
+            st.success_rate.to_string(),
+            opt(st.length.map(|l| l.mean)),
+            opt(st.length.map(|l| l.std)),
+            opt(st.length.map(|l| l.best)),
+            opt(st.turns_mean),
+            opt(st.turns_std),
+            opt(st.best_path_turns),
+            opt(st.convergence.map(|c| c.mean)),
+            opt(st.convergence.map(|c| c.std)),
+        ];
+        for metric in Metric::ALL {
+            match &r.paired {
+                Some(p) => {
+                    let t = p.get(metric);
+                    cells.extend([
+                        t.wins.to_string(),
+                        t.losses.to_string(),
+                        t.ties.to_string(),
+                        t.p().to_string(),
+                    ]);
+                }
+                None => cells.extend(std::iter::repeat_n(String::new(), 4)),
+            }
+        }
+        out += &cells
+            .iter()
+            .map(|c| csv_cell(c))
+            .collect::<Vec<_>>()
+            .join(",");
+        out += "\n";
+    }
+    out
+}
+
+/// A CSV cell, quoted when it holds a comma or a quote.
+fn csv_cell(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+fn curves_csv(m: &MapResult) -> String {
+    let mut out = String::from("preset,iteration,runs_found,best_so_far_mean,best_so_far_std\n");
+    for r in &m.comparison.colonies {
+        for p in curve(&r.outcomes) {
+            let _ = writeln!(
+                out,
+                "{},{},{},{},{}",
+                csv_cell(&r.name),
+                p.iteration,
+                p.found,
+                opt(p.mean_std.map(|m| m.0)),
+                opt(p.mean_std.map(|m| m.1))
+            );
+        }
+    }
+    out
+}
+
+/// Figs. 15 and 18: best length so far per iteration, one line per preset, ± std band.
+fn convergence_chart(p: &Problem, m: &MapResult, runs: usize) -> Chart {
+    let series = m
+        .comparison
+        .colonies
+        .iter()
+        .map(|r| Series {
+            name: r.name.clone(),
+            points: curve(&r.outcomes)
+                .into_iter()
+                .map(|p| {
+                    p.mean_std.map(|(mean, std)| Point {
+                        x: p.iteration as f64,
+                        y: mean,
+                        spread: Some(std),
+                    })
+                })
+                .collect(),
+        })
+        .collect();
+    Chart {
+        title: format!("Convergence on {} ({runs} runs per preset)", p.name()),
+        panels: vec![Panel {
+            title: "best length so far".into(),
+            x_label: "iteration k".into(),
+            y_label: "path length (cells)".into(),
+            series,
+            spread: Spread::Band,
+        }],
+        caption: Some(format!(
+            "line: mean over the runs that had found a path by iteration k; band: ± 1 \
+population std{}",
+            m.comparison
+                .optimum
+                .length
+                .map_or(String::new(), |l| format!("; A* length {l:.4}"))
+        )),
+    }
+}
+
+fn astar(p: &Problem) -> crate::search::SearchResult {
+    crate::search::plan(Algo::AStar, p.grid(), p.start, p.target, p.diagonal)
+}
+
+/// Figs. 14, 16, 17: every preset's best path and A*'s on the map.
+fn paths_svg(p: &Problem, m: &MapResult) -> String {
+    let mut layers: Vec<PathLayer> = m
+        .comparison
+        .colonies
+        .iter()
+        .zip(&m.best)
+        .enumerate()
+        .filter_map(|(i, (r, b))| {
+            b.as_ref().map(|b| PathLayer {
+                id: format!("best-{}", r.name),
+                label: format!(
+                    "{}: length {:.2}, {} turns (seed {})",
+                    r.name, b.length, b.turns, b.seed
+                ),
+                cells: b.cells.clone(),
+                style: style(i),
+                width: 2.2,
+            })
+        })
+        .collect();
+    let a = astar(p);
+    if a.found {
+        layers.push(PathLayer {
+            id: "astar".into(),
+            label: format!("A*: length {:.2}, {} turns", a.length, a.turns),
+            cells: a.path,
+            style: style(m.comparison.colonies.len()),
+            width: 1.6,
+        });
+    }
+    crate::figure::map::svg(&MapFigure {
+        title: format!("Best paths on {}", p.name()),
+        grid: p.grid(),
+        start: p.start,
+        target: p.target,
+        heat: None,
+        paths: layers,
+        caption: Some("each preset's best run over its seeds, and A*".into()),
+    })
+}
+
+fn paths_json(p: &Problem, m: &MapResult) -> Json {
+    let a = astar(p);
+    json!({
+        "map": map_json(p),
+        "presets": m.comparison.colonies.iter().zip(&m.best).map(|(r, b)| json!({
+            "name": r.name,
+            "found": b.is_some(),
+            "seed": b.as_ref().map(|b| b.seed),
+            "length": b.as_ref().map(|b| b.length),
+            "turns": b.as_ref().map(|b| b.turns),
+            "path": b.as_ref().map(|b| b.cells.iter().map(|c| [c.row, c.col]).collect::<Vec<_>>()),
+        })).collect::<Vec<_>>(),
+        "astar": {
+            "found": a.found,
+            "length": a.found.then_some(a.length),
+            "turns": a.found.then_some(a.turns),
+            "path": a.path.iter().map(|c| [c.row, c.col]).collect::<Vec<_>>(),
+        },
+    })
+}
+
+fn sensitivity_csv(r: &Report, s: &Sensitivity) -> String {
+    let mut out = format!(
+        "map,{},runs,succeeded,success_rate,length_mean,length_std,length_best,turns_mean,\
+turns_std,convergence_mean,convergence_std\n",
+        s.param
+    );
+    for (sw, p) in s.sweeps.iter().zip(&r.spec.maps) {
+        for row in &sw.rows {
+            let st = &row.stats;
+            let cells = [
+                csv_cell(p.name()),
+                row.value.to_string(),
+                st.runs.to_string(),
+                st.succeeded.to_string(),
+                st.success_rate.to_string(),
+                opt(st.length.map(|l| l.mean)),
+                opt(st.length.map(|l| l.std)),
+                opt(st.length.map(|l| l.best)),
+                opt(st.turns_mean),
+                opt(st.turns_std),
+                opt(st.convergence.map(|c| c.mean)),
+                opt(st.convergence.map(|c| c.std)),
+            ];
+            out += &cells.join(",");
+            out += "\n";
+        }
+    }
+    out
+}

@@ -1,0 +1,425 @@
+//! Campaigns bigger than one machine, without a scheduler of our own: `--shard I/N` runs only
+//! the I-th of N disjoint slices of a command's jobs and writes them as a partial JSON
+//! ([`Part`]); `antlab merge` reads the N parts back and the command runs again from them
+//! instead of from the colony ([`Campaign`]), so it writes exactly what one machine would
+//! have written.
+//!
+//! A job is one (arm, seed) run — an arm being a (map, preset or parameter value) — numbered
+//! in the order the command lists them, across all its batches. Shard I/N takes the jobs
+//! `j` with `j mod N = I − 1`: neighbouring jobs (the seeds of one arm) go to different
+//! shards, so the slices take about equally long even when arms differ in cost.
+//!
+//! Wall-clock time cannot be the same on two machines: a merged result's times are the
+//! ones the shards measured (each run's own seconds, then averaged as usual), not what one
+//! machine would have measured. Everything else is identical byte for byte.
+
+use super::{Arm, ArmRuns, Control, ExperimentError, Keep, RunOutcome, run_batch, run_selected};
+use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+use std::fmt;
+use std::str::FromStr;
+
+/// The I-th of N slices (1-based).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    pub index: usize,
+    pub count: usize,
+}
+
+impl Shard {
+    /// Whether job `j` belongs to this slice.
+    pub fn takes(&self, job: usize) -> bool {
+        job % self.count == self.index - 1
+    }
+}
+
+impl FromStr for Shard {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Shard, String> {
+        let bad = || format!("{s}: expected I/N with 1 ≤ I ≤ N, such as 2/3");
+        let (i, n) = s.split_once('/').ok_or_else(bad)?;
+        let (index, count): (usize, usize) = (
+            i.trim().parse().map_err(|_| bad())?,
+            n.trim().parse().map_err(|_| bad())?,
+        );
+        if index == 0 || index > count {
+            return Err(bad());
+        }
+        Ok(Shard { index, count })
+    }
+}
+
+impl fmt::Display for Shard {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}/{}", self.index, self.count)
+    }
+}
+
+/// One run of a shard: its arm (numbered across the command's batches) and outcome.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct JobOutcome {
+    pub arm: usize,
+    #[serde(flatten)]
+    pub outcome: RunOutcome,
+}
+
+/// What `--shard I/N` writes: the command it belongs to, and its runs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Part {
+    /// Marks the file as an antlab partial result (format 1).
+    pub antlab_partial: u32,
+    /// The antlab version that wrote it; parts of different versions do not merge.
+    pub version: String,
+    /// The subcommand, and its arguments without `--shard` (what `merge` runs again).
+    pub command: String,
+    pub args: Vec<String>,
+    pub shard: Shard,
+    /// Every job of the whole campaign, and the arms.
+    pub jobs: usize,
+    pub arms: usize,
+    /// SHA-256 of every map the jobs ran on, in order of first use: a merge refuses parts
+    /// whose maps have changed since.
+    pub maps: Vec<String>,
+    /// Stopped (Ctrl-C) before all of this shard's jobs ran.
+    pub interrupted: bool,
+    pub outcomes: Vec<JobOutcome>,
+}
+
+/// Why parts do not merge.
+#[derive(Debug, thiserror::Error, PartialEq, Eq)]
+pub enum MergeError {
+    #[error("no parts given")]
+    Empty,
+    #[error("{file}: {message}")]
+    Mismatch { file: String, message: String },
+    #[error("{0}")]
+    Parts(String),
+}
+
+/// The parts of one campaign, checked to belong together and to cover every slice once.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Merged {
+    pub command: String,
+    pub args: Vec<String>,
+    /// Some shard was stopped early.
+    pub interrupted: bool,
+    jobs: usize,
+    maps: Vec<String>,
+    runs: HashMap<(usize, u64), RunOutcome>,
+}
+
+/// Checks that `parts` (each with the file it came from) are the N slices of one command —
+/// same command and arguments, same version, slices 1..N each once — and pools their runs.
+pub fn combine(parts: Vec<(String, Part)>) -> Result<Merged, MergeError> {
+    let (first_file, first) = parts.first().ok_or(MergeError::Empty)?.clone();
+    let n = first.shard.count;
+    let mut seen = vec![None::<String>; n];
+    let mut runs = HashMap::new();
+    let mut interrupted = false;
+    for (file, p) in &parts {
+        let mismatch = |what: &str| MergeError::Mismatch {
+            file: file.clone(),
+            message: format!("{what} differs from {first_file}'s: not a part of the same campaign"),
+        };
+        if p.command != first.command || p.args != first.args {
+            return Err(mismatch("the command"));
+        }
+        if p.version != first.version {
+            return Err(mismatch(&format!("antlab version {}", p.version)));
+        }
+        if p.maps != first.maps {
+            return Err(mismatch("the maps' content hash"));
+        }
+        if p.shard.count != n || p.jobs != first.jobs || p.arms != first.arms {
+            return Err(mismatch("the number of shards or jobs"));
+        }
+        if let Some(other) = &seen[p.shard.index - 1] {
+            return Err(MergeError::Mismatch {
+                file: file.clone(),
+                message: format!("shard {} is also in {other}", p.shard),
+            });
+        }
+        seen[p.shard.index - 1] = Some(file.clone());
+        interrupted |= p.interrupted;
+        for j in &p.outcomes {
+            runs.insert((j.arm, j.outcome.seed), j.outcome.clone());
+        }
+    }
+    let missing: Vec<String> = (1..=n)
+        .filter(|i| seen[i - 1].is_none())
+        .map(|i| format!("{i}/{n}"))
+        .collect();
+    if !missing.is_empty() {
+        return Err(MergeError::Parts(format!(
+            "missing shard{} {} of the {n}",
+            if missing.len() > 1 { "s" } else { "" },
+            missing.join(", ")
+        )));
+    }
+    Ok(Merged {
+        command: first.command,
+        args: first.args,
+        interrupted,
+        jobs: first.jobs,
+        maps: first.maps,
+        runs,
+    })
+}
+
+enum Mode<'c> {
+    All(Control<'c>),
+    Shard {
+        shard: Shard,
+        control: Control<'c>,
+        outcomes: Vec<JobOutcome>,
+        interrupted: bool,
+    },
+    Merged(&'c Merged),
+}
+
+/// How a command's batches get run: all of them here, one shard's slice, or read back from
+/// merged parts. Commands hand [`Campaign::run`] to the experiment as its [`super::Runner`].
+pub struct Campaign<'c> {
+    mode: Mode<'c>,
+    arms: usize,
+    jobs: usize,
+    used: usize,
+    maps: Vec<String>,
+}
+
+impl<'c> Campaign<'c> {
+    /// Every job, here.
+    pub fn all(control: Control<'c>) -> Campaign<'c> {
+        Campaign::with(Mode::All(control))
+    }
+
+    /// Only `shard`'s slice of the jobs.
+    pub fn shard(shard: Shard, control: Control<'c>) -> Campaign<'c> {
+        Campaign::with(Mode::Shard {
+            shard,
+            control,
+            outcomes: Vec::new(),
+            interrupted: false,
+        })
+    }
+
+    /// No run at all: the outcomes come from `merged`.
+    pub fn merged(merged: &'c Merged) -> Campaign<'c> {
+        Campaign::with(Mode::Merged(merged))
+    }
+
+    fn with(mode: Mode<'c>) -> Campaign<'c> {
+        Campaign {
+            mode,
+            arms: 0,
+            jobs: 0,
+            used: 0,
+            maps: Vec::new(),
+        }
+    }
+
+    /// The jobs of this campaign's slice among `total` (all of them unless a shard).
+    pub fn slice_of(&self, total: usize) -> usize {
+        match &self.mode {
+            Mode::Shard { shard, .. } => (0..total).filter(|&j| shard.takes(j)).count(),
+            _ => total,
+        }
+    }
+
+    /// Runs (or reads back) one batch; the next batch's arms and jobs number on from it.
+    pub fn run(&mut self, arms: &[Arm<'_>], keep: Keep) -> Result<Vec<ArmRuns>, ExperimentError> {
+        let (arm0, job0) = (self.arms, self.jobs);
+        for a in arms {
+            if !self.maps.contains(&a.problem.source.hash) {
+                self.maps.push(a.problem.source.hash.clone());
+            }
+        }
+        self.arms += arms.len();
+        self.jobs += arms.iter().map(|a| a.seeds.len()).sum::<usize>();
+        match &mut self.mode {
+            Mode::All(control) => run_batch(arms, keep, *control),
+            Mode::Shard {
+                shard,
+                control,
+                outcomes,
+                interrupted,
+            } => {
+                let shard = *shard;
+                let done = run_selected(arms, keep, *control, &|j| shard.takes(job0 + j))?;
+                for (a, runs) in done.iter().enumerate() {
+                    *interrupted |= runs.interrupted;
+                    outcomes.extend(runs.outcomes.iter().map(|o| JobOutcome {
+                        arm: arm0 + a,
+                        outcome: o.clone(),
+                    }));
+                }
+                Ok(done)
+            }
+            Mode::Merged(merged) => {
+                let mut used = 0;
+                let out = arms
+                    .iter()
+                    .enumerate()
+                    .map(|(a, arm)| {
+                        let found: Vec<RunOutcome> = arm
+                            .seeds
+                            .iter()
+                            .filter_map(|&s| merged.runs.get(&(arm0 + a, s)).cloned())
+                            .collect();
+                        used += found.len();
+                        ArmRuns {
+                            interrupted: found.len() < arm.seeds.len(),
+                            outcomes: found,
+                        }
+                    })
+                    .collect();
+                self.used += used;
+                Ok(out)
+            }
+        }
+    }
+
+    /// After the last batch of a merge: the parts must have held exactly this command's
+    /// jobs (else they were made from other inputs — a changed map or preset file).
+    pub fn check_merged(&self) -> Result<(), MergeError> {
+        if let Mode::Merged(m) = &self.mode
+            && m.maps != self.maps
+        {
+            return Err(MergeError::Parts(
+                "the maps the parts ran on differ from the maps' files now (content hash)".into(),
+            ));
+        }
+        if let Mode::Merged(m) = &self.mode
+            && (m.jobs != self.jobs || m.runs.len() != self.used)
+        {
+            return Err(MergeError::Parts(format!(
+                "the parts hold {} runs of {} jobs, but the command now has {} jobs and \
+matches {} of those runs: were its maps or presets changed since?",
+                m.runs.len(),
+                m.jobs,
+                self.jobs,
+                self.used
+            )));
+        }
+        Ok(())
+    }
+
+    /// The partial result of a shard campaign (`None` otherwise).
+    pub fn part(self, command: &str, args: Vec<String>) -> Option<Part> {
+        match self.mode {
+            Mode::Shard {
+                shard,
+                outcomes,
+                interrupted,
+                ..
+            } => Some(Part {
+                antlab_partial: 1,
+                version: env!("CARGO_PKG_VERSION").to_string(),
+                command: command.to_string(),
+                args,
+                shard,
+                jobs: self.jobs,
+                arms: self.arms,
+                maps: self.maps,
+                interrupted,
+                outcomes,
+            }),
+            _ => None,
+        }
+    }
+
+    /// Whether this campaign runs only a slice.
+    pub fn is_shard(&self) -> bool {
+        matches!(self.mode, Mode::Shard { .. })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::experiment::testing::{paper20, small};
+
+    #[test]
+    fn shard_syntax() {
+        assert_eq!("2/3".parse(), Ok(Shard { index: 2, count: 3 }));
+        assert!("0/3".parse::<Shard>().is_err());
+        assert!("4/3".parse::<Shard>().is_err());
+        assert!("3".parse::<Shard>().is_err());
+        assert!("a/b".parse::<Shard>().is_err());
+    }
+
+    #[test]
+    fn three_shards_merge_into_the_runs_of_one() {
+        let p = paper20();
+        let batches = [
+            vec![
+                Arm::new(&p, small("aco"), 1, 4),
+                Arm::new(&p, small("msaaco"), 1, 3),
+            ],
+            vec![Arm::new(&p, small("aco2"), 9, 5)],
+        ];
+        let mut whole = Campaign::all(Control::none());
+        let one: Vec<Vec<ArmRuns>> = batches
+            .iter()
+            .map(|b| whole.run(b, Keep { curve: true }).unwrap())
+            .collect();
+        let parts: Vec<(String, Part)> = (1..=3)
+            .map(|index| {
+                let mut c = Campaign::shard(Shard { index, count: 3 }, Control::none());
+                assert_eq!(c.slice_of(12), 4);
+                for b in &batches {
+                    c.run(b, Keep { curve: true }).unwrap();
+                }
+                (
+                    format!("part{index}"),
+                    c.part("test", vec!["x".into()]).unwrap(),
+                )
+            })
+            .collect();
+        let sizes: Vec<usize> = parts.iter().map(|(_, p)| p.outcomes.len()).collect();
+        assert_eq!(sizes, [4, 4, 4], "12 jobs in three disjoint slices");
+        let merged = combine(parts.clone()).unwrap();
+        let mut again = Campaign::merged(&merged);
+        let back: Vec<Vec<ArmRuns>> = batches
+            .iter()
+            .map(|b| again.run(b, Keep { curve: true }).unwrap())
+            .collect();
+        again.check_merged().unwrap();
+        let strip = |v: &Vec<Vec<ArmRuns>>| {
+            v.iter()
+                .flatten()
+                .map(|r| {
+                    let o: Vec<_> = r
+                        .outcomes
+                        .iter()
+                        .map(|o| (o.seed, o.length, o.turns, o.convergence, o.curve.clone()))
+                        .collect();
+                    (o, r.interrupted)
+                })
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(strip(&back), strip(&one));
+        // Missing or doubled slices, and parts of another command, are refused.
+        let e = combine(parts[..2].to_vec()).unwrap_err();
+        assert_eq!(e.to_string(), "missing shard 3/3 of the 3");
+        let mut twice = parts.clone();
+        twice[2] = ("again".into(), parts[0].1.clone());
+        assert_eq!(
+            combine(twice).unwrap_err().to_string(),
+            "again: shard 1/3 is also in part1"
+        );
+        let mut other = parts.clone();
+        other[1].1.args = vec!["y".into()];
+        assert!(
+            combine(other)
+                .unwrap_err()
+                .to_string()
+                .contains("the command differs")
+        );
+        // A merge for a command with other jobs notices.
+        let mut short = Campaign::merged(&merged);
+        short.run(&batches[0], Keep { curve: true }).unwrap();
+        assert!(short.check_merged().is_err());
+    }
+}
