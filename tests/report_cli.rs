@@ -32,7 +32,7 @@ fn ok(o: Output) -> Output {
 
 const TINY: [&str; 4] = ["--set", "ants=8", "--set", "iterations=10"];
 
-fn report_args<'a>(out: &'a str) -> Vec<&'a str> {
+fn report_args(out: &str) -> Vec<&str> {
     let mut a = vec![
         "report",
         "--maps",
