@@ -12,4 +12,5 @@ pub mod fsio;
 pub mod grid;
 pub mod preset;
 pub mod search;
+pub mod snap;
 pub mod tui;

@@ -49,6 +49,8 @@ enum Command {
     Report(cli::report::ReportArgs),
     /// Combine the partial results of `--shard I/N` runs into the single-machine output
     Merge(cli::merge::MergeArgs),
+    /// Snapshot suites: record text frames of cases, check them again in your own CI
+    Snap(cli::snap::SnapArgs),
 }
 
 fn main() -> ExitCode {
@@ -68,6 +70,7 @@ fn main() -> ExitCode {
         Some(Command::Render(a)) => cli::render::run(a),
         Some(Command::Report(a)) => cli::report::run(a),
         Some(Command::Merge(a)) => cli::merge::run(a),
+        Some(Command::Snap(a)) => cli::snap::run(a),
     };
     cli::exit_code(result)
 }

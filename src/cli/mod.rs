@@ -9,6 +9,7 @@ pub mod render;
 pub mod report;
 pub mod run;
 pub mod shard;
+pub mod snap;
 pub mod sweep;
 pub mod trials;
 pub mod tui;
