@@ -2,7 +2,7 @@
 //! legend; each series a line in its own [`Style`](super::Style), with ± spread drawn as
 //! error bars (a few x values: sweeps) or as a shaded band (many: convergence curves).
 
-use super::{esc, header, legend, marker, num, style, tick_label, ticks};
+use super::{esc, header, legend, marker, num, style, tick_label, ticks, wrap};
 use std::fmt::Write;
 
 /// One point of a series: its mean and the ± spread around it (a standard deviation).
@@ -163,7 +163,12 @@ fn draw_panel(out: &mut String, panel: &Panel, (left, w): (f64, f64), names: &[S
         );
         return;
     }
-    let xt = ticks(min(&xs), max(&xs), 5);
+    // Error bars at the first and last x keep off the frame.
+    let pad = match panel.spread {
+        Spread::Bars => (max(&xs) - min(&xs)).max(1e-9) * 0.04,
+        Spread::Band => 0.0,
+    };
+    let xt = ticks(min(&xs) - pad, max(&xs) + pad, 5);
     // Means that are never negative (lengths, turns, iterations) keep the axis at 0 or above
     // even where a standard deviation reaches below it.
     let floor = if points().all(|p| p.y >= 0.0) {
@@ -309,23 +314,6 @@ fn draw_panel(out: &mut String, panel: &Panel, (left, w): (f64, f64), names: &[S
     );
 }
 
-/// `text` in lines of at most `width` characters, broken at spaces.
-pub fn wrap(text: &str, width: usize) -> Vec<String> {
-    let mut lines = vec![String::new()];
-    for word in text.split(' ') {
-        let last = lines.last_mut().expect("never empty");
-        if !last.is_empty() && last.chars().count() + 1 + word.chars().count() > width {
-            lines.push(word.to_string());
-        } else {
-            if !last.is_empty() {
-                last.push(' ');
-            }
-            last.push_str(word);
-        }
-    }
-    lines
-}
-
 /// The unbroken runs of a series (split where a point is missing).
 fn runs(points: &[Option<Point>]) -> Vec<Vec<Point>> {
     let mut out: Vec<Vec<Point>> = vec![Vec::new()];
@@ -350,12 +338,6 @@ mod tests {
             y,
             spread: Some(s),
         })
-    }
-
-    #[test]
-    fn captions_wrap_at_spaces() {
-        assert_eq!(wrap("aa bb cc dd", 5), ["aa bb", "cc dd"]);
-        assert_eq!(wrap("long-word x", 4), ["long-word", "x"]);
     }
 
     #[test]

@@ -4,7 +4,7 @@
 //! axes in the paper's coordinates (x to the right, y up, one unit per cell, Eq. 1) and a
 //! legend.
 
-use super::{Style, dash_attr, esc, header, legend, num, tick_label, ticks};
+use super::{Style, dash_attr, esc, header, legend, num, tick_label, ticks, wrap};
 use crate::grid::{Grid, Pos};
 use std::fmt::Write;
 
@@ -178,7 +178,8 @@ pub fn svg(f: &MapFigure<'_>) -> String {
         f.start.row, f.start.col, f.target.row, f.target.col
     )];
     lines.extend(f.caption.clone());
-    for line in lines {
+    let chars = ((width - LEFT - RIGHT) / 6.2) as usize;
+    for line in lines.iter().flat_map(|l| wrap(l, chars)) {
         let _ = writeln!(
             body,
             r##"<text x="{LEFT}" y="{}" font-size="11" fill="#333333">{}</text>"##,

@@ -209,7 +209,7 @@ pub fn legend(
         .map(|(l, _, _)| l.chars().count())
         .max()
         .unwrap_or(0) as f64;
-    let cell = SAMPLE + 12.0 + widest * 6.6;
+    let cell = SAMPLE + 24.0 + widest * 6.8;
     let per_row = ((width / cell).floor() as usize).max(1);
     out.push_str("<g id=\"legend\" font-size=\"11\">\n");
     for (i, (label, s, stroke)) in entries.iter().enumerate() {
@@ -241,6 +241,23 @@ pub fn legend(
     }
     out.push_str("</g>\n");
     entries.len().div_ceil(per_row) as f64 * ROW
+}
+
+/// `text` in lines of at most `width` characters, broken at spaces.
+pub fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines = vec![String::new()];
+    for word in text.split(' ') {
+        let last = lines.last_mut().expect("never empty");
+        if !last.is_empty() && last.chars().count() + 1 + word.chars().count() > width {
+            lines.push(word.to_string());
+        } else {
+            if !last.is_empty() {
+                last.push(' ');
+            }
+            last.push_str(word);
+        }
+    }
+    lines
 }
 
 /// Tick values for the range [lo, hi]: about `target` steps of 1, 2 or 5 × 10ᵏ, covering
@@ -319,6 +336,12 @@ mod tests {
         assert_eq!(tick_label(28.75, 0.25), "28.75");
         assert_eq!(tick_label(40.0, 20.0), "40");
         assert_eq!(tick_label(-0.0, 0.5), "0.0");
+    }
+
+    #[test]
+    fn captions_wrap_at_spaces() {
+        assert_eq!(wrap("aa bb cc dd", 5), ["aa bb", "cc dd"]);
+        assert_eq!(wrap("long-word x", 4), ["long-word", "x"]);
     }
 
     #[test]
