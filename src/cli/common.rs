@@ -2,6 +2,7 @@
 
 use super::bad;
 use antlab::experiment::Control;
+use antlab::experiment::compare::Contender;
 use antlab::grid::{Diagonal, Endpoints, Pos, Problem, ProblemSpec};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -233,4 +234,45 @@ impl Progress {
         self.bar.finish_and_clear();
         out
     }
+}
+
+/// The colony rows of `compare` and `report`: each of `presets` (files or shipped names,
+/// blanks skipped) with the `--set` overrides, labelled as results label presets; and with
+/// `reference`, its row's index — the reference is put first when it is not among them. The
+/// diagonal rule is the first of `presets`'.
+pub fn contenders(
+    presets: &[String],
+    reference: Option<&str>,
+    sets: &[String],
+) -> anyhow::Result<(Vec<Contender>, Option<usize>, Diagonal)> {
+    let contender = |p: &str| {
+        let (preset, file, config) = load_config(p, sets)?;
+        Ok(Contender {
+            name: antlab::preset::label(&preset, file.as_deref()),
+            file,
+            config,
+        })
+    };
+    let mut rows = presets
+        .iter()
+        .filter(|p| !p.trim().is_empty())
+        .map(|p| contender(p.trim()))
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    let Some(rule) = rows.first().map(|c| c.config.params.diagonal) else {
+        return Err(bad("--presets: name at least one preset"));
+    };
+    let index = match reference {
+        None => None,
+        Some(r) => {
+            let r = contender(r.trim())?;
+            Some(match rows.iter().position(|c| c.name == r.name) {
+                Some(i) => i,
+                None => {
+                    rows.insert(0, r);
+                    0
+                }
+            })
+        }
+    };
+    Ok((rows, index, rule))
 }

@@ -1,11 +1,11 @@
 //! `antlab compare` (SPEC 7): every baseline once and a set of colony presets N times each
 //! on one map, in one table like the paper's Tables 2 and 4, or as JSON.
 
-use super::common::{MapArgs, check_runs, load_config};
+use super::common::{MapArgs, check_runs, contenders};
 use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit};
 use antlab::experiment::Keep;
-use antlab::experiment::compare::{Contender, compare_with};
+use antlab::experiment::compare::compare_with;
 use antlab::experiment::{output, table};
 use clap::Args;
 
@@ -45,51 +45,20 @@ pub struct CompareArgs {
     /// Print one JSON object instead of the table
     #[arg(long)]
     pub json: bool,
-    /// Run only the I-th of N disjoint slices of the runs and print them as a partial JSON
-    /// (combine the N parts with `antlab merge`)
-    #[arg(long, value_name = "I/N", value_parser = super::shard::parse_shard)]
-    pub shard: Option<antlab::experiment::shard::Shard>,
+    #[command(flatten)]
+    pub shard: super::shard::ShardArg,
 }
 
 pub fn run(args: CompareArgs) -> CliResult {
-    let source = Source::Here(args.shard);
+    let source = Source::Here(args.shard.shard);
     run_with(args, &source)
 }
 
 /// `compare` with its runs from `source` (here, or merged shards).
 pub fn run_with(args: CompareArgs, source: &Source<'_>) -> CliResult {
     check_runs(args.runs)?;
-    if args.presets.iter().all(|p| p.trim().is_empty()) {
-        return Err(bad("--presets: name at least one preset"));
-    }
-    let contender = |p: &str| {
-        let (preset, file, config) = load_config(p, &args.set)?;
-        Ok(Contender {
-            name: antlab::preset::label(&preset, file.as_deref()),
-            file,
-            config,
-        })
-    };
-    let mut contenders = args
-        .presets
-        .iter()
-        .filter(|p| !p.trim().is_empty())
-        .map(|p| contender(p.trim()))
-        .collect::<anyhow::Result<Vec<_>>>()?;
-    let rule = contenders[0].config.params.diagonal;
-    let reference = match &args.reference {
-        None => None,
-        Some(r) => {
-            let r = contender(r.trim())?;
-            Some(match contenders.iter().position(|c| c.name == r.name) {
-                Some(i) => i,
-                None => {
-                    contenders.insert(0, r);
-                    0
-                }
-            })
-        }
-    };
+    let (contenders, reference, rule) =
+        contenders(&args.presets, args.reference.as_deref(), &args.set)?;
     let problem = args.map.load(rule)?;
     let total = contenders.len() * args.runs;
     let done = campaign("compare", source, total, |c| {

@@ -2,10 +2,9 @@
 //! `index.md`, SVG figures, and the CSV and JSON behind every table and figure — plus the
 //! wall-clock figures in `timing.json`.
 
-use super::common::{check_runs, load_config};
+use super::common::{check_runs, contenders};
 use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit_err};
-use antlab::experiment::compare::Contender;
 use antlab::experiment::report::{self, ReportSpec, job_count, paper_sensitivity};
 use antlab::grid::{Endpoints, ProblemSpec};
 use clap::Args;
@@ -36,7 +35,7 @@ pub struct ReportArgs {
     )]
     pub presets: Vec<String>,
     /// The preset the others are paired with, and the base of the sensitivity study (added
-    /// to the comparisons when not among --presets)
+    /// as the first row of the comparisons when not among --presets)
     #[arg(long, value_name = "FILE|NAME", default_value = "msaaco")]
     pub reference: String,
     /// Runs per preset and map in the comparisons
@@ -54,14 +53,12 @@ pub struct ReportArgs {
     /// The folder to write the report into (created if needed)
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
-    /// Run only the I-th of N disjoint slices of the runs and print them as a partial JSON
-    /// (combine the N parts with `antlab merge`, which writes the report)
-    #[arg(long, value_name = "I/N", value_parser = super::shard::parse_shard)]
-    pub shard: Option<antlab::experiment::shard::Shard>,
+    #[command(flatten)]
+    pub shard: super::shard::ShardArg,
 }
 
 pub fn run(args: ReportArgs) -> CliResult {
-    let source = Source::Here(args.shard);
+    let source = Source::Here(args.shard.shard);
     run_with(args, &source)
 }
 
@@ -83,32 +80,9 @@ pub fn run_with(args: ReportArgs, source: &Source<'_>) -> CliResult {
     if args.sweep_runs == 0 {
         return Err(bad("--sweep-runs 0: must be at least 1"));
     }
-    let contender = |p: &str| {
-        let (preset, file, config) = load_config(p, &args.set)?;
-        Ok(Contender {
-            name: antlab::preset::label(&preset, file.as_deref()),
-            file,
-            config,
-        })
-    };
-    let mut contenders = args
-        .presets
-        .iter()
-        .filter(|p| !p.trim().is_empty())
-        .map(|p| contender(p.trim()))
-        .collect::<anyhow::Result<Vec<_>>>()?;
-    if contenders.is_empty() {
-        return Err(bad("--presets: name at least one preset"));
-    }
-    let r = contender(args.reference.trim())?;
-    let reference = match contenders.iter().position(|c| c.name == r.name) {
-        Some(i) => i,
-        None => {
-            contenders.push(r);
-            contenders.len() - 1
-        }
-    };
-    let rule = contenders[0].config.params.diagonal;
+    let (contenders, reference, rule) =
+        contenders(&args.presets, Some(&args.reference), &args.set)?;
+    let reference = reference.unwrap_or(0);
     let maps = args
         .maps
         .iter()

@@ -70,7 +70,11 @@ fn args_without_shard() -> Vec<String> {
     out
 }
 
-/// A `--shard` value, as clap parses it.
-pub fn parse_shard(s: &str) -> Result<Shard, String> {
-    s.parse()
+/// The `--shard I/N` flag of trials, sweep, compare and report.
+#[derive(clap::Args, Debug, Clone, Copy, Default)]
+pub struct ShardArg {
+    /// Run only the I-th of N disjoint slices of the runs and print them as one partial JSON
+    /// (`antlab merge` combines the N parts into this command's output)
+    #[arg(long, value_name = "I/N", value_parser = |s: &str| s.parse::<Shard>())]
+    pub shard: Option<Shard>,
 }

@@ -46,14 +46,12 @@ pub struct SweepArgs {
     /// Print one JSON object instead of the table and plot
     #[arg(long)]
     pub json: bool,
-    /// Run only the I-th of N disjoint slices of the runs and print them as a partial JSON
-    /// (combine the N parts with `antlab merge`)
-    #[arg(long, value_name = "I/N", value_parser = super::shard::parse_shard)]
-    pub shard: Option<antlab::experiment::shard::Shard>,
+    #[command(flatten)]
+    pub shard: super::shard::ShardArg,
 }
 
 pub fn run(args: SweepArgs) -> CliResult {
-    let source = Source::Here(args.shard);
+    let source = Source::Here(args.shard.shard);
     run_with(args, &source)
 }
 

@@ -776,11 +776,30 @@ fn pretty(v: &Json) -> String {
     serde_json::to_string_pretty(v).unwrap_or_default() + "\n"
 }
 
+/// The CSV columns of a batch's summary ([`stats_cells`]).
+const STATS_COLUMNS: &str = "runs,succeeded,success_rate,length_mean,length_std,length_best,\
+turns_mean,turns_std,best_path_turns,convergence_mean,convergence_std";
+
+/// A batch's summary as CSV cells, in [`STATS_COLUMNS`] order (empty where nothing was found).
+fn stats_cells(st: &TrialStats) -> Vec<String> {
+    vec![
+        st.runs.to_string(),
+        st.succeeded.to_string(),
+        st.success_rate.to_string(),
+        opt(st.length.map(|l| l.mean)),
+        opt(st.length.map(|l| l.std)),
+        opt(st.length.map(|l| l.best)),
+        opt(st.turns_mean),
+        opt(st.turns_std),
+        opt(st.best_path_turns),
+        opt(st.convergence.map(|c| c.mean)),
+        opt(st.convergence.map(|c| c.std)),
+    ]
+}
+
 fn comparison_csv(m: &MapResult) -> String {
-    let mut out = String::from(
-        "algorithm,kind,runs,succeeded,success_rate,length_mean,length_std,length_best,\
-turns_mean,turns_std,best_path_turns,convergence_mean,convergence_std,\
-length_wins,length_losses,length_ties,length_p,turns_wins,turns_losses,turns_ties,turns_p,\
+    let mut out = format!(
+        "algorithm,kind,{STATS_COLUMNS},length_wins,length_losses,length_ties,length_p,turns_wins,turns_losses,turns_ties,turns_p,\
 convergence_wins,convergence_losses,convergence_ties,convergence_p\n",
     );
     let c = &m.comparison;
@@ -799,22 +818,8 @@ convergence_wins,convergence_losses,convergence_ties,convergence_p\n",
         );
     }
     for r in &c.colonies {
-        let st = &r.stats;
-        let mut cells = vec![
-            r.name.clone(),
-            "colony".into(),
-            st.runs.to_string(),
-            st.succeeded.to_string(),
-            st.success_rate.to_string(),
-            opt(st.length.map(|l| l.mean)),
-            opt(st.length.map(|l| l.std)),
-            opt(st.length.map(|l| l.best)),
-            opt(st.turns_mean),
-            opt(st.turns_std),
-            opt(st.best_path_turns),
-            opt(st.convergence.map(|c| c.mean)),
-            opt(st.convergence.map(|c| c.std)),
-        ];
+        let mut cells = vec![r.name.clone(), "colony".into()];
+        cells.extend(stats_cells(&r.stats));
         for metric in Metric::ALL {
             match &r.paired {
                 Some(p) => {
@@ -974,28 +979,11 @@ fn paths_json(p: &Problem, m: &MapResult) -> Json {
 }
 
 fn sensitivity_csv(r: &Report, s: &Sensitivity) -> String {
-    let mut out = format!(
-        "map,{},runs,succeeded,success_rate,length_mean,length_std,length_best,turns_mean,\
-turns_std,convergence_mean,convergence_std\n",
-        s.param
-    );
+    let mut out = format!("map,{},{STATS_COLUMNS}\n", s.param);
     for (sw, p) in s.sweeps.iter().zip(&r.spec.maps) {
         for row in &sw.rows {
-            let st = &row.stats;
-            let cells = [
-                csv_cell(p.name()),
-                row.value.to_string(),
-                st.runs.to_string(),
-                st.succeeded.to_string(),
-                st.success_rate.to_string(),
-                opt(st.length.map(|l| l.mean)),
-                opt(st.length.map(|l| l.std)),
-                opt(st.length.map(|l| l.best)),
-                opt(st.turns_mean),
-                opt(st.turns_std),
-                opt(st.convergence.map(|c| c.mean)),
-                opt(st.convergence.map(|c| c.std)),
-            ];
+            let mut cells = vec![csv_cell(p.name()), row.value.to_string()];
+            cells.extend(stats_cells(&row.stats));
             out += &cells.join(",");
             out += "\n";
         }

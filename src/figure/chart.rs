@@ -122,6 +122,16 @@ fn draw_panel(out: &mut String, panel: &Panel, (left, w): (f64, f64), names: &[S
         num(TOP + 16.0),
         esc(&panel.title)
     );
+    let frame = |out: &mut String| {
+        let _ = writeln!(
+            out,
+            r##"<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#000000"/>"##,
+            num(ox),
+            num(oy),
+            num(pw),
+            num(ph)
+        );
+    };
     let points = || panel.series.iter().flat_map(|s| s.points.iter().flatten());
     let xs: Vec<f64> = points().map(|p| p.x).collect();
     let lows: Vec<f64> = points().map(|p| p.y - p.spread.unwrap_or(0.0)).collect();
@@ -147,14 +157,7 @@ fn draw_panel(out: &mut String, panel: &Panel, (left, w): (f64, f64), names: &[S
         esc(&panel.y_label)
     );
     if xs.is_empty() {
-        let _ = writeln!(
-            out,
-            r##"<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#000000"/>"##,
-            num(ox),
-            num(oy),
-            num(pw),
-            num(ph)
-        );
+        frame(out);
         let _ = writeln!(
             out,
             r#"<text x="{}" y="{}" text-anchor="middle">no run found a path</text>"#,
@@ -304,14 +307,7 @@ fn draw_panel(out: &mut String, panel: &Panel, (left, w): (f64, f64), names: &[S
             }
         }
     }
-    let _ = writeln!(
-        out,
-        r##"<rect x="{}" y="{}" width="{}" height="{}" fill="none" stroke="#000000"/>"##,
-        num(ox),
-        num(oy),
-        num(pw),
-        num(ph)
-    );
+    frame(out);
 }
 
 /// The unbroken runs of a series (split where a point is missing).
