@@ -622,11 +622,12 @@ they are the only figures that change from run to run\n\n";
         let slug = self.slug(i);
         let reference = c.reference.as_deref().unwrap_or("-");
         let _ = writeln!(out, "## {}. {}\n", i + 1, p.describe());
+        let optimum = super::table::optimum_line(&c.optimum);
         let _ = writeln!(
             out,
-            "Diagonal rule {}. {}",
+            "Diagonal rule {}. O{}",
             c.rule,
-            super::table::optimum_line(&c.optimum)
+            optimum.strip_prefix('o').unwrap_or(&optimum)
         );
         let _ = writeln!(
             out,
