@@ -1,9 +1,11 @@
 //! `antlab compare` (SPEC 7): every baseline once and a set of colony presets N times each
 //! on one map, in one table like the paper's Tables 2 and 4, or as JSON.
 
-use super::common::{MapArgs, Progress, check_runs, load_config};
+use super::common::{MapArgs, check_runs, contenders};
+use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit};
-use antlab::experiment::compare::{Contender, compare};
+use antlab::experiment::Keep;
+use antlab::experiment::compare::compare_with;
 use antlab::experiment::{output, table};
 use clap::Args;
 
@@ -43,46 +45,35 @@ pub struct CompareArgs {
     /// Print one JSON object instead of the table
     #[arg(long)]
     pub json: bool,
+    #[command(flatten)]
+    pub shard: super::shard::ShardArg,
 }
 
 pub fn run(args: CompareArgs) -> CliResult {
+    let source = Source::Here(args.shard.shard);
+    run_with(args, &source)
+}
+
+/// `compare` with its runs from `source` (here, or merged shards).
+pub fn run_with(args: CompareArgs, source: &Source<'_>) -> CliResult {
     check_runs(args.runs)?;
-    if args.presets.iter().all(|p| p.trim().is_empty()) {
-        return Err(bad("--presets: name at least one preset"));
-    }
-    let contender = |p: &str| {
-        let (preset, file, config) = load_config(p, &args.set)?;
-        Ok(Contender {
-            name: antlab::preset::label(&preset, file.as_deref()),
-            file,
-            config,
-        })
-    };
-    let mut contenders = args
-        .presets
-        .iter()
-        .filter(|p| !p.trim().is_empty())
-        .map(|p| contender(p.trim()))
-        .collect::<anyhow::Result<Vec<_>>>()?;
-    let rule = contenders[0].config.params.diagonal;
-    let reference = match &args.reference {
-        None => None,
-        Some(r) => {
-            let r = contender(r.trim())?;
-            Some(match contenders.iter().position(|c| c.name == r.name) {
-                Some(i) => i,
-                None => {
-                    contenders.insert(0, r);
-                    0
-                }
-            })
-        }
-    };
+    let (contenders, reference, rule) =
+        contenders(&args.presets, args.reference.as_deref(), &args.set)?;
     let problem = args.map.load(rule)?;
-    let progress = Progress::new(contenders.len() * args.runs, "compare");
-    let mut c = progress
-        .run(|control| compare(&problem, &contenders, rule, args.seed, args.runs, control))
-        .map_err(bad)?;
+    let total = contenders.len() * args.runs;
+    let done = campaign("compare", source, total, |c| {
+        let seeds = (args.seed, args.runs);
+        compare_with(
+            &problem,
+            &contenders,
+            rule,
+            seeds,
+            Keep::default(),
+            &mut |a, k| c.run(a, k),
+        )
+        .map_err(bad)
+    })?;
+    let Some(mut c) = done else { return Ok(()) };
     if let Some(i) = reference {
         c.pair_against(i).map_err(bad)?;
     }
