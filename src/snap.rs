@@ -14,8 +14,8 @@ use std::path::{Path, PathBuf};
 
 /// The smallest frame a case may ask for: the workbench's minimum terminal.
 pub const MIN_SIZE: (usize, usize) = (
-    crate::tui::view::MIN_WIDTH as usize,
-    crate::tui::view::MIN_HEIGHT as usize,
+    crate::tui::MIN_WIDTH as usize,
+    crate::tui::MIN_HEIGHT as usize,
 );
 
 /// A suite file.
