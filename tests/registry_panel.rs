@@ -36,3 +36,53 @@ fn every_registry_entry_steps_from_the_panel_and_round_trips_a_preset() {
         assert_eq!(spec.get(&back.config()), want, "{}", spec.name);
     }
 }
+
+/// `antlab run --json` with these arguments (a tiny colony: the values are what is read).
+fn run_json(args: &[String]) -> serde_json::Value {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_antlab"))
+        .arg("run")
+        .args(["--set", "ants=2", "--set", "iterations=1", "--json"])
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdin(std::process::Stdio::null())
+        .output()
+        .expect("the binary runs");
+    assert!(
+        o.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    serde_json::from_slice(&o.stdout).expect("one JSON object")
+}
+
+#[test]
+fn every_registry_entry_round_trips_through_set_and_a_preset_file_in_the_binary() {
+    // The value the panel's → gives each name (never its default), as `--set name=value`
+    // and inside a preset file the workbench would save: the run records exactly it.
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("registry_panel");
+    std::fs::create_dir_all(&dir).unwrap();
+    for spec in PARAMS {
+        let mut app = App::bundled();
+        app.ui.selected = PARAMS.iter().position(|p| p.name == spec.name).unwrap();
+        app.dispatch(Action::Command(antlab::tui::Command::ChangeParam(1)));
+        let want = spec.get(app.colony().config());
+        assert_ne!(
+            want,
+            spec.default_value(),
+            "{}: the step changed it",
+            spec.name
+        );
+        let json = serde_json::to_value(want).unwrap();
+        // ants and iterations are set small first; a later --set of the same name wins.
+        let set = run_json(&["--set".into(), format!("{}={want}", spec.name)]);
+        assert_eq!(set["preset"][spec.name], json, "--set {}", spec.name);
+        let file = dir.join(format!("{}.ron", spec.name));
+        antlab::preset::Preset::from_config("p", app.colony().config(), None)
+            .save(&file)
+            .unwrap();
+        let from_file = run_json(&["--preset".into(), file.display().to_string()]);
+        if !matches!(spec.name, "ants" | "iterations") {
+            assert_eq!(from_file["preset"][spec.name], json, "preset {}", spec.name);
+        }
+    }
+}

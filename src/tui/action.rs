@@ -150,6 +150,22 @@ pub enum Command {
     ChangeParam(i32),
     /// Type a value for the selected parameter.
     TypeParam,
+    /// The selected parameter back to the loaded preset's value.
+    ResetParam,
+    /// Every parameter back to the loaded preset's values.
+    ResetParams,
+    /// Pin the live settings and seed as the reference A (again: B becomes the new A).
+    PinReference,
+    /// Forget the reference A: one colony again.
+    DropReference,
+    /// The map shows B, A, or where their best paths differ.
+    CycleMapView,
+    /// Run (or show again) the verdict of B against A over many seeds.
+    Verdict,
+    /// Type how many seeds the verdict runs.
+    VerdictSeeds,
+    /// Close the verdict table.
+    CloseVerdict,
     // Edit mode.
     MoveCursor(i32, i32),
     ToggleObstacle,

@@ -111,8 +111,9 @@ pub struct App {
     pub(crate) target: Pos,
     pub(crate) preset_name: String,
     pub(crate) preset_path: Option<PathBuf>,
-    /// The strategy switches of the preset loaded, to tell when a variant key changed them.
-    pub(crate) preset_strategies: crate::colony::Strategies,
+    /// The values of the preset loaded: the panel marks what differs from them, and the
+    /// reset keys go back to them (and a variant key's switches are told apart).
+    pub(crate) preset_config: Config,
     pub(crate) colony: Colony,
     pub(crate) baselines: Vec<SearchResult>,
     /// Bumped by every change of the map (or the diagonal rule): a baselines job planned
@@ -143,6 +144,8 @@ pub struct App {
     /// Effects asked for by the action being applied; [`App::update`] hands them out.
     pub(crate) pending: Vec<Effect>,
     pub(crate) next_job: u64,
+    /// The reference colony A beside this one (B), its map view and the verdict.
+    pub(crate) ab: super::ab::Ab,
     pub ui: Ui,
 }
 
@@ -182,7 +185,7 @@ impl App {
             start,
             target,
             preset_name: preset.name.clone(),
-            preset_strategies: preset.strategies.clone(),
+            preset_config: preset.config(),
             preset_path,
             colony,
             stale: false,
@@ -198,6 +201,7 @@ impl App {
             keymap: Keymap::defaults(),
             pending: Vec::new(),
             next_job: 0,
+            ab: Default::default(),
             ui,
         };
         app.baselines = super::background::plan_baselines(
@@ -288,7 +292,12 @@ impl App {
 
     /// True when the running switches are no longer the loaded preset's (a variant key).
     pub fn switches_changed(&self) -> bool {
-        self.colony.config().strategies != self.preset_strategies
+        self.colony.config().strategies != self.preset_config.strategies
+    }
+
+    /// The values of the preset loaded (what the panel compares with).
+    pub fn preset_config(&self) -> &Config {
+        &self.preset_config
     }
 
     pub fn preset_path(&self) -> Option<&std::path::Path> {
@@ -376,6 +385,7 @@ impl App {
             None => match &self.ui.mode {
                 Mode::Prompt { .. } => key.typed_char().map(Action::Type),
                 Mode::Help { .. } => Some(Action::Command(Command::CloseHelp)),
+                Mode::Verdict { .. } => Some(Action::Command(Command::CloseVerdict)),
                 _ => None,
             },
         }
@@ -491,6 +501,7 @@ impl App {
     pub(crate) fn restart(&mut self, seed: u64, what: &str) {
         self.sync();
         self.colony.restart(seed);
+        self.restart_reference(seed);
         self.run_reset();
         self.ui.run = Run::Paused;
         self.ui.say(format!("{what} (seed {seed})"));
@@ -519,7 +530,10 @@ impl App {
             self.colony.config().clone(),
             self.colony.seed(),
         ) {
-            Ok(c) => self.colony = c,
+            Ok(c) => {
+                self.colony = c;
+                self.rebuild_reference();
+            }
             // S and T are kept free by every edit, so this cannot happen; say so if it does.
             Err(e) => self.ui.warn(format!("cannot run on this map: {e}")),
         }

@@ -77,6 +77,7 @@ impl App {
                     self.baselines_of = generation;
                 }
             }
+            JobResult::Verdict(v) => self.verdict_finished(*v),
             JobResult::Cancelled => {}
         }
     }

@@ -59,6 +59,14 @@ impl App {
             Command::SelectParam(d) => self.select_param(d),
             Command::ChangeParam(d) => self.change_param(d),
             Command::TypeParam => self.type_param(),
+            Command::ResetParam => self.reset_param(),
+            Command::ResetParams => self.reset_params(),
+            Command::PinReference => self.pin_reference(),
+            Command::DropReference => self.drop_reference(),
+            Command::CycleMapView => self.cycle_map_view(),
+            Command::Verdict => self.verdict(),
+            Command::VerdictSeeds => self.ask_verdict_seeds(),
+            Command::CloseVerdict => self.close_popup(),
             Command::MoveCursor(dr, dc) => self.move_cursor(dr, dc),
             Command::ToggleObstacle => self.toggle_obstacle(),
             Command::PutStart => self.put_endpoint(true),
@@ -155,7 +163,7 @@ impl App {
                 self.close_popup();
                 self.ui.say("cancelled");
             }
-            Mode::Help { .. } => self.close_popup(),
+            Mode::Help { .. } | Mode::Verdict { .. } => self.close_popup(),
             Mode::Edit => self.toggle_edit(),
             Mode::Normal => {
                 if let Some(j) = self.ui.jobs.iter().rev().find(|j| !j.cancelling) {

@@ -24,6 +24,8 @@ pub enum JobResult {
         generation: u64,
         results: Vec<SearchResult>,
     },
+    /// A verdict of B against A over many seeds.
+    Verdict(Box<super::verdict::VerdictResult>),
     /// The job saw its cancel flag and stopped.
     Cancelled,
 }
@@ -38,11 +40,12 @@ pub enum JobEvent {
 /// What a job may look at while it works.
 pub struct JobContext {
     cancel: Arc<AtomicBool>,
-    report: Box<dyn Fn(u64, u64) + Send>,
+    report: Box<dyn Fn(u64, u64) + Send + Sync>,
 }
 
 impl JobContext {
-    pub fn new(cancel: Arc<AtomicBool>, report: Box<dyn Fn(u64, u64) + Send>) -> JobContext {
+    /// The report is `Sync` so parallel work inside a job (rayon) can report too.
+    pub fn new(cancel: Arc<AtomicBool>, report: Box<dyn Fn(u64, u64) + Send + Sync>) -> JobContext {
         JobContext { cancel, report }
     }
 
@@ -54,6 +57,11 @@ impl JobContext {
     /// True once Esc (or a newer job of the same kind) asked the job to stop.
     pub fn cancelled(&self) -> bool {
         self.cancel.load(Ordering::Relaxed)
+    }
+
+    /// The cancel flag itself, for work that polls a flag ([`crate::experiment::Control`]).
+    pub fn cancel_flag(&self) -> &AtomicBool {
+        &self.cancel
     }
 
     /// `done` of `total` pieces are finished (shown on the status line).

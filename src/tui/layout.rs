@@ -262,32 +262,76 @@ pub fn list_popup(area: Rect, widest: u16, rows: usize) -> Rect {
 
 // ----- the parameter panel ----------------------------------------------------------
 
-/// Rows above the parameter list (the variant line).
-pub const PARAMS_HEADER: u16 = 1;
+/// Rows the selected parameter's details (symbol, equation, range, meaning) get at least
+/// and at most.
+pub const PARAMS_DETAIL: (u16, u16) = (2, 4);
+/// Parameters listed at least (the selection and its neighbours).
+const PARAMS_LIST_MIN: usize = 3;
 
-/// The parameter list inside the panel at `panel`: the first parameter shown, how many
-/// fit, and whether a hint row fits below them. The selection stays in the middle, so its
+/// How the parameter panel's inside is shared: the variant line, the list (its first
+/// parameter and how many), the selected parameter's details below it, a key hint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ParamRows {
+    /// The variant line is shown (it gives way first on a short panel; the title names
+    /// the variant too).
+    pub header: bool,
+    pub first: usize,
+    pub rows: usize,
+    /// Rows of details under the list.
+    pub detail: u16,
+    /// Rows of key hints at the bottom (a second one when the first cannot hold them all).
+    pub hint: u16,
+}
+
+impl ParamRows {
+    /// Rows above the list.
+    pub fn list_top(&self) -> u16 {
+        self.header as u16
+    }
+}
+
+/// The parameter panel at `panel` for `count` parameters with `selected` chosen: rows go
+/// to three parameters, two detail rows, the variant line, a hint row, the rest of the
+/// list, then longer details and a second hint row, in that order. The selection stays in the middle, so its
 /// neighbours are on screen.
-pub fn param_window(panel: Rect, selected: usize, count: usize) -> (usize, usize, bool) {
+pub fn param_rows(panel: Rect, selected: usize, count: usize) -> ParamRows {
     let inner = panel.inner(Margin::new(1, 1));
-    let room = inner.height.saturating_sub(PARAMS_HEADER) as usize;
-    let hint = room > count || room >= 8;
-    let rows = room.saturating_sub(hint as usize).clamp(1, count.max(1));
+    let mut left = inner.height as usize;
+    let mut take = |want: usize| {
+        let got = want.min(left);
+        left -= got;
+        got
+    };
+    let mut rows = take(PARAMS_LIST_MIN.min(count));
+    let mut detail = take(PARAMS_DETAIL.0 as usize);
+    let header = take(1) == 1;
+    let mut hint = take(1);
+    rows += take(count.saturating_sub(rows));
+    detail += take((PARAMS_DETAIL.1 - PARAMS_DETAIL.0) as usize);
+    hint += take(1);
+    let rows = rows.max(1).min(count.max(1));
     let first = selected
         .saturating_sub(rows / 2)
         .min(count.saturating_sub(rows));
-    (first, rows, hint && room > rows)
+    ParamRows {
+        header,
+        first,
+        rows,
+        detail: detail as u16,
+        hint: hint as u16,
+    }
 }
 
 /// The parameter under a click in the panel at `panel`, if any.
 pub fn param_at(panel: Rect, selected: usize, count: usize, x: u16, y: u16) -> Option<usize> {
     let inner = panel.inner(Margin::new(1, 1));
-    if x < inner.x || x >= inner.right() || y < inner.y + PARAMS_HEADER || y >= inner.bottom() {
+    let r = param_rows(panel, selected, count);
+    let top = inner.y + r.list_top();
+    if x < inner.x || x >= inner.right() || y < top || y >= inner.bottom() {
         return None;
     }
-    let (first, rows, _) = param_window(panel, selected, count);
-    let row = (y - inner.y - PARAMS_HEADER) as usize;
-    (row < rows).then_some(first + row)
+    let row = (y - top) as usize;
+    (row < r.rows).then_some(r.first + row)
 }
 
 // ----- the help ---------------------------------------------------------------------
@@ -421,8 +465,9 @@ mod tests {
             );
             assert!(a.chart.height >= CHART_MIN, "{w}×{h} chart {:?}", a.chart);
             assert!(a.map.height >= 3, "{w}×{h} map {:?}", a.map);
-            let (_, rows, _) = param_window(a.params, 7, 26);
-            assert!(rows >= 3, "{w}×{h}: {rows} parameters shown");
+            let r = param_rows(a.params, 7, 26);
+            assert!(r.rows >= 3, "{w}×{h}: {} parameters shown", r.rows);
+            assert!(r.detail >= PARAMS_DETAIL.0, "{w}×{h}: {r:?}");
         }
         assert!(layout(Rect::new(0, 0, 79, 24), 20, 20, 2, 26).too_small);
     }
@@ -431,10 +476,10 @@ mod tests {
     fn the_selected_parameter_has_both_neighbours_in_view() {
         let panel = Rect::new(0, 0, 38, 7);
         for selected in 1..25 {
-            let (first, rows, _) = param_window(panel, selected, 26);
+            let r = param_rows(panel, selected, 26);
             assert!(
-                first < selected && selected + 1 < first + rows,
-                "{selected}: {first}+{rows}"
+                r.first < selected && selected + 1 < r.first + r.rows,
+                "{selected}: {r:?}"
             );
         }
     }

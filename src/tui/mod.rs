@@ -18,6 +18,7 @@
 //! job: a [`jobs::JobResult`] variant, `App::spawn_job` where it starts, and its arm in
 //! `App::job_finished`.
 
+pub mod ab;
 pub mod action;
 pub mod app;
 mod background;
@@ -34,10 +35,12 @@ mod lists;
 pub mod mode;
 mod mouse;
 pub mod presets;
+mod reset;
 mod stepping;
 pub mod svg;
 mod tuning;
 pub mod ui;
+pub mod verdict;
 pub mod view;
 mod viewport;
 

@@ -28,6 +28,8 @@ pub enum Mode {
     Question { question: Question, back: Base },
     /// A list to choose from (or to read: the messages).
     Picker { picker: Picker, back: Base },
+    /// The verdict of B against A over many seeds (the table of [`crate::tui::verdict`]).
+    Verdict { back: Base },
 }
 
 impl Mode {
@@ -39,7 +41,8 @@ impl Mode {
             Mode::Help { back, .. }
             | Mode::Prompt { back, .. }
             | Mode::Question { back, .. }
-            | Mode::Picker { back, .. } => *back,
+            | Mode::Picker { back, .. }
+            | Mode::Verdict { back } => *back,
         }
     }
 
@@ -104,6 +107,8 @@ pub enum PromptKind {
     SavePreset,
     /// A map file to open.
     OpenMap,
+    /// How many seeds the verdict runs.
+    VerdictSeeds,
 }
 
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -72,7 +72,7 @@ impl App {
                     preset.seed.unwrap_or_default()
                 ));
                 self.preset_name = preset.name.clone();
-                self.preset_strategies = preset.strategies.clone();
+                self.preset_config = preset.config();
                 self.preset_path = Some(path.clone());
                 self.own_preset_save = Some(preset);
                 self.effect(Effect::WatchPreset(Some(path)));

@@ -22,6 +22,8 @@ impl App {
         );
         let before = self.colony.iterations_done();
         let stepped = self.colony.step(grain);
+        // The reference A (if pinned) keeps up, inside the same timing.
+        self.follow_reference();
         if self.colony.iterations_done() > before {
             self.count_deaths();
         }

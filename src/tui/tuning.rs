@@ -58,6 +58,7 @@ impl App {
             PromptKind::RandomMap => self.random_map_from(&text),
             PromptKind::SavePreset => self.save_preset_to(text.trim()),
             PromptKind::OpenMap => self.open_map_path(text.trim()),
+            PromptKind::VerdictSeeds => self.set_verdict_seeds(text.trim()),
         }
     }
 
@@ -105,6 +106,7 @@ impl App {
         let seed = self.colony.seed();
         match self.colony.reconfigure(next) {
             Ok(true) => {
+                self.restart_reference(seed);
                 self.run_reset();
                 self.ui.say(format!(
                     "{what}: a switch changed, so the run restarted (same seed {seed})"
@@ -171,7 +173,7 @@ impl App {
             .map(|(p, a, b)| format!("{} {a} → {b}", p.name))
             .collect();
         self.preset_name = preset.name.clone();
-        self.preset_strategies = preset.strategies.clone();
+        self.preset_config = preset.config();
         if changes.is_empty() {
             self.ui
                 .say(format!("preset {} {done}: nothing changed", preset.name));

@@ -32,6 +32,8 @@ pub enum Scope {
     Picker,
     Prompt,
     Question,
+    /// The verdict table.
+    Verdict,
 }
 
 impl Scope {
@@ -44,17 +46,19 @@ impl Scope {
             Mode::Prompt { .. } => Scope::Prompt,
             Mode::Question { .. } => Scope::Question,
             Mode::Picker { .. } => Scope::Picker,
+            Mode::Verdict { .. } => Scope::Verdict,
         }
     }
 
     /// The scopes of the modes a user can be in.
-    pub const MODES: [Scope; 6] = [
+    pub const MODES: [Scope; 7] = [
         Scope::Normal,
         Scope::Edit,
         Scope::Help,
         Scope::Picker,
         Scope::Prompt,
         Scope::Question,
+        Scope::Verdict,
     ];
 
     /// The scopes whose bindings act in this one's mode, in the order they are looked up.
@@ -68,6 +72,7 @@ impl Scope {
             Scope::Picker => &[Scope::Global, Scope::Picker],
             Scope::Prompt => &[Scope::Global, Scope::Prompt],
             Scope::Question => &[Scope::Global, Scope::Question],
+            Scope::Verdict => &[Scope::Global, Scope::Verdict],
         }
     }
 
@@ -82,6 +87,7 @@ impl Scope {
             Scope::Picker => "list",
             Scope::Prompt => "prompt",
             Scope::Question => "question",
+            Scope::Verdict => "verdict",
         }
     }
 
@@ -96,6 +102,7 @@ impl Scope {
             Scope::Picker => "a list",
             Scope::Prompt => "a prompt",
             Scope::Question => "a question",
+            Scope::Verdict => "the verdict",
         }
     }
 
@@ -529,7 +536,7 @@ mod tests {
         assert_eq!(find("step").as_deref(), Some(".mnN"));
         assert_eq!(find("variant").as_deref(), Some("1-5"));
         assert_eq!(find("restart").as_deref(), Some("rR"));
-        assert_eq!(find("tune").as_deref(), Some("↑↓←→⏎"));
+        assert_eq!(find("tune").as_deref(), Some("↑↓←→⏎uU"));
         assert_eq!(
             h.first().map(|x| x.1),
             Some("run"),

@@ -2,6 +2,8 @@
 //! optimum. Its legend is in the title (so it hides no data); every line is drawn at the
 //! same resolution (Braille) so equal values land on the same row; the y axis starts at
 //! the optimum (no path is shorter); the x axis spans the iterations so far, growing to K.
+//! With a reference pinned, A's best-so-far is drawn under B's, dimmer, and the title
+//! names both.
 
 use super::{fit_end, paint};
 use crate::tui::action::Command;
@@ -25,24 +27,33 @@ fn nice_ceil(v: f64) -> f64 {
 }
 
 /// The title: what the chart is, the colours of its lines, and K; shortened to fit.
-fn title(app: &App, area: Rect, kk: usize, optimum: bool) -> Line<'static> {
+fn title(app: &App, area: Rect, kk: usize, optimum: bool, ab: bool) -> Line<'static> {
     let room = (area.width as usize).saturating_sub(4);
     let t = super::title_style(app);
     let swatch = |c: Color| paint(app, Style::new().fg(c));
-    let mut items: Vec<(&str, &str, Color)> = vec![
-        ("best so far", "best", Color::Cyan),
-        ("mean", "mean", Color::Yellow),
-    ];
+    // Each line's name: long, short, shortest.
+    let mut items: Vec<([&str; 3], Color)> = if ab {
+        vec![
+            (["B best so far", "B best", "B"], super::ab::B_COLOR),
+            (["B mean", "B mean", "mean"], Color::Yellow),
+            (["A best so far", "A best", "A"], super::ab::A_COLOR),
+        ]
+    } else {
+        vec![
+            (["best so far", "best", "best"], Color::Cyan),
+            (["mean", "mean", "mean"], Color::Yellow),
+        ]
+    };
     if optimum {
-        items.push(("optimum (A*)", "A*", Color::Green));
+        items.push((["optimum (A*)", "A*", "A*"], Color::Green));
     }
     let k = format!("K={kk}");
-    for (long, named) in [(true, true), (false, true), (false, false)] {
+    for (name, named) in [(0, true), (1, true), (1, false), (2, false)] {
         let mut spans = vec![Span::styled(if named { " convergence ·" } else { "" }, t)];
-        for (i, &(l, s, c)) in items.iter().enumerate() {
+        for (i, &(names, c)) in items.iter().enumerate() {
             spans.push(Span::styled(if i > 0 { " · " } else { " " }, t));
             spans.push(Span::styled("━ ", swatch(c)));
-            spans.push(Span::styled(if long { l } else { s }, t));
+            spans.push(Span::styled(names[name], t));
         }
         spans.push(Span::styled(format!(" · {k} "), t));
         let w: usize = spans.iter().map(|s| s.content.chars().count()).sum();
@@ -72,8 +83,11 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         .iter()
         .filter_map(|s| Some((s.k as f64, s.mean?)))
         .collect();
-    let block = Block::bordered().title(title(app, area, kk, optimum.is_some()));
-    if best.is_empty() && mean.is_empty() {
+    let reference = super::ab::reference_curve(app);
+    let a_best = reference.clone().unwrap_or_default();
+    let block =
+        Block::bordered().title(title(app, area, kk, optimum.is_some(), reference.is_some()));
+    if best.is_empty() && mean.is_empty() && a_best.is_empty() {
         let inner = block.inner(area);
         block.render(area, buf);
         if inner.height > 0 {
@@ -97,7 +111,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         }
         return;
     }
-    let values = || best.iter().chain(&mean).map(|p| p.1);
+    let values = || best.iter().chain(&mean).chain(&a_best).map(|p| p.1);
     let hi = values().fold(f64::NEG_INFINITY, f64::max);
     // No path is shorter than the optimum: the axis starts there, so a best-so-far equal to
     // it lies on the bottom row with the optimum's line.
@@ -113,7 +127,10 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         (lo - (hi - lo) * 0.05).max(0.0)
     };
     // The iterations so far, growing to K (the early ones are what a tuner watches).
-    let done = stats.last().map_or(1, |s| s.k);
+    let done = stats
+        .last()
+        .map_or(1, |s| s.k)
+        .max(a_best.last().map_or(1, |p| p.0 as usize));
     let x_end = nice_ceil(done as f64).min(kk as f64).max(done as f64);
     // From 0 on round scales (0 5 10), else from the first iteration (1 2).
     let x_start = if x_end >= 10.0 || x_end <= 1.0 {
@@ -128,6 +145,9 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         sets.push(dataset(app, Color::Green, &opt_line));
     }
     sets.push(dataset(app, Color::Yellow, &mean));
+    if !a_best.is_empty() {
+        sets.push(dataset(app, super::ab::A_COLOR, &a_best));
+    }
     sets.push(dataset(app, Color::Cyan, &best));
     let gray = paint(app, Style::new().fg(Color::Gray));
     // Whole iterations only: the middle label where the middle is one.

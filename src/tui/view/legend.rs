@@ -59,68 +59,78 @@ fn items(app: &App) -> Vec<Item> {
         .baseline
         .map_or("baseline".to_string(), |a| format!("baseline {}", a.name()));
     let sure: String = SURE.iter().collect();
-    vec![
-        Item {
-            key: key(Command::Toggle(Overlay::Heat)),
-            glyph: heat,
-            name: scale,
-            on: Some(o.heat),
-        },
-        Item {
-            key: key(Command::Toggle(Overlay::Best)),
-            glyph: vec![Span::styled(BEST.to_string(), st(Color::Yellow))],
-            name: "best".into(),
-            on: Some(o.best),
-        },
-        Item {
-            key: key(Command::Toggle(Overlay::IterationBest)),
-            glyph: vec![Span::styled(
-                ITERATION_BEST.to_string(),
-                st(Color::LightCyan),
-            )],
-            name: "iteration best".into(),
-            on: Some(o.iteration_best),
-        },
-        Item {
-            key: key(Command::Toggle(Overlay::Ants)),
-            glyph: vec![
-                Span::styled(ANT.to_string(), st(Color::LightGreen)),
-                Span::styled(DEAD_ANT.to_string(), st(Color::Magenta)),
-                Span::raw(" "),
-                Span::styled(MOVING_ANT.to_string(), st(Color::Red)),
-                Span::styled(TRAIL.to_string(), st(Color::LightGreen)),
-            ],
-            name: "ant, dead, moving, trail".into(),
-            on: Some(o.ants),
-        },
-        Item {
-            key: key(Command::Toggle(Overlay::Candidates)),
-            glyph: vec![
-                Span::styled("37", st(Color::LightGreen)),
-                Span::raw(" "),
-                Span::styled(sure, st(Color::LightGreen)),
-                Span::raw(" "),
-                Span::styled(format!("{DISCARDED}{DISCARDED}"), st(Color::Red)),
-            ],
-            name: "chance %, sure, cut".into(),
-            on: Some(o.candidates),
-        },
-        Item {
-            key: key(Command::CycleBaseline),
-            glyph: vec![Span::styled(BASELINE.to_string(), st(Color::LightMagenta))],
-            name: baseline,
-            on: Some(o.baseline.is_some()),
-        },
-        Item {
-            key: String::new(),
-            glyph: vec![Span::styled(
-                format!("{OBSTACLE}{OBSTACLE}"),
-                paint(app, Style::new().fg(Color::Gray)),
-            )],
-            name: "obstacle".into(),
-            on: None,
-        },
-    ]
+    // With a reference pinned, the map views come first (what the map shows now).
+    let views = super::ab::legend_item(app).map(|(key, glyph, name)| Item {
+        key,
+        glyph,
+        name,
+        on: None,
+    });
+    views
+        .into_iter()
+        .chain([
+            Item {
+                key: key(Command::Toggle(Overlay::Heat)),
+                glyph: heat,
+                name: scale,
+                on: Some(o.heat),
+            },
+            Item {
+                key: key(Command::Toggle(Overlay::Best)),
+                glyph: vec![Span::styled(BEST.to_string(), st(Color::Yellow))],
+                name: "best".into(),
+                on: Some(o.best),
+            },
+            Item {
+                key: key(Command::Toggle(Overlay::IterationBest)),
+                glyph: vec![Span::styled(
+                    ITERATION_BEST.to_string(),
+                    st(Color::LightCyan),
+                )],
+                name: "iteration best".into(),
+                on: Some(o.iteration_best),
+            },
+            Item {
+                key: key(Command::Toggle(Overlay::Ants)),
+                glyph: vec![
+                    Span::styled(ANT.to_string(), st(Color::LightGreen)),
+                    Span::styled(DEAD_ANT.to_string(), st(Color::Magenta)),
+                    Span::raw(" "),
+                    Span::styled(MOVING_ANT.to_string(), st(Color::Red)),
+                    Span::styled(TRAIL.to_string(), st(Color::LightGreen)),
+                ],
+                name: "ant, dead, moving, trail".into(),
+                on: Some(o.ants),
+            },
+            Item {
+                key: key(Command::Toggle(Overlay::Candidates)),
+                glyph: vec![
+                    Span::styled("37", st(Color::LightGreen)),
+                    Span::raw(" "),
+                    Span::styled(sure, st(Color::LightGreen)),
+                    Span::raw(" "),
+                    Span::styled(format!("{DISCARDED}{DISCARDED}"), st(Color::Red)),
+                ],
+                name: "chance %, sure, cut".into(),
+                on: Some(o.candidates),
+            },
+            Item {
+                key: key(Command::CycleBaseline),
+                glyph: vec![Span::styled(BASELINE.to_string(), st(Color::LightMagenta))],
+                name: baseline,
+                on: Some(o.baseline.is_some()),
+            },
+            Item {
+                key: String::new(),
+                glyph: vec![Span::styled(
+                    format!("{OBSTACLE}{OBSTACLE}"),
+                    paint(app, Style::new().fg(Color::Gray)),
+                )],
+                name: "obstacle".into(),
+                on: None,
+            },
+        ])
+        .collect()
 }
 
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {

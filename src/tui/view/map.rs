@@ -65,7 +65,11 @@ pub struct Odds {
 /// The moving ant's candidates with the chance of each, and the q0 in force (0 when the
 /// deterministic transition is off or the guidance fell back to the roulette wheel).
 pub fn odds(app: &App) -> Option<(Vec<Odds>, f64)> {
-    let c = app.colony();
+    odds_of(app.colony())
+}
+
+/// [`odds`] of colony `c`.
+fn odds_of(c: &crate::colony::Colony) -> Option<(Vec<Odds>, f64)> {
     let m = c.next_move()?;
     let greedy_on = c.config().strategies.deterministic_transition && !m.fallback;
     let q0 = if greedy_on { m.q0 } else { 0.0 };
@@ -107,13 +111,15 @@ struct Layers {
     moving: Option<Pos>,
     /// The moving ant's candidates.
     candidates: Vec<Odds>,
+    /// Per cell, which best paths it is on, when the map shows A against B.
+    diff: Option<Vec<u8>>,
 }
 
 /// Heat level 1..=8 of each cell (0 for none). τ spans orders of magnitude under the
 /// max–min bounds (τ_max/τ_min = z = 400), so levels are logarithmic between the smallest
 /// and the largest τ on the map; linear between them when they are within a factor of 4.
 pub fn heat_levels(app: &App) -> Vec<u8> {
-    let tau = app.colony().cell_pheromone();
+    let tau = app.map_colony().cell_pheromone();
     let (min, max, log) = scale_of(&tau);
     let n = HEAT_RAMP.len() as f64;
     tau.iter()
@@ -136,7 +142,7 @@ pub fn heat_levels(app: &App) -> Vec<u8> {
 /// The least and the most pheromone on the map and whether the heat levels are
 /// logarithmic between them (see [`heat_levels`]); None when there is no pheromone.
 pub fn heat_scale(app: &App) -> Option<(f64, f64, bool)> {
-    let (min, max, log) = scale_of(&app.colony().cell_pheromone());
+    let (min, max, log) = scale_of(&app.map_colony().cell_pheromone());
     (max > 0.0).then_some((min, max, log))
 }
 
@@ -152,10 +158,12 @@ fn scale_of(tau: &[f64]) -> (f64, f64, bool) {
 
 impl Layers {
     fn of(app: &App) -> Layers {
-        let c = app.colony();
+        // A's layers when the map shows A; none but the two best paths for A against B.
+        let c = app.map_colony();
         let g = &app.map().grid;
         let mut marks = vec![0u8; g.len()];
-        let fresh = !app.is_stale();
+        let diff = super::ab::diff_cells(app).filter(|_| !app.is_stale());
+        let fresh = !app.is_stale() && diff.is_none();
         let o = &app.ui.overlays;
         let mut mark = |cells: &mut dyn Iterator<Item = usize>, bit: u8| {
             for i in cells {
@@ -194,7 +202,7 @@ impl Layers {
             if let Some(m) = c.next_move() {
                 moving = o.ants.then_some(m.from);
                 if o.candidates {
-                    candidates = odds(app).map(|(v, _)| v).unwrap_or_default();
+                    candidates = odds_of(c).map(|(v, _)| v).unwrap_or_default();
                 }
             }
         }
@@ -203,6 +211,7 @@ impl Layers {
             heat: (fresh && o.heat).then(|| heat_levels(app)),
             moving,
             candidates,
+            diff,
         }
     }
 }
@@ -275,6 +284,9 @@ fn look(app: &App, l: &Layers, p: Pos) -> ([char; 2], Style) {
         };
         return (chars, look);
     }
+    if let Some((glyph, style)) = l.diff.as_ref().and_then(|d| super::ab::diff_look(d[i])) {
+        return ([glyph, base_second], style);
+    }
     let m = l.marks[i];
     if m & DEAD_BIT != 0 && m & ANT_BIT == 0 {
         return (
@@ -332,6 +344,9 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         g.rows(),
         g.cols()
     );
+    if let Some(view) = super::ab::map_title(app) {
+        tail.push_str(&view);
+    }
     if editing {
         tail.push_str(if app.ui.editor.eraser {
             " · EDIT (erase)"

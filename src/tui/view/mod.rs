@@ -2,6 +2,7 @@
 //! per panel, each drawn in the rectangle [`crate::tui::layout`] gives it (the same ones
 //! the mouse is hit-tested against).
 
+mod ab;
 mod chart;
 pub(crate) mod help;
 mod legend;
@@ -10,6 +11,7 @@ mod params;
 mod picker;
 mod stats;
 mod status;
+mod verdict;
 
 use super::app::App;
 use super::mode::Mode;
@@ -93,6 +95,7 @@ impl Widget for &App {
         match &self.ui.mode {
             Mode::Help { scroll, .. } => help::render(self, *scroll, area, buf),
             Mode::Picker { picker, .. } => picker::render(self, picker, area, buf),
+            Mode::Verdict { .. } => verdict::render(self, area, buf),
             _ => {}
         }
     }

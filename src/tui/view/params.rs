@@ -1,12 +1,17 @@
 //! The parameter panel: every SPEC 6 name with its value, the selected one highlighted,
-//! switches as check boxes. A list taller than the panel scrolls with the selection.
+//! switches as check boxes, values that differ from the loaded preset marked `*`. A list
+//! taller than the panel scrolls with the selection. Under the list, the selected
+//! parameter's details from the registry: symbol, equation, range, when a change applies,
+//! the preset's (and the reference A's) value when the live one differs, and its meaning —
+//! shortened at a word with `…` when the panel has no room for all of it.
 
 use super::{fit_start, paint};
 use crate::colony::Variant;
+use crate::colony::registry::{Effect, ParamSpec};
 use crate::colony::registry::{PARAMS, Value};
 use crate::tui::action::Command;
 use crate::tui::app::App;
-use crate::tui::layout::{PARAMS_HEADER as HEADER, param_window};
+use crate::tui::layout::param_rows;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
@@ -55,18 +60,23 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         None if app.ui.interactive => format!("variant: custom switches ({keys} presets)"),
         None => "variant: custom switches".into(),
     };
-    buf.set_stringn(
-        inner.x,
-        inner.y,
-        variant,
-        inner.width as usize,
-        paint(app, Style::new().fg(Color::Gray)),
-    );
-    let (first, rows, hint) = param_window(area, app.ui.selected, PARAMS.len());
+    let layout = param_rows(area, app.ui.selected, PARAMS.len());
+    let (first, rows) = (layout.first, layout.rows);
+    if layout.header {
+        buf.set_stringn(
+            inner.x,
+            inner.y,
+            variant,
+            inner.width as usize,
+            paint(app, Style::new().fg(Color::Gray)),
+        );
+    }
+    let preset = app.preset_config();
     let w = inner.width as usize;
     for (k, spec) in PARAMS.iter().enumerate().skip(first).take(rows) {
         let name = spec.name;
-        let y = inner.y + HEADER + (k - first) as u16;
+        let y = inner.y + layout.list_top() + (k - first) as u16;
+        let changed = spec.differs(config, preset);
         let selected = k == app.ui.selected;
         let value = spec.get(config);
         let shown = if let Value::Bool(on) = value {
@@ -77,6 +87,12 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             value.to_string()
         };
         let marker = if selected { "▶ " } else { "  " };
+        // `* ` before a value that differs from the loaded preset.
+        let shown = if changed {
+            format!("{CHANGED} {shown}")
+        } else {
+            shown
+        };
         let vw = shown.chars().count();
         let name_w = w.saturating_sub(2 + vw + 1).min(24);
         let mut label: String = name.chars().take(name_w).collect();
@@ -92,6 +108,8 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
                 .add_modifier(Modifier::BOLD)
         } else if selected {
             Style::new().add_modifier(Modifier::REVERSED | Modifier::BOLD)
+        } else if changed {
+            paint(app, Style::new().fg(Color::Yellow))
         } else if spec.is_switch() {
             paint(app, Style::new().fg(Color::LightBlue))
         } else {
@@ -106,23 +124,242 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         .style(style);
         buf.set_line(inner.x, y, &line, inner.width);
     }
-    let hint_y = inner.y + HEADER + rows as u16;
-    if hint && app.ui.interactive && hint_y < inner.bottom() {
+    let detail_y = inner.y + layout.list_top() + rows as u16;
+    let spec = &PARAMS[app.ui.selected.min(PARAMS.len() - 1)];
+    let lines = details(app, spec, w, layout.detail as usize);
+    for (i, line) in lines.into_iter().enumerate() {
+        buf.set_line(inner.x, detail_y + i as u16, &line, inner.width);
+    }
+    let hint_y = detail_y + layout.detail;
+    if layout.hint > 0 && app.ui.interactive {
         let k = |c| app.key(c);
-        let text = format!(
-            "{}{} choose · {}{} change · {} type",
-            k(Command::SelectParam(-1)),
-            k(Command::SelectParam(1)),
-            k(Command::ChangeParam(-1)),
-            k(Command::ChangeParam(1)),
-            k(Command::TypeParam)
+        let items = vec![
+            (
+                0,
+                format!(
+                    "{}{} choose",
+                    k(Command::SelectParam(-1)),
+                    k(Command::SelectParam(1))
+                ),
+            ),
+            (
+                0,
+                format!(
+                    "{}{} change",
+                    k(Command::ChangeParam(-1)),
+                    k(Command::ChangeParam(1))
+                ),
+            ),
+            (2, format!("{} type", k(Command::TypeParam))),
+            (
+                1,
+                format!(
+                    "{}{} reset one/all",
+                    k(Command::ResetParam),
+                    k(Command::ResetParams)
+                ),
+            ),
+        ];
+        let gray = paint(app, Style::new().fg(Color::DarkGray));
+        for (i, text) in pack(items, w, layout.hint as usize).into_iter().enumerate() {
+            let y = hint_y + i as u16;
+            if y < inner.bottom() {
+                buf.set_stringn(inner.x, y, text, w, gray);
+            }
+        }
+    }
+}
+
+/// Marks a value that differs from the loaded preset.
+pub const CHANGED: char = '*';
+
+/// When a change of `spec` applies, in a word.
+fn applies(spec: &ParamSpec) -> &'static str {
+    match spec.effect {
+        Effect::Live => "live",
+        Effect::NextIteration => "next iteration",
+        Effect::Restart => "restarts",
+    }
+}
+
+/// The selected parameter's details in `rows` lines of `width`: the facts first
+/// (`ρ · Eq. 4 · [0, 1) · live · *preset 0.2`; on a narrow panel the least important give
+/// way), then the meaning in the lines left, ending in `…` at a word when it does not fit.
+fn details(app: &App, spec: &ParamSpec, width: usize, rows: usize) -> Vec<Line<'static>> {
+    if rows == 0 || width == 0 {
+        return Vec::new();
+    }
+    let config = app.colony().config();
+    // (priority, text) in the order shown; 0 is kept longest.
+    let mut facts: Vec<(u8, String)> = Vec::new();
+    if !spec.symbol.is_empty() && spec.symbol != spec.name {
+        facts.push((5, spec.symbol.to_string()));
+    }
+    facts.push((1, spec.equation.to_string()));
+    facts.push((0, spec.range_text()));
+    facts.push((3, applies(spec).to_string()));
+    let preset = app.preset_config();
+    if spec.differs(config, preset) {
+        facts.push((1, format!("{CHANGED}preset {}", spec.get(preset))));
+    }
+    // A's value, when it is neither B's nor (already said) the preset's.
+    if let Some(a) = app.reference_config()
+        && spec.differs(config, a)
+        && spec.differs(preset, a)
+    {
+        facts.push((2, format!("A {}", spec.get(a))));
+    }
+    if !spec.is_active(config)
+        && let Some(c) = spec.condition
+    {
+        facts.push((
+            2,
+            match c.equals {
+                crate::colony::Value::Bool(true) => format!("unused: needs {}", c.param),
+                v => format!("unused unless {} = {v}", c.param),
+            },
+        ));
+    }
+    let fact_rows = if rows >= 4 { 2 } else { 1 };
+    let facts = pack(facts, width, fact_rows);
+    let bold = paint(
+        app,
+        Style::new().fg(Color::White).add_modifier(Modifier::BOLD),
+    );
+    let gray = paint(app, Style::new().fg(Color::Gray));
+    let mut out: Vec<Line> = facts
+        .iter()
+        .map(|l| Line::styled(l.clone(), bold))
+        .collect();
+    let left = rows.saturating_sub(out.len());
+    out.extend(
+        wrap_words(spec.meaning, width, left)
+            .into_iter()
+            .map(|l| Line::styled(l, gray)),
+    );
+    out
+}
+
+/// `items` joined by ` · ` into at most `rows` lines of `width`, whole items per line;
+/// while they do not fit, the item of the largest priority number is left out.
+fn pack(mut items: Vec<(u8, String)>, width: usize, rows: usize) -> Vec<String> {
+    loop {
+        let mut lines: Vec<String> = Vec::new();
+        for (_, text) in &items {
+            match lines.last_mut() {
+                Some(l) if l.chars().count() + 3 + text.chars().count() <= width => {
+                    l.push_str(" · ");
+                    l.push_str(text);
+                }
+                _ => lines.push(text.clone()),
+            }
+        }
+        let fits = lines.len() <= rows && lines.iter().all(|l| l.chars().count() <= width);
+        if fits || items.len() <= 1 {
+            lines.truncate(rows);
+            return lines.iter().map(|l| fit_words(l, width)).collect();
+        }
+        let worst = (0..items.len())
+            .max_by_key(|&i| (items[i].0, i))
+            .unwrap_or(0);
+        items.remove(worst);
+    }
+}
+
+/// `text` in at most `width` characters, cut after a whole word with `…` when longer.
+fn fit_words(text: &str, width: usize) -> String {
+    wrap_words(text, width, 1).pop().unwrap_or_default()
+}
+
+/// `text` in at most `rows` lines of `width`, broken at spaces; when it needs more, the
+/// last line ends in `…` after a whole word (a word longer than a line is cut).
+pub(crate) fn wrap_words(text: &str, width: usize, rows: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        let n = line.chars().count();
+        if n > 0 && n + 1 + word.chars().count() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(word);
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    let fits = lines.len() <= rows && lines.iter().all(|l| l.chars().count() <= width);
+    if fits {
+        return lines;
+    }
+    // Shortened on purpose: whole words of what fits, then `…`.
+    lines.truncate(rows);
+    if let Some(last) = lines.last_mut() {
+        let mut words: Vec<&str> = last.split(' ').collect();
+        loop {
+            let joined = words.join(" ");
+            if joined.chars().count() < width || words.len() <= 1 {
+                let mut cut: String = joined.chars().take(width.saturating_sub(1)).collect();
+                cut.push('…');
+                *last = cut;
+                break;
+            }
+            words.pop();
+        }
+    }
+    lines
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wrap_words;
+
+    #[test]
+    fn facts_that_do_not_fit_give_way_by_priority() {
+        let items = vec![
+            (5, "guidance rule".to_string()),
+            (4, "3.1, Alg. 1 l. 39".to_string()),
+            (0, "both / either".to_string()),
+            (2, "restarts".to_string()),
+        ];
+        assert_eq!(
+            super::pack(items.clone(), 36, 1),
+            ["both / either · restarts"]
         );
-        buf.set_stringn(
-            inner.x,
-            hint_y,
-            text,
-            w,
-            paint(app, Style::new().fg(Color::DarkGray)),
+        assert_eq!(
+            super::pack(items.clone(), 36, 2),
+            [
+                "guidance rule · 3.1, Alg. 1 l. 39",
+                "both / either · restarts"
+            ]
         );
+        assert_eq!(
+            super::pack(items, 80, 1),
+            ["guidance rule · 3.1, Alg. 1 l. 39 · both / either · restarts"]
+        );
+    }
+
+    #[test]
+    fn a_long_meaning_is_shortened_after_a_whole_word() {
+        let text = "turn penalty: weight of c (1 when the step changes direction) in η'";
+        assert_eq!(
+            wrap_words(text, 30, 3),
+            [
+                "turn penalty: weight of c (1",
+                "when the step changes",
+                "direction) in η'"
+            ]
+        );
+        let short = wrap_words(text, 30, 2);
+        assert_eq!(
+            short,
+            ["turn penalty: weight of c (1", "when the step changes…"]
+        );
+        assert!(short.iter().all(|l| l.chars().count() <= 30));
+        assert_eq!(wrap_words(text, 12, 1), ["turn…"]);
+        // A single word longer than the line is cut, still marked.
+        assert_eq!(wrap_words("abcdefghij", 5, 1), ["abcd…"]);
+        assert_eq!(wrap_words("fits", 5, 1), ["fits"]);
     }
 }

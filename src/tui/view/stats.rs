@@ -15,9 +15,9 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget};
 
 /// Width of the row labels.
-const LABEL_W: usize = 11;
+pub(super) const LABEL_W: usize = 11;
 
-fn row(app: &App, label: &str, value: String) -> Line<'static> {
+pub(super) fn row(app: &App, label: &str, value: String) -> Line<'static> {
     Line::from(vec![
         Span::styled(
             format!("{label:<LABEL_W$}"),
@@ -70,22 +70,27 @@ fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
         (8, row(app, "speed", app.ui.speed().label())),
     ];
     let best = c.best();
-    out.push((
-        0,
-        match best {
-            Some(b) => row(app, "best", format!("{:.4} · {} turns", b.length, b.turns)),
-            None => row(app, "best", "— (none reached T yet)".into()),
-        },
-    ));
-    out.push((
-        4,
-        row(
-            app,
-            "converged",
-            c.convergence_iteration()
-                .map_or("—".into(), |k| format!("at iteration {k}")),
-        ),
-    ));
+    if let Some(rows) = super::ab::stats_rows(app) {
+        // A reference is pinned: A | B | B − A instead of B's best and convergence.
+        out.extend(rows);
+    } else {
+        out.push((
+            0,
+            match best {
+                Some(b) => row(app, "best", format!("{:.4} · {} turns", b.length, b.turns)),
+                None => row(app, "best", "— (none reached T yet)".into()),
+            },
+        ));
+        out.push((
+            4,
+            row(
+                app,
+                "converged",
+                c.convergence_iteration()
+                    .map_or("—".into(), |k| format!("at iteration {k}")),
+            ),
+        ));
+    }
     let p = &c.config().params;
     match c.stats().last() {
         Some(s) => {

@@ -50,6 +50,7 @@ fn prompt_label(kind: &PromptKind) -> String {
         PromptKind::RandomMap => "random obstacles, density 0–0.9: ".into(),
         PromptKind::SavePreset => "save the parameters as a preset: ".into(),
         PromptKind::OpenMap => "open the map file: ".into(),
+        PromptKind::VerdictSeeds => "verdict seeds (runs of A and of B each): ".into(),
     }
 }
 

@@ -1,0 +1,185 @@
+//! What the panels draw of the reference A beside the live B: the statistics' A | B | B − A
+//! rows, A's curve for the chart, the map's difference of the two best paths, the map
+//! title's view name and the legend's entry. Each panel calls in here when a reference is
+//! pinned and draws as before when none is.
+
+use super::paint;
+use crate::colony::Colony;
+use crate::tui::ab::MapView;
+use crate::tui::action::Command;
+use crate::tui::app::App;
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::{Line, Span};
+
+/// On A's best path only / on B's only / on both, in the difference view.
+pub const A_ONLY: char = 'a';
+pub const B_ONLY: char = 'b';
+pub const BOTH: char = '●';
+/// The colours of A's and B's best-so-far curves (A dimmer).
+pub const A_COLOR: Color = Color::Gray;
+pub const B_COLOR: Color = Color::Cyan;
+
+/// Width of one value column of the A | B | B − A rows.
+const COLUMN: usize = 8;
+
+/// A length in at most [`COLUMN`] characters (fewer decimals for long paths).
+fn length(v: f64) -> String {
+    (0..=4)
+        .rev()
+        .map(|d| format!("{v:.d$}"))
+        .find(|s| s.chars().count() <= COLUMN)
+        .unwrap_or_else(|| format!("{v:.0}"))
+}
+
+fn signed(v: f64, decimals: usize) -> String {
+    let s = format!("{v:+.decimals$}");
+    if s.chars().count() <= COLUMN || decimals == 0 {
+        s
+    } else {
+        signed(v, decimals - 1)
+    }
+}
+
+/// One row: the label, A's value, B's, and B − A.
+fn row(app: &App, label: &str, a: String, b: String, d: String) -> Line<'static> {
+    super::stats::row(app, label, format!("{a:<COLUMN$} {b:<COLUMN$} {d}"))
+}
+
+/// The statistics' rows comparing A and B (with their priorities, 0 kept longest), when a
+/// reference is pinned: best length, turns, convergence iteration, ants at T.
+pub(super) fn stats_rows(app: &App) -> Option<Vec<(u8, Line<'static>)>> {
+    let a = app.reference()?;
+    let b = app.colony();
+    let dash = || "—".to_string();
+    let gray = paint(app, Style::new().fg(Color::Gray));
+    let head = Line::from(vec![
+        Span::styled(" ".repeat(super::stats::LABEL_W), gray),
+        Span::styled(
+            format!("{:<COLUMN$} {:<COLUMN$} B − A", "A", "B"),
+            gray.add_modifier(Modifier::UNDERLINED),
+        ),
+    ]);
+    let (ab, bb) = (a.best(), b.best());
+    let best = row(
+        app,
+        "best",
+        ab.map_or_else(dash, |p| length(p.length)),
+        bb.map_or_else(dash, |p| length(p.length)),
+        match (ab, bb) {
+            (Some(x), Some(y)) => signed(y.length - x.length, 4),
+            _ => dash(),
+        },
+    );
+    let whole = |v: Option<usize>| v.map_or_else(dash, |v| v.to_string());
+    let diff = |x: Option<usize>, y: Option<usize>| match (x, y) {
+        (Some(x), Some(y)) => format!("{:+}", y as i64 - x as i64),
+        _ => dash(),
+    };
+    let (at, bt) = (ab.map(|p| p.turns), bb.map(|p| p.turns));
+    let turns = row(app, "turns", whole(at), whole(bt), diff(at, bt));
+    let (ac, bc) = (a.convergence_iteration(), b.convergence_iteration());
+    let converged = row(app, "converged", whole(ac), whole(bc), diff(ac, bc));
+    // Success: the ants that reached T in each colony's last iteration.
+    let last = |c: &Colony| {
+        c.stats()
+            .last()
+            .map(|s| (s.succeeded, s.succeeded + s.dead))
+    };
+    let share = |v: Option<(usize, usize)>| v.map_or_else(dash, |(s, m)| format!("{s}/{m}"));
+    let (al, bl) = (last(a), last(b));
+    let at_t = row(
+        app,
+        "at T",
+        share(al),
+        share(bl),
+        diff(al.map(|v| v.0), bl.map(|v| v.0)),
+    );
+    Some(vec![
+        (0, head),
+        (0, best),
+        (1, turns),
+        (1, converged),
+        (2, at_t),
+    ])
+}
+
+/// A's best-so-far per iteration (for the chart), when a reference is pinned.
+pub(super) fn reference_curve(app: &App) -> Option<Vec<(f64, f64)>> {
+    let a = app.reference()?;
+    Some(
+        a.stats()
+            .iter()
+            .filter_map(|s| Some((s.k as f64, s.best_so_far?)))
+            .collect(),
+    )
+}
+
+/// Per cell: 1 on A's best path only, 2 on B's only, 3 on both (0 elsewhere), when the
+/// map shows the difference.
+pub(super) fn diff_cells(app: &App) -> Option<Vec<u8>> {
+    if app.map_view() != MapView::Diff {
+        return None;
+    }
+    let a = app.reference()?;
+    let mut cells = vec![0u8; app.map().grid.len()];
+    for (c, bit) in [(a, 1u8), (app.colony(), 2u8)] {
+        for &i in c.best().map(|p| p.cells.as_slice()).unwrap_or(&[]) {
+            if let Some(m) = cells.get_mut(i) {
+                *m |= bit;
+            }
+        }
+    }
+    Some(cells)
+}
+
+/// The glyph and style of a cell of the difference view (`class` from [`diff_cells`]).
+pub(super) fn diff_look(class: u8) -> Option<(char, Style)> {
+    let bold = Style::new().add_modifier(Modifier::BOLD);
+    match class {
+        1 => Some((A_ONLY, bold.fg(Color::Magenta))),
+        2 => Some((B_ONLY, bold.fg(Color::LightCyan))),
+        3 => Some((BOTH, bold.fg(Color::Yellow))),
+        _ => None,
+    }
+}
+
+/// What the map title adds: which colony the map shows, when a reference is pinned.
+pub(super) fn map_title(app: &App) -> Option<String> {
+    app.reference()?;
+    Some(format!(" · {}", app.map_view().label()))
+}
+
+/// The legend's entry for the map views: its key, glyphs and what is shown now.
+pub(super) fn legend_item(app: &App) -> Option<(String, Vec<Span<'static>>, String)> {
+    app.reference()?;
+    let key = if app.ui.interactive {
+        app.key(Command::CycleMapView)
+    } else {
+        String::new()
+    };
+    let glyphs = vec![
+        Span::styled(A_ONLY.to_string(), paint(app, diff_look(1)?.1)),
+        Span::styled(B_ONLY.to_string(), paint(app, diff_look(2)?.1)),
+        Span::styled(BOTH.to_string(), paint(app, diff_look(3)?.1)),
+    ];
+    let name = match app.map_view() {
+        MapView::Diff => "A only, B only, both".to_string(),
+        v => format!("map shows {}", v.label()),
+    };
+    Some((key, glyphs, name))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_fit_their_column() {
+        assert_eq!(length(33.31370849898476), "33.3137");
+        assert_eq!(length(312.123456), "312.1235");
+        assert_eq!(length(4312.123456), "4312.123");
+        assert_eq!(signed(-0.62741699, 4), "-0.6274");
+        assert_eq!(signed(1234.5678, 4), "+1234.57");
+        assert!(length(123456789.0).chars().count() <= 9);
+    }
+}

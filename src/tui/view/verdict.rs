@@ -1,0 +1,186 @@
+//! The verdict table, a pop-up: what was compared (A, B, seeds, map), then per metric A's
+//! and B's mean ± std, the mean paired difference B − A, the two-sided Wilcoxon p and B's
+//! wins/losses/ties over the seeds, then the plain sentence — every number from the
+//! [`crate::tui::verdict::VerdictResult`] that `paired::verdict` made.
+
+use super::params::wrap_words;
+use super::{fit_end, paint};
+use crate::experiment::paired::{Metric, PairedTest, p_text};
+use crate::experiment::stats::{Spread, TrialStats};
+use crate::tui::action::Command;
+use crate::tui::app::App;
+use crate::tui::layout::{STATUS_HEIGHT, centered};
+use crate::tui::verdict::VerdictResult;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Clear, Paragraph, Widget};
+
+/// The table's width inside the border, and its columns.
+const WIDTH: u16 = 76;
+const LABEL: usize = 12;
+const SIDE: usize = 17;
+const DIFF: usize = 9;
+const P: usize = 8;
+
+fn mean_std(s: Option<Spread>, decimals: usize) -> String {
+    s.map_or("—".into(), |s| {
+        format!("{:.d$} ± {:.d$}", s.mean, s.std, d = decimals)
+    })
+}
+
+fn turns(t: &TrialStats) -> String {
+    match (t.turns_mean, t.turns_std) {
+        (Some(m), Some(s)) => format!("{m:.2} ± {s:.2}"),
+        _ => "—".into(),
+    }
+}
+
+fn p_cell(t: &PairedTest) -> String {
+    p_text(t.p())
+        .trim_start_matches("p ")
+        .trim_start_matches("= ")
+        .to_string()
+}
+
+fn wlt(wins: usize, losses: usize, ties: usize) -> String {
+    format!("{wins}/{losses}/{ties}")
+}
+
+fn cells(label: &str, a: String, b: String, d: String, p: String, w: String) -> String {
+    format!("{label:<LABEL$}{a:<SIDE$}{b:<SIDE$}{d:<DIFF$}{p:<P$}{w}")
+}
+
+/// Every line of the pop-up, for a result and the inside width.
+fn lines(app: &App, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
+    let i = &v.inputs;
+    let gray = paint(app, Style::new().fg(Color::Gray));
+    let bold = Style::new().add_modifier(Modifier::BOLD);
+    let side = |who: &str, what: String, c: Color| {
+        Line::from(vec![
+            Span::styled(format!("{who} "), paint(app, bold.fg(c))),
+            Span::raw(fit_end(&what, width.saturating_sub(2))),
+        ])
+    };
+    let a_what = if i.pinned {
+        format!("{} (the pinned reference)", i.a_label)
+    } else {
+        format!("{} (no reference pinned)", i.a_label)
+    };
+    let b_what = if i.b_changes.is_empty() {
+        "the same as A".to_string()
+    } else {
+        format!("A with {}", i.b_changes)
+    };
+    let mut out = vec![
+        side("A", a_what, super::ab::A_COLOR),
+        side("B", b_what, super::ab::B_COLOR),
+        Line::raw(""),
+        Line::styled(
+            cells(
+                "",
+                "A".into(),
+                "B".into(),
+                "B − A".into(),
+                "p".into(),
+                "win/loss/tie".into(),
+            ),
+            gray.add_modifier(Modifier::UNDERLINED),
+        ),
+    ];
+    let p = &v.verdict.paired;
+    let (only_b, only_a) = v.only_found();
+    let n = p.seeds;
+    out.push(Line::raw(cells(
+        "success",
+        format!("{}/{}", v.a.succeeded, v.a.runs),
+        format!("{}/{}", v.b.succeeded, v.b.runs),
+        format!("{:+}", v.b.succeeded as i64 - v.a.succeeded as i64),
+        "—".into(),
+        wlt(only_b, only_a, n - only_a - only_b),
+    )));
+    let diff = |m: Metric, d: usize| {
+        v.mean_difference(m)
+            .map_or("—".into(), |x| format!("{x:+.d$}"))
+    };
+    let metric_row = |label: &str, a: String, b: String, m: Metric, d: usize| {
+        let t = p.get(m);
+        Line::raw(cells(
+            label,
+            a,
+            b,
+            diff(m, d),
+            p_cell(t),
+            wlt(t.wins, t.losses, t.ties),
+        ))
+    };
+    out.push(metric_row(
+        "best length",
+        mean_std(v.a.length, 4),
+        mean_std(v.b.length, 4),
+        Metric::Length,
+        4,
+    ));
+    out.push(metric_row(
+        "turns",
+        turns(&v.a),
+        turns(&v.b),
+        Metric::Turns,
+        2,
+    ));
+    out.push(metric_row(
+        "convergence",
+        mean_std(v.a.convergence, 1),
+        mean_std(v.b.convergence, 1),
+        Metric::Convergence,
+        1,
+    ));
+    out.push(Line::raw(""));
+    for l in wrap_words(&v.verdict.sentence, width, 4) {
+        out.push(Line::styled(l, bold));
+    }
+    out.push(Line::raw(""));
+    let runs = v.a_runs.len() + v.b_runs.len();
+    let mut foot = format!(
+        "{runs} runs in {:.1} s. p: two-sided Wilcoxon signed-rank, paired by seed; win/loss/tie: seeds where B is better/worse/the same, a failed run worse than any success; B − A: mean over seeds both solved.",
+        v.seconds
+    );
+    if app.verdict_inputs() != v.inputs {
+        foot.push_str(&format!(
+            " The map or the settings changed since: {} runs a new verdict.",
+            app.key(Command::Verdict)
+        ));
+    }
+    for l in wrap_words(&foot, width, 4) {
+        out.push(Line::styled(l, gray));
+    }
+    out
+}
+
+pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
+    let Some(v) = app.last_verdict() else {
+        return;
+    };
+    let room = Rect {
+        height: area.height.saturating_sub(STATUS_HEIGHT),
+        ..area
+    };
+    let w = (WIDTH + 2).min(room.width);
+    let inner_w = w.saturating_sub(2) as usize;
+    let body = lines(app, v, inner_w);
+    let h = (body.len() as u16 + 2).min(room.height);
+    let popup = centered(room, w, h);
+    let i = &v.inputs;
+    let last = i.seed.wrapping_add(i.runs as u64).wrapping_sub(1);
+    let title = format!(
+        " verdict: B against A, {} seeds ({}–{last}) on {} ",
+        i.runs, i.seed, i.map
+    );
+    Clear.render(popup, buf);
+    let block = Block::bordered().title(Line::styled(
+        fit_end(&title, inner_w),
+        super::title_style(app),
+    ));
+    Paragraph::new(body).block(block).render(popup, buf);
+}

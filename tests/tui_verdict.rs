@@ -1,0 +1,318 @@
+//! The workbench's verdict (issue 11 part 3): B against A over many seeds, run in the
+//! background through the batch runner and compared with `paired::verdict` — the same
+//! numbers as `antlab compare --reference` for the same map, settings, seeds and runs; keys
+//! are handled while it runs; Esc cancels it; its table.
+
+use antlab::grid::{Endpoints, ProblemSpec};
+use antlab::preset::Preset;
+use antlab::tui::app::AppSetup;
+use antlab::tui::effect::Effect;
+use antlab::tui::jobs::{Flags, JobEvent, spawn_thread};
+use antlab::tui::{Action, App, Command, Event, export};
+use ratatui::crossterm::event::KeyCode;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Command as Process, Stdio};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("tui_verdict");
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+/// A small msaaco (10 ants, 20 iterations) as a preset file, with `a` as given.
+fn small_preset(name: &str, a: f64) -> PathBuf {
+    let mut p = antlab::preset::builtin::builtin("msaaco").unwrap();
+    p.params.ants = 10;
+    p.params.iterations = 20;
+    p.params.a = a;
+    p.name = name.into();
+    let path = scratch(&format!("{name}.ron"));
+    p.save(&path).unwrap();
+    path
+}
+
+/// The workbench on `map` with the preset file `preset` and `seed`.
+fn app_on(map: &str, preset: &Path, seed: u64, size: (u16, u16)) -> App {
+    // Relative to the package root (where cargo runs the tests), as a user types it.
+    let problem = ProblemSpec {
+        map: Some(PathBuf::from(map)),
+        ..ProblemSpec::default()
+    }
+    .load(Endpoints::Place)
+    .unwrap();
+    let preset_value = Preset::load(preset).unwrap();
+    let mut a = App::new(AppSetup {
+        problem,
+        config: preset_value.config(),
+        preset: preset_value,
+        preset_path: Some(preset.to_path_buf()),
+        seed,
+    })
+    .unwrap();
+    a.dispatch(Action::Resize(size.0, size.1));
+    a
+}
+
+fn set(a: &mut App, name: &str, value: &str) {
+    a.set_param(name, value);
+}
+
+/// `S`, the seed count, Enter.
+fn seeds(a: &mut App, n: usize) {
+    a.press(KeyCode::Char('S'));
+    a.dispatch(Action::Command(Command::PromptClear));
+    a.type_str(&n.to_string());
+    a.press(KeyCode::Enter);
+}
+
+fn antlab(args: &[&str]) -> Value {
+    let o = Process::new(env!("CARGO_BIN_EXE_antlab"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdin(Stdio::null())
+        .output()
+        .expect("the binary runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).expect("one JSON object")
+}
+
+#[test]
+fn the_verdict_gives_the_numbers_of_compare_reference() {
+    let (a_file, b_file) = (small_preset("small-a1", 1.0), small_preset("small-a3", 3.0));
+    let (seed, runs) = (5, 12);
+    // Through the app, by keys: pin A, B = a 3, 12 seeds, V (the job runs inline here).
+    let mut app = app_on("maps/paper20.txt", &a_file, seed, (120, 40));
+    app.press(KeyCode::Char('A'));
+    set(&mut app, "a", "3");
+    seeds(&mut app, runs);
+    app.press(KeyCode::Char('V'));
+    let v = app.last_verdict().expect("a verdict").clone();
+    assert!(matches!(
+        app.ui.mode,
+        antlab::tui::mode::Mode::Verdict { .. }
+    ));
+    assert_eq!((v.inputs.seed, v.inputs.runs), (seed, runs));
+    assert_eq!(v.a_runs.len(), runs);
+    // Through the binary: the same map, presets, seeds and runs.
+    let (fa, fb) = (a_file.to_str().unwrap(), b_file.to_str().unwrap());
+    let presets = format!("{fa},{fb}");
+    let (seed_s, runs_s) = (seed.to_string(), runs.to_string());
+    let cli = antlab(&[
+        "compare",
+        "--map",
+        "maps/paper20.txt",
+        "--presets",
+        &presets,
+        "--reference",
+        fa,
+        "--seed",
+        &seed_s,
+        "--runs",
+        &runs_s,
+        "--json",
+    ]);
+    let rows = cli["colonies"].as_array().unwrap();
+    let (ra, rb) = (&rows[0], &rows[1]);
+    assert_eq!(rb["preset"]["a"], 3.0);
+    // The paired tests: every field (p, method, n, W⁺, W⁻, wins, losses, ties) equal.
+    assert_eq!(
+        rb["paired"],
+        serde_json::to_value(&v.verdict.paired).unwrap()
+    );
+    assert!(
+        ra.get("paired").is_none(),
+        "the reference row is not paired"
+    );
+    // The summaries: mean ± std of length, turns, convergence, and success.
+    for (row, s) in [(ra, &v.a), (rb, &v.b)] {
+        let spread = |x: Option<antlab::experiment::stats::Spread>| {
+            x.map(|x| serde_json::json!({"mean": x.mean, "std": x.std}))
+        };
+        let pick = |x: &Value| serde_json::json!({"mean": x["mean"], "std": x["std"]});
+        assert_eq!(Some(pick(&row["length"])), spread(s.length));
+        assert_eq!(Some(pick(&row["convergence"])), spread(s.convergence));
+        assert_eq!(row["turns"]["mean"], serde_json::json!(s.turns_mean));
+        assert_eq!(row["success_rate"], serde_json::json!(s.success_rate));
+        assert_eq!(row["runs"], runs);
+    }
+    // A second press with nothing changed shows the same verdict again (no new job).
+    app.press(KeyCode::Esc);
+    app.press(KeyCode::Char('V'));
+    assert_eq!(app.last_verdict(), Some(&v));
+    // The sentence is paired::verdict's, of these numbers.
+    assert!(
+        v.verdict.sentence.starts_with("B "),
+        "{}",
+        v.verdict.sentence
+    );
+}
+
+#[test]
+fn without_a_reference_the_verdict_compares_with_the_loaded_preset() {
+    let a_file = small_preset("small-a1", 1.0);
+    let mut app = app_on("maps/paper20.txt", &a_file, 1, (120, 40));
+    app.press(KeyCode::Char('V'));
+    assert!(app.ui.message.error, "{}", app.ui.message.text);
+    assert!(
+        app.ui.message.text.contains("nothing to compare")
+            && app.ui.message.text.contains("A pins"),
+        "{}",
+        app.ui.message.text
+    );
+    assert!(app.last_verdict().is_none());
+    set(&mut app, "a", "3");
+    seeds(&mut app, 4);
+    app.press(KeyCode::Char('V'));
+    let v = app.last_verdict().expect("a verdict against the preset");
+    assert!(!v.inputs.pinned);
+    assert_eq!(v.inputs.a, Preset::load(&a_file).unwrap().config());
+    assert_eq!(v.inputs.b_changes, "a 3");
+    // Refused seed counts keep the old one.
+    seeds(&mut app, 1);
+    assert!(app.ui.message.error);
+    assert_eq!(app.verdict_inputs().runs, 4);
+}
+
+/// The table with the wall time (the one number that varies) blanked.
+fn steady(text: &str) -> String {
+    let mut out = String::new();
+    for line in text.lines() {
+        match line.find("runs in ") {
+            Some(i) => {
+                let rest = &line[i + "runs in ".len()..];
+                let end = rest.find(" s.").unwrap_or(0);
+                out.push_str(&line[..i]);
+                out.push_str("runs in #.#");
+                out.push_str(&rest[end..]);
+            }
+            None => out.push_str(line),
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The bundled map and the shipped msaaco with 10 ants and 20 iterations (quick in a
+/// debug build; no file paths in the frame).
+fn small_bundled(w: u16, h: u16) -> App {
+    let preset = antlab::preset::builtin::builtin("msaaco").unwrap();
+    let mut setup = AppSetup::bundled(preset);
+    setup.config.params.ants = 10;
+    setup.config.params.iterations = 20;
+    let mut a = App::new(setup).unwrap();
+    a.dispatch(Action::Resize(w, h));
+    a
+}
+
+#[test]
+fn snapshot_verdict_table_at_80x24() {
+    let mut app = small_bundled(80, 24);
+    app.press(KeyCode::Char('A'));
+    set(&mut app, "a", "3");
+    seeds(&mut app, 8);
+    app.press(KeyCode::Char('V'));
+    let text = export::to_text(&export::render_buffer(&app, 80, 24));
+    let v = app.last_verdict().unwrap();
+    assert!(
+        text.contains(&format!("{:.4}", v.a.length.unwrap().mean)),
+        "{text}"
+    );
+    insta::assert_snapshot!(steady(&text).replace(&format!("{:.1} s", v.seconds), "#.# s"));
+}
+
+#[test]
+fn snapshot_verdict_table_at_160x50() {
+    let mut app = small_bundled(160, 50);
+    app.press(KeyCode::Char('A'));
+    set(&mut app, "a", "3");
+    seeds(&mut app, 8);
+    app.press(KeyCode::Char('V'));
+    let text = export::to_text(&export::render_buffer(&app, 160, 50));
+    let v = app.last_verdict().unwrap();
+    insta::assert_snapshot!(steady(&text).replace(&format!("{:.1} s", v.seconds), "#.# s"));
+}
+
+#[test]
+fn keys_are_handled_while_the_verdict_runs_and_esc_cancels_it() {
+    // A long verdict (100 seeds of the full msaaco: minutes in a debug build) on a thread,
+    // as the event loop runs it; meanwhile keys, ticks and frames go on.
+    let mut app = App::bundled();
+    app.dispatch(Action::Resize(120, 40));
+    app.press(KeyCode::Char('A'));
+    set(&mut app, "a", "3");
+    seeds(&mut app, 100);
+    let (tx, rx) = mpsc::channel::<JobEvent>();
+    let mut flags = Flags::default();
+    let mut start = |effects: Vec<Effect>, flags: &mut Flags| {
+        for e in effects {
+            match e {
+                Effect::Spawn(job) => {
+                    let flag = flags.add(job.id);
+                    let tx = tx.clone();
+                    spawn_thread(job, flag, move |ev| {
+                        let _ = tx.send(ev);
+                    });
+                }
+                Effect::Cancel(id) => flags.cancel(id),
+                _ => {}
+            }
+        }
+    };
+    let effects = app.update(Action::Command(Command::Verdict));
+    start(effects, &mut flags);
+    assert!(app.verdict_running());
+    let began = Instant::now();
+    let mut slowest = Duration::ZERO;
+    app.press(KeyCode::Char(' ')); // run B (and A) while the verdict runs
+    for i in 0..30 {
+        // One frame: what arrived from the job, a key, a tick, the drawing.
+        while let Ok(ev) = rx.try_recv() {
+            start(app.update(Action::Job(ev)), &mut flags);
+        }
+        let selected = app.ui.selected;
+        let t = Instant::now();
+        let key = if i % 2 == 0 {
+            KeyCode::Down
+        } else {
+            KeyCode::Up
+        };
+        let effects = app.update(app.action_of(Event::Key(key.into())).unwrap());
+        start(effects, &mut flags);
+        start(app.update(Action::Tick), &mut flags);
+        let text = export::to_text(&export::render_buffer(&app, 120, 40));
+        let took = t.elapsed();
+        slowest = slowest.max(took);
+        assert_ne!(app.ui.selected, selected, "the key was handled");
+        assert!(app.verdict_running(), "the verdict is still running");
+        if i == 29 {
+            assert!(text.contains("[verdict runs "), "progress shown: {text}");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    eprintln!("while the verdict ran: slowest frame (key + tick + draw) {slowest:?}, debug build");
+    // Far below the verdict's own time: no frame waited for it.
+    assert!(slowest < Duration::from_millis(1000), "{slowest:?}");
+    assert!(app.colony().iterations_done() > 0, "B ran meanwhile");
+    // Esc cancels it; the job stops at its next run.
+    start(app.update(Action::Command(Command::Cancel)), &mut flags);
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while app.verdict_running() || !app.ui.jobs.is_empty() {
+        let ev = rx
+            .recv_timeout(deadline.saturating_duration_since(Instant::now()))
+            .expect("the cancelled job reports");
+        start(app.update(Action::Job(ev)), &mut flags);
+    }
+    assert!(
+        app.last_verdict().is_none(),
+        "a cancelled verdict leaves none"
+    );
+    assert!(
+        app.ui.message.text.contains("cancelled: verdict"),
+        "{}",
+        app.ui.message.text
+    );
+    eprintln!("cancelled {:?} after it began", began.elapsed());
+}
