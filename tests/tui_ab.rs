@@ -102,6 +102,15 @@ fn pinning_runs_a_and_b_in_lockstep_and_tweaks_change_b_only() {
         alone(ra.config(), seed).best().map(|p| p.cells.clone())
     );
     assert_eq!(best_length(rb), best_length(&alone(rb.config(), seed)), "B");
+    assert_eq!(rb.stats(), alone(rb.config(), seed).stats(), "B");
+    // A and B differ in `a` alone, and that one value changed the run.
+    let changed: Vec<&str> = antlab::colony::registry::differences(ra.config(), rb.config())
+        .into_iter()
+        .map(|(p, _, _)| p.name)
+        .collect();
+    assert_eq!(changed, ["a"]);
+    assert_ne!(ra.stats(), rb.stats(), "a = 3 changes the iterations");
+    assert_eq!(ra.stats(), alone(ra.config(), seed).stats(), "A");
 }
 
 #[test]
@@ -242,7 +251,7 @@ fn a_frame_shares_its_budget_between_a_and_b_on_a_200x200_map() {
     let mut slowest = std::time::Duration::ZERO;
     let mut frames = 0;
     let t0 = std::time::Instant::now();
-    while a.colony().iterations_done() < 2 && t0.elapsed().as_secs() < 60 {
+    while a.colony().iterations_done() < 20 && t0.elapsed().as_secs() < 120 {
         let t = std::time::Instant::now();
         a.dispatch(Action::Tick);
         slowest = slowest.max(t.elapsed());
@@ -250,11 +259,20 @@ fn a_frame_shares_its_budget_between_a_and_b_on_a_200x200_map() {
         let (r, b) = (a.reference().unwrap(), a.colony());
         assert!(r.iterations_done() <= b.iterations_done());
     }
-    assert!(
-        a.colony().iterations_done() >= 2,
-        "two iterations in a minute"
+    let (r, b) = (a.reference().unwrap(), a.colony());
+    assert!(b.iterations_done() >= 20, "20 iterations in two minutes");
+    assert_eq!(r.iterations_done(), b.iterations_done(), "A keeps up");
+    eprintln!(
+        "200×200 A/B at full speed: {frames} frames for {} iterations in {:?}, slowest frame {slowest:?}",
+        b.iterations_done(),
+        t0.elapsed()
     );
-    eprintln!("200×200 A/B: {frames} frames for 2 iterations, slowest tick {slowest:?}");
+    // The budget plus about one ant of each colony (a debug build's ant is slower): a
+    // frame never waits for a whole iteration of both.
+    assert!(
+        slowest < std::time::Duration::from_millis(250),
+        "{slowest:?}"
+    );
 }
 
 #[test]

@@ -235,75 +235,142 @@ fn snapshot_verdict_table_at_160x50() {
     insta::assert_snapshot!(steady(&text).replace(&format!("{:.1} s", v.seconds), "#.# s"));
 }
 
+/// Runs the effects the event loop would for this test: jobs on their threads (reporting
+/// into `tx` as [`Event::Job`]), cancels; nothing else is asked for here.
+fn host(effects: Vec<Effect>, flags: &mut Flags, tx: &mpsc::Sender<Event>) {
+    for e in effects {
+        match e {
+            Effect::Spawn(job) => {
+                let flag = flags.add(job.id);
+                let tx = tx.clone();
+                spawn_thread(job, flag, move |ev| {
+                    let _ = tx.send(Event::Job(ev));
+                });
+            }
+            Effect::Cancel(id) => flags.cancel(id),
+            _ => {}
+        }
+    }
+}
+
 #[test]
 fn keys_are_handled_while_the_verdict_runs_and_esc_cancels_it() {
-    // A long verdict (100 seeds of the full msaaco: minutes in a debug build) on a thread,
-    // as the event loop runs it; meanwhile keys, ticks and frames go on.
+    // A verdict far longer than the test (2000 seeds of the full msaaco) on its thread,
+    // and the event loop's own pattern (src/tui/event.rs): draw, wait for an event or the
+    // next frame, take what is queued, one update per event. A second thread presses keys
+    // at uneven times, stamping each; the loop measures press → handled and press → drawn.
     let mut app = App::bundled();
     app.dispatch(Action::Resize(120, 40));
     app.press(KeyCode::Char('A'));
     set(&mut app, "a", "3");
-    seeds(&mut app, 100);
-    let (tx, rx) = mpsc::channel::<JobEvent>();
+    seeds(&mut app, 2000);
+    let (tx, rx) = mpsc::channel::<Event>();
     let mut flags = Flags::default();
-    let mut start = |effects: Vec<Effect>, flags: &mut Flags| {
-        for e in effects {
-            match e {
-                Effect::Spawn(job) => {
-                    let flag = flags.add(job.id);
-                    let tx = tx.clone();
-                    spawn_thread(job, flag, move |ev| {
-                        let _ = tx.send(ev);
-                    });
-                }
-                Effect::Cancel(id) => flags.cancel(id),
-                _ => {}
-            }
-        }
-    };
-    let effects = app.update(Action::Command(Command::Verdict));
-    start(effects, &mut flags);
+    host(
+        app.update(Action::Command(Command::Verdict)),
+        &mut flags,
+        &tx,
+    );
     assert!(app.verdict_running());
     let began = Instant::now();
-    let mut slowest = Duration::ZERO;
-    app.press(KeyCode::Char(' ')); // run B (and A) while the verdict runs
-    for i in 0..30 {
-        // One frame: what arrived from the job, a key, a tick, the drawing.
-        while let Ok(ev) = rx.try_recv() {
-            start(app.update(Action::Job(ev)), &mut flags);
-        }
-        let selected = app.ui.selected;
-        let t = Instant::now();
-        let key = if i % 2 == 0 {
-            KeyCode::Down
-        } else {
-            KeyCode::Up
-        };
-        let effects = app.update(app.action_of(Event::Key(key.into())).unwrap());
-        start(effects, &mut flags);
-        start(app.update(Action::Tick), &mut flags);
+    // B (and A) run meanwhile.
+    host(
+        app.update(Action::Command(Command::ToggleRun)),
+        &mut flags,
+        &tx,
+    );
+    const KEYS: usize = 30;
+    let stamps = std::sync::Arc::new(std::sync::Mutex::new(std::collections::VecDeque::new()));
+    let presser = {
+        let (tx, stamps) = (tx.clone(), stamps.clone());
+        std::thread::spawn(move || {
+            for i in 0..KEYS {
+                std::thread::sleep(Duration::from_millis(7 + (i as u64 * 13) % 41));
+                let key = if i % 2 == 0 {
+                    KeyCode::Down
+                } else {
+                    KeyCode::Up
+                };
+                stamps.lock().unwrap().push_back(Instant::now());
+                tx.send(Event::Key(key.into())).unwrap();
+            }
+        })
+    };
+    let tick = antlab::tui::event::TICK;
+    let (mut handled, mut drawn) = (Vec::new(), Vec::new());
+    let mut undrawn: Vec<Instant> = Vec::new();
+    let mut next_tick = Instant::now();
+    let mut progress_seen = false;
+    while handled.len() < KEYS {
         let text = export::to_text(&export::render_buffer(&app, 120, 40));
-        let took = t.elapsed();
-        slowest = slowest.max(took);
-        assert_ne!(app.ui.selected, selected, "the key was handled");
-        assert!(app.verdict_running(), "the verdict is still running");
-        if i == 29 {
-            assert!(text.contains("[verdict runs "), "progress shown: {text}");
+        progress_seen |= text.contains("[verdict runs ");
+        let now = Instant::now();
+        drawn.extend(undrawn.drain(..).map(|t| now - t));
+        let wait = next_tick.saturating_duration_since(Instant::now());
+        let mut batch = Vec::new();
+        match rx.recv_timeout(wait) {
+            Ok(ev) => batch.push(ev),
+            Err(mpsc::RecvTimeoutError::Timeout) => {}
+            Err(e) => panic!("{e}"),
         }
-        std::thread::sleep(Duration::from_millis(20));
+        batch.extend(rx.try_iter());
+        if Instant::now() >= next_tick {
+            batch.push(Event::Tick);
+            next_tick = Instant::now() + tick;
+        }
+        for ev in batch {
+            if let Event::Job(JobEvent::Done { id, .. }) = &ev {
+                flags.finished(*id);
+            }
+            let key = matches!(ev, Event::Key(_));
+            let selected = app.ui.selected;
+            if let Some(a) = app.action_of(ev) {
+                host(app.update(a), &mut flags, &tx);
+            }
+            if key {
+                let pressed = stamps.lock().unwrap().pop_front().unwrap();
+                handled.push(pressed.elapsed());
+                undrawn.push(pressed);
+                assert_ne!(app.ui.selected, selected, "the key moved the selection");
+            }
+        }
+        assert!(app.verdict_running(), "the verdict is still running");
     }
-    eprintln!("while the verdict ran: slowest frame (key + tick + draw) {slowest:?}, debug build");
-    // Far below the verdict's own time: no frame waited for it.
-    assert!(slowest < Duration::from_millis(1000), "{slowest:?}");
+    presser.join().unwrap();
+    let text = export::to_text(&export::render_buffer(&app, 120, 40));
+    progress_seen |= text.contains("[verdict runs ");
+    drawn.extend(undrawn.iter().map(|t| t.elapsed()));
+    handled.sort();
+    drawn.sort();
+    eprintln!(
+        "while the verdict ran, {KEYS} keys: press → handled median {:?}, slowest {:?}; press → drawn median {:?}, slowest {:?} (a frame is {tick:?})",
+        handled[KEYS / 2],
+        handled[KEYS - 1],
+        drawn[KEYS / 2],
+        drawn[KEYS - 1]
+    );
+    assert!(
+        progress_seen,
+        "the status line shows the verdict's progress"
+    );
+    // Each key waited at most for the frame under way (stepping within its budget, a
+    // draw), never for the verdict (seconds): loose for a debug build on a busy machine.
+    assert!(
+        handled[KEYS - 1] < Duration::from_millis(500),
+        "{handled:?}"
+    );
     assert!(app.colony().iterations_done() > 0, "B ran meanwhile");
-    // Esc cancels it; the job stops at its next run.
-    start(app.update(Action::Command(Command::Cancel)), &mut flags);
-    let deadline = Instant::now() + Duration::from_secs(60);
-    while app.verdict_running() || !app.ui.jobs.is_empty() {
+    // Esc cancels it; the job stops after the runs under way.
+    let esc = app.action_of(Event::Key(KeyCode::Esc.into())).unwrap();
+    host(app.update(esc), &mut flags, &tx);
+    let deadline = Instant::now() + Duration::from_secs(120);
+    while !app.ui.jobs.is_empty() {
         let ev = rx
             .recv_timeout(deadline.saturating_duration_since(Instant::now()))
             .expect("the cancelled job reports");
-        start(app.update(Action::Job(ev)), &mut flags);
+        if let Some(a) = app.action_of(ev) {
+            host(app.update(a), &mut flags, &tx);
+        }
     }
     assert!(
         app.last_verdict().is_none(),
@@ -314,5 +381,8 @@ fn keys_are_handled_while_the_verdict_runs_and_esc_cancels_it() {
         "{}",
         app.ui.message.text
     );
-    eprintln!("cancelled {:?} after it began", began.elapsed());
+    eprintln!(
+        "cancelled; the job ended {:?} after it began",
+        began.elapsed()
+    );
 }

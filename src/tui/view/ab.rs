@@ -31,8 +31,14 @@ fn length(v: f64) -> String {
         .unwrap_or_else(|| format!("{v:.0}"))
 }
 
-fn signed(v: f64, decimals: usize) -> String {
-    let s = format!("{v:+.decimals$}");
+/// `v` with its sign in at most [`COLUMN`] characters (fewer decimals when longer); a
+/// difference that rounds to zero is `+0.0000`, never `-0.0000` (paths of equal length
+/// summed in another order differ in the last bits).
+pub(super) fn signed(v: f64, decimals: usize) -> String {
+    let mut s = format!("{v:+.decimals$}");
+    if s.chars().all(|c| matches!(c, '-' | '+' | '0' | '.')) {
+        s = format!("{:+.decimals$}", 0.0);
+    }
     if s.chars().count() <= COLUMN || decimals == 0 {
         s
     } else {
@@ -181,5 +187,8 @@ mod tests {
         assert_eq!(signed(-0.62741699, 4), "-0.6274");
         assert_eq!(signed(1234.5678, 4), "+1234.57");
         assert!(length(123456789.0).chars().count() <= 9);
+        assert_eq!(signed(-3.5e-15, 4), "+0.0000");
+        assert_eq!(signed(-0.00004, 4), "+0.0000");
+        assert_eq!(signed(-0.00006, 4), "-0.0001");
     }
 }

@@ -102,7 +102,7 @@ fn lines(app: &App, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
     )));
     let diff = |m: Metric, d: usize| {
         v.mean_difference(m)
-            .map_or("—".into(), |x| format!("{x:+.d$}"))
+            .map_or("—".into(), |x| super::ab::signed(x, d))
     };
     let metric_row = |label: &str, a: String, b: String, m: Metric, d: usize| {
         let t = p.get(m);
@@ -131,10 +131,10 @@ fn lines(app: &App, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
     ));
     out.push(metric_row(
         "convergence",
-        mean_std(v.a.convergence, 1),
-        mean_std(v.b.convergence, 1),
+        mean_std(v.a.convergence, 2),
+        mean_std(v.b.convergence, 2),
         Metric::Convergence,
-        1,
+        2,
     ));
     out.push(Line::raw(""));
     for l in wrap_words(&v.verdict.sentence, width, 4) {
