@@ -166,7 +166,7 @@ impl Metric {
     }
 
     /// The run's value, `None` when it found no path.
-    fn value(self, o: &RunOutcome) -> Option<f64> {
+    pub fn value(self, o: &RunOutcome) -> Option<f64> {
         if !o.found {
             return None;
         }

@@ -62,22 +62,12 @@ pub struct VerdictResult {
 impl VerdictResult {
     /// The mean of B − A over the seeds where both found a path (`None`: no such seed).
     pub fn mean_difference(&self, metric: Metric) -> Option<f64> {
-        let value = |o: &RunOutcome| -> Option<f64> {
-            if !o.found {
-                return None;
-            }
-            match metric {
-                Metric::Length => o.length,
-                Metric::Turns => o.turns.map(|t| t as f64),
-                Metric::Convergence => o.convergence.map(|c| c as f64),
-            }
-        };
         let d: Vec<f64> = self
             .b_runs
             .iter()
             .zip(&self.a_runs)
             .filter(|(b, a)| a.seed == b.seed)
-            .filter_map(|(b, a)| Some(value(b)? - value(a)?))
+            .filter_map(|(b, a)| Some(metric.value(b)? - metric.value(a)?))
             .collect();
         (!d.is_empty()).then(|| d.iter().sum::<f64>() / d.len() as f64)
     }
