@@ -7,9 +7,9 @@
 //! ant is proportional to its path, not to the map.
 
 use super::heuristic::Heuristic;
-use super::params::{DeadEnd, GuidanceRule, Q0Schedule};
+use super::params::{DeadEnd, GuidanceReference, GuidanceRule, Q0Schedule, Strategies};
 use super::pheromone::Pheromone;
-use crate::grid::{CellIndex, Dir, Neighbourhood};
+use crate::grid::{CellIndex, Dir, Neighbourhood, Pos};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::SQRT_2;
@@ -209,6 +209,36 @@ pub enum Guidance {
     FromCurrent(GuidanceRule),
 }
 
+impl Guidance {
+    /// The guidance of a run from `start` to `target` (3.1): `None` when it is off.
+    pub fn new(s: &Strategies, start: Pos, target: Pos) -> Option<Guidance> {
+        s.direction_guidance.then(|| match s.guidance_reference {
+            GuidanceReference::Start => {
+                let sx = (target.col as i64 - start.col as i64).signum() as i32;
+                let sy = (start.row as i64 - target.row as i64).signum() as i32;
+                Guidance::Fixed(guided_mask(sx, sy, s.guidance_rule))
+            }
+            GuidanceReference::Current => Guidance::FromCurrent(s.guidance_rule),
+        })
+    }
+
+    /// The guided directions at cell `cur` of a map with `cols` columns (bit set over
+    /// [`Dir`] indices); with reference = current they point from `cur` to `target`.
+    #[inline]
+    pub fn mask_at(self, cur: CellIndex, target: CellIndex, cols: usize) -> u8 {
+        match self {
+            Guidance::Fixed(m) => m,
+            Guidance::FromCurrent(rule) => {
+                let (r, c) = (cur / cols, cur % cols);
+                let (tr, tc) = (target / cols, target % cols);
+                let sx = (tc as i64 - c as i64).signum() as i32;
+                let sy = (r as i64 - tr as i64).signum() as i32;
+                guided_mask(sx, sy, rule)
+            }
+        }
+    }
+}
+
 /// The candidates of one move, in direction order.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Candidates {
@@ -222,17 +252,8 @@ pub struct Candidates {
 impl Walk<'_> {
     fn guidance_mask(&self, cur: CellIndex) -> u8 {
         let s = &self.settings;
-        match s.guidance {
-            None => 0xFF,
-            Some(Guidance::Fixed(m)) => m,
-            Some(Guidance::FromCurrent(rule)) => {
-                let (r, c) = (cur / s.cols, cur % s.cols);
-                let (tr, tc) = (s.target / s.cols, s.target % s.cols);
-                let sx = (tc as i64 - c as i64).signum() as i32;
-                let sy = (r as i64 - tr as i64).signum() as i32;
-                guided_mask(sx, sy, rule)
-            }
-        }
+        s.guidance
+            .map_or(0xFF, |g| g.mask_at(cur, s.target, s.cols))
     }
 
     /// The ant's candidates: free, unvisited neighbours allowed by the diagonal rule.

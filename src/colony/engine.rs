@@ -2,9 +2,7 @@
 //! whole run go through the same move function, so a run is the same bit for bit however it
 //! is stepped and on however many threads its ants run.
 
-use super::ant::{
-    Ant, AntStatus, Candidates, Guidance, Marks, Walk, WalkSettings, ant_rng, guided_mask, q0,
-};
+use super::ant::{Ant, AntStatus, Candidates, Guidance, Marks, Walk, WalkSettings, ant_rng, q0};
 use super::heuristic::Heuristic;
 use super::params::{Config, Deposit};
 use super::pheromone::{Pheromone, bounds};
@@ -169,13 +167,7 @@ impl Colony {
             s.nonuniform_pheromone,
             config.params.alpha,
         );
-        let guidance = s.direction_guidance.then(|| match s.guidance_reference {
-            super::params::GuidanceReference::Start => {
-                let (sx, sy) = paper_signs(start, target);
-                Guidance::Fixed(guided_mask(sx, sy, s.guidance_rule))
-            }
-            super::params::GuidanceReference::Current => Guidance::FromCurrent(s.guidance_rule),
-        });
+        let guidance = Guidance::new(s, start, target);
         let start_cell = grid.index(start);
         let mut colony = Colony {
             nb,
@@ -755,11 +747,4 @@ fn walk_ant(
         moves += 1;
     }
     moves
-}
-
-/// Signs of T − S in the paper's coordinates (x right, y up).
-fn paper_signs(start: Pos, target: Pos) -> (i32, i32) {
-    let sx = (target.col as i64 - start.col as i64).signum() as i32;
-    let sy = (start.row as i64 - target.row as i64).signum() as i32;
-    (sx, sy)
 }

@@ -5,6 +5,7 @@
 
 pub mod ant;
 mod engine;
+pub mod guided_optimum;
 pub mod heuristic;
 pub mod params;
 pub mod pheromone;
@@ -12,6 +13,9 @@ pub mod pheromone;
 pub use ant::{Ant, AntStatus};
 pub use engine::{
     CandidateView, Colony, ColonyError, FoundPath, Grain, IterationStats, MoveView, RunResult,
+};
+pub use guided_optimum::{
+    Budget, GuidedOptimum, GuidedOutcome, GuidedWalk, gap_split, guided_optimum,
 };
 pub use params::{
     Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, ParamError, Params, Q0Schedule,
