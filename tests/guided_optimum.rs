@@ -441,9 +441,18 @@ fn no_colony_beats_it() {
     assert_eq!(runs, problems.len() * 5 * 3);
 }
 
-/// A random small map with free S and T (distinct), as rows of booleans (true = blocked).
+/// A random small map with free S and T (distinct).
 fn small_map() -> impl Strategy<Value = Problem> {
-    (3usize..=6, 3usize..=7, 0.0f64..0.4)
+    random_map(3..=6, 3..=7, 0.0..0.4)
+}
+
+/// A random map of the given size range and obstacle density, with free S and T (distinct).
+fn random_map(
+    rows: std::ops::RangeInclusive<usize>,
+    cols: std::ops::RangeInclusive<usize>,
+    density: std::ops::Range<f64>,
+) -> impl Strategy<Value = Problem> {
+    (rows, cols, density)
         .prop_flat_map(|(rows, cols, density)| {
             (
                 Just((rows, cols)),
@@ -452,14 +461,49 @@ fn small_map() -> impl Strategy<Value = Problem> {
                 0..rows * cols,
             )
         })
-        .prop_filter_map("S = T", |((rows, cols), mut blocked, s, t)| {
-            (s != t).then(|| {
-                blocked[s] = false;
-                blocked[t] = false;
-                let g = Grid::from_blocked(rows, cols, blocked);
-                let (s, t) = (g.pos(s), g.pos(t));
-                (g, s, t)
-            })
+        .prop_filter_map("S = T", |((rows, cols), blocked, s, t)| {
+            problem(rows, cols, blocked, s, t)
+        })
+}
+
+/// The map with S and T freed, unless they coincide.
+fn problem(
+    rows: usize,
+    cols: usize,
+    mut blocked: Vec<bool>,
+    s: usize,
+    t: usize,
+) -> Option<Problem> {
+    (s != t).then(|| {
+        blocked[s] = false;
+        blocked[t] = false;
+        let g = Grid::from_blocked(rows, cols, blocked);
+        let (s, t) = (g.pos(s), g.pos(t));
+        (g, s, t)
+    })
+}
+
+/// A map of random walls (horizontal and vertical segments) on an open grid: corridors,
+/// dead ends and serpentines, where walks need long chains of fallbacks.
+fn walled_map() -> impl Strategy<Value = Problem> {
+    let segment = (any::<bool>(), 0usize..12, 0usize..14, 2usize..10);
+    (
+        6usize..=10,
+        6usize..=12,
+        proptest::collection::vec(segment, 1..6),
+        any::<(usize, usize)>(),
+    )
+        .prop_filter_map("S = T", |(rows, cols, walls, (s, t))| {
+            let mut blocked = vec![false; rows * cols];
+            for (horizontal, r, c, len) in walls {
+                for i in 0..len {
+                    let (rr, cc) = if horizontal { (r, c + i) } else { (r + i, c) };
+                    if rr < rows && cc < cols {
+                        blocked[rr * cols + cc] = true;
+                    }
+                }
+            }
+            problem(rows, cols, blocked, s % (rows * cols), t % (rows * cols))
         })
 }
 
@@ -479,7 +523,7 @@ fn any_rule() -> impl Strategy<Value = Rule> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 500, ..ProptestConfig::default() })]
 
     /// On random small maps under every guidance setting and diagonal rule: exact within its
     /// budget, equal to the exhaustive search, never below A*, equal to A* without guidance,
@@ -499,5 +543,167 @@ proptest! {
             }
             None => prop_assert!(rule.guidance || !a.found),
         }
+    }
+
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    /// Larger maps, guidance on, scattered obstacles or walls (long enough for fallback
+    /// chains and loops back against the guidance): equal to the exhaustive search wherever
+    /// that finishes.
+    #[test]
+    fn random_larger_maps(
+        (g, s, t) in prop_oneof![random_map(6..=9, 6..=11, 0.15..0.45), walled_map()],
+        rule in any_rule(),
+    ) {
+        let rule = Rule { guidance: true, ..rule };
+        let got = planner(&g, s, t, rule);
+        let bound = got.map_or(f64::INFINITY, |len| len + 1e-6);
+        let truth = exhaustive_below(&g, s, t, rule, bound, 200_000);
+        prop_assume!(truth.is_ok());
+        let truth = truth.unwrap();
+        prop_assert!(same(got, truth), "planner {:?}, exhaustive {:?}", got, truth);
+    }
+}
+
+// ---- `antlab path --algo guided` from the outside ----
+
+fn antlab(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_antlab"))
+        .args(args)
+        .output()
+        .expect("run antlab")
+}
+
+fn json_of(args: &[&str]) -> serde_json::Value {
+    let out = antlab(args);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("one JSON object")
+}
+
+fn public_path(name: &str) -> String {
+    found_dir().join(name).display().to_string()
+}
+
+fn own_path(name: &str) -> String {
+    manifest().join("maps").join(name).display().to_string()
+}
+
+#[test]
+fn cli_exact_walk_with_spec_fields() {
+    let map = own_path("u-trap.txt");
+    let v = json_of(&["path", "--map", &map, "--algo", "guided", "--json"]);
+    assert_eq!(v["algo"], "guided");
+    assert_eq!(v["found"], true);
+    assert_eq!(v["exact"], true);
+    let len = v["length"].as_f64().unwrap();
+    assert!((len - 34.0711).abs() < 6e-5, "{len}");
+    assert_eq!(v["lower_bound"].as_f64(), Some(len));
+    assert!((v["astar"].as_f64().unwrap() - 26.8995).abs() < 6e-5);
+    assert!(v["states"].as_u64().unwrap() > 0 && v["expanded"].as_u64().unwrap() > 0);
+    assert_eq!(v["dead_end"], "die");
+    assert_eq!(v["guidance_rule"], "both");
+    assert_eq!(v["guidance_reference"], "start");
+    let path: Vec<Pos> = serde_json::from_value(v["path"].clone()).unwrap();
+    let (g, s, t) = own("u-trap.txt");
+    check_walk(&g, s, t, Rule::PAPER, &path);
+    assert!((path_length(&path) - len).abs() < 1e-9);
+    assert_eq!(v["turns"].as_u64(), Some(antlab::grid::turns(&path) as u64));
+}
+
+#[test]
+fn cli_every_guided_walk_dies() {
+    let map = public_path("dvnam_image_data3_20x20.txt");
+    let args = [
+        "path", "--map", &map, "--start", "0,0", "--target", "19,19", "--algo", "guided",
+    ];
+    let mut with_json = args.to_vec();
+    with_json.push("--json");
+    let v = json_of(&with_json);
+    assert_eq!(v["found"], false);
+    assert_eq!(v["exact"], true);
+    assert!(v["lower_bound"].is_null() && v.get("path").is_none());
+    assert!(
+        v["notes"][0]
+            .as_str()
+            .unwrap()
+            .contains("every guided walk dies")
+    );
+    let out = antlab(&args);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("every guided walk dies"), "{text}");
+}
+
+#[test]
+fn cli_budget_runs_out_with_a_proven_bound() {
+    let map = public_path("rps_test4_20x20.txt");
+    let v = json_of(&[
+        "path", "--map", &map, "--start", "0,0", "--target", "19,19", "--algo", "guided",
+        "--budget", "5", "--json",
+    ]);
+    assert_eq!(v["exact"], false);
+    let lb = v["lower_bound"].as_f64().unwrap();
+    // Proven: at least A*, at most the optimum the full search finds.
+    assert!((41.7990 - 1e-4..=49.8995 + 1e-4).contains(&lb), "{lb}");
+    assert!(v["states"].as_u64().unwrap() <= 5 + 8);
+    assert!(v["notes"][0].as_str().unwrap().contains("budget ran out"));
+}
+
+#[test]
+fn cli_guidance_off_and_backtrack_are_said() {
+    let map = own_path("u-trap.txt");
+    let guided = |extra: &[&str]| {
+        let mut args = vec!["path", "--map", map.as_str(), "--algo", "guided", "--json"];
+        args.extend_from_slice(extra);
+        json_of(&args)
+    };
+    let v = guided(&["--preset", "aco"]);
+    assert_eq!(v["direction_guidance"], false);
+    assert!((v["length"].as_f64().unwrap() - v["astar"].as_f64().unwrap()).abs() < 1e-9);
+    let v = guided(&["--set", "dead_end=backtrack"]);
+    assert_eq!(v["dead_end"], "die");
+    let notes = v["notes"].to_string();
+    assert!(notes.contains("dead_end = backtrack"), "{notes}");
+    // --diagonal and --set diagonal= are the same override.
+    let a = guided(&["--diagonal", "always"]);
+    let b = guided(&["--set", "diagonal=always"]);
+    assert_eq!(a["diagonal"], "always");
+    assert_eq!(a["length"], b["length"]);
+}
+
+#[test]
+fn cli_bad_input_is_one_line_and_exit_2() {
+    let map = own_path("u-trap.txt");
+    let public = public_path("classic_yiqun_20x20.txt");
+    let cases: [(Vec<&str>, &str); 6] = [
+        (vec!["--map", &map, "--budget", "0"], "--budget"),
+        (vec!["--map", &map, "--budget", "0s"], "--budget"),
+        (vec!["--map", &map, "--budget", "lots"], "--budget"),
+        (
+            vec!["--map", &map, "--set", "guidance_rul=both"],
+            "guidance_rul",
+        ),
+        (
+            vec!["--map", &map, "--set", "guidance_rule=neither"],
+            "guidance_rule",
+        ),
+        (vec!["--map", &public], "--start"),
+    ];
+    for (extra, names) in cases {
+        let mut args = vec!["path", "--algo", "guided"];
+        args.extend(extra.iter().copied());
+        let out = antlab(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+        assert!(stderr.contains(names), "{args:?}: {stderr}");
+        assert!(out.stdout.is_empty() && !stderr.contains("panicked"));
     }
 }
