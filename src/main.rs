@@ -41,8 +41,10 @@ enum Command {
     Sweep(cli::sweep::SweepArgs),
     /// Baselines and colony variants on one map in one table (Tables 2 and 4)
     Compare(cli::compare::CompareArgs),
-    /// Tune parameters automatically by racing candidate settings over maps and seeds
+    /// Tune parameters, switches and options by iterated racing (irace) over maps and seeds
     Tune(cli::tune::TuneArgs),
+    /// Walk from one preset to another one change at a time: what each change contributes
+    Ablate(cli::ablate::AblateArgs),
     /// Print the frame the workbench would show after K iterations (and optionally an SVG)
     Render(cli::render::RenderArgs),
 }
@@ -61,6 +63,7 @@ fn main() -> ExitCode {
         Some(Command::Sweep(a)) => cli::sweep::run(a),
         Some(Command::Compare(a)) => cli::compare::run(a),
         Some(Command::Tune(a)) => cli::tune::run(a),
+        Some(Command::Ablate(a)) => cli::ablate::run(a),
         Some(Command::Render(a)) => cli::render::run(a),
     };
     cli::exit_code(result)

@@ -202,6 +202,7 @@ fn trials_sweep_compare_and_tune_record_what_ran() {
     assert_eq!(c["map"]["hash"], sha256sum("maps/paper20.txt").as_str());
 
     let out = scratch("tuned-records.ron");
+    let _ = std::fs::remove_file(scratch("tuned-records.race.jsonl")); // a stale race
     let out_s = out.display().to_string();
     let r = json(&antlab(&small(&[
         "tune",
@@ -284,6 +285,7 @@ fn a_longer_path_with_fewer_turns_has_no_turns_gap() {
 #[test]
 fn a_closed_stdout_ends_every_command_quietly() {
     let out = scratch("tuned-pipe.ron").display().to_string();
+    let _ = std::fs::remove_file(scratch("tuned-pipe.race.jsonl")); // a stale race
     let log = scratch("race-pipe.txt").display().to_string();
     let cases: Vec<Vec<&str>> = vec![
         vec!["path", "--map", "maps/paper20.txt", "--json"],
@@ -301,7 +303,7 @@ fn a_closed_stdout_ends_every_command_quietly() {
             "--maps",
             "maps/paper20.txt",
             "--budget",
-            "8",
+            "12",
             "--candidates",
             "2",
             "--out",

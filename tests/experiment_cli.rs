@@ -272,6 +272,7 @@ fn compare_lists_every_baseline_and_preset() {
 fn tune_writes_a_preset_the_workbench_loads_and_a_log() {
     let out = scratch("tuned.ron");
     let log = scratch("race.txt");
+    let _ = std::fs::remove_file(scratch("tuned.race.jsonl")); // a stale race
     let (out_s, log_s) = (out.display().to_string(), log.display().to_string());
     let o = antlab(&with_small(&[
         "tune",

@@ -54,6 +54,48 @@ impl MapArgs {
     }
 }
 
+/// Several maps with one start and target rule (`tune`, `ablate`).
+#[derive(Args, Debug, Default, Clone)]
+pub struct MapsArgs {
+    /// Maps to race on (every round runs each once)
+    #[arg(long, value_name = "FILE", num_args = 1.., required = true)]
+    pub maps: Vec<PathBuf>,
+    /// Start cell ROW,COL for every map (overrides S)
+    #[arg(long, value_name = "R,C")]
+    pub start: Option<Pos>,
+    /// Target cell ROW,COL for every map (overrides T)
+    #[arg(long, value_name = "R,C")]
+    pub target: Option<Pos>,
+}
+
+impl MapsArgs {
+    /// Every map of `--maps` (see [`MapsArgs::load_files`]).
+    pub fn load(&self, diagonal: Diagonal) -> anyhow::Result<Vec<Problem>> {
+        self.load_files(&self.maps, diagonal)
+    }
+
+    /// `files` with S and T from `--start`/`--target`, else the map's own, else placed on
+    /// the first and last free cells (the maps of `../shared/maps-found` mark none).
+    pub fn load_files(
+        &self,
+        files: &[PathBuf],
+        diagonal: Diagonal,
+    ) -> anyhow::Result<Vec<Problem>> {
+        files
+            .iter()
+            .map(|f| {
+                MapArgs {
+                    map: Some(f.clone()),
+                    start: self.start,
+                    target: self.target,
+                    ..MapArgs::default()
+                }
+                .load_with(diagonal, Endpoints::Place)
+            })
+            .collect()
+    }
+}
+
 /// Flags of every command that runs the colony (the workbench included): the problem, the
 /// preset, the seed and `--set` overrides.
 #[derive(Args, Debug, Clone)]

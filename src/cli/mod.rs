@@ -1,6 +1,7 @@
 //! Subcommands of the binary, one file each, and what they share: loading a planning
 //! problem from flags, and turning errors into one line on stderr and an exit code.
 
+pub mod ablate;
 pub mod common;
 pub mod compare;
 pub mod path;
@@ -25,6 +26,19 @@ impl fmt::Display for BadInput {
 }
 
 impl std::error::Error for BadInput {}
+
+/// A long command stopped on request (Ctrl-C) and saved what it needs to continue: the
+/// message says how; exit code 130, as for an interrupted command.
+#[derive(Debug)]
+pub struct Interrupted(pub String);
+
+impl fmt::Display for Interrupted {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Interrupted {}
 
 /// Stdout was closed by its reader (`antlab … | head -0`): not a failure. Like a Unix
 /// tool, antlab stops at once, prints nothing more and exits with code 0.
@@ -85,7 +99,8 @@ pub fn clap_exit(e: clap::Error) -> ExitCode {
     }
 }
 
-/// Prints the error (one line) and maps it to the exit code: 2 for bad input, 1 otherwise.
+/// Prints the error (one line) and maps it to the exit code: 2 for bad input, 130 for a
+/// command stopped by Ctrl-C, 1 otherwise.
 pub fn exit_code(result: CliResult) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -95,6 +110,8 @@ pub fn exit_code(result: CliResult) -> ExitCode {
             let _ = emit_err(&format!("antlab: {one_line}\n"));
             if e.downcast_ref::<BadInput>().is_some() {
                 ExitCode::from(2)
+            } else if e.downcast_ref::<Interrupted>().is_some() {
+                ExitCode::from(130)
             } else {
                 ExitCode::from(1)
             }

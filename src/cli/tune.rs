@@ -1,159 +1,316 @@
-//! `antlab tune`: automatic configuration by racing (F-race style) candidate parameter
-//! sets over maps × seeds; writes the winner as a preset and the race log.
+//! `antlab tune`: iterated racing (irace's way) over the parameters, switches and options
+//! of the registry; writes the winner as a preset, the race log, and a race file that
+//! `--resume` continues after Ctrl-C or a crash. With `--holdout`, the winner and the base
+//! are checked on maps the race never saw.
 
-use super::common::{MapArgs, Progress, load_config};
-use super::{CliResult, bad, emit, emit_err};
-use antlab::experiment::tune::{DEFAULT_PARAMS, Objective, TuneSpec, evaluate, ranges_text, tune};
-use antlab::experiment::{Control, output, table};
-use antlab::grid::{Endpoints, Pos};
+use super::common::{MapsArgs, Progress, load_config};
+use super::{CliResult, Interrupted, bad, emit, emit_err};
+use antlab::colony::Config;
+use antlab::experiment::tune::file::RaceFile;
+use antlab::experiment::tune::{
+    self, Bench, Plan, Space, TuneError, TuneSpec, Tuned, by_map, log, run_each, summarise,
+};
+use antlab::experiment::{Problem, output, seeds};
 use antlab::preset::Preset;
 use clap::Args;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+
+/// Holdout and re-check runs use seeds from here on, which no race uses.
+const FRESH_SEEDS: u64 = 1_000_000;
 
 #[derive(Args, Debug)]
 #[command(after_help = after_help())]
 pub struct TuneArgs {
-    /// Maps to tune on (each is one instance per round)
-    #[arg(long, value_name = "FILE", num_args = 1.., required = true)]
-    pub maps: Vec<PathBuf>,
-    /// Start cell ROW,COL for every map (overrides S)
-    #[arg(long, value_name = "R,C")]
-    pub start: Option<Pos>,
-    /// Target cell ROW,COL for every map (overrides T)
-    #[arg(long, value_name = "R,C")]
-    pub target: Option<Pos>,
-    /// Total colony runs the race may spend
-    #[arg(long, value_name = "N", default_value_t = 400)]
+    #[command(flatten)]
+    pub maps: MapsArgs,
+    /// Total colony runs the races may spend
+    #[arg(long, value_name = "N", default_value_t = 2000)]
     pub budget: usize,
-    /// Parameters to tune, comma-separated
-    #[arg(long, value_name = "A,B,...", value_delimiter = ',', default_values_t = DEFAULT_PARAMS.iter().map(|s| s.to_string()).collect::<Vec<_>>())]
+    /// Parameters to tune, comma-separated (default: every tunable one)
+    #[arg(long, value_name = "A,B,...", value_delimiter = ',')]
     pub params: Vec<String>,
-    /// Base preset (candidate #0; the others change only --params)
+    /// Base preset (candidate #0; fixes everything --params does not tune)
     #[arg(long, short = 'p', value_name = "FILE|NAME", default_value = "msaaco")]
     pub preset: String,
     /// Override a base field, e.g. --set ants=20 (repeatable)
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
-    /// Seed of the sampling and of the first round's colonies
+    /// Seed of the sampling; round r uses colony seed --seed + r
     #[arg(long, value_name = "N", default_value_t = 1)]
     pub seed: u64,
-    /// Number of candidates (default: budget / (10 × maps), 2 to 64)
+    /// Candidates per race, elites included (default: irace's number from the budget)
     #[arg(long, value_name = "N")]
     pub candidates: Option<usize>,
+    /// Instances (map runs) a candidate has before it can be dropped (irace's firstTest)
+    #[arg(long, value_name = "N", default_value_t = 5)]
+    pub first_test: usize,
+    /// Presets that enter the first race beside the base (only their --params values)
+    #[arg(long, value_name = "FILE|NAME", num_args = 1..)]
+    pub initial: Vec<String>,
+    /// A run slower than this counts as one that found no path (wall clock: the results
+    /// then depend on the machine)
+    #[arg(long, value_name = "SECONDS")]
+    pub max_seconds_per_run: Option<f64>,
+    /// A run with more than this many times the base's ant moves on its map counts as one
+    /// that found no path (moves are counted: results stay reproducible)
+    #[arg(long, value_name = "FACTOR")]
+    pub max_slowdown: Option<f64>,
+    /// Maps the race never sees: the winner and the base are run there and compared
+    #[arg(long, value_name = "FILE", num_args = 1..)]
+    pub holdout: Vec<PathBuf>,
+    /// Runs per map of the holdout check and of the re-check on the race's maps
+    #[arg(long, value_name = "N", default_value_t = 20)]
+    pub holdout_runs: usize,
     /// Where to write the winning preset (RON)
     #[arg(long, value_name = "FILE", default_value = "tuned.ron")]
     pub out: PathBuf,
     /// Write the race log to FILE instead of stderr
     #[arg(long, value_name = "FILE")]
     pub log: Option<PathBuf>,
-    /// Print the race as one JSON object on stdout
+    /// The race file (default: beside --out, named after it with .race.jsonl)
+    #[arg(long, value_name = "FILE", conflicts_with = "resume")]
+    pub race: Option<PathBuf>,
+    /// Continue the race in FILE (same flags as the run that wrote it)
+    #[arg(long, value_name = "FILE")]
+    pub resume: Option<PathBuf>,
+    /// Print the tune as one JSON object on stdout
     #[arg(long)]
     pub json: bool,
+    /// Test hook: stop before the first batch at or after N runs, as Ctrl-C would
+    #[arg(long, value_name = "N", hide = true)]
+    pub stop_after: Option<usize>,
 }
 
 fn after_help() -> String {
     format!(
         "Examples:\n  \
-antlab tune --maps maps/paper20.txt --budget 400\n  \
-antlab tune --maps maps/paper20.txt ../shared/maps-found/rps_test1_20x20.txt --budget 400 --log race.txt\n  \
-antlab tune --maps a.txt b.txt --params a,rho,beta,deposit --preset table3 --out mine.ron\n\n\
-Candidates: the base preset plus random draws of --params from the parameter registry: \
-switches and options among their values ({}), numbers from their tuning ranges ({}). A \
-parameter that matters only under a switch that is off in a draw keeps the base value. \
-Round r runs every survivor once per map with seed --seed + r - 1; from round 3 on a \
-Friedman test (alpha = 0.05) with Conover's post-hoc drops candidates worse than the best. \
-Objective: success rate, then mean length, mean turns, mean convergence iteration. \
+antlab tune --maps maps/paper20.txt maps/paper30.txt --budget 2000\n  \
+antlab tune --maps a.txt b.txt c.txt --holdout d.txt e.txt --budget 6000 --log race.txt\n  \
+antlab tune --maps a.txt --params dead_end,guidance_reference,a,rho --initial presets/table3.ron\n  \
+antlab tune --maps a.txt b.txt --budget 6000 --resume tuned.race.jsonl   (after Ctrl-C)\n\n\
+Iterated racing in the manner of irace. The space: every tunable registry entry ({}), or \
+--params. Race 1: the base preset, the --initial presets and uniform draws; each later race: \
+the elites of the last one and new candidates drawn around them (numbers from a normal that \
+narrows every race, switches and options from probabilities that lean ever more to the \
+elite's). A parameter that matters only under a switch that is off is not drawn. Round r runs \
+every candidate once per map with colony seed --seed + r; a Friedman test with Conover's \
+post-hoc drops candidates worse than the best; elites keep their results. A tenth of the \
+budget goes to a final post-selection race among the elites. Objective: success rate, then \
+mean length, mean turns, mean convergence iteration; with --max-slowdown X a run making more \
+than X times the base's ant moves on its map counts as a failure (so a much slower setting \
+cannot win on a hair), with --max-seconds-per-run the same by the wall clock. Same inputs, same \
+log and winner, on any number of threads (except with --max-seconds-per-run). Ctrl-C saves the race (exit 130); --resume continues it to the same end. \
 A map without S or T uses --start/--target, else its top-left and bottom-right free cells \
 (first and last free cell in reading order).",
         antlab::colony::registry::tunable()
-            .filter(|p| !p.is_number())
             .map(|p| p.name)
             .collect::<Vec<_>>()
-            .join(", "),
-        ranges_text()
+            .join(", ")
     )
+}
+
+/// `tuned.ron` → `tuned.race.jsonl`.
+fn default_race_path(out: &Path) -> PathBuf {
+    let stem = out
+        .file_stem()
+        .map_or("tuned".into(), |s| s.to_string_lossy());
+    out.with_file_name(format!("{stem}.race.jsonl"))
+}
+
+fn tune_error(e: TuneError) -> anyhow::Error {
+    match e {
+        TuneError::Stopped { .. } => anyhow::Error::new(Interrupted(e.to_string())),
+        TuneError::Io(m) => anyhow::anyhow!(m),
+        other => bad(other),
+    }
 }
 
 pub fn run(args: TuneArgs) -> CliResult {
     let (base_preset, base_file, base) = load_config(&args.preset, &args.set)?;
-    // A map without S or T gets them on its first and last free cells.
-    let instances = args
-        .maps
-        .iter()
-        .map(|f| {
-            MapArgs {
-                map: Some(f.clone()),
-                start: args.start,
-                target: args.target,
-                ..MapArgs::default()
-            }
-            .load_with(base.params.diagonal, Endpoints::Place)
-        })
-        .collect::<anyhow::Result<Vec<_>>>()?;
+    let base_label = antlab::preset::label(&base_preset, base_file.as_deref());
+    let instances = args.maps.load(base.params.diagonal)?;
+    let holdout = args.maps.load_files(&args.holdout, base.params.diagonal)?;
+    if args.holdout_runs == 0 {
+        return Err(bad("--holdout-runs 0: must be at least 1"));
+    }
+    let space = Space::new(&args.params, &base).map_err(bad)?;
     let mut spec = TuneSpec::new(args.params.clone(), args.budget, args.seed);
     spec.candidates = args.candidates;
-    if matches!(args.candidates, Some(n) if n < 2) {
-        return Err(bad("--candidates: must be at least 2"));
+    spec.first_test = args.first_test;
+    spec.max_seconds = args.max_seconds_per_run;
+    spec.max_slowdown = args.max_slowdown;
+    for name in &args.initial {
+        let (preset, file) =
+            antlab::preset::builtin::resolve(name).map_err(|e| bad(format!("--initial {e}")))?;
+        spec.initial.push((
+            antlab::preset::label(&preset, file.as_deref()),
+            preset.config(),
+        ));
     }
+    Plan::new(&spec, space.params().len(), instances.len()).map_err(tune_error)?;
+    let inputs = tune::inputs(&instances, &space, &spec);
+    let (file, journal) = match &args.resume {
+        Some(path) => RaceFile::resume(path, &inputs).map_err(|e| tune_error(e.into()))?,
+        None => {
+            let path = args
+                .race
+                .clone()
+                .unwrap_or_else(|| default_race_path(&args.out));
+            let file = RaceFile::create(&path, &inputs).map_err(|e| tune_error(e.into()))?;
+            (file, Default::default())
+        }
+    };
+    let race_path = file.path().to_path_buf();
     let progress = Progress::new(args.budget, "tune");
-    let race = progress
-        .run(|control| tune(&instances, &base, &spec, control))
-        .map_err(bad)?;
-    let log = table::race_log(&race);
+    let result = progress.run(|control| {
+        let mut bench = Bench::new(&instances, args.seed, control);
+        bench.stop_after = args.stop_after;
+        bench.record(file, journal);
+        tune::tune(&mut bench, &space, &spec)
+    });
+    let tuned = match result {
+        Ok(t) => t,
+        Err(TuneError::Stopped { runs_used }) => {
+            let resume = race_path.display();
+            return Err(anyhow::Error::new(Interrupted(format!(
+                "stopped after {runs_used} of {} runs; the race is saved in {resume}: run the \
+                 same command with --resume {resume} to continue",
+                args.budget
+            ))));
+        }
+        Err(e) => return Err(tune_error(e)),
+    };
+    let text = log::race_log(&tuned);
     match &args.log {
-        Some(path) => antlab::fsio::write_atomic(path, log.as_bytes())
+        Some(path) => antlab::fsio::write_atomic(path, text.as_bytes())
             .map_err(|e| bad(format!("--log {}: {e}", path.display())))?,
-        None => emit_err(&log)?,
+        None => emit_err(&text)?,
     }
-    let winner = race.winner();
-    let preset = Preset::from_config("tuned", &winner.config, None);
-    preset
+    let winner = tuned.winner();
+    Preset::from_config("tuned", &winner.config, None)
         .save(&args.out)
         .map_err(|e| bad(format!("--out {}: {e}", args.out.display())))?;
-    let won = Objective::of(&winner.outcomes);
-    // The base on exactly the winner's instances (extra runs when it was dropped early).
-    let base_candidate = &race.candidates[0];
-    let base_obj = if base_candidate.outcomes.len() == winner.outcomes.len() {
-        Objective::of(&base_candidate.outcomes)
-    } else {
-        evaluate(&instances, &base, &race.seeds, Control::none()).map_err(bad)?
-    };
-    if args.json {
-        let mut v = output::race_json(&race);
-        v["out"] = args.out.display().to_string().into();
-        v["base"] = serde_json::to_value(base_obj)?;
-        v["base_preset"] = antlab::preset::label(&base_preset, base_file.as_deref()).into();
-        v["maps"] = instances.iter().map(output::map_json).collect();
-        emit(&format!("{}\n", serde_json::to_string(&v)?))
-    } else {
-        let show = |o: &Objective| {
-            format!(
-                "success {:.0}%, mean length {:.4}, mean turns {:.2}, mean convergence {:.2}",
-                o.success_rate * 100.0,
-                o.length,
-                o.turns,
-                o.convergence
-            )
-        };
-        let values: Vec<String> = winner
-            .values
-            .iter()
-            .map(|(p, v)| format!("{p}={v}"))
-            .collect();
-        emit(&format!(
-            "tuned on {} over {} rounds ({} runs of {} budget); wrote {}\n\
-             winner #{}: {}\n  winner on its {} runs: {}\n  base {} on the same: {}\n",
-            race.instances.join(", "),
-            race.rounds.len(),
-            race.runs_used,
-            race.budget,
-            args.out.display(),
-            winner.id,
-            values.join(" "),
-            won.runs,
-            show(&won),
-            antlab::preset::label(&base_preset, base_file.as_deref()),
-            show(&base_obj)
-        ))
+    report(
+        &args,
+        &tuned,
+        &instances,
+        &holdout,
+        &base,
+        &base_label,
+        &race_path,
+    )
+}
+
+/// The winner against the base: on the race's maps over the winner's rounds (the base
+/// runs the rounds it lacks), and on the holdout maps with fresh seeds.
+fn report(
+    args: &TuneArgs,
+    tuned: &Tuned,
+    instances: &[Problem],
+    holdout: &[Problem],
+    base: &Config,
+    base_label: &str,
+    race_path: &Path,
+) -> CliResult {
+    let winner = tuned.winner();
+    let m = instances.len();
+    let won = by_map(winner, m);
+    let mut base_runs = by_map(&tuned.candidates[0], m);
+    let lacking: Vec<u64> = tuned
+        .winner_seeds()
+        .into_iter()
+        .skip(tuned.candidates[0].rounds())
+        .collect();
+    let progress = Progress::new(
+        2 * args.holdout_runs * holdout.len() + lacking.len() * m,
+        "check",
+    );
+    let (extra, held) = progress
+        .run(|control| -> Result<_, TuneError> {
+            let extra = if lacking.is_empty() {
+                vec![Vec::new(); m]
+            } else {
+                run_each(instances, &[base], &lacking, control)?.remove(0)
+            };
+            let fresh: Vec<u64> =
+                seeds(args.seed.wrapping_add(FRESH_SEEDS), args.holdout_runs).collect();
+            let held = if holdout.is_empty() {
+                None
+            } else {
+                Some(run_each(holdout, &[&winner.config, base], &fresh, control)?)
+            };
+            Ok((extra, held))
+        })
+        .map_err(tune_error)?;
+    for (runs, more) in base_runs.iter_mut().zip(extra) {
+        runs.truncate(winner.rounds());
+        runs.extend(more);
     }
+    let train = (
+        summarise(instances, base, &base_runs),
+        summarise(instances, &winner.config, &won),
+    );
+    let held = held.map(|h| {
+        (
+            summarise(holdout, base, &h[1]),
+            summarise(holdout, &winner.config, &h[0]),
+        )
+    });
+    let changes = log::changes(&tuned.params, &tuned.candidates[0].config, &winner.config);
+    if args.json {
+        let mut v = log::tune_json(tuned);
+        v["out"] = args.out.display().to_string().into();
+        v["race_file"] = race_path.display().to_string().into();
+        v["base_preset"] = base_label.into();
+        v["maps"] = instances.iter().map(output::map_json).collect();
+        v["on_race_maps"] = log::maps_json(&train.0, &train.1);
+        if let Some((b, w)) = &held {
+            v["holdout"] = log::maps_json(b, w);
+            v["holdout"]["files"] = holdout.iter().map(output::map_json).collect();
+            v["holdout"]["seeds"] = seeds(args.seed.wrapping_add(FRESH_SEEDS), args.holdout_runs)
+                .collect::<Vec<_>>()
+                .into();
+        }
+        return emit(&format!("{}\n", serde_json::to_string(&v)?));
+    }
+    let mut out = format!(
+        "tuned on {} map(s): {} race(s){}, {} of {} runs; wrote {} (race file {})\n",
+        m,
+        tuned.races.len(),
+        if tuned.post.is_some() {
+            " + post-selection"
+        } else {
+            ""
+        },
+        tuned.runs_used,
+        tuned.plan.budget,
+        args.out.display(),
+        race_path.display()
+    );
+    out += &format!(
+        "winner #{} (race {}): {}\n",
+        winner.id,
+        winner.born,
+        log::changes_text(&changes)
+    );
+    let rounds = winner.rounds();
+    out += &format!(
+        "\non the race's maps, the winner's {rounds} round(s) (colony seeds {}..{}):\n",
+        args.seed,
+        args.seed.wrapping_add(rounds.saturating_sub(1) as u64)
+    );
+    out += &log::maps_table(base_label, &train.0, &train.1);
+    if let Some((b, w)) = &held {
+        let first = args.seed.wrapping_add(FRESH_SEEDS);
+        out += &format!(
+            "\nholdout, maps the race never saw ({} runs per map, colony seeds {}..{}):\n",
+            args.holdout_runs,
+            first,
+            first.wrapping_add(args.holdout_runs as u64 - 1)
+        );
+        out += &log::maps_table(base_label, b, w);
+    }
+    out += "gap %: mean length of the found paths above A*; time/run: wall clock, as measured; \
+moves/run: ant moves, counted\n";
+    emit(&out)
 }

@@ -9,6 +9,7 @@
 //! Reproducibility: run `i` of a batch uses seed `seed + i` and results are collected in
 //! job order, so every number here is the same on 1 thread or 64.
 
+pub mod ablate;
 pub mod compare;
 pub mod friedman;
 pub mod output;
@@ -73,6 +74,9 @@ pub struct RunOutcome {
     pub turns: Option<usize>,
     pub convergence: Option<usize>,
     pub seconds: f64,
+    /// Ant moves the run made (steps and dead-end handling, [`Colony::moves`]): its work,
+    /// counted — the same on every machine, unlike `seconds`.
+    pub moves: u64,
     /// The best length so far after each iteration (`None` before the first success),
     /// when the batch asked for it ([`Keep::curve`]).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -210,6 +214,7 @@ fn run_one(arm: &Arm<'_>, seed: u64, keep: Keep) -> Option<RunOutcome> {
         turns: r.turns,
         convergence: r.convergence_iteration,
         seconds: clock.elapsed().as_secs_f64(),
+        moves: colony.moves(),
         curve: keep
             .curve
             .then(|| r.iterations.iter().map(|i| i.best_so_far).collect()),

@@ -5,7 +5,6 @@ use super::compare::Comparison;
 use super::stats::{Spread, TrialStats};
 use super::sweep::Sweep;
 use super::trials::Trials;
-use super::tune::{Objective, Race};
 use super::{Optimum, Problem};
 use crate::colony::{Config, registry};
 use serde_json::{Value, json};
@@ -159,57 +158,6 @@ pub fn compare_json(c: &Comparison) -> Value {
         "interrupted": c.interrupted,
         "baselines": baselines,
         "colonies": colonies,
-    })
-}
-
-fn objective_json(o: &Objective) -> Value {
-    let finite = |v: f64| v.is_finite().then_some(v);
-    json!({
-        "runs": o.runs,
-        "success_rate": o.success_rate,
-        "length": finite(o.length),
-        "turns": finite(o.turns),
-        "convergence": finite(o.convergence),
-    })
-}
-
-/// The race as JSON: rounds, drops and the winner.
-pub fn race_json(r: &Race) -> Value {
-    let rounds: Vec<Value> = r
-        .rounds
-        .iter()
-        .map(|round| {
-            json!({
-                "round": round.round,
-                "seed": round.seed,
-                "runs_used": round.runs_used,
-                "alive": round.alive.iter().map(|(id, o)| {
-                    let mut v = objective_json(o);
-                    v["id"] = json!(id);
-                    v
-                }).collect::<Vec<_>>(),
-                "statistic": round.test.as_ref().map(|t| t.statistic),
-                "threshold": round.test.as_ref().map(|t| t.threshold),
-                "dropped": round.dropped.iter().map(|(id, _)| id).collect::<Vec<_>>(),
-            })
-        })
-        .collect();
-    let w = r.winner();
-    json!({
-        "budget": r.budget,
-        "runs_used": r.runs_used,
-        "params": r.params,
-        "instances": r.instances,
-        "candidates": r.candidates.len(),
-        "interrupted": r.interrupted,
-        "winner": {
-            "id": w.id,
-            "values": w.values.iter().map(|(p, v)| (p.to_string(), json!(v))).collect::<serde_json::Map<_, _>>(),
-            "objective": objective_json(&Objective::of(&w.outcomes)),
-            "preset": config_json(&w.config),
-        },
-        "seeds": r.seeds,
-        "rounds": rounds,
     })
 }
 

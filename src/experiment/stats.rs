@@ -137,6 +137,7 @@ mod tests {
             turns: found.then_some(turns),
             convergence: found.then_some(convergence),
             seconds: 0.5,
+            moves: 100,
             curve: None,
         }
     }

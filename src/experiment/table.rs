@@ -1,12 +1,12 @@
-//! Text tables for the terminal: trials, sweeps, comparisons and the race log. Columns are
-//! right-aligned numbers after left-aligned labels; a missing value prints as `-`.
+//! Text tables for the terminal: trials, sweeps and comparisons (the race log is in
+//! `tune::log`). Columns are right-aligned numbers after left-aligned labels; a missing
+//! value prints as `-`.
 
 use super::Optimum;
 use super::compare::Comparison;
 use super::stats::{Gap, TrialStats};
 use super::sweep::Sweep;
 use super::trials::Trials;
-use super::tune::Race;
 
 /// A table of text cells: the first `labels` columns are left-aligned, the rest right.
 #[derive(Clone, Debug, Default)]
@@ -82,7 +82,7 @@ fn signed(v: Option<i64>) -> String {
     v.map_or("-".into(), |v| format!("{v:+}"))
 }
 
-fn percent(rate: f64) -> String {
+pub fn percent(rate: f64) -> String {
     format!("{:.0}%", rate * 100.0)
 }
 
@@ -262,94 +262,6 @@ pub fn compare_table(what: &str, c: &Comparison) -> String {
         out += "stopped early: colony rows hold the runs finished so far\n";
     }
     out
-}
-
-/// The race log: per round the candidates alive with their mean objective, the test and
-/// who was dropped; then the winner.
-pub fn race_log(r: &Race) -> String {
-    let mut out = format!(
-        "race over {} (parameters {}), budget {} runs, {} candidates (#0 is the base)\n",
-        r.instances.join(", "),
-        r.params.join(", "),
-        r.budget,
-        r.candidates.len()
-    );
-    out += "objective: success rate, then mean length, mean turns, mean convergence iteration\n";
-    for c in &r.candidates {
-        out += &format!("  #{:<3} {}\n", c.id, values_text(&c.values));
-    }
-    for round in &r.rounds {
-        out += &format!(
-            "round {} (colony seed {}): {} alive, {} runs used\n",
-            round.round,
-            round.seed,
-            round.alive.len(),
-            round.runs_used
-        );
-        let mut alive = round.alive.clone();
-        alive.sort_by(|a, b| a.1.compare(&b.1));
-        for (id, o) in alive {
-            out += &format!(
-                "  #{id:<3} success {:>4}  mean length {:>9}  turns {:>6}  conv {:>6}\n",
-                percent(o.success_rate),
-                num(Some(o.length), 4),
-                num(Some(o.turns), 2),
-                num(Some(o.convergence), 2)
-            );
-        }
-        match &round.test {
-            None => out += "  no test yet\n",
-            Some(t) => {
-                out += &format!(
-                    "  Friedman T = {:.3} vs χ²(0.95, {}) = {:.3}: {}\n",
-                    t.statistic,
-                    round.alive.len().saturating_sub(1),
-                    t.threshold,
-                    if t.statistic > t.threshold {
-                        format!(
-                            "differences; critical rank-sum difference {:.3}",
-                            t.critical_difference
-                        )
-                    } else {
-                        "no significant difference".into()
-                    }
-                );
-                let best = t.rank_sums.iter().copied().fold(f64::INFINITY, f64::min);
-                for (id, sum) in &round.spared {
-                    out += &format!(
-                        "  kept #{id}: rank sum {sum:.1} is significantly worse than the best's {best:.1}, but its mean objective is better\n"
-                    );
-                }
-                for (id, sum) in &round.dropped {
-                    out += &format!(
-                        "  dropped #{id}: rank sum {sum:.1} vs best {best:.1} (worse by more than {:.3})\n",
-                        t.critical_difference
-                    );
-                }
-            }
-        }
-    }
-    let w = r.winner();
-    out += &format!(
-        "winner #{}: {} after {} runs{}\n",
-        w.id,
-        values_text(&w.values),
-        r.runs_used,
-        if r.interrupted {
-            " (stopped early)"
-        } else {
-            ""
-        }
-    );
-    out
-}
-
-fn values_text(values: &[(&str, crate::colony::Value)]) -> String {
-    values
-        .iter()
-        .map(|(p, v)| format!("{p}={v}"))
-        .collect::<Vec<_>>()
-        .join(" ")
 }
 
 #[cfg(test)]
