@@ -57,7 +57,8 @@ impl MapArgs {
 /// Several maps with one start and target rule (`tune`, `ablate`).
 #[derive(Args, Debug, Default, Clone)]
 pub struct MapsArgs {
-    /// Maps to race on (every round runs each once)
+    /// Maps to race on (every round runs each once); `F.scen:N` is problem N of a MovingAI
+    /// scenario file (its map, start and target)
     #[arg(long, value_name = "FILE", num_args = 1.., required = true)]
     pub maps: Vec<PathBuf>,
     /// Start cell ROW,COL for every map (overrides S)
@@ -84,16 +85,30 @@ impl MapsArgs {
         files
             .iter()
             .map(|f| {
+                let (map, scen, scen_index) = match scenario(f) {
+                    Some((scen, index)) => (None, Some(scen), index),
+                    None => (Some(f.clone()), None, 0),
+                };
                 MapArgs {
-                    map: Some(f.clone()),
+                    map,
                     start: self.start,
                     target: self.target,
-                    ..MapArgs::default()
+                    scen,
+                    scen_index,
                 }
                 .load_with(diagonal, Endpoints::Place)
             })
             .collect()
     }
+}
+
+/// `F.scen:N` → (F.scen, N): one problem of a MovingAI scenario file.
+fn scenario(arg: &std::path::Path) -> Option<(PathBuf, usize)> {
+    let text = arg.to_str()?;
+    let (file, index) = text.rsplit_once(':')?;
+    let index = index.parse().ok()?;
+    file.ends_with(".scen")
+        .then(|| (PathBuf::from(file), index))
 }
 
 /// Flags of every command that runs the colony (the workbench included): the problem, the
@@ -103,7 +118,7 @@ pub struct ColonyArgs {
     #[command(flatten)]
     pub map: MapArgs,
     /// Preset: a RON file, or a shipped one by name (aco, aco1, aco2, aco3, msaaco, table3,
-    /// table5, section4-5)
+    /// table5, section4-5, msaaco-robust)
     #[arg(long, short = 'p', value_name = "FILE|NAME", default_value = "msaaco")]
     pub preset: String,
     /// Random seed (default: the preset's seed, else 1)

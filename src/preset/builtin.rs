@@ -14,6 +14,11 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("table3", include_str!("../../presets/table3.ron")),
     ("table5", include_str!("../../presets/table5.ron")),
     ("section4-5", include_str!("../../presets/section4-5.ron")),
+    // Tuned by antlab, not the paper's (see the file's comment).
+    (
+        "msaaco-robust",
+        include_str!("../../presets/msaaco-robust.ron"),
+    ),
 ];
 
 /// The shipped preset called `name`.

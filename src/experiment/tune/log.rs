@@ -121,6 +121,15 @@ pub fn race_log(t: &Tuned) -> String {
             new.len(),
             race.budget
         );
+        let elites: Vec<usize> = race
+            .entrants
+            .iter()
+            .copied()
+            .filter(|c| !new.contains(c))
+            .collect();
+        if !elites.is_empty() {
+            out += &format!("  elites of race {}: {}\n", j, ids(&elites));
+        }
         for &c in &new {
             let cand = &t.candidates[c];
             out += &format!(
