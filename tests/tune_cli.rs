@@ -480,6 +480,32 @@ fn ablate_walks_one_change_at_a_time_to_the_target() {
 }
 
 #[test]
+fn a_movingai_problem_is_named_by_its_scenario_line() {
+    // arena.map.scen problem 21: "2 maps/dao/arena.map 49 49 1 12 12 14 11.8284", i.e.
+    // start x=1 y=12 → [12, 1], target x=12 y=14 → [14, 12].
+    let dir = scratch("scen");
+    let mut args = tune_args(&dir, "s", "60");
+    let at = args.iter().position(|a| a == "--maps").unwrap();
+    args.splice(
+        at + 1..at + 3,
+        ["../shared/benchmarks/movingai/arena.map.scen:21".to_string()],
+    );
+    args.push("--json".into());
+    let o = antlab(&refs(&args));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let map = &v["maps"][0];
+    assert_eq!(map["start"], serde_json::json!([12, 1]));
+    assert_eq!(map["target"], serde_json::json!([14, 12]));
+    assert_eq!(map["scenario"]["index"], 21);
+    let optimum = v["on_race_maps"]["maps"][0]["optimum"].as_f64().unwrap();
+    assert!(
+        (optimum - 11.8284).abs() < 1e-4,
+        "A* agrees with the scenario: {optimum}"
+    );
+}
+
+#[test]
 fn bad_input_is_one_line_naming_the_flag_or_file_and_exit_2() {
     let dir = scratch("bad");
     let broken = dir.join("broken.txt");

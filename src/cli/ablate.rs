@@ -88,6 +88,6 @@ pub fn run(args: AblateArgs) -> CliResult {
     out += &ablate::table(&a, &from_label, &to_label);
     out += "each step keeps, of the changes left, the one with the best mean objective (success \
 rate, then mean length); Δ: its contribution against the step before, on the same runs. gap %: \
-mean length of the found paths above A*; time/run: wall clock\n";
+mean length of the found paths above A*; time/run: wall clock; moves/run: ant moves, counted\n";
     emit(&out)
 }

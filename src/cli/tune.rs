@@ -51,8 +51,9 @@ pub struct TuneArgs {
     /// then depend on the machine)
     #[arg(long, value_name = "SECONDS")]
     pub max_seconds_per_run: Option<f64>,
-    /// A run with more than this many times the base's ant moves on its map counts as one
-    /// that found no path (moves are counted: results stay reproducible)
+    /// A run with more than this many times the base's ant moves on its map (the base's mean
+    /// over its first rounds) counts as one that found no path; moves are counted, so results
+    /// stay reproducible. Where the base's ants die early, the base is cheap and the limit tight
     #[arg(long, value_name = "FACTOR")]
     pub max_slowdown: Option<f64>,
     /// Maps the race never sees: the winner and the base are run there and compared

@@ -212,6 +212,7 @@ pub fn table(a: &Ablation, from: &str, to: &str) -> String {
             "mean length",
             "gap %",
             "time/run",
+            "moves/run",
             "Δ success",
             "Δ mean length",
             "Δ gap %",
@@ -252,6 +253,7 @@ pub fn table(a: &Ablation, from: &str, to: &str) -> String {
             num(Some(s.objective.length), 4),
             num(pooled.mean_gap, 2),
             format!("{:.1} ms", pooled.seconds_per_run * 1000.0),
+            format!("{:.0}", pooled.moves_per_run),
             ds,
             dl,
             dg,
@@ -285,6 +287,7 @@ pub fn json(a: &Ablation, from: &str, to: &str) -> serde_json::Value {
                 "objective": super::tune::log::objective_json(&s.objective),
                 "mean_gap_percent": pooled.mean_gap,
                 "seconds_per_run": pooled.seconds_per_run,
+                "moves_per_run": pooled.moves_per_run,
                 "delta": prev.map(|p| json!({
                     "success_rate": s.objective.success_rate - p.objective.success_rate,
                     "mean_length": finite(s.objective.length - p.objective.length),

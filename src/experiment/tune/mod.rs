@@ -217,6 +217,15 @@ impl Tuned {
     }
 }
 
+/// How the tune's tables name a problem: its map, and the problem's index for a MovingAI
+/// scenario (several problems share one map).
+pub fn instance_name(p: &Problem) -> String {
+    match &p.source.scenario {
+        Some(s) => format!("{} #{}", p.name(), s.index),
+        None => p.name().to_string(),
+    }
+}
+
 /// What a race file records as the inputs of a tune: a resumed tune must have the same.
 pub fn inputs(instances: &[Problem], space: &Space, spec: &TuneSpec) -> Value {
     let maps: Vec<Value> = instances
@@ -358,11 +367,7 @@ pub fn tune(bench: &mut Bench<'_>, space: &Space, spec: &TuneSpec) -> Result<Tun
     Ok(Tuned {
         plan,
         params: space.names(),
-        instances: bench
-            .instances
-            .iter()
-            .map(|p| p.name().to_string())
-            .collect(),
+        instances: bench.instances.iter().map(instance_name).collect(),
         seed: spec.seed,
         scorer: bench.scorer.clone(),
         candidates: bench.candidates.clone(),
@@ -480,7 +485,7 @@ impl MapResult {
         let runs = outcomes.len();
         let per_run = |total: f64| if runs == 0 { 0.0 } else { total / runs as f64 };
         MapResult {
-            map: problem.name().to_string(),
+            map: instance_name(problem),
             optimum,
             runs,
             found: found.len(),
