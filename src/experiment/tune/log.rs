@@ -142,7 +142,9 @@ pub fn race_log(t: &Tuned) -> String {
         out += &race_body(t, race);
     }
     match t.end {
-        End::Budget => out += "races ended: the budget left pays for no new race\n",
+        End::Budget => {
+            out += "races ended: the budget left pays for no race with more candidates than the elites\n"
+        }
         End::Converged => {
             out +=
                 "races ended: sampling converged (every new draw was a candidate already raced)\n"

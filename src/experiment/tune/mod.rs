@@ -28,9 +28,10 @@
 //!    results, run only rounds they lack, and are not dropped while the race is on rounds
 //!    they had run. The race ends at `N_min` survivors or when its budget cannot pay for
 //!    the next round; its best `N_min` survivors are the next elites.
-//! 5. The races go on while the budget can pay for a new race's first test (and new
-//!    candidates can still be drawn); then a **post-selection** race among the elites
-//!    spends what is left. Its best survivor by mean objective is the winner.
+//! 5. The races go on while the budget pays for more candidates than the elites, new ones
+//!    can be drawn, and they can reach their first test; then a
+//!    **post-selection** race among the elites spends what is left. Its best survivor by
+//!    mean objective is the winner.
 //!
 //! Objective of a run, compared lexicographically: found a path, then length, turns,
 //! convergence iteration ([`race::RunScore`]); a candidate's: success rate, then mean
@@ -264,7 +265,6 @@ pub fn tune(bench: &mut Bench<'_>, space: &Space, spec: &TuneSpec) -> Result<Tun
     let plan = Plan::new(spec, d, m)?;
     bench.scorer = spec.scorer();
     bench.reference_rounds = plan.first_test_rounds;
-    // Every configuration on every map is checked before the first run.
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
     rng.set_stream(STREAM);
     let uniform = space.uniform_probabilities();
@@ -283,6 +283,7 @@ pub fn tune(bench: &mut Bench<'_>, space: &Space, spec: &TuneSpec) -> Result<Tun
             first.push(bench.add(config, Origin::Preset(label.clone()), 1, uniform.clone())?);
         }
     }
+    // Every configuration on every map is checked before it first runs.
     check(bench, &first)?;
     let race_budget = plan.budget - plan.post_budget;
     let mut spread = space.initial_spread();
@@ -295,6 +296,11 @@ pub fn tune(bench: &mut Bench<'_>, space: &Space, spec: &TuneSpec) -> Result<Tun
         let wanted = spec
             .candidates
             .unwrap_or(share / (m * (plan.first_test_rounds + j.min(5))));
+        // As irace: no race when the budget pays for no more candidates than the elites;
+        // the post-selection race gets the rest.
+        if j > 1 && spec.candidates.is_none() && wanted <= elites.len() {
+            break;
+        }
         let (fixed, new) = if j == 1 {
             (first.len(), wanted.max(2).saturating_sub(first.len()))
         } else {
@@ -637,9 +643,10 @@ mod tests {
         let spec = TuneSpec::new(Vec::new(), 400, 3);
         let t = run(&spec, &instances);
         assert!(t.runs_used <= 400, "{}", t.runs_used);
+        let post = t.post.as_ref().expect("a post-selection race");
         assert!(
-            t.runs_used > 300,
-            "most of the budget is used: {}",
+            t.runs_used > 300 || post.survivors.len() == 1,
+            "the budget is spent unless the post-selection race has a winner: {} runs",
             t.runs_used
         );
         assert!(t.races.len() >= 2, "{} races", t.races.len());
