@@ -100,8 +100,8 @@ budget goes to a final post-selection race among the elites. Objective: success 
 mean length, mean turns, mean convergence iteration; with --max-slowdown X a run making more \
 than X times the base's ant moves on its map counts as a failure (so a much slower setting \
 cannot win on a hair), with --max-seconds-per-run the same by the wall clock. Same inputs, same \
-log and winner, on any number of threads (except with --max-seconds-per-run). Ctrl-C saves the race (exit 130); --resume continues it to the same end. \
-A map without S or T uses --start/--target, else its top-left and bottom-right free cells \
+log and winner, on any number of threads (except with --max-seconds-per-run). Ctrl-C saves \
+the race (exit 130); --resume continues it to the same end. A map without S or T uses --start/--target, else its top-left and bottom-right free cells \
 (first and last free cell in reading order).",
         antlab::colony::registry::tunable()
             .map(|p| p.name)
@@ -242,7 +242,14 @@ fn report(
             };
             Ok((extra, held))
         })
-        .map_err(tune_error)?;
+        .map_err(|e| match e {
+            TuneError::Stopped { .. } => anyhow::Error::new(Interrupted(format!(
+                "stopped while checking the winner; the race is finished in {r}: the same \
+                 command with --resume {r} prints this report without racing again",
+                r = race_path.display()
+            ))),
+            other => tune_error(other),
+        })?;
     for (runs, more) in base_runs.iter_mut().zip(extra) {
         runs.truncate(winner.rounds());
         runs.extend(more);
