@@ -55,6 +55,63 @@ impl MapArgs {
     }
 }
 
+/// Several maps with one start and target rule (`tune`, `ablate`).
+#[derive(Args, Debug, Default, Clone)]
+pub struct MapsArgs {
+    /// Maps to race on (every round runs each once); `F.scen:N` is problem N of a MovingAI
+    /// scenario file (its map, start and target)
+    #[arg(long, value_name = "FILE", num_args = 1.., required = true)]
+    pub maps: Vec<PathBuf>,
+    /// Start cell ROW,COL for every map (overrides S)
+    #[arg(long, value_name = "R,C")]
+    pub start: Option<Pos>,
+    /// Target cell ROW,COL for every map (overrides T)
+    #[arg(long, value_name = "R,C")]
+    pub target: Option<Pos>,
+}
+
+impl MapsArgs {
+    /// Every map of `--maps` (see [`MapsArgs::load_files`]).
+    pub fn load(&self, diagonal: Diagonal) -> anyhow::Result<Vec<Problem>> {
+        self.load_files(&self.maps, diagonal)
+    }
+
+    /// `files` with S and T from `--start`/`--target`, else the map's own, else placed on
+    /// the first and last free cells (the maps of `../shared/maps-found` mark none).
+    pub fn load_files(
+        &self,
+        files: &[PathBuf],
+        diagonal: Diagonal,
+    ) -> anyhow::Result<Vec<Problem>> {
+        files
+            .iter()
+            .map(|f| {
+                let (map, scen, scen_index) = match scenario(f) {
+                    Some((scen, index)) => (None, Some(scen), index),
+                    None => (Some(f.clone()), None, 0),
+                };
+                MapArgs {
+                    map,
+                    start: self.start,
+                    target: self.target,
+                    scen,
+                    scen_index,
+                }
+                .load_with(diagonal, Endpoints::Place)
+            })
+            .collect()
+    }
+}
+
+/// `F.scen:N` → (F.scen, N): one problem of a MovingAI scenario file.
+fn scenario(arg: &std::path::Path) -> Option<(PathBuf, usize)> {
+    let text = arg.to_str()?;
+    let (file, index) = text.rsplit_once(':')?;
+    let index = index.parse().ok()?;
+    file.ends_with(".scen")
+        .then(|| (PathBuf::from(file), index))
+}
+
 /// Flags of every command that runs the colony (the workbench included): the problem, the
 /// preset, the seed and `--set` overrides.
 #[derive(Args, Debug, Clone)]
@@ -62,7 +119,7 @@ pub struct ColonyArgs {
     #[command(flatten)]
     pub map: MapArgs,
     /// Preset: a RON file, or a shipped one by name (aco, aco1, aco2, aco3, msaaco, table3,
-    /// table5, section4-5)
+    /// table5, section4-5, msaaco-robust)
     #[arg(long, short = 'p', value_name = "FILE|NAME", default_value = "msaaco")]
     pub preset: String,
     /// Random seed (default: the preset's seed, else 1)

@@ -537,6 +537,7 @@ mod tests {
             turns: length.map(|_| turns),
             convergence: length.map(|_| convergence),
             seconds: 0.0,
+            moves: 0,
             curve: None,
         }
     }
