@@ -195,8 +195,9 @@ fn strip_timing(text: &str) -> String {
     serde_json::to_string(&v).unwrap()
 }
 
-/// Runs `args` whole and as three shards merged, in `dir`; returns both outputs.
-fn whole_and_merged(dir: &Path, args: &[&str]) -> (Output, Output, Vec<Value>) {
+/// Runs `args` whole and as three shards merged, in `dir`, the parts written to `parts_dir`;
+/// returns both outputs.
+fn whole_and_merged(dir: &Path, parts_dir: &Path, args: &[&str]) -> (Output, Output, Vec<Value>) {
     let whole = ok(antlab_in(dir, "2", args));
     let mut parts = Vec::new();
     let mut part_json = Vec::new();
@@ -205,7 +206,7 @@ fn whole_and_merged(dir: &Path, args: &[&str]) -> (Output, Output, Vec<Value>) {
         let mut a = args.to_vec();
         a.extend(["--shard", &shard]);
         let o = ok(antlab_in(dir, "1", &a));
-        let path = dir.join(format!("part{i}.json"));
+        let path = parts_dir.join(format!("part{i}.json"));
         std::fs::write(&path, &o.stdout).unwrap();
         part_json.push(serde_json::from_slice(&o.stdout).unwrap());
         parts.push(path.display().to_string());
@@ -266,7 +267,7 @@ fn three_shards_of_trials_sweep_and_compare_merge_into_the_one_machine_output() 
     for case in cases {
         let mut args = case.clone();
         args.extend(TINY);
-        let (whole, merged, parts) = whole_and_merged(&dir, &args);
+        let (whole, merged, parts) = whole_and_merged(&dir, tmp.path(), &args);
         let (w, m) = (
             String::from_utf8(whole.stdout).unwrap(),
             String::from_utf8(merged.stdout).unwrap(),
