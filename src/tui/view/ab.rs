@@ -19,49 +19,63 @@ pub const BOTH: char = '●';
 pub const A_COLOR: Color = Color::Gray;
 pub const B_COLOR: Color = Color::Cyan;
 
-/// Width of one value column of the A | B | B − A rows.
+/// Width of one value column of the A | B | B − A rows, at most and at least (a narrow
+/// panel gives its values fewer decimals).
 const COLUMN: usize = 8;
+const COLUMN_MIN: usize = 5;
+/// Width the B − A column keeps before A's and B's give way (`+0.5858`).
+const DIFF_MIN: usize = 7;
 
-/// A length in at most [`COLUMN`] characters (fewer decimals for long paths).
-fn length(v: f64) -> String {
+/// A length in at most `width` characters (fewer decimals for long paths).
+fn length(v: f64, width: usize) -> String {
     (0..=4)
         .rev()
         .map(|d| format!("{v:.d$}"))
-        .find(|s| s.chars().count() <= COLUMN)
+        .find(|s| s.chars().count() <= width)
         .unwrap_or_else(|| format!("{v:.0}"))
 }
 
-/// `v` with its sign in at most [`COLUMN`] characters (fewer decimals when longer); a
+/// `v` with its sign in at most `width` characters (fewer decimals when longer); a
 /// difference that rounds to zero is `+0.0000`, never `-0.0000` (paths of equal length
 /// summed in another order differ in the last bits).
-pub(super) fn signed(v: f64, decimals: usize) -> String {
+pub(super) fn signed(v: f64, decimals: usize, width: usize) -> String {
     let mut s = format!("{v:+.decimals$}");
     if s.chars().all(|c| matches!(c, '-' | '+' | '0' | '.')) {
         s = format!("{:+.decimals$}", 0.0);
     }
-    if s.chars().count() <= COLUMN || decimals == 0 {
+    if s.chars().count() <= width || decimals == 0 {
         s
     } else {
-        signed(v, decimals - 1)
+        signed(v, decimals - 1, width)
     }
 }
 
-/// One row: the label, A's value, B's, and B − A.
-fn row(app: &App, label: &str, a: String, b: String, d: String) -> Line<'static> {
-    super::stats::row(app, label, format!("{a:<COLUMN$} {b:<COLUMN$} {d}"))
+/// The widths of A's and B's columns (each followed by a space) and of B − A in a panel
+/// `width` wide: B − A keeps a signed 4-decimal difference below 10 before A and B give way.
+fn columns(width: usize) -> (usize, usize) {
+    let room = width.saturating_sub(super::stats::LABEL_W + 2);
+    let col = (room.saturating_sub(DIFF_MIN) / 2).clamp(COLUMN_MIN, COLUMN);
+    (col, room.saturating_sub(2 * col).max(COLUMN_MIN))
+}
+
+/// One row: the label, A's value, B's, and B − A, in columns of `col`.
+fn row(app: &App, label: &str, col: usize, [a, b, d]: [String; 3]) -> Line<'static> {
+    super::stats::row(app, label, format!("{a:<col$} {b:<col$} {d}"))
 }
 
 /// The statistics' rows comparing A and B (with their priorities, 0 kept longest), when a
-/// reference is pinned: best length, turns, convergence iteration, ants at T.
-pub(super) fn stats_rows(app: &App) -> Option<Vec<(u8, Line<'static>)>> {
+/// reference is pinned: best length, turns, convergence iteration, ants at T, in a panel
+/// `width` wide.
+pub(super) fn stats_rows(app: &App, width: usize) -> Option<Vec<(u8, Line<'static>)>> {
     let a = app.reference()?;
+    let (col, diff_w) = columns(width);
     let b = app.colony();
     let dash = || "—".to_string();
     let gray = paint(app, Style::new().fg(Color::Gray));
     let head = Line::from(vec![
         Span::styled(" ".repeat(super::stats::LABEL_W), gray),
         Span::styled(
-            format!("{:<COLUMN$} {:<COLUMN$} B − A", "A", "B"),
+            format!("{:<col$} {:<col$} B − A", "A", "B"),
             gray.add_modifier(Modifier::UNDERLINED),
         ),
     ]);
@@ -69,12 +83,15 @@ pub(super) fn stats_rows(app: &App) -> Option<Vec<(u8, Line<'static>)>> {
     let best = row(
         app,
         "best",
-        ab.map_or_else(dash, |p| length(p.length)),
-        bb.map_or_else(dash, |p| length(p.length)),
-        match (ab, bb) {
-            (Some(x), Some(y)) => signed(y.length - x.length, 4),
-            _ => dash(),
-        },
+        col,
+        [
+            ab.map_or_else(dash, |p| length(p.length, col)),
+            bb.map_or_else(dash, |p| length(p.length, col)),
+            match (ab, bb) {
+                (Some(x), Some(y)) => signed(y.length - x.length, 4, diff_w),
+                _ => dash(),
+            },
+        ],
     );
     let whole = |v: Option<usize>| v.map_or_else(dash, |v| v.to_string());
     let diff = |x: Option<usize>, y: Option<usize>| match (x, y) {
@@ -82,9 +99,9 @@ pub(super) fn stats_rows(app: &App) -> Option<Vec<(u8, Line<'static>)>> {
         _ => dash(),
     };
     let (at, bt) = (ab.map(|p| p.turns), bb.map(|p| p.turns));
-    let turns = row(app, "turns", whole(at), whole(bt), diff(at, bt));
+    let turns = row(app, "turns", col, [whole(at), whole(bt), diff(at, bt)]);
     let (ac, bc) = (a.convergence_iteration(), b.convergence_iteration());
-    let converged = row(app, "converged", whole(ac), whole(bc), diff(ac, bc));
+    let converged = row(app, "converged", col, [whole(ac), whole(bc), diff(ac, bc)]);
     // Success: the ants that reached T in each colony's last iteration.
     let last = |c: &Colony| {
         c.stats()
@@ -96,9 +113,8 @@ pub(super) fn stats_rows(app: &App) -> Option<Vec<(u8, Line<'static>)>> {
     let at_t = row(
         app,
         "at T",
-        share(al),
-        share(bl),
-        diff(al.map(|v| v.0), bl.map(|v| v.0)),
+        col,
+        [share(al), share(bl), diff(al.map(|v| v.0), bl.map(|v| v.0))],
     );
     Some(vec![
         (0, head),
@@ -180,15 +196,34 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_narrow_panel_narrows_a_and_b_before_the_difference() {
+        // 80×24's statistics (36 inside), a wide map's (34), a wide panel, a tiny one.
+        assert_eq!(columns(36), (8, 7));
+        assert_eq!(columns(34), (7, 7));
+        assert_eq!(columns(60), (8, 31));
+        assert_eq!(columns(20), (5, 5));
+        // From the narrowest that holds three of the narrowest columns.
+        for w in super::super::stats::LABEL_W + 2 + 3 * COLUMN_MIN..80 {
+            let (col, diff) = columns(w);
+            assert!(
+                super::super::stats::LABEL_W + 2 * (col + 1) + diff <= w,
+                "{w}"
+            );
+        }
+    }
+
+    #[test]
     fn values_fit_their_column() {
-        assert_eq!(length(33.31370849898476), "33.3137");
-        assert_eq!(length(312.123456), "312.1235");
-        assert_eq!(length(4312.123456), "4312.123");
-        assert_eq!(signed(-0.62741699, 4), "-0.6274");
-        assert_eq!(signed(1234.5678, 4), "+1234.57");
-        assert!(length(123456789.0).chars().count() <= 9);
-        assert_eq!(signed(-3.5e-15, 4), "+0.0000");
-        assert_eq!(signed(-0.00004, 4), "+0.0000");
-        assert_eq!(signed(-0.00006, 4), "-0.0001");
+        assert_eq!(length(33.31370849898476, 8), "33.3137");
+        assert_eq!(length(312.123456, 8), "312.1235");
+        assert_eq!(length(4312.123456, 8), "4312.123");
+        assert_eq!(length(174.0956, 7), "174.096");
+        assert_eq!(signed(-0.62741699, 4, 8), "-0.6274");
+        assert_eq!(signed(1234.5678, 4, 8), "+1234.57");
+        assert_eq!(signed(-2.34321, 4, 5), "-2.34");
+        assert!(length(123456789.0, 8).chars().count() <= 9);
+        assert_eq!(signed(-3.5e-15, 4, 8), "+0.0000");
+        assert_eq!(signed(-0.00004, 4, 8), "+0.0000");
+        assert_eq!(signed(-0.00006, 4, 8), "-0.0001");
     }
 }

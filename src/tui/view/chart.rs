@@ -48,14 +48,29 @@ fn title(app: &App, area: Rect, kk: usize, optimum: bool, ab: bool) -> Line<'sta
         items.push((["optimum (A*)", "A*", "A*"], Color::Green));
     }
     let k = format!("K={kk}");
-    for (name, named) in [(0, true), (1, true), (1, false), (2, false)] {
+    // Longest first; the last one leaves K out (the x axis shows the iterations) so the
+    // lines keep their names on a narrow chart.
+    for (name, named, with_k) in [
+        (0, true, true),
+        (1, true, true),
+        (1, false, true),
+        (2, false, true),
+        (2, false, false),
+    ] {
         let mut spans = vec![Span::styled(if named { " convergence ·" } else { "" }, t)];
         for (i, &(names, c)) in items.iter().enumerate() {
             spans.push(Span::styled(if i > 0 { " · " } else { " " }, t));
             spans.push(Span::styled("━ ", swatch(c)));
             spans.push(Span::styled(names[name], t));
         }
-        spans.push(Span::styled(format!(" · {k} "), t));
+        spans.push(Span::styled(
+            if with_k {
+                format!(" · {k} ")
+            } else {
+                " ".into()
+            },
+            t,
+        ));
         let w: usize = spans.iter().map(|s| s.content.chars().count()).sum();
         if w <= room + 2 {
             return Line::from(spans);

@@ -70,7 +70,7 @@ fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
         (8, row(app, "speed", app.ui.speed().label())),
     ];
     let best = c.best();
-    if let Some(rows) = super::ab::stats_rows(app) {
+    if let Some(rows) = super::ab::stats_rows(app, width) {
         // A reference is pinned: A | B | B − A instead of B's best and convergence.
         out.extend(rows);
     } else {

@@ -102,7 +102,7 @@ fn lines(app: &App, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
     )));
     let diff = |m: Metric, d: usize| {
         v.mean_difference(m)
-            .map_or("—".into(), |x| super::ab::signed(x, d))
+            .map_or("—".into(), |x| super::ab::signed(x, d, DIFF - 1))
     };
     let metric_row = |label: &str, a: String, b: String, m: Metric, d: usize| {
         let t = p.get(m);
