@@ -78,6 +78,7 @@ impl App {
                 }
             }
             JobResult::Verdict(v) => self.verdict_finished(*v),
+            JobResult::Failed(why) => self.ui.warn(why),
             JobResult::Cancelled => {}
         }
     }

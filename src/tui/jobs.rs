@@ -26,6 +26,8 @@ pub enum JobResult {
     },
     /// A verdict of B against A over many seeds.
     Verdict(Box<super::verdict::VerdictResult>),
+    /// The job could not do its work: why, in a line for the status line.
+    Failed(String),
     /// The job saw its cancel flag and stopped.
     Cancelled,
 }

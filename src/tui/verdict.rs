@@ -128,7 +128,8 @@ fn work(problem: &Problem, inputs: VerdictInputs, ctx: &JobContext) -> JobResult
     };
     match result {
         Ok(Some(v)) if !ctx.cancelled() => JobResult::Verdict(Box::new(v)),
-        _ => JobResult::Cancelled,
+        Ok(_) => JobResult::Cancelled,
+        Err(e) => JobResult::Failed(format!("the verdict could not run: {e}")),
     }
 }
 
@@ -261,6 +262,41 @@ impl App {
                 "refused: verdict seeds must be a whole number from 2 to {MAX_SEEDS}, got {text:?} (kept {})",
                 self.ab.seeds
             )),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::Arc;
+    use std::sync::atomic::AtomicBool;
+
+    #[test]
+    fn a_verdict_that_cannot_run_says_why() {
+        // T on an obstacle: no colony can run there.
+        let mut problem = Problem::bundled();
+        problem.map.grid.set_blocked(problem.target, true);
+        let a = Config::default();
+        let mut b = a.clone();
+        b.params.a = 3.0;
+        let inputs = VerdictInputs {
+            map: "walled".into(),
+            generation: 0,
+            a,
+            b,
+            a_label: "msaaco".into(),
+            b_changes: "a 3".into(),
+            pinned: true,
+            seed: 1,
+            runs: 2,
+        };
+        let ctx = JobContext::new(Arc::new(AtomicBool::new(false)), Box::new(|_, _| {}));
+        match work(&problem, inputs, &ctx) {
+            JobResult::Failed(why) => {
+                assert!(why.starts_with("the verdict could not run: "), "{why}")
+            }
+            other => panic!("{other:?}"),
         }
     }
 }
