@@ -6,7 +6,7 @@
 //! marked with a per-ant generation number in a reusable [`Marks`] buffer, so the cost of an
 //! ant is proportional to its path, not to the map.
 
-use super::heuristic::Heuristic;
+use super::heuristic::{Eta, Heuristic};
 use super::params::{DeadEnd, GuidanceRule, Q0Schedule};
 use super::pheromone::Pheromone;
 use crate::grid::{CellIndex, Dir, Neighbourhood};
@@ -109,6 +109,8 @@ impl Marks {
 #[derive(Clone, Debug)]
 pub struct Ant {
     path: Vec<CellIndex>,
+    /// The last cell of `path`: where the ant is.
+    pos: CellIndex,
     length: f64,
     status: AntStatus,
     last_dir: Option<u8>,
@@ -121,6 +123,7 @@ impl Ant {
     pub fn new(start: CellIndex) -> Self {
         Ant {
             path: vec![start],
+            pos: start,
             length: 0.0,
             status: AntStatus::Waiting,
             last_dir: None,
@@ -136,7 +139,7 @@ impl Ant {
     }
 
     pub fn position(&self) -> CellIndex {
-        *self.path.last().expect("an ant's path always holds S")
+        self.pos
     }
 
     /// Length walked so far (of the current path, after any backtracking).
@@ -161,6 +164,7 @@ impl Ant {
     pub(crate) fn reset(&mut self, start: CellIndex) {
         self.path.clear();
         self.path.push(start);
+        self.pos = start;
         self.length = 0.0;
         self.status = AntStatus::Waiting;
         self.last_dir = None;
@@ -258,108 +262,147 @@ impl Walk<'_> {
     }
 
     /// τ^α·η^β of the step from the ant's cell in direction `d` into `j` (Eq. 2's numerator).
-    #[inline]
     pub fn weight(&self, ant: &Ant, d: u8, j: CellIndex) -> f64 {
-        self.weight_from(ant.position(), ant.last_dir, ant.length, d, j)
-    }
-
-    #[inline(always)]
-    fn weight_from(
-        &self,
-        cur: CellIndex,
-        last: Option<u8>,
-        length: f64,
-        d: u8,
-        j: CellIndex,
-    ) -> f64 {
-        let diagonal = d & 1 == 1;
-        // c = 1 when the step changes the direction of the step into the current cell.
-        let turn = last.is_some_and(|l| l != d);
-        let step = if diagonal { SQRT_2 } else { 1.0 };
-        self.pheromone.tau_alpha(cur, d as usize)
-            * self.heuristic.eta_beta(j, diagonal, turn, length + step)
+        let cur = ant.position();
+        let turn = ant.last_dir.is_some_and(|l| l != d);
+        let eta = self
+            .heuristic
+            .eta_beta(j, d & 1 == 1, turn, ant.length + step_of(d));
+        self.pheromone.tau_alpha(cur, d as usize) * eta
     }
 
     /// One move of a walking ant: choose and take a step, or handle the dead end.
     pub fn advance(&self, ant: &mut Ant, marks: &mut Marks) {
         debug_assert_eq!(ant.status, AntStatus::Walking);
-        let cur = ant.position();
-        let mask = self.nb.mask(cur);
-        let gmask = self.guidance_mask(cur);
-        // The candidates direction guidance keeps, with their weights, in direction order:
-        // only the allowed, guided directions are visited (three of eight for a diagonal
-        // S→T), the others only when none of these is free.
-        let mut kept = [(0u8, 0usize); 8];
-        let mut weights = [0.0f64; 8];
-        let mut n = self.gather(ant, marks, cur, mask & gmask, &mut kept, &mut weights);
-        if n == 0 {
-            // No candidate survived guidance: the roulette wheel over all of them (3.1,
-            // Fig. 3(b)); with none at all the ant is at a dead end.
-            n = self.gather(ant, marks, cur, mask & !gmask, &mut kept, &mut weights);
-            if n == 0 {
-                self.dead_end(ant);
-                return;
-            }
-            let (d, j) = kept[roulette(&weights[..n], &mut ant.rng)];
-            self.take(ant, marks, d, j);
-            return;
-        }
-        let w = &weights[..n];
-        // Eq. 9: with probability q0 the best candidate, else the roulette wheel. q < q0
-        // (not ≤) so that q0 = 0 never and q0 = 1 always chooses deterministically.
-        let pick = if self.settings.deterministic && uniform(&mut ant.rng) < self.settings.q0 {
-            argmax(w, &mut ant.rng)
-        } else {
-            roulette(w, &mut ant.rng)
-        };
-        let (d, j) = kept[pick];
-        self.take(ant, marks, d, j);
+        self.walk(ant, marks, 1);
     }
 
-    /// The unvisited neighbours in the directions of `dirs` (a bit set), in direction order,
-    /// with their weights; returns how many.
+    /// Walks a launched ant until it arrives or dies; returns its moves. The same moves as
+    /// [`Walk::advance`] one after another.
+    pub fn walk_to_end(&self, ant: &mut Ant, marks: &mut Marks) -> u64 {
+        self.walk(ant, marks, u64::MAX)
+    }
+
+    /// Up to `limit` moves (fewer when the ant arrives or dies), with the form of η^β
+    /// chosen once rather than per candidate.
+    fn walk(&self, ant: &mut Ant, marks: &mut Marks, limit: u64) -> u64 {
+        match self.heuristic.eta() {
+            Eta::Distance(diagonal) => self.walk_by(ant, marks, limit, distance_eta(diagonal)),
+            Eta::Adaptive(table) => self.walk_by(ant, marks, limit, adaptive_eta(table)),
+            Eta::Travelled(h) => self.walk_by(ant, marks, limit, travelled_eta(h)),
+        }
+    }
+
+    /// The moves, for one way of computing η^β: `eta(j, diagonal, turn, travelled)`. The
+    /// ant's position, length and last direction live in locals while it walks (they are
+    /// written back before a dead end is handled and at the end), so a move reads and
+    /// writes the ant's fields only through its path and its random stream.
+    #[inline(always)]
+    fn walk_by(
+        &self,
+        ant: &mut Ant,
+        marks: &mut Marks,
+        limit: u64,
+        eta: impl Fn(CellIndex, bool, bool, f64) -> f64,
+    ) -> u64 {
+        if ant.status != AntStatus::Walking {
+            return 0;
+        }
+        let target = self.settings.target;
+        let generation = ant.generation;
+        let mut at = Stride::of(ant);
+        let mut c = Gathered::default();
+        let mut moves = 0;
+        while moves < limit {
+            moves += 1;
+            let mask = self.nb.mask(at.pos);
+            let gmask = self.guidance_mask(at.pos);
+            // The candidates direction guidance keeps, with their weights, in direction
+            // order: only the allowed, guided directions are visited (three of eight for a
+            // diagonal S→T), the others only when none of these is free.
+            c.n = 0;
+            self.gather(&at, marks, generation, mask & gmask, &eta, &mut c);
+            let pick = if c.n > 0 {
+                // Eq. 9: with probability q0 the best candidate, else the roulette wheel.
+                // q < q0 (not ≤) so that q0 = 0 never and q0 = 1 always chooses
+                // deterministically.
+                if self.settings.deterministic && uniform(&mut ant.rng) < self.settings.q0 {
+                    c.argmax(&mut ant.rng)
+                } else {
+                    c.roulette(&mut ant.rng)
+                }
+            } else {
+                // No candidate survived guidance: the roulette wheel over all of them (3.1,
+                // Fig. 3(b)); with none at all the ant is at a dead end.
+                self.gather(&at, marks, generation, mask & !gmask, &eta, &mut c);
+                if c.n == 0 {
+                    at.store(ant);
+                    self.dead_end(ant);
+                    if ant.status != AntStatus::Walking {
+                        break;
+                    }
+                    at = Stride::of(ant);
+                    continue;
+                }
+                c.roulette(&mut ant.rng)
+            };
+            // Take the step.
+            let d = c.dirs[pick & 7];
+            let j = self.nb.neighbour(at.pos, d as usize);
+            ant.path.push(j);
+            marks.mark(j, generation);
+            at.pos = j;
+            at.length += step_of(d);
+            at.turns = !(1 << d);
+            if j == target {
+                ant.status = AntStatus::Arrived;
+                break;
+            }
+        }
+        at.store(ant);
+        moves
+    }
+
+    /// Appends the unvisited neighbours in the directions of `dirs` (a bit set), in
+    /// direction order, with their weights. Branch-free per direction: the weight is
+    /// computed for every allowed direction and kept only when the cell is unvisited, so a
+    /// visited neighbour costs no mispredicted jump.
     #[inline(always)]
     fn gather(
         &self,
-        ant: &Ant,
+        at: &Stride,
         marks: &Marks,
-        cur: CellIndex,
+        generation: u32,
         dirs: u8,
-        kept: &mut [(u8, CellIndex); 8],
-        weights: &mut [f64; 8],
-    ) -> usize {
-        let mut n = 0;
+        eta: &impl Fn(CellIndex, bool, bool, f64) -> f64,
+        c: &mut Gathered,
+    ) {
+        let tau = self.pheromone.tau_alpha_from(at.pos);
         let mut bits = dirs;
         while bits != 0 {
-            let d = bits.trailing_zeros() as u8;
+            let d = bits.trailing_zeros() as usize & 7;
             bits &= bits - 1;
-            let j = self.nb.neighbour(cur, d as usize);
-            if !marks.is_visited(j, ant.generation) {
-                kept[n] = (d, j);
-                weights[n] = self.weight_from(cur, ant.last_dir, ant.length, d, j);
-                n += 1;
-            }
-        }
-        n
-    }
-
-    /// Moves the ant one step in direction `d` into `j`.
-    #[inline(always)]
-    fn take(&self, ant: &mut Ant, marks: &mut Marks, d: u8, j: CellIndex) {
-        ant.path.push(j);
-        marks.mark(j, ant.generation);
-        ant.length += if d & 1 == 1 { SQRT_2 } else { 1.0 };
-        ant.last_dir = Some(d);
-        if j == self.settings.target {
-            ant.status = AntStatus::Arrived;
+            let j = self.nb.neighbour(at.pos, d);
+            let slot = c.n & 7;
+            c.dirs[slot] = d as u8;
+            c.weights[slot] = tau[d]
+                * eta(
+                    j,
+                    d & 1 == 1,
+                    at.turns & (1 << d) != 0,
+                    at.length + step_of(d as u8),
+                );
+            c.n += !marks.is_visited(j, generation) as usize;
         }
     }
 
+    #[cold]
     fn dead_end(&self, ant: &mut Ant) {
         if self.settings.dead_end == DeadEnd::Backtrack && ant.path.len() > 1 {
             // Step back; the dead-end cell stays marked, so it is never entered again.
             let here = ant.path.pop().expect("len > 1");
-            let prev = ant.position();
+            let prev = *ant.path.last().expect("len > 1");
+            ant.pos = prev;
             ant.length -= step_cost(self.nb, prev, here);
             ant.length = ant.length.max(0.0);
             ant.last_dir = match ant.path.len() {
@@ -373,54 +416,144 @@ impl Walk<'_> {
     }
 }
 
+/// The candidates one move gathers: direction and weight, `n` of them (slots from `n` on
+/// hold leftovers).
+#[derive(Default)]
+struct Gathered {
+    n: usize,
+    dirs: [u8; 8],
+    weights: [f64; 8],
+}
+
+impl Gathered {
+    fn of(weights: &[f64]) -> Gathered {
+        assert!(
+            (1..=8).contains(&weights.len()),
+            "one to eight weights, one per direction"
+        );
+        let mut g = Gathered {
+            n: weights.len(),
+            ..Gathered::default()
+        };
+        g.weights[..weights.len()].copy_from_slice(weights);
+        g
+    }
+
+    /// Eq. 2's roulette wheel (see [`roulette`]).
+    #[inline(always)]
+    fn roulette(&self, rng: &mut ChaCha8Rng) -> usize {
+        let w = &self.weights[..self.n];
+        let u = uniform(rng);
+        let total: f64 = w.iter().sum();
+        // 0 < Σw < ∞, false for NaN too: two comparisons rather than a classification.
+        if !(total > 0.0 && total < f64::INFINITY) {
+            return ((u * w.len() as f64) as usize).min(w.len() - 1);
+        }
+        let r = u * total;
+        let mut acc = 0.0;
+        for (i, x) in w.iter().enumerate() {
+            acc += x;
+            if r < acc {
+                return i;
+            }
+        }
+        // Rounding left r at the very top: the last candidate with a positive weight.
+        w.iter().rposition(|&x| x > 0.0).unwrap_or(w.len() - 1)
+    }
+
+    /// Eq. 9's argmax (see [`argmax`]).
+    #[inline(always)]
+    fn argmax(&self, rng: &mut ChaCha8Rng) -> usize {
+        let w = &self.weights[..self.n];
+        let best = w.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        // The candidates equal to the best, as a bit set.
+        let mut ties = 0u32;
+        for (i, &x) in w.iter().enumerate() {
+            ties |= ((x == best) as u32) << i;
+        }
+        let count = ties.count_ones() as usize;
+        if count > 1 {
+            let nth = ((uniform(rng) * count as f64) as usize).min(count - 1);
+            for _ in 0..nth {
+                ties &= ties - 1;
+            }
+        }
+        // With no candidate equal to the best (all NaN), the first.
+        (ties.trailing_zeros() as usize) & 7
+    }
+}
+
+/// Where a walking ant is: its cell, the length walked, and as a bit set the directions
+/// whose step would turn (c = 1 of Eq. 6; none before the first step).
+struct Stride {
+    pos: CellIndex,
+    length: f64,
+    turns: u8,
+}
+
+impl Stride {
+    #[inline(always)]
+    fn of(ant: &Ant) -> Stride {
+        Stride {
+            pos: ant.pos,
+            length: ant.length,
+            turns: ant.last_dir.map_or(0, |l| !(1u8 << l)),
+        }
+    }
+
+    #[inline(always)]
+    fn store(&self, ant: &mut Ant) {
+        ant.pos = self.pos;
+        ant.length = self.length;
+        ant.last_dir = (self.turns != 0).then(|| (!self.turns).trailing_zeros() as u8);
+    }
+}
+
+/// Eq. 3's η^β: 1 for an orthogonal step, `diagonal` = (1/√2)^β for a diagonal one.
+#[inline(always)]
+fn distance_eta(diagonal: f64) -> impl Fn(CellIndex, bool, bool, f64) -> f64 {
+    move |_, diag, _, _| if diag { diagonal } else { 1.0 }
+}
+
+/// Eq. 6's η'^β from the per-cell table (straight at 2j, turning at 2j + 1).
+#[inline(always)]
+fn adaptive_eta(table: &[f64]) -> impl Fn(CellIndex, bool, bool, f64) -> f64 + '_ {
+    move |j, _, turn, _| table[2 * j + turn as usize]
+}
+
+/// Eq. 6 with the distance travelled for d_Sj.
+#[inline(always)]
+fn travelled_eta(h: &Heuristic) -> impl Fn(CellIndex, bool, bool, f64) -> f64 + '_ {
+    move |j, diag, turn, travelled| h.eta_beta(j, diag, turn, travelled)
+}
+
+/// The cost of a step in direction `d`: √2 for a diagonal, 1 otherwise.
+#[inline(always)]
+fn step_of(d: u8) -> f64 {
+    if d & 1 == 1 { SQRT_2 } else { 1.0 }
+}
+
 fn dir_between(nb: &Neighbourhood, from: CellIndex, to: CellIndex) -> Option<u8> {
     nb.moves(from).find(|&(_, j)| j == to).map(|(d, _)| d as u8)
 }
 
 fn step_cost(nb: &Neighbourhood, from: CellIndex, to: CellIndex) -> f64 {
     match dir_between(nb, from, to) {
-        Some(d) if d & 1 == 1 => SQRT_2,
+        Some(d) => step_of(d),
         _ => 1.0,
     }
 }
 
 /// Eq. 2: candidate i with probability w_i / Σw. When every weight is zero or the sum is
 /// not finite (τ or η underflowed or overflowed), all candidates are equally likely.
+/// At most eight weights (one per direction); the move itself calls [`Gathered::roulette`].
 pub fn roulette(weights: &[f64], rng: &mut ChaCha8Rng) -> usize {
-    let u = uniform(rng);
-    let total: f64 = weights.iter().sum();
-    if !(total > 0.0 && total.is_finite()) {
-        return ((u * weights.len() as f64) as usize).min(weights.len() - 1);
-    }
-    let r = u * total;
-    let mut acc = 0.0;
-    for (i, w) in weights.iter().enumerate() {
-        acc += w;
-        if r < acc {
-            return i;
-        }
-    }
-    // Rounding left r at the very top: the last candidate with a positive weight.
-    weights
-        .iter()
-        .rposition(|&w| w > 0.0)
-        .unwrap_or(weights.len() - 1)
+    Gathered::of(weights).roulette(rng)
 }
 
-/// Eq. 9's argmax, ties broken uniformly by the ant's random stream.
+/// Eq. 9's argmax, ties broken uniformly by the ant's random stream. At most eight weights.
 pub fn argmax(weights: &[f64], rng: &mut ChaCha8Rng) -> usize {
-    let best = weights.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let ties = weights.iter().filter(|&&w| w == best).count();
-    if ties <= 1 {
-        return weights.iter().position(|&w| w == best).unwrap_or(0);
-    }
-    let nth = ((uniform(rng) * ties as f64) as usize).min(ties - 1);
-    weights
-        .iter()
-        .enumerate()
-        .filter(|&(_, &w)| w == best)
-        .nth(nth)
-        .map_or(0, |(i, _)| i)
+    Gathered::of(weights).argmax(rng)
 }
 
 #[cfg(test)]

@@ -244,9 +244,13 @@ impl Colony {
 
     fn finish_ant(&mut self) {
         self.prepare_current();
-        while self.ants[self.current].status() == AntStatus::Walking {
-            self.advance_current();
-        }
+        let walk = Walk {
+            nb: &self.nb,
+            pheromone: &self.pheromone,
+            heuristic: &self.heuristic,
+            settings: self.settings(),
+        };
+        self.moves += walk.walk_to_end(&mut self.ants[self.current], &mut self.marks[0]);
         self.retire_current_if_done();
     }
 
@@ -749,12 +753,7 @@ fn walk_ant(
     index: usize,
 ) -> u64 {
     ant.launch(ant_rng(seed, iteration, index), marks, walk.settings.target);
-    let mut moves = 0;
-    while ant.status() == AntStatus::Walking {
-        walk.advance(ant, marks);
-        moves += 1;
-    }
-    moves
+    walk.walk_to_end(ant, marks)
 }
 
 /// Signs of T − S in the paper's coordinates (x right, y up).

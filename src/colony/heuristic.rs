@@ -54,7 +54,28 @@ enum Mode {
     },
 }
 
+/// How a move computes η^β, chosen once per move (or per ant) rather than per candidate.
+#[derive(Clone, Copy)]
+pub enum Eta<'a> {
+    /// Eq. 3: (1/√2)^β for a diagonal step, 1 for an orthogonal one.
+    Distance(f64),
+    /// Eq. 6 with d_Sj Euclidean: η'^β at `2j` (straight) and `2j + 1` (turning).
+    Adaptive(&'a [f64]),
+    /// Eq. 6 with the distance travelled: [`Heuristic::eta_beta`] per step.
+    Travelled(&'a Heuristic),
+}
+
 impl Heuristic {
+    /// The form of η^β the ants' moves read.
+    #[inline]
+    pub fn eta(&self) -> Eta<'_> {
+        match &self.mode {
+            Mode::Distance { diagonal_beta } => Eta::Distance(*diagonal_beta),
+            Mode::Adaptive { table } => Eta::Adaptive(table),
+            Mode::Travelled { .. } => Eta::Travelled(self),
+        }
+    }
+
     pub fn new(grid: &Grid, start: Pos, target: Pos, p: &Params, s: &Strategies) -> Self {
         let d_st = euclidean(start, target);
         let mode = if !s.adaptive_heuristic || d_st == 0.0 {

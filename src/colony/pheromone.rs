@@ -77,6 +77,17 @@ impl Pheromone {
         }
     }
 
+    /// τ^α on the eight edges out of `cell`, indexed by direction.
+    #[inline]
+    pub fn tau_alpha_from(&self, cell: CellIndex) -> &[f64] {
+        let edges = if self.alpha == 1.0 {
+            &self.tau
+        } else {
+            &self.tau_alpha
+        };
+        &edges[cell * 8..cell * 8 + 8]
+    }
+
     /// All edges, index `cell·8 + direction`.
     pub fn edges(&self) -> &[f64] {
         &self.tau
