@@ -30,9 +30,35 @@ pub enum AntStatus {
 /// keyed by the seed, one stream per (iteration, ant). Portable and independent of threads
 /// and of how the run is stepped.
 pub fn ant_rng(seed: u64, iteration: usize, ant: usize) -> ChaCha8Rng {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    rng.set_stream(((iteration as u64) << 32) | ant as u64);
-    rng
+    Streams::new(seed).of(iteration, ant)
+}
+
+/// The ants' streams of one run: the seed is expanded into a ChaCha8 key once, and each
+/// ant's stream is that key with its own stream number (what [`ant_rng`] returns).
+#[derive(Clone, Debug)]
+pub struct Streams {
+    keyed: ChaCha8Rng,
+}
+
+impl Streams {
+    pub fn new(seed: u64) -> Self {
+        Streams {
+            keyed: ChaCha8Rng::seed_from_u64(seed),
+        }
+    }
+
+    /// The stream of ant `ant` in iteration `iteration`.
+    pub fn of(&self, iteration: usize, ant: usize) -> ChaCha8Rng {
+        let mut rng = self.keyed.clone();
+        self.set(&mut rng, iteration, ant);
+        rng
+    }
+
+    /// Makes `rng` the stream of ant `ant` in iteration `iteration`, in place.
+    fn set(&self, rng: &mut ChaCha8Rng, iteration: usize, ant: usize) {
+        rng.clone_from(&self.keyed);
+        rng.set_stream(((iteration as u64) << 32) | ant as u64);
+    }
 }
 
 /// A uniform number in [0, 1) from the top 53 bits of one draw.
@@ -171,11 +197,17 @@ impl Ant {
         self.backtracks = 0;
     }
 
-    /// Sends the ant out from S with its own random stream.
-    pub(crate) fn launch(&mut self, rng: ChaCha8Rng, marks: &mut Marks, target: CellIndex) {
+    /// Sends the ant out from S as ant `index` of `iteration`, with its own random stream.
+    pub(crate) fn launch(
+        &mut self,
+        streams: &Streams,
+        (iteration, index): (usize, usize),
+        marks: &mut Marks,
+        target: CellIndex,
+    ) {
         let start = self.path[0];
         self.reset(start);
-        self.rng = rng;
+        streams.set(&mut self.rng, iteration, index);
         self.generation = marks.next_generation();
         marks.mark(start, self.generation);
         self.status = if start == target {
@@ -309,7 +341,7 @@ impl Walk<'_> {
             return 0;
         }
         let target = self.settings.target;
-        let generation = ant.generation;
+        let tau = self.pheromone.tau_alpha_edges();
         let mut at = Stride::of(ant);
         let mut c = Gathered::default();
         let mut moves = 0;
@@ -321,7 +353,7 @@ impl Walk<'_> {
             // order: only the allowed, guided directions are visited (three of eight for a
             // diagonal S→T), the others only when none of these is free.
             c.n = 0;
-            self.gather(&at, marks, generation, mask & gmask, &eta, &mut c);
+            self.gather(&at, tau, marks, mask & gmask, &eta, &mut c);
             let pick = if c.n > 0 {
                 // Eq. 9: with probability q0 the best candidate, else the roulette wheel.
                 // q < q0 (not ≤) so that q0 = 0 never and q0 = 1 always chooses
@@ -334,7 +366,7 @@ impl Walk<'_> {
             } else {
                 // No candidate survived guidance: the roulette wheel over all of them (3.1,
                 // Fig. 3(b)); with none at all the ant is at a dead end.
-                self.gather(&at, marks, generation, mask & !gmask, &eta, &mut c);
+                self.gather(&at, tau, marks, mask & !gmask, &eta, &mut c);
                 if c.n == 0 {
                     at.store(ant);
                     self.dead_end(ant);
@@ -350,7 +382,7 @@ impl Walk<'_> {
             let d = c.dirs[pick & 7];
             let j = self.nb.neighbour(at.pos, d as usize);
             ant.path.push(j);
-            marks.mark(j, generation);
+            marks.mark(j, at.generation);
             at.pos = j;
             at.length += step_of(d);
             at.turns = !(1 << d);
@@ -371,13 +403,13 @@ impl Walk<'_> {
     fn gather(
         &self,
         at: &Stride,
+        tau: &[f64],
         marks: &Marks,
-        generation: u32,
         dirs: u8,
         eta: &impl Fn(CellIndex, bool, bool, f64) -> f64,
         c: &mut Gathered,
     ) {
-        let tau = self.pheromone.tau_alpha_from(at.pos);
+        let tau = &tau[at.pos * 8..at.pos * 8 + 8];
         let mut bits = dirs;
         while bits != 0 {
             let d = bits.trailing_zeros() as usize & 7;
@@ -392,7 +424,7 @@ impl Walk<'_> {
                     at.turns & (1 << d) != 0,
                     at.length + step_of(d as u8),
                 );
-            c.n += !marks.is_visited(j, generation) as usize;
+            c.n += !marks.is_visited(j, at.generation) as usize;
         }
     }
 
@@ -445,8 +477,7 @@ impl Gathered {
         let w = &self.weights[..self.n];
         let u = uniform(rng);
         let total: f64 = w.iter().sum();
-        // 0 < Σw < ∞, false for NaN too: two comparisons rather than a classification.
-        if !(total > 0.0 && total < f64::INFINITY) {
+        if !is_positive_finite(total) {
             return ((u * w.len() as f64) as usize).min(w.len() - 1);
         }
         let r = u * total;
@@ -483,12 +514,20 @@ impl Gathered {
     }
 }
 
-/// Where a walking ant is: its cell, the length walked, and as a bit set the directions
-/// whose step would turn (c = 1 of Eq. 6; none before the first step).
+/// 0 < x < ∞ (false for NaN): the bit patterns of the positive finite numbers are
+/// 1..=0x7FEF_FFFF_FFFF_FFFF, so one subtraction and one comparison decide it.
+#[inline(always)]
+fn is_positive_finite(x: f64) -> bool {
+    x.to_bits().wrapping_sub(1) < f64::MAX.to_bits()
+}
+
+/// Where a walking ant is: its cell, the length walked, as a bit set the directions whose
+/// step would turn (c = 1 of Eq. 6; none before the first step), and its visited mark.
 struct Stride {
     pos: CellIndex,
     length: f64,
     turns: u8,
+    generation: u32,
 }
 
 impl Stride {
@@ -498,6 +537,7 @@ impl Stride {
             pos: ant.pos,
             length: ant.length,
             turns: ant.last_dir.map_or(0, |l| !(1u8 << l)),
+            generation: ant.generation,
         }
     }
 
@@ -624,6 +664,25 @@ mod tests {
             assert!(roulette(&[f64::INFINITY, 1.0, 1.0], &mut rng) < 3);
         }
         assert_eq!(seen, [true; 3]);
+    }
+
+    #[test]
+    fn positive_finite_by_bit_pattern() {
+        for x in [f64::MIN_POSITIVE, 5e-324, 1.0, f64::MAX, 1e300] {
+            assert!(is_positive_finite(x), "{x}");
+        }
+        for x in [
+            0.0,
+            -0.0,
+            -1.0,
+            -5e-324,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ] {
+            assert!(!is_positive_finite(x), "{x}");
+        }
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! is stepped and on however many threads its ants run.
 
 use super::ant::{
-    Ant, AntStatus, Candidates, Guidance, Marks, Walk, WalkSettings, ant_rng, guided_mask, q0,
+    Ant, AntStatus, Candidates, Guidance, Marks, Streams, Walk, WalkSettings, guided_mask, q0,
 };
 use super::heuristic::Heuristic;
 use super::params::{Config, Deposit};
@@ -117,6 +117,8 @@ pub struct Colony {
     target_cell: CellIndex,
     config: Config,
     seed: u64,
+    /// The ants' random streams, keyed by the seed.
+    streams: Streams,
     heuristic: Heuristic,
     pheromone: Pheromone,
     guidance: Option<Guidance>,
@@ -184,6 +186,7 @@ impl Colony {
             start_cell,
             target_cell: grid.index(target),
             seed,
+            streams: Streams::new(seed),
             heuristic,
             pheromone,
             guidance,
@@ -261,8 +264,8 @@ impl Colony {
         }
         let i = self.current;
         if self.ants[i].status() == AntStatus::Waiting {
-            let rng = ant_rng(self.seed, self.done + 1, i);
-            self.ants[i].launch(rng, &mut self.marks[0], self.target_cell);
+            let ant = (self.done + 1, i);
+            self.ants[i].launch(&self.streams, ant, &mut self.marks[0], self.target_cell);
         }
     }
 
@@ -300,7 +303,7 @@ impl Colony {
             }
         }
         let (first, last) = (self.current, self.iteration_ants);
-        let (seed, iteration) = (self.seed, self.done + 1);
+        let (streams, iteration) = (&self.streams, self.done + 1);
         let moves_before = self.moves;
         let walk = Walk {
             nb: &self.nb,
@@ -332,7 +335,7 @@ impl Colony {
                     let base = first + c * chunk;
                     ants.iter_mut()
                         .enumerate()
-                        .map(|(o, ant)| walk_ant(&walk, ant, marks, seed, iteration, base + o))
+                        .map(|(o, ant)| walk_ant(&walk, ant, marks, streams, iteration, base + o))
                         .sum::<u64>()
                 })
                 .sum()
@@ -341,7 +344,7 @@ impl Colony {
             self.ants[first..last]
                 .iter_mut()
                 .enumerate()
-                .map(|(o, ant)| walk_ant(&walk, ant, marks, seed, iteration, first + o))
+                .map(|(o, ant)| walk_ant(&walk, ant, marks, streams, iteration, first + o))
                 .sum()
         };
         self.moves += moves;
@@ -670,7 +673,7 @@ impl Colony {
         let (cands, q0) = if ant.status() == AntStatus::Waiting {
             let mut probe = Ant::new(self.start_cell);
             let mut marks = Marks::new(self.grid.len());
-            probe.launch(ant_rng(0, 0, 0), &mut marks, self.target_cell);
+            probe.launch(&self.streams, (0, 0), &mut marks, self.target_cell);
             if probe.status() != AntStatus::Walking {
                 return None;
             }
@@ -748,11 +751,11 @@ fn walk_ant(
     walk: &Walk<'_>,
     ant: &mut Ant,
     marks: &mut Marks,
-    seed: u64,
+    streams: &Streams,
     iteration: usize,
     index: usize,
 ) -> u64 {
-    ant.launch(ant_rng(seed, iteration, index), marks, walk.settings.target);
+    ant.launch(streams, (iteration, index), marks, walk.settings.target);
     walk.walk_to_end(ant, marks)
 }
 

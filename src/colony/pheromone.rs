@@ -77,15 +77,14 @@ impl Pheromone {
         }
     }
 
-    /// τ^α on the eight edges out of `cell`, indexed by direction.
+    /// τ^α of every edge, index `cell·8 + direction` (τ itself when α = 1).
     #[inline]
-    pub fn tau_alpha_from(&self, cell: CellIndex) -> &[f64] {
-        let edges = if self.alpha == 1.0 {
+    pub fn tau_alpha_edges(&self) -> &[f64] {
+        if self.alpha == 1.0 {
             &self.tau
         } else {
             &self.tau_alpha
-        };
-        &edges[cell * 8..cell * 8 + 8]
+        }
     }
 
     /// All edges, index `cell·8 + direction`.
