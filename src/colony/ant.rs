@@ -474,6 +474,12 @@ impl Gathered {
     /// Eq. 2's roulette wheel (see [`roulette`]).
     #[inline(always)]
     fn roulette(&self, rng: &mut ChaCha8Rng) -> usize {
+        if self.n == 1 {
+            // Whatever the draw, the only candidate (also when its weight is 0 or not
+            // finite); the draw is still taken, so the stream moves on as it always has.
+            rng.next_u64();
+            return 0;
+        }
         let w = &self.weights[..self.n];
         let u = uniform(rng);
         let total: f64 = w.iter().sum();
@@ -495,6 +501,9 @@ impl Gathered {
     /// Eq. 9's argmax (see [`argmax`]).
     #[inline(always)]
     fn argmax(&self, rng: &mut ChaCha8Rng) -> usize {
+        if self.n == 1 {
+            return 0;
+        }
         let w = &self.weights[..self.n];
         let best = w.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         // The candidates equal to the best, as a bit set.
