@@ -135,12 +135,22 @@ impl Pheromone {
     /// Eq. 12: clamps every allowed edge into [τ_min, τ_max] and remembers the bounds.
     pub fn clamp(&mut self, nb: &Neighbourhood, tau_min: f64, tau_max: f64) {
         self.limits = Some((tau_min, tau_max));
-        for i in 0..self.tau.len() / 8 {
-            let mask = nb.mask(i);
-            for d in 0..8 {
-                if mask & (1 << d) != 0 {
-                    let t = &mut self.tau[i * 8 + d];
-                    *t = t.clamp(tau_min, tau_max);
+        for (i, edges) in self.tau.chunks_exact_mut(8).enumerate() {
+            match nb.mask(i) {
+                0 => {}
+                // Every move allowed (most cells of an open map): eight clamps in a row,
+                // which the compiler turns into vector instructions.
+                0xFF => {
+                    for t in edges {
+                        *t = t.clamp(tau_min, tau_max);
+                    }
+                }
+                mask => {
+                    for (d, t) in edges.iter_mut().enumerate() {
+                        if mask & (1 << d) != 0 {
+                            *t = t.clamp(tau_min, tau_max);
+                        }
+                    }
                 }
             }
         }
