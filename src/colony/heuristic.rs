@@ -26,7 +26,11 @@ pub fn weight_h(p: &Params, d_jt: f64, d_st: f64) -> f64 {
 
 /// η' of Eq. 6 (with G + H = 1): `1 / (G·d_Sj + a·c + H·d_jT)`.
 pub fn adaptive_eta(p: &Params, d_sj: f64, d_jt: f64, d_st: f64, turn: bool) -> f64 {
-    let h = weight_h(p, d_jt, d_st);
+    adaptive_eta_with_h(p, d_sj, d_jt, weight_h(p, d_jt, d_st), turn)
+}
+
+/// Eq. 6 with H of Eq. 7 already known (it depends on j only, not on the turn).
+fn adaptive_eta_with_h(p: &Params, d_sj: f64, d_jt: f64, h: f64, turn: bool) -> f64 {
     let g = 1.0 - h;
     let c = if turn { 1.0 } else { 0.0 };
     1.0 / (g * d_sj + p.a * c + h * d_jt)
@@ -86,19 +90,20 @@ impl Heuristic {
             let cells = 0..grid.len();
             match s.start_distance {
                 StartDistance::Euclidean => {
-                    let eta = |j: CellIndex, turn: bool| {
+                    // Per cell the distances and H once, then η'^β straight and turning;
+                    // no move enters an obstacle, so its entries stay 0.
+                    let etas = |j: CellIndex| {
+                        if !grid.is_free_index(j) {
+                            return [0.0; 2];
+                        }
                         let pj = grid.pos(j);
-                        let e = adaptive_eta(
-                            p,
-                            euclidean(start, pj),
-                            euclidean(pj, target),
-                            d_st,
-                            turn,
-                        );
-                        pow(e, p.beta)
+                        let (d_sj, d_jt) = (euclidean(start, pj), euclidean(pj, target));
+                        let h = weight_h(p, d_jt, d_st);
+                        let eta = |turn| pow(adaptive_eta_with_h(p, d_sj, d_jt, h, turn), p.beta);
+                        [eta(false), eta(true)]
                     };
                     Mode::Adaptive {
-                        table: cells.flat_map(|j| [eta(j, false), eta(j, true)]).collect(),
+                        table: cells.flat_map(etas).collect(),
                     }
                 }
                 StartDistance::Travelled => {

@@ -42,11 +42,22 @@ impl Pheromone {
         nonuniform: bool,
         alpha: f64,
     ) -> Self {
+        // The initial τ of an edge depends only on the cell it enters: once per cell.
+        let into: Vec<f64> = if nonuniform {
+            (0..grid.len())
+                .map(|j| nonuniform_initial(start, target, grid.pos(j)))
+                .collect()
+        } else {
+            Vec::new()
+        };
         let mut tau = vec![0.0; grid.len() * 8];
-        for i in 0..grid.len() {
-            for (d, j) in nb.moves(i) {
-                tau[i * 8 + d] = if nonuniform {
-                    nonuniform_initial(start, target, grid.pos(j))
+        for (i, edges) in tau.chunks_exact_mut(8).enumerate() {
+            let mut dirs = nb.mask(i);
+            while dirs != 0 {
+                let d = dirs.trailing_zeros() as usize;
+                dirs &= dirs - 1;
+                edges[d] = if nonuniform {
+                    into[nb.neighbour(i, d)]
                 } else {
                     C0
                 };

@@ -19,16 +19,42 @@ impl Neighbourhood {
             let (dr, dc) = d.delta();
             dr * cols + dc
         });
+        // One pass over the obstacle flags with bit operations rather than
+        // `Grid::can_step` per direction: a 512×512 colony spent a quarter of its set-up
+        // here. The test below checks the two agree.
+        let (rows, cols) = (grid.rows() as isize, grid.cols() as isize);
+        let blocked = grid.blocked();
+        let free = |r: isize, c: isize| {
+            (0..rows).contains(&r) && (0..cols).contains(&c) && !blocked[(r * cols + c) as usize]
+        };
         let masks = (0..grid.len())
             .map(|i| {
-                let p = grid.pos(i);
-                if !grid.is_free(p) {
+                if blocked[i] {
                     return 0;
                 }
-                Dir::ALL
-                    .into_iter()
-                    .filter(|&d| grid.can_step(p, d, rule))
-                    .fold(0u8, |m, d| m | (1 << d.index()))
+                let (r, c) = (i as isize / cols, i as isize % cols);
+                // Bit d: the neighbour in direction d is inside the map and free.
+                let interior = r > 0 && c > 0 && r + 1 < rows && c + 1 < cols;
+                let open = (0..8).fold(0u8, |m, d| {
+                    let is_free = if interior {
+                        !blocked[(i as isize + offsets[d]) as usize]
+                    } else {
+                        let (dr, dc) = Dir::from_index(d).delta();
+                        free(r + dr, c + dc)
+                    };
+                    m | (u8::from(is_free) << d)
+                });
+                let orthogonal = open & 0b0101_0101;
+                // For each diagonal 2k + 1, its two orthogonal neighbours 2k and 2k + 2
+                // (mod 8) moved onto its bit.
+                let (before, after) = (orthogonal << 1, orthogonal.rotate_right(1));
+                let diagonal_ok = match rule {
+                    Diagonal::NoCornerCut => before & after,
+                    Diagonal::OneFree => before | after,
+                    Diagonal::Always => 0b1010_1010,
+                    Diagonal::Never => 0,
+                };
+                orthogonal | (open & diagonal_ok & 0b1010_1010)
             })
             .collect();
         Neighbourhood {
@@ -73,14 +99,10 @@ mod tests {
     use super::*;
     use crate::grid::Pos;
 
-    #[test]
-    fn masks_agree_with_can_step() {
-        let mut g = Grid::new(4, 5);
-        for p in [Pos::new(1, 1), Pos::new(2, 3), Pos::new(0, 4)] {
-            g.set_blocked(p, true);
-        }
+    /// Every cell and direction of `g` under every rule against `Grid::can_step`.
+    fn agree_with_can_step(g: &Grid) {
         for rule in Diagonal::ALL {
-            let n = Neighbourhood::new(&g, rule);
+            let n = Neighbourhood::new(g, rule);
             for i in 0..g.len() {
                 let p = g.pos(i);
                 for d in Dir::ALL {
@@ -96,6 +118,29 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn masks_agree_with_can_step() {
+        let mut g = Grid::new(4, 5);
+        for p in [Pos::new(1, 1), Pos::new(2, 3), Pos::new(0, 4)] {
+            g.set_blocked(p, true);
+        }
+        agree_with_can_step(&g);
+        // A third of the cells blocked at random: every pattern of obstacles around
+        // interior and border cells.
+        let mut x = 0x9E37_79B9_7F4A_7C15u64;
+        let mut dense = Grid::new(13, 17);
+        for i in 0..dense.len() {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let p = dense.pos(i);
+            dense.set_blocked(p, x % 3 == 0);
+        }
+        agree_with_can_step(&dense);
+        agree_with_can_step(&Grid::new(1, 1));
+        agree_with_can_step(&Grid::new(1, 6));
     }
 
     #[test]
