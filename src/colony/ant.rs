@@ -8,7 +8,7 @@
 
 use super::heuristic::{Eta, Heuristic};
 use super::params::{DeadEnd, GuidanceRule, Q0Schedule};
-use super::pheromone::Pheromone;
+use super::pheromone::{CellEdges, Pheromone};
 use crate::grid::{CellIndex, Dir, Neighbourhood};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -318,10 +318,19 @@ impl Walk<'_> {
     /// Up to `limit` moves (fewer when the ant arrives or dies), with the form of η^β
     /// chosen once rather than per candidate.
     fn walk(&self, ant: &mut Ant, marks: &mut Marks, limit: u64) -> u64 {
+        match self.pheromone.tau_alpha_edges() {
+            Some(edges) => self.walk_with(ant, marks, limit, UpToDate(edges)),
+            None => self.walk_with(ant, marks, limit, CatchingUp(self.pheromone)),
+        }
+    }
+
+    /// [`Walk::walk`] with one way of reading τ^α, the form of η^β chosen next.
+    #[inline(always)]
+    fn walk_with(&self, ant: &mut Ant, marks: &mut Marks, limit: u64, tau: impl Edges) -> u64 {
         match self.heuristic.eta() {
-            Eta::Distance(diagonal) => self.walk_by(ant, marks, limit, distance_eta(diagonal)),
-            Eta::Adaptive(table) => self.walk_by(ant, marks, limit, adaptive_eta(table)),
-            Eta::Travelled(h) => self.walk_by(ant, marks, limit, travelled_eta(h)),
+            Eta::Distance(d) => self.walk_by(ant, marks, limit, &tau, distance_eta(d)),
+            Eta::Adaptive(table) => self.walk_by(ant, marks, limit, &tau, adaptive_eta(table)),
+            Eta::Travelled(h) => self.walk_by(ant, marks, limit, &tau, travelled_eta(h)),
         }
     }
 
@@ -335,20 +344,22 @@ impl Walk<'_> {
         ant: &mut Ant,
         marks: &mut Marks,
         limit: u64,
+        tau: &impl Edges,
         eta: impl Fn(CellIndex, bool, bool, f64) -> f64,
     ) -> u64 {
         if ant.status != AntStatus::Walking {
             return 0;
         }
         let target = self.settings.target;
-        let tau = self.pheromone.tau_alpha_edges();
         let mut at = Stride::of(ant);
         let mut c = Gathered::default();
+        let mut buf = [0.0; 8];
         let mut moves = 0;
         while moves < limit {
             moves += 1;
             let mask = self.nb.mask(at.pos);
             let gmask = self.guidance_mask(at.pos);
+            let tau = tau.out_of(at.pos, &mut buf);
             // The candidates direction guidance keeps, with their weights, in direction
             // order: only the allowed, guided directions are visited (three of eight for a
             // diagonal S→T), the others only when none of these is free.
@@ -396,7 +407,8 @@ impl Walk<'_> {
     }
 
     /// Appends the unvisited neighbours in the directions of `dirs` (a bit set), in
-    /// direction order, with their weights. Branch-free per direction: the weight is
+    /// direction order, with their weights (`tau`: τ^α of the edges out of the cell).
+    /// Branch-free per direction: the weight is
     /// computed for every allowed direction and kept only when the cell is unvisited, so a
     /// visited neighbour costs no mispredicted jump.
     #[inline(always)]
@@ -409,7 +421,6 @@ impl Walk<'_> {
         eta: &impl Fn(CellIndex, bool, bool, f64) -> f64,
         c: &mut Gathered,
     ) {
-        let tau = &tau[at.pos * 8..at.pos * 8 + 8];
         let mut bits = dirs;
         while bits != 0 {
             let d = bits.trailing_zeros() as usize & 7;
@@ -528,6 +539,31 @@ impl Gathered {
 #[inline(always)]
 fn is_positive_finite(x: f64) -> bool {
     x.to_bits().wrapping_sub(1) < f64::MAX.to_bits()
+}
+
+/// How a move reads τ^α on the eight edges out of a cell.
+trait Edges {
+    fn out_of<'a>(&'a self, cell: CellIndex, buf: &'a mut CellEdges) -> &'a [f64];
+}
+
+/// Every edge is up to date: τ^α of all of them, index `cell·8 + direction`.
+struct UpToDate<'a>(&'a [f64]);
+
+impl Edges for UpToDate<'_> {
+    #[inline(always)]
+    fn out_of<'a>(&'a self, cell: CellIndex, _: &'a mut CellEdges) -> &'a [f64] {
+        &self.0[cell * 8..cell * 8 + 8]
+    }
+}
+
+/// Some cells lag behind the updates (a lazy update): caught up as they are read.
+struct CatchingUp<'p>(&'p Pheromone);
+
+impl Edges for CatchingUp<'_> {
+    #[inline(always)]
+    fn out_of<'a>(&'a self, cell: CellIndex, buf: &'a mut CellEdges) -> &'a [f64] {
+        self.0.tau_alpha_from(cell, buf)
+    }
 }
 
 /// Where a walking ant is: its cell, the length walked, as a bit set the directions whose

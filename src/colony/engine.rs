@@ -11,6 +11,7 @@ use super::pheromone::{Pheromone, bounds};
 use crate::grid::{CellIndex, Dir, Grid, Neighbourhood, Pos, turns};
 use rayon::prelude::*;
 use serde::Serialize;
+use std::sync::atomic::{AtomicBool, Ordering};
 use thiserror::Error;
 
 /// How far one call to [`Colony::step`] goes.
@@ -106,6 +107,27 @@ pub enum ColonyError {
 /// threads costs more than it saves (on a 20×20 map an ant walks ~30 moves in ~1 µs).
 const PARALLEL_MIN_MOVES: u64 = 10_000;
 
+/// Set once a caller has looked at the whole pheromone map through a shared reference (a
+/// flag that a `&Colony` can set and that clones with the colony).
+#[derive(Debug, Default)]
+struct WholeMapViews(AtomicBool);
+
+impl WholeMapViews {
+    fn want_all(&self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
+
+    fn wants_all(&self) -> bool {
+        self.0.load(Ordering::Relaxed)
+    }
+}
+
+impl Clone for WholeMapViews {
+    fn clone(&self) -> Self {
+        WholeMapViews(AtomicBool::new(self.wants_all()))
+    }
+}
+
 /// The MsAACO colony on one map.
 #[derive(Clone, Debug)]
 pub struct Colony {
@@ -139,6 +161,12 @@ pub struct Colony {
     iteration_best: Option<FoundPath>,
     stats: Vec<IterationStats>,
     moves: u64,
+    /// `moves` when the current iteration began.
+    moves_at_begin: u64,
+    /// Whether the whole pheromone map has been asked for.
+    views: WholeMapViews,
+    /// Forces the pheromone updates eager or lazy (tests); None: chosen per update.
+    eager_updates: Option<bool>,
     /// Moves of the ants walked in bulk in the last iteration (a work estimate).
     last_moves: u64,
     parallel_min_moves: u64,
@@ -202,6 +230,9 @@ impl Colony {
             iteration_best: None,
             stats: Vec::new(),
             moves: 0,
+            moves_at_begin: 0,
+            views: WholeMapViews::default(),
+            eager_updates: None,
             last_moves: 0,
             parallel_min_moves: PARALLEL_MIN_MOVES,
             grid: grid.clone(),
@@ -367,6 +398,7 @@ impl Colony {
         }
         self.current = 0;
         self.q0 = self.q0_for(self.done + 1);
+        self.moves_at_begin = self.moves;
         self.in_iteration = true;
     }
 
@@ -425,40 +457,46 @@ impl Colony {
             }
         }
         // Eq. 4–5: evaporate, then deposit Q/L on the depositing paths.
-        self.pheromone.evaporate(p.rho);
-        let deposit = |pher: &mut Pheromone, nb: &Neighbourhood, path: &[CellIndex], len: f64| {
-            if len > 0.0 {
-                pher.deposit(nb, path, p.q / len);
-            }
+        let deposits: Vec<(&[CellIndex], f64)> = match self.config.strategies.deposit {
+            Deposit::All => ants
+                .iter()
+                .filter(|a| a.status() == AntStatus::Arrived)
+                .filter_map(|a| deposit(a.path(), a.length(), p.q))
+                .collect(),
+            Deposit::IterationBest => self
+                .iteration_best
+                .iter()
+                .filter_map(|b| deposit(&b.cells, b.length, p.q))
+                .collect(),
+            Deposit::BestSoFar => self
+                .best
+                .iter()
+                .filter_map(|b| deposit(&b.cells, b.length, p.q))
+                .collect(),
         };
-        match self.config.strategies.deposit {
-            Deposit::All => {
-                for a in ants.iter().filter(|a| a.status() == AntStatus::Arrived) {
-                    deposit(&mut self.pheromone, &self.nb, a.path(), a.length());
-                }
-            }
-            Deposit::IterationBest => {
-                if let Some(ib) = &self.iteration_best {
-                    deposit(&mut self.pheromone, &self.nb, &ib.cells, ib.length);
-                }
-            }
-            Deposit::BestSoFar => {
-                if let Some(b) = &self.best {
-                    deposit(&mut self.pheromone, &self.nb, &b.cells, b.length);
-                }
-            }
-        }
         // Eq. 12–13, with mpl the iteration's shortest path; without one, the last bounds.
-        if self.config.strategies.pheromone_bounds {
+        let clamp = if self.config.strategies.pheromone_bounds {
             match &self.iteration_best {
-                Some(ib) if ib.length > 0.0 => {
-                    let (lo, hi) = bounds(p.rho, ib.length, p.z);
-                    self.pheromone.clamp(&self.nb, lo, hi);
-                }
-                _ => self.pheromone.clamp_again(&self.nb),
+                Some(ib) if ib.length > 0.0 => Some(bounds(p.rho, ib.length, p.z)),
+                _ => self.pheromone.limits(),
             }
+        } else {
+            None
+        };
+        // Eagerly when the ants walked through more cells than the map has (updating every
+        // edge is then the cheaper way) or when the whole map is being looked at (the
+        // pheromone overlay reads all of it); else lazily, the walked cells brought up to
+        // date now as they are read again next iteration. The values are the same.
+        let walked = self.moves - self.moves_at_begin;
+        let eager = self
+            .eager_updates
+            .unwrap_or(self.views.wants_all() || walked >= self.grid.len() as u64);
+        self.pheromone
+            .update(&self.nb, p.rho, &deposits, clamp, eager);
+        if !eager {
+            self.pheromone
+                .settle_cells(ants.iter().flat_map(|a| a.path().iter().copied()));
         }
-        self.pheromone.finish_update();
         let limits = self.pheromone.limits();
         self.stats.push(IterationStats {
             k,
@@ -536,6 +574,13 @@ impl Colony {
             seed,
         )
         .expect("a running colony's own settings are valid");
+    }
+
+    /// Makes every pheromone update eager or lazy (None: chosen per update, the default).
+    /// Results do not depend on it.
+    #[cfg(test)]
+    pub(crate) fn force_eager_updates(&mut self, eager: Option<bool>) {
+        self.eager_updates = eager;
     }
 
     /// Spreads an iteration's ants over threads only when they are expected to make at
@@ -621,8 +666,10 @@ impl Colony {
         &self.nb
     }
 
-    /// Per cell, the largest τ on an edge entering it.
+    /// Per cell, the largest τ on an edge entering it. From now on every update keeps the
+    /// whole map up to date (see [`Pheromone`]), as the caller is likely to ask again.
     pub fn cell_pheromone(&self) -> Vec<f64> {
+        self.views.want_all();
         self.pheromone.cell_max(&self.nb)
     }
 
@@ -757,6 +804,11 @@ fn walk_ant(
 ) -> u64 {
     ant.launch(streams, (iteration, index), marks, walk.settings.target);
     walk.walk_to_end(ant, marks)
+}
+
+/// Eq. 5's deposit of a path of length `len`: Q/L on its edges (none for a path of length 0).
+fn deposit(path: &[CellIndex], len: f64, q: f64) -> Option<(&[CellIndex], f64)> {
+    (len > 0.0).then(|| (path, q / len))
 }
 
 /// Signs of T − S in the paper's coordinates (x right, y up).

@@ -1,6 +1,23 @@
 //! Pheromone on directed edges (cell, one of 8 directions): initialisation, uniform or
 //! non-uniform (Eq. 11), evaporation and deposit (Eq. 4–5), and the max–min bounds
-//! (Eq. 12–13). A cache of τ^α is kept beside τ so the ants' walk needs no `powf`.
+//! (Eq. 12–13).
+//!
+//! The update after each iteration is applied lazily, and exactly. Every edge goes through
+//! the same map per update u, `v ↦ clamp((1 − ρ_u)·v, τ_min,u, τ_max,u)` (the clamp when
+//! the bounds are on, and only for edges a move may take), plus the iteration's deposits
+//! on the edges of the depositing paths. The maps are recorded; a cell's eight edges are
+//! stored together with the number of updates already applied to them, and the missing
+//! maps are applied, in order, when the cell is read. A cell that is deposited on, or that
+//! an ant walked through, is brought up to date at the update itself. So an update costs
+//! the depositing paths and the walked cells, not the map: on a 512×512 map, where ants
+//! see a few thousand of its 262,144 cells, this is what keeps the cost per move flat.
+//! The values read are bit for bit those of updating every edge every iteration (the same
+//! operations in the same order; the tests compare the two after every update).
+//!
+//! Two reference trajectories shorten the catching up: the value an edge has after update
+//! u decides its future, so once a stale edge equals the trajectory of C(0) (every edge of
+//! the uniform start) or of the lower bound (where the bounds gather the edges nobody
+//! reinforces), its current value is that trajectory's current value.
 
 use super::heuristic::pow;
 use crate::grid::{CellIndex, Grid, Neighbourhood, Pos, euclidean};
@@ -21,16 +38,74 @@ pub fn nonuniform_initial(start: Pos, target: Pos, j: Pos) -> f64 {
     if denom == 0.0 { C0 } else { d_st / denom * C0 }
 }
 
+/// `Pheromone::applied` of a cell whose every allowed edge follows the floor (or the
+/// uniform) trajectory: its edges are known without being stored.
+const ON_FLOOR: u32 = u32::MAX;
+const ON_UNIFORM: u32 = u32::MAX - 1;
+
+/// `v` on the edges of `mask`, 0 on the others.
+#[inline]
+fn on_allowed(mask: u8, v: f64) -> CellEdges {
+    std::array::from_fn(|d| if mask & (1 << d) != 0 { v } else { 0.0 })
+}
+
+/// Whether every edge of `mask` equals `v` (false for NaN).
+#[inline]
+fn all_allowed(edges: &CellEdges, mask: u8, v: f64) -> bool {
+    edges
+        .iter()
+        .enumerate()
+        .all(|(d, &e)| mask & (1 << d) == 0 || e == v)
+}
+
+/// One pheromone update as every edge that was not deposited on sees it.
+#[derive(Clone, Copy, Debug)]
+struct Update {
+    /// 1 − ρ in force.
+    keep: f64,
+    /// (τ_min, τ_max) when the bounds applied.
+    bounds: Option<(f64, f64)>,
+    /// After this update: the trajectory of C(0) (through every update so far) and of the
+    /// first lower bound (NaN before the bounds first applied; NaN equals nothing).
+    uniform: f64,
+    floor: f64,
+}
+
+impl Update {
+    /// The map of this update for an edge a move may take.
+    #[inline]
+    fn apply(&self, v: f64) -> f64 {
+        let v = v * self.keep;
+        match self.bounds {
+            Some((lo, hi)) => v.clamp(lo, hi),
+            None => v,
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct Pheromone {
-    /// τ per edge, index `cell·8 + direction`; 0 on edges that no move may take.
+    /// τ per edge, index `cell·8 + direction`, as of `applied[cell]` updates; 0 on edges
+    /// that no move may take (they stay 0).
     tau: Vec<f64>,
-    /// τ^α per edge, refreshed after every change of τ or α.
+    /// Per cell, how many updates its stored edges have been through (when not
+    /// `all_current`).
+    applied: Vec<u32>,
+    /// Every stored edge is up to date (the last update was made eagerly).
+    all_current: bool,
+    /// Per cell, the directions a move may take (the edges the bounds apply to).
+    masks: Vec<u8>,
+    /// τ^α per edge of the up-to-date cells when α ≠ 1 (with α = 1 τ is read directly).
     tau_alpha: Vec<f64>,
     alpha: f64,
+    /// Every update so far, in order.
+    updates: Vec<Update>,
     /// The bounds in force, once an iteration has set them.
     limits: Option<(f64, f64)>,
 }
+
+/// The eight edges out of one cell, as a move reads them.
+pub type CellEdges = [f64; 8];
 
 impl Pheromone {
     /// Initial pheromone on every allowed edge: C(0), or Eq. 11 when `nonuniform`.
@@ -50,9 +125,10 @@ impl Pheromone {
         } else {
             Vec::new()
         };
+        let masks: Vec<u8> = (0..grid.len()).map(|i| nb.mask(i)).collect();
         let mut tau = vec![0.0; grid.len() * 8];
         for (i, edges) in tau.chunks_exact_mut(8).enumerate() {
-            let mut dirs = nb.mask(i);
+            let mut dirs = masks[i];
             while dirs != 0 {
                 let d = dirs.trailing_zeros() as usize;
                 dirs &= dirs - 1;
@@ -64,43 +140,139 @@ impl Pheromone {
             }
         }
         let mut p = Pheromone {
+            applied: vec![0; grid.len()],
+            all_current: true,
+            masks,
             tau_alpha: Vec::new(),
             tau,
             alpha,
+            updates: Vec::new(),
             limits: None,
         };
-        p.refresh_alpha();
+        p.refresh_alpha_all();
         p
     }
 
+    /// Updates so far.
     #[inline]
+    fn now(&self) -> u32 {
+        self.updates.len() as u32
+    }
+
+    /// τ of one edge.
     pub fn tau(&self, cell: CellIndex, dir: usize) -> f64 {
-        self.tau[cell * 8 + dir]
+        self.current(cell)[dir]
     }
 
-    #[inline]
+    /// τ^α of one edge.
     pub fn tau_alpha(&self, cell: CellIndex, dir: usize) -> f64 {
-        // With α = 1 (the paper's default) τ^α is τ: no cache to keep up to date.
-        if self.alpha == 1.0 {
-            self.tau[cell * 8 + dir]
+        let mut buf = [0.0; 8];
+        self.tau_alpha_from(cell, &mut buf)[dir]
+    }
+
+    /// τ^α on the eight edges out of `cell` (τ itself when α = 1), by direction: the
+    /// stored values when the cell is up to date, else brought up to date into `buf`.
+    #[inline(always)]
+    pub fn tau_alpha_from<'a>(&'a self, cell: CellIndex, buf: &'a mut CellEdges) -> &'a [f64] {
+        if self.is_current(cell) {
+            let at = cell * 8..cell * 8 + 8;
+            if self.alpha == 1.0 {
+                &self.tau[at]
+            } else {
+                &self.tau_alpha[at]
+            }
         } else {
-            self.tau_alpha[cell * 8 + dir]
+            self.caught_up_alpha(cell, buf)
         }
     }
 
-    /// τ^α of every edge, index `cell·8 + direction` (τ itself when α = 1).
+    /// τ^α of every edge (τ itself when α = 1), index `cell·8 + direction`, when every
+    /// cell is up to date (after an eager update).
     #[inline]
-    pub fn tau_alpha_edges(&self) -> &[f64] {
-        if self.alpha == 1.0 {
-            &self.tau
-        } else {
-            &self.tau_alpha
-        }
+    pub fn tau_alpha_edges(&self) -> Option<&[f64]> {
+        self.all_current.then(|| {
+            if self.alpha == 1.0 {
+                &self.tau[..]
+            } else {
+                &self.tau_alpha[..]
+            }
+        })
     }
 
-    /// All edges, index `cell·8 + direction`.
-    pub fn edges(&self) -> &[f64] {
-        &self.tau
+    #[inline(always)]
+    fn is_current(&self, cell: CellIndex) -> bool {
+        self.all_current || self.applied[cell] == self.now()
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn caught_up_alpha<'a>(&self, cell: CellIndex, buf: &'a mut CellEdges) -> &'a [f64] {
+        *buf = self.current(cell);
+        if self.alpha != 1.0 {
+            for t in buf.iter_mut() {
+                *t = pow(*t, self.alpha);
+            }
+        }
+        &buf[..]
+    }
+
+    /// The eight edges of `cell` as of now.
+    #[inline]
+    fn current(&self, cell: CellIndex) -> CellEdges {
+        self.caught_up(cell).0
+    }
+
+    /// The eight edges of `cell` as of now, and its state once up to date: a stamp of
+    /// now, or on a reference trajectory.
+    fn caught_up(&self, cell: CellIndex) -> (CellEdges, u32) {
+        let mut out = [0.0; 8];
+        out.copy_from_slice(&self.tau[cell * 8..cell * 8 + 8]);
+        if self.is_current(cell) {
+            return (out, self.now());
+        }
+        let mask = self.masks[cell];
+        let last = self.updates[self.updates.len() - 1];
+        let from = match self.applied[cell] {
+            ON_FLOOR => return (on_allowed(mask, last.floor), ON_FLOOR),
+            ON_UNIFORM => return (on_allowed(mask, last.uniform), ON_UNIFORM),
+            from => from as usize,
+        };
+        // The missing maps in order, on the eight edges at once (0 stays 0 on the edges no
+        // move may take, which the bounds leave alone); cut short once every allowed edge
+        // meets a reference trajectory.
+        for u in &self.updates[from..] {
+            match u.bounds {
+                Some((lo, hi)) => {
+                    for (d, v) in out.iter_mut().enumerate() {
+                        let kept = *v * u.keep;
+                        *v = if mask & (1 << d) != 0 {
+                            kept.clamp(lo, hi)
+                        } else {
+                            kept
+                        };
+                    }
+                }
+                None => {
+                    for v in &mut out {
+                        *v *= u.keep;
+                    }
+                }
+            }
+            if mask != 0 && all_allowed(&out, mask, u.floor) {
+                return (on_allowed(mask, last.floor), ON_FLOOR);
+            }
+            if mask != 0 && all_allowed(&out, mask, u.uniform) {
+                return (on_allowed(mask, last.uniform), ON_UNIFORM);
+            }
+        }
+        (out, self.now())
+    }
+
+    /// Every edge as of now, index `cell·8 + direction`.
+    pub fn edges(&self) -> Vec<f64> {
+        (0..self.applied.len())
+            .flat_map(|i| self.current(i))
+            .collect()
     }
 
     /// (τ_min, τ_max) in force, if the bounds have been set.
@@ -108,83 +280,191 @@ impl Pheromone {
         self.limits
     }
 
-    /// Changes α (a live parameter) and refreshes the τ^α cache.
+    /// Changes α (a live parameter) and refreshes the τ^α of the up-to-date cells.
     pub fn set_alpha(&mut self, alpha: f64) {
         if alpha != self.alpha {
             self.alpha = alpha;
-            self.refresh_alpha();
+            self.refresh_alpha_all();
         }
     }
 
-    fn refresh_alpha(&mut self) {
-        let a = self.alpha;
+    fn refresh_alpha_all(&mut self) {
         self.tau_alpha.clear();
-        if a != 1.0 {
-            self.tau_alpha.extend(self.tau.iter().map(|&t| pow(t, a)));
+        if self.alpha != 1.0 {
+            self.tau_alpha.resize(self.tau.len(), 0.0);
+            for cell in 0..self.applied.len() {
+                self.refresh_alpha(cell);
+            }
         }
     }
 
-    /// Eq. 4's first term: τ ← (1 − ρ)·τ on every edge.
-    pub fn evaporate(&mut self, rho: f64) {
+    /// τ^α of one cell's stored edges (when α ≠ 1).
+    fn refresh_alpha(&mut self, cell: CellIndex) {
+        if self.alpha != 1.0 {
+            let at = cell * 8..cell * 8 + 8;
+            for (ta, &t) in self.tau_alpha[at.clone()].iter_mut().zip(&self.tau[at]) {
+                *ta = pow(t, self.alpha);
+            }
+        }
+    }
+
+    /// Stores `cell`'s edges as of now.
+    fn materialise(&mut self, cell: CellIndex) {
+        if !self.is_current(cell) {
+            let edges = self.current(cell);
+            self.tau[cell * 8..cell * 8 + 8].copy_from_slice(&edges);
+            self.applied[cell] = self.now();
+            self.refresh_alpha(cell);
+        }
+    }
+
+    /// Brings `cell`'s stored edges up to date, or marks it as following a reference
+    /// trajectory (then it stays up to date without being touched again).
+    fn settle(&mut self, cell: CellIndex) {
+        let state = self.applied[cell];
+        if self.is_current(cell) || state == ON_FLOOR || state == ON_UNIFORM {
+            return;
+        }
+        let (edges, state) = self.caught_up(cell);
+        self.tau[cell * 8..cell * 8 + 8].copy_from_slice(&edges);
+        self.applied[cell] = state;
+        self.refresh_alpha(cell);
+    }
+
+    /// One update after an iteration (Eq. 4–5, 12): every edge evaporates by `rho`, the
+    /// edges of each path of `deposits` (cells in order, with its amount Q/L) receive the
+    /// amount, in that order, and with `bounds` = (τ_min, τ_max) every allowed edge is then
+    /// clamped. `eager`: apply it to every edge now (cheaper when the ants walk through
+    /// most of the map anyway); otherwise now to the deposited cells and to the others when
+    /// they are read. Either way the values are those of `evaporate; deposit…; clamp`.
+    pub fn update(
+        &mut self,
+        nb: &Neighbourhood,
+        rho: f64,
+        deposits: &[(&[CellIndex], f64)],
+        bounds: Option<(f64, f64)>,
+        eager: bool,
+    ) {
         let keep = 1.0 - rho;
-        for t in &mut self.tau {
-            *t *= keep;
+        if eager {
+            self.settle_all();
+        } else if self.all_current {
+            let now = self.now();
+            self.applied.fill(now);
+            self.all_current = false;
         }
-    }
-
-    /// Eq. 5: adds Q/L to every edge of `path` (cells in order).
-    pub fn deposit(&mut self, nb: &Neighbourhood, path: &[CellIndex], amount: f64) {
-        for w in path.windows(2) {
-            // Only allowed moves are searched: on maps one or two cells wide, index offsets
-            // of different directions coincide.
-            if let Some((d, _)) = nb.moves(w[0]).find(|&(_, j)| j == w[1]) {
-                self.tau[w[0] * 8 + d] += amount;
+        // Evaporation: every edge now, or, lazily, the deposited cells (brought up to date
+        // first) now and the others when read.
+        let next = self.now() + 1;
+        let mut touched = Vec::new();
+        if eager {
+            for t in &mut self.tau {
+                *t *= keep;
+            }
+        }
+        for &(path, amount) in deposits {
+            for w in path.windows(2) {
+                // Only allowed moves are searched: on maps one or two cells wide, index
+                // offsets of different directions coincide.
+                let Some((d, _)) = nb.moves(w[0]).find(|&(_, j)| j == w[1]) else {
+                    continue;
+                };
+                let cell = w[0];
+                if !eager && self.applied[cell] != next {
+                    self.materialise(cell);
+                    for t in &mut self.tau[cell * 8..cell * 8 + 8] {
+                        *t *= keep;
+                    }
+                    self.applied[cell] = next;
+                    touched.push(cell);
+                }
+                self.tau[cell * 8 + d] += amount;
+            }
+        }
+        let previous = self.updates.last().copied();
+        let mut update = Update {
+            keep,
+            bounds,
+            uniform: f64::NAN,
+            floor: f64::NAN,
+        };
+        update.uniform = update.apply(previous.map_or(C0, |p| p.uniform));
+        update.floor = match (previous, bounds) {
+            (Some(p), _) if !p.floor.is_nan() => update.apply(p.floor),
+            (_, Some((lo, _))) => lo,
+            _ => f64::NAN,
+        };
+        self.updates.push(update);
+        if let Some((lo, hi)) = bounds {
+            self.limits = Some((lo, hi));
+            if eager {
+                for cell in 0..self.masks.len() {
+                    self.clamp_cell(cell, lo, hi);
+                }
+            } else {
+                for &cell in &touched {
+                    self.clamp_cell(cell, lo, hi);
+                }
+            }
+        }
+        if eager {
+            self.all_current = true;
+            self.refresh_alpha_all();
+        } else {
+            for &cell in &touched {
+                self.refresh_alpha(cell);
             }
         }
     }
 
-    /// Eq. 12: clamps every allowed edge into [τ_min, τ_max] and remembers the bounds.
-    pub fn clamp(&mut self, nb: &Neighbourhood, tau_min: f64, tau_max: f64) {
-        self.limits = Some((tau_min, tau_max));
-        for (i, edges) in self.tau.chunks_exact_mut(8).enumerate() {
-            match nb.mask(i) {
-                0 => {}
-                // Every move allowed (most cells of an open map): eight clamps in a row,
-                // which the compiler turns into vector instructions.
-                0xFF => {
-                    for t in edges {
-                        *t = t.clamp(tau_min, tau_max);
-                    }
+    /// Eq. 12 on the allowed edges of one cell.
+    #[inline(always)]
+    fn clamp_cell(&mut self, cell: CellIndex, lo: f64, hi: f64) {
+        let edges = &mut self.tau[cell * 8..cell * 8 + 8];
+        match self.masks[cell] {
+            0 => {}
+            // Every move allowed (most cells of an open map): eight clamps in a row, which
+            // the compiler turns into vector instructions.
+            0xFF => {
+                for t in edges {
+                    *t = t.clamp(lo, hi);
                 }
-                mask => {
-                    for (d, t) in edges.iter_mut().enumerate() {
-                        if mask & (1 << d) != 0 {
-                            *t = t.clamp(tau_min, tau_max);
-                        }
+            }
+            mask => {
+                for (d, t) in edges.iter_mut().enumerate() {
+                    if mask & (1 << d) != 0 {
+                        *t = t.clamp(lo, hi);
                     }
                 }
             }
         }
     }
 
-    /// Re-applies the bounds in force (when no ant succeeded, Eq. 13 keeps the last ones).
-    pub fn clamp_again(&mut self, nb: &Neighbourhood) {
-        if let Some((lo, hi)) = self.limits {
-            self.clamp(nb, lo, hi);
+    /// Brings the edges out of `cells` up to date now (the cells ants walk through are
+    /// read again next iteration; settling them once saves catching up at every read).
+    pub fn settle_cells(&mut self, cells: impl IntoIterator<Item = CellIndex>) {
+        for cell in cells {
+            self.settle(cell);
         }
     }
 
-    /// Call after evaporation, deposit and clamping: brings the τ^α cache up to date.
-    pub fn finish_update(&mut self) {
-        self.refresh_alpha();
+    /// Brings every edge up to date.
+    pub fn settle_all(&mut self) {
+        if !self.all_current {
+            for cell in 0..self.applied.len() {
+                self.materialise(cell);
+            }
+            self.all_current = true;
+        }
     }
 
     /// Per cell, the largest τ on an edge entering it (what the pheromone overlay shows).
     pub fn cell_max(&self, nb: &Neighbourhood) -> Vec<f64> {
-        let mut out = vec![0.0f64; self.tau.len() / 8];
+        let mut out = vec![0.0f64; self.applied.len()];
         for i in 0..out.len() {
+            let edges = self.current(i);
             for (d, j) in nb.moves(i) {
-                out[j] = out[j].max(self.tau[i * 8 + d]);
+                out[j] = out[j].max(edges[d]);
             }
         }
         out
@@ -235,21 +515,155 @@ mod tests {
     fn evaporate_deposit_clamp() {
         let g = Grid::new(1, 3);
         let nb = Neighbourhood::new(&g, Diagonal::NoCornerCut);
-        let mut p = Pheromone::new(&g, &nb, Pos::new(0, 0), Pos::new(0, 2), false, 2.0);
-        p.evaporate(0.2);
-        p.deposit(&nb, &[0, 1, 2], 0.5);
-        p.finish_update();
-        assert!((p.tau(0, 0) - 1.3).abs() < 1e-12);
-        assert!((p.tau_alpha(0, 0) - 1.69).abs() < 1e-12);
-        assert!(
-            (p.tau(1, 4) - 0.8).abs() < 1e-12,
-            "edge 1→0 only evaporates"
-        );
-        p.clamp(&nb, 0.9, 1.2);
-        assert_eq!(p.tau(0, 0), 1.2);
-        assert_eq!(p.tau(1, 4), 0.9);
-        assert_eq!(p.tau(0, 4), 0.0, "edges off the map stay 0");
-        let cells = p.cell_max(&nb);
-        assert_eq!(cells[1], 1.2);
+        for eager in [true, false] {
+            let mut p = Pheromone::new(&g, &nb, Pos::new(0, 0), Pos::new(0, 2), false, 2.0);
+            p.update(&nb, 0.2, &[(&[0, 1, 2], 0.5)], None, eager);
+            assert!((p.tau(0, 0) - 1.3).abs() < 1e-12);
+            assert!((p.tau_alpha(0, 0) - 1.69).abs() < 1e-12);
+            assert!(
+                (p.tau(1, 4) - 0.8).abs() < 1e-12,
+                "edge 1→0 only evaporates"
+            );
+            let mut p = Pheromone::new(&g, &nb, Pos::new(0, 0), Pos::new(0, 2), false, 1.0);
+            p.update(&nb, 0.2, &[(&[0, 1, 2], 0.5)], Some((0.9, 1.2)), eager);
+            assert_eq!(p.tau(0, 0), 1.2);
+            assert_eq!(p.tau(1, 4), 0.9);
+            assert_eq!(p.tau(0, 4), 0.0, "edges off the map stay 0");
+            assert_eq!(p.limits(), Some((0.9, 1.2)));
+            let cells = p.cell_max(&nb);
+            assert_eq!(cells[1], 1.2);
+        }
+    }
+
+    /// The update as Eq. 4, 5 and 12 say, on every edge at once: the reference the lazy
+    /// update must match bit for bit.
+    struct EveryEdge {
+        tau: Vec<f64>,
+    }
+
+    impl EveryEdge {
+        fn update(
+            &mut self,
+            nb: &Neighbourhood,
+            rho: f64,
+            deposits: &[(&[CellIndex], f64)],
+            bounds: Option<(f64, f64)>,
+        ) {
+            for t in &mut self.tau {
+                *t *= 1.0 - rho;
+            }
+            for &(path, amount) in deposits {
+                for w in path.windows(2) {
+                    if let Some((d, _)) = nb.moves(w[0]).find(|&(_, j)| j == w[1]) {
+                        self.tau[w[0] * 8 + d] += amount;
+                    }
+                }
+            }
+            if let Some((lo, hi)) = bounds {
+                for i in 0..self.tau.len() / 8 {
+                    for (d, _) in nb.moves(i) {
+                        let t = &mut self.tau[i * 8 + d];
+                        *t = t.clamp(lo, hi);
+                    }
+                }
+            }
+        }
+    }
+
+    /// A small xorshift stream, so the test depends on no RNG crate.
+    struct Draws(u64);
+
+    impl Draws {
+        fn next(&mut self) -> u64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            self.0
+        }
+        fn below(&mut self, n: usize) -> usize {
+            (self.next() % n as u64) as usize
+        }
+        fn unit(&mut self) -> f64 {
+            (self.next() >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// A random walk of allowed moves from a random free cell.
+    fn random_path(g: &Grid, nb: &Neighbourhood, r: &mut Draws) -> Vec<CellIndex> {
+        let free: Vec<CellIndex> = (0..g.len()).filter(|&i| nb.mask(i) != 0).collect();
+        let mut path = vec![free[r.below(free.len())]];
+        for _ in 0..r.below(12) {
+            let here = *path.last().unwrap();
+            let moves: Vec<CellIndex> = nb.moves(here).map(|(_, j)| j).collect();
+            path.push(moves[r.below(moves.len())]);
+        }
+        path
+    }
+
+    #[test]
+    fn lazy_update_is_bit_identical_to_updating_every_edge() {
+        let mut r = Draws(0x2545_F491_4F6C_DD1D);
+        let mut checked = 0;
+        for round in 0..24 {
+            let mut g = Grid::new(6 + r.below(5), 7 + r.below(6));
+            for i in 0..g.len() {
+                let p = g.pos(i);
+                g.set_blocked(p, r.below(5) == 0);
+            }
+            let (s, t) = (Pos::new(0, 0), Pos::new(g.rows() - 1, g.cols() - 1));
+            let nb = Neighbourhood::new(&g, Diagonal::ALL[round % 4]);
+            let nonuniform = round % 2 == 0;
+            let with_bounds = round % 3 != 0;
+            let mut alpha = [1.0, 1.1, 2.0][round % 3];
+            let mut lazy = Pheromone::new(&g, &nb, s, t, nonuniform, alpha);
+            let mut eager = EveryEdge { tau: lazy.edges() };
+            let mut rho = 0.2;
+            let mut bounds: Option<(f64, f64)> = None;
+            for k in 0..150 {
+                if r.below(10) == 0 {
+                    rho = 0.05 + 0.6 * r.unit();
+                }
+                // Now and then no ant succeeds (the last bounds stay); sometimes bounds tight
+                // enough to gather the edges on the floor within a few updates.
+                if with_bounds && k > 2 && r.below(4) != 0 {
+                    let lo = 0.01 + 0.3 * r.unit();
+                    bounds = Some((lo, lo * (1.5 + 20.0 * r.unit())));
+                }
+                let paths: Vec<Vec<CellIndex>> = (0..r.below(3))
+                    .map(|_| random_path(&g, &nb, &mut r))
+                    .collect();
+                let deposits: Vec<(&[CellIndex], f64)> =
+                    paths.iter().map(|p| (&p[..], 0.05 + r.unit())).collect();
+                let is_eager = r.below(5) == 0;
+                lazy.update(&nb, rho, &deposits, bounds, is_eager);
+                eager.update(&nb, rho, &deposits, bounds);
+                match r.below(6) {
+                    0 => lazy.settle_all(),
+                    1 => lazy.settle_cells((0..r.below(g.len())).map(|_| r.below(g.len()))),
+                    2 if r.below(8) == 0 => {
+                        alpha = [1.0, 0.5, 1.7][r.below(3)];
+                        lazy.set_alpha(alpha);
+                    }
+                    _ => {}
+                }
+                let got = lazy.edges();
+                for (e, (a, b)) in got.iter().zip(&eager.tau).enumerate() {
+                    assert_eq!(
+                        a.to_bits(),
+                        b.to_bits(),
+                        "round {round} update {k}: edge {e}: lazy {a}, every edge {b}"
+                    );
+                }
+                let cell = r.below(g.len());
+                let mut buf = [0.0; 8];
+                let read = lazy.tau_alpha_from(cell, &mut buf).to_vec();
+                for (&got, &tau) in read.iter().zip(&eager.tau[cell * 8..cell * 8 + 8]) {
+                    let want = pow(tau, alpha);
+                    assert_eq!(got.to_bits(), want.to_bits(), "round {round} τ^α");
+                }
+                checked += got.len();
+            }
+        }
+        assert!(checked > 100_000, "{checked}");
     }
 }

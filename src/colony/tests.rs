@@ -95,6 +95,42 @@ fn thread_count_does_not_change_the_run() {
 }
 
 #[test]
+fn eager_and_lazy_pheromone_updates_give_identical_runs() {
+    for variant in Variant::ALL {
+        for dead_end in [DeadEnd::Die, DeadEnd::Backtrack] {
+            for rule in [Diagonal::NoCornerCut, Diagonal::Never] {
+                let mut config = small(variant);
+                config.strategies.dead_end = dead_end;
+                config.params.diagonal = rule;
+                config.params.iterations = 40;
+                let run = |eager: Option<bool>| {
+                    let mut c = colony(ROOMS, config.clone(), 3);
+                    c.force_eager_updates(eager);
+                    let r = json(&c.run());
+                    let edges: Vec<u64> =
+                        c.pheromone().edges().iter().map(|t| t.to_bits()).collect();
+                    (r, edges, c.pheromone().limits())
+                };
+                let what = format!("{variant:?} {dead_end:?} {rule}");
+                let eager = run(Some(true));
+                assert_eq!(eager, run(Some(false)), "{what}: lazy");
+                assert_eq!(eager, run(None), "{what}: chosen per update");
+                // Move by move, the weights the moving ant sees are the same too.
+                let (mut a, mut b) = (colony(ROOMS, config.clone(), 4), colony(ROOMS, config, 4));
+                a.force_eager_updates(Some(true));
+                b.force_eager_updates(Some(false));
+                for _ in 0..3000 {
+                    assert_eq!(a.next_move(), b.next_move(), "{what}");
+                    if !(a.step(Grain::Move) && b.step(Grain::Move)) {
+                        break;
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
 fn different_seeds_differ() {
     let a = json(&colony(ROOMS, small(Variant::Aco), 1).run());
     let b = json(&colony(ROOMS, small(Variant::Aco), 2).run());
