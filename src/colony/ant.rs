@@ -61,6 +61,19 @@ impl Streams {
     }
 }
 
+/// Whether a uniform number of [`uniform`] is below `q`, given as [`threshold`]`(q)`: the
+/// same answer from the integer the number is made of, without converting it.
+#[inline]
+pub fn below(rng: &mut ChaCha8Rng, threshold: u64) -> bool {
+    (rng.next_u64() >> 11) < threshold
+}
+
+/// For [`below`]: [`uniform`] gives m·2⁻⁵³ for an integer m < 2⁵³, and m·2⁻⁵³ < q exactly
+/// when m < ⌈q·2⁵³⌉ (q·2⁵³ is exact: a power-of-two scaling). `q` in [0, 1].
+pub fn threshold(q: f64) -> u64 {
+    (q * (1u64 << 53) as f64).ceil() as u64
+}
+
 /// A uniform number in [0, 1) from the top 53 bits of one draw.
 #[inline]
 pub fn uniform(rng: &mut ChaCha8Rng) -> f64 {
@@ -236,6 +249,8 @@ pub struct WalkSettings {
     pub guidance: Option<Guidance>,
     pub deterministic: bool,
     pub q0: f64,
+    /// [`threshold`]`(q0)`.
+    pub q0_threshold: u64,
     pub dead_end: DeadEnd,
 }
 
@@ -360,25 +375,37 @@ impl Walk<'_> {
             let mask = self.nb.mask(at.pos);
             let gmask = self.guidance_mask(at.pos);
             let tau = tau.out_of(at.pos, &mut buf);
-            // The candidates direction guidance keeps, with their weights, in direction
-            // order: only the allowed, guided directions are visited (three of eight for a
-            // diagonal S→T), the others only when none of these is free.
-            c.n = 0;
-            self.gather(&at, tau, marks, mask & gmask, &eta, &mut c);
-            let pick = if c.n > 0 {
+            // The candidates direction guidance keeps: only the allowed, guided directions
+            // are visited (three of eight for a diagonal S→T), the others only when none of
+            // these is free.
+            let guided = self.unvisited(&at, marks, mask & gmask);
+            let d = if guided != 0 {
                 // Eq. 9: with probability q0 the best candidate, else the roulette wheel.
                 // q < q0 (not ≤) so that q0 = 0 never and q0 = 1 always chooses
                 // deterministically.
-                if self.settings.deterministic && uniform(&mut ant.rng) < self.settings.q0 {
-                    c.argmax(&mut ant.rng)
+                let best =
+                    self.settings.deterministic && below(&mut ant.rng, self.settings.q0_threshold);
+                if guided & (guided - 1) == 0 {
+                    // One candidate: it, whatever the draws; the roulette's draw is still
+                    // taken so that the stream moves on as it always has.
+                    if !best {
+                        ant.rng.next_u64();
+                    }
+                    guided.trailing_zeros() as u8
                 } else {
-                    c.roulette(&mut ant.rng)
+                    self.weigh(&at, tau, guided, &eta, &mut c);
+                    let pick = if best {
+                        c.argmax(&mut ant.rng)
+                    } else {
+                        c.roulette(&mut ant.rng)
+                    };
+                    c.dirs[pick & 7]
                 }
             } else {
                 // No candidate survived guidance: the roulette wheel over all of them (3.1,
                 // Fig. 3(b)); with none at all the ant is at a dead end.
-                self.gather(&at, tau, marks, mask & !gmask, &eta, &mut c);
-                if c.n == 0 {
+                let others = self.unvisited(&at, marks, mask & !gmask);
+                if others == 0 {
                     at.store(ant);
                     self.dead_end(ant);
                     if ant.status != AntStatus::Walking {
@@ -387,10 +414,15 @@ impl Walk<'_> {
                     at = Stride::of(ant);
                     continue;
                 }
-                c.roulette(&mut ant.rng)
+                if others & (others - 1) == 0 {
+                    ant.rng.next_u64();
+                    others.trailing_zeros() as u8
+                } else {
+                    self.weigh(&at, tau, others, &eta, &mut c);
+                    c.dirs[c.roulette(&mut ant.rng) & 7]
+                }
             };
             // Take the step.
-            let d = c.dirs[pick & 7];
             let j = self.nb.neighbour(at.pos, d as usize);
             ant.path.push(j);
             marks.mark(j, at.generation);
@@ -406,21 +438,32 @@ impl Walk<'_> {
         moves
     }
 
-    /// Appends the unvisited neighbours in the directions of `dirs` (a bit set), in
-    /// direction order, with their weights (`tau`: τ^α of the edges out of the cell).
-    /// Branch-free per direction: the weight is
-    /// computed for every allowed direction and kept only when the cell is unvisited, so a
-    /// visited neighbour costs no mispredicted jump.
+    /// The directions of `dirs` (a bit set) whose neighbour the ant has not visited.
     #[inline(always)]
-    fn gather(
+    fn unvisited(&self, at: &Stride, marks: &Marks, dirs: u8) -> u8 {
+        let mut free = 0;
+        let mut bits = dirs;
+        while bits != 0 {
+            let d = bits.trailing_zeros() as usize & 7;
+            bits &= bits - 1;
+            let j = self.nb.neighbour(at.pos, d);
+            free |= u8::from(!marks.is_visited(j, at.generation)) << d;
+        }
+        free
+    }
+
+    /// The candidates of `dirs` (a bit set of at least two), in direction order, with their
+    /// weights τ^α·η^β (`tau`: τ^α of the edges out of the ant's cell).
+    #[inline(always)]
+    fn weigh(
         &self,
         at: &Stride,
         tau: &[f64],
-        marks: &Marks,
         dirs: u8,
         eta: &impl Fn(CellIndex, bool, bool, f64) -> f64,
         c: &mut Gathered,
     ) {
+        c.n = 0;
         let mut bits = dirs;
         while bits != 0 {
             let d = bits.trailing_zeros() as usize & 7;
@@ -435,7 +478,7 @@ impl Walk<'_> {
                     at.turns & (1 << d) != 0,
                     at.length + step_of(d as u8),
                 );
-            c.n += !marks.is_visited(j, at.generation) as usize;
+            c.n += 1;
         }
     }
 
@@ -709,6 +752,23 @@ mod tests {
             assert!(roulette(&[f64::INFINITY, 1.0, 1.0], &mut rng) < 3);
         }
         assert_eq!(seen, [true; 3]);
+    }
+
+    #[test]
+    fn below_threshold_agrees_with_uniform() {
+        let scale = 1.0 / (1u64 << 53) as f64;
+        let mut qs = vec![0.0, 1.0, 0.5, 0.25, 1e-300, 0.1, 0.7, 0.999_999_999_999];
+        let mut rng = ant_rng(3, 1, 2);
+        qs.extend((0..200).map(|_| uniform(&mut rng)));
+        for q in qs {
+            let t = threshold(q);
+            // Every integer near the threshold, and random ones.
+            let near = t.saturating_sub(3)..(t + 3).min(1 << 53);
+            let random = (0..50).map(|_| rng.next_u64() >> 11);
+            for m in near.chain(random) {
+                assert_eq!(m < t, (m as f64) * scale < q, "q {q} m {m}");
+            }
+        }
     }
 
     #[test]

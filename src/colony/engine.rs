@@ -4,6 +4,7 @@
 
 use super::ant::{
     Ant, AntStatus, Candidates, Guidance, Marks, Streams, Walk, WalkSettings, guided_mask, q0,
+    threshold,
 };
 use super::heuristic::Heuristic;
 use super::params::{Config, Deposit};
@@ -410,6 +411,7 @@ impl Colony {
             guidance: self.guidance,
             deterministic: self.config.strategies.deterministic_transition,
             q0: self.q0,
+            q0_threshold: threshold(self.q0),
             dead_end: self.config.strategies.dead_end,
         }
     }
