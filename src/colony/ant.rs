@@ -330,8 +330,8 @@ impl Walk<'_> {
         self.walk(ant, marks, u64::MAX)
     }
 
-    /// Up to `limit` moves (fewer when the ant arrives or dies), with the form of η^β
-    /// chosen once rather than per candidate.
+    /// Up to `limit` moves (fewer when the ant arrives or dies), with the way of reading τ^α
+    /// and the form of η^β chosen once rather than per candidate.
     fn walk(&self, ant: &mut Ant, marks: &mut Marks, limit: u64) -> u64 {
         match self.pheromone.tau_alpha_edges() {
             Some(edges) => self.walk_with(ant, marks, limit, UpToDate(edges)),
@@ -341,25 +341,26 @@ impl Walk<'_> {
 
     /// [`Walk::walk`] with one way of reading τ^α, the form of η^β chosen next.
     #[inline(always)]
-    fn walk_with(&self, ant: &mut Ant, marks: &mut Marks, limit: u64, tau: impl Edges) -> u64 {
+    fn walk_with(&self, ant: &mut Ant, marks: &mut Marks, limit: u64, edges: impl Edges) -> u64 {
         match self.heuristic.eta() {
-            Eta::Distance(d) => self.walk_by(ant, marks, limit, &tau, distance_eta(d)),
-            Eta::Adaptive(table) => self.walk_by(ant, marks, limit, &tau, adaptive_eta(table)),
-            Eta::Travelled(h) => self.walk_by(ant, marks, limit, &tau, travelled_eta(h)),
+            Eta::Distance(d) => self.walk_by(ant, marks, limit, &edges, distance_eta(d)),
+            Eta::Adaptive(table) => self.walk_by(ant, marks, limit, &edges, adaptive_eta(table)),
+            Eta::Travelled(h) => self.walk_by(ant, marks, limit, &edges, travelled_eta(h)),
         }
     }
 
-    /// The moves, for one way of computing η^β: `eta(j, diagonal, turn, travelled)`. The
-    /// ant's position, length and last direction live in locals while it walks (they are
-    /// written back before a dead end is handled and at the end), so a move reads and
-    /// writes the ant's fields only through its path and its random stream.
+    /// The moves, for one way of reading τ^α (`edges`) and of computing η^β
+    /// (`eta(j, diagonal, turn, travelled)`). The ant's position, length and last direction
+    /// live in locals while it walks (they are written back before a dead end is handled
+    /// and at the end), so a move reads and writes the ant's fields only through its path
+    /// and its random stream.
     #[inline(always)]
     fn walk_by(
         &self,
         ant: &mut Ant,
         marks: &mut Marks,
         limit: u64,
-        tau: &impl Edges,
+        edges: &impl Edges,
         eta: impl Fn(CellIndex, bool, bool, f64) -> f64,
     ) -> u64 {
         if ant.status != AntStatus::Walking {
@@ -374,7 +375,7 @@ impl Walk<'_> {
             moves += 1;
             let mask = self.nb.mask(at.pos);
             let gmask = self.guidance_mask(at.pos);
-            let tau = tau.out_of(at.pos, &mut buf);
+            let tau = edges.out_of(at.pos, &mut buf);
             // The candidates direction guidance keeps: only the allowed, guided directions
             // are visited (three of eight for a diagonal S→T), the others only when none of
             // these is free.
