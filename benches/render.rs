@@ -3,7 +3,7 @@
 
 use antlab::grid::{Grid, Map, Pos};
 use antlab::tui::app::AppSetup;
-use antlab::tui::{Action, App, Overlay, export};
+use antlab::tui::{Action, App, Command, Overlay, export};
 use criterion::{Criterion, criterion_group, criterion_main};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
@@ -20,11 +20,11 @@ fn app_60() -> App {
     }
     let preset = antlab::preset::builtin::builtin("msaaco").expect("shipped");
     let mut setup = AppSetup::bundled(preset);
-    setup.map = Map::new(g, Some(Pos::new(0, 0)), Some(Pos::new(59, 59)));
-    setup.map_name = "bench60".into();
+    let map = Map::new(g, Some(Pos::new(0, 0)), Some(Pos::new(59, 59)));
+    setup.problem = antlab::grid::Problem::unsaved(map, "bench60").expect("valid");
     let mut app = App::new(setup).expect("valid");
-    app.update(Action::Resize(160, 50));
-    app.update(Action::Toggle(Overlay::Heat));
+    app.dispatch(Action::Resize(160, 50));
+    app.dispatch(Action::Command(Command::Toggle(Overlay::Heat)));
     app.iterations_now(5);
     app
 }

@@ -12,14 +12,19 @@ use std::process::ExitCode;
     about = "A terminal workbench for tuning ant-colony (MsAACO) path planners on grid maps",
     long_about = "antlab runs the multi-strategy adaptable ant colony (MsAACO) of Cui et al. and its \
 Table 1 variants on grid maps, next to the classical planners it is compared with (A*, Dijkstra, \
-BFS, best-first, JPS, Trace, fewest-turns).\n\nWith no subcommand it opens the workbench on the \
-bundled default map with the msaaco preset. The other subcommands are headless and print a \
+BFS, best-first, JPS, Trace, fewest-turns).\n\nWith no subcommand it opens the workbench (on the \
+bundled default map with the msaaco preset unless --map and --preset say otherwise). The other subcommands are headless and print a \
 readable table, or one JSON object with --json.\n\nPositions are ROW,COL with row 0 at the top. \
 Exit code 2 means bad input; the one-line message names the file, line and column or the flag."
 )]
+#[command(args_conflicts_with_subcommands = true)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    /// With no subcommand: the workbench's flags (`antlab --map F --preset P` is
+    /// `antlab tui --map F --preset P`).
+    #[command(flatten)]
+    tui: cli::tui::TuiArgs,
 }
 
 #[derive(Subcommand)]
@@ -36,10 +41,18 @@ enum Command {
     Sweep(cli::sweep::SweepArgs),
     /// Baselines and colony variants on one map in one table (Tables 2 and 4)
     Compare(cli::compare::CompareArgs),
-    /// Tune parameters automatically by racing candidate settings over maps and seeds
+    /// Tune parameters, switches and options by iterated racing (irace) over maps and seeds
     Tune(cli::tune::TuneArgs),
+    /// Walk from one preset to another one change at a time: what each change contributes
+    Ablate(cli::ablate::AblateArgs),
     /// Print the frame the workbench would show after K iterations (and optionally an SVG)
     Render(cli::render::RenderArgs),
+    /// The paper's experiment section for some maps: tables, figures and data in a folder
+    Report(cli::report::ReportArgs),
+    /// Combine the partial results of `--shard I/N` runs into the single-machine output
+    Merge(cli::merge::MergeArgs),
+    /// Snapshot suites: record text frames of cases, check them again in your own CI
+    Snap(cli::snap::SnapArgs),
 }
 
 fn main() -> ExitCode {
@@ -48,7 +61,7 @@ fn main() -> ExitCode {
         Err(e) => return cli::clap_exit(e),
     };
     let result = match cli.command {
-        None => cli::tui::run(cli::tui::TuiArgs::default()),
+        None => cli::tui::run(cli.tui),
         Some(Command::Tui(a)) => cli::tui::run(a),
         Some(Command::Path(a)) => cli::path::run(a),
         Some(Command::Run(a)) => cli::run::run(a),
@@ -56,7 +69,11 @@ fn main() -> ExitCode {
         Some(Command::Sweep(a)) => cli::sweep::run(a),
         Some(Command::Compare(a)) => cli::compare::run(a),
         Some(Command::Tune(a)) => cli::tune::run(a),
+        Some(Command::Ablate(a)) => cli::ablate::run(a),
         Some(Command::Render(a)) => cli::render::run(a),
+        Some(Command::Report(a)) => cli::report::run(a),
+        Some(Command::Merge(a)) => cli::merge::run(a),
+        Some(Command::Snap(a)) => cli::snap::run(a),
     };
     cli::exit_code(result)
 }

@@ -2,25 +2,16 @@
 //! same code the terminal loop runs: paint a wall with the mouse and watch the colony
 //! route around it, tune `a` with the keys, save, quit, and survive abuse.
 
+mod common;
 use antlab::grid::{Map, Pos};
 use antlab::tui::{App, Event, export};
-use ratatui::crossterm::event::{
-    KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
-};
+use common::mouse;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEventKind};
 
 fn app() -> App {
     let mut a = App::bundled();
     a.handle(Event::Resize(120, 40));
     a
-}
-
-fn mouse(kind: MouseEventKind, x: u16, y: u16) -> Event {
-    Event::Mouse(MouseEvent {
-        kind,
-        column: x,
-        row: y,
-        modifiers: KeyModifiers::NONE,
-    })
 }
 
 /// Types `value` into the parameter `name` with the keys: select it, Enter, replace, Enter.
@@ -196,12 +187,12 @@ fn quitting_with_unsaved_edits_asks_and_save_as_writes_the_map() {
     a.press(KeyCode::Char('x'));
     a.press(KeyCode::Char('q'));
     assert!(!a.should_quit(), "asks first");
-    assert!(a.ui.question.is_some());
+    assert!(a.ui.mode.question().is_some());
     a.press(KeyCode::Char('n'));
     assert!(!a.should_quit());
     // The bundled map has no file: w asks for a path.
     a.press(KeyCode::Char('w'));
-    assert!(a.ui.prompt.is_some());
+    assert!(a.ui.mode.prompt().is_some());
     for _ in 0..20 {
         a.press(KeyCode::Backspace);
     }
@@ -297,8 +288,7 @@ fn a_map_without_s_and_t_gets_them_on_corner_free_cells() {
     .expect("parses");
     let preset = antlab::preset::builtin::builtin("msaaco").expect("shipped");
     let mut setup = antlab::tui::app::AppSetup::bundled(preset);
-    setup.map = map;
-    setup.map_name = "plain.txt".into();
+    setup.problem = antlab::grid::Problem::unsaved(map, "plain.txt").expect("room for S and T");
     let a = App::new(setup).expect("room for S and T");
     assert_eq!(a.start(), Pos::new(0, 1));
     assert_eq!(a.target(), Pos::new(2, 2));
@@ -326,7 +316,7 @@ fn a_changed_map_file_reloads_unless_there_are_unsaved_edits() {
     let mut m2 = m.clone();
     m2.grid.set_blocked(Pos::new(5, 0), true);
     a.apply_map(Ok(m2.clone()));
-    assert!(a.ui.question.is_some());
+    assert!(a.ui.mode.question().is_some());
     assert_ne!(a.map().grid, m2.grid);
     a.press(KeyCode::Char('y'));
     assert_eq!(a.map().grid, m2.grid);
@@ -351,10 +341,10 @@ fn a_saved_preset_file_applies_live_through_the_watcher() {
     a.handle(Event::Resize(120, 40));
     a.press(KeyCode::Char('n'));
     let (tx, rx) = antlab::tui::event::channel();
+    // The watch is in place when `watch` returns: no sleep before the change.
     let _watcher = antlab::tui::event::watch(&mut a, &tx).expect("watching");
-    std::thread::sleep(Duration::from_millis(200));
     std::fs::write(&path, "(name: \"live\", params: (a: 2.5))\n").expect("write");
-    let deadline = Instant::now() + Duration::from_secs(5);
+    let deadline = Instant::now() + Duration::from_secs(20);
     while a.colony().config().params.a != 2.5 && Instant::now() < deadline {
         if let Ok(ev) = rx.recv_timeout(Duration::from_millis(100)) {
             a.handle(ev);
@@ -364,7 +354,7 @@ fn a_saved_preset_file_applies_live_through_the_watcher() {
     assert_eq!(a.colony().iterations_done(), 1, "applied live, no restart");
     // A broken save shows its error with file:line:col and keeps the last good values.
     std::fs::write(&path, "(name: \"live\", params: (rho: 7.0))\n").expect("write");
-    let deadline = Instant::now() + Duration::from_secs(5);
+    let deadline = Instant::now() + Duration::from_secs(20);
     while !a.ui.message.error && Instant::now() < deadline {
         if let Ok(ev) = rx.recv_timeout(Duration::from_millis(100)) {
             a.handle(ev);

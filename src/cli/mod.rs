@@ -1,11 +1,16 @@
 //! Subcommands of the binary, one file each, and what they share: loading a planning
 //! problem from flags, and turning errors into one line on stderr and an exit code.
 
+pub mod ablate;
 pub mod common;
 pub mod compare;
+pub mod merge;
 pub mod path;
 pub mod render;
+pub mod report;
 pub mod run;
+pub mod shard;
+pub mod snap;
 pub mod sweep;
 pub mod trials;
 pub mod tui;
@@ -25,6 +30,50 @@ impl fmt::Display for BadInput {
 }
 
 impl std::error::Error for BadInput {}
+
+/// A long command stopped on request (Ctrl-C) and saved what it needs to continue: the
+/// message says how; exit code 130, as for an interrupted command.
+#[derive(Debug)]
+pub struct Interrupted(pub String);
+
+impl fmt::Display for Interrupted {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Interrupted {}
+
+/// Stdout was closed by its reader (`antlab … | head -0`): not a failure. Like a Unix
+/// tool, antlab stops at once, prints nothing more and exits with code 0.
+#[derive(Debug)]
+pub struct ClosedPipe;
+
+impl fmt::Display for ClosedPipe {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("standard output was closed")
+    }
+}
+
+impl std::error::Error for ClosedPipe {}
+
+/// Writes `text` to stdout (every command's output goes through here, never `print!`,
+/// which panics on a closed pipe); a closed pipe is [`ClosedPipe`].
+pub fn emit(text: &str) -> CliResult {
+    write_to(&mut std::io::stdout().lock(), text)
+}
+
+/// [`emit`] for stderr (the race log).
+pub fn emit_err(text: &str) -> CliResult {
+    write_to(&mut std::io::stderr().lock(), text)
+}
+
+fn write_to(out: &mut impl std::io::Write, text: &str) -> CliResult {
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(anyhow::Error::new(ClosedPipe)),
+        other => Ok(other?),
+    }
+}
 
 /// Wraps any displayable error as bad input.
 pub fn bad(e: impl fmt::Display) -> anyhow::Error {
@@ -48,21 +97,25 @@ pub fn clap_exit(e: clap::Error) -> ExitCode {
             let text = e.render().to_string();
             let first = text.lines().next().unwrap_or("invalid command line");
             let first = first.strip_prefix("error: ").unwrap_or(first);
-            eprintln!("antlab: {first}");
+            let _ = emit_err(&format!("antlab: {first}\n"));
             ExitCode::from(2)
         }
     }
 }
 
-/// Prints the error (one line) and maps it to the exit code: 2 for bad input, 1 otherwise.
+/// Prints the error (one line) and maps it to the exit code: 2 for bad input, 130 for a
+/// command stopped by Ctrl-C, 1 otherwise.
 pub fn exit_code(result: CliResult) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.downcast_ref::<ClosedPipe>().is_some() => ExitCode::SUCCESS,
         Err(e) => {
             let one_line = e.to_string().replace('\n', " ");
-            eprintln!("antlab: {one_line}");
+            let _ = emit_err(&format!("antlab: {one_line}\n"));
             if e.downcast_ref::<BadInput>().is_some() {
                 ExitCode::from(2)
+            } else if e.downcast_ref::<Interrupted>().is_some() {
+                ExitCode::from(130)
             } else {
                 ExitCode::from(1)
             }

@@ -1,9 +1,10 @@
 //! `antlab sweep` (SPEC 7): section 3.6's sensitivity study of one parameter, as a table
 //! and a text plot, or JSON; optionally CSV and an SVG chart (Figs. 7–11's three panels).
 
-use super::common::{ColonyArgs, Progress, check_runs};
-use super::{CliResult, bad};
-use antlab::experiment::sweep::{SweepSpec, sweep};
+use super::common::{ColonyArgs, check_runs};
+use super::shard::{Source, campaign};
+use super::{CliResult, bad, emit};
+use antlab::experiment::sweep::{SweepSpec, sweep_with};
 use antlab::experiment::{output, plot, table};
 use clap::Args;
 use std::path::{Path, PathBuf};
@@ -19,9 +20,10 @@ Every value is checked before anything runs.")]
 pub struct SweepArgs {
     #[command(flatten)]
     pub colony: ColonyArgs,
-    /// The parameter to vary: ants, iterations, alpha, beta, rho, q, q0_initial, a,
-    /// w_hmax, w_hmin, k, z or n
-    #[arg(long, value_name = "NAME")]
+    #[arg(long, value_name = "NAME", help = format!(
+        "The parameter to vary: {}",
+        antlab::experiment::sweep::numeric_params().join(", ")
+    ))]
     pub param: String,
     /// First value
     #[arg(long, value_name = "X", allow_negative_numbers = true)]
@@ -44,9 +46,17 @@ pub struct SweepArgs {
     /// Print one JSON object instead of the table and plot
     #[arg(long)]
     pub json: bool,
+    #[command(flatten)]
+    pub shard: super::shard::ShardArg,
 }
 
 pub fn run(args: SweepArgs) -> CliResult {
+    let source = Source::Here(args.shard.shard);
+    run_with(args, &source)
+}
+
+/// `sweep` with its runs from `source` (here, or merged shards).
+pub fn run_with(args: SweepArgs, source: &Source<'_>) -> CliResult {
     check_runs(args.runs)?;
     let setup = args.colony.load()?;
     let spec = SweepSpec {
@@ -57,41 +67,38 @@ pub fn run(args: SweepArgs) -> CliResult {
     };
     // Fail on a bad parameter or value before any run starts.
     let values = spec.configs(&setup.config).map_err(bad)?.len();
-    let instance = setup.problem.instance();
-    let progress = Progress::new(values * args.runs, "sweep");
-    let s = progress
-        .run(|control| {
-            sweep(
-                &instance,
-                &setup.config,
-                &spec,
-                setup.seed,
-                args.runs,
-                control,
-            )
+    let done = campaign("sweep", source, values * args.runs, |c| {
+        let (p, config) = (&setup.problem, &setup.config);
+        sweep_with(p, config, &spec, setup.seed, args.runs, &mut |a, k| {
+            c.run(a, k)
         })
-        .map_err(bad)?;
+        .map_err(bad)
+    })?;
+    let Some(s) = done else { return Ok(()) };
     if let Some(path) = &args.csv {
         write(path, "--csv", &output::sweep_csv(&s))?;
     }
     if let Some(path) = &args.svg {
         let title = format!(
             "{}: sweep of {} ({}, {} runs per value)",
-            instance.name, s.param, setup.preset.name, s.runs
+            setup.problem.name(),
+            s.param,
+            setup.preset_label(),
+            s.runs
         );
         write(path, "--svg", &plot::svg(&s, &title))?;
     }
     if args.json {
         let mut v = output::sweep_json(&s);
-        v["preset"] = setup.preset.name.clone().into();
-        v["map"] = instance.name.clone().into();
-        println!("{}", serde_json::to_string(&v)?);
+        setup.provenance(&mut v);
+        emit(&format!("{}\n", serde_json::to_string(&v)?))
     } else {
-        print!("{}", table::sweep_table(&setup.describe(), &s));
-        println!();
-        print!("{}", plot::text_plot(&s));
+        emit(&format!(
+            "{}\n{}",
+            table::sweep_table(&setup.describe(), &s),
+            plot::text_plot(&s)
+        ))
     }
-    Ok(())
 }
 
 fn write(path: &Path, flag: &str, text: &str) -> CliResult {

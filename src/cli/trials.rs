@@ -1,8 +1,9 @@
 //! `antlab trials` (SPEC 7): N independent colony runs (seeds seed, seed+1, …) summarised
 //! as one row of Tables 4–9, as a table or one JSON object.
 
-use super::common::{ColonyArgs, Progress, check_runs};
-use super::{CliResult, bad};
+use super::common::{ColonyArgs, check_runs};
+use super::shard::{Source, campaign};
+use super::{CliResult, bad, emit};
 use antlab::experiment::{output, table, trials};
 use clap::Args;
 
@@ -22,26 +23,29 @@ pub struct TrialsArgs {
     /// Print one JSON object (SPEC 7) instead of the table
     #[arg(long)]
     pub json: bool,
+    #[command(flatten)]
+    pub shard: super::shard::ShardArg,
 }
 
 pub fn run(args: TrialsArgs) -> CliResult {
+    let source = Source::Here(args.shard.shard);
+    run_with(args, &source)
+}
+
+/// `trials` with its runs from `source` (here, or merged shards).
+pub fn run_with(args: TrialsArgs, source: &Source<'_>) -> CliResult {
     check_runs(args.runs)?;
     let setup = args.colony.load()?;
-    let instance = setup.problem.instance();
-    let progress = Progress::new(args.runs, "trials");
-    let t = progress
-        .run(|control| trials::trials(&instance, &setup.config, setup.seed, args.runs, control))
-        .map_err(bad)?;
+    let done = campaign("trials", source, args.runs, |c| {
+        let (p, config) = (&setup.problem, &setup.config);
+        trials::trials_with(p, config, setup.seed, args.runs, &mut |a, k| c.run(a, k)).map_err(bad)
+    })?;
+    let Some(t) = done else { return Ok(()) };
     if args.json {
         let mut v = output::trials_json(&t);
-        v["preset"] = setup.preset.name.clone().into();
-        v["map"] = instance.name.clone().into();
-        if let Some(file) = &setup.preset_path {
-            v["preset_file"] = file.display().to_string().into();
-        }
-        println!("{}", serde_json::to_string(&v)?);
+        setup.provenance(&mut v);
+        emit(&format!("{}\n", serde_json::to_string(&v)?))
     } else {
-        print!("{}", table::trials_table(&setup.describe(), &t));
+        emit(&table::trials_table(&setup.describe(), &t))
     }
-    Ok(())
 }

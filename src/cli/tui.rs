@@ -3,13 +3,17 @@
 
 use super::common::{ColonyArgs, load_config};
 use super::{CliResult, bad};
+use antlab::grid::Endpoints;
 use antlab::tui::app::{App, AppSetup};
+use antlab::tui::keymap::config as keys;
 use clap::Args;
 
 #[derive(Args, Debug, Default, Clone)]
 #[command(
     after_help = "Without --map (or --scen) the workbench opens the bundled paper20 map. A map \
 without S/T gets them on its top-left and bottom-right free cells (--start/--target override).\n\n\
+Keys: press ? in the workbench; change them in $XDG_CONFIG_HOME/antlab/keys.ron (else \
+~/.config/antlab/keys.ron), e.g. {\"normal.run\": \"ctrl-r\"} (README: the key table).\n\n\
 Examples:\n  antlab\n  antlab tui --map maps/paper30.txt --preset aco3 --seed 7\n  antlab tui --map arena.map --start 11,1 --target 12,3\n\nPress ? in the workbench for every key."
 )]
 pub struct TuiArgs {
@@ -18,40 +22,19 @@ pub struct TuiArgs {
 }
 
 impl TuiArgs {
-    /// Loads the map and preset named by the flags; every failure is bad input.
+    /// Loads the map and preset named by the flags (the bundled map without --map); a map
+    /// without S/T gets them placed. Every failure is bad input.
     pub fn setup(&self) -> anyhow::Result<AppSetup> {
         let c = &self.colony;
         let (preset, preset_path, config) = load_config(&c.preset, &c.set)?;
-        let seed = c.seed.or(preset.seed).unwrap_or(1);
-        let mut setup = if c.map.names_a_map() {
-            let m = c.map.load_map()?;
-            AppSetup {
-                map_name: m.file.display().to_string(),
-                map_path: Some(m.file),
-                map: m.map,
-                start: m.start,
-                target: m.target,
-                config,
-                seed,
-                preset,
-                preset_path: None,
-            }
-        } else {
-            let mut s = AppSetup::bundled(preset);
-            s.config = config;
-            s.seed = seed;
-            // --start/--target still apply to the bundled map.
-            for (flag, p) in [("--start", c.map.start), ("--target", c.map.target)] {
-                if let Some(p) = p {
-                    super::common::check_endpoint(&s.map, &s.map_name, flag, p)?;
-                }
-            }
-            s.start = c.map.start;
-            s.target = c.map.target;
-            s
-        };
-        setup.preset_path = preset_path;
-        Ok(setup)
+        let problem = c.map.load_with(config.params.diagonal, Endpoints::Place)?;
+        Ok(AppSetup {
+            problem,
+            seed: c.seed.or(preset.seed).unwrap_or(1),
+            preset,
+            preset_path,
+            config,
+        })
     }
 
     pub fn app(&self) -> anyhow::Result<App> {
@@ -61,6 +44,17 @@ impl TuiArgs {
 
 pub fn run(args: TuiArgs) -> CliResult {
     let mut app = args.app()?;
+    // The user's keys.ron ($XDG_CONFIG_HOME/antlab, else ~/.config/antlab): a typo is bad
+    // input; overrides that collide are dropped and named on the status line.
+    if let Some(dir) = keys::default_dir()
+        && let Some(loaded) = keys::load(&dir, app.keymap()).map_err(bad)?
+    {
+        let message = loaded.message();
+        app.set_keymap(loaded.keymap);
+        if let Some(m) = message {
+            app.ui.warn(m);
+        }
+    }
     use std::io::IsTerminal;
     if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
         return Err(anyhow::anyhow!(

@@ -5,18 +5,24 @@
 
 pub mod ant;
 mod engine;
+pub mod guided_optimum;
 pub mod heuristic;
 pub mod params;
 pub mod pheromone;
+pub mod registry;
 
 pub use ant::{Ant, AntStatus};
 pub use engine::{
     CandidateView, Colony, ColonyError, FoundPath, Grain, IterationStats, MoveView, RunResult,
 };
-pub use params::{
-    Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, ParamError, Params, Q0Schedule,
-    SetError, StartDistance, Strategies, Variant,
+pub use guided_optimum::{
+    Budget, GuidedOptimum, GuidedOutcome, GuidedWalk, gap_split, guided_optimum,
 };
+pub use params::{
+    BestTiebreak, Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, ParamError, Params,
+    Q0Schedule, SetError, StartDistance, Strategies, Variant,
+};
+pub use registry::{PARAMS, ParamSpec, Value};
 
 #[cfg(test)]
 mod tests;

@@ -1,27 +1,38 @@
 //! Comparisons (Tables 2 and 4): every classical baseline once and any set of colony
 //! presets N times each, on one map, in one table.
 
+use super::paired::{Paired, PairingError, paired};
 use super::stats::TrialStats;
-use super::trials::finished;
-use super::{
-    Control, ExperimentError, Instance, Job, Optimum, Setting, check_settings, run_jobs, seeds,
-};
+use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, RunOutcome, Runner, run_batch};
 use crate::colony::Config;
 use crate::grid::{Diagonal, Neighbourhood};
 use crate::search::{Algo, SearchResult, plan_with};
+use std::path::PathBuf;
 
 /// A named colony configuration to compare.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Contender {
+    /// The row's label: a shipped preset's name, a file preset's path
+    /// ([`crate::preset::label`]).
     pub name: String,
+    /// The preset file, when it came from one.
+    pub file: Option<PathBuf>,
     pub config: Config,
 }
 
-/// A colony row: its name and its trials' summary.
+/// A colony row: its contender and its trials' summary.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ColonyRow {
     pub name: String,
+    pub file: Option<PathBuf>,
+    /// What ran.
+    pub config: Config,
     pub stats: TrialStats,
+    /// The finished runs, in seed order.
+    pub outcomes: Vec<RunOutcome>,
+    /// The paired tests against the reference row ([`Comparison::pair_against`]); `None`
+    /// for the reference itself and without one.
+    pub paired: Option<Paired>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -34,61 +45,91 @@ pub struct Comparison {
     pub runs: usize,
     pub seed: u64,
     pub interrupted: bool,
+    /// The row every other one is paired with, by name.
+    pub reference: Option<String>,
+}
+
+impl Comparison {
+    /// Pairs every other colony row with row `reference` seed by seed (see
+    /// [`super::paired`]: wins/losses/ties and Wilcoxon signed-rank tests).
+    pub fn pair_against(&mut self, reference: usize) -> Result<(), PairingError> {
+        let base = self.colonies[reference].outcomes.clone();
+        for (i, row) in self.colonies.iter_mut().enumerate() {
+            row.paired = if i == reference {
+                None
+            } else {
+                Some(paired(&base, &row.outcomes)?)
+            };
+        }
+        self.reference = Some(self.colonies[reference].name.clone());
+        Ok(())
+    }
 }
 
 /// Runs every baseline of [`Algo::ALL`] under `rule` and every contender `runs` times
 /// (seeds `seed, seed + 1, …` for each, so the colonies meet the same random streams).
 pub fn compare(
-    instance: &Instance,
+    problem: &Problem,
     contenders: &[Contender],
     rule: Diagonal,
     seed: u64,
     runs: usize,
     control: Control<'_>,
 ) -> Result<Comparison, ExperimentError> {
-    let settings: Vec<Setting<'_>> = contenders
+    let mut run = |arms: &[Arm<'_>], keep| run_batch(arms, keep, control);
+    compare_with(
+        problem,
+        contenders,
+        rule,
+        (seed, runs),
+        Keep::default(),
+        &mut run,
+    )
+}
+
+/// [`compare`] keeping `keep` of each run (curves for a report), its batch run by `run` (a
+/// shard's slice, or the shards' runs merged); `seeds` is (first seed, runs).
+pub fn compare_with(
+    problem: &Problem,
+    contenders: &[Contender],
+    rule: Diagonal,
+    (seed, runs): (u64, usize),
+    keep: Keep,
+    run: &mut Runner<'_>,
+) -> Result<Comparison, ExperimentError> {
+    let arms: Vec<Arm<'_>> = contenders
         .iter()
-        .map(|c| Setting {
-            instance,
-            config: c.config.clone(),
-        })
+        .map(|c| Arm::new(problem, c.config.clone(), seed, runs))
         .collect();
-    check_settings(&settings)?;
-    let nb = Neighbourhood::new(&instance.grid, rule);
+    // Checked (inside the batch) before the baselines run, so errors come first.
+    let results = run(&arms, keep)?;
+    let nb = Neighbourhood::new(problem.grid(), rule);
     let baselines: Vec<SearchResult> = Algo::ALL
         .iter()
-        .map(|&a| plan_with(a, &instance.grid, &nb, instance.start, instance.target))
+        .map(|&a| plan_with(a, problem.grid(), &nb, problem.start, problem.target))
         .collect();
-    let jobs: Vec<Job> = (0..settings.len())
-        .flat_map(|setting| seeds(seed, runs).map(move |seed| Job { setting, seed }))
-        .collect();
-    let results = run_jobs(&settings, &jobs, control);
-    let mut interrupted = false;
+    let interrupted = results.iter().any(|r| r.interrupted);
     let colonies = contenders
         .iter()
-        .zip(results.chunks(runs.max(1)))
-        .map(|(c, chunk)| {
-            let (outcomes, stopped) = finished(chunk.to_vec());
-            interrupted |= stopped;
-            ColonyRow {
-                name: c.name.clone(),
-                stats: TrialStats::of(&outcomes),
-            }
+        .zip(results)
+        .map(|(c, done)| ColonyRow {
+            name: c.name.clone(),
+            file: c.file.clone(),
+            config: c.config.clone(),
+            stats: TrialStats::of(&done.outcomes),
+            outcomes: done.outcomes,
+            paired: None,
         })
         .collect();
-    let mut reference = contenders
-        .first()
-        .map(|c| c.config.clone())
-        .unwrap_or_default();
-    reference.params.diagonal = rule;
     Ok(Comparison {
         rule,
         baselines,
         colonies,
-        optimum: Optimum::of(instance, &reference),
+        optimum: Optimum::of(problem, rule),
         runs,
         seed,
         interrupted,
+        reference: None,
     })
 }
 
@@ -104,6 +145,7 @@ mod tests {
             .iter()
             .map(|v| Contender {
                 name: v.name().into(),
+                file: None,
                 config: small(v.name()),
             })
             .collect();
@@ -132,5 +174,42 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn pairing_against_a_row_is_the_paired_test_of_its_own_runs() {
+        let p = paper20();
+        let contenders: Vec<Contender> = ["msaaco", "aco2"]
+            .iter()
+            .map(|n| Contender {
+                name: n.to_string(),
+                file: None,
+                config: small(n),
+            })
+            .collect();
+        let mut c = compare(
+            &p,
+            &contenders,
+            Diagonal::NoCornerCut,
+            3,
+            5,
+            Control::none(),
+        )
+        .unwrap();
+        c.pair_against(0).unwrap();
+        assert_eq!(c.reference.as_deref(), Some("msaaco"));
+        assert_eq!(c.colonies[0].paired, None);
+        // The same seeds run on their own, then paired: the same numbers.
+        let alone = |n: &str| {
+            let arm = Arm::new(&p, small(n), 3, 5);
+            run_batch(&[arm], Keep::default(), Control::none())
+                .unwrap()
+                .remove(0)
+                .outcomes
+        };
+        let direct = paired(&alone("msaaco"), &alone("aco2")).unwrap();
+        assert_eq!(c.colonies[1].paired.as_ref(), Some(&direct));
+        let t = &direct.length;
+        assert_eq!(t.wins + t.losses + t.ties, 5);
     }
 }

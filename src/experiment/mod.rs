@@ -3,13 +3,20 @@
 //! report them. Uses `colony`, `search`, `preset` and `grid`; knows nothing of terminals —
 //! progress and Ctrl-C reach it through [`Control`].
 //!
+//! Every batch of colony runs goes through one function, [`run_batch`]: arms (a problem,
+//! a configuration, seeds) in, each arm's finished runs out, in seed order.
+//!
 //! Reproducibility: run `i` of a batch uses seed `seed + i` and results are collected in
 //! job order, so every number here is the same on 1 thread or 64.
 
+pub mod ablate;
 pub mod compare;
 pub mod friedman;
 pub mod output;
+pub mod paired;
 pub mod plot;
+pub mod report;
+pub mod shard;
 pub mod stats;
 pub mod sweep;
 pub mod table;
@@ -17,21 +24,22 @@ pub mod trials;
 pub mod tune;
 
 use crate::colony::{Colony, ColonyError, Config};
-use crate::grid::{Grid, Pos};
+use crate::grid::Diagonal;
+pub use crate::grid::Problem;
 use crate::search::{Algo, plan};
 use rayon::prelude::*;
-use serde::Serialize;
-use std::sync::atomic::{AtomicBool, Ordering};
+use serde::{Deserialize, Serialize};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Instant;
 use thiserror::Error;
 
-/// One planning problem: a grid with its start and target, and a name for reports.
-#[derive(Clone, Debug)]
-pub struct Instance {
-    pub name: String,
-    pub grid: Grid,
-    pub start: Pos,
-    pub target: Pos,
+/// Progress of a batch, reported after every finished run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Tick {
+    /// Runs finished so far (in any order: runs finish in parallel).
+    pub done: usize,
+    /// Runs in the batch.
+    pub total: usize,
 }
 
 /// How a caller watches and stops a long experiment: `stop` is checked before every run
@@ -39,7 +47,7 @@ pub struct Instance {
 #[derive(Clone, Copy)]
 pub struct Control<'a> {
     pub stop: &'a AtomicBool,
-    pub on_run: &'a (dyn Fn() + Sync),
+    pub on_run: &'a (dyn Fn(Tick) + Sync),
 }
 
 static NEVER: AtomicBool = AtomicBool::new(false);
@@ -49,7 +57,7 @@ impl Control<'static> {
     pub fn none() -> Control<'static> {
         Control {
             stop: &NEVER,
-            on_run: &|| {},
+            on_run: &|_| {},
         }
     }
 }
@@ -60,8 +68,8 @@ impl Control<'_> {
     }
 }
 
-/// What an experiment keeps of one colony run (the per-iteration statistics are dropped).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+/// What an experiment keeps of one colony run (read back from a shard's partial JSON).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RunOutcome {
     pub seed: u64,
     pub found: bool,
@@ -69,6 +77,13 @@ pub struct RunOutcome {
     pub turns: Option<usize>,
     pub convergence: Option<usize>,
     pub seconds: f64,
+    /// Ant moves the run made (steps and dead-end handling, [`Colony::moves`]): its work,
+    /// counted — the same on every machine, unlike `seconds`.
+    pub moves: u64,
+    /// The best length so far after each iteration (`None` before the first success),
+    /// when the batch asked for it ([`Keep::curve`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub curve: Option<Vec<Option<f64>>>,
 }
 
 /// Why an experiment could not start.
@@ -83,8 +98,9 @@ pub enum ExperimentError {
     Spec(String),
 }
 
-/// The best a planner can do on an instance (SPEC 7's "gap to the optimum"): the A* length
-/// and the turns of fewest-turns (the fewest turns among shortest paths).
+/// The best a planner can do on a problem (SPEC 7's "gap to the optimum"): the A* length,
+/// and the fewest turns *among the shortest paths* (fewest-turns' answer). A longer path
+/// can have fewer turns, so the turns are a reference only for paths of the optimal length.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Optimum {
     pub length: Option<f64>,
@@ -92,23 +108,10 @@ pub struct Optimum {
 }
 
 impl Optimum {
-    /// Both references under the colony's own diagonal rule.
-    pub fn of(instance: &Instance, config: &Config) -> Optimum {
-        let rule = config.params.diagonal;
-        let astar = plan(
-            Algo::AStar,
-            &instance.grid,
-            instance.start,
-            instance.target,
-            rule,
-        );
-        let fewest = plan(
-            Algo::FewestTurns,
-            &instance.grid,
-            instance.start,
-            instance.target,
-            rule,
-        );
+    /// Both references under `rule` (the colony's own diagonal rule, for a fair gap).
+    pub fn of(problem: &Problem, rule: Diagonal) -> Optimum {
+        let solve = |algo| plan(algo, problem.grid(), problem.start, problem.target, rule);
+        let (astar, fewest) = (solve(Algo::AStar), solve(Algo::FewestTurns));
         Optimum {
             length: astar.found.then_some(astar.length),
             turns: fewest.found.then_some(fewest.turns),
@@ -116,63 +119,118 @@ impl Optimum {
     }
 }
 
-/// One colony run to do: which (instance, configuration) pair and which seed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct Job {
-    pub setting: usize,
-    pub seed: u64,
-}
-
-/// An instance paired with a configuration, checked once before any run starts.
-pub(crate) struct Setting<'a> {
-    pub instance: &'a Instance,
+/// One arm of a batch: a configuration on a problem, run once per seed.
+#[derive(Clone, Debug)]
+pub struct Arm<'a> {
+    pub problem: &'a Problem,
     pub config: Config,
+    pub seeds: Vec<u64>,
 }
 
-/// Checks that every setting can make a colony, so errors surface before any run.
-pub(crate) fn check_settings(settings: &[Setting<'_>]) -> Result<(), ExperimentError> {
-    for s in settings {
-        let i = s.instance;
-        Colony::new(&i.grid, i.start, i.target, s.config.clone(), 0).map_err(|source| {
+impl<'a> Arm<'a> {
+    /// `runs` seeds from `seed`: `seed, seed + 1, …` (see [`seeds`]).
+    pub fn new(problem: &'a Problem, config: Config, seed: u64, runs: usize) -> Arm<'a> {
+        Arm {
+            problem,
+            config,
+            seeds: seeds(seed, runs).collect(),
+        }
+    }
+}
+
+/// What a batch keeps of each run beyond its summary.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Keep {
+    /// The per-iteration best-so-far curve ([`RunOutcome::curve`]); off keeps trials cheap.
+    pub curve: bool,
+}
+
+/// The runs of one arm that finished, in seed order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArmRuns {
+    pub outcomes: Vec<RunOutcome>,
+    /// Some runs were skipped by a stop request.
+    pub interrupted: bool,
+}
+
+/// The batch runner every experiment uses (trials, sweep, compare, tune, a workbench
+/// verdict, a report): all (arm, seed) runs of all arms in one parallel pool, results per
+/// arm in seed order — the same numbers on 1 thread or 64. Every arm is checked before any
+/// run starts. `control.stop` is read before each run (a run under way finishes);
+/// `control.on_run` is called after each.
+pub fn run_batch(
+    arms: &[Arm<'_>],
+    keep: Keep,
+    control: Control<'_>,
+) -> Result<Vec<ArmRuns>, ExperimentError> {
+    run_selected(arms, keep, control, &|_| true)
+}
+
+/// How an experiment gets its batches run: [`run_batch`] with a [`Control`], or a shard's
+/// slice of the jobs, or the runs read back from the shards ([`shard::Jobs`]).
+pub type Runner<'r> = dyn FnMut(&[Arm<'_>], Keep) -> Result<Vec<ArmRuns>, ExperimentError> + 'r;
+
+/// [`run_batch`] restricted to the jobs `select` accepts — job `j` is the `j`-th (arm,
+/// seed) pair, arms in order, seeds in order — for a shard of a campaign. Jobs not selected
+/// are neither run nor counted as interrupted.
+pub fn run_selected(
+    arms: &[Arm<'_>],
+    keep: Keep,
+    control: Control<'_>,
+    select: &(dyn Fn(usize) -> bool + Sync),
+) -> Result<Vec<ArmRuns>, ExperimentError> {
+    for arm in arms {
+        let p = arm.problem;
+        Colony::new(p.grid(), p.start, p.target, arm.config.clone(), 0).map_err(|source| {
             ExperimentError::Colony {
-                instance: i.name.clone(),
+                instance: p.name().to_string(),
                 source,
             }
         })?;
     }
-    Ok(())
-}
-
-/// Runs every job in parallel and returns the outcomes in job order; a job skipped because
-/// of a stop request is `None`. Settings must have passed [`check_settings`].
-pub(crate) fn run_jobs(
-    settings: &[Setting<'_>],
-    jobs: &[Job],
-    control: Control<'_>,
-) -> Vec<Option<RunOutcome>> {
-    jobs.par_iter()
-        .map(|job| {
-            if control.stopped() {
+    let jobs: Vec<(usize, u64, bool)> = arms
+        .iter()
+        .enumerate()
+        .flat_map(|(a, arm)| arm.seeds.iter().map(move |&s| (a, s)))
+        .enumerate()
+        .map(|(j, (a, s))| (a, s, select(j)))
+        .collect();
+    let total = jobs.iter().filter(|j| j.2).count();
+    let done = AtomicUsize::new(0);
+    let results: Vec<Option<Option<RunOutcome>>> = jobs
+        .par_iter()
+        .map(|&(a, seed, selected)| {
+            if !selected {
                 return None;
             }
-            let s = &settings[job.setting];
-            let outcome = run_one(s.instance, &s.config, job.seed);
-            (control.on_run)();
-            outcome
+            if control.stopped() {
+                return Some(None);
+            }
+            let outcome = run_one(&arms[a], seed, keep);
+            let done = done.fetch_add(1, Ordering::Relaxed) + 1;
+            (control.on_run)(Tick { done, total });
+            Some(outcome)
         })
-        .collect()
+        .collect();
+    let mut results = results.into_iter();
+    Ok(arms
+        .iter()
+        .map(|arm| {
+            let chunk: Vec<Option<RunOutcome>> =
+                results.by_ref().take(arm.seeds.len()).flatten().collect();
+            let interrupted = chunk.iter().any(Option::is_none);
+            ArmRuns {
+                outcomes: chunk.into_iter().flatten().collect(),
+                interrupted,
+            }
+        })
+        .collect())
 }
 
-fn run_one(instance: &Instance, config: &Config, seed: u64) -> Option<RunOutcome> {
+fn run_one(arm: &Arm<'_>, seed: u64, keep: Keep) -> Option<RunOutcome> {
     let clock = Instant::now();
-    let mut colony = Colony::new(
-        &instance.grid,
-        instance.start,
-        instance.target,
-        config.clone(),
-        seed,
-    )
-    .ok()?;
+    let p = arm.problem;
+    let mut colony = Colony::new(p.grid(), p.start, p.target, arm.config.clone(), seed).ok()?;
     let r = colony.run();
     Some(RunOutcome {
         seed,
@@ -181,6 +239,10 @@ fn run_one(instance: &Instance, config: &Config, seed: u64) -> Option<RunOutcome
         turns: r.turns,
         convergence: r.convergence_iteration,
         seconds: clock.elapsed().as_secs_f64(),
+        moves: colony.moves(),
+        curve: keep
+            .curve
+            .then(|| r.iterations.iter().map(|i| i.best_so_far).collect()),
     })
 }
 
@@ -189,23 +251,72 @@ pub fn seeds(seed: u64, runs: usize) -> impl Iterator<Item = u64> {
     (0..runs as u64).map(move |i| seed.wrapping_add(i))
 }
 
+#[cfg(test)]
+mod tests {
+    use super::testing::{paper20, small};
+    use super::*;
+
+    #[test]
+    fn batch_keeps_arm_and_seed_order_and_curves_on_request() {
+        let p = paper20();
+        let arms = [
+            Arm::new(&p, small("aco"), 5, 3),
+            Arm::new(&p, small("msaaco"), 5, 2),
+        ];
+        let ticks = AtomicUsize::new(0);
+        let on_run = |t: Tick| {
+            assert_eq!(t.total, 5);
+            ticks.fetch_add(1, Ordering::Relaxed);
+        };
+        let control = Control {
+            stop: &AtomicBool::new(false),
+            on_run: &on_run,
+        };
+        let runs = run_batch(&arms, Keep { curve: true }, control).unwrap();
+        assert_eq!(ticks.into_inner(), 5);
+        let seeds: Vec<Vec<u64>> = runs
+            .iter()
+            .map(|r| r.outcomes.iter().map(|o| o.seed).collect())
+            .collect();
+        assert_eq!(seeds, [vec![5, 6, 7], vec![5, 6]]);
+        // Each curve is the colony's own best-so-far, iteration by iteration.
+        let o = &runs[1].outcomes[0];
+        let mut colony = Colony::new(p.grid(), p.start, p.target, small("msaaco"), 5).unwrap();
+        let r = colony.run();
+        let curve: Vec<Option<f64>> = r.iterations.iter().map(|i| i.best_so_far).collect();
+        assert_eq!(o.curve.as_ref(), Some(&curve));
+        assert_eq!(o.length, r.best_length);
+        let cheap = run_batch(&arms[..1], Keep::default(), Control::none()).unwrap();
+        assert!(cheap[0].outcomes.iter().all(|o| o.curve.is_none()));
+        assert_eq!(cheap[0].outcomes[0].length, runs[0].outcomes[0].length);
+    }
+
+    #[test]
+    fn a_stopped_batch_reports_each_arm_interrupted_and_a_bad_arm_fails_first() {
+        let p = paper20();
+        let stop = AtomicBool::new(true);
+        let control = Control {
+            stop: &stop,
+            on_run: &|_| {},
+        };
+        let arms = [Arm::new(&p, small("aco"), 1, 2)];
+        let runs = run_batch(&arms, Keep::default(), control).unwrap();
+        assert!(runs[0].interrupted && runs[0].outcomes.is_empty());
+        let mut bad = small("aco");
+        bad.params.rho = 2.0;
+        let e = run_batch(&[Arm::new(&p, bad, 1, 1)], Keep::default(), Control::none());
+        assert!(matches!(e, Err(ExperimentError::Colony { .. })));
+    }
+}
+
 /// Small problems and configurations shared by the experiment tests.
 #[cfg(test)]
 pub(crate) mod testing {
-    use super::Instance;
     use crate::colony::Config;
-    use crate::grid::{Grid, Map, Pos};
-    use std::path::Path;
+    use crate::grid::{Grid, Map, Pos, Problem};
 
-    pub fn paper20() -> Instance {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/paper20.txt");
-        let map = Map::load(&path).unwrap();
-        Instance {
-            name: "paper20".into(),
-            grid: map.grid,
-            start: map.start.unwrap(),
-            target: map.target.unwrap(),
-        }
+    pub fn paper20() -> Problem {
+        Problem::bundled()
     }
 
     /// A shipped preset made small: 12 ants, 15 iterations.
@@ -216,12 +327,13 @@ pub(crate) mod testing {
         c
     }
 
-    /// A 5×5 grid whose target (4,4) is walled in.
-    pub fn walled() -> (Grid, Pos, Pos) {
+    /// A 5×5 grid from (0,0) to (4,4) whose target is walled in.
+    pub fn walled() -> Problem {
         let mut g = Grid::new(5, 5);
         for p in [Pos::new(3, 3), Pos::new(3, 4), Pos::new(4, 3)] {
             g.set_blocked(p, true);
         }
-        (g, Pos::new(0, 0), Pos::new(4, 4))
+        let map = Map::new(g, Some(Pos::new(0, 0)), Some(Pos::new(4, 4)));
+        Problem::unsaved(map, "walled").unwrap()
     }
 }

@@ -1,13 +1,47 @@
 //! Machine-readable output: the JSON objects of SPEC 7 (extra fields allowed, the fixed
 //! ones exactly as specified) and the sweep's CSV.
 
-use super::Optimum;
 use super::compare::Comparison;
 use super::stats::{Spread, TrialStats};
 use super::sweep::Sweep;
 use super::trials::Trials;
-use super::tune::{Objective, Race};
+use super::{Optimum, Problem};
+use crate::colony::{Config, registry};
 use serde_json::{Value, json};
+
+/// Every parameter, switch and option in force, by its registry name (SPEC 7's run
+/// `"preset"`): enough to run it again with `--set`.
+pub fn config_json(config: &Config) -> Value {
+    let values: serde_json::Map<String, Value> = registry::PARAMS
+        .iter()
+        .map(|p| (p.name.to_string(), json!(p.get(config))))
+        .collect();
+    Value::Object(values)
+}
+
+/// What the results ran on (SPEC 7's run `"map"`): the file (null for the bundled map),
+/// its name, the SHA-256 of its bytes, size, start, target, and the `.scen` problem.
+pub fn map_json(p: &Problem) -> Value {
+    let s = &p.source;
+    let mut v = json!({
+        "path": s.path.as_ref().map(|f| f.display().to_string()),
+        "hash": s.hash,
+        "hash_algorithm": "sha256",
+        "name": s.name,
+        "rows": p.grid().rows(),
+        "cols": p.grid().cols(),
+        "start": [p.start.row, p.start.col],
+        "target": [p.target.row, p.target.col],
+    });
+    if let Some(scen) = &s.scenario {
+        v["scenario"] = json!({
+            "file": scen.file.display().to_string(),
+            "index": scen.index,
+            "optimal": scen.optimal,
+        });
+    }
+    v
+}
 
 fn spread_json(s: Option<Spread>) -> Value {
     match s {
@@ -17,7 +51,9 @@ fn spread_json(s: Option<Spread>) -> Value {
 }
 
 /// The SPEC 7 fields of a batch (runs, length, convergence, turns, success_rate,
-/// seconds_per_run) plus succeeded and the gaps to `optimum`.
+/// seconds_per_run) plus succeeded and the gaps to `optimum`. `turns_gap` is the best
+/// path's turns above the fewest among shortest paths, and only when the best path is a
+/// shortest one (else null: a longer path is not measured against shortest paths' turns).
 pub fn stats_json(s: &TrialStats, optimum: &Optimum) -> Value {
     let gap = s.gap(optimum);
     json!({
@@ -25,7 +61,7 @@ pub fn stats_json(s: &TrialStats, optimum: &Optimum) -> Value {
         "succeeded": s.succeeded,
         "length": spread_json(s.length),
         "convergence": spread_json(s.convergence),
-        "turns": {"best": s.turns_best, "mean": s.turns_mean},
+        "turns": {"best": s.turns_best, "mean": s.turns_mean, "std": s.turns_std},
         "best_path_turns": s.best_path_turns,
         "success_rate": s.success_rate,
         "seconds_per_run": s.seconds_per_run,
@@ -34,8 +70,18 @@ pub fn stats_json(s: &TrialStats, optimum: &Optimum) -> Value {
     })
 }
 
+/// The optimum: the A* length and the fewest turns among the shortest paths (kept as
+/// "turns" too, its old name; a longer path may well have fewer).
 fn optimum_json(o: &Optimum) -> Value {
-    json!({"length": o.length, "turns": o.turns})
+    json!({
+        "length": o.length,
+        "turns": o.turns,
+        "fewest_turns_among_shortest": o.turns,
+    })
+}
+
+fn seeds_json(seed: u64, runs: usize) -> Value {
+    json!(super::seeds(seed, runs).collect::<Vec<_>>())
 }
 
 /// `antlab trials --json`.
@@ -44,7 +90,9 @@ pub fn trials_json(t: &Trials) -> Value {
     v["optimum"] = optimum_json(&t.optimum);
     v["requested"] = json!(t.requested);
     v["seed"] = json!(t.seed);
+    v["seeds"] = seeds_json(t.seed, t.requested);
     v["interrupted"] = json!(t.interrupted);
+    v["preset"] = config_json(&t.config);
     v
 }
 
@@ -56,6 +104,7 @@ pub fn sweep_json(s: &Sweep) -> Value {
         .map(|r| {
             let mut v = stats_json(&r.stats, &s.optimum);
             v["value"] = json!(r.value);
+            v["preset"] = config_json(&r.config);
             v
         })
         .collect();
@@ -63,6 +112,7 @@ pub fn sweep_json(s: &Sweep) -> Value {
         "param": s.param,
         "runs": s.runs,
         "seed": s.seed,
+        "seeds": seeds_json(s.seed, s.runs),
         "optimum": optimum_json(&s.optimum),
         "interrupted": s.interrupted,
         "rows": rows,
@@ -92,10 +142,19 @@ pub fn compare_json(c: &Comparison) -> Value {
         .map(|r| {
             let mut v = stats_json(&r.stats, &c.optimum);
             v["name"] = json!(r.name);
+            if let Some(file) = &r.file {
+                v["preset_file"] = json!(file.display().to_string());
+            }
+            v["preset"] = config_json(&r.config);
+            v["seeds"] = seeds_json(c.seed, c.runs);
+            if let Some(p) = &r.paired {
+                v["paired"] = json!(p);
+            }
             v
         })
         .collect();
     json!({
+        "reference": c.reference,
         "diagonal": c.rule.name(),
         "runs": c.runs,
         "seed": c.seed,
@@ -103,55 +162,6 @@ pub fn compare_json(c: &Comparison) -> Value {
         "interrupted": c.interrupted,
         "baselines": baselines,
         "colonies": colonies,
-    })
-}
-
-fn objective_json(o: &Objective) -> Value {
-    let finite = |v: f64| v.is_finite().then_some(v);
-    json!({
-        "runs": o.runs,
-        "success_rate": o.success_rate,
-        "length": finite(o.length),
-        "turns": finite(o.turns),
-        "convergence": finite(o.convergence),
-    })
-}
-
-/// The race as JSON: rounds, drops and the winner.
-pub fn race_json(r: &Race) -> Value {
-    let rounds: Vec<Value> = r
-        .rounds
-        .iter()
-        .map(|round| {
-            json!({
-                "round": round.round,
-                "seed": round.seed,
-                "runs_used": round.runs_used,
-                "alive": round.alive.iter().map(|(id, o)| {
-                    let mut v = objective_json(o);
-                    v["id"] = json!(id);
-                    v
-                }).collect::<Vec<_>>(),
-                "statistic": round.test.as_ref().map(|t| t.statistic),
-                "threshold": round.test.as_ref().map(|t| t.threshold),
-                "dropped": round.dropped.iter().map(|(id, _)| id).collect::<Vec<_>>(),
-            })
-        })
-        .collect();
-    let w = r.winner();
-    json!({
-        "budget": r.budget,
-        "runs_used": r.runs_used,
-        "params": r.params,
-        "instances": r.instances,
-        "candidates": r.candidates.len(),
-        "interrupted": r.interrupted,
-        "winner": {
-            "id": w.id,
-            "values": w.values.iter().map(|(p, v)| (p.clone(), json!(v))).collect::<serde_json::Map<_, _>>(),
-            "objective": objective_json(&Objective::of(&w.outcomes)),
-        },
-        "rounds": rounds,
     })
 }
 

@@ -53,6 +53,8 @@ pub struct TrialStats {
     pub convergence: Option<Spread>,
     pub turns_best: Option<usize>,
     pub turns_mean: Option<f64>,
+    /// Population standard deviation of the runs' best-path turns (error bars).
+    pub turns_std: Option<f64>,
     /// Turns of the shortest path found (fewest turns among equally short ones): the
     /// "turn times of the optimal path" of Tables 2 and 4, which `turns_best` need not be.
     pub best_path_turns: Option<usize>,
@@ -69,6 +71,7 @@ impl TrialStats {
             .filter_map(|o| o.convergence.map(|c| c as f64))
             .collect();
         let turns: Vec<usize> = found.iter().filter_map(|o| o.turns).collect();
+        let turns_f: Vec<f64> = turns.iter().map(|&t| t as f64).collect();
         let runs = outcomes.len();
         let per_run = |total: f64| if runs == 0 { 0.0 } else { total / runs as f64 };
         TrialStats {
@@ -79,6 +82,7 @@ impl TrialStats {
             turns_best: turns.iter().copied().min(),
             turns_mean: (!turns.is_empty())
                 .then(|| turns.iter().sum::<usize>() as f64 / turns.len() as f64),
+            turns_std: spread(&turns_f).map(|s| s.std),
             best_path_turns: found
                 .iter()
                 .filter_map(|o| o.length.zip(o.turns))
@@ -89,26 +93,35 @@ impl TrialStats {
         }
     }
 
-    /// Gap of the best and the mean length to the optimum length, in percent.
+    /// Gap of the best and the mean length to the optimum length, in percent, and of the
+    /// best path's turns to the fewest among shortest paths (when it is a shortest path).
     pub fn gap(&self, optimum: &Optimum) -> Gap {
+        let best = self
+            .length
+            .and_then(|l| gap_percent(l.best, optimum.length));
         Gap {
-            best: self
-                .length
-                .and_then(|l| gap_percent(l.best, optimum.length)),
+            best,
             mean: self
                 .length
                 .and_then(|l| gap_percent(l.mean, optimum.length)),
-            turns: self
-                .best_path_turns
-                .zip(optimum.turns)
-                .map(|(t, o)| t as i64 - o as i64),
+            turns: turns_gap(self.best_path_turns, best, optimum),
         }
     }
 }
 
+/// A path's turns minus the fewest turns among shortest paths — only for a path of the
+/// optimal length (`length_gap` 0). fewest-turns' figure is the fewest among *shortest*
+/// paths: a longer path can bend less, and a negative "gap" to it would mislead.
+pub fn turns_gap(turns: Option<usize>, length_gap: Option<f64>, optimum: &Optimum) -> Option<i64> {
+    turns
+        .zip(optimum.turns)
+        .filter(|_| length_gap == Some(0.0))
+        .map(|(t, o)| t as i64 - o as i64)
+}
+
 /// How far a batch is from the optimum: best and mean length in percent above the A*
-/// length, and the turns of the best path minus fewest-turns' turns (negative: the best
-/// path is longer than the optimum but bends less).
+/// length, and (see [`turns_gap`]) the turns of the best path above the fewest among
+/// shortest paths when it is itself a shortest path.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Gap {
     pub best: Option<f64>,
@@ -128,6 +141,8 @@ mod tests {
             turns: found.then_some(turns),
             convergence: found.then_some(convergence),
             seconds: 0.5,
+            moves: 100,
+            curve: None,
         }
     }
 
@@ -161,6 +176,8 @@ mod tests {
         let c = s.convergence.unwrap();
         assert_eq!((c.best, c.mean), (10.0, 17.5));
         assert_eq!((s.turns_best, s.turns_mean), (Some(3), Some(4.5)));
+        // Turns 5, 6, 3, 4 around 4.5: variance (0.25 + 2.25 + 2.25 + 0.25) / 4.
+        assert_eq!(s.turns_std, Some(1.25f64.sqrt()));
         assert_eq!(s.best_path_turns, Some(5), "the 30.0 path with fewer turns");
         let gap = s.gap(&Optimum {
             length: Some(25.0),
@@ -168,7 +185,12 @@ mod tests {
         });
         assert_eq!(gap.best, Some(20.0));
         assert_eq!(gap.mean, Some(23.0));
-        assert_eq!(gap.turns, Some(1));
+        assert_eq!(gap.turns, None, "a longer path has no turns gap");
+        let gap = s.gap(&Optimum {
+            length: Some(30.0),
+            turns: Some(4),
+        });
+        assert_eq!(gap.turns, Some(1), "a shortest path with 5 turns, fewest 4");
     }
 
     #[test]

@@ -3,11 +3,9 @@
 //! iteration and success rate (Figs. 7–11).
 
 use super::stats::TrialStats;
-use super::trials::finished;
-use super::{
-    Control, ExperimentError, Instance, Job, Optimum, Setting, check_settings, run_jobs, seeds,
-};
+use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, Runner, run_batch};
 use crate::colony::Config;
+use crate::colony::registry::{self, Value};
 
 /// The most values one sweep may have (a typo in --step should not start a week of runs).
 pub const MAX_VALUES: usize = 10_000;
@@ -21,20 +19,10 @@ pub struct SweepSpec {
     pub step: f64,
 }
 
-/// The numeric parameters a sweep can step: M and K (whole numbers) and every float.
+/// The numeric parameters a sweep can step: M and K (whole numbers) and every float, as
+/// the parameter registry lists them.
 pub fn numeric_params() -> Vec<&'static str> {
-    let mut names = vec!["ants", "iterations"];
-    names.extend(
-        crate::colony::Params::default()
-            .floats()
-            .iter()
-            .map(|(n, _)| *n),
-    );
-    names
-}
-
-fn is_integer_param(name: &str) -> bool {
-    matches!(name, "ants" | "iterations")
+    registry::numbers().map(|p| p.name).collect()
 }
 
 impl SweepSpec {
@@ -79,31 +67,21 @@ impl SweepSpec {
     /// One validated configuration per value: `base` with the parameter set to it. Every
     /// value is checked before anything runs (rho = 1 is an error here, not after an hour).
     pub fn configs(&self, base: &Config) -> Result<Vec<(f64, Config)>, ExperimentError> {
-        let names = numeric_params();
-        if !names.contains(&self.param.as_str()) {
-            return Err(ExperimentError::Spec(format!(
-                "--param {}: not a numeric parameter (expected one of: {})",
-                self.param,
-                names.join(", ")
-            )));
-        }
+        let param = registry::numbers()
+            .find(|p| p.name == self.param)
+            .ok_or_else(|| {
+                ExperimentError::Spec(format!(
+                    "--param {}: not a numeric parameter (expected one of: {})",
+                    self.param,
+                    numeric_params().join(", ")
+                ))
+            })?;
         self.values()?
             .into_iter()
             .map(|v| {
-                let text = if is_integer_param(&self.param) {
-                    if v.fract() != 0.0 || v < 0.0 {
-                        return Err(ExperimentError::Spec(format!(
-                            "--param {}: takes whole numbers, but the sweep reaches {v}",
-                            self.param
-                        )));
-                    }
-                    format!("{v:.0}")
-                } else {
-                    v.to_string()
-                };
                 let mut config = base.clone();
-                config.set(&self.param, &text).map_err(|e| {
-                    ExperimentError::Spec(format!("--param {} at {text}: {e}", self.param))
+                config.set_value(param.name, Value::Float(v)).map_err(|e| {
+                    ExperimentError::Spec(format!("--param {} at {v}: {e}", self.param))
                 })?;
                 Ok((v, config))
             })
@@ -120,6 +98,8 @@ fn tidy(v: f64) -> f64 {
 #[derive(Clone, Debug, PartialEq)]
 pub struct SweepRow {
     pub value: f64,
+    /// What ran for this value.
+    pub config: Config,
     pub stats: TrialStats,
 }
 
@@ -136,37 +116,41 @@ pub struct Sweep {
 /// Runs the sweep: every value gets the same seeds `seed, seed + 1, …`, so the rows differ
 /// only by the parameter. All (value, run) pairs share one parallel pool.
 pub fn sweep(
-    instance: &Instance,
+    problem: &Problem,
     base: &Config,
     spec: &SweepSpec,
     seed: u64,
     runs: usize,
     control: Control<'_>,
 ) -> Result<Sweep, ExperimentError> {
+    sweep_with(problem, base, spec, seed, runs, &mut |arms, keep| {
+        run_batch(arms, keep, control)
+    })
+}
+
+/// [`sweep`] with its batch run by `run` (a shard's slice, or the shards' runs merged).
+pub fn sweep_with(
+    problem: &Problem,
+    base: &Config,
+    spec: &SweepSpec,
+    seed: u64,
+    runs: usize,
+    run: &mut Runner<'_>,
+) -> Result<Sweep, ExperimentError> {
     let configs = spec.configs(base)?;
-    let settings: Vec<Setting<'_>> = configs
+    let arms: Vec<Arm<'_>> = configs
         .iter()
-        .map(|(_, config)| Setting {
-            instance,
-            config: config.clone(),
-        })
+        .map(|(_, config)| Arm::new(problem, config.clone(), seed, runs))
         .collect();
-    check_settings(&settings)?;
-    let jobs: Vec<Job> = (0..settings.len())
-        .flat_map(|setting| seeds(seed, runs).map(move |seed| Job { setting, seed }))
-        .collect();
-    let results = run_jobs(&settings, &jobs, control);
-    let mut interrupted = false;
+    let results = run(&arms, Keep::default())?;
+    let interrupted = results.iter().any(|r| r.interrupted);
     let rows = configs
-        .iter()
-        .zip(results.chunks(runs.max(1)))
-        .map(|((value, _), chunk)| {
-            let (outcomes, stopped) = finished(chunk.to_vec());
-            interrupted |= stopped;
-            SweepRow {
-                value: *value,
-                stats: TrialStats::of(&outcomes),
-            }
+        .into_iter()
+        .zip(results)
+        .map(|((value, config), done)| SweepRow {
+            value,
+            config,
+            stats: TrialStats::of(&done.outcomes),
         })
         .collect();
     Ok(Sweep {
@@ -174,7 +158,7 @@ pub fn sweep(
         runs,
         seed,
         rows,
-        optimum: Optimum::of(instance, base),
+        optimum: Optimum::of(problem, base.params.diagonal),
         interrupted,
     })
 }

@@ -1,12 +1,12 @@
-//! Text tables for the terminal: trials, sweeps, comparisons and the race log. Columns are
-//! right-aligned numbers after left-aligned labels; a missing value prints as `-`.
+//! Text tables for the terminal: trials, sweeps and comparisons (the race log is in
+//! `tune::log`). Columns are right-aligned numbers after left-aligned labels; a missing
+//! value prints as `-`.
 
 use super::Optimum;
 use super::compare::Comparison;
 use super::stats::{Gap, TrialStats};
 use super::sweep::Sweep;
 use super::trials::Trials;
-use super::tune::Race;
 
 /// A table of text cells: the first `labels` columns are left-aligned, the rest right.
 #[derive(Clone, Debug, Default)]
@@ -82,7 +82,7 @@ fn signed(v: Option<i64>) -> String {
     v.map_or("-".into(), |v| format!("{v:+}"))
 }
 
-fn percent(rate: f64) -> String {
+pub fn percent(rate: f64) -> String {
     format!("{:.0}%", rate * 100.0)
 }
 
@@ -90,7 +90,8 @@ fn percent(rate: f64) -> String {
 pub fn optimum_line(o: &Optimum) -> String {
     match (o.length, o.turns) {
         (Some(l), Some(t)) => format!(
-            "optimum: A* length {l:.4}, fewest-turns {t} turns (gaps are measured from these)\n"
+            "optimum: A* length {l:.4}; fewest turns among shortest paths {t} (length gaps \
+are measured from the A* length, Δturns from {t} for best paths of that length only)\n"
         ),
         _ => "optimum: the target is unreachable (no planner finds a path)\n".into(),
     }
@@ -138,7 +139,9 @@ const COLONY_HEADER: [&str; 14] = [
 
 const LEGEND: &str = "length and convergence: best / mean / population std over the runs \
 that found a path; path turns: turns of the shortest path found; min/mean turns: over the \
-runs' best paths; gap %: above the A* length; Δturns: path turns − fewest-turns' turns\n";
+runs' best paths; gap %: above the A* length; Δturns: path turns − the fewest turns among \
+shortest paths, shown only when the shortest path found is a shortest path (a longer path may \
+bend less)\n";
 
 /// A row of Tables 4–9 for one batch of trials.
 pub fn trials_table(what: &str, t: &Trials) -> String {
@@ -221,7 +224,7 @@ pub fn compare_table(what: &str, c: &Comparison) -> String {
             (None, None)
         };
         let gap = len.and_then(|l| super::stats::gap_percent(l, c.optimum.length));
-        let dturns = turns.zip(c.optimum.turns).map(|(t, o)| t as i64 - o as i64);
+        let dturns = super::stats::turns_gap(turns, gap, &c.optimum);
         table.push(vec![
             b.algo.name().to_string(),
             b.expanded.to_string(),
@@ -255,98 +258,38 @@ pub fn compare_table(what: &str, c: &Comparison) -> String {
     out += LEGEND;
     out += "\n";
     out += &table.render();
+    out += &paired_table(c);
     if c.interrupted {
         out += "stopped early: colony rows hold the runs finished so far\n";
     }
     out
 }
 
-/// The race log: per round the candidates alive with their mean objective, the test and
-/// who was dropped; then the winner.
-pub fn race_log(r: &Race) -> String {
-    let mut out = format!(
-        "race over {} (parameters {}), budget {} runs, {} candidates (#0 is the base)\n",
-        r.instances.join(", "),
-        r.params.join(", "),
-        r.budget,
-        r.candidates.len()
-    );
-    out += "objective: success rate, then mean length, mean turns, mean convergence iteration\n";
-    for c in &r.candidates {
-        out += &format!("  #{:<3} {}\n", c.id, values_text(&c.values));
+/// With a reference: every other colony row's wins/losses/ties and two-sided Wilcoxon
+/// signed-rank p per metric, then the sentence that says it.
+fn paired_table(c: &Comparison) -> String {
+    use super::paired::{Metric, p_text};
+    let Some(reference) = &c.reference else {
+        return String::new();
+    };
+    let mut table = Table::new(&["vs reference", "length", "turns", "convergence"], 1);
+    let mut sentences = String::new();
+    for r in &c.colonies {
+        let Some(p) = &r.paired else { continue };
+        let mut row = vec![r.name.clone()];
+        row.extend(Metric::ALL.iter().map(|&m| {
+            let t = p.get(m);
+            format!("{}/{}/{}  {}", t.wins, t.losses, t.ties, p_text(t.p()))
+        }));
+        table.push(row);
+        sentences += &format!("  {}\n", p.sentence(&r.name));
     }
-    for round in &r.rounds {
-        out += &format!(
-            "round {} (colony seed {}): {} alive, {} runs used\n",
-            round.round,
-            round.seed,
-            round.alive.len(),
-            round.runs_used
-        );
-        let mut alive = round.alive.clone();
-        alive.sort_by(|a, b| a.1.compare(&b.1));
-        for (id, o) in alive {
-            out += &format!(
-                "  #{id:<3} success {:>4}  mean length {:>9}  turns {:>6}  conv {:>6}\n",
-                percent(o.success_rate),
-                num(Some(o.length), 4),
-                num(Some(o.turns), 2),
-                num(Some(o.convergence), 2)
-            );
-        }
-        match &round.test {
-            None => out += "  no test yet\n",
-            Some(t) => {
-                out += &format!(
-                    "  Friedman T = {:.3} vs χ²(0.95, {}) = {:.3}: {}\n",
-                    t.statistic,
-                    round.alive.len().saturating_sub(1),
-                    t.threshold,
-                    if t.statistic > t.threshold {
-                        format!(
-                            "differences; critical rank-sum difference {:.3}",
-                            t.critical_difference
-                        )
-                    } else {
-                        "no significant difference".into()
-                    }
-                );
-                let best = t.rank_sums.iter().copied().fold(f64::INFINITY, f64::min);
-                for (id, sum) in &round.spared {
-                    out += &format!(
-                        "  kept #{id}: rank sum {sum:.1} is significantly worse than the best's {best:.1}, but its mean objective is better\n"
-                    );
-                }
-                for (id, sum) in &round.dropped {
-                    out += &format!(
-                        "  dropped #{id}: rank sum {sum:.1} vs best {best:.1} (worse by more than {:.3})\n",
-                        t.critical_difference
-                    );
-                }
-            }
-        }
-    }
-    let w = r.winner();
-    out += &format!(
-        "winner #{}: {} after {} runs{}\n",
-        w.id,
-        values_text(&w.values),
-        r.runs_used,
-        if r.interrupted {
-            " (stopped early)"
-        } else {
-            ""
-        }
-    );
-    out
-}
-
-fn values_text(values: &[(String, f64)]) -> String {
-    values
-        .iter()
-        .map(|(p, v)| format!("{p}={v}"))
-        .collect::<Vec<_>>()
-        .join(" ")
+    format!(
+        "\npaired with {reference} seed by seed: wins/losses/ties (a win is a seed where the \
+row is better; a failed run is worse than any success) and the two-sided Wilcoxon \
+signed-rank p\n\n{}{sentences}",
+        table.render()
+    )
 }
 
 #[cfg(test)]

@@ -4,10 +4,12 @@
 pub mod format;
 mod geometry;
 mod neighbourhood;
+pub mod problem;
 
 pub use format::{Map, MapError, MapFormat, Scenario, parse_scen, write_scen};
 pub use geometry::{PathCheckError, check_path, euclidean, octile, path_length, turns};
 pub use neighbourhood::Neighbourhood;
+pub use problem::{Endpoints, Problem, ProblemError, ProblemSpec, Source, content_hash};
 
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -166,15 +168,13 @@ impl Diagonal {
         Diagonal::Always,
         Diagonal::Never,
     ];
+    /// The names of [`Diagonal::ALL`], in order.
+    pub const NAMES: [&'static str; 4] = ["no-corner-cut", "one-free", "always", "never"];
 
     /// The name used on the command line and in JSON.
     pub const fn name(self) -> &'static str {
-        match self {
-            Diagonal::NoCornerCut => "no-corner-cut",
-            Diagonal::OneFree => "one-free",
-            Diagonal::Always => "always",
-            Diagonal::Never => "never",
-        }
+        // ALL and NAMES follow the declaration order.
+        Diagonal::NAMES[self as usize]
     }
 }
 
