@@ -819,8 +819,17 @@ fn deposit(path: &[CellIndex], len: f64, q: f64) -> Option<(&[CellIndex], f64)> 
     (len > 0.0).then(|| (path, q / len))
 }
 
-/// Turns of a path given by its cells (as [`turns`] counts them), without allocating.
-fn cell_turns(grid: &Grid, cells: &[CellIndex]) -> usize {
+/// Turns of a path of single moves given by its cells (as [`turns`] counts them), without
+/// allocating. On a map three or more columns wide the index difference of two
+/// neighbouring cells, dr·cols + dc, names the step (dr, dc): comparing differences then
+/// compares steps without turning indices into positions (a division each).
+pub(crate) fn cell_turns(grid: &Grid, cells: &[CellIndex]) -> usize {
+    if grid.cols() >= 3 {
+        return cells
+            .windows(3)
+            .filter(|w| w[1].wrapping_sub(w[0]) != w[2].wrapping_sub(w[1]))
+            .count();
+    }
     let step = |a: CellIndex, b: CellIndex| {
         let (p, q) = (grid.pos(a), grid.pos(b));
         (

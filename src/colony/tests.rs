@@ -468,3 +468,36 @@ fn best_so_far_breaks_length_ties_by_the_rule() {
     }
     assert!(later_bends_less > 0, "no later equal path with fewer turns");
 }
+
+#[test]
+fn cell_turns_counts_as_turns_on_every_width() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    for cols in 1..=6usize {
+        let rows = 5;
+        let grid = Grid::new(rows, cols);
+        for _ in 0..200 {
+            // A random walk of single moves (any of the eight that stays on the map).
+            let mut at = Pos::new(
+                rng.next_u64() as usize % rows,
+                rng.next_u64() as usize % cols,
+            );
+            let mut cells = vec![grid.index(at)];
+            for _ in 0..(rng.next_u64() % 12) {
+                let d = Dir::ALL[rng.next_u64() as usize % 8];
+                let (dr, dc) = d.delta();
+                let (r, c) = (at.row as isize + dr, at.col as isize + dc);
+                if (0..rows as isize).contains(&r) && (0..cols as isize).contains(&c) {
+                    at = Pos::new(r as usize, c as usize);
+                    cells.push(grid.index(at));
+                }
+            }
+            let positions: Vec<Pos> = cells.iter().map(|&c| grid.pos(c)).collect();
+            assert_eq!(
+                engine::cell_turns(&grid, &cells),
+                turns(&positions),
+                "{cols} columns: {positions:?}"
+            );
+        }
+    }
+}
