@@ -46,16 +46,36 @@ const ON_UNIFORM: u32 = u32::MAX - 1;
 /// `v` on the edges of `mask`, 0 on the others.
 #[inline]
 fn on_allowed(mask: u8, v: f64) -> CellEdges {
-    std::array::from_fn(|d| if mask & (1 << d) != 0 { v } else { 0.0 })
+    let mut edges = [0.0; 8];
+    for (d, e) in edges.iter_mut().enumerate() {
+        if mask & (1 << d) != 0 {
+            *e = v;
+        }
+    }
+    edges
 }
 
-/// Whether every edge of `mask` equals `v` (false for NaN).
+/// Whether every edge of `mask` (not empty) equals `v` (false for NaN). The first allowed
+/// edge decides most answers; the others are compared as a bit set, without a branch per
+/// edge.
 #[inline]
 fn all_allowed(edges: &CellEdges, mask: u8, v: f64) -> bool {
-    edges
-        .iter()
-        .enumerate()
-        .all(|(d, &e)| mask & (1 << d) == 0 || e == v)
+    if edges[mask.trailing_zeros() as usize & 7] != v {
+        return false;
+    }
+    let mut equal = 0u8;
+    for (d, &e) in edges.iter().enumerate() {
+        equal |= u8::from(e == v) << d;
+    }
+    equal | !mask == 0xFF
+}
+
+/// `v.clamp(lo, hi)` for `lo <= hi` (NaN stays NaN), as two selects without
+/// `f64::clamp`'s check of the bounds, so that a loop of them can be vectorised.
+#[inline(always)]
+fn clamped(v: f64, lo: f64, hi: f64) -> f64 {
+    let v = if v < lo { lo } else { v };
+    if v > hi { hi } else { v }
 }
 
 /// One pheromone update as every edge that was not deposited on sees it.
@@ -237,19 +257,21 @@ impl Pheromone {
             ON_UNIFORM => return (on_allowed(mask, last.uniform), ON_UNIFORM),
             from => from as usize,
         };
-        // The missing maps in order, on the eight edges at once (0 stays 0 on the edges no
-        // move may take, which the bounds leave alone); cut short once every allowed edge
-        // meets a reference trajectory.
+        if mask == 0 {
+            // No move out of the cell: its edges are 0 and stay 0.
+            return (out, self.now());
+        }
+        // The missing maps in order, on the eight edges at once, cut short once every
+        // allowed edge meets a reference trajectory. The bounds are applied to all eight
+        // lanes without a test per edge (so that the compiler can use vector
+        // instructions); the edges no move may take, 0 before and after (the bounds leave
+        // them alone), are set back to 0 at the end. Lanes do not mix, so the allowed
+        // edges get exactly the values of the map applied edge by edge.
         for u in &self.updates[from..] {
             match u.bounds {
                 Some((lo, hi)) => {
-                    for (d, v) in out.iter_mut().enumerate() {
-                        let kept = *v * u.keep;
-                        *v = if mask & (1 << d) != 0 {
-                            kept.clamp(lo, hi)
-                        } else {
-                            kept
-                        };
+                    for v in &mut out {
+                        *v = clamped(*v * u.keep, lo, hi);
                     }
                 }
                 None => {
@@ -258,11 +280,16 @@ impl Pheromone {
                     }
                 }
             }
-            if mask != 0 && all_allowed(&out, mask, u.floor) {
+            if all_allowed(&out, mask, u.floor) {
                 return (on_allowed(mask, last.floor), ON_FLOOR);
             }
-            if mask != 0 && all_allowed(&out, mask, u.uniform) {
+            if all_allowed(&out, mask, u.uniform) {
                 return (on_allowed(mask, last.uniform), ON_UNIFORM);
+            }
+        }
+        for (d, v) in out.iter_mut().enumerate() {
+            if mask & (1 << d) == 0 {
+                *v = 0.0;
             }
         }
         (out, self.now())
