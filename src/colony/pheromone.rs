@@ -376,8 +376,7 @@ impl Pheromone {
         if eager {
             self.settle_all();
         } else if self.all_current {
-            let now = self.now();
-            self.applied.fill(now);
+            self.stamp_all();
             self.all_current = false;
         }
         // Evaporation: every edge now, or, lazily, the deposited cells (brought up to date
@@ -441,6 +440,32 @@ impl Pheromone {
             for &cell in &touched {
                 self.refresh_alpha(cell);
             }
+        }
+    }
+
+    /// Leaving the eager updates: every stored cell is up to date. A cell whose allowed
+    /// edges all sit on a reference trajectory is marked as following it, as
+    /// [`Pheromone::settle`] would mark it, so that the ants reading it before it is stored
+    /// again get its edges without catching up every update since (after an eager update
+    /// most cells of a large map sit on one). The others are stamped with now.
+    fn stamp_all(&mut self) {
+        let now = self.now();
+        let Some(last) = self.updates.last().copied() else {
+            self.applied.fill(now);
+            return;
+        };
+        let cells = self.tau.chunks_exact(8).zip(&self.masks);
+        for (applied, (edges, &mask)) in self.applied.iter_mut().zip(cells) {
+            let edges: &CellEdges = edges.try_into().expect("eight edges per cell");
+            *applied = if mask == 0 {
+                now
+            } else if all_allowed(edges, mask, last.floor) {
+                ON_FLOOR
+            } else if all_allowed(edges, mask, last.uniform) {
+                ON_UNIFORM
+            } else {
+                now
+            };
         }
     }
 
