@@ -6,9 +6,9 @@
 //! marked with a per-ant generation number in a reusable [`Marks`] buffer, so the cost of an
 //! ant is proportional to its path, not to the map.
 
-use super::heuristic::Heuristic;
+use super::heuristic::{Eta, Heuristic};
 use super::params::{DeadEnd, GuidanceReference, GuidanceRule, Q0Schedule, Strategies};
-use super::pheromone::Pheromone;
+use super::pheromone::{CellEdges, Pheromone};
 use crate::grid::{CellIndex, Dir, Neighbourhood, Pos};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -30,9 +30,48 @@ pub enum AntStatus {
 /// keyed by the seed, one stream per (iteration, ant). Portable and independent of threads
 /// and of how the run is stepped.
 pub fn ant_rng(seed: u64, iteration: usize, ant: usize) -> ChaCha8Rng {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    rng.set_stream(((iteration as u64) << 32) | ant as u64);
-    rng
+    Streams::new(seed).of(iteration, ant)
+}
+
+/// The ants' streams of one run: the seed is expanded into a ChaCha8 key once, and each
+/// ant's stream is that key with its own stream number (what [`ant_rng`] returns).
+#[derive(Clone, Debug)]
+pub struct Streams {
+    keyed: ChaCha8Rng,
+}
+
+impl Streams {
+    pub fn new(seed: u64) -> Self {
+        Streams {
+            keyed: ChaCha8Rng::seed_from_u64(seed),
+        }
+    }
+
+    /// The stream of ant `ant` in iteration `iteration`.
+    pub fn of(&self, iteration: usize, ant: usize) -> ChaCha8Rng {
+        let mut rng = self.keyed.clone();
+        self.set(&mut rng, iteration, ant);
+        rng
+    }
+
+    /// Makes `rng` the stream of ant `ant` in iteration `iteration`, in place.
+    fn set(&self, rng: &mut ChaCha8Rng, iteration: usize, ant: usize) {
+        rng.clone_from(&self.keyed);
+        rng.set_stream(((iteration as u64) << 32) | ant as u64);
+    }
+}
+
+/// Whether a uniform number of [`uniform`] is below `q`, given as [`threshold`]`(q)`: the
+/// same answer from the integer the number is made of, without converting it.
+#[inline]
+pub fn below(rng: &mut ChaCha8Rng, threshold: u64) -> bool {
+    (rng.next_u64() >> 11) < threshold
+}
+
+/// For [`below`]: [`uniform`] gives m·2⁻⁵³ for an integer m < 2⁵³, and m·2⁻⁵³ < q exactly
+/// when m < ⌈q·2⁵³⌉ (q·2⁵³ is exact: a power-of-two scaling). `q` in [0, 1].
+pub fn threshold(q: f64) -> u64 {
+    (q * (1u64 << 53) as f64).ceil() as u64
 }
 
 /// A uniform number in [0, 1) from the top 53 bits of one draw.
@@ -109,6 +148,8 @@ impl Marks {
 #[derive(Clone, Debug)]
 pub struct Ant {
     path: Vec<CellIndex>,
+    /// The last cell of `path`: where the ant is.
+    pos: CellIndex,
     length: f64,
     status: AntStatus,
     last_dir: Option<u8>,
@@ -121,6 +162,7 @@ impl Ant {
     pub fn new(start: CellIndex) -> Self {
         Ant {
             path: vec![start],
+            pos: start,
             length: 0.0,
             status: AntStatus::Waiting,
             last_dir: None,
@@ -136,7 +178,7 @@ impl Ant {
     }
 
     pub fn position(&self) -> CellIndex {
-        *self.path.last().expect("an ant's path always holds S")
+        self.pos
     }
 
     /// Length walked so far (of the current path, after any backtracking).
@@ -161,17 +203,24 @@ impl Ant {
     pub(crate) fn reset(&mut self, start: CellIndex) {
         self.path.clear();
         self.path.push(start);
+        self.pos = start;
         self.length = 0.0;
         self.status = AntStatus::Waiting;
         self.last_dir = None;
         self.backtracks = 0;
     }
 
-    /// Sends the ant out from S with its own random stream.
-    pub(crate) fn launch(&mut self, rng: ChaCha8Rng, marks: &mut Marks, target: CellIndex) {
+    /// Sends the ant out from S as ant `index` of `iteration`, with its own random stream.
+    pub(crate) fn launch(
+        &mut self,
+        streams: &Streams,
+        (iteration, index): (usize, usize),
+        marks: &mut Marks,
+        target: CellIndex,
+    ) {
         let start = self.path[0];
         self.reset(start);
-        self.rng = rng;
+        streams.set(&mut self.rng, iteration, index);
         self.generation = marks.next_generation();
         marks.mark(start, self.generation);
         self.status = if start == target {
@@ -200,6 +249,8 @@ pub struct WalkSettings {
     pub guidance: Option<Guidance>,
     pub deterministic: bool,
     pub q0: f64,
+    /// [`threshold`]`(q0)`.
+    pub q0_threshold: u64,
     pub dead_end: DeadEnd,
 }
 
@@ -279,108 +330,187 @@ impl Walk<'_> {
     }
 
     /// τ^α·η^β of the step from the ant's cell in direction `d` into `j` (Eq. 2's numerator).
-    #[inline]
     pub fn weight(&self, ant: &Ant, d: u8, j: CellIndex) -> f64 {
-        self.weight_from(ant.position(), ant.last_dir, ant.length, d, j)
-    }
-
-    #[inline(always)]
-    fn weight_from(
-        &self,
-        cur: CellIndex,
-        last: Option<u8>,
-        length: f64,
-        d: u8,
-        j: CellIndex,
-    ) -> f64 {
-        let diagonal = d & 1 == 1;
-        // c = 1 when the step changes the direction of the step into the current cell.
-        let turn = last.is_some_and(|l| l != d);
-        let step = if diagonal { SQRT_2 } else { 1.0 };
-        self.pheromone.tau_alpha(cur, d as usize)
-            * self.heuristic.eta_beta(j, diagonal, turn, length + step)
+        let cur = ant.position();
+        let turn = ant.last_dir.is_some_and(|l| l != d);
+        let eta = self
+            .heuristic
+            .eta_beta(j, d & 1 == 1, turn, ant.length + step_of(d));
+        self.pheromone.tau_alpha(cur, d as usize) * eta
     }
 
     /// One move of a walking ant: choose and take a step, or handle the dead end.
     pub fn advance(&self, ant: &mut Ant, marks: &mut Marks) {
         debug_assert_eq!(ant.status, AntStatus::Walking);
-        let cur = ant.position();
-        let mask = self.nb.mask(cur);
-        let gmask = self.guidance_mask(cur);
-        // The candidates direction guidance keeps, with their weights, in direction order:
-        // only the allowed, guided directions are visited (three of eight for a diagonal
-        // S→T), the others only when none of these is free.
-        let mut kept = [(0u8, 0usize); 8];
-        let mut weights = [0.0f64; 8];
-        let mut n = self.gather(ant, marks, cur, mask & gmask, &mut kept, &mut weights);
-        if n == 0 {
-            // No candidate survived guidance: the roulette wheel over all of them (3.1,
-            // Fig. 3(b)); with none at all the ant is at a dead end.
-            n = self.gather(ant, marks, cur, mask & !gmask, &mut kept, &mut weights);
-            if n == 0 {
-                self.dead_end(ant);
-                return;
-            }
-            let (d, j) = kept[roulette(&weights[..n], &mut ant.rng)];
-            self.take(ant, marks, d, j);
-            return;
-        }
-        let w = &weights[..n];
-        // Eq. 9: with probability q0 the best candidate, else the roulette wheel. q < q0
-        // (not ≤) so that q0 = 0 never and q0 = 1 always chooses deterministically.
-        let pick = if self.settings.deterministic && uniform(&mut ant.rng) < self.settings.q0 {
-            argmax(w, &mut ant.rng)
-        } else {
-            roulette(w, &mut ant.rng)
-        };
-        let (d, j) = kept[pick];
-        self.take(ant, marks, d, j);
+        self.walk(ant, marks, 1);
     }
 
-    /// The unvisited neighbours in the directions of `dirs` (a bit set), in direction order,
-    /// with their weights; returns how many.
+    /// Walks a launched ant until it arrives or dies; returns its moves. The same moves as
+    /// [`Walk::advance`] one after another.
+    pub fn walk_to_end(&self, ant: &mut Ant, marks: &mut Marks) -> u64 {
+        self.walk(ant, marks, u64::MAX)
+    }
+
+    /// Up to `limit` moves (fewer when the ant arrives or dies), with the way of reading τ^α
+    /// and the form of η^β chosen once rather than per candidate.
+    fn walk(&self, ant: &mut Ant, marks: &mut Marks, limit: u64) -> u64 {
+        match self.pheromone.tau_alpha_edges() {
+            Some(edges) => self.walk_with(ant, marks, limit, UpToDate(edges)),
+            None => self.walk_with(ant, marks, limit, CatchingUp(self.pheromone)),
+        }
+    }
+
+    /// [`Walk::walk`] with one way of reading τ^α, the form of η^β chosen next.
     #[inline(always)]
-    fn gather(
+    fn walk_with(&self, ant: &mut Ant, marks: &mut Marks, limit: u64, edges: impl Edges) -> u64 {
+        match self.heuristic.eta() {
+            Eta::Distance(d) => self.walk_by(ant, marks, limit, &edges, distance_eta(d)),
+            Eta::Adaptive(table) => self.walk_by(ant, marks, limit, &edges, adaptive_eta(table)),
+            Eta::Travelled(h) => self.walk_by(ant, marks, limit, &edges, travelled_eta(h)),
+        }
+    }
+
+    /// The moves, for one way of reading τ^α (`edges`) and of computing η^β
+    /// (`eta(j, diagonal, turn, travelled)`). The ant's position, length and last direction
+    /// live in locals while it walks (they are written back before a dead end is handled
+    /// and at the end), so a move reads and writes the ant's fields only through its path
+    /// and its random stream.
+    #[inline(always)]
+    fn walk_by(
         &self,
-        ant: &Ant,
-        marks: &Marks,
-        cur: CellIndex,
-        dirs: u8,
-        kept: &mut [(u8, CellIndex); 8],
-        weights: &mut [f64; 8],
-    ) -> usize {
-        let mut n = 0;
+        ant: &mut Ant,
+        marks: &mut Marks,
+        limit: u64,
+        edges: &impl Edges,
+        eta: impl Fn(CellIndex, bool, bool, f64) -> f64,
+    ) -> u64 {
+        if ant.status != AntStatus::Walking {
+            return 0;
+        }
+        let target = self.settings.target;
+        let mut at = Stride::of(ant);
+        let mut c = Gathered::default();
+        let mut buf = [0.0; 8];
+        let mut moves = 0;
+        while moves < limit {
+            moves += 1;
+            let mask = self.nb.mask(at.pos);
+            let gmask = self.guidance_mask(at.pos);
+            let tau = edges.out_of(at.pos, &mut buf);
+            // The candidates direction guidance keeps: only the allowed, guided directions
+            // are visited (three of eight for a diagonal S→T), the others only when none of
+            // these is free.
+            let guided = self.unvisited(&at, marks, mask & gmask);
+            let d = if guided != 0 {
+                // Eq. 9: with probability q0 the best candidate, else the roulette wheel.
+                // q < q0 (not ≤) so that q0 = 0 never and q0 = 1 always chooses
+                // deterministically.
+                let best =
+                    self.settings.deterministic && below(&mut ant.rng, self.settings.q0_threshold);
+                if guided & (guided - 1) == 0 {
+                    // One candidate: it, whatever the draws; the roulette's draw is still
+                    // taken so that the stream moves on as it always has.
+                    if !best {
+                        ant.rng.next_u64();
+                    }
+                    guided.trailing_zeros() as u8
+                } else {
+                    self.weigh(&at, tau, guided, &eta, &mut c);
+                    let pick = if best {
+                        c.argmax(&mut ant.rng)
+                    } else {
+                        c.roulette(&mut ant.rng)
+                    };
+                    c.dirs[pick & 7]
+                }
+            } else {
+                // No candidate survived guidance: the roulette wheel over all of them (3.1,
+                // Fig. 3(b)); with none at all the ant is at a dead end.
+                let others = self.unvisited(&at, marks, mask & !gmask);
+                if others == 0 {
+                    at.store(ant);
+                    self.dead_end(ant);
+                    if ant.status != AntStatus::Walking {
+                        break;
+                    }
+                    at = Stride::of(ant);
+                    continue;
+                }
+                if others & (others - 1) == 0 {
+                    ant.rng.next_u64();
+                    others.trailing_zeros() as u8
+                } else {
+                    self.weigh(&at, tau, others, &eta, &mut c);
+                    c.dirs[c.roulette(&mut ant.rng) & 7]
+                }
+            };
+            // Take the step.
+            let j = self.nb.neighbour(at.pos, d as usize);
+            ant.path.push(j);
+            marks.mark(j, at.generation);
+            at.pos = j;
+            at.length += step_of(d);
+            at.turns = !(1 << d);
+            if j == target {
+                ant.status = AntStatus::Arrived;
+                break;
+            }
+        }
+        at.store(ant);
+        moves
+    }
+
+    /// The directions of `dirs` (a bit set) whose neighbour the ant has not visited.
+    #[inline(always)]
+    fn unvisited(&self, at: &Stride, marks: &Marks, dirs: u8) -> u8 {
+        let mut free = 0;
         let mut bits = dirs;
         while bits != 0 {
-            let d = bits.trailing_zeros() as u8;
+            let d = bits.trailing_zeros() as usize & 7;
             bits &= bits - 1;
-            let j = self.nb.neighbour(cur, d as usize);
-            if !marks.is_visited(j, ant.generation) {
-                kept[n] = (d, j);
-                weights[n] = self.weight_from(cur, ant.last_dir, ant.length, d, j);
-                n += 1;
-            }
+            let j = self.nb.neighbour(at.pos, d);
+            free |= u8::from(!marks.is_visited(j, at.generation)) << d;
         }
-        n
+        free
     }
 
-    /// Moves the ant one step in direction `d` into `j`.
+    /// The candidates of `dirs` (a bit set of at least two), in direction order, with their
+    /// weights τ^α·η^β (`tau`: τ^α of the edges out of the ant's cell).
     #[inline(always)]
-    fn take(&self, ant: &mut Ant, marks: &mut Marks, d: u8, j: CellIndex) {
-        ant.path.push(j);
-        marks.mark(j, ant.generation);
-        ant.length += if d & 1 == 1 { SQRT_2 } else { 1.0 };
-        ant.last_dir = Some(d);
-        if j == self.settings.target {
-            ant.status = AntStatus::Arrived;
+    fn weigh(
+        &self,
+        at: &Stride,
+        tau: &[f64],
+        dirs: u8,
+        eta: &impl Fn(CellIndex, bool, bool, f64) -> f64,
+        c: &mut Gathered,
+    ) {
+        c.n = 0;
+        let mut bits = dirs;
+        while bits != 0 {
+            let d = bits.trailing_zeros() as usize & 7;
+            bits &= bits - 1;
+            let j = self.nb.neighbour(at.pos, d);
+            let slot = c.n & 7;
+            c.dirs[slot] = d as u8;
+            c.weights[slot] = tau[d]
+                * eta(
+                    j,
+                    d & 1 == 1,
+                    at.turns & (1 << d) != 0,
+                    at.length + step_of(d as u8),
+                );
+            c.n += 1;
         }
     }
 
+    #[cold]
     fn dead_end(&self, ant: &mut Ant) {
         if self.settings.dead_end == DeadEnd::Backtrack && ant.path.len() > 1 {
             // Step back; the dead-end cell stays marked, so it is never entered again.
             let here = ant.path.pop().expect("len > 1");
-            let prev = ant.position();
+            let prev = *ant.path.last().expect("len > 1");
+            ant.pos = prev;
             ant.length -= step_cost(self.nb, prev, here);
             ant.length = ant.length.max(0.0);
             ant.last_dir = match ant.path.len() {
@@ -394,54 +524,186 @@ impl Walk<'_> {
     }
 }
 
+/// The candidates one move gathers: direction and weight, `n` of them (slots from `n` on
+/// hold leftovers).
+#[derive(Default)]
+struct Gathered {
+    n: usize,
+    dirs: [u8; 8],
+    weights: [f64; 8],
+}
+
+impl Gathered {
+    fn of(weights: &[f64]) -> Gathered {
+        assert!(
+            (1..=8).contains(&weights.len()),
+            "one to eight weights, one per direction"
+        );
+        let mut g = Gathered {
+            n: weights.len(),
+            ..Gathered::default()
+        };
+        g.weights[..weights.len()].copy_from_slice(weights);
+        g
+    }
+
+    /// Eq. 2's roulette wheel (see [`roulette`]).
+    #[inline(always)]
+    fn roulette(&self, rng: &mut ChaCha8Rng) -> usize {
+        if self.n == 1 {
+            // Whatever the draw, the only candidate (also when its weight is 0 or not
+            // finite); the draw is still taken, so the stream moves on as it always has.
+            rng.next_u64();
+            return 0;
+        }
+        let w = &self.weights[..self.n];
+        let u = uniform(rng);
+        let total: f64 = w.iter().sum();
+        if !is_positive_finite(total) {
+            return ((u * w.len() as f64) as usize).min(w.len() - 1);
+        }
+        let r = u * total;
+        let mut acc = 0.0;
+        for (i, x) in w.iter().enumerate() {
+            acc += x;
+            if r < acc {
+                return i;
+            }
+        }
+        // Rounding left r at the very top: the last candidate with a positive weight.
+        w.iter().rposition(|&x| x > 0.0).unwrap_or(w.len() - 1)
+    }
+
+    /// Eq. 9's argmax (see [`argmax`]).
+    #[inline(always)]
+    fn argmax(&self, rng: &mut ChaCha8Rng) -> usize {
+        if self.n == 1 {
+            return 0;
+        }
+        let w = &self.weights[..self.n];
+        let best = w.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        // The candidates equal to the best, as a bit set.
+        let mut ties = 0u32;
+        for (i, &x) in w.iter().enumerate() {
+            ties |= ((x == best) as u32) << i;
+        }
+        let count = ties.count_ones() as usize;
+        if count > 1 {
+            let nth = ((uniform(rng) * count as f64) as usize).min(count - 1);
+            for _ in 0..nth {
+                ties &= ties - 1;
+            }
+        }
+        // With no candidate equal to the best (all NaN), the first.
+        (ties.trailing_zeros() as usize) & 7
+    }
+}
+
+/// 0 < x < ∞ (false for NaN): the bit patterns of the positive finite numbers are
+/// 1..=0x7FEF_FFFF_FFFF_FFFF, so one subtraction and one comparison decide it.
+#[inline(always)]
+fn is_positive_finite(x: f64) -> bool {
+    x.to_bits().wrapping_sub(1) < f64::MAX.to_bits()
+}
+
+/// How a move reads τ^α on the eight edges out of a cell.
+trait Edges {
+    fn out_of<'a>(&'a self, cell: CellIndex, buf: &'a mut CellEdges) -> &'a [f64];
+}
+
+/// Every edge is up to date: τ^α of all of them, index `cell·8 + direction`.
+struct UpToDate<'a>(&'a [f64]);
+
+impl Edges for UpToDate<'_> {
+    #[inline(always)]
+    fn out_of<'a>(&'a self, cell: CellIndex, _: &'a mut CellEdges) -> &'a [f64] {
+        &self.0[cell * 8..cell * 8 + 8]
+    }
+}
+
+/// Some cells lag behind the updates (a lazy update): caught up as they are read.
+struct CatchingUp<'p>(&'p Pheromone);
+
+impl Edges for CatchingUp<'_> {
+    #[inline(always)]
+    fn out_of<'a>(&'a self, cell: CellIndex, buf: &'a mut CellEdges) -> &'a [f64] {
+        self.0.tau_alpha_from(cell, buf)
+    }
+}
+
+/// Where a walking ant is: its cell, the length walked, as a bit set the directions whose
+/// step would turn (c = 1 of Eq. 6; none before the first step), and its visited mark.
+struct Stride {
+    pos: CellIndex,
+    length: f64,
+    turns: u8,
+    generation: u32,
+}
+
+impl Stride {
+    #[inline(always)]
+    fn of(ant: &Ant) -> Stride {
+        Stride {
+            pos: ant.pos,
+            length: ant.length,
+            turns: ant.last_dir.map_or(0, |l| !(1u8 << l)),
+            generation: ant.generation,
+        }
+    }
+
+    #[inline(always)]
+    fn store(&self, ant: &mut Ant) {
+        ant.pos = self.pos;
+        ant.length = self.length;
+        ant.last_dir = (self.turns != 0).then(|| (!self.turns).trailing_zeros() as u8);
+    }
+}
+
+/// Eq. 3's η^β: 1 for an orthogonal step, `diagonal` = (1/√2)^β for a diagonal one.
+#[inline(always)]
+fn distance_eta(diagonal: f64) -> impl Fn(CellIndex, bool, bool, f64) -> f64 {
+    move |_, diag, _, _| if diag { diagonal } else { 1.0 }
+}
+
+/// Eq. 6's η'^β from the per-cell table (straight at 2j, turning at 2j + 1).
+#[inline(always)]
+fn adaptive_eta(table: &[f64]) -> impl Fn(CellIndex, bool, bool, f64) -> f64 + '_ {
+    move |j, _, turn, _| table[2 * j + turn as usize]
+}
+
+/// Eq. 6 with the distance travelled for d_Sj.
+#[inline(always)]
+fn travelled_eta(h: &Heuristic) -> impl Fn(CellIndex, bool, bool, f64) -> f64 + '_ {
+    move |j, diag, turn, travelled| h.eta_beta(j, diag, turn, travelled)
+}
+
+/// The cost of a step in direction `d`: √2 for a diagonal, 1 otherwise.
+#[inline(always)]
+fn step_of(d: u8) -> f64 {
+    if d & 1 == 1 { SQRT_2 } else { 1.0 }
+}
+
 fn dir_between(nb: &Neighbourhood, from: CellIndex, to: CellIndex) -> Option<u8> {
     nb.moves(from).find(|&(_, j)| j == to).map(|(d, _)| d as u8)
 }
 
 fn step_cost(nb: &Neighbourhood, from: CellIndex, to: CellIndex) -> f64 {
     match dir_between(nb, from, to) {
-        Some(d) if d & 1 == 1 => SQRT_2,
+        Some(d) => step_of(d),
         _ => 1.0,
     }
 }
 
 /// Eq. 2: candidate i with probability w_i / Σw. When every weight is zero or the sum is
 /// not finite (τ or η underflowed or overflowed), all candidates are equally likely.
+/// At most eight weights (one per direction); the move itself calls [`Gathered::roulette`].
 pub fn roulette(weights: &[f64], rng: &mut ChaCha8Rng) -> usize {
-    let u = uniform(rng);
-    let total: f64 = weights.iter().sum();
-    if !(total > 0.0 && total.is_finite()) {
-        return ((u * weights.len() as f64) as usize).min(weights.len() - 1);
-    }
-    let r = u * total;
-    let mut acc = 0.0;
-    for (i, w) in weights.iter().enumerate() {
-        acc += w;
-        if r < acc {
-            return i;
-        }
-    }
-    // Rounding left r at the very top: the last candidate with a positive weight.
-    weights
-        .iter()
-        .rposition(|&w| w > 0.0)
-        .unwrap_or(weights.len() - 1)
+    Gathered::of(weights).roulette(rng)
 }
 
-/// Eq. 9's argmax, ties broken uniformly by the ant's random stream.
+/// Eq. 9's argmax, ties broken uniformly by the ant's random stream. At most eight weights.
 pub fn argmax(weights: &[f64], rng: &mut ChaCha8Rng) -> usize {
-    let best = weights.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let ties = weights.iter().filter(|&&w| w == best).count();
-    if ties <= 1 {
-        return weights.iter().position(|&w| w == best).unwrap_or(0);
-    }
-    let nth = ((uniform(rng) * ties as f64) as usize).min(ties - 1);
-    weights
-        .iter()
-        .enumerate()
-        .filter(|&(_, &w)| w == best)
-        .nth(nth)
-        .map_or(0, |(i, _)| i)
+    Gathered::of(weights).argmax(rng)
 }
 
 #[cfg(test)]
@@ -512,6 +774,42 @@ mod tests {
             assert!(roulette(&[f64::INFINITY, 1.0, 1.0], &mut rng) < 3);
         }
         assert_eq!(seen, [true; 3]);
+    }
+
+    #[test]
+    fn below_threshold_agrees_with_uniform() {
+        let scale = 1.0 / (1u64 << 53) as f64;
+        let mut qs = vec![0.0, 1.0, 0.5, 0.25, 1e-300, 0.1, 0.7, 0.999_999_999_999];
+        let mut rng = ant_rng(3, 1, 2);
+        qs.extend((0..200).map(|_| uniform(&mut rng)));
+        for q in qs {
+            let t = threshold(q);
+            // Every integer near the threshold, and random ones.
+            let near = t.saturating_sub(3)..(t + 3).min(1 << 53);
+            let random = (0..50).map(|_| rng.next_u64() >> 11);
+            for m in near.chain(random) {
+                assert_eq!(m < t, (m as f64) * scale < q, "q {q} m {m}");
+            }
+        }
+    }
+
+    #[test]
+    fn positive_finite_by_bit_pattern() {
+        for x in [f64::MIN_POSITIVE, 5e-324, 1.0, f64::MAX, 1e300] {
+            assert!(is_positive_finite(x), "{x}");
+        }
+        for x in [
+            0.0,
+            -0.0,
+            -1.0,
+            -5e-324,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ] {
+            assert!(!is_positive_finite(x), "{x}");
+        }
     }
 
     #[test]

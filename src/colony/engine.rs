@@ -2,13 +2,16 @@
 //! whole run go through the same move function, so a run is the same bit for bit however it
 //! is stepped and on however many threads its ants run.
 
-use super::ant::{Ant, AntStatus, Candidates, Guidance, Marks, Walk, WalkSettings, ant_rng, q0};
+use super::ant::{
+    Ant, AntStatus, Candidates, Guidance, Marks, Streams, Walk, WalkSettings, q0, threshold,
+};
 use super::heuristic::Heuristic;
 use super::params::{Config, Deposit};
 use super::pheromone::{Pheromone, bounds};
 use crate::grid::{CellIndex, Dir, Grid, Neighbourhood, Pos, turns};
 use rayon::prelude::*;
 use serde::Serialize;
+use std::sync::atomic::{AtomicBool, Ordering};
 use thiserror::Error;
 
 /// How far one call to [`Colony::step`] goes.
@@ -104,6 +107,27 @@ pub enum ColonyError {
 /// threads costs more than it saves (on a 20×20 map an ant walks ~30 moves in ~1 µs).
 const PARALLEL_MIN_MOVES: u64 = 10_000;
 
+/// Set once a caller has looked at the whole pheromone map through a shared reference (a
+/// flag that a `&Colony` can set and that clones with the colony).
+#[derive(Debug, Default)]
+struct WholeMapViews(AtomicBool);
+
+impl WholeMapViews {
+    fn want_all(&self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
+
+    fn wants_all(&self) -> bool {
+        self.0.load(Ordering::Relaxed)
+    }
+}
+
+impl Clone for WholeMapViews {
+    fn clone(&self) -> Self {
+        WholeMapViews(AtomicBool::new(self.wants_all()))
+    }
+}
+
 /// The MsAACO colony on one map.
 #[derive(Clone, Debug)]
 pub struct Colony {
@@ -115,6 +139,8 @@ pub struct Colony {
     target_cell: CellIndex,
     config: Config,
     seed: u64,
+    /// The ants' random streams, keyed by the seed.
+    streams: Streams,
     heuristic: Heuristic,
     pheromone: Pheromone,
     guidance: Option<Guidance>,
@@ -135,6 +161,12 @@ pub struct Colony {
     iteration_best: Option<FoundPath>,
     stats: Vec<IterationStats>,
     moves: u64,
+    /// `moves` when the current iteration began.
+    moves_at_begin: u64,
+    /// Whether the whole pheromone map has been asked for.
+    views: WholeMapViews,
+    /// Forces the pheromone updates eager or lazy (tests); None: chosen per update.
+    eager_updates: Option<bool>,
     /// Moves of the ants walked in bulk in the last iteration (a work estimate).
     last_moves: u64,
     parallel_min_moves: u64,
@@ -176,6 +208,7 @@ impl Colony {
             start_cell,
             target_cell: grid.index(target),
             seed,
+            streams: Streams::new(seed),
             heuristic,
             pheromone,
             guidance,
@@ -191,6 +224,9 @@ impl Colony {
             iteration_best: None,
             stats: Vec::new(),
             moves: 0,
+            moves_at_begin: 0,
+            views: WholeMapViews::default(),
+            eager_updates: None,
             last_moves: 0,
             parallel_min_moves: PARALLEL_MIN_MOVES,
             grid: grid.clone(),
@@ -236,9 +272,13 @@ impl Colony {
 
     fn finish_ant(&mut self) {
         self.prepare_current();
-        while self.ants[self.current].status() == AntStatus::Walking {
-            self.advance_current();
-        }
+        let walk = Walk {
+            nb: &self.nb,
+            pheromone: &self.pheromone,
+            heuristic: &self.heuristic,
+            settings: self.settings(),
+        };
+        self.moves += walk.walk_to_end(&mut self.ants[self.current], &mut self.marks[0]);
         self.retire_current_if_done();
     }
 
@@ -249,8 +289,8 @@ impl Colony {
         }
         let i = self.current;
         if self.ants[i].status() == AntStatus::Waiting {
-            let rng = ant_rng(self.seed, self.done + 1, i);
-            self.ants[i].launch(rng, &mut self.marks[0], self.target_cell);
+            let ant = (self.done + 1, i);
+            self.ants[i].launch(&self.streams, ant, &mut self.marks[0], self.target_cell);
         }
     }
 
@@ -288,7 +328,7 @@ impl Colony {
             }
         }
         let (first, last) = (self.current, self.iteration_ants);
-        let (seed, iteration) = (self.seed, self.done + 1);
+        let (streams, iteration) = (&self.streams, self.done + 1);
         let moves_before = self.moves;
         let walk = Walk {
             nb: &self.nb,
@@ -320,7 +360,7 @@ impl Colony {
                     let base = first + c * chunk;
                     ants.iter_mut()
                         .enumerate()
-                        .map(|(o, ant)| walk_ant(&walk, ant, marks, seed, iteration, base + o))
+                        .map(|(o, ant)| walk_ant(&walk, ant, marks, streams, iteration, base + o))
                         .sum::<u64>()
                 })
                 .sum()
@@ -329,7 +369,7 @@ impl Colony {
             self.ants[first..last]
                 .iter_mut()
                 .enumerate()
-                .map(|(o, ant)| walk_ant(&walk, ant, marks, seed, iteration, first + o))
+                .map(|(o, ant)| walk_ant(&walk, ant, marks, streams, iteration, first + o))
                 .sum()
         };
         self.moves += moves;
@@ -352,6 +392,7 @@ impl Colony {
         }
         self.current = 0;
         self.q0 = self.q0_for(self.done + 1);
+        self.moves_at_begin = self.moves;
         self.in_iteration = true;
     }
 
@@ -363,6 +404,7 @@ impl Colony {
             guidance: self.guidance,
             deterministic: self.config.strategies.deterministic_transition,
             q0: self.q0,
+            q0_threshold: threshold(self.q0),
             dead_end: self.config.strategies.dead_end,
         }
     }
@@ -423,40 +465,46 @@ impl Colony {
             }
         }
         // Eq. 4–5: evaporate, then deposit Q/L on the depositing paths.
-        self.pheromone.evaporate(p.rho);
-        let deposit = |pher: &mut Pheromone, nb: &Neighbourhood, path: &[CellIndex], len: f64| {
-            if len > 0.0 {
-                pher.deposit(nb, path, p.q / len);
-            }
+        let deposits: Vec<(&[CellIndex], f64)> = match self.config.strategies.deposit {
+            Deposit::All => ants
+                .iter()
+                .filter(|a| a.status() == AntStatus::Arrived)
+                .filter_map(|a| deposit(a.path(), a.length(), p.q))
+                .collect(),
+            Deposit::IterationBest => self
+                .iteration_best
+                .iter()
+                .filter_map(|b| deposit(&b.cells, b.length, p.q))
+                .collect(),
+            Deposit::BestSoFar => self
+                .best
+                .iter()
+                .filter_map(|b| deposit(&b.cells, b.length, p.q))
+                .collect(),
         };
-        match self.config.strategies.deposit {
-            Deposit::All => {
-                for a in ants.iter().filter(|a| a.status() == AntStatus::Arrived) {
-                    deposit(&mut self.pheromone, &self.nb, a.path(), a.length());
-                }
-            }
-            Deposit::IterationBest => {
-                if let Some(ib) = &self.iteration_best {
-                    deposit(&mut self.pheromone, &self.nb, &ib.cells, ib.length);
-                }
-            }
-            Deposit::BestSoFar => {
-                if let Some(b) = &self.best {
-                    deposit(&mut self.pheromone, &self.nb, &b.cells, b.length);
-                }
-            }
-        }
         // Eq. 12–13, with mpl the iteration's shortest path; without one, the last bounds.
-        if self.config.strategies.pheromone_bounds {
+        let clamp = if self.config.strategies.pheromone_bounds {
             match &self.iteration_best {
-                Some(ib) if ib.length > 0.0 => {
-                    let (lo, hi) = bounds(p.rho, ib.length, p.z);
-                    self.pheromone.clamp(&self.nb, lo, hi);
-                }
-                _ => self.pheromone.clamp_again(&self.nb),
+                Some(ib) if ib.length > 0.0 => Some(bounds(p.rho, ib.length, p.z)),
+                _ => self.pheromone.limits(),
             }
+        } else {
+            None
+        };
+        // Eagerly when the ants walked through more cells than the map has (updating every
+        // edge is then the cheaper way) or when the whole map is being looked at (the
+        // pheromone overlay reads all of it); else lazily, the walked cells brought up to
+        // date now as they are read again next iteration. The values are the same.
+        let walked = self.moves - self.moves_at_begin;
+        let eager = self
+            .eager_updates
+            .unwrap_or(self.views.wants_all() || walked >= self.grid.len() as u64);
+        self.pheromone
+            .update(&self.nb, p.rho, &deposits, clamp, eager);
+        if !eager {
+            self.pheromone
+                .settle_cells(ants.iter().flat_map(|a| a.path().iter().copied()));
         }
-        self.pheromone.finish_update();
         let limits = self.pheromone.limits();
         self.stats.push(IterationStats {
             k,
@@ -534,6 +582,13 @@ impl Colony {
             seed,
         )
         .expect("a running colony's own settings are valid");
+    }
+
+    /// Makes every pheromone update eager or lazy (None: chosen per update, the default).
+    /// Results do not depend on it.
+    #[cfg(test)]
+    pub(crate) fn force_eager_updates(&mut self, eager: Option<bool>) {
+        self.eager_updates = eager;
     }
 
     /// Spreads an iteration's ants over threads only when they are expected to make at
@@ -619,8 +674,10 @@ impl Colony {
         &self.nb
     }
 
-    /// Per cell, the largest τ on an edge entering it.
+    /// Per cell, the largest τ on an edge entering it. From now on every update keeps the
+    /// whole map up to date (see [`Pheromone`]), as the caller is likely to ask again.
     pub fn cell_pheromone(&self) -> Vec<f64> {
+        self.views.want_all();
         self.pheromone.cell_max(&self.nb)
     }
 
@@ -671,7 +728,7 @@ impl Colony {
         let (cands, q0) = if ant.status() == AntStatus::Waiting {
             let mut probe = Ant::new(self.start_cell);
             let mut marks = Marks::new(self.grid.len());
-            probe.launch(ant_rng(0, 0, 0), &mut marks, self.target_cell);
+            probe.launch(&self.streams, (0, 0), &mut marks, self.target_cell);
             if probe.status() != AntStatus::Walking {
                 return None;
             }
@@ -749,21 +806,30 @@ fn walk_ant(
     walk: &Walk<'_>,
     ant: &mut Ant,
     marks: &mut Marks,
-    seed: u64,
+    streams: &Streams,
     iteration: usize,
     index: usize,
 ) -> u64 {
-    ant.launch(ant_rng(seed, iteration, index), marks, walk.settings.target);
-    let mut moves = 0;
-    while ant.status() == AntStatus::Walking {
-        walk.advance(ant, marks);
-        moves += 1;
-    }
-    moves
+    ant.launch(streams, (iteration, index), marks, walk.settings.target);
+    walk.walk_to_end(ant, marks)
 }
 
-/// Turns of a path given by its cells (as [`turns`] counts them), without allocating.
-fn cell_turns(grid: &Grid, cells: &[CellIndex]) -> usize {
+/// Eq. 5's deposit of a path of length `len`: Q/L on its edges (none for a path of length 0).
+fn deposit(path: &[CellIndex], len: f64, q: f64) -> Option<(&[CellIndex], f64)> {
+    (len > 0.0).then(|| (path, q / len))
+}
+
+/// Turns of a path of single moves given by its cells (as [`turns`] counts them), without
+/// allocating. On a map three or more columns wide the index difference of two
+/// neighbouring cells, dr·cols + dc, names the step (dr, dc): comparing differences then
+/// compares steps without turning indices into positions (a division each).
+pub(crate) fn cell_turns(grid: &Grid, cells: &[CellIndex]) -> usize {
+    if grid.cols() >= 3 {
+        return cells
+            .windows(3)
+            .filter(|w| w[1].wrapping_sub(w[0]) != w[2].wrapping_sub(w[1]))
+            .count();
+    }
     let step = |a: CellIndex, b: CellIndex| {
         let (p, q) = (grid.pos(a), grid.pos(b));
         (

@@ -26,7 +26,11 @@ pub fn weight_h(p: &Params, d_jt: f64, d_st: f64) -> f64 {
 
 /// η' of Eq. 6 (with G + H = 1): `1 / (G·d_Sj + a·c + H·d_jT)`.
 pub fn adaptive_eta(p: &Params, d_sj: f64, d_jt: f64, d_st: f64, turn: bool) -> f64 {
-    let h = weight_h(p, d_jt, d_st);
+    adaptive_eta_with_h(p, d_sj, d_jt, weight_h(p, d_jt, d_st), turn)
+}
+
+/// Eq. 6 with H of Eq. 7 already known (it depends on j only, not on the turn).
+fn adaptive_eta_with_h(p: &Params, d_sj: f64, d_jt: f64, h: f64, turn: bool) -> f64 {
     let g = 1.0 - h;
     let c = if turn { 1.0 } else { 0.0 };
     1.0 / (g * d_sj + p.a * c + h * d_jt)
@@ -54,7 +58,28 @@ enum Mode {
     },
 }
 
+/// How a move computes η^β, chosen once per move (or per ant) rather than per candidate.
+#[derive(Clone, Copy)]
+pub enum Eta<'a> {
+    /// Eq. 3: (1/√2)^β for a diagonal step, 1 for an orthogonal one.
+    Distance(f64),
+    /// Eq. 6 with d_Sj Euclidean: η'^β at `2j` (straight) and `2j + 1` (turning).
+    Adaptive(&'a [f64]),
+    /// Eq. 6 with the distance travelled: [`Heuristic::eta_beta`] per step.
+    Travelled(&'a Heuristic),
+}
+
 impl Heuristic {
+    /// The form of η^β the ants' moves read.
+    #[inline]
+    pub fn eta(&self) -> Eta<'_> {
+        match &self.mode {
+            Mode::Distance { diagonal_beta } => Eta::Distance(*diagonal_beta),
+            Mode::Adaptive { table } => Eta::Adaptive(table),
+            Mode::Travelled { .. } => Eta::Travelled(self),
+        }
+    }
+
     pub fn new(grid: &Grid, start: Pos, target: Pos, p: &Params, s: &Strategies) -> Self {
         let d_st = euclidean(start, target);
         let mode = if !s.adaptive_heuristic || d_st == 0.0 {
@@ -65,19 +90,20 @@ impl Heuristic {
             let cells = 0..grid.len();
             match s.start_distance {
                 StartDistance::Euclidean => {
-                    let eta = |j: CellIndex, turn: bool| {
+                    // Per cell the distances and H once, then η'^β straight and turning;
+                    // no move enters an obstacle, so its entries stay 0.
+                    let etas = |j: CellIndex| {
+                        if !grid.is_free_index(j) {
+                            return [0.0; 2];
+                        }
                         let pj = grid.pos(j);
-                        let e = adaptive_eta(
-                            p,
-                            euclidean(start, pj),
-                            euclidean(pj, target),
-                            d_st,
-                            turn,
-                        );
-                        pow(e, p.beta)
+                        let (d_sj, d_jt) = (euclidean(start, pj), euclidean(pj, target));
+                        let h = weight_h(p, d_jt, d_st);
+                        let eta = |turn| pow(adaptive_eta_with_h(p, d_sj, d_jt, h, turn), p.beta);
+                        [eta(false), eta(true)]
                     };
                     Mode::Adaptive {
-                        table: cells.flat_map(|j| [eta(j, false), eta(j, true)]).collect(),
+                        table: cells.flat_map(etas).collect(),
                     }
                 }
                 StartDistance::Travelled => {

@@ -95,6 +95,42 @@ fn thread_count_does_not_change_the_run() {
 }
 
 #[test]
+fn eager_and_lazy_pheromone_updates_give_identical_runs() {
+    for variant in Variant::ALL {
+        for dead_end in [DeadEnd::Die, DeadEnd::Backtrack] {
+            for rule in [Diagonal::NoCornerCut, Diagonal::Never] {
+                let mut config = small(variant);
+                config.strategies.dead_end = dead_end;
+                config.params.diagonal = rule;
+                config.params.iterations = 40;
+                let run = |eager: Option<bool>| {
+                    let mut c = colony(ROOMS, config.clone(), 3);
+                    c.force_eager_updates(eager);
+                    let r = json(&c.run());
+                    let edges: Vec<u64> =
+                        c.pheromone().edges().iter().map(|t| t.to_bits()).collect();
+                    (r, edges, c.pheromone().limits())
+                };
+                let what = format!("{variant:?} {dead_end:?} {rule}");
+                let eager = run(Some(true));
+                assert_eq!(eager, run(Some(false)), "{what}: lazy");
+                assert_eq!(eager, run(None), "{what}: chosen per update");
+                // Move by move, the weights the moving ant sees are the same too.
+                let (mut a, mut b) = (colony(ROOMS, config.clone(), 4), colony(ROOMS, config, 4));
+                a.force_eager_updates(Some(true));
+                b.force_eager_updates(Some(false));
+                for _ in 0..3000 {
+                    assert_eq!(a.next_move(), b.next_move(), "{what}");
+                    if !(a.step(Grain::Move) && b.step(Grain::Move)) {
+                        break;
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
 fn different_seeds_differ() {
     let a = json(&colony(ROOMS, small(Variant::Aco), 1).run());
     let b = json(&colony(ROOMS, small(Variant::Aco), 2).run());
@@ -431,4 +467,37 @@ fn best_so_far_breaks_length_ties_by_the_rule() {
         }
     }
     assert!(later_bends_less > 0, "no later equal path with fewer turns");
+}
+
+#[test]
+fn cell_turns_counts_as_turns_on_every_width() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    for cols in 1..=6usize {
+        let rows = 5;
+        let grid = Grid::new(rows, cols);
+        for _ in 0..200 {
+            // A random walk of single moves (any of the eight that stays on the map).
+            let mut at = Pos::new(
+                rng.next_u64() as usize % rows,
+                rng.next_u64() as usize % cols,
+            );
+            let mut cells = vec![grid.index(at)];
+            for _ in 0..(rng.next_u64() % 12) {
+                let d = Dir::ALL[rng.next_u64() as usize % 8];
+                let (dr, dc) = d.delta();
+                let (r, c) = (at.row as isize + dr, at.col as isize + dc);
+                if (0..rows as isize).contains(&r) && (0..cols as isize).contains(&c) {
+                    at = Pos::new(r as usize, c as usize);
+                    cells.push(grid.index(at));
+                }
+            }
+            let positions: Vec<Pos> = cells.iter().map(|&c| grid.pos(c)).collect();
+            assert_eq!(
+                engine::cell_turns(&grid, &cells),
+                turns(&positions),
+                "{cols} columns: {positions:?}"
+            );
+        }
+    }
 }
