@@ -1,14 +1,16 @@
 //! Flags shared by the subcommands: which map, which start and target.
 
 use super::bad;
-use antlab::experiment::Control;
+use antlab::colony::Budget;
 use antlab::experiment::compare::Contender;
+use antlab::experiment::{Control, guided};
 use antlab::grid::{Diagonal, Endpoints, Pos, Problem, ProblemSpec};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
 
 /// Where the planning problem comes from.
 #[derive(Args, Debug, Default, Clone)]
@@ -332,4 +334,73 @@ pub fn contenders(
         }
     };
     Ok((rows, index, rule))
+}
+
+/// A search budget as `STATES`, `SECONDSs` or `STATES,SECONDSs` (the parts given); zero is
+/// refused (a search that may not look at a single state proves nothing).
+pub fn budget_parts(s: &str) -> Result<(Option<usize>, Option<Duration>), String> {
+    let (mut states, mut time) = (None, None);
+    for part in s.split(',').map(str::trim) {
+        if let Some(secs) = part.strip_suffix('s') {
+            let secs: f64 = secs
+                .trim()
+                .parse()
+                .map_err(|_| format!("{part:?} is not a number of seconds"))?;
+            if !(secs > 0.0 && secs.is_finite()) {
+                return Err(format!("{part:?}: the time must be more than 0 seconds"));
+            }
+            time = Some(Duration::from_secs_f64(secs));
+        } else {
+            let n: usize = part
+                .replace('_', "")
+                .parse()
+                .map_err(|_| format!("{part:?} is neither STATES nor SECONDSs"))?;
+            if n == 0 {
+                return Err("0 states: the budget must allow at least one".into());
+            }
+            states = Some(n);
+        }
+    }
+    Ok((states, time))
+}
+
+/// `--guided-budget`: `off`, or the parts of a budget that differ from the default.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum GuidedBudget {
+    Off,
+    Parts(Option<usize>, Option<Duration>),
+}
+
+fn parse_guided_budget(s: &str) -> Result<GuidedBudget, String> {
+    if s.trim().eq_ignore_ascii_case("off") {
+        return Ok(GuidedBudget::Off);
+    }
+    let (states, time) = budget_parts(s)?;
+    Ok(GuidedBudget::Parts(states, time))
+}
+
+/// The guided optimum beside A* (`compare`, `trials`, `tune`).
+#[derive(Args, Debug, Default, Clone)]
+pub struct GuidedArgs {
+    /// The guided optimum shown beside A* with the gap split: `off`, or its search budget
+    /// as STATES, SECONDSs or STATES,SECONDSs (default: states scaled to the map — 16000
+    /// on 20×20, 50 on 512×512 — and 5s; when it runs out the table says so and gives the
+    /// proven bound)
+    #[arg(long, value_name = "BUDGET|off", value_parser = parse_guided_budget)]
+    pub guided_budget: Option<GuidedBudget>,
+}
+
+impl GuidedArgs {
+    /// The budget for `problem`, or `None` with `off`.
+    pub fn budget(&self, problem: &Problem) -> Option<Budget> {
+        let d = guided::default_budget(problem, Some(guided::DEFAULT_SECONDS));
+        match self.guided_budget {
+            Some(GuidedBudget::Off) => None,
+            None => Some(d),
+            Some(GuidedBudget::Parts(states, time)) => Some(Budget {
+                max_states: states.unwrap_or(d.max_states),
+                max_time: time.or(d.max_time),
+            }),
+        }
+    }
 }

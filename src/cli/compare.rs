@@ -1,7 +1,7 @@
 //! `antlab compare` (SPEC 7): every baseline once and a set of colony presets N times each
 //! on one map, in one table like the paper's Tables 2 and 4, or as JSON.
 
-use super::common::{MapArgs, check_runs, contenders};
+use super::common::{GuidedArgs, MapArgs, check_runs, contenders};
 use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit};
 use antlab::experiment::Keep;
@@ -46,6 +46,8 @@ pub struct CompareArgs {
     #[arg(long)]
     pub json: bool,
     #[command(flatten)]
+    pub guided: GuidedArgs,
+    #[command(flatten)]
     pub shard: super::shard::ShardArg,
 }
 
@@ -76,6 +78,9 @@ pub fn run_with(args: CompareArgs, source: &Source<'_>) -> CliResult {
     let Some(mut c) = done else { return Ok(()) };
     if let Some(i) = reference {
         c.pair_against(i).map_err(bad)?;
+    }
+    if let Some(budget) = args.guided.budget(&problem) {
+        c.add_guided(&problem, &budget);
     }
     if args.json {
         let mut v = output::compare_json(&c);

@@ -1,7 +1,7 @@
 //! `antlab path` (SPEC 7): plan one path with a classical baseline and print it as a table
 //! row or as one JSON object (an array with `--algo all`).
 
-use super::common::{MapArgs, load_config};
+use super::common::{MapArgs, budget_parts, load_config};
 use super::{CliResult, bad, emit};
 use antlab::colony::{Budget, Config, DeadEnd, GuidedOptimum, GuidedOutcome, guided_optimum};
 use antlab::experiment::output::map_json;
@@ -10,7 +10,6 @@ use antlab::search::{Algo, SearchResult, plan, plan_with};
 use clap::Args;
 use serde_json::{Value, json};
 use std::str::FromStr;
-use std::time::Duration;
 
 #[derive(Args, Debug, Default)]
 #[command(after_help = "Examples:\n  \
@@ -90,32 +89,14 @@ impl AlgoChoice {
     }
 }
 
-/// `--budget`: `STATES`, `SECONDSs` or `STATES,SECONDSs`; a part left out keeps its default,
-/// and zero is refused (a search that may not look at a single state proves nothing).
+/// `--budget`: `STATES`, `SECONDSs` or `STATES,SECONDSs`; a part left out keeps its default.
 fn parse_budget(s: &str) -> Result<Budget, String> {
-    let mut budget = Budget::default();
-    for part in s.split(',').map(str::trim) {
-        if let Some(secs) = part.strip_suffix('s') {
-            let secs: f64 = secs
-                .trim()
-                .parse()
-                .map_err(|_| format!("{part:?} is not a number of seconds"))?;
-            if !(secs > 0.0 && secs.is_finite()) {
-                return Err(format!("{part:?}: the time must be more than 0 seconds"));
-            }
-            budget.max_time = Some(Duration::from_secs_f64(secs));
-        } else {
-            let states: usize = part
-                .replace('_', "")
-                .parse()
-                .map_err(|_| format!("{part:?} is neither STATES nor SECONDSs"))?;
-            if states == 0 {
-                return Err("0 states: the budget must allow at least one".into());
-            }
-            budget.max_states = states;
-        }
-    }
-    Ok(budget)
+    let (states, time) = budget_parts(s)?;
+    let d = Budget::default();
+    Ok(Budget {
+        max_states: states.unwrap_or(d.max_states),
+        max_time: time.or(d.max_time),
+    })
 }
 
 pub fn run(args: PathArgs) -> CliResult {

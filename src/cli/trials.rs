@@ -1,7 +1,7 @@
 //! `antlab trials` (SPEC 7): N independent colony runs (seeds seed, seed+1, …) summarised
 //! as one row of Tables 4–9, as a table or one JSON object.
 
-use super::common::{ColonyArgs, check_runs};
+use super::common::{ColonyArgs, GuidedArgs, check_runs};
 use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit};
 use antlab::experiment::{output, table, trials};
@@ -24,6 +24,8 @@ pub struct TrialsArgs {
     #[arg(long)]
     pub json: bool,
     #[command(flatten)]
+    pub guided: GuidedArgs,
+    #[command(flatten)]
     pub shard: super::shard::ShardArg,
 }
 
@@ -40,7 +42,10 @@ pub fn run_with(args: TrialsArgs, source: &Source<'_>) -> CliResult {
         let (p, config) = (&setup.problem, &setup.config);
         trials::trials_with(p, config, setup.seed, args.runs, &mut |a, k| c.run(a, k)).map_err(bad)
     })?;
-    let Some(t) = done else { return Ok(()) };
+    let Some(mut t) = done else { return Ok(()) };
+    if let Some(budget) = args.guided.budget(&setup.problem) {
+        t.add_guided(&setup.problem, &budget);
+    }
     if args.json {
         let mut v = output::trials_json(&t);
         setup.provenance(&mut v);

@@ -16,7 +16,7 @@ pub use engine::{
     CandidateView, Colony, ColonyError, FoundPath, Grain, IterationStats, MoveView, RunResult,
 };
 pub use guided_optimum::{
-    Budget, GuidedOptimum, GuidedOutcome, GuidedWalk, gap_split, guided_optimum,
+    Budget, GapSplit, GuidedOptimum, GuidedOutcome, GuidedWalk, gap_split, guided_optimum,
 };
 pub use params::{
     BestTiebreak, Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, ParamError, Params,

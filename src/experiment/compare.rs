@@ -1,10 +1,11 @@
 //! Comparisons (Tables 2 and 4): every classical baseline once and any set of colony
 //! presets N times each, on one map, in one table.
 
+use super::guided::{RowGuided, annotate};
 use super::paired::{Paired, PairingError, paired};
 use super::stats::TrialStats;
 use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, RunOutcome, Runner, run_batch};
-use crate::colony::Config;
+use crate::colony::{Budget, Config};
 use crate::grid::{Diagonal, Neighbourhood};
 use crate::search::{Algo, SearchResult, plan_with};
 use std::path::PathBuf;
@@ -33,6 +34,9 @@ pub struct ColonyRow {
     /// The paired tests against the reference row ([`Comparison::pair_against`]); `None`
     /// for the reference itself and without one.
     pub paired: Option<Paired>,
+    /// The guided optimum of its guidance setting and the gap split
+    /// ([`Comparison::add_guided`]; `None` until then).
+    pub guided: Option<RowGuided>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -63,6 +67,16 @@ impl Comparison {
         }
         self.reference = Some(self.colonies[reference].name.clone());
         Ok(())
+    }
+
+    /// Adds to every colony row the guided optimum of its guidance setting (one search per
+    /// distinct setting) and the split of its gap ([`super::guided`]).
+    pub fn add_guided(&mut self, problem: &Problem, budget: &Budget) {
+        let rows = self.colonies.iter().map(|r| (&r.config, &r.stats));
+        let guided = annotate(problem, rows, budget);
+        for (row, g) in self.colonies.iter_mut().zip(guided) {
+            row.guided = Some(g);
+        }
     }
 }
 
@@ -119,6 +133,7 @@ pub fn compare_with(
             stats: TrialStats::of(&done.outcomes),
             outcomes: done.outcomes,
             paired: None,
+            guided: None,
         })
         .collect();
     Ok(Comparison {

@@ -12,6 +12,7 @@
 pub mod ablate;
 pub mod compare;
 pub mod friedman;
+pub mod guided;
 pub mod output;
 pub mod paired;
 pub mod plot;

@@ -93,7 +93,16 @@ pub fn trials_json(t: &Trials) -> Value {
     v["seeds"] = seeds_json(t.seed, t.requested);
     v["interrupted"] = json!(t.interrupted);
     v["preset"] = config_json(&t.config);
+    add_guided(&mut v, t.guided.as_ref());
     v
+}
+
+/// `"guided"` and `"gap"` of a row ([`super::guided`]), when they were computed.
+fn add_guided(v: &mut Value, g: Option<&super::guided::RowGuided>) {
+    if let Some(g) = g {
+        v["guided"] = super::guided::guided_json(g);
+        v["gap"] = super::guided::gap_json(g);
+    }
 }
 
 /// `antlab sweep --json`: one object per value under "rows".
@@ -150,6 +159,7 @@ pub fn compare_json(c: &Comparison) -> Value {
             if let Some(p) = &r.paired {
                 v["paired"] = json!(p);
             }
+            add_guided(&mut v, r.guided.as_ref());
             v
         })
         .collect();

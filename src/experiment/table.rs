@@ -4,9 +4,11 @@
 
 use super::Optimum;
 use super::compare::Comparison;
+use super::guided::{self, RowGuided};
 use super::stats::{Gap, TrialStats};
 use super::sweep::Sweep;
 use super::trials::Trials;
+use std::fmt::Write;
 
 /// A table of text cells: the first `labels` columns are left-aligned, the rest right.
 #[derive(Clone, Debug, Default)]
@@ -156,7 +158,50 @@ pub fn trials_table(what: &str, t: &Trials) -> String {
     out += LEGEND;
     out += "\n";
     out += &table.render();
+    if let Some(g) = &t.guided {
+        out += &guided_lines(&[("trials", g)]);
+    }
     out += &interrupted_line(t.interrupted, t.stats.runs, t.requested);
+    out
+}
+
+/// The guided optimum beside A* for each row and the split of its mean (and best) gap.
+pub fn guided_lines(rows: &[(&str, &RowGuided)]) -> String {
+    if rows.is_empty() {
+        return String::new();
+    }
+    let mut out = String::from(
+        "\nguided optimum (the shortest walk an ant under the row's direction guidance and \
+diagonal rule can make with dead_end = die) and the gap split: structural = A* to the guided \
+optimum, which no colony of that guidance can close; search = the rest\n",
+    );
+    let width = rows.iter().map(|r| r.0.chars().count()).max().unwrap_or(0);
+    for (name, g) in rows {
+        let astar = num(g.astar, 4);
+        let _ = writeln!(
+            out,
+            "  {name:<width$}  A* {astar}, guided optimum {}",
+            guided::describe(&g.optimum)
+        );
+        let pad = " ".repeat(width + 4);
+        match (&g.mean, &g.best) {
+            (Some(m), Some(b)) if m.to_string() == b.to_string() => {
+                let _ = writeln!(out, "{pad}mean and best: {m}");
+            }
+            (m, b) => {
+                for (what, s) in [("mean", m), ("best", b)] {
+                    if let Some(s) = s {
+                        let _ = writeln!(out, "{pad}{what}: {s}");
+                    }
+                }
+            }
+        }
+    }
+    let _ = writeln!(
+        out,
+        "  (guided optimum computed in {:.3} s)",
+        guided::seconds(rows.iter().map(|r| r.1))
+    );
     out
 }
 
@@ -258,6 +303,12 @@ pub fn compare_table(what: &str, c: &Comparison) -> String {
     out += LEGEND;
     out += "\n";
     out += &table.render();
+    let guided: Vec<(&str, &RowGuided)> = c
+        .colonies
+        .iter()
+        .filter_map(|r| Some((r.name.as_str(), r.guided.as_ref()?)))
+        .collect();
+    out += &guided_lines(&guided);
     out += &paired_table(c);
     if c.interrupted {
         out += "stopped early: colony rows hold the runs finished so far\n";

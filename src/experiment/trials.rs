@@ -1,9 +1,10 @@
 //! Trials (SPEC 7 `antlab trials`): N independent runs of one configuration on one map,
 //! seeds `seed, seed + 1, …`, summarised as one row of Tables 4–9.
 
+use super::guided::{RowGuided, annotate};
 use super::stats::TrialStats;
 use super::{Arm, Control, ExperimentError, Keep, Optimum, Problem, RunOutcome, Runner, run_batch};
-use crate::colony::Config;
+use crate::colony::{Budget, Config};
 
 /// The runs of one trial batch and their summary.
 #[derive(Clone, Debug, PartialEq)]
@@ -18,6 +19,16 @@ pub struct Trials {
     pub optimum: Optimum,
     /// Stopped before every run was done.
     pub interrupted: bool,
+    /// The guided optimum and the gap split ([`Trials::add_guided`]; `None` until then).
+    pub guided: Option<RowGuided>,
+}
+
+impl Trials {
+    /// Adds the guided optimum of the configuration's guidance setting and the split of
+    /// its gap ([`super::guided`]).
+    pub fn add_guided(&mut self, problem: &Problem, budget: &Budget) {
+        self.guided = annotate(problem, [(&self.config, &self.stats)], budget).pop();
+    }
 }
 
 /// Runs `runs` colonies of `config` on `problem` in parallel (seeds `seed, seed + 1, …`).
@@ -51,6 +62,7 @@ pub fn trials_with(
         outcomes: done.outcomes,
         optimum: Optimum::of(problem, config.params.diagonal),
         interrupted: done.interrupted,
+        guided: None,
     })
 }
 
