@@ -180,3 +180,101 @@ fn the_table_says_the_split_and_a_bad_budget_is_one_line() {
     assert_eq!(err.trim().lines().count(), 1, "{err}");
     assert!(err.contains("--guided-budget"), "{err}");
 }
+
+#[test]
+fn tune_reports_the_winner_s_gap_split_per_map() {
+    let dir = std::env::temp_dir().join(format!("antlab-gap-tune-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("t.ron");
+    let out = out.to_str().unwrap();
+    let (a, b) = (
+        format!("{MAPS}/classic_yiqun_20x20.txt"),
+        format!("{MAPS}/rps_test2_20x20.txt"),
+    );
+    let o = antlab(&[
+        "tune",
+        "--maps",
+        &a,
+        &b,
+        "--start",
+        "0,0",
+        "--target",
+        "19,19",
+        "--budget",
+        "40",
+        "--params",
+        "q0_initial",
+        "--set",
+        "ants=10",
+        "--set",
+        "iterations=10",
+        "--holdout-runs",
+        "2",
+        "--out",
+        out,
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let gaps = v["winner_gap"].as_array().unwrap();
+    assert_eq!(gaps.len(), 2);
+    assert!((f(&gaps[0]["guided"]["length"]) - 39.313708).abs() < 1e-5);
+    assert!((f(&gaps[1]["guided"]["length"]) - 32.727922).abs() < 1e-5);
+    assert_eq!(f(&gaps[1]["gap"]["structural"]), 0.0);
+    // The split is of the winner's mean length on that map, as in the maps table.
+    let mean = f(&v["on_race_maps"]["maps"][1]["winner"]["mean_gap_percent"]);
+    assert!((f(&gaps[1]["gap"]["above_astar"]) - mean).abs() < 1e-6);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn report_adds_the_guided_optimum_and_the_split_to_its_map_table() {
+    let dir = std::env::temp_dir().join(format!("antlab-gap-report-{}", std::process::id()));
+    let map = format!("{MAPS}/classic_yiqun_20x20.txt");
+    let o = antlab(&[
+        "report",
+        "--maps",
+        &map,
+        "--presets",
+        "msaaco",
+        "--runs",
+        "2",
+        "--sweep-runs",
+        "1",
+        "--set",
+        "ants=8",
+        "--set",
+        "iterations=8",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let index = std::fs::read_to_string(dir.join("index.md")).unwrap();
+    assert!(
+        index.contains("| guided optimum | gap split (mean length) |"),
+        "{index}"
+    );
+    assert!(index.contains("| 39.3137 (exact, "), "{index}");
+    let csv = std::fs::read_to_string(dir.join("classic_yiqun_20x20-comparison.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    let header: Vec<&str> = lines[0].split(',').collect();
+    let col = header.iter().position(|h| *h == "guided_length").unwrap();
+    let last = lines.last().unwrap();
+    assert!(last.starts_with("msaaco,colony,"), "{csv}");
+    // Baseline rows (no quoted text) have every column, the guided ones left empty.
+    let astar = lines.iter().find(|l| l.starts_with("astar,")).unwrap();
+    assert_eq!(astar.split(',').count(), header.len(), "{csv}");
+    let cell: f64 = last.split(',').nth(col).unwrap().parse().unwrap();
+    assert!((cell - 39.313708).abs() < 1e-5);
+    let json: Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("classic_yiqun_20x20-comparison.json")).unwrap(),
+    )
+    .unwrap();
+    let g = &json["colonies"][0]["guided"];
+    assert!(
+        g.get("seconds").is_none(),
+        "timing belongs in timing.json: {g}"
+    );
+    assert_eq!(g["exact"], true);
+    std::fs::remove_dir_all(&dir).ok();
+}

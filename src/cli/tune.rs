@@ -3,14 +3,16 @@
 //! `--resume` continues after Ctrl-C or a crash. With `--holdout`, the winner and the base
 //! are checked on maps the race never saw.
 
-use super::common::{MapsArgs, Progress, load_config};
+use super::common::{GuidedArgs, MapsArgs, Progress, load_config};
 use super::{CliResult, Interrupted, bad, emit, emit_err};
 use antlab::colony::Config;
+use antlab::experiment::guided::{self, RowGuided};
+use antlab::experiment::stats::TrialStats;
 use antlab::experiment::tune::file::RaceFile;
 use antlab::experiment::tune::{
     self, Bench, Plan, Space, TuneError, TuneSpec, Tuned, by_map, log, run_each, summarise,
 };
-use antlab::experiment::{Problem, output, seeds};
+use antlab::experiment::{Problem, output, seeds, table};
 use antlab::preset::Preset;
 use clap::Args;
 use std::path::{Path, PathBuf};
@@ -62,6 +64,8 @@ pub struct TuneArgs {
     /// Runs per map of the holdout check and of the re-check on the race's maps
     #[arg(long, value_name = "N", default_value_t = 20)]
     pub holdout_runs: usize,
+    #[command(flatten)]
+    pub guided: GuidedArgs,
     /// Where to write the winning preset (RON)
     #[arg(long, value_name = "FILE", default_value = "tuned.ron")]
     pub out: PathBuf,
@@ -254,6 +258,14 @@ fn report(
         runs.truncate(winner.rounds());
         runs.extend(more);
     }
+    let gaps = |problems: &[Problem], runs: &[Vec<antlab::experiment::RunOutcome>]| {
+        winner_gaps(args, problems, &winner.config, runs)
+    };
+    let train_gaps = gaps(instances, &won);
+    let held_gaps = held
+        .as_ref()
+        .map(|h| gaps(holdout, &h[0]))
+        .unwrap_or_default();
     let train = (
         summarise(instances, base, &base_runs),
         summarise(instances, &winner.config, &won),
@@ -278,6 +290,10 @@ fn report(
             v["holdout"]["seeds"] = seeds(args.seed.wrapping_add(FRESH_SEEDS), args.holdout_runs)
                 .collect::<Vec<_>>()
                 .into();
+        }
+        v["winner_gap"] = gaps_json(&train_gaps);
+        if held.is_some() {
+            v["holdout"]["winner_gap"] = gaps_json(&held_gaps);
         }
         return emit(&format!("{}\n", serde_json::to_string(&v)?));
     }
@@ -320,5 +336,46 @@ fn report(
     }
     out += "gap %: mean length of the found paths above A*; time/run: wall clock, as measured; \
 moves/run: ant moves, counted\n";
+    out += &gaps_text("the winner on the race's maps", &train_gaps);
+    out += &gaps_text("the winner on the holdout maps", &held_gaps);
     emit(&out)
+}
+
+/// The winner's guided optimum and gap split on each map (`--guided-budget off`: none).
+fn winner_gaps(
+    args: &TuneArgs,
+    problems: &[Problem],
+    winner: &Config,
+    runs: &[Vec<antlab::experiment::RunOutcome>],
+) -> Vec<(String, RowGuided)> {
+    problems
+        .iter()
+        .zip(runs)
+        .filter_map(|(p, runs)| {
+            let budget = args.guided.budget(p)?;
+            let stats = TrialStats::of(runs);
+            let g = guided::annotate(p, [(winner, &stats)], &budget).pop()?;
+            Some((antlab::experiment::tune::instance_name(p), g))
+        })
+        .collect()
+}
+
+fn gaps_text(what: &str, gaps: &[(String, RowGuided)]) -> String {
+    if gaps.is_empty() {
+        return String::new();
+    }
+    let rows: Vec<(&str, &RowGuided)> = gaps.iter().map(|(m, g)| (m.as_str(), g)).collect();
+    format!("\n{what}:{}", table::guided_lines(&rows))
+}
+
+fn gaps_json(gaps: &[(String, RowGuided)]) -> serde_json::Value {
+    gaps.iter()
+        .map(|(m, g)| {
+            serde_json::json!({
+                "map": m,
+                "guided": guided::guided_json(g),
+                "gap": guided::gap_json(g),
+            })
+        })
+        .collect()
 }

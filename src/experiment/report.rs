@@ -144,6 +144,8 @@ pub fn run(spec: ReportSpec, run: &mut Runner<'_>) -> Result<Report, ExperimentE
         )?;
         c.pair_against(spec.reference)
             .map_err(|e| ExperimentError::Spec(e.to_string()))?;
+        // No time limit: the same states on any machine and load, so the same bytes.
+        c.add_guided(problem, &super::guided::default_budget(problem, None));
         let best = c
             .colonies
             .iter()
@@ -640,8 +642,8 @@ than any success) and the two-sided Wilcoxon signed-rank p.\n",
             c.seed,
             c.seed + c.runs as u64 - 1
         );
-        out.push_str("| algorithm | success | length | best length | turns | path turns | convergence | length vs ref | turns vs ref | convergence vs ref |\n");
-        out.push_str("|---|---|---|---|---|---|---|---|---|---|\n");
+        out.push_str("| algorithm | success | length | best length | turns | path turns | convergence | length vs ref | turns vs ref | convergence vs ref | guided optimum | gap split (mean length) |\n");
+        out.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         for b in &c.baselines {
             let (l, t) = if b.found {
                 (format!("{:.4}", b.length), b.turns.to_string())
@@ -650,7 +652,7 @@ than any success) and the two-sided Wilcoxon signed-rank p.\n",
             };
             let _ = writeln!(
                 out,
-                "| {} | {} | {l} | {l} | {t} | {t} | — | | | |",
+                "| {} | {} | {l} | {l} | {t} | {t} | — | | | | | |",
                 b.algo.name(),
                 if b.found { "100%" } else { "0%" }
             );
@@ -665,7 +667,7 @@ than any success) and the two-sided Wilcoxon signed-rank p.\n",
             };
             let _ = writeln!(
                 out,
-                "| {} | {:.0}% ({}/{}) | {} | {} | {} | {} | {} | {} | {} | {} |",
+                "| {} | {:.0}% ({}/{}) | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
                 r.name,
                 st.success_rate * 100.0,
                 st.succeeded,
@@ -682,6 +684,13 @@ than any success) and the two-sided Wilcoxon signed-rank p.\n",
                 paired(Metric::Length),
                 paired(Metric::Turns),
                 paired(Metric::Convergence),
+                r.guided
+                    .as_ref()
+                    .map_or("—".into(), |g| super::guided::describe(&g.optimum)),
+                r.guided
+                    .as_ref()
+                    .and_then(|g| g.mean.as_ref())
+                    .map_or("—".into(), |m| m.to_string()),
             );
         }
         out.push('\n');
@@ -801,7 +810,7 @@ fn stats_cells(st: &TrialStats) -> Vec<String> {
 fn comparison_csv(m: &MapResult) -> String {
     let mut out = format!(
         "algorithm,kind,{STATS_COLUMNS},length_wins,length_losses,length_ties,length_p,turns_wins,turns_losses,turns_ties,turns_p,\
-convergence_wins,convergence_losses,convergence_ties,convergence_p\n",
+convergence_wins,convergence_losses,convergence_ties,convergence_p,{GUIDED_COLUMNS}\n",
     );
     let c = &m.comparison;
     for b in &c.baselines {
@@ -812,7 +821,7 @@ convergence_wins,convergence_losses,convergence_ties,convergence_p\n",
         };
         let _ = writeln!(
             out,
-            "{},baseline,1,{},{},{l},0,{l},{t},0,{t},,,,,,,,,,,,,,",
+            "{},baseline,1,{},{},{l},0,{l},{t},0,{t},,,,,,,,,,,,,,,,,,,,,,,,,",
             b.algo.name(),
             u8::from(b.found),
             u8::from(b.found)
@@ -835,6 +844,7 @@ convergence_wins,convergence_losses,convergence_ties,convergence_p\n",
                 None => cells.extend(std::iter::repeat_n(String::new(), 4)),
             }
         }
+        cells.extend(guided_cells(r.guided.as_ref()));
         out += &cells
             .iter()
             .map(|c| csv_cell(c))
@@ -843,6 +853,34 @@ convergence_wins,convergence_losses,convergence_ties,convergence_p\n",
         out += "\n";
     }
     out
+}
+
+/// The CSV columns of a colony row's guided optimum and gap split ([`guided_cells`]; no
+/// timing: that is in timing.json). Percentages of A*; a bounded optimum gives a range.
+const GUIDED_COLUMNS: &str = "guided_found,guided_exact,guided_length,guided_lower_bound,\
+guided_states,gap_above_astar,gap_structural_min,gap_structural_max,gap_search_min,\
+gap_search_max,gap_split";
+
+fn guided_cells(g: Option<&super::guided::RowGuided>) -> Vec<String> {
+    let Some(g) = g else {
+        return vec![String::new(); GUIDED_COLUMNS.split(',').count()];
+    };
+    let o = &g.optimum.outcome;
+    let m = g.mean.as_ref();
+    let part = |p: Option<[f64; 2]>, i: usize| opt(p.map(|p| p[i]).filter(|x| x.is_finite()));
+    vec![
+        u8::from(o.walk().is_some()).to_string(),
+        u8::from(o.is_exact()).to_string(),
+        opt(o.walk().map(|w| w.length)),
+        opt(o.lower_bound()),
+        g.optimum.states.to_string(),
+        opt(m.and_then(|m| m.above_astar)),
+        part(m.and_then(|m| m.structural), 0),
+        part(m.and_then(|m| m.structural), 1),
+        part(m.and_then(|m| m.search), 0),
+        part(m.and_then(|m| m.search), 1),
+        m.map_or(String::new(), |m| m.to_string()),
+    ]
 }
 
 /// A CSV cell, quoted when it holds a comma or a quote.
