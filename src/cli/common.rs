@@ -393,7 +393,7 @@ pub struct GuidedArgs {
 impl GuidedArgs {
     /// The budget for `problem`, or `None` with `off`.
     pub fn budget(&self, problem: &Problem) -> Option<Budget> {
-        let d = guided::default_budget(problem, Some(guided::DEFAULT_SECONDS));
+        let d = guided::default_budget(problem.grid(), Some(guided::DEFAULT_SECONDS));
         match self.guided_budget {
             Some(GuidedBudget::Off) => None,
             None => Some(d),

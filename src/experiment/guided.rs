@@ -13,7 +13,7 @@ use crate::colony::{
     Budget, Config, GapSplit, GuidanceReference, GuidanceRule, GuidedOptimum, GuidedOutcome,
     GuidedWalk, gap_split, guided_optimum,
 };
-use crate::grid::{Diagonal, path_length};
+use crate::grid::{Diagonal, Grid, Pos, path_length};
 use crate::search::{Algo, plan};
 use serde_json::{Value, json};
 use std::sync::Arc;
@@ -48,8 +48,8 @@ const WORK: usize = 5_000_000;
 /// 20×20 map, where no public map needs 400; 50 on a 512×512 one, about a second), and
 /// at most `max_time`. Without a time limit it is deterministic: the same answer on any
 /// machine and load (what `antlab report` needs for byte-identical files).
-pub fn default_budget(problem: &Problem, max_time: Option<Duration>) -> Budget {
-    let cells = problem.grid().free_count().max(1);
+pub fn default_budget(grid: &Grid, max_time: Option<Duration>) -> Budget {
+    let cells = grid.free_count().max(1);
     Budget {
         max_states: (WORK / cells).clamp(50, 1_000_000),
         max_time,
@@ -107,7 +107,13 @@ pub fn guided_optima<'a>(
             if let Some((_, o, a)) = done.iter().find(|(k, ..)| *k == key) {
                 return (o.clone(), *a);
             }
-            let (o, a) = compute(problem, config, key, budget);
+            let (o, a) = guided_for(
+                problem.grid(),
+                problem.start,
+                problem.target,
+                config,
+                budget,
+            );
             let o = Arc::new(o);
             done.push((key, o.clone(), a));
             (o, a)
@@ -115,14 +121,17 @@ pub fn guided_optima<'a>(
         .collect()
 }
 
-fn compute(
-    problem: &Problem,
+/// The guided optimum of `config` from `start` to `target` (A*'s path without direction
+/// guidance, see [`guided_optima`]) and the A* length under its diagonal rule.
+pub fn guided_for(
+    grid: &Grid,
+    s: Pos,
+    t: Pos,
     config: &Config,
-    key: GuidanceKey,
     budget: &Budget,
 ) -> (GuidedOptimum, Option<f64>) {
     let clock = Instant::now();
-    let (grid, s, t) = (problem.grid(), problem.start, problem.target);
+    let key = GuidanceKey::of(config);
     let astar = plan(Algo::AStar, grid, s, t, key.diagonal);
     let length = astar.found.then_some(astar.length);
     if key.guidance.is_some() {
@@ -261,7 +270,7 @@ mod tests {
         let mut c = a.clone();
         c.strategies.guidance_rule = GuidanceRule::Either;
         let off = small("aco");
-        let budget = default_budget(&p, None);
+        let budget = default_budget(p.grid(), None);
         let got = guided_optima(&p, [&a, &b, &c, &off], &budget);
         assert!(Arc::ptr_eq(&got[0].0, &got[1].0));
         assert!(!Arc::ptr_eq(&got[0].0, &got[2].0));
@@ -277,7 +286,7 @@ mod tests {
     #[test]
     fn default_budget_scales_with_the_map() {
         let p = paper20();
-        let b = default_budget(&p, None);
+        let b = default_budget(p.grid(), None);
         assert_eq!(b.max_states, WORK / p.grid().free_count());
         assert_eq!(b.max_time, None);
     }

@@ -145,7 +145,10 @@ pub fn run(spec: ReportSpec, run: &mut Runner<'_>) -> Result<Report, ExperimentE
         c.pair_against(spec.reference)
             .map_err(|e| ExperimentError::Spec(e.to_string()))?;
         // No time limit: the same states on any machine and load, so the same bytes.
-        c.add_guided(problem, &super::guided::default_budget(problem, None));
+        c.add_guided(
+            problem,
+            &super::guided::default_budget(problem.grid(), None),
+        );
         let best = c
             .colonies
             .iter()

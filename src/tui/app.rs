@@ -143,6 +143,8 @@ pub struct App {
     /// Effects asked for by the action being applied; [`App::update`] hands them out.
     pub(crate) pending: Vec<Effect>,
     pub(crate) next_job: u64,
+    /// The guided optimum beside A* ([`super::guided`]).
+    pub(crate) guided: super::guided::GuidedPanel,
     pub ui: Ui,
 }
 
@@ -198,6 +200,7 @@ impl App {
             keymap: Keymap::defaults(),
             pending: Vec::new(),
             next_job: 0,
+            guided: Default::default(),
             ui,
         };
         app.baselines = super::background::plan_baselines(
@@ -484,6 +487,7 @@ impl App {
             Action::Listed(l) => self.listed(l),
             Action::Job(ev) => self.job_event(ev),
         }
+        self.refresh_guided();
         std::mem::take(&mut self.pending)
     }
 

@@ -55,7 +55,8 @@ impl App {
                 let job = self.ui.jobs.remove(i);
                 if job.cancelling {
                     // Superseded baselines say nothing: newer ones are on their way.
-                    if job.what != BASELINES_JOB || self.ui.jobs.is_empty() {
+                    let superseded = [BASELINES_JOB, super::guided::GUIDED_JOB];
+                    if !superseded.contains(&job.what) || self.ui.jobs.is_empty() {
                         self.ui.say(format!("cancelled: {}", job.what));
                     }
                     return;
@@ -77,6 +78,7 @@ impl App {
                     self.baselines_of = generation;
                 }
             }
+            JobResult::Guided { of, optimum, astar } => self.guided_done(of, optimum, astar),
             JobResult::Cancelled => {}
         }
     }

@@ -24,6 +24,12 @@ pub enum JobResult {
         generation: u64,
         results: Vec<SearchResult>,
     },
+    /// The guided optimum (and the A* length) for the setting `of`.
+    Guided {
+        of: super::guided::GuidedFor,
+        optimum: Arc<crate::colony::GuidedOptimum>,
+        astar: Option<f64>,
+    },
     /// The job saw its cancel flag and stopped.
     Cancelled,
 }

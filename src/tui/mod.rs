@@ -27,6 +27,7 @@ pub mod effect;
 pub mod event;
 pub mod export;
 pub mod files;
+pub mod guided;
 pub mod jobs;
 pub mod keymap;
 pub mod layout;

@@ -24,6 +24,7 @@ impl App {
         let stepped = self.colony.step(grain);
         if self.colony.iterations_done() > before {
             self.count_deaths();
+            self.say_if_all_died();
         }
         stepped
     }
@@ -164,6 +165,9 @@ impl App {
             // The statistics' k/K, so the two never disagree.
             self.ui
                 .say(format!("{what}: iteration {}", self.iteration_label()));
+            if self.colony.iterations_done() > before {
+                self.say_if_all_died();
+            }
         }
     }
 

@@ -165,6 +165,7 @@ fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
         Some(_) => out.push((1, row(app, "optimum", "none: T unreachable".into()))),
         None => out.push((1, row(app, "optimum", "planning…".into()))),
     }
+    guided_rows(app, width, &mut out);
     // Fewest-turns is the fewest turns among the shortest paths: a longer path may turn
     // less, so it is no bound on the colony's turns, and no "gap" to it is shown.
     if let Some(ft) = app
@@ -235,6 +236,74 @@ fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
     out
 }
 
+/// The guided optimum beside A* (computed in the background) and the gap split of the
+/// current best, word-wrapped to the panel.
+fn guided_rows(app: &App, width: usize, out: &mut Vec<(u8, Line<'static>)>) {
+    use crate::colony::GuidedOutcome;
+    let Some((o, _)) = app.guided_optimum() else {
+        if app.baseline(Algo::AStar).is_some_and(|r| r.found) {
+            out.push((1, row(app, "guided", "computing…".into())));
+        }
+        return;
+    };
+    let v = match &o.outcome {
+        GuidedOutcome::Exact(w) if o.states == 0 => format!("{:.4} (= A*: no guidance)", w.length),
+        GuidedOutcome::Exact(w) => format!("{:.4} (exact)", w.length),
+        GuidedOutcome::EveryWalkDies => "none: every walk dies".into(),
+        GuidedOutcome::Bound { lower_bound, .. } => {
+            format!("≥ {lower_bound:.4} (budget ran out)")
+        }
+    };
+    let room = width.saturating_sub(LABEL_W).max(12);
+    for (i, part) in wrap(&v, room).into_iter().enumerate() {
+        out.push((1, row(app, if i == 0 { "guided" } else { "" }, part)));
+    }
+    let Some(split) = app.gap_split_now() else {
+        return;
+    };
+    // The row above gives the guided optimum: the sentence need not say it again.
+    let mut text = split.to_string();
+    match &o.outcome {
+        GuidedOutcome::Exact(w) => {
+            text = text.replace(&format!(" (guided optimum {:.4})", w.length), "");
+        }
+        GuidedOutcome::EveryWalkDies if split.above_astar.is_none() => {
+            text = "all structural: try dead_end = backtrack".into();
+        }
+        _ => {}
+    }
+    // Kept with the optimum when the panel is short, so the sentence is never cut.
+    for (i, part) in wrap(&text, room).into_iter().enumerate() {
+        out.push((1, row(app, if i == 0 { "gap" } else { "" }, part)));
+    }
+}
+
+/// `text` broken at spaces into lines of at most `width` characters (a longer word is
+/// cut).
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for word in text.split(' ') {
+        let need = line.chars().count() + usize::from(!line.is_empty()) + word.chars().count();
+        if !line.is_empty() && need > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(word);
+        while line.chars().count() > width {
+            let head: String = line.chars().take(width).collect();
+            line = line.chars().skip(width).collect();
+            lines.push(head);
+        }
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let block = super::panel(app, area, "statistics");
     let inner = block.inner(area);
@@ -276,4 +345,19 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         }
     }
     Paragraph::new(lines).block(block).render(area, buf);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wrap;
+
+    #[test]
+    fn wrap_breaks_at_spaces_and_cuts_long_words() {
+        assert_eq!(
+            wrap("3.73 % above A*, all of it structural", 16),
+            ["3.73 % above A*,", "all of it", "structural"]
+        );
+        assert_eq!(wrap("abcdefgh", 3), ["abc", "def", "gh"]);
+        assert!(wrap("", 5).is_empty());
+    }
 }
