@@ -72,11 +72,13 @@ fn update_writes_nothing_it_returns_the_save_for_the_loop() {
 }
 
 /// The jobs among `effects`.
+/// The baseline-planning jobs among `effects` (a rebuilt map also starts the guided
+/// optimum's job, tested in tests/tui_guided.rs).
 fn spawned(effects: Vec<Effect>) -> Vec<jobs::Job> {
     effects
         .into_iter()
         .filter_map(|e| match e {
-            Effect::Spawn(j) => Some(j),
+            Effect::Spawn(j) if j.what.contains("baselines") => Some(j),
             _ => None,
         })
         .collect()
@@ -137,7 +139,7 @@ fn baselines_are_planned_by_a_job_and_a_superseded_one_is_ignored() {
         a.colony().config().params.diagonal,
     );
     assert_eq!(astar(&a), Some(now.path));
-    assert!(a.ui.jobs.is_empty());
+    assert!(a.ui.jobs.iter().all(|j| !j.what.contains("baselines")));
 }
 
 #[test]
@@ -186,9 +188,17 @@ fn a_job_on_a_thread_reports_progress_and_esc_cancels_it() {
 fn esc_in_normal_mode_cancels_the_newest_job() {
     let mut a = app();
     a.press(KeyCode::Char('e'));
-    let jobs = spawned(edit_and_tick(&mut a, 1));
+    // The baselines' job and the guided optimum's: Esc cancels the newest.
+    let jobs: Vec<jobs::Job> = edit_and_tick(&mut a, 1)
+        .into_iter()
+        .filter_map(|e| match e {
+            Effect::Spawn(j) => Some(j),
+            _ => None,
+        })
+        .rev()
+        .collect();
     let _ = a.update(Action::Command(Command::ToggleEdit));
-    assert_eq!(a.ui.jobs.len(), 1);
+    assert_eq!(a.ui.jobs.len(), 2);
     assert!(
         text(&a).contains("Esc cancels"),
         "the hint row says how: {}",
@@ -206,7 +216,7 @@ fn esc_in_normal_mode_cancels_the_newest_job() {
         id: jobs[0].id,
         result: JobResult::Cancelled,
     }));
-    assert!(a.ui.jobs.is_empty());
+    assert_eq!(a.ui.jobs.len(), 1);
     assert!(
         a.ui.message.text.contains("cancelled"),
         "{}",

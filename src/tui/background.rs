@@ -54,9 +54,13 @@ impl App {
                 };
                 let job = self.ui.jobs.remove(i);
                 if job.cancelling {
-                    // Superseded baselines say nothing: newer ones are on their way.
-                    let superseded = [BASELINES_JOB, super::guided::GUIDED_JOB];
-                    if !superseded.contains(&job.what) || self.ui.jobs.is_empty() {
+                    // A superseded job says nothing: a newer one of its kind is on its way.
+                    let newer = self
+                        .ui
+                        .jobs
+                        .iter()
+                        .any(|j| j.what == job.what && !j.cancelling);
+                    if !newer {
                         self.ui.say(format!("cancelled: {}", job.what));
                     }
                     return;

@@ -148,8 +148,9 @@ impl App {
         } else if let Some((o, _)) = self.guided_optimum()
             && let Some(w) = o.outcome.walk()
         {
+            let what = if o.states == 0 { "path" } else { "guided walk" };
             text += &format!(
-                "; a guided walk of {:.4} exists, so more ants or iterations may find it",
+                "; a {what} of {:.4} exists, so more ants or iterations may find it",
                 w.length
             );
         }

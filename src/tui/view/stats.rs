@@ -247,7 +247,7 @@ fn guided_rows(app: &App, width: usize, out: &mut Vec<(u8, Line<'static>)>) {
         return;
     };
     let v = match &o.outcome {
-        GuidedOutcome::Exact(w) if o.states == 0 => format!("{:.4} (= A*: no guidance)", w.length),
+        GuidedOutcome::Exact(_) if o.states == 0 => "= A* (no guidance)".into(),
         GuidedOutcome::Exact(w) => format!("{:.4} (exact)", w.length),
         GuidedOutcome::EveryWalkDies => "none: every walk dies".into(),
         GuidedOutcome::Bound { lower_bound, .. } => {
@@ -257,6 +257,11 @@ fn guided_rows(app: &App, width: usize, out: &mut Vec<(u8, Line<'static>)>) {
     let room = width.saturating_sub(LABEL_W).max(12);
     for (i, part) in wrap(&v, room).into_iter().enumerate() {
         out.push((1, row(app, if i == 0 { "guided" } else { "" }, part)));
+    }
+    // No best yet in a run still going: nothing to split (unless no guided walk exists).
+    let c = app.colony();
+    if c.best().is_none() && !c.is_finished() && o.outcome != GuidedOutcome::EveryWalkDies {
+        return;
     }
     let Some(split) = app.gap_split_now() else {
         return;
