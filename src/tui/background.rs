@@ -83,6 +83,8 @@ impl App {
                 }
             }
             JobResult::Guided { of, optimum, astar } => self.guided_done(of, optimum, astar),
+            JobResult::Verdict(v) => self.verdict_finished(*v),
+            JobResult::Failed(why) => self.ui.warn(why),
             JobResult::Cancelled => {}
         }
     }

@@ -30,6 +30,10 @@ pub enum JobResult {
         optimum: Arc<crate::colony::GuidedOptimum>,
         astar: Option<f64>,
     },
+    /// A verdict of B against A over many seeds.
+    Verdict(Box<super::verdict::VerdictResult>),
+    /// The job could not do its work: why, in a line for the status line.
+    Failed(String),
     /// The job saw its cancel flag and stopped.
     Cancelled,
 }
@@ -44,11 +48,12 @@ pub enum JobEvent {
 /// What a job may look at while it works.
 pub struct JobContext {
     cancel: Arc<AtomicBool>,
-    report: Box<dyn Fn(u64, u64) + Send>,
+    report: Box<dyn Fn(u64, u64) + Send + Sync>,
 }
 
 impl JobContext {
-    pub fn new(cancel: Arc<AtomicBool>, report: Box<dyn Fn(u64, u64) + Send>) -> JobContext {
+    /// The report is `Sync` so parallel work inside a job (rayon) can report too.
+    pub fn new(cancel: Arc<AtomicBool>, report: Box<dyn Fn(u64, u64) + Send + Sync>) -> JobContext {
         JobContext { cancel, report }
     }
 
@@ -60,6 +65,11 @@ impl JobContext {
     /// True once Esc (or a newer job of the same kind) asked the job to stop.
     pub fn cancelled(&self) -> bool {
         self.cancel.load(Ordering::Relaxed)
+    }
+
+    /// The cancel flag itself, for work that polls a flag ([`crate::experiment::Control`]).
+    pub fn cancel_flag(&self) -> &AtomicBool {
+        &self.cancel
     }
 
     /// `done` of `total` pieces are finished (shown on the status line).
