@@ -144,6 +144,8 @@ pub struct App {
     /// Effects asked for by the action being applied; [`App::update`] hands them out.
     pub(crate) pending: Vec<Effect>,
     pub(crate) next_job: u64,
+    /// The guided optimum beside A* ([`super::guided`]).
+    pub(crate) guided: super::guided::GuidedPanel,
     /// The reference colony A beside this one (B), its map view and the verdict.
     pub(crate) ab: super::ab::Ab,
     pub ui: Ui,
@@ -201,6 +203,7 @@ impl App {
             keymap: Keymap::defaults(),
             pending: Vec::new(),
             next_job: 0,
+            guided: Default::default(),
             ab: Default::default(),
             ui,
         };
@@ -494,6 +497,7 @@ impl App {
             Action::Listed(l) => self.listed(l),
             Action::Job(ev) => self.job_event(ev),
         }
+        self.refresh_guided();
         std::mem::take(&mut self.pending)
     }
 

@@ -54,8 +54,13 @@ impl App {
                 };
                 let job = self.ui.jobs.remove(i);
                 if job.cancelling {
-                    // Superseded baselines say nothing: newer ones are on their way.
-                    if job.what != BASELINES_JOB || self.ui.jobs.is_empty() {
+                    // A superseded job says nothing: a newer one of its kind is on its way.
+                    let newer = self
+                        .ui
+                        .jobs
+                        .iter()
+                        .any(|j| j.what == job.what && !j.cancelling);
+                    if !newer {
                         self.ui.say(format!("cancelled: {}", job.what));
                     }
                     return;
@@ -77,6 +82,7 @@ impl App {
                     self.baselines_of = generation;
                 }
             }
+            JobResult::Guided { of, optimum, astar } => self.guided_done(of, optimum, astar),
             JobResult::Verdict(v) => self.verdict_finished(*v),
             JobResult::Failed(why) => self.ui.warn(why),
             JobResult::Cancelled => {}

@@ -26,6 +26,7 @@ impl App {
         self.follow_reference();
         if self.colony.iterations_done() > before {
             self.count_deaths();
+            self.say_if_all_died();
         }
         stepped
     }
@@ -166,6 +167,9 @@ impl App {
             // The statistics' k/K, so the two never disagree.
             self.ui
                 .say(format!("{what}: iteration {}", self.iteration_label()));
+            if self.colony.iterations_done() > before {
+                self.say_if_all_died();
+            }
         }
     }
 
