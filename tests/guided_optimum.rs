@@ -235,6 +235,7 @@ fn big_budget() -> Budget {
     Budget {
         max_states: 2_000_000,
         max_time: Some(Duration::from_secs(120)),
+        cancel: None,
     }
 }
 
@@ -706,4 +707,28 @@ fn cli_bad_input_is_one_line_and_exit_2() {
         assert!(stderr.contains(names), "{args:?}: {stderr}");
         assert!(out.stdout.is_empty() && !stderr.contains("panicked"));
     }
+}
+
+/// A set cancel flag stops the search at once: no exact answer, no more than one state
+/// looked at, and a bound no higher than the true optimum (rps_test4 needs 334 states).
+#[test]
+fn a_cancelled_search_stops_with_a_sound_bound() {
+    let (g, s, t) = public("rps_test4_20x20.txt");
+    let config = Config::variant(Variant::MsAaco);
+    let flag = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(true));
+    let budget = Budget {
+        cancel: Some(flag),
+        ..big_budget()
+    };
+    let r = guided_optimum(&g, s, t, &config, &budget);
+    assert!(!r.outcome.is_exact(), "{:?}", r.outcome);
+    assert!(r.states <= 1, "{} states after cancel", r.states);
+    let bound = r.outcome.lower_bound().expect("a bound");
+    assert!(bound <= 49.8995 + 1e-4, "bound {bound} above the optimum");
+    let full = guided_optimum(&g, s, t, &config, &big_budget());
+    assert!(
+        full.outcome.is_exact() && full.states > 100,
+        "{}",
+        full.states
+    );
 }

@@ -400,6 +400,7 @@ impl GuidedArgs {
             Some(GuidedBudget::Parts(states, time)) => Some(Budget {
                 max_states: states.unwrap_or(d.max_states),
                 max_time: time.or(d.max_time),
+                cancel: None,
             }),
         }
     }

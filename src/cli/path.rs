@@ -96,6 +96,7 @@ fn parse_budget(s: &str) -> Result<Budget, String> {
     Ok(Budget {
         max_states: states.unwrap_or(d.max_states),
         max_time: time.or(d.max_time),
+        cancel: None,
     })
 }
 

@@ -53,6 +53,7 @@ pub fn default_budget(grid: &Grid, max_time: Option<Duration>) -> Budget {
     Budget {
         max_states: (WORK / cells).clamp(50, 1_000_000),
         max_time,
+        cancel: None,
     }
 }
 

@@ -6,7 +6,7 @@
 
 use super::app::App;
 use super::jobs::{JobId, JobResult};
-use crate::colony::{AntStatus, GapSplit, GuidedOptimum, GuidedOutcome, gap_split};
+use crate::colony::{AntStatus, Budget, GapSplit, GuidedOptimum, GuidedOutcome, gap_split};
 use crate::experiment::guided::{DEFAULT_SECONDS, GuidanceKey, default_budget, guided_for};
 use crate::grid::Pos;
 use std::sync::Arc;
@@ -69,9 +69,11 @@ impl App {
         };
         let (grid, config) = (self.map.grid.clone(), self.colony.config().clone());
         self.spawn_job(GUIDED_JOB, move |ctx| {
-            // The search has no cancel hook: a cancelled job ends within its time limit
-            // and its result is dropped.
-            let budget = default_budget(&grid, Some(DEFAULT_SECONDS));
+            // Esc or a newer setting sets the job's flag; the search stops at its next state.
+            let budget = Budget {
+                cancel: Some(ctx.cancel_handle()),
+                ..default_budget(&grid, Some(DEFAULT_SECONDS))
+            };
             let (optimum, astar) = guided_for(&grid, now.start, now.target, &config, &budget);
             if ctx.cancelled() {
                 JobResult::Cancelled

@@ -67,6 +67,12 @@ impl JobContext {
         self.cancel.load(Ordering::Relaxed)
     }
 
+    /// A shared handle on the cancel flag, for work that keeps it (the guided optimum's
+    /// [`crate::colony::Budget`]).
+    pub fn cancel_handle(&self) -> Arc<AtomicBool> {
+        Arc::clone(&self.cancel)
+    }
+
     /// The cancel flag itself, for work that polls a flag ([`crate::experiment::Control`]).
     pub fn cancel_flag(&self) -> &AtomicBool {
         &self.cancel

@@ -54,15 +54,36 @@ use bound::{LABELS, Label, potentials};
 use search::Entry;
 use std::collections::BinaryHeap;
 use std::f64::consts::SQRT_2;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 /// How much search the planner may spend before it settles for a lower bound.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Budget {
     /// Distinct states kept (each costs roughly 100 bytes): bounds memory.
     pub max_states: usize,
     /// Wall-clock limit; `None` for none.
     pub max_time: Option<Duration>,
+    /// Set from another thread to stop the search at its next state (the workbench's Esc or a
+    /// newer setting); it then ends as if its budget had run out.
+    pub cancel: Option<Arc<AtomicBool>>,
+}
+
+impl PartialEq for Budget {
+    /// Budgets are equal when they allow the same search (the cancel flag is not compared).
+    fn eq(&self, other: &Self) -> bool {
+        self.max_states == other.max_states && self.max_time == other.max_time
+    }
+}
+
+impl Budget {
+    /// The search must stop now: its cancel flag is set.
+    pub fn cancelled(&self) -> bool {
+        self.cancel
+            .as_ref()
+            .is_some_and(|c| c.load(Ordering::Relaxed))
+    }
 }
 
 impl Default for Budget {
@@ -71,6 +92,7 @@ impl Default for Budget {
         Budget {
             max_states: 1_000_000,
             max_time: Some(Duration::from_secs(30)),
+            cancel: None,
         }
     }
 }

@@ -170,7 +170,7 @@ impl Space<'_> {
                 return Round::Found(walk_cells(&nodes, e.id));
             }
             let out_of_time = budget.max_time.is_some_and(|t| clock.elapsed() >= t);
-            if counts.1 >= budget.max_states || out_of_time {
+            if counts.1 >= budget.max_states || out_of_time || budget.cancelled() {
                 // e is the open state with the smallest f: no walk within the bound is
                 // shorter, and every other walk is longer than the bound.
                 let best = index.get(&goal_key).map(|&id| walk_cells(&nodes, id));
