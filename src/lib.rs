@@ -14,3 +14,4 @@ pub mod preset;
 pub mod search;
 pub mod snap;
 pub mod tui;
+pub mod tuning_log;

@@ -158,15 +158,25 @@ impl Setup {
         )
     }
 
+    /// Calls `f` with what results record about the inputs (see
+    /// [`antlab::experiment::output::RunInputs`]).
+    pub fn with_inputs<R>(
+        &self,
+        f: impl FnOnce(&antlab::experiment::output::RunInputs<'_>) -> R,
+    ) -> R {
+        let label = self.preset_label();
+        f(&antlab::experiment::output::RunInputs {
+            problem: &self.problem,
+            preset_name: &label,
+            preset_file: self.preset_path.as_deref(),
+            config: &self.config,
+        })
+    }
+
     /// The JSON fields that record what ran: the preset's label and file, every value in
     /// force, the map (path and hash).
     pub fn provenance(&self, v: &mut serde_json::Value) {
-        v["preset_name"] = self.preset_label().into();
-        if let Some(file) = &self.preset_path {
-            v["preset_file"] = file.display().to_string().into();
-        }
-        v["preset"] = antlab::experiment::output::config_json(&self.config);
-        v["map"] = antlab::experiment::output::map_json(&self.problem);
+        self.with_inputs(|inputs| antlab::experiment::output::provenance(v, inputs));
     }
 }
 

@@ -6,6 +6,7 @@ pub mod compare;
 pub mod merge;
 pub mod path;
 pub mod render;
+pub mod replay;
 pub mod report;
 pub mod run;
 pub mod shard;

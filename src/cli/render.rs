@@ -116,17 +116,7 @@ pub fn run(args: RenderArgs) -> CliResult {
             break;
         }
     }
-    let c = app.colony();
-    let summary = format!(
-        "{} · preset {} · seed {} · {} of {} iterations",
-        app.map_name(),
-        app.preset_label(),
-        c.seed(),
-        c.iterations_done(),
-        c.iterations_total()
-    );
-    app.ui.say(summary);
-    let buf = export::render_buffer(&app, w as u16, h as u16);
+    let buf = export::printed(&mut app, w as u16, h as u16);
     let text = if args.color {
         export::to_ansi(&buf)
     } else {

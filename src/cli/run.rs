@@ -3,6 +3,7 @@
 use super::common::ColonyArgs;
 use super::{CliResult, emit};
 use antlab::colony::RunResult;
+use antlab::experiment::output;
 use clap::Args;
 use std::time::Instant;
 
@@ -16,26 +17,26 @@ pub struct RunArgs {
     /// Print one JSON object (SPEC 7) instead of the summary
     #[arg(long)]
     pub json: bool,
+    /// Re-run a workbench tuning log (saved by `P` beside the preset): its map, seed and
+    /// starting values, each change at the move where it applied, to where the log ends
+    #[arg(long, value_name = "LOG", conflicts_with_all = ["map", "scen", "start", "target", "preset", "seed", "set"])]
+    pub replay: Option<std::path::PathBuf>,
+    /// With --replay: go on to the end of the run after the log's last position
+    #[arg(long, requires = "replay")]
+    pub finish: bool,
 }
 
 pub fn run(args: RunArgs) -> CliResult {
+    if let Some(log) = &args.replay {
+        return super::replay::run(log, args.json, args.finish);
+    }
     let setup = args.colony.load()?;
     let mut colony = setup.colony()?;
     let clock = Instant::now();
     let result = colony.run();
     let seconds = clock.elapsed().as_secs_f64();
     if args.json {
-        let mut v = serde_json::to_value(&result)?;
-        // SPEC 7's order: … seed, preset, map, path, iterations.
-        let tail: Vec<(String, serde_json::Value)> = ["path", "iterations"]
-            .iter()
-            .filter_map(|&k| Some((k.to_string(), v.as_object_mut()?.shift_remove(k)?)))
-            .collect();
-        setup.provenance(&mut v);
-        for (k, x) in tail {
-            v[k] = x;
-        }
-        v["moves"] = colony.moves().into();
+        let mut v = setup.with_inputs(|i| output::run_json(&result, colony.moves(), i));
         v["seconds"] = seconds.into();
         emit(&format!("{}\n", serde_json::to_string(&v)?))
     } else {

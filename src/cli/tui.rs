@@ -19,6 +19,9 @@ Examples:\n  antlab\n  antlab tui --map maps/paper30.txt --preset aco3 --seed 7\
 pub struct TuiArgs {
     #[command(flatten)]
     pub colony: ColonyArgs,
+    /// Where the export key (X) writes its files (default: ./antlab-export)
+    #[arg(long, value_name = "DIR")]
+    pub export_dir: Option<std::path::PathBuf>,
 }
 
 impl TuiArgs {
@@ -38,7 +41,11 @@ impl TuiArgs {
     }
 
     pub fn app(&self) -> anyhow::Result<App> {
-        App::new(self.setup()?).map_err(bad)
+        let mut app = App::new(self.setup()?).map_err(bad)?;
+        if let Some(dir) = &self.export_dir {
+            app.set_export_dir(dir.clone());
+        }
+        Ok(app)
     }
 }
 

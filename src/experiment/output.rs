@@ -44,6 +44,65 @@ pub fn map_json(p: &Problem) -> Value {
     v
 }
 
+/// What a run's JSON records about its inputs: the preset's label and file, every value
+/// in force, the problem.
+#[derive(Clone, Copy, Debug)]
+pub struct RunInputs<'a> {
+    pub problem: &'a Problem,
+    pub preset_name: &'a str,
+    pub preset_file: Option<&'a std::path::Path>,
+    pub config: &'a Config,
+}
+
+/// The fields that record what ran (`preset_name`, `preset_file`, `preset`, `map`).
+pub fn provenance(v: &mut Value, inputs: &RunInputs<'_>) {
+    v["preset_name"] = inputs.preset_name.into();
+    if let Some(file) = inputs.preset_file {
+        v["preset_file"] = file.display().to_string().into();
+    }
+    v["preset"] = config_json(inputs.config);
+    v["map"] = map_json(inputs.problem);
+}
+
+/// `antlab run --json` without its wall time (SPEC 7's order: found … seed, preset, map,
+/// path, iterations; then the ant moves made): also what a replay prints and what the
+/// workbench exports, so the three can be compared byte for byte.
+pub fn run_json(result: &crate::colony::RunResult, moves: u64, inputs: &RunInputs<'_>) -> Value {
+    let mut v = serde_json::to_value(result).expect("a run result always serialises");
+    let tail: Vec<(String, Value)> = ["path", "iterations"]
+        .iter()
+        .filter_map(|&k| Some((k.to_string(), v.as_object_mut()?.shift_remove(k)?)))
+        .collect();
+    provenance(&mut v, inputs);
+    for (k, x) in tail {
+        v[k] = x;
+    }
+    v["moves"] = moves.into();
+    v
+}
+
+/// The per-iteration statistics of a run as CSV (SPEC 3's "per iteration" list); empty
+/// cells where an iteration had no value (no ant reached T).
+pub fn iterations_csv(stats: &[crate::colony::IterationStats]) -> String {
+    let cell = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
+    let mut out = String::from("k,best,mean,best_so_far,succeeded,dead,q0,tau_min,tau_max\n");
+    for s in stats {
+        out += &format!(
+            "{},{},{},{},{},{},{},{},{}\n",
+            s.k,
+            cell(s.best),
+            cell(s.mean),
+            cell(s.best_so_far),
+            s.succeeded,
+            s.dead,
+            s.q0,
+            cell(s.tau_min),
+            cell(s.tau_max)
+        );
+    }
+    out
+}
+
 fn spread_json(s: Option<Spread>) -> Value {
     match s {
         Some(s) => json!({"best": s.best, "mean": s.mean, "std": s.std}),

@@ -132,6 +132,10 @@ pub enum Command {
     MouseCapture,
     /// The messages shown so far, newest first.
     Messages,
+    /// The tuning log: every change so far and where in the run it applied.
+    TuningLog,
+    /// Write the frame (text, SVG), the statistics (CSV) and the result (JSON).
+    Export,
     /// The pty tests' panic (only when `App::enable_test_panic` was called).
     TestPanic,
     // Normal mode.
@@ -221,6 +225,11 @@ pub enum Action {
     Listed(Listing),
     /// A background job's progress or result.
     Job(JobEvent),
+    /// Files written for a tuning log or an export (their paths), or why not.
+    FilesWritten {
+        purpose: super::effect::Written,
+        result: Result<Vec<PathBuf>, String>,
+    },
 }
 
 /// Everything the event loop reacts to, as it arrives: the app turns each into an

@@ -143,6 +143,10 @@ pub struct App {
     /// Effects asked for by the action being applied; [`App::update`] hands them out.
     pub(crate) pending: Vec<Effect>,
     pub(crate) next_job: u64,
+    /// Every live change so far, for the tuning log (see `tuning_log.rs`).
+    pub(crate) log: crate::tuning_log::Recorder,
+    /// Where the export key writes.
+    pub(crate) export_dir: PathBuf,
     pub ui: Ui,
 }
 
@@ -155,6 +159,8 @@ impl App {
             config,
             seed,
         } = setup;
+        let log =
+            super::tuning_log::recorder(&problem, &preset, preset_path.as_deref(), &config, seed);
         let Problem {
             map,
             start,
@@ -198,6 +204,8 @@ impl App {
             keymap: Keymap::defaults(),
             pending: Vec::new(),
             next_job: 0,
+            log,
+            export_dir: PathBuf::from(super::export_run::EXPORT_DIR),
             ui,
         };
         app.baselines = super::background::plan_baselines(
@@ -483,6 +491,7 @@ impl App {
             Action::MapLoaded { path, result } => self.map_loaded(path, result),
             Action::Listed(l) => self.listed(l),
             Action::Job(ev) => self.job_event(ev),
+            Action::FilesWritten { purpose, result } => self.files_written(purpose, result),
         }
         std::mem::take(&mut self.pending)
     }
@@ -490,7 +499,9 @@ impl App {
     /// Restarts the run with `seed` (after rebuilding on an edited map).
     pub(crate) fn restart(&mut self, seed: u64, what: &str) {
         self.sync();
+        let at = self.log_position();
         self.colony.restart(seed);
+        self.log.restart(at, seed);
         self.run_reset();
         self.ui.run = Run::Paused;
         self.ui.say(format!("{what} (seed {seed})"));
@@ -512,6 +523,7 @@ impl App {
             return;
         }
         self.stale = false;
+        let at = self.log_position();
         match Colony::new(
             &self.map.grid,
             self.start,
@@ -519,7 +531,10 @@ impl App {
             self.colony.config().clone(),
             self.colony.seed(),
         ) {
-            Ok(c) => self.colony = c,
+            Ok(c) => {
+                self.colony = c;
+                self.log_map(at);
+            }
             // S and T are kept free by every edit, so this cannot happen; say so if it does.
             Err(e) => self.ui.warn(format!("cannot run on this map: {e}")),
         }

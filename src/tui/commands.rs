@@ -40,6 +40,8 @@ impl App {
             Command::Cancel => self.cancel(),
             Command::MouseCapture => self.toggle_mouse(),
             Command::Messages => self.open_messages(),
+            Command::TuningLog => self.open_tuning_log(),
+            Command::Export => self.export(),
             Command::TestPanic => {
                 if self.test_panic {
                     panic!("ANTLAB_TEST_PANIC test hook: `!` pressed");

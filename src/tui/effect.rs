@@ -45,6 +45,24 @@ pub enum Effect {
     WatchMap(Option<PathBuf>),
     WatchPreset(Option<PathBuf>),
     Terminal(TerminalEffect),
+    /// Write text files into `dir` (made if missing), each atomically; with `fresh`, names
+    /// already taken get `-2`, `-3`, … (the same for all) instead of being replaced.
+    WriteFiles {
+        dir: PathBuf,
+        files: Vec<(String, String)>,
+        fresh: bool,
+        purpose: Written,
+    },
+}
+
+/// What a [`Effect::WriteFiles`] is for (how its report is told).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Written {
+    /// A tuning log beside the preset just saved, with this many changes.
+    TuningLog {
+        changes: usize,
+    },
+    Export,
 }
 
 /// What only the loop that owns the terminal can do.
@@ -138,7 +156,58 @@ pub fn run(effect: Effect, host: &mut dyn Host) -> Option<Action> {
             host.terminal(t);
             None
         }
+        Effect::WriteFiles {
+            dir,
+            files,
+            fresh,
+            purpose,
+        } => Some(Action::FilesWritten {
+            purpose,
+            result: write_files(&dir, &files, fresh),
+        }),
     }
+}
+
+/// Writes `files` into `dir` (see [`Effect::WriteFiles`]); the paths written.
+fn write_files(
+    dir: &Path,
+    files: &[(String, String)],
+    fresh: bool,
+) -> Result<Vec<PathBuf>, String> {
+    let shown = dir.display();
+    std::fs::create_dir_all(dir).map_err(|e| format!("{shown}: {e}"))?;
+    let named = |n: usize| -> Vec<PathBuf> {
+        files
+            .iter()
+            .map(|(name, _)| {
+                let p = Path::new(name);
+                let stem = p
+                    .file_stem()
+                    .map_or(String::new(), |s| s.to_string_lossy().into_owned());
+                let ext = p
+                    .extension()
+                    .map_or(String::new(), |e| format!(".{}", e.to_string_lossy()));
+                if n < 2 {
+                    dir.join(name)
+                } else {
+                    dir.join(format!("{stem}-{n}{ext}"))
+                }
+            })
+            .collect()
+    };
+    let paths = if fresh {
+        (1..)
+            .map(named)
+            .find(|ps| ps.iter().all(|p| !p.exists()))
+            .expect("some suffix is free")
+    } else {
+        named(1)
+    };
+    for (path, (_, text)) in paths.iter().zip(files) {
+        crate::fsio::write_atomic(path, text.as_bytes())
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    Ok(paths)
 }
 
 /// Runs effects at once, on the calling thread: jobs run to the end before `run` returns,
@@ -228,7 +297,8 @@ fn list_presets(dirs: &[PathBuf], current: Option<&Path>, shipped: Option<&str>)
         .iter()
         .map(|(n, _)| PresetEntry::Shipped(n))
         .collect();
-    let is_ron = |p: &Path| p.extension().is_some_and(|x| x == "ron");
+    let is_ron =
+        |p: &Path| p.extension().is_some_and(|x| x == "ron") && !crate::tuning_log::is_log_file(p);
     entries.extend(files(dirs, &is_ron).into_iter().map(PresetEntry::File));
     let current = entries.iter().position(|e| match (e, current) {
         (PresetEntry::File(f), Some(p)) => same_file(f, p),

@@ -21,6 +21,34 @@ pub fn render_buffer(app: &App, width: u16, height: u16) -> Buffer {
     }
 }
 
+/// What a printed frame's status line says: map, preset, seed, iterations.
+pub fn summary(app: &App) -> String {
+    let c = app.colony();
+    format!(
+        "{} · preset {} · seed {} · {} of {} iterations",
+        app.map_name(),
+        app.preset_label(),
+        c.seed(),
+        c.iterations_done(),
+        c.iterations_total()
+    )
+}
+
+/// The frame as `antlab render` prints it: no key hints (nobody can press them) and the
+/// [`summary`] on the status line. The app is drawn so and then left as it was.
+pub fn printed(app: &mut App, width: u16, height: u16) -> Buffer {
+    let interactive = std::mem::replace(&mut app.ui.interactive, false);
+    let text = summary(app);
+    let message = std::mem::replace(
+        &mut app.ui.message,
+        super::ui::Message { text, error: false },
+    );
+    let buf = render_buffer(app, width, height);
+    app.ui.interactive = interactive;
+    app.ui.message = message;
+    buf
+}
+
 /// One line per row, trailing spaces removed.
 pub fn to_text(buf: &Buffer) -> String {
     let area = buf.area;

@@ -64,7 +64,7 @@ impl App {
                     self.offer_map(*map, path, Some(s.start), Some(s.goal));
                 }
             }
-            PickerKind::Messages(_) => {}
+            PickerKind::Messages(_) | PickerKind::TuningLog(_) => {}
         }
     }
 }

@@ -184,6 +184,8 @@ pub enum PickerKind {
     },
     /// The messages shown so far (read only).
     Messages(Vec<String>),
+    /// The tuning log's rows, oldest first (read only).
+    TuningLog(Vec<String>),
 }
 
 /// A list pop-up: its rows and which one is chosen.
@@ -199,7 +201,7 @@ impl Picker {
             PickerKind::Presets(e) => e.len(),
             PickerKind::Maps(e) => e.len(),
             PickerKind::Problems { problems, .. } => problems.len(),
-            PickerKind::Messages(m) => m.len(),
+            PickerKind::Messages(m) | PickerKind::TuningLog(m) => m.len(),
         }
     }
 
@@ -222,7 +224,7 @@ impl Picker {
                     )
                 })
                 .collect(),
-            PickerKind::Messages(m) => m.clone(),
+            PickerKind::Messages(m) | PickerKind::TuningLog(m) => m.clone(),
         }
     }
 
@@ -233,6 +235,7 @@ impl Picker {
             PickerKind::Maps(_) => "open a map",
             PickerKind::Problems { .. } => "choose a problem of the .scen file",
             PickerKind::Messages(_) => "messages, newest first",
+            PickerKind::TuningLog(_) => "tuning log, oldest first (P saves it beside the preset)",
         }
     }
 }

@@ -75,6 +75,7 @@ impl App {
                 self.preset_strategies = preset.strategies.clone();
                 self.preset_path = Some(path.clone());
                 self.own_preset_save = Some(preset);
+                self.save_tuning_log_beside(&path);
                 self.effect(Effect::WatchPreset(Some(path)));
             }
             Err(SaveError::Exists) => self.ask(Question::ReplacePresetFile(path)),

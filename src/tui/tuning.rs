@@ -103,6 +103,7 @@ impl App {
         self.sync();
         let diagonal_changed = next.params.diagonal != self.colony.config().params.diagonal;
         let seed = self.colony.seed();
+        let before = (self.log_position(), self.colony.config().clone());
         match self.colony.reconfigure(next) {
             Ok(true) => {
                 self.run_reset();
@@ -128,6 +129,7 @@ impl App {
                 return;
             }
         }
+        self.log_config(before, what);
         if diagonal_changed {
             self.replan_baselines();
         }

@@ -25,7 +25,7 @@ fn nice_ceil(v: f64) -> f64 {
 }
 
 /// The title: what the chart is, the colours of its lines, and K; shortened to fit.
-fn title(app: &App, area: Rect, kk: usize, optimum: bool) -> Line<'static> {
+fn title(app: &App, area: Rect, kk: usize, optimum: bool, changes: bool) -> Line<'static> {
     let room = (area.width as usize).saturating_sub(4);
     let t = super::title_style(app);
     let swatch = |c: Color| paint(app, Style::new().fg(c));
@@ -35,6 +35,9 @@ fn title(app: &App, area: Rect, kk: usize, optimum: bool) -> Line<'static> {
     ];
     if optimum {
         items.push(("optimum (A*)", "A*", Color::Green));
+    }
+    if changes {
+        items.push(("change (T lists)", "change", Color::Magenta));
     }
     let k = format!("K={kk}");
     for (long, named) in [(true, true), (false, true), (false, false)] {
@@ -72,7 +75,9 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         .iter()
         .filter_map(|s| Some((s.k as f64, s.mean?)))
         .collect();
-    let block = Block::bordered().title(title(app, area, kk, optimum.is_some()));
+    let drawn = !(best.is_empty() && mean.is_empty());
+    let changes = drawn && !app.change_iterations().is_empty();
+    let block = Block::bordered().title(title(app, area, kk, optimum.is_some(), changes));
     if best.is_empty() && mean.is_empty() {
         let inner = block.inner(area);
         block.render(area, buf);
@@ -124,6 +129,10 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let opt_line: Vec<(f64, f64)> = optimum.map_or(Vec::new(), |o| vec![(x_start, o), (x_end, o)]);
     // Drawn bottom-up: the optimum, the mean, then the best so far on top.
     let mut sets = Vec::new();
+    let marks = super::marks::change_lines(app, (x_start, x_end), lo, hi);
+    for m in &marks {
+        sets.push(dataset(app, Color::Magenta, m));
+    }
     if !opt_line.is_empty() {
         sets.push(dataset(app, Color::Green, &opt_line));
     }

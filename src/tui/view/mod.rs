@@ -6,6 +6,7 @@ mod chart;
 pub(crate) mod help;
 mod legend;
 pub mod map;
+mod marks;
 mod params;
 mod picker;
 mod stats;

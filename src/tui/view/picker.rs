@@ -30,7 +30,10 @@ pub fn render(app: &App, picker: &Picker, area: Rect, buf: &mut Buffer) {
         .chain([title.chars().count()])
         .max()
         .unwrap_or(0) as u16;
-    let wrap = matches!(picker.kind, PickerKind::Messages(_));
+    let wrap = matches!(
+        picker.kind,
+        PickerKind::Messages(_) | PickerKind::TuningLog(_)
+    );
     let popup = list_popup(area, widest, labels.len().max(1));
     let room = (popup.width as usize).saturating_sub(4);
     // Wrapped rows take as many lines as they need.

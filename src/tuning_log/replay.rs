@@ -1,0 +1,208 @@
+//! Re-running a tuning log headless: the same map (its hash checked), seed and starting
+//! configuration, each change applied at the position where the workbench applied it —
+//! the colony is stepped there (whole iterations, then single moves), which gives the same
+//! state however the workbench stepped (SPEC 3, "Reproducibility") — and the run taken to
+//! where the log ends. Every way a log can disagree with the run names its place in the
+//! file.
+
+use super::locate::Step;
+use super::{Change, LogError, LogFile, Position, PresetLabel};
+use crate::colony::{Colony, Config, Grain};
+use crate::grid::{Endpoints, Map, MapFormat, Problem, ProblemSpec, Source};
+use std::path::{Path, PathBuf};
+
+/// A replayed run: the colony where the log ends, what it ran on, how the preset was named.
+#[derive(Debug)]
+pub struct Replayed {
+    pub colony: Colony,
+    pub problem: Problem,
+    pub preset: PresetLabel,
+}
+
+/// Why the colony could not be taken to a position.
+enum Short {
+    /// The run ended first.
+    Ended(Position),
+    /// The move count was reached in another iteration.
+    Elsewhere(Position),
+}
+
+/// Steps `colony` to `to`: whole iterations up to its iteration, then single moves.
+fn advance(colony: &mut Colony, to: Position) -> Result<(), Short> {
+    while colony.current_iteration() < to.iteration && colony.step(Grain::Iteration) {}
+    while colony.current_iteration() == to.iteration
+        && colony.moves() < to.moves
+        && colony.step(Grain::Move)
+    {}
+    let here = Position::of(colony);
+    if here == to {
+        Ok(())
+    } else if colony.is_finished() && here.moves < to.moves {
+        Err(Short::Ended(here))
+    } else {
+        Err(Short::Elsewhere(here))
+    }
+}
+
+/// Replays `f` (a log read from a file in `dir`, where a relative map path is also looked
+/// for when it is not found from the working directory).
+pub fn replay(f: &LogFile, dir: Option<&Path>) -> Result<Replayed, LogError> {
+    let log = &f.log;
+    let mut problem = load_problem(f, dir)?;
+    let mut colony = Colony::new(
+        problem.grid(),
+        problem.start,
+        problem.target,
+        log.config.clone(),
+        log.seed,
+    )
+    .map_err(|e| f.error_at(&[Step::Field("map")], e.to_string()))?;
+    for (i, entry) in log.changes.iter().enumerate() {
+        let here = |rest: &[Step<'static>]| {
+            let mut path = vec![Step::Field("changes"), Step::Index(i)];
+            path.extend_from_slice(rest);
+            path
+        };
+        advance(&mut colony, entry.at)
+            .map_err(|s| f.error_at(&here(&[Step::Field("at")]), short(entry.at, s)))?;
+        match &entry.change {
+            Change::Set { params, .. } => {
+                let mut next: Config = colony.config().clone();
+                for (j, p) in params.iter().enumerate() {
+                    let place =
+                        |field| here(&[Step::Field("params"), Step::Index(j), Step::Field(field)]);
+                    let (spec, old, new) = p
+                        .checked()
+                        .map_err(|(field, m)| f.error_at(&place(field), m))?;
+                    let now = spec.get(&next);
+                    if now != old {
+                        return Err(f.error_at(
+                            &place("old"),
+                            format!("{} is {now} here, the log says {old}: the log does not match this run", spec.name),
+                        ));
+                    }
+                    spec.put(&mut next, new)
+                        .map_err(|e| f.error_at(&place("new"), e.to_string()))?;
+                }
+                colony
+                    .reconfigure(next)
+                    .map_err(|e| f.error_at(&here(&[Step::Field("params")]), e.to_string()))?;
+            }
+            Change::Restart { seed } => colony.restart(*seed),
+            Change::Map(m) => {
+                m.apply(&mut problem)
+                    .map_err(|e| f.error_at(&here(&[Step::Field("change")]), e))?;
+                colony = Colony::new(
+                    problem.grid(),
+                    problem.start,
+                    problem.target,
+                    colony.config().clone(),
+                    colony.seed(),
+                )
+                .map_err(|e| f.error_at(&here(&[Step::Field("change")]), e.to_string()))?;
+            }
+        }
+    }
+    advance(&mut colony, log.end.at).map_err(|s| {
+        f.error_at(
+            &[Step::Field("end"), Step::Field("at")],
+            short(log.end.at, s),
+        )
+    })?;
+    Ok(Replayed {
+        colony,
+        problem,
+        preset: log.end.preset.clone(),
+    })
+}
+
+fn short(to: Position, s: Short) -> String {
+    match s {
+        Short::Ended(end) => format!("{to} is past the end of the run (it ended at {end})"),
+        Short::Elsewhere(here) => format!(
+            "{to} does not occur in this run (the replay is at {here} there): the log does not match this run"
+        ),
+    }
+}
+
+/// The map the log starts on: its text, or its file (from the working directory, else
+/// beside the log) with the hash checked; S and T as the log says.
+fn load_problem(f: &LogFile, dir: Option<&Path>) -> Result<Problem, LogError> {
+    let m = &f.log.map;
+    let diagonal = f.log.config.params.diagonal;
+    let map_error = |e: String| f.error_at(&[Step::Field("map")], e);
+    let mut problem = match (&m.text, &m.path) {
+        (Some(text), _) => {
+            let map = Map::parse(text, &m.name, MapFormat::Native)
+                .map_err(|e| map_error(e.to_string()))?;
+            let source = Source {
+                name: m.name.clone(),
+                path: m.path.clone(),
+                hash: m.hash.clone(),
+                scenario: None,
+                placed: false,
+            };
+            Problem::new(
+                map,
+                source,
+                Some(m.start),
+                Some(m.target),
+                diagonal,
+                Endpoints::Require,
+            )
+            .map_err(|e| map_error(e.to_string()))?
+        }
+        (None, Some(path)) => {
+            let found = find_map(path, dir);
+            let spec = ProblemSpec {
+                map: Some(found.clone()),
+                start: Some(m.start),
+                target: Some(m.target),
+                diagonal,
+                ..ProblemSpec::default()
+            };
+            let p = spec.load(Endpoints::Require).map_err(|e| {
+                f.error_at(&[Step::Field("map"), Step::Field("path")], e.to_string())
+            })?;
+            if p.source.hash != m.hash {
+                return Err(f.error_at(
+                    &[Step::Field("map"), Step::Field("hash")],
+                    format!(
+                        "the map {} differs from the one this log was recorded on (sha256 {} now, {} in the log)",
+                        found.display(),
+                        short_hash(&p.source.hash),
+                        short_hash(&m.hash)
+                    ),
+                ));
+            }
+            p
+        }
+        (None, None) => {
+            return Err(map_error("the map has neither a path nor its text".into()));
+        }
+    };
+    // Named as the workbench named it, whichever way it was found.
+    problem.source.name = m.name.clone();
+    problem.source.path = m.path.clone();
+    problem.source.scenario = m
+        .scenario
+        .as_ref()
+        .map(|s| crate::grid::problem::ScenarioRef {
+            file: s.file.clone(),
+            index: s.index,
+            optimal: s.optimal,
+        });
+    Ok(problem)
+}
+
+/// `path` as given when it exists, else beside the log.
+fn find_map(path: &Path, dir: Option<&Path>) -> PathBuf {
+    match dir {
+        Some(d) if path.is_relative() && !path.exists() && d.join(path).exists() => d.join(path),
+        _ => path.to_path_buf(),
+    }
+}
+
+fn short_hash(h: &str) -> String {
+    h.chars().take(12).collect::<String>() + "…"
+}
