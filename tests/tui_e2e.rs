@@ -5,42 +5,13 @@
 mod common;
 use antlab::grid::{Map, Pos};
 use antlab::tui::{App, Event, export};
-use common::mouse;
+use common::{mouse, run_to_end, type_param};
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEventKind};
 
 fn app() -> App {
     let mut a = App::bundled();
     a.handle(Event::Resize(120, 40));
     a
-}
-
-/// Types `value` into the parameter `name` with the keys: select it, Enter, replace, Enter.
-fn type_param(a: &mut App, name: &str, value: &str) {
-    let i = antlab::colony::Config::NAMES
-        .iter()
-        .position(|&n| n == name)
-        .expect("a parameter");
-    while a.ui.selected != i {
-        a.press(KeyCode::Down);
-    }
-    a.press(KeyCode::Enter);
-    for _ in 0..20 {
-        a.press(KeyCode::Backspace);
-    }
-    a.type_str(value);
-    a.press(KeyCode::Enter);
-}
-
-/// `N`, then frames until the run ends: the interactive path, budget and all.
-fn run_to_end(a: &mut App) {
-    a.press(KeyCode::Char('N'));
-    for _ in 0..100_000 {
-        if a.colony().is_finished() {
-            return;
-        }
-        a.handle(Event::Tick);
-    }
-    panic!("the run did not finish");
 }
 
 #[test]

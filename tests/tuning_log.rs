@@ -4,11 +4,13 @@
 //! frame, figure, statistics and result, and `antlab run --replay` re-runs the log to
 //! the same result JSON, byte for byte. Bad logs are refused with file:line:col, exit 2.
 
+mod common;
 use antlab::grid::{Endpoints, ProblemSpec};
 use antlab::tui::app::{App, AppSetup};
 use antlab::tui::mode::PickerKind;
 use antlab::tui::{Event, export};
 use antlab::tuning_log::{Change, TuningLog};
+use common::{run_to_end, select, type_param};
 use ratatui::crossterm::event::KeyCode;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -36,43 +38,10 @@ fn app_on(map: &str, w: u16, h: u16) -> App {
     a
 }
 
-fn select(a: &mut App, name: &str) {
-    let i = antlab::colony::Config::NAMES
-        .iter()
-        .position(|&n| n == name)
-        .expect("a parameter");
-    while a.ui.selected != i {
-        a.press(KeyCode::Down);
-    }
-}
-
-/// Select `name`, Enter, replace the value, Enter.
-fn type_param(a: &mut App, name: &str, value: &str) {
-    select(a, name);
-    a.press(KeyCode::Enter);
-    for _ in 0..30 {
-        a.press(KeyCode::Backspace);
-    }
-    a.type_str(value);
-    a.press(KeyCode::Enter);
-}
-
 fn press_n(a: &mut App, key: char, n: usize) {
     for _ in 0..n {
         a.press(KeyCode::Char(key));
     }
-}
-
-/// `N`, then frames until the run ends (the interactive path, frame budget and all).
-fn run_to_end(a: &mut App) {
-    a.press(KeyCode::Char('N'));
-    for _ in 0..100_000 {
-        if a.colony().is_finished() {
-            return;
-        }
-        a.handle(Event::Tick);
-    }
-    panic!("the run did not finish");
 }
 
 /// `P`, the path typed over the prefilled one, Enter.
@@ -407,7 +376,17 @@ fn x_exports_frame_figure_statistics_and_result_named_by_map_preset_seed_and_ite
     );
     assert_eq!(read("txt"), String::from_utf8_lossy(&render.stdout));
     assert_eq!(read("svg"), std::fs::read_to_string(&svg).unwrap());
-    assert!(roxmltree::Document::parse(&read("svg")).is_ok());
+    let figure = read("svg");
+    let doc = roxmltree::Document::parse(&figure).expect("the SVG is XML");
+    let title = doc
+        .descendants()
+        .find(|n| n.has_tag_name("title"))
+        .and_then(|n| n.text())
+        .expect("the SVG has a title");
+    assert!(
+        title.contains("msaaco") && title.contains("paper20") && title.contains("seed 1"),
+        "{title}"
+    );
 
     // The statistics: a header and one row per iteration, as the result JSON has them.
     let csv = read("csv");
@@ -572,4 +551,66 @@ fn variants_restarts_presets_and_map_edits_replay_to_the_same_result() {
     assert!(rows.last().unwrap().contains("a 1 → 2"), "{rows:?}");
     let frame = export::to_text(&export::render_buffer(&a, 120, 40));
     assert!(frame.contains("tuning log"), "{frame}");
+}
+
+/// Three changes at iterations 4, 8 (mid-iteration, after five ants) and 8 again, by
+/// keys; stepped by `n`/`m` only, so the frame does not depend on the clock.
+fn marked_run(w: u16, h: u16) -> App {
+    let mut a = app_on(MAP, w, h);
+    press_n(&mut a, 'n', 3);
+    select(&mut a, "a");
+    a.press(KeyCode::Right);
+    press_n(&mut a, 'n', 4);
+    press_n(&mut a, 'm', 5);
+    select(&mut a, "rho");
+    a.press(KeyCode::Left);
+    type_param(&mut a, "beta", "6");
+    press_n(&mut a, 'n', 6);
+    assert_eq!(a.change_iterations(), vec![4, 8, 8]);
+    a
+}
+
+#[test]
+fn the_chart_marks_each_change_at_its_iteration() {
+    let a = marked_run(160, 50);
+    let frame = export::to_text(&export::render_buffer(&a, 160, 50));
+    let title = frame.lines().next().expect("a frame");
+    assert!(title.contains("━ changes (T)"), "{title}");
+    insta::assert_snapshot!(frame);
+}
+
+#[test]
+fn t_lists_the_tuning_log_at_80x24() {
+    let mut a = marked_run(80, 24);
+    a.press(KeyCode::Char('T'));
+    let frame = export::to_text(&export::render_buffer(&a, 80, 24));
+    assert!(
+        frame.contains("tuning log, oldest first (P saves it beside the preset)"),
+        "the title is whole: {frame}"
+    );
+    insta::assert_snapshot!(frame);
+    // Esc closes it; the colony did not move meanwhile.
+    let moves = a.colony().moves();
+    a.press(KeyCode::Esc);
+    assert!(a.ui.mode.picker().is_none());
+    assert_eq!(a.colony().moves(), moves);
+}
+
+#[test]
+fn more_iterations_after_the_run_ended_replay_to_the_same_result() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut a = app_on(MAP, 120, 40);
+    type_param(&mut a, "iterations", "6");
+    run_to_end(&mut a);
+    type_param(&mut a, "iterations", "9");
+    assert!(!a.colony().is_finished(), "the run goes on");
+    press_n(&mut a, 'n', 2);
+    press_n(&mut a, 'm', 4);
+    let log = assert_replays(&a, dir.path(), "more.log.ron");
+    assert_eq!(log.changes.len(), 2);
+    // Applied where the first run ended: before iteration 7.
+    assert_eq!(log.changes[1].at.iteration, 7, "{:?}", log.changes[1]);
+    run_to_end(&mut a);
+    assert_eq!(a.colony().iterations_done(), 9);
+    assert_replays(&a, dir.path(), "more-end.log.ron");
 }

@@ -101,24 +101,8 @@ impl Preset {
 
     /// Reads, parses and validates a preset file.
     pub fn load(path: &Path) -> Result<Preset, PresetError> {
-        let file = path.display().to_string();
-        let fail = |message: String| PresetError::File {
-            file: file.clone(),
-            message,
-        };
-        let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
-        if meta.is_dir() {
-            return Err(fail("is a directory, not a preset file".into()));
-        }
-        if meta.len() > MAX_PRESET_BYTES {
-            return Err(fail(format!(
-                "file is {} bytes; the limit for a preset is {MAX_PRESET_BYTES} bytes",
-                meta.len()
-            )));
-        }
-        let bytes = std::fs::read(path).map_err(|e| fail(e.to_string()))?;
-        let text = decode_text(&bytes, &file)?;
-        Preset::parse(&text, &file)
+        let text = read_text(path, "a preset", MAX_PRESET_BYTES)?;
+        Preset::parse(&text, &path.display().to_string())
     }
 
     /// The preset as pretty RON, every field written out.
@@ -143,6 +127,28 @@ pub fn label(preset: &Preset, file: Option<&Path>) -> String {
         Some(path) => path.display().to_string(),
         None => preset.name.clone(),
     }
+}
+
+/// Reads a RON file of `what` (a preset, a tuning log): refused when it is a directory or
+/// larger than `limit` bytes; a byte that is not UTF-8 is named by line and column.
+pub(crate) fn read_text(path: &Path, what: &str, limit: u64) -> Result<String, PresetError> {
+    let file = path.display().to_string();
+    let fail = |message: String| PresetError::File {
+        file: file.clone(),
+        message,
+    };
+    let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
+    if meta.is_dir() {
+        return Err(fail(format!("is a directory, not {what} file")));
+    }
+    if meta.len() > limit {
+        return Err(fail(format!(
+            "file is {} bytes; the limit for {what} is {limit} bytes",
+            meta.len()
+        )));
+    }
+    let bytes = std::fs::read(path).map_err(|e| fail(e.to_string()))?;
+    decode_text(&bytes, &file)
 }
 
 /// Decodes a preset file's bytes, naming the line and column of the first non-UTF-8 byte.

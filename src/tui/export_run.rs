@@ -90,19 +90,24 @@ impl App {
         });
     }
 
-    /// What the export wrote: where, on the status line.
+    /// What the export wrote: where, on the status line (short enough for 80 columns).
     pub(crate) fn exported(&mut self, paths: &[PathBuf]) {
-        let dir = self.export_dir.display();
-        let names: Vec<String> = paths
+        let Some(first) = paths.first() else {
+            self.ui.warn("nothing exported: no files");
+            return;
+        };
+        let dir = first.parent().unwrap_or(Path::new("."));
+        let stem = first
+            .file_stem()
+            .map_or(String::new(), |s| s.to_string_lossy().into_owned());
+        let exts: Vec<String> = paths
             .iter()
-            .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
+            .filter_map(|p| p.extension().map(|x| x.to_string_lossy().into_owned()))
             .collect();
-        let stem = names
-            .first()
-            .and_then(|n| n.rsplit_once('.'))
-            .map_or(String::new(), |(s, _)| s.to_string());
         self.ui.say(format!(
-            "exported to {dir}/: {stem}.txt (frame), .svg (figure), .csv (per iteration), .json (result)"
+            "exported {stem}.{{{}}} to {}",
+            exts.join(","),
+            dir.join("").display()
         ));
     }
 }

@@ -19,11 +19,10 @@ pub use replay::{Replayed, replay};
 use crate::colony::registry::{self, Kind, ParamSpec, Value};
 use crate::colony::{Colony, Config};
 use crate::grid::{Pos, content_hash};
-use crate::preset::decode_text;
+use crate::preset::read_text;
 use locate::Step;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
-use thiserror::Error;
 
 /// The format written; a log of another version is refused.
 pub const VERSION: u32 = 1;
@@ -225,19 +224,9 @@ pub struct TuningLog {
     pub end: End,
 }
 
-/// Why a log could not be read or replayed.
-#[derive(Clone, Debug, Error, PartialEq, Eq)]
-pub enum LogError {
-    #[error("{file}:{line}:{col}: {message}")]
-    At {
-        file: String,
-        line: usize,
-        col: usize,
-        message: String,
-    },
-    #[error("{file}: {message}")]
-    File { file: String, message: String },
-}
+/// Why a log could not be read or replayed: `file:line:col: message`, or `file: message`
+/// (the error type of every RON file antlab reads).
+pub type LogError = crate::preset::PresetError;
 
 /// A log read from text, with the text kept to place later errors in it.
 #[derive(Clone, Debug)]
@@ -319,37 +308,8 @@ impl TuningLog {
 
     /// Reads and checks a log file.
     pub fn load(path: &Path) -> Result<LogFile, LogError> {
-        let file = path.display().to_string();
-        let fail = |message: String| LogError::File {
-            file: file.clone(),
-            message,
-        };
-        let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
-        if meta.is_dir() {
-            return Err(fail("is a directory, not a tuning log".into()));
-        }
-        if meta.len() > MAX_LOG_BYTES {
-            return Err(fail(format!(
-                "file is {} bytes; the limit for a tuning log is {MAX_LOG_BYTES} bytes",
-                meta.len()
-            )));
-        }
-        let bytes = std::fs::read(path).map_err(|e| fail(e.to_string()))?;
-        let text = decode_text(&bytes, &file).map_err(|e| match e {
-            crate::preset::PresetError::At {
-                file,
-                line,
-                col,
-                message,
-            } => LogError::At {
-                file,
-                line,
-                col,
-                message,
-            },
-            crate::preset::PresetError::File { file, message } => LogError::File { file, message },
-        })?;
-        TuningLog::parse(&text, &file)
+        let text = read_text(path, "a tuning log", MAX_LOG_BYTES)?;
+        TuningLog::parse(&text, &path.display().to_string())
     }
 
     /// Saves atomically.

@@ -29,23 +29,29 @@ fn title(app: &App, area: Rect, kk: usize, optimum: bool, changes: bool) -> Line
     let room = (area.width as usize).saturating_sub(4);
     let t = super::title_style(app);
     let swatch = |c: Color| paint(app, Style::new().fg(c));
-    let mut items: Vec<(&str, &str, Color)> = vec![
-        ("best so far", "best", Color::Cyan),
-        ("mean", "mean", Color::Yellow),
+    let named = |l: &str, s: &str, c| (l.to_string(), s.to_string(), c);
+    let mut items: Vec<(String, String, Color)> = vec![
+        named("best so far", "best", Color::Cyan),
+        named("mean", "mean", Color::Yellow),
     ];
     if optimum {
-        items.push(("optimum (A*)", "A*", Color::Green));
+        items.push(named("optimum (A*)", "A*", Color::Green));
     }
     if changes {
-        items.push(("change (T lists)", "change", Color::Magenta));
+        let key = app.key(crate::tui::action::Command::TuningLog);
+        items.push((
+            format!("tuning changes ({key} lists)"),
+            format!("changes ({key})"),
+            Color::Magenta,
+        ));
     }
     let k = format!("K={kk}");
     for (long, named) in [(true, true), (false, true), (false, false)] {
         let mut spans = vec![Span::styled(if named { " convergence ·" } else { "" }, t)];
-        for (i, &(l, s, c)) in items.iter().enumerate() {
+        for (i, (l, s, c)) in items.iter().enumerate() {
             spans.push(Span::styled(if i > 0 { " · " } else { " " }, t));
-            spans.push(Span::styled("━ ", swatch(c)));
-            spans.push(Span::styled(if long { l } else { s }, t));
+            spans.push(Span::styled("━ ", swatch(*c)));
+            spans.push(Span::styled(if long { l.clone() } else { s.clone() }, t));
         }
         spans.push(Span::styled(format!(" · {k} "), t));
         let w: usize = spans.iter().map(|s| s.content.chars().count()).sum();
