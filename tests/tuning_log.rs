@@ -614,3 +614,28 @@ fn more_iterations_after_the_run_ended_replay_to_the_same_result() {
     assert_eq!(a.colony().iterations_done(), 9);
     assert_replays(&a, dir.path(), "more-end.log.ron");
 }
+
+#[test]
+fn changes_at_ant_and_iteration_boundaries_replay_to_the_same_result() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut a = app_on(MAP, 120, 40);
+    type_param(&mut a, "iterations", "8");
+    type_param(&mut a, "ants", "10");
+    // Every ant of iteration 1 one by one: the last one ends the iteration.
+    press_n(&mut a, 'm', 10);
+    assert_eq!(a.colony().iterations_done(), 1);
+    type_param(&mut a, "q0_initial", "0.8");
+    press_n(&mut a, '.', 1);
+    type_param(&mut a, "ants", "12"); // from the next iteration on
+    press_n(&mut a, 'm', 9);
+    select(&mut a, "beta");
+    a.press(KeyCode::Right); // before the last ant of iteration 2
+    press_n(&mut a, 'm', 1);
+    a.press(KeyCode::Char('2')); // variant aco1: a restart, same seed
+    press_n(&mut a, 'n', 2);
+    let log = assert_replays(&a, dir.path(), "boundaries.log.ron");
+    assert_eq!(log.changes.len(), 6, "{:#?}", log.changes);
+    assert!(log.changes[5].change.restarts());
+    run_to_end(&mut a);
+    assert_replays(&a, dir.path(), "boundaries-end.log.ron");
+}
