@@ -521,7 +521,10 @@ fn variants_restarts_presets_and_map_edits_replay_to_the_same_result() {
     a.type_str("12x30");
     a.press(KeyCode::Enter);
     a.press(KeyCode::Enter);
+    type_param(&mut a, "beta", "6"); // before the first move: not marked
+    press_n(&mut a, 'n', 1);
     type_param(&mut a, "a", "2");
+    assert_eq!(a.change_iterations(), vec![2]);
     run_to_end(&mut a);
     assert_eq!(a.colony().grid().cols(), 30);
     let log = assert_replays(&a, dir.path(), "new-map.log.ron");
@@ -531,7 +534,7 @@ fn variants_restarts_presets_and_map_edits_replay_to_the_same_result() {
             .any(|e| matches!(&e.change, Change::Map(m) if m.text.is_some())),
         "the new map is in the log"
     );
-    assert_eq!(a.change_iterations(), vec![1]);
+    assert_eq!(a.change_iterations(), vec![2]);
 
     // `T` lists every change, the newest chosen.
     a.press(KeyCode::Char('T'));

@@ -72,9 +72,15 @@ impl App {
         self.log.log(self.log_position(), self.preset_now())
     }
 
-    /// The iterations of this run's changes (for the chart's marks).
+    /// The iterations of this run's changes, for the chart's marks: those made after its
+    /// first ant move (a change before it is part of how the run started).
     pub fn change_iterations(&self) -> Vec<usize> {
-        self.log.this_run().iter().map(|e| e.at.iteration).collect()
+        self.log
+            .this_run()
+            .iter()
+            .filter(|e| e.at.moves > 0)
+            .map(|e| e.at.iteration)
+            .collect()
     }
 
     /// `T`: the log as a list, the newest change chosen.

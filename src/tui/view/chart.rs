@@ -46,17 +46,21 @@ fn title(app: &App, area: Rect, kk: usize, optimum: bool, changes: bool) -> Line
         ));
     }
     let k = format!("K={kk}");
-    for (long, named) in [(true, true), (false, true), (false, false)] {
-        let mut spans = vec![Span::styled(if named { " convergence ·" } else { "" }, t)];
-        for (i, (l, s, c)) in items.iter().enumerate() {
-            spans.push(Span::styled(if i > 0 { " · " } else { " " }, t));
-            spans.push(Span::styled("━ ", swatch(*c)));
-            spans.push(Span::styled(if long { l.clone() } else { s.clone() }, t));
-        }
-        spans.push(Span::styled(format!(" · {k} "), t));
-        let w: usize = spans.iter().map(|s| s.content.chars().count()).sum();
-        if w <= room + 2 {
-            return Line::from(spans);
+    // The marks' entry goes first when room is short, then the long names, then the word.
+    let lines = items.len() - usize::from(changes);
+    for shown in [items.len(), lines] {
+        for (long, named) in [(true, true), (false, true), (false, false)] {
+            let mut spans = vec![Span::styled(if named { " convergence ·" } else { "" }, t)];
+            for (i, (l, s, c)) in items[..shown].iter().enumerate() {
+                spans.push(Span::styled(if i > 0 { " · " } else { " " }, t));
+                spans.push(Span::styled("━ ", swatch(*c)));
+                spans.push(Span::styled(if long { l.clone() } else { s.clone() }, t));
+            }
+            spans.push(Span::styled(format!(" · {k} "), t));
+            let w: usize = spans.iter().map(|s| s.content.chars().count()).sum();
+            if w <= room + 2 {
+                return Line::from(spans);
+            }
         }
     }
     Line::styled(
