@@ -277,6 +277,19 @@ fn bad_logs_are_refused_with_file_line_and_column() {
         Some("at: (iteration: 5, move: 99999999)"),
         "past the end of the run",
     );
+    // Only the change moved past the end of the log: named at the change.
+    let beyond = good.replacen(
+        "(at: (iteration: 1, move: 10), change: Set(what: \"beta",
+        "(at: (iteration: 5, move: 99999999), change: Set(what: \"beta",
+        1,
+    );
+    refused(
+        dir.path(),
+        "beyond.log.ron",
+        &beyond,
+        Some("at: (iteration: 5, move: 99999999)"),
+        "past the end of the log",
+    );
     // A change placed before the one above it.
     let order = good.replacen(
         "(at: (iteration: 1, move: 0), change: Set(what: \"iterations",

@@ -339,6 +339,7 @@ impl LogFile {
             ));
         }
         let mut last: Option<Position> = None;
+        let mut last_entry: Option<(usize, Position)> = None;
         for (i, entry) in log.changes.iter().enumerate() {
             let here = [Step::Field("changes"), Step::Index(i)];
             if let Some(p) = last
@@ -350,6 +351,7 @@ impl LogFile {
                 ));
             }
             last = Some(entry.at);
+            last_entry = Some((i, entry.at));
             match &entry.change {
                 Change::Set { params, .. } => {
                     for (j, p) in params.iter().enumerate() {
@@ -371,11 +373,22 @@ impl LogFile {
                 Change::Map(_) => {}
             }
             if entry.change.restarts() {
+                last_entry = None;
                 last = Some(Position {
                     iteration: 1,
                     moves: 0,
                 });
             }
+        }
+        // A change after the end is named at the change (the likelier slip); the end
+        // before the start of a restarted run, at the end.
+        if let Some((i, p)) = last_entry
+            && !follows(p, log.end.at)
+        {
+            return Err(self.error_at(
+                &[Step::Field("changes"), Step::Index(i), Step::Field("at")],
+                format!("{p} is past the end of the log ({})", log.end.at),
+            ));
         }
         if let Some(p) = last
             && !follows(p, log.end.at)
