@@ -140,6 +140,18 @@ fn three_mid_run_changes_saved_with_p_replay_to_the_same_json_byte_for_byte() {
         String::from_utf8_lossy(&workbench),
         "the replay prints what the workbench exported"
     );
+    // From another folder the relative map path is found where it was when the log began.
+    let elsewhere = Command::new(env!("CARGO_BIN_EXE_antlab"))
+        .current_dir(dir.path())
+        .args(["run", "--replay", &log_path.display().to_string(), "--json"])
+        .output()
+        .expect("the binary runs");
+    assert!(
+        elsewhere.status.success(),
+        "{}",
+        String::from_utf8_lossy(&elsewhere.stderr)
+    );
+    assert_eq!(elsewhere.stdout, out.stdout);
     // And it is the run the workbench shows: its best path and length.
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     let best = a.colony().best().expect("a path");

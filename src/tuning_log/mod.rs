@@ -76,6 +76,10 @@ pub struct MapRecord {
     /// The map file (as the workbench was given it); none for the bundled map and maps
     /// made in the workbench, whose text is then in `text`.
     pub path: Option<PathBuf>,
+    /// The file's absolute path when the log began, looked at when `path` is found
+    /// neither from the working directory nor beside the log.
+    #[serde(default)]
+    pub absolute: Option<PathBuf>,
     /// SHA-256 of the file's bytes (of `text` when there is no file), as results record it.
     pub hash: String,
     #[serde(default)]

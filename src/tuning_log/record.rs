@@ -27,6 +27,10 @@ impl Recorder {
         let map = MapRecord {
             name: s.name.clone(),
             path: s.path.clone(),
+            absolute: s
+                .path
+                .as_deref()
+                .and_then(|p| std::fs::canonicalize(p).ok()),
             hash: s.hash.clone(),
             // Without a file the log carries the map itself.
             text: s.path.is_none().then(|| problem.map.to_text()),

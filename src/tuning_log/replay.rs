@@ -153,7 +153,7 @@ fn load_problem(f: &LogFile, dir: Option<&Path>) -> Result<Problem, LogError> {
             .map_err(|e| map_error(e.to_string()))?
         }
         (None, Some(path)) => {
-            let found = find_map(path, dir);
+            let found = find_map(path, m.absolute.as_deref(), dir);
             let spec = ProblemSpec {
                 map: Some(found.clone()),
                 start: Some(m.start),
@@ -195,12 +195,15 @@ fn load_problem(f: &LogFile, dir: Option<&Path>) -> Result<Problem, LogError> {
     Ok(problem)
 }
 
-/// `path` as given when it exists, else beside the log.
-fn find_map(path: &Path, dir: Option<&Path>) -> PathBuf {
-    match dir {
-        Some(d) if path.is_relative() && !path.exists() && d.join(path).exists() => d.join(path),
-        _ => path.to_path_buf(),
-    }
+/// `path` as given when it exists, else beside the log, else where it was when the log
+/// began (`absolute`); as given when none exists (the error names it).
+fn find_map(path: &Path, absolute: Option<&Path>, dir: Option<&Path>) -> PathBuf {
+    let beside = dir.filter(|_| path.is_relative()).map(|d| d.join(path));
+    std::iter::once(path.to_path_buf())
+        .chain(beside)
+        .chain(absolute.map(Path::to_path_buf))
+        .find(|p| p.exists())
+        .unwrap_or_else(|| path.to_path_buf())
 }
 
 fn short_hash(h: &str) -> String {
