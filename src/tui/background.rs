@@ -77,6 +77,8 @@ impl App {
                     self.baselines_of = generation;
                 }
             }
+            JobResult::Verdict(v) => self.verdict_finished(*v),
+            JobResult::Failed(why) => self.ui.warn(why),
             JobResult::Cancelled => {}
         }
     }

@@ -18,6 +18,7 @@
 //! job: a [`jobs::JobResult`] variant, `App::spawn_job` where it starts, and its arm in
 //! `App::job_finished`.
 
+pub mod ab;
 pub mod action;
 pub mod app;
 mod background;
@@ -35,11 +36,13 @@ mod lists;
 pub mod mode;
 mod mouse;
 pub mod presets;
+mod reset;
 mod stepping;
 pub mod svg;
 mod tuning;
 mod tuning_log;
 pub mod ui;
+pub mod verdict;
 pub mod view;
 mod viewport;
 
