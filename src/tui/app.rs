@@ -148,6 +148,8 @@ pub struct App {
     pub(crate) log: crate::tuning_log::Recorder,
     /// Where the export key writes.
     pub(crate) export_dir: PathBuf,
+    /// The guided optimum beside A* ([`super::guided`]).
+    pub(crate) guided: super::guided::GuidedPanel,
     /// The reference colony A beside this one (B), its map view and the verdict.
     pub(crate) ab: super::ab::Ab,
     pub ui: Ui,
@@ -209,6 +211,7 @@ impl App {
             next_job: 0,
             log,
             export_dir: PathBuf::from(super::export_run::EXPORT_DIR),
+            guided: Default::default(),
             ab: Default::default(),
             ui,
         };
@@ -503,6 +506,7 @@ impl App {
             Action::Job(ev) => self.job_event(ev),
             Action::FilesWritten { purpose, result } => self.files_written(purpose, result),
         }
+        self.refresh_guided();
         std::mem::take(&mut self.pending)
     }
 

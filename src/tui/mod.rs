@@ -29,6 +29,7 @@ pub mod event;
 pub mod export;
 mod export_run;
 pub mod files;
+pub mod guided;
 pub mod jobs;
 pub mod keymap;
 pub mod layout;
