@@ -144,6 +144,10 @@ pub struct App {
     /// Effects asked for by the action being applied; [`App::update`] hands them out.
     pub(crate) pending: Vec<Effect>,
     pub(crate) next_job: u64,
+    /// Every live change so far, for the tuning log (see `tuning_log.rs`).
+    pub(crate) log: crate::tuning_log::Recorder,
+    /// Where the export key writes.
+    pub(crate) export_dir: PathBuf,
     /// The guided optimum beside A* ([`super::guided`]).
     pub(crate) guided: super::guided::GuidedPanel,
     /// The reference colony A beside this one (B), its map view and the verdict.
@@ -160,6 +164,8 @@ impl App {
             config,
             seed,
         } = setup;
+        let log =
+            super::tuning_log::recorder(&problem, &preset, preset_path.as_deref(), &config, seed);
         let Problem {
             map,
             start,
@@ -203,6 +209,8 @@ impl App {
             keymap: Keymap::defaults(),
             pending: Vec::new(),
             next_job: 0,
+            log,
+            export_dir: PathBuf::from(super::export_run::EXPORT_DIR),
             guided: Default::default(),
             ab: Default::default(),
             ui,
@@ -496,6 +504,7 @@ impl App {
             Action::MapLoaded { path, result } => self.map_loaded(path, result),
             Action::Listed(l) => self.listed(l),
             Action::Job(ev) => self.job_event(ev),
+            Action::FilesWritten { purpose, result } => self.files_written(purpose, result),
         }
         self.refresh_guided();
         std::mem::take(&mut self.pending)
@@ -504,7 +513,9 @@ impl App {
     /// Restarts the run with `seed` (after rebuilding on an edited map).
     pub(crate) fn restart(&mut self, seed: u64, what: &str) {
         self.sync();
+        let at = self.log_position();
         self.colony.restart(seed);
+        self.log.restart(at, seed);
         self.restart_reference(seed);
         self.run_reset();
         self.ui.run = Run::Paused;
@@ -527,6 +538,7 @@ impl App {
             return;
         }
         self.stale = false;
+        let at = self.log_position();
         match Colony::new(
             &self.map.grid,
             self.start,
@@ -536,6 +548,7 @@ impl App {
         ) {
             Ok(c) => {
                 self.colony = c;
+                self.log_map(at);
                 self.rebuild_reference();
             }
             // S and T are kept free by every edit, so this cannot happen; say so if it does.

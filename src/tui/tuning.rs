@@ -104,6 +104,7 @@ impl App {
         self.sync();
         let diagonal_changed = next.params.diagonal != self.colony.config().params.diagonal;
         let seed = self.colony.seed();
+        let before = (self.log_position(), self.colony.config().clone());
         match self.colony.reconfigure(next) {
             Ok(true) => {
                 self.restart_reference(seed);
@@ -130,6 +131,7 @@ impl App {
                 return;
             }
         }
+        self.log_config(before, what);
         if diagonal_changed {
             self.replan_baselines();
         }

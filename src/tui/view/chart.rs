@@ -27,41 +27,66 @@ fn nice_ceil(v: f64) -> f64 {
 }
 
 /// The title: what the chart is, the colours of its lines, and K; shortened to fit.
-fn title(app: &App, area: Rect, kk: usize, optimum: bool, ab: bool) -> Line<'static> {
+fn title(
+    app: &App,
+    area: Rect,
+    kk: usize,
+    optimum: bool,
+    ab: bool,
+    changes: bool,
+) -> Line<'static> {
     let room = (area.width as usize).saturating_sub(4);
     let t = super::title_style(app);
     let swatch = |c: Color| paint(app, Style::new().fg(c));
     // Each line's name: long, short, shortest.
-    let mut items: Vec<([&str; 3], Color)> = if ab {
+    let names = |n: [&str; 3]| n.map(str::to_string);
+    let mut items: Vec<([String; 3], Color)> = if ab {
         vec![
-            (["B best so far", "B best", "B"], super::ab::B_COLOR),
-            (["B mean", "B mean", "mean"], Color::Yellow),
-            (["A best so far", "A best", "A"], super::ab::A_COLOR),
+            (names(["B best so far", "B best", "B"]), super::ab::B_COLOR),
+            (names(["B mean", "B mean", "mean"]), Color::Yellow),
+            (names(["A best so far", "A best", "A"]), super::ab::A_COLOR),
         ]
     } else {
         vec![
-            (["best so far", "best", "best"], Color::Cyan),
-            (["mean", "mean", "mean"], Color::Yellow),
+            (names(["best so far", "best", "best"]), Color::Cyan),
+            (names(["mean", "mean", "mean"]), Color::Yellow),
         ]
     };
     if optimum {
-        items.push((["optimum (A*)", "A*", "A*"], Color::Green));
+        items.push((names(["optimum (A*)", "A*", "A*"]), Color::Green));
+    }
+    if changes {
+        let key = app.key(Command::TuningLog);
+        let short = format!("changes ({key})");
+        items.push((
+            [
+                format!("tuning changes ({key} lists)"),
+                short.clone(),
+                short,
+            ],
+            Color::Magenta,
+        ));
     }
     let k = format!("K={kk}");
-    // Longest first; the last one leaves K out (the x axis shows the iterations) so the
-    // lines keep their names on a narrow chart.
-    for (name, named, with_k) in [
-        (0, true, true),
-        (1, true, true),
-        (1, false, true),
-        (2, false, true),
-        (2, false, false),
-    ] {
+    // Longest first; the marks' entry goes when room is short, then K (the x axis shows
+    // the iterations) so the lines keep their names on a narrow chart.
+    let lines = items.len() - usize::from(changes);
+    let forms = [(0, true), (1, true), (1, false), (2, false)];
+    let attempts = forms
+        .iter()
+        .map(|&(name, named)| (items.len(), name, named, true))
+        .chain(
+            forms
+                .iter()
+                .map(|&(name, named)| (lines, name, named, true)),
+        )
+        .chain([(lines, 2, false, false)]);
+    for (shown, name, named, with_k) in attempts {
         let mut spans = vec![Span::styled(if named { " convergence ·" } else { "" }, t)];
-        for (i, &(names, c)) in items.iter().enumerate() {
+        for (i, (names, c)) in items[..shown].iter().enumerate() {
             spans.push(Span::styled(if i > 0 { " · " } else { " " }, t));
-            spans.push(Span::styled("━ ", swatch(c)));
-            spans.push(Span::styled(names[name], t));
+            spans.push(Span::styled("━ ", swatch(*c)));
+            spans.push(Span::styled(names[name].clone(), t));
         }
         spans.push(Span::styled(
             if with_k {
@@ -100,9 +125,17 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         .collect();
     let reference = super::ab::reference_curve(app);
     let a_best = reference.clone().unwrap_or_default();
-    let block =
-        Block::bordered().title(title(app, area, kk, optimum.is_some(), reference.is_some()));
-    if best.is_empty() && mean.is_empty() && a_best.is_empty() {
+    let drawn = !(best.is_empty() && mean.is_empty() && a_best.is_empty());
+    let changes = drawn && !app.change_iterations().is_empty();
+    let block = Block::bordered().title(title(
+        app,
+        area,
+        kk,
+        optimum.is_some(),
+        reference.is_some(),
+        changes,
+    ));
+    if !drawn {
         let inner = block.inner(area);
         block.render(area, buf);
         if inner.height > 0 {
@@ -156,6 +189,10 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let opt_line: Vec<(f64, f64)> = optimum.map_or(Vec::new(), |o| vec![(x_start, o), (x_end, o)]);
     // Drawn bottom-up: the optimum, the mean, then the best so far on top.
     let mut sets = Vec::new();
+    let marks = super::marks::change_lines(app, (x_start, x_end), lo, hi);
+    for m in &marks {
+        sets.push(dataset(app, Color::Magenta, m));
+    }
     if !opt_line.is_empty() {
         sets.push(dataset(app, Color::Green, &opt_line));
     }
