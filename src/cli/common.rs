@@ -374,6 +374,15 @@ pub fn budget_parts(s: &str) -> Result<(Option<usize>, Option<Duration>), String
     Ok((states, time))
 }
 
+/// `default` with the parts of [`budget_parts`] that were given in place of its own.
+pub fn budget_or(default: Budget, (states, time): (Option<usize>, Option<Duration>)) -> Budget {
+    Budget {
+        max_states: states.unwrap_or(default.max_states),
+        max_time: time.or(default.max_time),
+        ..default
+    }
+}
+
 /// `--guided-budget`: `off`, or the parts of a budget that differ from the default.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum GuidedBudget {
@@ -407,11 +416,7 @@ impl GuidedArgs {
         match self.guided_budget {
             Some(GuidedBudget::Off) => None,
             None => Some(d),
-            Some(GuidedBudget::Parts(states, time)) => Some(Budget {
-                max_states: states.unwrap_or(d.max_states),
-                max_time: time.or(d.max_time),
-                cancel: None,
-            }),
+            Some(GuidedBudget::Parts(states, time)) => Some(budget_or(d, (states, time))),
         }
     }
 }

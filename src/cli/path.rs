@@ -1,7 +1,7 @@
 //! `antlab path` (SPEC 7): plan one path with a classical baseline and print it as a table
 //! row or as one JSON object (an array with `--algo all`).
 
-use super::common::{MapArgs, budget_parts, load_config};
+use super::common::{MapArgs, budget_or, budget_parts, load_config};
 use super::{CliResult, bad, emit};
 use antlab::colony::{Budget, Config, DeadEnd, GuidedOptimum, GuidedOutcome, guided_optimum};
 use antlab::experiment::output::map_json;
@@ -91,13 +91,7 @@ impl AlgoChoice {
 
 /// `--budget`: `STATES`, `SECONDSs` or `STATES,SECONDSs`; a part left out keeps its default.
 fn parse_budget(s: &str) -> Result<Budget, String> {
-    let (states, time) = budget_parts(s)?;
-    let d = Budget::default();
-    Ok(Budget {
-        max_states: states.unwrap_or(d.max_states),
-        max_time: time.or(d.max_time),
-        cancel: None,
-    })
+    Ok(budget_or(Budget::default(), budget_parts(s)?))
 }
 
 pub fn run(args: PathArgs) -> CliResult {
