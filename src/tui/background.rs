@@ -41,6 +41,25 @@ impl App {
         }
     }
 
+    /// Whether a job called `what` is running and not being cancelled.
+    pub(crate) fn job_running(&self, what: &str) -> bool {
+        self.ui.jobs.iter().any(|j| j.what == what && !j.cancelling)
+    }
+
+    /// Cancels every running job called `what` (before starting a newer one of its kind).
+    pub(crate) fn cancel_jobs_named(&mut self, what: &str) {
+        let old: Vec<JobId> = self
+            .ui
+            .jobs
+            .iter()
+            .filter(|j| j.what == what && !j.cancelling)
+            .map(|j| j.id)
+            .collect();
+        for id in old {
+            self.cancel_job(id);
+        }
+    }
+
     pub(crate) fn job_event(&mut self, ev: JobEvent) {
         match ev {
             JobEvent::Progress { id, done, total } => {
@@ -55,12 +74,7 @@ impl App {
                 let job = self.ui.jobs.remove(i);
                 if job.cancelling {
                     // A superseded job says nothing: a newer one of its kind is on its way.
-                    let newer = self
-                        .ui
-                        .jobs
-                        .iter()
-                        .any(|j| j.what == job.what && !j.cancelling);
-                    if !newer {
+                    if !self.job_running(job.what) {
                         self.ui.say(format!("cancelled: {}", job.what));
                     }
                     return;
@@ -93,16 +107,7 @@ impl App {
     /// takes a while); the previous planning, if still running, is cancelled.
     pub(crate) fn replan_baselines(&mut self) {
         self.generation += 1;
-        let old: Vec<JobId> = self
-            .ui
-            .jobs
-            .iter()
-            .filter(|j| j.what == BASELINES_JOB && !j.cancelling)
-            .map(|j| j.id)
-            .collect();
-        for id in old {
-            self.cancel_job(id);
-        }
+        self.cancel_jobs_named(BASELINES_JOB);
         let (grid, start, target) = (self.map.grid.clone(), self.start, self.target);
         let rule = self.colony.config().params.diagonal;
         let generation = self.generation;

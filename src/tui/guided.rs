@@ -5,7 +5,7 @@
 //! iteration died.
 
 use super::app::App;
-use super::jobs::{JobId, JobResult};
+use super::jobs::JobResult;
 use crate::colony::{AntStatus, Budget, GapSplit, GuidedOptimum, GuidedOutcome, gap_split};
 use crate::experiment::guided::{DEFAULT_SECONDS, GuidanceKey, default_budget, guided_for};
 use crate::grid::Pos;
@@ -53,16 +53,7 @@ impl App {
         if self.guided.wanted == Some(now) {
             return;
         }
-        let old: Vec<JobId> = self
-            .ui
-            .jobs
-            .iter()
-            .filter(|j| j.what == GUIDED_JOB && !j.cancelling)
-            .map(|j| j.id)
-            .collect();
-        for id in old {
-            self.cancel_job(id);
-        }
+        self.cancel_jobs_named(GUIDED_JOB);
         self.guided = GuidedPanel {
             wanted: Some(now),
             result: None,

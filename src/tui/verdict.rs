@@ -161,10 +161,7 @@ impl App {
 
     /// The verdict under way, if any.
     pub fn verdict_running(&self) -> bool {
-        self.ui
-            .jobs
-            .iter()
-            .any(|j| j.what == VERDICT_JOB && !j.cancelling)
+        self.job_running(VERDICT_JOB)
     }
 
     /// The last verdict that finished.
