@@ -1,15 +1,10 @@
 //! `antlab path` from the outside: bad input exits 2 with exactly one line naming the file
 //! and line:column (or the flag), and the JSON has SPEC 7's fields.
 
+#[path = "common/cli.rs"]
+mod cli;
+use cli::antlab;
 use std::io::Write;
-use std::process::{Command, Output};
-
-fn antlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .args(args)
-        .output()
-        .expect("run antlab")
-}
 
 fn map_file(text: &str, suffix: &str) -> tempfile::NamedTempFile {
     let mut f = tempfile::Builder::new()

@@ -5,26 +5,16 @@
 //! `antlab --map F --preset P` is the workbench's command line, and the headless commands
 //! take the bundled map without `--map`.
 
+#[path = "common/cli.rs"]
+mod cli;
+use cli::{antlab, stderr};
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::{Command, Output, Stdio};
 
-fn antlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdin(Stdio::null())
-        .output()
-        .expect("the binary runs")
-}
-
 fn json(o: &Output) -> Value {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     serde_json::from_slice(&o.stdout).expect("one JSON object")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
 const SMALL: [&str; 4] = ["--set", "ants=8", "--set", "iterations=6"];

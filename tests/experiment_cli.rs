@@ -3,25 +3,12 @@
 //! the workbench loads, `compare --reference` pairs rows like single runs, and bad flags are
 //! one line with exit code 2. Runs are kept tiny.
 
+#[path = "common/cli.rs"]
+mod cli;
+use cli::{antlab, stderr, stdout};
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn antlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use std::process::Output;
 
 const SMALL: [&str; 4] = ["--set", "ants=12", "--set", "iterations=15"];
 

@@ -4,18 +4,12 @@
 //! rps_test2 (guided optimum = A* 32.7279: any gap is the search's) and dvnam_image_data3
 //! (every guided walk dies).
 
+#[path = "common/cli.rs"]
+mod cli;
+use cli::antlab;
 use serde_json::Value;
-use std::process::{Command, Output};
 
 const MAPS: &str = "../shared/maps-found";
-
-fn antlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("the binary runs")
-}
 
 /// `cmd` on `map` (S 0,0, T 19,19), small runs, then `extra`; the JSON it prints.
 fn json(cmd: &str, map: &str, extra: &[&str]) -> Value {

@@ -4,12 +4,15 @@
 //! small maps and on the public maps; the audit's figures; guidance off = A*; its walk is
 //! one an ant can make; and no colony run ever beats it.
 
+#[path = "common/cli.rs"]
+mod cli;
 use antlab::colony::{
     Budget, Colony, Config, DeadEnd, GuidanceReference, GuidanceRule, GuidedOutcome, Variant,
     guided_optimum,
 };
 use antlab::grid::{Diagonal, Dir, Grid, Map, Pos, check_path, octile, path_length};
 use antlab::search::{Algo, plan};
+use cli::antlab;
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -570,13 +573,6 @@ proptest! {
 }
 
 // ---- `antlab path --algo guided` from the outside ----
-
-fn antlab(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .args(args)
-        .output()
-        .expect("run antlab")
-}
 
 fn json_of(args: &[&str]) -> serde_json::Value {
     let out = antlab(args);

@@ -4,16 +4,19 @@
 //! frame, figure, statistics and result, and `antlab run --replay` re-runs the log to
 //! the same result JSON, byte for byte. Bad logs are refused with file:line:col, exit 2.
 
+#[path = "common/cli.rs"]
+mod cli;
 mod common;
 use antlab::grid::{Endpoints, ProblemSpec};
 use antlab::tui::app::{App, AppSetup};
 use antlab::tui::mode::PickerKind;
 use antlab::tui::{Event, export};
 use antlab::tuning_log::{Change, TuningLog};
+use cli::antlab;
 use common::{run_to_end, select, type_param};
 use ratatui::crossterm::event::KeyCode;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
 const MAP: &str = "maps/paper20.txt";
 
@@ -52,13 +55,6 @@ fn save_preset(a: &mut App, path: &Path) {
     }
     a.type_str(&path.display().to_string());
     a.press(KeyCode::Enter);
-}
-
-fn antlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
 }
 
 /// The files of `dir`, sorted.
