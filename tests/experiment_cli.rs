@@ -400,10 +400,10 @@ fn the_table_shows_the_paired_block_and_a_bad_reference_is_exit_2() {
         .lines()
         .find(|l| l.starts_with("aco ") && l.contains('/'));
     assert!(line.is_some_and(|l| l.matches("p ").count() == 3), "{text}");
+    // The sentence under the row: what the paired numbers say, ending with the last p.
     assert!(
-        text.contains("  aco is ")
-            || text.contains("  aco has ")
-            || text.contains("  aco converges"),
+        text.lines()
+            .any(|l| l.starts_with("  aco ") && l.contains("seeds, p = ") && l.ends_with('.')),
         "{text}"
     );
     let o = antlab(&["compare", "--reference", "nosuch", "--runs", "2"]);

@@ -6,7 +6,7 @@ use antlab::colony::{Colony, Config};
 use antlab::grid::{Grid, Map, Pos};
 use antlab::preset::{Preset, PresetError};
 use antlab::tui::app::AppSetup;
-use antlab::tui::view::map::HEAT_COLORS;
+use antlab::tui::view::map::{HEAT_COLORS, HEAT_RAMP};
 use antlab::tui::{Action, App, export};
 use ratatui::crossterm::event::KeyCode;
 use ratatui::style::Color;
@@ -55,18 +55,23 @@ fn heat_cells_are_coloured_by_level() {
     let vp = a.viewport();
     let levels = antlab::tui::view::map::heat_levels(&a);
     let g = &a.map().grid;
-    let best = a
-        .colony()
-        .best()
-        .expect("a path after 10 iterations")
-        .cells
-        .clone();
-    // A best-path cell holds the most pheromone (best-so-far deposit): the hottest colour.
-    let hot = best[best.len() / 2];
-    assert_eq!(levels[hot], 8);
+    // The cell with the most pheromone (the largest τ entering a cell) is on the top level
+    // and shows the hottest glyph in red (S and T show their letters, so among the others).
+    let tau = a.map_colony().cell_pheromone();
+    assert_eq!(levels.iter().max(), Some(&8), "the scale reaches its top");
+    let shown = |i: usize| g.is_free_index(i) && g.pos(i) != a.start() && g.pos(i) != a.target();
+    let hot = (0..g.len())
+        .filter(|&i| shown(i))
+        .max_by(|&i, &j| tau[i].total_cmp(&tau[j]))
+        .expect("free cells");
+    let top = (0..g.len()).filter(|&i| shown(i)).map(|i| levels[i]).max();
+    assert_eq!(Some(levels[hot]), top);
     let (x, y) = vp.screen_of(g.pos(hot)).expect("on screen");
-    assert_eq!(buf[(x, y)].fg, Color::Red);
-    assert_eq!(buf[(x, y)].symbol(), "%");
+    assert_eq!(buf[(x, y)].fg, HEAT_COLORS[levels[hot] as usize - 1]);
+    assert_eq!(
+        buf[(x, y)].symbol(),
+        HEAT_RAMP[levels[hot] as usize - 1].to_string()
+    );
     // Every free cell's colour matches its level.
     let mut seen = std::collections::BTreeSet::new();
     for i in (0..g.len()).filter(|&i| g.is_free_index(i) && levels[i] > 0) {
@@ -78,6 +83,11 @@ fn heat_cells_are_coloured_by_level() {
         assert_eq!(
             buf[(x, y)].fg,
             HEAT_COLORS[levels[i] as usize - 1],
+            "cell {p}"
+        );
+        assert_eq!(
+            buf[(x, y)].symbol(),
+            HEAT_RAMP[levels[i] as usize - 1].to_string(),
             "cell {p}"
         );
         seen.insert(levels[i]);

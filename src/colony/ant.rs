@@ -12,6 +12,7 @@ use super::pheromone::{CellEdges, Pheromone};
 use crate::grid::{CellIndex, Dir, Neighbourhood, Pos};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use rand_xoshiro::Xoshiro256PlusPlus;
 use std::f64::consts::SQRT_2;
 
 /// Where an ant is in its walk.
@@ -26,49 +27,101 @@ pub enum AntStatus {
     Dead,
 }
 
-/// The random stream of ant `ant` in iteration `iteration` of a run with `seed`: ChaCha8
-/// keyed by the seed, one stream per (iteration, ant). Portable and independent of threads
-/// and of how the run is stepped.
-pub fn ant_rng(seed: u64, iteration: usize, ant: usize) -> ChaCha8Rng {
+/// The generator an ant draws from: xoshiro256++, a small fast generator (a draw is a few
+/// instructions, with no block to refill), seeded from ChaCha8 so that every ant starts at
+/// an unrelated point of its 2²⁵⁶ − 1 period.
+pub type AntRng = Xoshiro256PlusPlus;
+
+/// The random stream of ant `ant` in iteration `iteration` of a run with `seed`: xoshiro256++
+/// seeded with the 32 bytes at byte 32·ant of ChaCha8 stream `iteration` keyed by the seed.
+/// Portable and independent of threads and of how the run is stepped.
+pub fn ant_rng(seed: u64, iteration: usize, ant: usize) -> AntRng {
     Streams::new(seed).of(iteration, ant)
 }
 
 /// The ants' streams of one run: the seed is expanded into a ChaCha8 key once, and each
-/// ant's stream is that key with its own stream number (what [`ant_rng`] returns).
+/// ant's seed is read from that key's stream of its iteration (what [`ant_rng`] returns).
+/// The seeds of an iteration's ants are read in one pass when it begins ([`Streams::prepare`]),
+/// a ChaCha8 block refill per eight ants rather than one per ant.
 #[derive(Clone, Debug)]
 pub struct Streams {
     keyed: ChaCha8Rng,
+    /// The iteration whose seeds `seeds` holds, one per ant in order.
+    iteration: usize,
+    seeds: Vec<[u8; 32]>,
 }
 
 impl Streams {
     pub fn new(seed: u64) -> Self {
         Streams {
             keyed: ChaCha8Rng::seed_from_u64(seed),
+            iteration: 0,
+            seeds: Vec::new(),
         }
     }
 
-    /// The stream of ant `ant` in iteration `iteration`.
-    pub fn of(&self, iteration: usize, ant: usize) -> ChaCha8Rng {
+    /// Reads the seeds of the first `ants` ants of `iteration`.
+    pub fn prepare(&mut self, iteration: usize, ants: usize) {
         let mut rng = self.keyed.clone();
-        self.set(&mut rng, iteration, ant);
-        rng
+        rng.set_stream(iteration as u64);
+        self.seeds.clear();
+        self.seeds.extend((0..ants).map(|_| {
+            let mut seed = [0; 32];
+            rng.fill_bytes(&mut seed);
+            seed
+        }));
+        self.iteration = iteration;
     }
 
-    /// Makes `rng` the stream of ant `ant` in iteration `iteration`, in place.
-    fn set(&self, rng: &mut ChaCha8Rng, iteration: usize, ant: usize) {
-        rng.clone_from(&self.keyed);
-        rng.set_stream(((iteration as u64) << 32) | ant as u64);
+    /// The stream of ant `ant` in iteration `iteration`.
+    pub fn of(&self, iteration: usize, ant: usize) -> AntRng {
+        match self.seeds.get(ant) {
+            Some(&seed) if iteration == self.iteration => AntRng::from_seed(seed),
+            _ => AntRng::from_seed(self.seed_of(iteration, ant)),
+        }
+    }
+
+    /// The seed of one ant, read where it lies in the stream (8 words per ant).
+    fn seed_of(&self, iteration: usize, ant: usize) -> [u8; 32] {
+        let mut rng = self.keyed.clone();
+        rng.set_stream(iteration as u64);
+        rng.set_word_pos(8 * ant as u128);
+        let mut seed = [0; 32];
+        rng.fill_bytes(&mut seed);
+        seed
     }
 }
 
-/// Whether a uniform number of [`uniform`] is below `q`, given as [`threshold`]`(q)`: the
-/// same answer from the integer the number is made of, without converting it.
-#[inline]
-pub fn below(rng: &mut ChaCha8Rng, threshold: u64) -> bool {
-    (rng.next_u64() >> 11) < threshold
+/// One draw split at q0 (Eq. 9): q = m·2⁻⁵³ < q0 (the integer m below `threshold`), or else
+/// the uniform number in [0, 1) that the same draw gives above it, (m − t)/(2⁵³ − t) — given
+/// q ≥ q0, m is uniform over t..2⁵³, so this is the roulette's own uniform number and a move
+/// with a choice takes one draw, not two. q < q0 (not ≤, SPEC's wording) so that q0 = 0 never
+/// and q0 = 1 always takes the best candidate.
+pub enum Split {
+    Below,
+    Above(f64),
 }
 
-/// For [`below`]: [`uniform`] gives m·2⁻⁵³ for an integer m < 2⁵³, and m·2⁻⁵³ < q exactly
+impl Split {
+    #[inline(always)]
+    pub fn of(rng: &mut AntRng, threshold: u64) -> Split {
+        Split::at(rng.next_u64() >> 11, threshold)
+    }
+
+    /// The split of the 53-bit integer `m` (what [`uniform`] scales by 2⁻⁵³).
+    #[inline(always)]
+    pub fn at(m: u64, threshold: u64) -> Split {
+        if m < threshold {
+            Split::Below
+        } else {
+            // Both integers are below 2⁵³, so exact as f64, and the correctly rounded
+            // quotient (m − t)/(2⁵³ − t) ≤ 1 − 1/(2⁵³ − t) stays below 1.
+            Split::Above((m - threshold) as f64 / ((1u64 << 53) - threshold) as f64)
+        }
+    }
+}
+
+/// For [`Split`]: [`uniform`] gives m·2⁻⁵³ for an integer m < 2⁵³, and m·2⁻⁵³ < q exactly
 /// when m < ⌈q·2⁵³⌉ (q·2⁵³ is exact: a power-of-two scaling). `q` in [0, 1].
 pub fn threshold(q: f64) -> u64 {
     (q * (1u64 << 53) as f64).ceil() as u64
@@ -76,7 +129,7 @@ pub fn threshold(q: f64) -> u64 {
 
 /// A uniform number in [0, 1) from the top 53 bits of one draw.
 #[inline]
-pub fn uniform(rng: &mut ChaCha8Rng) -> f64 {
+pub fn uniform<R: Rng + ?Sized>(rng: &mut R) -> f64 {
     (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
@@ -155,7 +208,7 @@ pub struct Ant {
     last_dir: Option<u8>,
     generation: u32,
     backtracks: u32,
-    rng: ChaCha8Rng,
+    rng: AntRng,
 }
 
 impl Ant {
@@ -168,7 +221,8 @@ impl Ant {
             last_dir: None,
             generation: 0,
             backtracks: 0,
-            rng: ant_rng(0, 0, 0),
+            // A placeholder: `launch` gives the ant its stream.
+            rng: AntRng::seed_from_u64(0),
         }
     }
 
@@ -220,7 +274,7 @@ impl Ant {
     ) {
         let start = self.path[0];
         self.reset(start);
-        streams.set(&mut self.rng, iteration, index);
+        self.rng = streams.of(iteration, index);
         self.generation = marks.next_generation();
         marks.mark(start, self.generation);
         self.status = if start == target {
@@ -391,33 +445,37 @@ impl Walk<'_> {
         let mut at = Stride::of(ant);
         let mut c = Gathered::default();
         let mut buf = [0.0; 8];
+        // The guided directions when they are the same at every cell (guidance off, or
+        // from S): read once, not per move.
+        let fixed = match self.settings.guidance {
+            None => Some(0xFF),
+            Some(Guidance::Fixed(m)) => Some(m),
+            Some(Guidance::FromCurrent(_)) => None,
+        };
         let mut moves = 0;
         while moves < limit {
             moves += 1;
             let mask = self.nb.mask(at.pos);
-            let gmask = self.guidance_mask(at.pos);
+            let gmask = fixed.unwrap_or_else(|| self.guidance_mask(at.pos));
             let tau = edges.out_of(at.pos, &mut buf);
             // The candidates direction guidance keeps: only the allowed, guided directions
             // are visited (three of eight for a diagonal S→T), the others only when none of
             // these is free.
             let guided = self.unvisited(&at, marks, mask & gmask);
             let d = if guided != 0 {
-                // Eq. 9: with probability q0 the best candidate, else the roulette wheel.
-                // q < q0 (not ≤) so that q0 = 0 never and q0 = 1 always chooses
-                // deterministically.
-                let best =
-                    self.settings.deterministic && below(&mut ant.rng, self.settings.q0_threshold);
                 if guided & (guided - 1) == 0 {
-                    // One candidate: it, whatever the draws; the roulette's draw is still
-                    // taken so that the stream moves on as it always has.
-                    if !best {
-                        ant.rng.next_u64();
-                    }
+                    // One candidate: it, and no draw (whatever q or the wheel's number, the
+                    // ant takes it).
                     guided.trailing_zeros() as u8
                 } else {
                     self.weigh(&at, tau, guided, &eta, &mut c);
-                    let pick = if best {
-                        c.argmax(&mut ant.rng)
+                    let pick = if self.settings.deterministic {
+                        // Eq. 9: with probability q0 the best candidate, else the roulette
+                        // wheel, both from one draw (see `Split`).
+                        match Split::of(&mut ant.rng, self.settings.q0_threshold) {
+                            Split::Below => c.argmax(&mut ant.rng),
+                            Split::Above(u) => c.roulette_at(u),
+                        }
                     } else {
                         c.roulette(&mut ant.rng)
                     };
@@ -437,7 +495,6 @@ impl Walk<'_> {
                     continue;
                 }
                 if others & (others - 1) == 0 {
-                    ant.rng.next_u64();
                     others.trailing_zeros() as u8
                 } else {
                     self.weigh(&at, tau, others, &eta, &mut c);
@@ -547,17 +604,20 @@ impl Gathered {
         g
     }
 
-    /// Eq. 2's roulette wheel (see [`roulette`]).
+    /// Eq. 2's roulette wheel (see [`roulette`]), with a draw of its own.
     #[inline(always)]
-    fn roulette(&self, rng: &mut ChaCha8Rng) -> usize {
+    fn roulette(&self, rng: &mut AntRng) -> usize {
+        self.roulette_at(uniform(rng))
+    }
+
+    /// Eq. 2's roulette wheel at the uniform number `u` in [0, 1).
+    #[inline(always)]
+    fn roulette_at(&self, u: f64) -> usize {
         if self.n == 1 {
-            // Whatever the draw, the only candidate (also when its weight is 0 or not
-            // finite); the draw is still taken, so the stream moves on as it always has.
-            rng.next_u64();
+            // The only candidate (also when its weight is 0 or not finite).
             return 0;
         }
         let w = &self.weights[..self.n];
-        let u = uniform(rng);
         let total: f64 = w.iter().sum();
         if !is_positive_finite(total) {
             return ((u * w.len() as f64) as usize).min(w.len() - 1);
@@ -576,7 +636,7 @@ impl Gathered {
 
     /// Eq. 9's argmax (see [`argmax`]).
     #[inline(always)]
-    fn argmax(&self, rng: &mut ChaCha8Rng) -> usize {
+    fn argmax(&self, rng: &mut AntRng) -> usize {
         if self.n == 1 {
             return 0;
         }
@@ -697,12 +757,12 @@ fn step_cost(nb: &Neighbourhood, from: CellIndex, to: CellIndex) -> f64 {
 /// Eq. 2: candidate i with probability w_i / Σw. When every weight is zero or the sum is
 /// not finite (τ or η underflowed or overflowed), all candidates are equally likely.
 /// At most eight weights (one per direction); the move itself calls [`Gathered::roulette`].
-pub fn roulette(weights: &[f64], rng: &mut ChaCha8Rng) -> usize {
+pub fn roulette(weights: &[f64], rng: &mut AntRng) -> usize {
     Gathered::of(weights).roulette(rng)
 }
 
 /// Eq. 9's argmax, ties broken uniformly by the ant's random stream. At most eight weights.
-pub fn argmax(weights: &[f64], rng: &mut ChaCha8Rng) -> usize {
+pub fn argmax(weights: &[f64], rng: &mut AntRng) -> usize {
     Gathered::of(weights).argmax(rng)
 }
 
@@ -794,6 +854,44 @@ mod tests {
     }
 
     #[test]
+    fn one_draw_splits_at_q0_and_leaves_a_uniform_number_above_it() {
+        let top = (1u64 << 53) - 1;
+        for q in [0.0, 0.3, 0.7, 0.5, 1.0 - 1e-16, 1.0] {
+            let t = threshold(q);
+            let mut rng = ant_rng(11, 2, 3);
+            let (mut above, mut sum) = (0usize, 0.0);
+            for _ in 0..20_000 {
+                let mut twin = rng.clone();
+                let q_drawn = uniform(&mut twin);
+                match Split::of(&mut rng, t) {
+                    Split::Below => assert!(q_drawn < q, "q0 {q}: {q_drawn} is not below"),
+                    Split::Above(u) => {
+                        assert!(q_drawn >= q, "q0 {q}: {q_drawn} is not above");
+                        assert!((0.0..1.0).contains(&u), "{u}");
+                        // The same number rescaled from [q0, 1) to [0, 1).
+                        assert!((u - (q_drawn - q) / (1.0 - q)).abs() < 1e-9, "{u}");
+                        above += 1;
+                        sum += u;
+                    }
+                }
+            }
+            if q < 0.9 {
+                let mean = sum / above as f64;
+                assert!((mean - 0.5).abs() < 0.02, "q0 {q}: mean {mean}");
+                let share = above as f64 / 20_000.0;
+                assert!((share - (1.0 - q)).abs() < 0.02, "q0 {q}: {share}");
+            }
+            // The largest integer never gives 1.
+            if t <= top {
+                match Split::at(top, t) {
+                    Split::Above(u) => assert!(u < 1.0, "q0 {q}: {u}"),
+                    Split::Below => panic!("q0 {q}: the top is below"),
+                }
+            }
+        }
+    }
+
+    #[test]
     fn positive_finite_by_bit_pattern() {
         for x in [f64::MIN_POSITIVE, 5e-324, 1.0, f64::MAX, 1e300] {
             assert!(is_positive_finite(x), "{x}");
@@ -821,6 +919,33 @@ mod tests {
             seen[argmax(&[0.5, 0.2, 0.5], &mut rng)] = true;
         }
         assert_eq!(seen, [true, false, true]);
+    }
+
+    #[test]
+    fn prepared_seeds_are_the_seeds_read_where_they_lie() {
+        let draws = |mut r: AntRng| [r.next_u64(), r.next_u64(), r.next_u64()];
+        for seed in [0, 1, 977] {
+            let mut prepared = Streams::new(seed);
+            prepared.prepare(7, 20);
+            let fresh = Streams::new(seed);
+            // Prepared ants, ants past the prepared ones, and another iteration.
+            for (iteration, ant) in (0..24).map(|a| (7, a)).chain([(6, 3), (8, 0), (0, 0)]) {
+                let expect = draws(fresh.of(iteration, ant));
+                assert_eq!(
+                    draws(prepared.of(iteration, ant)),
+                    expect,
+                    "{iteration} {ant}"
+                );
+                assert_eq!(draws(ant_rng(seed, iteration, ant)), expect);
+            }
+        }
+        // Neighbouring ants and iterations start from unrelated states.
+        let mut firsts: Vec<u64> = (0..50)
+            .flat_map(|a| (1..4).map(move |k| ant_rng(5, k, a).next_u64()))
+            .collect();
+        firsts.sort_unstable();
+        firsts.dedup();
+        assert_eq!(firsts.len(), 150);
     }
 
     #[test]

@@ -391,6 +391,7 @@ impl Colony {
             self.ants.push(Ant::new(start));
         }
         self.current = 0;
+        self.streams.prepare(self.done + 1, self.iteration_ants);
         self.q0 = self.q0_for(self.done + 1);
         self.moves_at_begin = self.moves;
         self.in_iteration = true;
