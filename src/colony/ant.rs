@@ -457,7 +457,6 @@ impl Walk<'_> {
             moves += 1;
             let mask = self.nb.mask(at.pos);
             let gmask = fixed.unwrap_or_else(|| self.guidance_mask(at.pos));
-            let tau = edges.out_of(at.pos, &mut buf);
             // The candidates direction guidance keeps: only the allowed, guided directions
             // are visited (three of eight for a diagonal S→T), the others only when none of
             // these is free.
@@ -468,6 +467,8 @@ impl Walk<'_> {
                     // ant takes it).
                     guided.trailing_zeros() as u8
                 } else {
+                    // τ^α is read only for a choice (a lone candidate needs no weight).
+                    let tau = edges.out_of(at.pos, &mut buf);
                     self.weigh(&at, tau, guided, &eta, &mut c);
                     let pick = if self.settings.deterministic {
                         // Eq. 9: with probability q0 the best candidate, else the roulette
@@ -497,6 +498,7 @@ impl Walk<'_> {
                 if others & (others - 1) == 0 {
                     others.trailing_zeros() as u8
                 } else {
+                    let tau = edges.out_of(at.pos, &mut buf);
                     self.weigh(&at, tau, others, &eta, &mut c);
                     c.dirs[c.roulette(&mut ant.rng) & 7]
                 }
