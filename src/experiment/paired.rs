@@ -71,8 +71,8 @@ pub fn signed_rank(differences: &[f64]) -> SignedRank {
         .iter()
         .zip(&ranks)
         .filter(|(d, _)| **d > 0.0)
-        .map(|(_, r)| r)
-        .sum();
+        // From +0: an empty f64 sum is −0, which the JSON then printed as -0.0.
+        .fold(0.0, |w, (_, r)| w + r);
     let w_minus = (n * (n + 1)) as f64 / 2.0 - w_plus;
     let (p, method) = if n <= EXACT_MAX {
         // Average ranks are whole or half numbers: doubled, they are whole.
@@ -424,6 +424,21 @@ mod tests {
         let t = signed_rank(&d);
         assert_eq!(t.w_plus, 40.0);
         assert_eq!(t.p, 20.0 / 512.0);
+    }
+
+    #[test]
+    fn no_positive_difference_is_a_plus_zero_w_plus() {
+        // All negative, and none at all: W⁺ is +0 (an empty sum of f64 is −0 in Rust,
+        // which serde_json writes as -0.0).
+        for d in [&[-1.0, -2.5, -2.5][..], &[][..], &[0.0, 0.0][..]] {
+            let t = signed_rank(d);
+            assert!(
+                t.w_plus == 0.0 && t.w_plus.is_sign_positive(),
+                "{d:?}: {}",
+                t.w_plus
+            );
+            assert_eq!(serde_json::to_string(&t.w_plus).unwrap(), "0.0");
+        }
     }
 
     #[test]
