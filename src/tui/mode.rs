@@ -214,6 +214,15 @@ impl Picker {
         self.len() == 0
     }
 
+    /// Whether choosing a row does something (the messages and the tuning log are only
+    /// read).
+    pub fn chooses(&self) -> bool {
+        !matches!(
+            self.kind,
+            PickerKind::Messages(_) | PickerKind::TuningLog(_)
+        )
+    }
+
     /// The rows as shown.
     pub fn labels(&self) -> Vec<String> {
         match &self.kind {

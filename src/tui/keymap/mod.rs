@@ -417,6 +417,14 @@ impl Keymap {
             .collect()
     }
 
+    /// The label of the status-line hint that `command` shows under, if any.
+    pub fn hint_label(&self, command: Command) -> Option<&'static str> {
+        self.bindings
+            .iter()
+            .find(|b| b.command == command)
+            .and_then(|b| b.hint.map(|h| h.label))
+    }
+
     /// The README's key table (Markdown), one row per help line.
     pub fn markdown(&self) -> String {
         let mut out =

@@ -56,7 +56,14 @@ fn prompt_label(kind: &PromptKind) -> String {
 
 /// The hints of the mode that fit `width`: the least important dropped first.
 fn hints(app: &App, width: usize) -> String {
-    let all = app.keymap().hints(Scope::of(&app.ui.mode));
+    let mut all = app.keymap().hints(Scope::of(&app.ui.mode));
+    // A list that is only read has nothing to open.
+    if let Mode::Picker { picker, .. } = &app.ui.mode
+        && !picker.chooses()
+    {
+        let open = app.keymap().hint_label(Command::PickerChoose);
+        all.retain(|(_, label, _)| Some(*label) != open);
+    }
     let texts: Vec<String> = all.iter().map(|(k, l, _)| format!("{k} {l}")).collect();
     let mut by_priority: Vec<usize> = (0..all.len()).collect();
     by_priority.sort_by_key(|&i| (all[i].2, i));
