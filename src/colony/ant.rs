@@ -6,7 +6,7 @@
 //! marked with a per-ant generation number in a reusable [`Marks`] buffer, so the cost of an
 //! ant is proportional to its path, not to the map.
 
-use super::heuristic::{Eta, Heuristic};
+use super::heuristic::{Eta, Heuristic, LazyEtas};
 use super::params::{DeadEnd, GuidanceReference, GuidanceRule, Q0Schedule, Strategies};
 use super::pheromone::{CellEdges, Pheromone};
 use crate::grid::{CellIndex, Dir, Neighbourhood, Pos};
@@ -354,6 +354,9 @@ impl Walk<'_> {
     /// Up to `limit` moves (fewer when the ant arrives or dies), with the way of reading τ^α
     /// and the form of η^β chosen once rather than per candidate.
     fn walk(&self, ant: &mut Ant, marks: &mut Marks, limit: u64) -> u64 {
+        if let Some(lazy) = self.heuristic.lazy_table() {
+            return self.walk_lazy_eta(ant, marks, limit, lazy);
+        }
         match self.pheromone.tau_alpha_edges() {
             Some(edges) => self.walk_with(ant, marks, limit, UpToDate(edges)),
             None => self.walk_with(ant, marks, limit, CatchingUp(self.pheromone)),
@@ -367,6 +370,17 @@ impl Walk<'_> {
             Eta::Distance(d) => self.walk_by(ant, marks, limit, &edges, distance_eta(d)),
             Eta::Adaptive(table) => self.walk_by(ant, marks, limit, &edges, adaptive_eta(table)),
             Eta::Travelled(h) => self.walk_by(ant, marks, limit, &edges, travelled_eta(h)),
+        }
+    }
+
+    /// [`Walk::walk`] with the η' table filled on first read (large maps), kept out of
+    /// line so that the other forms are compiled as they were.
+    #[inline(never)]
+    fn walk_lazy_eta(&self, ant: &mut Ant, marks: &mut Marks, limit: u64, lazy: &LazyEtas) -> u64 {
+        let eta = lazy_eta(lazy);
+        match self.pheromone.tau_alpha_edges() {
+            Some(edges) => self.walk_by(ant, marks, limit, &UpToDate(edges), eta),
+            None => self.walk_by(ant, marks, limit, &CatchingUp(self.pheromone), eta),
         }
     }
 
@@ -669,6 +683,12 @@ fn distance_eta(diagonal: f64) -> impl Fn(CellIndex, bool, bool, f64) -> f64 {
 #[inline(always)]
 fn adaptive_eta(table: &[f64]) -> impl Fn(CellIndex, bool, bool, f64) -> f64 + '_ {
     move |j, _, turn, _| table[2 * j + turn as usize]
+}
+
+/// Eq. 6 with d_Sj Euclidean, from the table filled on first read.
+#[inline(always)]
+fn lazy_eta(lazy: &LazyEtas) -> impl Fn(CellIndex, bool, bool, f64) -> f64 + '_ {
+    move |j, _, turn, _| lazy.get(j, turn)
 }
 
 /// Eq. 6 with the distance travelled for d_Sj.

@@ -6,6 +6,7 @@ use super::ant::{
     Ant, AntStatus, Candidates, Guidance, Marks, Streams, Walk, WalkSettings, q0, threshold,
 };
 use super::heuristic::Heuristic;
+use super::lazy::EAGER_CELLS;
 use super::params::{Config, Deposit};
 use super::pheromone::{Pheromone, bounds};
 use crate::grid::{CellIndex, Dir, Grid, Neighbourhood, Pos, turns};
@@ -181,6 +182,19 @@ impl Colony {
         config: Config,
         seed: u64,
     ) -> Result<Colony, ColonyError> {
+        Colony::build(grid, start, target, config, seed, EAGER_CELLS)
+    }
+
+    /// [`Colony::new`], with the η' table computed at set-up on maps of at most
+    /// `eager_cells` cells and when first read on larger ones.
+    pub(super) fn build(
+        grid: &Grid,
+        start: Pos,
+        target: Pos,
+        config: Config,
+        seed: u64,
+        eager_cells: usize,
+    ) -> Result<Colony, ColonyError> {
         if !grid.is_free(start) {
             return Err(ColonyError::BadStart(start));
         }
@@ -190,7 +204,7 @@ impl Colony {
         config.validate()?;
         let nb = Neighbourhood::new(grid, config.params.diagonal);
         let s = &config.strategies;
-        let heuristic = Heuristic::new(grid, start, target, &config.params, s);
+        let heuristic = Heuristic::build(grid, start, target, &config.params, s, eager_cells);
         let pheromone = Pheromone::new(
             grid,
             &nb,

@@ -1,7 +1,10 @@
 //! Heuristic information η (Eq. 3) and the adaptive heuristic η' (Eq. 6–8), precomputed per
 //! cell: for a candidate j, η' depends only on j and on whether the step turns, so the
-//! engine keeps two tables of η'^β and never calls `powf` inside an ant's walk.
+//! engine keeps two tables of η'^β and never calls `powf` inside an ant's walk. On a large
+//! map the table is filled as the ants first read each cell (they see a few thousand of a
+//! 512×512 map's 262,144 cells), with the same operations, so the values are the same.
 
+use super::lazy::{EAGER_CELLS, LazyCells};
 use super::params::{Params, StartDistance, Strategies};
 use crate::grid::{CellIndex, Grid, Pos, euclidean};
 
@@ -49,6 +52,8 @@ enum Mode {
     /// Eq. 6 with d_Sj Euclidean: η'^β per cell, for a straight (index 2j) and for a
     /// turning step (2j + 1), interleaved so one move reads one cache line per candidate.
     Adaptive { table: Vec<f64> },
+    /// The same table, filled on first read (large maps).
+    AdaptiveLazy(LazyEtas),
     /// Eq. 6 with d_Sj = distance travelled: G, H and H·d_jT per cell; the rest per step.
     Travelled {
         g: Vec<f64>,
@@ -65,7 +70,8 @@ pub enum Eta<'a> {
     Distance(f64),
     /// Eq. 6 with d_Sj Euclidean: η'^β at `2j` (straight) and `2j + 1` (turning).
     Adaptive(&'a [f64]),
-    /// Eq. 6 with the distance travelled: [`Heuristic::eta_beta`] per step.
+    /// Eq. 6 with the distance travelled, or the table filled on first read (see
+    /// [`Heuristic::lazy_table`]): [`Heuristic::eta_beta`] per step.
     Travelled(&'a Heuristic),
 }
 
@@ -76,11 +82,34 @@ impl Heuristic {
         match &self.mode {
             Mode::Distance { diagonal_beta } => Eta::Distance(*diagonal_beta),
             Mode::Adaptive { table } => Eta::Adaptive(table),
-            Mode::Travelled { .. } => Eta::Travelled(self),
+            Mode::AdaptiveLazy(_) | Mode::Travelled { .. } => Eta::Travelled(self),
+        }
+    }
+
+    /// The η' table filled on first read, on a large map with d_Sj Euclidean (the walk
+    /// reads it through its own path, so that the others compile as they did).
+    #[inline]
+    pub fn lazy_table(&self) -> Option<&LazyEtas> {
+        match &self.mode {
+            Mode::AdaptiveLazy(lazy) => Some(lazy),
+            _ => None,
         }
     }
 
     pub fn new(grid: &Grid, start: Pos, target: Pos, p: &Params, s: &Strategies) -> Self {
+        Heuristic::build(grid, start, target, p, s, EAGER_CELLS)
+    }
+
+    /// [`Heuristic::new`], with the table filled at set-up on maps of at most
+    /// `eager_cells` cells and on first read on larger ones.
+    pub(super) fn build(
+        grid: &Grid,
+        start: Pos,
+        target: Pos,
+        p: &Params,
+        s: &Strategies,
+        eager_cells: usize,
+    ) -> Self {
         let d_st = euclidean(start, target);
         let mode = if !s.adaptive_heuristic || d_st == 0.0 {
             Mode::Distance {
@@ -90,20 +119,20 @@ impl Heuristic {
             let cells = 0..grid.len();
             match s.start_distance {
                 StartDistance::Euclidean => {
-                    // Per cell the distances and H once, then η'^β straight and turning;
-                    // no move enters an obstacle, so its entries stay 0.
-                    let etas = |j: CellIndex| {
-                        if !grid.is_free_index(j) {
-                            return [0.0; 2];
-                        }
-                        let pj = grid.pos(j);
-                        let (d_sj, d_jt) = (euclidean(start, pj), euclidean(pj, target));
-                        let h = weight_h(p, d_jt, d_st);
-                        let eta = |turn| pow(adaptive_eta_with_h(p, d_sj, d_jt, h, turn), p.beta);
-                        [eta(false), eta(true)]
+                    let inputs = EtaInputs {
+                        blocked: grid.blocked().to_vec(),
+                        cols: grid.cols(),
+                        start,
+                        target,
+                        d_st,
+                        params: p.clone(),
                     };
-                    Mode::Adaptive {
-                        table: cells.flat_map(etas).collect(),
+                    if grid.len() <= eager_cells {
+                        Mode::Adaptive {
+                            table: cells.flat_map(|j| inputs.etas(j)).collect(),
+                        }
+                    } else {
+                        Mode::AdaptiveLazy(LazyEtas::new(inputs))
                     }
                 }
                 StartDistance::Travelled => {
@@ -138,11 +167,61 @@ impl Heuristic {
                 }
             }
             Mode::Adaptive { table } => table[2 * j + turn as usize],
+            Mode::AdaptiveLazy(lazy) => lazy.get(j, turn),
             Mode::Travelled { g, h_djt, a, beta } => {
                 let c = if turn { *a } else { 0.0 };
                 pow(1.0 / (g[j] * travelled + c + h_djt[j]), *beta)
             }
         }
+    }
+}
+
+/// What η'^β of a cell (Eq. 6, d_Sj Euclidean) is computed from.
+#[derive(Clone, Debug)]
+struct EtaInputs {
+    blocked: Vec<bool>,
+    cols: usize,
+    start: Pos,
+    target: Pos,
+    d_st: f64,
+    params: Params,
+}
+
+impl EtaInputs {
+    /// η'^β into `j`, straight and turning: per cell the distances and H once; no move
+    /// enters an obstacle, so its entries are 0.
+    fn etas(&self, j: CellIndex) -> [f64; 2] {
+        if self.blocked[j] {
+            return [0.0; 2];
+        }
+        let (p, start, target) = (&self.params, self.start, self.target);
+        let pj = Pos::new(j / self.cols, j % self.cols);
+        let (d_sj, d_jt) = (euclidean(start, pj), euclidean(pj, target));
+        let h = weight_h(p, d_jt, self.d_st);
+        let eta = |turn| pow(adaptive_eta_with_h(p, d_sj, d_jt, h, turn), p.beta);
+        [eta(false), eta(true)]
+    }
+}
+
+/// The η'^β table of [`Mode::Adaptive`], filled cell by cell as it is read.
+#[derive(Clone, Debug)]
+pub struct LazyEtas {
+    table: LazyCells<2>,
+    inputs: EtaInputs,
+}
+
+impl LazyEtas {
+    fn new(inputs: EtaInputs) -> Self {
+        LazyEtas {
+            table: LazyCells::new(inputs.blocked.len()),
+            inputs,
+        }
+    }
+
+    /// η'^β into `j`, turning or not: the table's entry `2j + turn` of [`Mode::Adaptive`].
+    #[inline(always)]
+    pub fn get(&self, j: CellIndex, turn: bool) -> f64 {
+        self.table.get(j, turn as usize, |j| self.inputs.etas(j))
     }
 }
 
@@ -216,6 +295,52 @@ mod tests {
         let d_jt = euclidean(Pos::new(0, 2), t);
         let want = adaptive_eta(&p, 3.0, d_jt, euclidean(s, t), false).powi(7);
         assert!((heur.eta_beta(j, false, false, 3.0) / want - 1.0).abs() < 1e-12);
+    }
+
+    /// The table filled on first read holds, bit for bit, what the table computed at set-up
+    /// holds, for the cells read before and for those never read, straight and turning.
+    #[test]
+    fn lazy_table_equals_the_eager_one() {
+        let mut g = Grid::new(37, 41);
+        for i in (0..g.len()).filter(|i| (i * 7919) % 11 < 2) {
+            g.set_blocked(g.pos(i), true);
+        }
+        let (s, t) = (Pos::new(3, 2), Pos::new(30, 35));
+        g.set_blocked(s, false);
+        g.set_blocked(t, false);
+        for (beta, a) in [(7.0, 1.0), (2.5, 0.3)] {
+            let p = Params {
+                beta,
+                a,
+                ..Params::default()
+            };
+            let st = Variant::Aco2.strategies();
+            let eager = Heuristic::build(&g, s, t, &p, &st, usize::MAX);
+            let lazy = Heuristic::build(&g, s, t, &p, &st, 0);
+            assert!(matches!(eager.eta(), Eta::Adaptive(_)));
+            let table = lazy
+                .lazy_table()
+                .expect("a map above eager_cells gets the lazy table");
+            // Some cells read first (in a scattered order), then every cell.
+            let early: Vec<CellIndex> = (0..200).map(|k| (k * 613) % g.len()).collect();
+            for &j in early.iter().chain(&(0..g.len()).collect::<Vec<_>>()) {
+                for turn in [false, true] {
+                    let want = eager.eta_beta(j, false, turn, 0.0);
+                    assert_eq!(table.get(j, turn).to_bits(), want.to_bits(), "cell {j}");
+                    let got = lazy.eta_beta(j, true, turn, 0.0);
+                    assert_eq!(got.to_bits(), want.to_bits(), "cell {j}");
+                }
+            }
+            // A clone keeps what has been filled and reads the same.
+            let copy = lazy.clone();
+            for j in 0..g.len() {
+                let (x, y) = (
+                    copy.eta_beta(j, false, true, 0.0),
+                    eager.eta_beta(j, false, true, 0.0),
+                );
+                assert_eq!(x.to_bits(), y.to_bits());
+            }
+        }
     }
 
     #[test]

@@ -7,6 +7,7 @@ pub mod ant;
 mod engine;
 pub mod guided_optimum;
 pub mod heuristic;
+mod lazy;
 pub mod params;
 pub mod pheromone;
 pub mod registry;

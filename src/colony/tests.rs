@@ -501,3 +501,77 @@ fn cell_turns_counts_as_turns_on_every_width() {
         }
     }
 }
+
+/// The pheromone and heuristic a colony shows (τ and τ^α per edge, the heat overlay's
+/// per-cell τ, the moving ant's candidate weights τ^α·η^β) are bit for bit the same whether
+/// its per-cell tables were filled at set-up or are filled as the ants first read them,
+/// for the cells the ants touched and those they never reached, at every stage of a run.
+#[test]
+fn lazily_filled_tables_read_as_the_eager_ones() {
+    let mut g = Grid::new(40, 45);
+    for i in 0..g.len() {
+        let p = g.pos(i);
+        g.set_blocked(p, (i * 7919 + p.row) % 13 < 2);
+    }
+    let (s, t) = (Pos::new(1, 1), Pos::new(30, 38));
+    g.set_blocked(s, false);
+    g.set_blocked(t, false);
+    let same_views = |a: &Colony, b: &Colony, what: &str| {
+        let (pa, pb) = (a.pheromone(), b.pheromone());
+        for cell in 0..g.len() {
+            for d in 0..8 {
+                let (x, y) = (pa.tau(cell, d), pb.tau(cell, d));
+                assert_eq!(
+                    x.to_bits(),
+                    y.to_bits(),
+                    "{what}: τ of cell {cell} edge {d}"
+                );
+                let (x, y) = (pa.tau_alpha(cell, d), pb.tau_alpha(cell, d));
+                assert_eq!(
+                    x.to_bits(),
+                    y.to_bits(),
+                    "{what}: τ^α of cell {cell} edge {d}"
+                );
+            }
+        }
+        // The heat overlay on copies: asking for it makes later updates eager.
+        let bits = |c: &Colony| -> Vec<u64> {
+            let c = c.clone();
+            c.cell_pheromone().iter().map(|t| t.to_bits()).collect()
+        };
+        assert_eq!(bits(a), bits(b), "{what}: per-cell τ");
+        assert_eq!(a.next_move(), b.next_move(), "{what}: candidates");
+    };
+    let mut checked = 0;
+    for variant in Variant::ALL {
+        for (dead_end, alpha) in [(DeadEnd::Die, 1.0), (DeadEnd::Backtrack, 1.5)] {
+            let mut config = small(variant);
+            config.params.ants = 6;
+            config.params.iterations = 5;
+            config.params.alpha = alpha;
+            config.strategies.dead_end = dead_end;
+            let build = |eager_cells| Colony::build(&g, s, t, config.clone(), 9, eager_cells);
+            let (mut lazy, mut eager) = (build(0).unwrap(), build(usize::MAX).unwrap());
+            let what = format!("{variant:?} {dead_end:?}");
+            same_views(&lazy, &eager, &format!("{what} at set-up"));
+            for k in 0..400 {
+                lazy.step(Grain::Move);
+                eager.step(Grain::Move);
+                if k % 101 == 0 {
+                    same_views(&lazy, &eager, &format!("{what} move {k}"));
+                }
+            }
+            for grain in [Grain::Ant, Grain::Iteration, Grain::Iteration] {
+                lazy.step(grain);
+                eager.step(grain);
+                same_views(&lazy, &eager, &format!("{what} after {grain:?}"));
+                checked += 1;
+            }
+            // The workbench's overlay from here on: eager updates of a lazily set-up map.
+            assert_eq!(lazy.cell_pheromone(), eager.cell_pheromone());
+            assert_eq!(json(&lazy.run()), json(&eager.run()), "{what}");
+            same_views(&lazy, &eager, &format!("{what} at the end"));
+        }
+    }
+    assert!(checked >= 3 * Variant::ALL.len() * 2, "{checked}");
+}

@@ -1,0 +1,61 @@
+//! Per-cell values computed when first read, so that a colony's set-up on a large map costs
+//! what its ants touch rather than the map's size (on a 512×512 map they see a few thousand
+//! of its 262,144 cells). The values are those an eager table would hold: the same function
+//! computes them, only later.
+
+use crate::grid::CellIndex;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Maps with at most this many cells (128×128) get their per-cell tables at set-up, where
+/// they cost well under a millisecond and the ants read plain arrays; larger ones fill them
+/// on first read.
+pub const EAGER_CELLS: usize = 1 << 14;
+
+/// `N` values per cell, each held as the bits of an f64, 0 until computed (a value whose
+/// bits are 0 is computed again when read, to the same bits). Threads walking ants at once
+/// may compute a cell twice; they store the same bits, so relaxed atomics suffice.
+#[derive(Debug)]
+pub struct LazyCells<const N: usize> {
+    table: Box<[AtomicU64]>,
+}
+
+impl<const N: usize> LazyCells<N> {
+    pub fn new(cells: usize) -> Self {
+        LazyCells {
+            table: (0..N * cells).map(|_| AtomicU64::new(0)).collect(),
+        }
+    }
+
+    /// Value `k` of cell `j`, computing the cell's values with `compute` on first read.
+    #[inline(always)]
+    pub fn get(&self, j: CellIndex, k: usize, compute: impl FnOnce(CellIndex) -> [f64; N]) -> f64 {
+        let bits = self.table[N * j + k].load(Ordering::Relaxed);
+        if bits != 0 {
+            f64::from_bits(bits)
+        } else {
+            self.fill(j, compute)[k]
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn fill(&self, j: CellIndex, compute: impl FnOnce(CellIndex) -> [f64; N]) -> [f64; N] {
+        let values = compute(j);
+        for (entry, v) in self.table[N * j..N * j + N].iter().zip(values) {
+            entry.store(v.to_bits(), Ordering::Relaxed);
+        }
+        values
+    }
+}
+
+impl<const N: usize> Clone for LazyCells<N> {
+    fn clone(&self) -> Self {
+        LazyCells {
+            table: self
+                .table
+                .iter()
+                .map(|e| AtomicU64::new(e.load(Ordering::Relaxed)))
+                .collect(),
+        }
+    }
+}
