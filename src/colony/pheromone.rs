@@ -33,7 +33,12 @@ pub fn bounds(rho: f64, mpl: f64, z: f64) -> (f64, f64) {
 
 /// The initial τ on an edge into free cell `j` (Eq. 11): `d_ST / (d_Sj + d_jT) · C(0)`.
 pub fn nonuniform_initial(start: Pos, target: Pos, j: Pos) -> f64 {
-    let d_st = euclidean(start, target);
+    initial_with(euclidean(start, target), start, target, j)
+}
+
+/// [`nonuniform_initial`] with `d_st` = d(S, T) already known.
+#[inline]
+fn initial_with(d_st: f64, start: Pos, target: Pos, j: Pos) -> f64 {
     let denom = euclidean(start, j) + euclidean(j, target);
     if denom == 0.0 { C0 } else { d_st / denom * C0 }
 }
@@ -139,24 +144,31 @@ impl Pheromone {
     ) -> Self {
         // The initial τ of an edge depends only on the cell it enters: once per cell.
         let into: Vec<f64> = if nonuniform {
+            let d_st = euclidean(start, target);
             (0..grid.len())
-                .map(|j| nonuniform_initial(start, target, grid.pos(j)))
+                .map(|j| initial_with(d_st, start, target, grid.pos(j)))
                 .collect()
         } else {
             Vec::new()
         };
-        let masks: Vec<u8> = (0..grid.len()).map(|i| nb.mask(i)).collect();
+        let masks = nb.masks().to_vec();
         let mut tau = vec![0.0; grid.len() * 8];
         for (i, edges) in tau.chunks_exact_mut(8).enumerate() {
-            let mut dirs = masks[i];
-            while dirs != 0 {
-                let d = dirs.trailing_zeros() as usize;
-                dirs &= dirs - 1;
-                edges[d] = if nonuniform {
-                    into[nb.neighbour(i, d)]
-                } else {
-                    C0
-                };
+            let mask = masks[i];
+            if !nonuniform {
+                edges.copy_from_slice(&on_allowed(mask, C0));
+            } else if mask == 0xFF {
+                // Every move allowed (most cells of an open map): no test per edge.
+                for (d, e) in edges.iter_mut().enumerate() {
+                    *e = into[nb.neighbour(i, d)];
+                }
+            } else {
+                let mut dirs = mask;
+                while dirs != 0 {
+                    let d = dirs.trailing_zeros() as usize;
+                    dirs &= dirs - 1;
+                    edges[d] = into[nb.neighbour(i, d)];
+                }
             }
         }
         let mut p = Pheromone {

@@ -74,6 +74,11 @@ impl Neighbourhood {
         self.masks[cell]
     }
 
+    /// Every cell's mask, by cell index.
+    pub fn masks(&self) -> &[u8] {
+        &self.masks
+    }
+
     /// The neighbour of `cell` in direction `d`; only meaningful when the move is allowed.
     #[inline]
     pub fn neighbour(&self, cell: CellIndex, d: usize) -> CellIndex {
