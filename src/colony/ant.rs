@@ -388,8 +388,10 @@ impl Walk<'_> {
     /// (`eta(j, diagonal, turn, travelled)`). The ant's position, length and last direction
     /// live in locals while it walks (they are written back before a dead end is handled
     /// and at the end), so a move reads and writes the ant's fields only through its path
-    /// and its random stream.
-    #[inline(always)]
+    /// and its random stream. Each form is a function of its own (not inlined into
+    /// [`Walk::walk`]), so that adding a form leaves the registers of the others' loops as
+    /// they were.
+    #[inline(never)]
     fn walk_by(
         &self,
         ant: &mut Ant,
