@@ -185,8 +185,8 @@ impl Colony {
         Colony::build(grid, start, target, config, seed, EAGER_CELLS)
     }
 
-    /// [`Colony::new`], with the η' table computed at set-up on maps of at most
-    /// `eager_cells` cells and when first read on larger ones.
+    /// [`Colony::new`], with the η' table and the initial pheromone computed at set-up on
+    /// maps of at most `eager_cells` cells and when first read on larger ones.
     pub(super) fn build(
         grid: &Grid,
         start: Pos,
@@ -205,13 +205,13 @@ impl Colony {
         let nb = Neighbourhood::new(grid, config.params.diagonal);
         let s = &config.strategies;
         let heuristic = Heuristic::build(grid, start, target, &config.params, s, eager_cells);
-        let pheromone = Pheromone::new(
+        let pheromone = Pheromone::build(
             grid,
             &nb,
-            start,
-            target,
+            (start, target),
             s.nonuniform_pheromone,
             config.params.alpha,
+            grid.len() <= eager_cells,
         );
         let guidance = Guidance::new(s, start, target);
         let start_cell = grid.index(start);
@@ -516,6 +516,11 @@ impl Colony {
         self.pheromone
             .update(&self.nb, p.rho, &deposits, clamp, eager);
         if !eager {
+            if walked.saturating_mul(4) >= self.grid.len() as u64 {
+                // The ants read much of the map: the initial τ of the cells never stored, in
+                // one pass, costs less than computing each as it is read.
+                self.pheromone.store_initial();
+            }
             self.pheromone
                 .settle_cells(ants.iter().flat_map(|a| a.path().iter().copied()));
         }

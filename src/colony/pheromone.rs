@@ -20,7 +20,8 @@
 //! reinforces), its current value is that trajectory's current value.
 
 use super::heuristic::pow;
-use crate::grid::{CellIndex, Grid, Neighbourhood, Pos, euclidean};
+use super::lazy::{EAGER_CELLS, LazyCells};
+use crate::grid::{CellIndex, Dir, Grid, Neighbourhood, Pos, euclidean};
 
 /// C(0) of Eq. 11: the initial concentration of the original ACO.
 pub const C0: f64 = 1.0;
@@ -47,6 +48,73 @@ fn initial_with(d_st: f64, start: Pos, target: Pos, j: Pos) -> f64 {
 /// uniform) trajectory: its edges are known without being stored.
 const ON_FLOOR: u32 = u32::MAX;
 const ON_UNIFORM: u32 = u32::MAX - 1;
+/// `Pheromone::applied` of a cell whose edges were never stored (a large map's cells until
+/// they are first brought up to date): they are the initial τ, as of no update.
+const NEVER_STORED: u32 = 0;
+
+/// What the initial τ of an edge is computed from: it depends only on the cell the edge
+/// enters.
+#[derive(Clone, Debug)]
+struct InitialTau {
+    nonuniform: bool,
+    start: Pos,
+    target: Pos,
+    d_st: f64,
+    cols: usize,
+    /// Index offset of each direction's neighbour.
+    offsets: [isize; 8],
+    /// Per cell, once computed: the initial τ of the edges entering it, and of its own
+    /// edges (a cell not yet stored may be read many times: backtracking ants read many
+    /// cells that are never stored).
+    entering: LazyCells<1>,
+    cells: LazyCells<8>,
+}
+
+impl InitialTau {
+    /// With `lazy`, room for the values computed as cells are read.
+    fn new(grid: &Grid, start: Pos, target: Pos, nonuniform: bool, lazy: bool) -> Self {
+        let cols = grid.cols() as isize;
+        let cached = if nonuniform && lazy { grid.len() } else { 0 };
+        InitialTau {
+            nonuniform,
+            start,
+            target,
+            d_st: euclidean(start, target),
+            cols: grid.cols(),
+            offsets: Dir::ALL.map(|d| {
+                let (dr, dc) = d.delta();
+                dr * cols + dc
+            }),
+            entering: LazyCells::new(cached),
+            cells: LazyCells::new(cached),
+        }
+    }
+
+    /// The initial τ of an edge into free cell `j` with `nonuniform` (Eq. 11).
+    fn entering(&self, j: CellIndex) -> f64 {
+        let pj = Pos::new(j / self.cols, j % self.cols);
+        initial_with(self.d_st, self.start, self.target, pj)
+    }
+
+    /// The initial τ of the edges out of `cell`, whose allowed moves are `mask`.
+    #[inline]
+    fn edges(&self, cell: CellIndex, mask: u8) -> CellEdges {
+        if !self.nonuniform {
+            return on_allowed(mask, C0);
+        }
+        self.cells.cell(cell, |cell| {
+            let mut edges = [0.0; 8];
+            let mut dirs = mask;
+            while dirs != 0 {
+                let d = dirs.trailing_zeros() as usize;
+                dirs &= dirs - 1;
+                let j = (cell as isize + self.offsets[d]) as CellIndex;
+                edges[d] = self.entering.get(j, 0, |j| [self.entering(j)]);
+            }
+            edges
+        })
+    }
+}
 
 /// `v` on the edges of `mask`, 0 on the others.
 #[inline]
@@ -110,14 +178,16 @@ impl Update {
 
 #[derive(Clone, Debug)]
 pub struct Pheromone {
-    /// τ per edge, index `cell·8 + direction`, as of `applied[cell]` updates; 0 on edges
-    /// that no move may take (they stay 0).
+    /// τ per edge, index `cell·8 + direction`, as of `applied[cell]`; 0 on edges that no
+    /// move may take (they stay 0).
     tau: Vec<f64>,
-    /// Per cell, how many updates its stored edges have been through (when not
-    /// `all_current`).
+    /// Per cell (when not `all_current`): 1 + how many updates its stored edges have been
+    /// through, [`NEVER_STORED`], or a reference trajectory ([`ON_FLOOR`], [`ON_UNIFORM`]).
     applied: Vec<u32>,
     /// Every stored edge is up to date (the last update was made eagerly).
     all_current: bool,
+    /// Some cells may be [`NEVER_STORED`].
+    unstored: bool,
     /// Per cell, the directions a move may take (the edges the bounds apply to).
     masks: Vec<u8>,
     /// τ^α per edge of the up-to-date cells when α ≠ 1 (with α = 1 τ is read directly).
@@ -127,6 +197,7 @@ pub struct Pheromone {
     updates: Vec<Update>,
     /// The bounds in force, once an iteration has set them.
     limits: Option<(f64, f64)>,
+    initial: InitialTau,
 }
 
 /// The eight edges out of one cell, as a move reads them.
@@ -142,53 +213,98 @@ impl Pheromone {
         nonuniform: bool,
         alpha: f64,
     ) -> Self {
+        let eager = grid.len() <= EAGER_CELLS;
+        Pheromone::build(grid, nb, (start, target), nonuniform, alpha, eager)
+    }
+
+    /// [`Pheromone::new`], with every edge's initial τ stored now (`eager`) or each cell's
+    /// computed when the cell is first read: a large map's ants read a few thousand of its
+    /// cells, and a cell read before it is stored is caught up from its initial τ through
+    /// every update so far, exactly as if it had been stored at the start.
+    pub(super) fn build(
+        grid: &Grid,
+        nb: &Neighbourhood,
+        (start, target): (Pos, Pos),
+        nonuniform: bool,
+        alpha: f64,
+        eager: bool,
+    ) -> Self {
+        let initial = InitialTau::new(grid, start, target, nonuniform, !eager);
+        let edges = grid.len() * 8;
+        let mut p = Pheromone {
+            // `vec!` of zeros: no pass over the map.
+            tau: vec![0.0; edges],
+            applied: vec![NEVER_STORED; grid.len()],
+            all_current: false,
+            unstored: true,
+            masks: nb.masks().to_vec(),
+            tau_alpha: if alpha == 1.0 {
+                Vec::new()
+            } else {
+                vec![0.0; edges]
+            },
+            alpha,
+            updates: Vec::new(),
+            limits: None,
+            initial,
+        };
+        if eager {
+            p.store_initial();
+            p.all_current = true;
+        }
+        p
+    }
+
+    /// Stores the initial τ of every cell not yet stored, in one pass over the map: cheaper
+    /// per cell than computing each when it is read, once the ants read much of the map.
+    /// Before the first update this includes their τ^α; after it, the cells stored are
+    /// behind and caught up when read.
+    pub fn store_initial(&mut self) {
+        if !self.unstored {
+            return;
+        }
+        self.unstored = false;
+        let initial = &self.initial;
         // The initial τ of an edge depends only on the cell it enters: once per cell.
-        let into: Vec<f64> = if nonuniform {
-            let d_st = euclidean(start, target);
-            (0..grid.len())
-                .map(|j| initial_with(d_st, start, target, grid.pos(j)))
-                .collect()
+        let into: Vec<f64> = if initial.nonuniform {
+            (0..self.masks.len()).map(|j| initial.entering(j)).collect()
         } else {
             Vec::new()
         };
-        let masks = nb.masks().to_vec();
-        let mut tau = vec![0.0; grid.len() * 8];
-        for (i, edges) in tau.chunks_exact_mut(8).enumerate() {
-            let mask = masks[i];
-            if !nonuniform {
+        let neighbour = |i: CellIndex, d: usize| (i as isize + initial.offsets[d]) as CellIndex;
+        let cells = self.tau.chunks_exact_mut(8).zip(&mut self.applied);
+        for (i, ((edges, applied), &mask)) in cells.zip(&self.masks).enumerate() {
+            if *applied != NEVER_STORED {
+                continue;
+            }
+            // Stored as of no update.
+            *applied = 1;
+            if !initial.nonuniform {
                 edges.copy_from_slice(&on_allowed(mask, C0));
             } else if mask == 0xFF {
                 // Every move allowed (most cells of an open map): no test per edge.
                 for (d, e) in edges.iter_mut().enumerate() {
-                    *e = into[nb.neighbour(i, d)];
+                    *e = into[neighbour(i, d)];
                 }
             } else {
                 let mut dirs = mask;
                 while dirs != 0 {
                     let d = dirs.trailing_zeros() as usize;
                     dirs &= dirs - 1;
-                    edges[d] = into[nb.neighbour(i, d)];
+                    edges[d] = into[neighbour(i, d)];
                 }
             }
         }
-        let mut p = Pheromone {
-            applied: vec![0; grid.len()],
-            all_current: true,
-            masks,
-            tau_alpha: Vec::new(),
-            tau,
-            alpha,
-            updates: Vec::new(),
-            limits: None,
-        };
-        p.refresh_alpha_all();
-        p
+        if self.updates.is_empty() {
+            // The cells just stored are up to date: their τ^α is read.
+            self.refresh_alpha_all();
+        }
     }
 
-    /// Updates so far.
+    /// `applied` of a cell stored as of now: 1 + the updates so far.
     #[inline]
     fn now(&self) -> u32 {
-        self.updates.len() as u32
+        self.updates.len() as u32 + 1
     }
 
     /// τ of one edge.
@@ -263,11 +379,15 @@ impl Pheromone {
             return (out, self.now());
         }
         let mask = self.masks[cell];
-        let last = self.updates[self.updates.len() - 1];
+        let last = || self.updates[self.updates.len() - 1];
         let from = match self.applied[cell] {
-            ON_FLOOR => return (on_allowed(mask, last.floor), ON_FLOOR),
-            ON_UNIFORM => return (on_allowed(mask, last.uniform), ON_UNIFORM),
-            from => from as usize,
+            ON_FLOOR => return (on_allowed(mask, last().floor), ON_FLOOR),
+            ON_UNIFORM => return (on_allowed(mask, last().uniform), ON_UNIFORM),
+            NEVER_STORED => {
+                out = self.initial.edges(cell, mask);
+                0
+            }
+            stamp => stamp as usize - 1,
         };
         if mask == 0 {
             // No move out of the cell: its edges are 0 and stay 0.
@@ -293,10 +413,10 @@ impl Pheromone {
                 }
             }
             if all_allowed(&out, mask, u.floor) {
-                return (on_allowed(mask, last.floor), ON_FLOOR);
+                return (on_allowed(mask, last().floor), ON_FLOOR);
             }
             if all_allowed(&out, mask, u.uniform) {
-                return (on_allowed(mask, last.uniform), ON_UNIFORM);
+                return (on_allowed(mask, last().uniform), ON_UNIFORM);
             }
         }
         for (d, v) in out.iter_mut().enumerate() {
@@ -332,7 +452,9 @@ impl Pheromone {
         if self.alpha != 1.0 {
             self.tau_alpha.resize(self.tau.len(), 0.0);
             for cell in 0..self.applied.len() {
-                self.refresh_alpha(cell);
+                if self.all_current || self.applied[cell] != NEVER_STORED {
+                    self.refresh_alpha(cell);
+                }
             }
         }
     }
@@ -515,6 +637,7 @@ impl Pheromone {
     /// Brings every edge up to date.
     pub fn settle_all(&mut self) {
         if !self.all_current {
+            self.store_initial();
             for cell in 0..self.applied.len() {
                 self.materialise(cell);
             }
@@ -679,8 +802,20 @@ mod tests {
             let nonuniform = round % 2 == 0;
             let with_bounds = round % 3 != 0;
             let mut alpha = [1.0, 1.1, 2.0][round % 3];
-            let mut lazy = Pheromone::new(&g, &nb, s, t, nonuniform, alpha);
-            let mut eager = EveryEdge { tau: lazy.edges() };
+            // The initial τ stored at set-up, or computed as each cell is first read (then
+            // the reference starts from the other's).
+            let stored = (round / 2) % 2 == 0;
+            let mut lazy = Pheromone::build(&g, &nb, (s, t), nonuniform, alpha, stored);
+            let set_up = Pheromone::build(&g, &nb, (s, t), nonuniform, alpha, true);
+            let mut eager = EveryEdge {
+                tau: set_up.edges(),
+            };
+            let bits = |edges: &[f64]| edges.iter().map(|t| t.to_bits()).collect::<Vec<_>>();
+            assert_eq!(
+                bits(&lazy.edges()),
+                bits(&eager.tau),
+                "round {round} at set-up"
+            );
             let mut rho = 0.2;
             let mut bounds: Option<(f64, f64)> = None;
             for k in 0..150 {
@@ -701,13 +836,14 @@ mod tests {
                 let is_eager = r.below(5) == 0;
                 lazy.update(&nb, rho, &deposits, bounds, is_eager);
                 eager.update(&nb, rho, &deposits, bounds);
-                match r.below(6) {
+                match r.below(7) {
                     0 => lazy.settle_all(),
                     1 => lazy.settle_cells((0..r.below(g.len())).map(|_| r.below(g.len()))),
                     2 if r.below(8) == 0 => {
                         alpha = [1.0, 0.5, 1.7][r.below(3)];
                         lazy.set_alpha(alpha);
                     }
+                    3 if r.below(8) == 0 => lazy.store_initial(),
                     _ => {}
                 }
                 let got = lazy.edges();

@@ -575,3 +575,74 @@ fn lazily_filled_tables_read_as_the_eager_ones() {
     }
     assert!(checked >= 3 * Variant::ALL.len() * 2, "{checked}");
 }
+
+/// A colony whose tables are filled as its ants first read them (a map above
+/// `EAGER_CELLS`) runs as one whose tables were all filled at set-up: the same JSON and the
+/// same pheromone on every edge at the end, by iterations, by ants and by moves, on one and
+/// two threads, with dying and backtracking ants and with the η', τ^α and travelled forms.
+#[test]
+fn lazy_set_up_gives_the_eager_runs() {
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/movingai");
+    let load = |name: &str, scen: usize| {
+        let m = Map::load(&dir.join(name)).expect("the shared MovingAI maps");
+        let text = std::fs::read_to_string(dir.join(format!("{name}.scen"))).unwrap();
+        let sc = &crate::grid::parse_scen(&text, name).unwrap()[scen];
+        (m.grid, sc.start, sc.goal)
+    };
+    let (rooms, s, t) = map(ROOMS);
+    // random512-10-0 is above EAGER_CELLS: Colony::new sets it up lazily.
+    let maps = [
+        ("rooms", (rooms, s, t)),
+        ("arena", load("arena.map", 60)),
+        ("random512", load("random512-10-0.map", 361)),
+    ];
+    assert!(maps[2].1.0.len() > lazy::EAGER_CELLS);
+    let settings: &[&[&str]] = &[
+        &[],
+        &["dead_end=backtrack", "alpha=1.5"],
+        &["start_distance=travelled", "pheromone_bounds=false"],
+        &["nonuniform_pheromone=false", "diagonal=always"],
+    ];
+    let mut compared = 0;
+    for (name, (g, s, t)) in &maps {
+        for (i, set) in settings.iter().enumerate() {
+            let mut config = Config::default();
+            config.params.ants = 8;
+            config.params.iterations = 4;
+            for a in *set {
+                config.set_assignment(a).unwrap();
+            }
+            let build = |eager_cells: usize| {
+                Colony::build(g, *s, *t, config.clone(), 5 + i as u64, eager_cells).unwrap()
+            };
+            let outcome = |c: &mut Colony, grain: Grain| {
+                while c.step(grain) {}
+                let edges: Vec<u64> = c.pheromone().edges().iter().map(|t| t.to_bits()).collect();
+                (json(&c.result()), edges, c.moves())
+            };
+            let eager = outcome(&mut build(usize::MAX), Grain::Iteration);
+            let what = format!("{name} {set:?}");
+            for grain in [Grain::Run, Grain::Ant, Grain::Move] {
+                assert!(
+                    eager == outcome(&mut build(0), grain),
+                    "{what}: lazy by {grain:?}"
+                );
+            }
+            for threads in [1, 2] {
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .unwrap();
+                let lazy = pool.install(|| {
+                    let mut c = build(0);
+                    c.set_parallel_min_moves(0);
+                    outcome(&mut c, Grain::Run)
+                });
+                assert!(eager == lazy, "{what}: lazy on {threads} threads");
+            }
+            compared += 1;
+        }
+    }
+    assert_eq!(compared, maps.len() * settings.len());
+}
