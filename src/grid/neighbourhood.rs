@@ -14,49 +14,36 @@ pub struct Neighbourhood {
 
 impl Neighbourhood {
     pub fn new(grid: &Grid, rule: Diagonal) -> Self {
-        let cols = grid.cols() as isize;
+        let (rows, cols) = (grid.rows(), grid.cols());
         let offsets = Dir::ALL.map(|d| {
             let (dr, dc) = d.delta();
-            dr * cols + dc
+            dr * cols as isize + dc
         });
-        // One pass over the obstacle flags with bit operations rather than
-        // `Grid::can_step` per direction: a 512×512 colony spent a quarter of its set-up
-        // here. The test below checks the two agree.
-        let (rows, cols) = (grid.rows() as isize, grid.cols() as isize);
+        // Row by row, from the free flags of the row and the two beside it, each padded
+        // with a blocked cell at both ends so that every cell reads its eight neighbours
+        // the same way: a loop without branches over the columns, which the compiler turns
+        // into vector instructions (a 512×512 map cost 30M instructions cell by cell, a
+        // quarter of a colony's set-up). The test below checks it against
+        // `Grid::can_step`.
         let blocked = grid.blocked();
-        let free = |r: isize, c: isize| {
-            (0..rows).contains(&r) && (0..cols).contains(&c) && !blocked[(r * cols + c) as usize]
+        let fill = |row: &mut Vec<u8>, r: usize| {
+            row.clear();
+            row.push(0);
+            match blocked.get(r * cols..(r + 1) * cols) {
+                Some(cells) if r < rows => row.extend(cells.iter().map(|&b| u8::from(!b))),
+                _ => row.resize(cols + 1, 0),
+            }
+            row.push(0);
         };
-        let masks = (0..grid.len())
-            .map(|i| {
-                if blocked[i] {
-                    return 0;
-                }
-                let (r, c) = (i as isize / cols, i as isize % cols);
-                // Bit d: the neighbour in direction d is inside the map and free.
-                let interior = r > 0 && c > 0 && r + 1 < rows && c + 1 < cols;
-                let open = (0..8).fold(0u8, |m, d| {
-                    let is_free = if interior {
-                        !blocked[(i as isize + offsets[d]) as usize]
-                    } else {
-                        let (dr, dc) = Dir::from_index(d).delta();
-                        free(r + dr, c + dc)
-                    };
-                    m | (u8::from(is_free) << d)
-                });
-                let orthogonal = open & 0b0101_0101;
-                // For each diagonal 2k + 1, its two orthogonal neighbours 2k and 2k + 2
-                // (mod 8) moved onto its bit.
-                let (before, after) = (orthogonal << 1, orthogonal.rotate_right(1));
-                let diagonal_ok = match rule {
-                    Diagonal::NoCornerCut => before & after,
-                    Diagonal::OneFree => before | after,
-                    Diagonal::Always => 0b1010_1010,
-                    Diagonal::Never => 0,
-                };
-                orthogonal | (open & diagonal_ok & 0b1010_1010)
-            })
-            .collect();
+        let (mut above, mut here, mut below) = (vec![0; cols + 2], Vec::new(), Vec::new());
+        fill(&mut here, 0);
+        let mut masks = vec![0; grid.len()];
+        for (r, out) in masks.chunks_exact_mut(cols.max(1)).enumerate() {
+            fill(&mut below, r + 1);
+            row_masks([&above, &here, &below], rule, out);
+            std::mem::swap(&mut above, &mut here);
+            std::mem::swap(&mut here, &mut below);
+        }
         Neighbourhood {
             rule,
             masks,
@@ -96,6 +83,46 @@ impl Neighbourhood {
     /// Number of allowed moves out of `cell`.
     pub fn degree(&self, cell: CellIndex) -> u32 {
         self.masks[cell].count_ones()
+    }
+}
+
+/// The masks of one row's cells from the free flags (1 free, 0 blocked) of the row above,
+/// the row itself and the row below, each with one blocked cell before and after.
+fn row_masks([above, here, below]: [&[u8]; 3], rule: Diagonal, out: &mut [u8]) {
+    let n = out.len();
+    // For each diagonal 2k + 1 the rule's test on its two orthogonal neighbours 2k and
+    // 2k + 2 (mod 8): both free, either, or none needed.
+    let (both, either, always) = match rule {
+        Diagonal::NoCornerCut => (0xFF, 0, 0),
+        Diagonal::OneFree => (0, 0xFF, 0),
+        Diagonal::Always => (0, 0, 0xFF),
+        Diagonal::Never => (0, 0, 0),
+    };
+    // The neighbour in direction d of the cell in column c, for every c (Dir order).
+    let dirs: [&[u8]; 8] = [
+        &here[2..n + 2],
+        &above[2..n + 2],
+        &above[1..n + 1],
+        &above[..n],
+        &here[..n],
+        &below[..n],
+        &below[1..n + 1],
+        &below[2..n + 2],
+    ];
+    let centre = &here[1..n + 1];
+    for c in 0..n {
+        // Bit d: the neighbour in direction d is inside the map and free.
+        let mut open = 0u8;
+        for (d, free) in dirs.iter().enumerate() {
+            open |= free[c] << d;
+        }
+        let orthogonal = open & 0b0101_0101;
+        // Each diagonal's two orthogonal neighbours moved onto its bit.
+        let (before, after) = (orthogonal << 1, orthogonal.rotate_right(1));
+        let diagonal_ok = (before & after & both) | ((before | after) & either) | always;
+        let mask = orthogonal | (open & diagonal_ok & 0b1010_1010);
+        // A blocked cell has no moves.
+        out[c] = mask & centre[c].wrapping_neg();
     }
 }
 
@@ -146,6 +173,20 @@ mod tests {
         agree_with_can_step(&dense);
         agree_with_can_step(&Grid::new(1, 1));
         agree_with_can_step(&Grid::new(1, 6));
+        // Every width and height from 1 to 5 and a wide map (a row longer than any vector
+        // step), obstacles from none to most cells.
+        let shapes = (1..=5).flat_map(|r| (1..=5).map(move |c| (r, c)));
+        for (k, (rows, cols)) in shapes.chain([(3, 70), (70, 2)]).enumerate() {
+            let mut g = Grid::new(rows, cols);
+            for i in 0..g.len() {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                let p = g.pos(i);
+                g.set_blocked(p, x % 4 < (k % 4) as u64);
+            }
+            agree_with_can_step(&g);
+        }
     }
 
     #[test]
