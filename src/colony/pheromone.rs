@@ -63,11 +63,9 @@ struct InitialTau {
     cols: usize,
     /// Index offset of each direction's neighbour.
     offsets: [isize; 8],
-    /// Per cell, once computed: the initial τ of the edges entering it, and of its own
-    /// edges (a cell not yet stored may be read many times: backtracking ants read many
-    /// cells that are never stored).
+    /// Per cell, the initial τ of the edges entering it once computed (a cell not yet
+    /// stored may be read many times, and each value is read by eight cells).
     entering: LazyCells<1>,
-    cells: LazyCells<8>,
 }
 
 impl InitialTau {
@@ -86,7 +84,6 @@ impl InitialTau {
                 dr * cols + dc
             }),
             entering: LazyCells::new(cached),
-            cells: LazyCells::new(cached),
         }
     }
 
@@ -102,17 +99,15 @@ impl InitialTau {
         if !self.nonuniform {
             return on_allowed(mask, C0);
         }
-        self.cells.cell(cell, |cell| {
-            let mut edges = [0.0; 8];
-            let mut dirs = mask;
-            while dirs != 0 {
-                let d = dirs.trailing_zeros() as usize;
-                dirs &= dirs - 1;
-                let j = (cell as isize + self.offsets[d]) as CellIndex;
-                edges[d] = self.entering.get(j, 0, |j| [self.entering(j)]);
-            }
-            edges
-        })
+        let mut edges = [0.0; 8];
+        let mut dirs = mask;
+        while dirs != 0 {
+            let d = dirs.trailing_zeros() as usize;
+            dirs &= dirs - 1;
+            let j = (cell as isize + self.offsets[d]) as CellIndex;
+            edges[d] = self.entering.get(j, 0, |j| [self.entering(j)]);
+        }
+        edges
     }
 }
 
