@@ -61,6 +61,11 @@ enum Mode {
         a: f64,
         beta: f64,
     },
+    /// G and H·d_jT per cell (entries 2j and 2j + 1), filled on first read (large maps).
+    TravelledLazy {
+        table: LazyCells<2>,
+        inputs: TravelledInputs,
+    },
 }
 
 /// How a move computes η^β, chosen once per move (or per ant) rather than per candidate.
@@ -82,7 +87,9 @@ impl Heuristic {
         match &self.mode {
             Mode::Distance { diagonal_beta } => Eta::Distance(*diagonal_beta),
             Mode::Adaptive { table } => Eta::Adaptive(table),
-            Mode::AdaptiveLazy(_) | Mode::Travelled { .. } => Eta::Travelled(self),
+            Mode::AdaptiveLazy(_) | Mode::Travelled { .. } | Mode::TravelledLazy { .. } => {
+                Eta::Travelled(self)
+            }
         }
     }
 
@@ -136,17 +143,25 @@ impl Heuristic {
                     }
                 }
                 StartDistance::Travelled => {
-                    let h: Vec<f64> = cells
-                        .clone()
-                        .map(|j| weight_h(p, euclidean(grid.pos(j), target), d_st))
-                        .collect();
-                    Mode::Travelled {
-                        g: h.iter().map(|h| 1.0 - h).collect(),
-                        h_djt: cells
-                            .map(|j| h[j] * euclidean(grid.pos(j), target))
-                            .collect(),
-                        a: p.a,
-                        beta: p.beta,
+                    let inputs = TravelledInputs {
+                        cols: grid.cols(),
+                        target,
+                        d_st,
+                        params: p.clone(),
+                    };
+                    if grid.len() <= eager_cells {
+                        let terms: Vec<[f64; 2]> = cells.map(|j| inputs.terms(j)).collect();
+                        Mode::Travelled {
+                            g: terms.iter().map(|t| t[0]).collect(),
+                            h_djt: terms.iter().map(|t| t[1]).collect(),
+                            a: p.a,
+                            beta: p.beta,
+                        }
+                    } else {
+                        Mode::TravelledLazy {
+                            table: LazyCells::new(grid.len()),
+                            inputs,
+                        }
                     }
                 }
             }
@@ -169,10 +184,41 @@ impl Heuristic {
             Mode::Adaptive { table } => table[2 * j + turn as usize],
             Mode::AdaptiveLazy(lazy) => lazy.get(j, turn),
             Mode::Travelled { g, h_djt, a, beta } => {
-                let c = if turn { *a } else { 0.0 };
-                pow(1.0 / (g[j] * travelled + c + h_djt[j]), *beta)
+                travelled_eta_beta(g[j], h_djt[j], *a, *beta, turn, travelled)
+            }
+            Mode::TravelledLazy { table, inputs } => {
+                let terms = |j| inputs.terms(j);
+                let (g, h_djt) = (table.get(j, 0, terms), table.get(j, 1, terms));
+                let p = &inputs.params;
+                travelled_eta_beta(g, h_djt, p.a, p.beta, turn, travelled)
             }
         }
+    }
+}
+
+/// Eq. 6 with d_Sj = `travelled` from G and H·d_jT of the cell entered.
+#[inline(always)]
+fn travelled_eta_beta(g: f64, h_djt: f64, a: f64, beta: f64, turn: bool, travelled: f64) -> f64 {
+    let c = if turn { a } else { 0.0 };
+    pow(1.0 / (g * travelled + c + h_djt), beta)
+}
+
+/// What G and H·d_jT of a cell (Eq. 6–7, d_Sj the distance travelled) are computed from.
+#[derive(Clone, Debug)]
+struct TravelledInputs {
+    cols: usize,
+    target: Pos,
+    d_st: f64,
+    params: Params,
+}
+
+impl TravelledInputs {
+    /// [G, H·d_jT] of cell `j` (every cell, free or not).
+    fn terms(&self, j: CellIndex) -> [f64; 2] {
+        let pj = Pos::new(j / self.cols, j % self.cols);
+        let d_jt = euclidean(pj, self.target);
+        let h = weight_h(&self.params, d_jt, self.d_st);
+        [1.0 - h, h * d_jt]
     }
 }
 
@@ -339,6 +385,36 @@ mod tests {
                     eager.eta_beta(j, false, true, 0.0),
                 );
                 assert_eq!(x.to_bits(), y.to_bits());
+            }
+        }
+    }
+
+    /// With d_Sj the distance travelled, the G and H·d_jT filled on first read give η^β bit
+    /// for bit as the tables computed at set-up, for every cell, turning or not.
+    #[test]
+    fn lazy_travelled_terms_equal_the_eager_ones() {
+        let g = Grid::new(23, 31);
+        let (s, t) = (Pos::new(20, 2), Pos::new(1, 29));
+        let mut st = Variant::Aco2.strategies();
+        st.start_distance = StartDistance::Travelled;
+        let p = Params {
+            beta: 3.5,
+            ..Params::default()
+        };
+        let eager = Heuristic::build(&g, s, t, &p, &st, usize::MAX);
+        let lazy = Heuristic::build(&g, s, t, &p, &st, 0);
+        assert!(matches!(lazy.mode, Mode::TravelledLazy { .. }));
+        // Scattered cells first, then every cell twice (computed, then stored).
+        let early = (0..100).map(|k| (k * 389) % g.len());
+        let cells: Vec<CellIndex> = early.chain(0..g.len()).chain(0..g.len()).collect();
+        for (k, &j) in cells.iter().enumerate() {
+            let travelled = 1.0 + (k % 17) as f64 * 0.75;
+            for turn in [false, true] {
+                let (x, y) = (
+                    lazy.eta_beta(j, k % 2 == 0, turn, travelled),
+                    eager.eta_beta(j, k % 2 == 0, turn, travelled),
+                );
+                assert_eq!(x.to_bits(), y.to_bits(), "cell {j} turn {turn}");
             }
         }
     }
