@@ -323,6 +323,8 @@ impl Colony {
     /// after the last.
     fn retire_current_if_done(&mut self) {
         if self.ants[self.current].is_done() {
+            let walked = self.moves - self.moves_at_begin;
+            store_initial_once_walked(&mut self.pheromone, walked, self.grid.len());
             self.current += 1;
             if self.current == self.iteration_ants {
                 self.end_iteration();
@@ -378,6 +380,23 @@ impl Colony {
                         .sum::<u64>()
                 })
                 .sum()
+        } else if self.pheromone.unstored() {
+            // Ant by ant, so that the initial τ can be stored once they have walked enough.
+            let settings = walk.settings;
+            let mut moves = 0;
+            for index in first..last {
+                let walk = Walk {
+                    nb: &self.nb,
+                    pheromone: &self.pheromone,
+                    heuristic: &self.heuristic,
+                    settings,
+                };
+                let (ant, marks) = (&mut self.ants[index], &mut self.marks[0]);
+                moves += walk_ant(&walk, ant, marks, streams, iteration, index);
+                let walked = self.moves + moves - self.moves_at_begin;
+                store_initial_once_walked(&mut self.pheromone, walked, self.grid.len());
+            }
+            moves
         } else {
             let marks = &mut self.marks[0];
             self.ants[first..last]
@@ -513,14 +532,17 @@ impl Colony {
         let eager = self
             .eager_updates
             .unwrap_or(self.views.wants_all() || walked >= self.grid.len() as u64);
+        let remaining = self.iteration_total.saturating_sub(k) as u64;
+        if walked.saturating_mul(remaining) >= 16 * self.grid.len() as u64 {
+            // The iterations left are expected to read η' many times over the map: the
+            // whole table (η' of a cell costs about what 16 reads through the test of a
+            // table filled on first read cost) and the walks without the test.
+            self.heuristic.fill_all();
+        }
         self.pheromone
             .update(&self.nb, p.rho, &deposits, clamp, eager);
         if !eager {
-            if walked.saturating_mul(4) >= self.grid.len() as u64 {
-                // The ants read much of the map: the initial τ of the cells never stored, in
-                // one pass, costs less than computing each as it is read.
-                self.pheromone.store_initial();
-            }
+            store_initial_once_walked(&mut self.pheromone, walked, self.grid.len());
             self.pheromone
                 .settle_cells(ants.iter().flat_map(|a| a.path().iter().copied()));
         }
@@ -831,6 +853,17 @@ fn walk_ant(
 ) -> u64 {
     ant.launch(streams, (iteration, index), marks, walk.settings.target);
     walk.walk_to_end(ant, marks)
+}
+
+/// Once the ants of an iteration have walked a quarter of the map's `cells` (`walked`
+/// moves), the initial τ of every cell not yet stored in one pass: from then on the cells
+/// they read are stored, where computing each as it is read costs more than the pass
+/// (backtracking ants on a 512×512 map). Called between ants and at the end of an
+/// iteration; the values do not depend on when.
+fn store_initial_once_walked(pheromone: &mut Pheromone, walked: u64, cells: usize) {
+    if walked.saturating_mul(4) >= cells as u64 {
+        pheromone.store_initial();
+    }
 }
 
 /// Eq. 5's deposit of a path of length `len`: Q/L on its edges (none for a path of length 0).

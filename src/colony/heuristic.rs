@@ -169,6 +169,34 @@ impl Heuristic {
         Heuristic { mode }
     }
 
+    /// Completes a table filled on first read and reads it from then on as the tables
+    /// computed at set-up (the same values; the walks read them without a test per entry):
+    /// worth it once the ants are reading most of the map.
+    pub fn fill_all(&mut self) {
+        let placeholder = Mode::Distance { diagonal_beta: 1.0 };
+        self.mode = match std::mem::replace(&mut self.mode, placeholder) {
+            Mode::AdaptiveLazy(lazy) => {
+                let cells = 0..lazy.inputs.blocked.len();
+                Mode::Adaptive {
+                    table: cells
+                        .flat_map(|j| [false, true].map(|turn| lazy.get(j, turn)))
+                        .collect(),
+                }
+            }
+            Mode::TravelledLazy { table, inputs } => {
+                let terms = |j| inputs.terms(j);
+                let cells = 0..table.len();
+                Mode::Travelled {
+                    g: cells.clone().map(|j| table.get(j, 0, terms)).collect(),
+                    h_djt: cells.map(|j| table.get(j, 1, terms)).collect(),
+                    a: inputs.params.a,
+                    beta: inputs.params.beta,
+                }
+            }
+            eager => eager,
+        };
+    }
+
     /// η(i, j)^β for the step into `j` in a diagonal or orthogonal direction, turning or
     /// not, after travelling `travelled` (the length up to and including this step).
     #[inline(always)]
@@ -386,6 +414,18 @@ mod tests {
                 );
                 assert_eq!(x.to_bits(), y.to_bits());
             }
+            // Completed after a few reads, it is the eager table.
+            let mut filled = Heuristic::build(&g, s, t, &p, &st, 0);
+            for &j in &early {
+                filled.eta_beta(j, false, true, 0.0);
+            }
+            filled.fill_all();
+            match (filled.eta(), eager.eta()) {
+                (Eta::Adaptive(a), Eta::Adaptive(b)) => assert!(
+                    a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()) && a.len() == b.len()
+                ),
+                _ => panic!("fill_all leaves the adaptive table filled on first read"),
+            }
         }
     }
 
@@ -404,6 +444,26 @@ mod tests {
         let eager = Heuristic::build(&g, s, t, &p, &st, usize::MAX);
         let lazy = Heuristic::build(&g, s, t, &p, &st, 0);
         assert!(matches!(lazy.mode, Mode::TravelledLazy { .. }));
+        // Completed after a few reads: the eager tables.
+        let mut filled = Heuristic::build(&g, s, t, &p, &st, 0);
+        for j in (0..50).map(|k| (k * 389) % g.len()) {
+            filled.eta_beta(j, false, true, 2.0);
+        }
+        filled.fill_all();
+        match (&filled.mode, &eager.mode) {
+            (
+                Mode::Travelled {
+                    g: g1, h_djt: h1, ..
+                },
+                Mode::Travelled {
+                    g: g2, h_djt: h2, ..
+                },
+            ) => {
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!((bits(g1), bits(h1)), (bits(g2), bits(h2)));
+            }
+            _ => panic!("fill_all leaves the travelled terms filled on first read"),
+        }
         // Scattered cells first, then every cell twice (computed, then stored).
         let early = (0..100).map(|k| (k * 389) % g.len());
         let cells: Vec<CellIndex> = early.chain(0..g.len()).chain(0..g.len()).collect();

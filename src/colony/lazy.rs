@@ -28,6 +28,11 @@ impl<const N: usize> LazyCells<N> {
         }
     }
 
+    /// Cells in the table.
+    pub fn len(&self) -> usize {
+        self.table.len() / N
+    }
+
     /// Value `k` of cell `j`, computing the cell's values with `compute` on first read.
     #[inline(always)]
     pub fn get(&self, j: CellIndex, k: usize, compute: impl FnOnce(CellIndex) -> [f64; N]) -> f64 {

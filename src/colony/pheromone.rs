@@ -250,6 +250,11 @@ impl Pheromone {
         p
     }
 
+    /// Whether some cells' initial τ is not stored yet (see [`Pheromone::store_initial`]).
+    pub fn unstored(&self) -> bool {
+        self.unstored
+    }
+
     /// Stores the initial τ of every cell not yet stored, in one pass over the map: cheaper
     /// per cell than computing each when it is read, once the ants read much of the map.
     /// Before the first update this includes their τ^α; after it, the cells stored are

@@ -609,7 +609,9 @@ fn lazy_set_up_gives_the_eager_runs() {
         for (i, set) in settings.iter().enumerate() {
             let mut config = Config::default();
             config.params.ants = 8;
-            config.params.iterations = 4;
+            // On the small map enough iterations for the η' table to be completed
+            // (Heuristic::fill_all) partway through.
+            config.params.iterations = if *name == "rooms" { 24 } else { 4 };
             for a in *set {
                 config.set_assignment(a).unwrap();
             }
