@@ -6,6 +6,7 @@ use super::ant::{
     Ant, AntStatus, Candidates, Guidance, Marks, Streams, Walk, WalkSettings, q0, threshold,
 };
 use super::heuristic::Heuristic;
+use super::lazy::EAGER_CELLS;
 use super::params::{Config, Deposit};
 use super::pheromone::{Pheromone, bounds};
 use crate::grid::{CellIndex, Dir, Grid, Neighbourhood, Pos, turns};
@@ -181,6 +182,19 @@ impl Colony {
         config: Config,
         seed: u64,
     ) -> Result<Colony, ColonyError> {
+        Colony::build(grid, start, target, config, seed, EAGER_CELLS)
+    }
+
+    /// [`Colony::new`], with the η' table and the initial pheromone computed at set-up on
+    /// maps of at most `eager_cells` cells and when first read on larger ones.
+    pub(super) fn build(
+        grid: &Grid,
+        start: Pos,
+        target: Pos,
+        config: Config,
+        seed: u64,
+        eager_cells: usize,
+    ) -> Result<Colony, ColonyError> {
         if !grid.is_free(start) {
             return Err(ColonyError::BadStart(start));
         }
@@ -190,14 +204,14 @@ impl Colony {
         config.validate()?;
         let nb = Neighbourhood::new(grid, config.params.diagonal);
         let s = &config.strategies;
-        let heuristic = Heuristic::new(grid, start, target, &config.params, s);
-        let pheromone = Pheromone::new(
+        let heuristic = Heuristic::build(grid, start, target, &config.params, s, eager_cells);
+        let pheromone = Pheromone::build(
             grid,
             &nb,
-            start,
-            target,
+            (start, target),
             s.nonuniform_pheromone,
             config.params.alpha,
+            grid.len() <= eager_cells,
         );
         let guidance = Guidance::new(s, start, target);
         let start_cell = grid.index(start);
@@ -309,6 +323,8 @@ impl Colony {
     /// after the last.
     fn retire_current_if_done(&mut self) {
         if self.ants[self.current].is_done() {
+            let walked = self.moves - self.moves_at_begin;
+            store_initial_once_walked(&mut self.pheromone, walked, self.grid.len());
             self.current += 1;
             if self.current == self.iteration_ants {
                 self.end_iteration();
@@ -364,6 +380,23 @@ impl Colony {
                         .sum::<u64>()
                 })
                 .sum()
+        } else if self.pheromone.unstored() {
+            // Ant by ant, so that the initial τ can be stored once they have walked enough.
+            let settings = walk.settings;
+            let mut moves = 0;
+            for index in first..last {
+                let walk = Walk {
+                    nb: &self.nb,
+                    pheromone: &self.pheromone,
+                    heuristic: &self.heuristic,
+                    settings,
+                };
+                let (ant, marks) = (&mut self.ants[index], &mut self.marks[0]);
+                moves += walk_ant(&walk, ant, marks, streams, iteration, index);
+                let walked = self.moves + moves - self.moves_at_begin;
+                store_initial_once_walked(&mut self.pheromone, walked, self.grid.len());
+            }
+            moves
         } else {
             let marks = &mut self.marks[0];
             self.ants[first..last]
@@ -500,9 +533,17 @@ impl Colony {
         let eager = self
             .eager_updates
             .unwrap_or(self.views.wants_all() || walked >= self.grid.len() as u64);
+        let remaining = self.iteration_total.saturating_sub(k) as u64;
+        if walked.saturating_mul(remaining) >= 16 * self.grid.len() as u64 {
+            // The iterations left are expected to read η' many times over the map: the
+            // whole table (η' of a cell costs about what 16 reads through the test of a
+            // table filled on first read cost) and the walks without the test.
+            self.heuristic.fill_all();
+        }
         self.pheromone
             .update(&self.nb, p.rho, &deposits, clamp, eager);
         if !eager {
+            store_initial_once_walked(&mut self.pheromone, walked, self.grid.len());
             self.pheromone
                 .settle_cells(ants.iter().flat_map(|a| a.path().iter().copied()));
         }
@@ -813,6 +854,17 @@ fn walk_ant(
 ) -> u64 {
     ant.launch(streams, (iteration, index), marks, walk.settings.target);
     walk.walk_to_end(ant, marks)
+}
+
+/// Once the ants of an iteration have walked a quarter of the map's `cells` (`walked`
+/// moves), the initial τ of every cell not yet stored in one pass: from then on the cells
+/// they read are stored, where computing each as it is read costs more than the pass
+/// (backtracking ants on a 512×512 map). Called between ants and at the end of an
+/// iteration; the values do not depend on when.
+fn store_initial_once_walked(pheromone: &mut Pheromone, walked: u64, cells: usize) {
+    if walked.saturating_mul(4) >= cells as u64 {
+        pheromone.store_initial();
+    }
 }
 
 /// Eq. 5's deposit of a path of length `len`: Q/L on its edges (none for a path of length 0).

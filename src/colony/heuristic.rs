@@ -1,7 +1,10 @@
 //! Heuristic information η (Eq. 3) and the adaptive heuristic η' (Eq. 6–8), precomputed per
 //! cell: for a candidate j, η' depends only on j and on whether the step turns, so the
-//! engine keeps two tables of η'^β and never calls `powf` inside an ant's walk.
+//! engine keeps two tables of η'^β and never calls `powf` inside an ant's walk. On a large
+//! map the table is filled as the ants first read each cell (they see a few thousand of a
+//! 512×512 map's 262,144 cells), with the same operations, so the values are the same.
 
+use super::lazy::{EAGER_CELLS, LazyCells};
 use super::params::{Params, StartDistance, Strategies};
 use crate::grid::{CellIndex, Grid, Pos, euclidean};
 
@@ -49,12 +52,19 @@ enum Mode {
     /// Eq. 6 with d_Sj Euclidean: η'^β per cell, for a straight (index 2j) and for a
     /// turning step (2j + 1), interleaved so one move reads one cache line per candidate.
     Adaptive { table: Vec<f64> },
+    /// The same table, filled on first read (large maps).
+    AdaptiveLazy(LazyEtas),
     /// Eq. 6 with d_Sj = distance travelled: G, H and H·d_jT per cell; the rest per step.
     Travelled {
         g: Vec<f64>,
         h_djt: Vec<f64>,
         a: f64,
         beta: f64,
+    },
+    /// G and H·d_jT per cell (entries 2j and 2j + 1), filled on first read (large maps).
+    TravelledLazy {
+        table: LazyCells<2>,
+        inputs: TravelledInputs,
     },
 }
 
@@ -65,7 +75,8 @@ pub enum Eta<'a> {
     Distance(f64),
     /// Eq. 6 with d_Sj Euclidean: η'^β at `2j` (straight) and `2j + 1` (turning).
     Adaptive(&'a [f64]),
-    /// Eq. 6 with the distance travelled: [`Heuristic::eta_beta`] per step.
+    /// Eq. 6 with the distance travelled, or the table filled on first read (see
+    /// [`Heuristic::lazy_table`]): [`Heuristic::eta_beta`] per step.
     Travelled(&'a Heuristic),
 }
 
@@ -76,11 +87,36 @@ impl Heuristic {
         match &self.mode {
             Mode::Distance { diagonal_beta } => Eta::Distance(*diagonal_beta),
             Mode::Adaptive { table } => Eta::Adaptive(table),
-            Mode::Travelled { .. } => Eta::Travelled(self),
+            Mode::AdaptiveLazy(_) | Mode::Travelled { .. } | Mode::TravelledLazy { .. } => {
+                Eta::Travelled(self)
+            }
+        }
+    }
+
+    /// The η' table filled on first read, on a large map with d_Sj Euclidean (the walk
+    /// reads it through its own path, so that the others compile as they did).
+    #[inline]
+    pub fn lazy_table(&self) -> Option<&LazyEtas> {
+        match &self.mode {
+            Mode::AdaptiveLazy(lazy) => Some(lazy),
+            _ => None,
         }
     }
 
     pub fn new(grid: &Grid, start: Pos, target: Pos, p: &Params, s: &Strategies) -> Self {
+        Heuristic::build(grid, start, target, p, s, EAGER_CELLS)
+    }
+
+    /// [`Heuristic::new`], with the table filled at set-up on maps of at most
+    /// `eager_cells` cells and on first read on larger ones.
+    pub(super) fn build(
+        grid: &Grid,
+        start: Pos,
+        target: Pos,
+        p: &Params,
+        s: &Strategies,
+        eager_cells: usize,
+    ) -> Self {
         let d_st = euclidean(start, target);
         let mode = if !s.adaptive_heuristic || d_st == 0.0 {
             Mode::Distance {
@@ -90,39 +126,75 @@ impl Heuristic {
             let cells = 0..grid.len();
             match s.start_distance {
                 StartDistance::Euclidean => {
-                    // Per cell the distances and H once, then η'^β straight and turning;
-                    // no move enters an obstacle, so its entries stay 0.
-                    let etas = |j: CellIndex| {
-                        if !grid.is_free_index(j) {
-                            return [0.0; 2];
-                        }
-                        let pj = grid.pos(j);
-                        let (d_sj, d_jt) = (euclidean(start, pj), euclidean(pj, target));
-                        let h = weight_h(p, d_jt, d_st);
-                        let eta = |turn| pow(adaptive_eta_with_h(p, d_sj, d_jt, h, turn), p.beta);
-                        [eta(false), eta(true)]
+                    let inputs = EtaInputs {
+                        blocked: grid.blocked().to_vec(),
+                        cols: grid.cols(),
+                        start,
+                        target,
+                        d_st,
+                        params: p.clone(),
                     };
-                    Mode::Adaptive {
-                        table: cells.flat_map(etas).collect(),
+                    if grid.len() <= eager_cells {
+                        Mode::Adaptive {
+                            table: cells.flat_map(|j| inputs.etas(j)).collect(),
+                        }
+                    } else {
+                        Mode::AdaptiveLazy(LazyEtas::new(inputs))
                     }
                 }
                 StartDistance::Travelled => {
-                    let h: Vec<f64> = cells
-                        .clone()
-                        .map(|j| weight_h(p, euclidean(grid.pos(j), target), d_st))
-                        .collect();
-                    Mode::Travelled {
-                        g: h.iter().map(|h| 1.0 - h).collect(),
-                        h_djt: cells
-                            .map(|j| h[j] * euclidean(grid.pos(j), target))
-                            .collect(),
-                        a: p.a,
-                        beta: p.beta,
+                    let inputs = TravelledInputs {
+                        cols: grid.cols(),
+                        target,
+                        d_st,
+                        params: p.clone(),
+                    };
+                    if grid.len() <= eager_cells {
+                        let terms: Vec<[f64; 2]> = cells.map(|j| inputs.terms(j)).collect();
+                        Mode::Travelled {
+                            g: terms.iter().map(|t| t[0]).collect(),
+                            h_djt: terms.iter().map(|t| t[1]).collect(),
+                            a: p.a,
+                            beta: p.beta,
+                        }
+                    } else {
+                        Mode::TravelledLazy {
+                            table: LazyCells::new(grid.len()),
+                            inputs,
+                        }
                     }
                 }
             }
         };
         Heuristic { mode }
+    }
+
+    /// Completes a table filled on first read and reads it from then on as the tables
+    /// computed at set-up (the same values; the walks read them without a test per entry):
+    /// worth it once the ants are reading most of the map.
+    pub fn fill_all(&mut self) {
+        let placeholder = Mode::Distance { diagonal_beta: 1.0 };
+        self.mode = match std::mem::replace(&mut self.mode, placeholder) {
+            Mode::AdaptiveLazy(lazy) => {
+                let cells = 0..lazy.inputs.blocked.len();
+                Mode::Adaptive {
+                    table: cells
+                        .flat_map(|j| [false, true].map(|turn| lazy.get(j, turn)))
+                        .collect(),
+                }
+            }
+            Mode::TravelledLazy { table, inputs } => {
+                let terms = |j| inputs.terms(j);
+                let cells = 0..table.len();
+                Mode::Travelled {
+                    g: cells.clone().map(|j| table.get(j, 0, terms)).collect(),
+                    h_djt: cells.map(|j| table.get(j, 1, terms)).collect(),
+                    a: inputs.params.a,
+                    beta: inputs.params.beta,
+                }
+            }
+            eager => eager,
+        };
     }
 
     /// η(i, j)^β for the step into `j` in a diagonal or orthogonal direction, turning or
@@ -138,11 +210,92 @@ impl Heuristic {
                 }
             }
             Mode::Adaptive { table } => table[2 * j + turn as usize],
+            Mode::AdaptiveLazy(lazy) => lazy.get(j, turn),
             Mode::Travelled { g, h_djt, a, beta } => {
-                let c = if turn { *a } else { 0.0 };
-                pow(1.0 / (g[j] * travelled + c + h_djt[j]), *beta)
+                travelled_eta_beta(g[j], h_djt[j], *a, *beta, turn, travelled)
+            }
+            Mode::TravelledLazy { table, inputs } => {
+                let terms = |j| inputs.terms(j);
+                let (g, h_djt) = (table.get(j, 0, terms), table.get(j, 1, terms));
+                let p = &inputs.params;
+                travelled_eta_beta(g, h_djt, p.a, p.beta, turn, travelled)
             }
         }
+    }
+}
+
+/// Eq. 6 with d_Sj = `travelled` from G and H·d_jT of the cell entered.
+#[inline(always)]
+fn travelled_eta_beta(g: f64, h_djt: f64, a: f64, beta: f64, turn: bool, travelled: f64) -> f64 {
+    let c = if turn { a } else { 0.0 };
+    pow(1.0 / (g * travelled + c + h_djt), beta)
+}
+
+/// What G and H·d_jT of a cell (Eq. 6–7, d_Sj the distance travelled) are computed from.
+#[derive(Clone, Debug)]
+struct TravelledInputs {
+    cols: usize,
+    target: Pos,
+    d_st: f64,
+    params: Params,
+}
+
+impl TravelledInputs {
+    /// [G, H·d_jT] of cell `j` (every cell, free or not).
+    fn terms(&self, j: CellIndex) -> [f64; 2] {
+        let pj = Pos::new(j / self.cols, j % self.cols);
+        let d_jt = euclidean(pj, self.target);
+        let h = weight_h(&self.params, d_jt, self.d_st);
+        [1.0 - h, h * d_jt]
+    }
+}
+
+/// What η'^β of a cell (Eq. 6, d_Sj Euclidean) is computed from.
+#[derive(Clone, Debug)]
+struct EtaInputs {
+    blocked: Vec<bool>,
+    cols: usize,
+    start: Pos,
+    target: Pos,
+    d_st: f64,
+    params: Params,
+}
+
+impl EtaInputs {
+    /// η'^β into `j`, straight and turning: per cell the distances and H once; no move
+    /// enters an obstacle, so its entries are 0.
+    fn etas(&self, j: CellIndex) -> [f64; 2] {
+        if self.blocked[j] {
+            return [0.0; 2];
+        }
+        let (p, start, target) = (&self.params, self.start, self.target);
+        let pj = Pos::new(j / self.cols, j % self.cols);
+        let (d_sj, d_jt) = (euclidean(start, pj), euclidean(pj, target));
+        let h = weight_h(p, d_jt, self.d_st);
+        let eta = |turn| pow(adaptive_eta_with_h(p, d_sj, d_jt, h, turn), p.beta);
+        [eta(false), eta(true)]
+    }
+}
+
+/// The η'^β table of [`Mode::Adaptive`], filled cell by cell as it is read.
+#[derive(Clone, Debug)]
+pub struct LazyEtas {
+    table: LazyCells<2>,
+    inputs: EtaInputs,
+}
+
+impl LazyEtas {
+    fn new(inputs: EtaInputs) -> Self {
+        LazyEtas {
+            table: LazyCells::new(inputs.blocked.len()),
+            inputs,
+        }
+    }
+
+    /// η'^β into `j`, turning or not: the table's entry `2j + turn` of [`Mode::Adaptive`].
+    #[inline(always)]
+    pub fn get(&self, j: CellIndex, turn: bool) -> f64 {
+        self.table.get(j, turn as usize, |j| self.inputs.etas(j))
     }
 }
 
@@ -216,6 +369,114 @@ mod tests {
         let d_jt = euclidean(Pos::new(0, 2), t);
         let want = adaptive_eta(&p, 3.0, d_jt, euclidean(s, t), false).powi(7);
         assert!((heur.eta_beta(j, false, false, 3.0) / want - 1.0).abs() < 1e-12);
+    }
+
+    /// The table filled on first read holds, bit for bit, what the table computed at set-up
+    /// holds, for the cells read before and for those never read, straight and turning.
+    #[test]
+    fn lazy_table_equals_the_eager_one() {
+        let mut g = Grid::new(37, 41);
+        for i in (0..g.len()).filter(|i| (i * 7919) % 11 < 2) {
+            g.set_blocked(g.pos(i), true);
+        }
+        let (s, t) = (Pos::new(3, 2), Pos::new(30, 35));
+        g.set_blocked(s, false);
+        g.set_blocked(t, false);
+        for (beta, a) in [(7.0, 1.0), (2.5, 0.3)] {
+            let p = Params {
+                beta,
+                a,
+                ..Params::default()
+            };
+            let st = Variant::Aco2.strategies();
+            let eager = Heuristic::build(&g, s, t, &p, &st, usize::MAX);
+            let lazy = Heuristic::build(&g, s, t, &p, &st, 0);
+            assert!(matches!(eager.eta(), Eta::Adaptive(_)));
+            let table = lazy
+                .lazy_table()
+                .expect("a map above eager_cells gets the lazy table");
+            // Some cells read first (in a scattered order), then every cell.
+            let early: Vec<CellIndex> = (0..200).map(|k| (k * 613) % g.len()).collect();
+            for &j in early.iter().chain(&(0..g.len()).collect::<Vec<_>>()) {
+                for turn in [false, true] {
+                    let want = eager.eta_beta(j, false, turn, 0.0);
+                    assert_eq!(table.get(j, turn).to_bits(), want.to_bits(), "cell {j}");
+                    let got = lazy.eta_beta(j, true, turn, 0.0);
+                    assert_eq!(got.to_bits(), want.to_bits(), "cell {j}");
+                }
+            }
+            // A clone keeps what has been filled and reads the same.
+            let copy = lazy.clone();
+            for j in 0..g.len() {
+                let (x, y) = (
+                    copy.eta_beta(j, false, true, 0.0),
+                    eager.eta_beta(j, false, true, 0.0),
+                );
+                assert_eq!(x.to_bits(), y.to_bits());
+            }
+            // Completed after a few reads, it is the eager table.
+            let mut filled = Heuristic::build(&g, s, t, &p, &st, 0);
+            for &j in &early {
+                filled.eta_beta(j, false, true, 0.0);
+            }
+            filled.fill_all();
+            match (filled.eta(), eager.eta()) {
+                (Eta::Adaptive(a), Eta::Adaptive(b)) => assert!(
+                    a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()) && a.len() == b.len()
+                ),
+                _ => panic!("fill_all leaves the adaptive table filled on first read"),
+            }
+        }
+    }
+
+    /// With d_Sj the distance travelled, the G and H·d_jT filled on first read give η^β bit
+    /// for bit as the tables computed at set-up, for every cell, turning or not.
+    #[test]
+    fn lazy_travelled_terms_equal_the_eager_ones() {
+        let g = Grid::new(23, 31);
+        let (s, t) = (Pos::new(20, 2), Pos::new(1, 29));
+        let mut st = Variant::Aco2.strategies();
+        st.start_distance = StartDistance::Travelled;
+        let p = Params {
+            beta: 3.5,
+            ..Params::default()
+        };
+        let eager = Heuristic::build(&g, s, t, &p, &st, usize::MAX);
+        let lazy = Heuristic::build(&g, s, t, &p, &st, 0);
+        assert!(matches!(lazy.mode, Mode::TravelledLazy { .. }));
+        // Completed after a few reads: the eager tables.
+        let mut filled = Heuristic::build(&g, s, t, &p, &st, 0);
+        for j in (0..50).map(|k| (k * 389) % g.len()) {
+            filled.eta_beta(j, false, true, 2.0);
+        }
+        filled.fill_all();
+        match (&filled.mode, &eager.mode) {
+            (
+                Mode::Travelled {
+                    g: g1, h_djt: h1, ..
+                },
+                Mode::Travelled {
+                    g: g2, h_djt: h2, ..
+                },
+            ) => {
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!((bits(g1), bits(h1)), (bits(g2), bits(h2)));
+            }
+            _ => panic!("fill_all leaves the travelled terms filled on first read"),
+        }
+        // Scattered cells first, then every cell twice (computed, then stored).
+        let early = (0..100).map(|k| (k * 389) % g.len());
+        let cells: Vec<CellIndex> = early.chain(0..g.len()).chain(0..g.len()).collect();
+        for (k, &j) in cells.iter().enumerate() {
+            let travelled = 1.0 + (k % 17) as f64 * 0.75;
+            for turn in [false, true] {
+                let (x, y) = (
+                    lazy.eta_beta(j, k % 2 == 0, turn, travelled),
+                    eager.eta_beta(j, k % 2 == 0, turn, travelled),
+                );
+                assert_eq!(x.to_bits(), y.to_bits(), "cell {j} turn {turn}");
+            }
+        }
     }
 
     #[test]

@@ -501,3 +501,150 @@ fn cell_turns_counts_as_turns_on_every_width() {
         }
     }
 }
+
+/// The pheromone and heuristic a colony shows (τ and τ^α per edge, the heat overlay's
+/// per-cell τ, the moving ant's candidate weights τ^α·η^β) are bit for bit the same whether
+/// its per-cell tables were filled at set-up or are filled as the ants first read them,
+/// for the cells the ants touched and those they never reached, at every stage of a run.
+#[test]
+fn lazily_filled_tables_read_as_the_eager_ones() {
+    let mut g = Grid::new(40, 45);
+    for i in 0..g.len() {
+        let p = g.pos(i);
+        g.set_blocked(p, (i * 7919 + p.row) % 13 < 2);
+    }
+    let (s, t) = (Pos::new(1, 1), Pos::new(30, 38));
+    g.set_blocked(s, false);
+    g.set_blocked(t, false);
+    let same_views = |a: &Colony, b: &Colony, what: &str| {
+        let (pa, pb) = (a.pheromone(), b.pheromone());
+        for cell in 0..g.len() {
+            for d in 0..8 {
+                let (x, y) = (pa.tau(cell, d), pb.tau(cell, d));
+                assert_eq!(
+                    x.to_bits(),
+                    y.to_bits(),
+                    "{what}: τ of cell {cell} edge {d}"
+                );
+                let (x, y) = (pa.tau_alpha(cell, d), pb.tau_alpha(cell, d));
+                assert_eq!(
+                    x.to_bits(),
+                    y.to_bits(),
+                    "{what}: τ^α of cell {cell} edge {d}"
+                );
+            }
+        }
+        // The heat overlay on copies: asking for it makes later updates eager.
+        let bits = |c: &Colony| -> Vec<u64> {
+            let c = c.clone();
+            c.cell_pheromone().iter().map(|t| t.to_bits()).collect()
+        };
+        assert_eq!(bits(a), bits(b), "{what}: per-cell τ");
+        assert_eq!(a.next_move(), b.next_move(), "{what}: candidates");
+    };
+    let mut checked = 0;
+    for variant in Variant::ALL {
+        for (dead_end, alpha) in [(DeadEnd::Die, 1.0), (DeadEnd::Backtrack, 1.5)] {
+            let mut config = small(variant);
+            config.params.ants = 6;
+            config.params.iterations = 5;
+            config.params.alpha = alpha;
+            config.strategies.dead_end = dead_end;
+            let build = |eager_cells| Colony::build(&g, s, t, config.clone(), 9, eager_cells);
+            let (mut lazy, mut eager) = (build(0).unwrap(), build(usize::MAX).unwrap());
+            let what = format!("{variant:?} {dead_end:?}");
+            same_views(&lazy, &eager, &format!("{what} at set-up"));
+            for k in 0..400 {
+                lazy.step(Grain::Move);
+                eager.step(Grain::Move);
+                if k % 101 == 0 {
+                    same_views(&lazy, &eager, &format!("{what} move {k}"));
+                }
+            }
+            for grain in [Grain::Ant, Grain::Iteration, Grain::Iteration] {
+                lazy.step(grain);
+                eager.step(grain);
+                same_views(&lazy, &eager, &format!("{what} after {grain:?}"));
+                checked += 1;
+            }
+            // The workbench's overlay from here on: eager updates of a lazily set-up map.
+            assert_eq!(lazy.cell_pheromone(), eager.cell_pheromone());
+            assert_eq!(json(&lazy.run()), json(&eager.run()), "{what}");
+            same_views(&lazy, &eager, &format!("{what} at the end"));
+        }
+    }
+    assert!(checked >= 3 * Variant::ALL.len() * 2, "{checked}");
+}
+
+/// A colony whose tables are filled as its ants first read them (a map above
+/// `EAGER_CELLS`) runs as one whose tables were all filled at set-up: the same JSON and the
+/// same pheromone on every edge at the end, by iterations, by ants and by moves, on one and
+/// two threads, with dying and backtracking ants and with the η', τ^α and travelled forms.
+#[test]
+fn lazy_set_up_gives_the_eager_runs() {
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/movingai");
+    let load = |name: &str, scen: usize| {
+        let m = Map::load(&dir.join(name)).expect("the shared MovingAI maps");
+        let text = std::fs::read_to_string(dir.join(format!("{name}.scen"))).unwrap();
+        let sc = &crate::grid::parse_scen(&text, name).unwrap()[scen];
+        (m.grid, sc.start, sc.goal)
+    };
+    let (rooms, s, t) = map(ROOMS);
+    // random512-10-0 is above EAGER_CELLS: Colony::new sets it up lazily.
+    let maps = [
+        ("rooms", (rooms, s, t)),
+        ("arena", load("arena.map", 60)),
+        ("random512", load("random512-10-0.map", 361)),
+    ];
+    assert!(maps[2].1.0.len() > lazy::EAGER_CELLS);
+    let settings: &[&[&str]] = &[
+        &[],
+        &["dead_end=backtrack", "alpha=1.5"],
+        &["start_distance=travelled", "pheromone_bounds=false"],
+        &["nonuniform_pheromone=false", "diagonal=always"],
+    ];
+    let mut compared = 0;
+    for (name, (g, s, t)) in &maps {
+        for (i, set) in settings.iter().enumerate() {
+            let mut config = Config::default();
+            config.params.ants = 8;
+            // On the small map enough iterations for the η' table to be completed
+            // (Heuristic::fill_all) partway through.
+            config.params.iterations = if *name == "rooms" { 24 } else { 4 };
+            for a in *set {
+                config.set_assignment(a).unwrap();
+            }
+            let build = |eager_cells: usize| {
+                Colony::build(g, *s, *t, config.clone(), 5 + i as u64, eager_cells).unwrap()
+            };
+            let outcome = |c: &mut Colony, grain: Grain| {
+                while c.step(grain) {}
+                let edges: Vec<u64> = c.pheromone().edges().iter().map(|t| t.to_bits()).collect();
+                (json(&c.result()), edges, c.moves())
+            };
+            let eager = outcome(&mut build(usize::MAX), Grain::Iteration);
+            let what = format!("{name} {set:?}");
+            for grain in [Grain::Run, Grain::Ant, Grain::Move] {
+                assert!(
+                    eager == outcome(&mut build(0), grain),
+                    "{what}: lazy by {grain:?}"
+                );
+            }
+            for threads in [1, 2] {
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .unwrap();
+                let lazy = pool.install(|| {
+                    let mut c = build(0);
+                    c.set_parallel_min_moves(0);
+                    outcome(&mut c, Grain::Run)
+                });
+                assert!(eager == lazy, "{what}: lazy on {threads} threads");
+            }
+            compared += 1;
+        }
+    }
+    assert_eq!(compared, maps.len() * settings.len());
+}
