@@ -243,7 +243,7 @@ struct TravelledInputs {
 impl TravelledInputs {
     /// [G, H·d_jT] of cell `j` (every cell, free or not).
     fn terms(&self, j: CellIndex) -> [f64; 2] {
-        let pj = Pos::new(j / self.cols, j % self.cols);
+        let pj = Pos::of_index(j, self.cols);
         let d_jt = euclidean(pj, self.target);
         let h = weight_h(&self.params, d_jt, self.d_st);
         [1.0 - h, h * d_jt]
@@ -269,7 +269,7 @@ impl EtaInputs {
             return [0.0; 2];
         }
         let (p, start, target) = (&self.params, self.start, self.target);
-        let pj = Pos::new(j / self.cols, j % self.cols);
+        let pj = Pos::of_index(j, self.cols);
         let (d_sj, d_jt) = (euclidean(start, pj), euclidean(pj, target));
         let h = weight_h(p, d_jt, self.d_st);
         let eta = |turn| pow(adaptive_eta_with_h(p, d_sj, d_jt, h, turn), p.beta);

@@ -21,7 +21,7 @@
 
 use super::heuristic::pow;
 use super::lazy::{EAGER_CELLS, LazyCells};
-use crate::grid::{CellIndex, Dir, Grid, Neighbourhood, Pos, euclidean};
+use crate::grid::{CellIndex, Grid, Neighbourhood, Pos, euclidean};
 
 /// C(0) of Eq. 11: the initial concentration of the original ACO.
 pub const C0: f64 = 1.0;
@@ -61,7 +61,7 @@ struct InitialTau {
     target: Pos,
     d_st: f64,
     cols: usize,
-    /// Index offset of each direction's neighbour.
+    /// Index offset of each direction's neighbour ([`Neighbourhood::offsets`]).
     offsets: [isize; 8],
     /// Per cell, the initial τ of the edges entering it once computed (a cell not yet
     /// stored may be read many times, and each value is read by eight cells).
@@ -70,8 +70,13 @@ struct InitialTau {
 
 impl InitialTau {
     /// With `lazy`, room for the values computed as cells are read.
-    fn new(grid: &Grid, start: Pos, target: Pos, nonuniform: bool, lazy: bool) -> Self {
-        let cols = grid.cols() as isize;
+    fn new(
+        nb: &Neighbourhood,
+        grid: &Grid,
+        (start, target): (Pos, Pos),
+        nonuniform: bool,
+        lazy: bool,
+    ) -> Self {
         let cached = if nonuniform && lazy { grid.len() } else { 0 };
         InitialTau {
             nonuniform,
@@ -79,17 +84,14 @@ impl InitialTau {
             target,
             d_st: euclidean(start, target),
             cols: grid.cols(),
-            offsets: Dir::ALL.map(|d| {
-                let (dr, dc) = d.delta();
-                dr * cols + dc
-            }),
+            offsets: nb.offsets(),
             entering: LazyCells::new(cached),
         }
     }
 
     /// The initial τ of an edge into free cell `j` with `nonuniform` (Eq. 11).
     fn entering(&self, j: CellIndex) -> f64 {
-        let pj = Pos::new(j / self.cols, j % self.cols);
+        let pj = Pos::of_index(j, self.cols);
         initial_with(self.d_st, self.start, self.target, pj)
     }
 
@@ -224,7 +226,7 @@ impl Pheromone {
         alpha: f64,
         eager: bool,
     ) -> Self {
-        let initial = InitialTau::new(grid, start, target, nonuniform, !eager);
+        let initial = InitialTau::new(nb, grid, (start, target), nonuniform, !eager);
         let edges = grid.len() * 8;
         let mut p = Pheromone {
             // `vec!` of zeros: no pass over the map.

@@ -31,6 +31,13 @@ impl Pos {
     pub const fn new(row: usize, col: usize) -> Self {
         Pos { row, col }
     }
+
+    /// The cell of row-major index `i` on a map `cols` wide (what [`Grid::pos`] gives, for
+    /// tables that keep the width rather than the grid).
+    #[inline]
+    pub const fn of_index(i: CellIndex, cols: usize) -> Self {
+        Pos::new(i / cols, i % cols)
+    }
 }
 
 impl From<[usize; 2]> for Pos {
@@ -251,7 +258,7 @@ impl Grid {
     }
 
     pub fn pos(&self, i: CellIndex) -> Pos {
-        Pos::new(i / self.cols, i % self.cols)
+        Pos::of_index(i, self.cols)
     }
 
     /// True if `p` is inside the map and free.

@@ -66,6 +66,12 @@ impl Neighbourhood {
         &self.masks
     }
 
+    /// The index offset of each direction: the neighbour of `cell` in direction `d` is
+    /// `cell + offsets[d]` (see [`Neighbourhood::neighbour`]).
+    pub fn offsets(&self) -> [isize; 8] {
+        self.offsets
+    }
+
     /// The neighbour of `cell` in direction `d`; only meaningful when the move is allowed.
     #[inline]
     pub fn neighbour(&self, cell: CellIndex, d: usize) -> CellIndex {
