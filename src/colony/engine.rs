@@ -382,6 +382,8 @@ impl Colony {
                 .sum()
         } else if self.pheromone.unstored() {
             // Ant by ant, so that the initial τ can be stored once they have walked enough.
+            // Only while some is unstored (a large map): the loop below has no check between
+            // ants (merged into this one, the 20×20 trap run took 0.8 % more instructions).
             let settings = walk.settings;
             let mut moves = 0;
             for index in first..last {
