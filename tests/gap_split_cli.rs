@@ -11,26 +11,29 @@ use serde_json::Value;
 
 const MAPS: &str = "../shared/maps-found";
 
-/// `cmd` on `map` (S 0,0, T 19,19), small runs, then `extra`; the JSON it prints.
-fn json(cmd: &str, map: &str, extra: &[&str]) -> Value {
+/// The arguments of `cmd` on `map` of ../shared/maps-found (S 0,0, T 19,19) with `runs`
+/// small runs (M = 20, K = 30).
+fn small_runs(cmd: &str, map: &str, runs: usize) -> Vec<String> {
     let map = format!("{MAPS}/{map}");
-    let mut args = vec![
-        cmd,
-        "--map",
-        &map,
-        "--start",
-        "0,0",
-        "--target",
-        "19,19",
+    let args = [cmd, "--map", &map, "--start", "0,0", "--target", "19,19"];
+    let runs = runs.to_string();
+    let small = [
         "--runs",
-        "4",
+        &runs,
         "--set",
         "ants=20",
         "--set",
         "iterations=30",
-        "--json",
     ];
-    args.extend(extra);
+    args.iter().chain(&small).map(|a| a.to_string()).collect()
+}
+
+/// `cmd` on `map`, four small runs (see `small_runs`), then `extra`; the JSON it prints.
+fn json(cmd: &str, map: &str, extra: &[&str]) -> Value {
+    let mut args = small_runs(cmd, map, 4);
+    args.push("--json".into());
+    args.extend(extra.iter().map(|a| a.to_string()));
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
     let o = antlab(&args);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     serde_json::from_slice(&o.stdout).unwrap()
@@ -141,23 +144,9 @@ fn the_guided_budget_can_run_out_or_be_turned_off() {
 #[test]
 fn the_table_says_the_split_and_a_bad_budget_is_one_line() {
     let map = format!("{MAPS}/classic_yiqun_20x20.txt");
-    let o = antlab(&[
-        "compare",
-        "--map",
-        &map,
-        "--start",
-        "0,0",
-        "--target",
-        "19,19",
-        "--runs",
-        "3",
-        "--presets",
-        "msaaco",
-        "--set",
-        "ants=20",
-        "--set",
-        "iterations=30",
-    ]);
+    let mut args = small_runs("compare", "classic_yiqun_20x20.txt", 3);
+    args.extend(["--presets".into(), "msaaco".into()]);
+    let o = antlab(&args.iter().map(String::as_str).collect::<Vec<_>>());
     assert!(o.status.success());
     let out = String::from_utf8_lossy(&o.stdout);
     assert!(
