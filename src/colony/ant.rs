@@ -208,6 +208,9 @@ pub struct Ant {
     last_dir: Option<u8>,
     generation: u32,
     backtracks: u32,
+    /// The highest potential (see [`Ahead`]) of a cell the ant has visited; `i64::MIN`
+    /// when launched (its walk sets it).
+    peak: i64,
     rng: AntRng,
 }
 
@@ -221,6 +224,7 @@ impl Ant {
             last_dir: None,
             generation: 0,
             backtracks: 0,
+            peak: i64::MIN,
             // A placeholder: `launch` gives the ant its stream.
             rng: AntRng::seed_from_u64(0),
         }
@@ -262,6 +266,7 @@ impl Ant {
         self.status = AntStatus::Waiting;
         self.last_dir = None;
         self.backtracks = 0;
+        self.peak = i64::MIN;
     }
 
     /// Sends the ant out from S as ant `index` of `iteration`, with its own random stream.
@@ -306,6 +311,18 @@ pub struct WalkSettings {
     /// [`threshold`]`(q0)`.
     pub q0_threshold: u64,
     pub dead_end: DeadEnd,
+    /// Whether a move may skip the visited marks where the potential of [`Ahead`] shows
+    /// no guided step can lead back: true, except in the tests that check it changes
+    /// nothing.
+    pub look_ahead: bool,
+}
+
+impl WalkSettings {
+    /// Whether moves skip the visited marks on guided steps from the ant's peak potential
+    /// (see [`Ahead`]).
+    pub fn looks_ahead(&self) -> bool {
+        self.look_ahead && Ahead::of(self.guidance, self.cols).is_some()
+    }
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -458,7 +475,12 @@ impl Walk<'_> {
             return 0;
         }
         let target = self.settings.target;
-        let mut at = Stride::of(ant);
+        let ahead = match self.settings.look_ahead {
+            true => Ahead::of(self.settings.guidance, self.settings.cols),
+            false => None,
+        };
+        let rise = ahead.map_or([0; 8], |a| a.rise);
+        let mut at = Stride::of(ant, ahead);
         let mut c = Gathered::default();
         let mut buf = [0.0; 8];
         // The guided directions when they are the same at every cell (guidance off, or
@@ -476,7 +498,12 @@ impl Walk<'_> {
             // The candidates direction guidance keeps: only the allowed, guided directions
             // are visited (three of eight for a diagonal S→T), the others only when none of
             // these is free.
-            let guided = self.unvisited(&at, marks, mask & gmask);
+            let guided = if at.phi == at.peak {
+                // Every guided step leads higher than any cell visited (see `Ahead`).
+                mask & gmask
+            } else {
+                self.unvisited(&at, marks, mask & gmask)
+            };
             let d = if guided != 0 {
                 if guided & (guided - 1) == 0 {
                     // One candidate: it, and no draw (whatever q or the wheel's number, the
@@ -508,7 +535,7 @@ impl Walk<'_> {
                     if ant.status != AntStatus::Walking {
                         break;
                     }
-                    at = Stride::of(ant);
+                    at = Stride::of(ant, ahead);
                     continue;
                 }
                 if others & (others - 1) == 0 {
@@ -526,6 +553,8 @@ impl Walk<'_> {
             at.pos = j;
             at.length += step_of(d);
             at.turns = !(1 << d);
+            at.phi += rise[usize::from(d & 7)];
+            at.peak = at.peak.max(at.phi);
             if j == target {
                 ant.status = AntStatus::Arrived;
                 break;
@@ -716,16 +745,29 @@ struct Stride {
     length: f64,
     turns: u8,
     generation: u32,
+    /// The potential of `pos` and the ant's [`Ant::peak`]; with no potential 0 and
+    /// `i64::MAX`, never equal.
+    phi: i64,
+    peak: i64,
 }
 
 impl Stride {
     #[inline(always)]
-    fn of(ant: &Ant) -> Stride {
+    fn of(ant: &Ant, ahead: Option<Ahead>) -> Stride {
+        let (phi, peak) = match ahead {
+            Some(a) => {
+                let phi = a.at(ant.pos);
+                (phi, ant.peak.max(phi))
+            }
+            None => (0, i64::MAX),
+        };
         Stride {
             pos: ant.pos,
             length: ant.length,
             turns: ant.last_dir.map_or(0, |l| !(1u8 << l)),
             generation: ant.generation,
+            phi,
+            peak,
         }
     }
 
@@ -734,6 +776,63 @@ impl Stride {
         ant.pos = self.pos;
         ant.length = self.length;
         ant.last_dir = (self.turns != 0).then(|| (!self.turns).trailing_zeros() as u8);
+        ant.peak = self.peak;
+    }
+}
+
+/// A potential φ = a·x + b·y (paper coordinates, y up) that every guided direction raises,
+/// when the guided directions are fixed and such a one exists (with direction guidance
+/// from S under rule `both` and S, T in no common row or column: the three directions
+/// towards T). Then a guided step from a cell at the ant's peak φ leads higher than every
+/// cell the ant has visited, so it needs no look at the visited marks; since guided
+/// steps are most of the steps, that is most moves.
+#[derive(Clone, Copy, Debug)]
+struct Ahead {
+    a: i64,
+    b: i64,
+    cols: usize,
+    /// The rise of φ in each direction.
+    rise: [i64; 8],
+}
+
+impl Ahead {
+    fn of(guidance: Option<Guidance>, cols: usize) -> Option<Ahead> {
+        let Some(Guidance::Fixed(mask)) = guidance else {
+            return None;
+        };
+        let rise = |a: i64, b: i64| {
+            Dir::ALL.map(|d| {
+                let (dx, dy) = d.paper_delta();
+                a * i64::from(dx) + b * i64::from(dy)
+            })
+        };
+        [
+            (1, 1),
+            (1, -1),
+            (-1, 1),
+            (-1, -1),
+            (1, 0),
+            (-1, 0),
+            (0, 1),
+            (0, -1),
+        ]
+        .into_iter()
+        .find(|&(a, b)| {
+            let r = rise(a, b);
+            mask != 0 && (0..8).all(|d| mask & (1 << d) == 0 || r[d] > 0)
+        })
+        .map(|(a, b)| Ahead {
+            a,
+            b,
+            cols,
+            rise: rise(a, b),
+        })
+    }
+
+    /// φ of `cell`.
+    fn at(self, cell: CellIndex) -> i64 {
+        let p = Pos::of_index(cell, self.cols);
+        self.a * p.col as i64 - self.b * p.row as i64
     }
 }
 
@@ -793,6 +892,45 @@ pub fn argmax(weights: &[f64], rng: &mut AntRng) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_potential_rises_along_every_guided_direction_when_they_admit_one() {
+        for rule in [GuidanceRule::Both, GuidanceRule::Either] {
+            for (sx, sy) in [(1, 1), (1, -1), (-1, 1), (-1, -1), (1, 0), (0, -1), (0, 0)] {
+                let mask = guided_mask(sx, sy, rule);
+                let ahead = Ahead::of(Some(Guidance::Fixed(mask)), 7);
+                // Whether any potential with small integer weights rises along every
+                // guided direction (a wider search than `Ahead::of`'s).
+                let rises = |a: i32, b: i32| {
+                    Dir::ALL.into_iter().all(|d| {
+                        let (dx, dy) = d.paper_delta();
+                        mask & (1 << d.index()) == 0 || a * dx + b * dy > 0
+                    })
+                };
+                let exists = mask != 0 && (-4..=4).any(|a| (-4..=4).any(|b| rises(a, b)));
+                assert_eq!(ahead.is_some(), exists, "{rule:?} {sx} {sy}");
+                // Rule `both` towards a T in no common row or column with S: the three
+                // directions towards T, the case MsAACO runs in.
+                if rule == GuidanceRule::Both && sx != 0 && sy != 0 {
+                    assert!(ahead.is_some(), "{sx} {sy}");
+                }
+                let Some(a) = ahead else { continue };
+                for d in Dir::ALL {
+                    let i = d.index();
+                    if mask & (1 << i) != 0 {
+                        assert!(a.rise[i] > 0, "{rule:?} {sx} {sy} {d:?}");
+                    }
+                    // The rise is φ's change on the step, wherever it is taken.
+                    let from: CellIndex = 3 * 7 + 3;
+                    let to = from.wrapping_add_signed(d.delta().0 * 7 + d.delta().1);
+                    assert_eq!(a.at(to) - a.at(from), a.rise[i], "{d:?}");
+                }
+            }
+        }
+        assert!(Ahead::of(None, 7).is_none());
+        assert!(Ahead::of(Some(Guidance::FromCurrent(GuidanceRule::Both)), 7).is_none());
+        assert!(Ahead::of(Some(Guidance::Fixed(0)), 7).is_none());
+    }
 
     #[test]
     fn q0_schedule_at_the_named_iterations() {

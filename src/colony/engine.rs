@@ -168,6 +168,8 @@ pub struct Colony {
     views: WholeMapViews,
     /// Forces the pheromone updates eager or lazy (tests); None: chosen per update.
     eager_updates: Option<bool>,
+    /// See [`WalkSettings::look_ahead`].
+    look_ahead: bool,
     /// Moves of the ants walked in bulk in the last iteration (a work estimate).
     last_moves: u64,
     parallel_min_moves: u64,
@@ -241,6 +243,7 @@ impl Colony {
             moves_at_begin: 0,
             views: WholeMapViews::default(),
             eager_updates: None,
+            look_ahead: true,
             last_moves: 0,
             parallel_min_moves: PARALLEL_MIN_MOVES,
             grid: grid.clone(),
@@ -442,6 +445,7 @@ impl Colony {
             q0: self.q0,
             q0_threshold: threshold(self.q0),
             dead_end: self.config.strategies.dead_end,
+            look_ahead: self.look_ahead,
         }
     }
 
@@ -633,6 +637,18 @@ impl Colony {
     #[cfg(test)]
     pub(crate) fn force_eager_updates(&mut self, eager: Option<bool>) {
         self.eager_updates = eager;
+    }
+
+    /// Lets the ants skip the visited marks where they can (the default) or never.
+    /// Results do not depend on it.
+    #[cfg(test)]
+    pub(crate) fn set_look_ahead(&mut self, on: bool) {
+        self.look_ahead = on;
+    }
+
+    #[cfg(test)]
+    pub(crate) fn looks_ahead(&self) -> bool {
+        self.settings().looks_ahead()
     }
 
     /// Spreads an iteration's ants over threads only when they are expected to make at

@@ -648,3 +648,89 @@ fn lazy_set_up_gives_the_eager_runs() {
     }
     assert_eq!(compared, maps.len() * settings.len());
 }
+
+/// Skipping the visited marks on guided steps from the ant's peak potential (`Ahead`)
+/// changes no run: with it and without, the same JSON, pheromone and moves, on maps with
+/// traps, rooms and random obstacles, with S and T placed so that the guided directions
+/// do and do not admit a potential, dying and backtracking, each guidance rule and
+/// reference, stepped by run and by move.
+#[test]
+fn looking_ahead_changes_no_run() {
+    let traps = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../shared/peer-aco/maps/grid20_traps.txt");
+    let traps = Map::load(&traps).expect("the shared peer map");
+    let (rooms, s, t) = map(ROOMS);
+    let mut maps = vec![
+        (traps.grid.clone(), Pos::new(0, 0), Pos::new(19, 19)),
+        (traps.grid, Pos::new(19, 0), Pos::new(0, 19)),
+        (rooms.clone(), s, t),
+        (rooms.clone(), t, s),
+        // S and T in one row, then in one column: no potential for rule `both`.
+        (rooms.clone(), Pos::new(0, 0), Pos::new(0, 11)),
+        (rooms, Pos::new(0, 0), Pos::new(10, 0)),
+    ];
+    // Random 14×17 maps, a quarter blocked, S and T at random free cells.
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state
+    };
+    while maps.len() < 12 {
+        let mut g = Grid::new(14, 17);
+        for r in 0..14 {
+            for c in 0..17 {
+                g.set_blocked(Pos::new(r, c), next() % 4 == 0);
+            }
+        }
+        let free: Vec<Pos> = (0..g.len())
+            .map(|i| g.pos(i))
+            .filter(|&p| g.is_free(p))
+            .collect();
+        let (s, t) = (
+            free[next() as usize % free.len()],
+            free[next() as usize % free.len()],
+        );
+        if s != t {
+            maps.push((g, s, t));
+        }
+    }
+    let settings: &[&[&str]] = &[
+        &[],
+        &["dead_end=backtrack"],
+        &["guidance_rule=either"],
+        &["guidance_reference=current", "dead_end=backtrack"],
+        &["deterministic_transition=false", "adaptive_heuristic=false"],
+    ];
+    let mut looked_ahead = 0;
+    for (m, (g, s, t)) in maps.iter().enumerate() {
+        for set in settings {
+            let mut config = Config::default();
+            config.params.ants = 10;
+            config.params.iterations = 12;
+            for a in *set {
+                config.set_assignment(a).unwrap();
+            }
+            let outcome = |look_ahead: bool, grain: Grain| {
+                let mut c = Colony::new(g, *s, *t, config.clone(), 3 + m as u64).unwrap();
+                c.set_look_ahead(look_ahead);
+                while c.step(grain) {}
+                let edges: Vec<u64> = c.pheromone().edges().iter().map(|t| t.to_bits()).collect();
+                (json(&c.result()), edges, c.moves())
+            };
+            let plain = outcome(false, Grain::Run);
+            for grain in [Grain::Run, Grain::Move] {
+                assert!(
+                    plain == outcome(true, grain),
+                    "map {m} {s}→{t} {set:?} by {grain:?}"
+                );
+            }
+            let c = Colony::new(g, *s, *t, config.clone(), 1).unwrap();
+            looked_ahead += usize::from(c.looks_ahead());
+        }
+    }
+    // The comparison covered runs that did skip marks, and runs that could not.
+    assert!(looked_ahead >= 10, "{looked_ahead}");
+    assert!(looked_ahead < maps.len() * settings.len());
+}
