@@ -531,11 +531,20 @@ impl Walk<'_> {
                 let others = self.unvisited(&at, marks, mask & !gmask);
                 if others == 0 {
                     at.store(ant);
-                    self.dead_end(ant);
+                    let undone = self.dead_end(ant);
                     if ant.status != AntStatus::Walking {
                         break;
                     }
-                    at = Stride::of(ant, ahead);
+                    // Back one step: φ falls by that step's rise (found without a division),
+                    // and the peak stays (the cell left stays visited).
+                    at = match undone {
+                        Some(d) => Stride {
+                            phi: at.phi - rise[d & 7],
+                            peak: at.peak,
+                            ..Stride::of(ant, None)
+                        },
+                        None => Stride::of(ant, ahead),
+                    };
                     continue;
                 }
                 if others & (others - 1) == 0 {
@@ -609,21 +618,26 @@ impl Walk<'_> {
     }
 
     #[cold]
-    fn dead_end(&self, ant: &mut Ant) {
+    /// A dead end: the ant steps back or dies. Returns the direction of the step undone,
+    /// when it stepped back.
+    fn dead_end(&self, ant: &mut Ant) -> Option<usize> {
         if self.settings.dead_end == DeadEnd::Backtrack && ant.path.len() > 1 {
             // Step back; the dead-end cell stays marked, so it is never entered again.
             let here = ant.path.pop().expect("len > 1");
             let prev = *ant.path.last().expect("len > 1");
             ant.pos = prev;
-            ant.length -= step_cost(self.nb, prev, here);
+            let undone = dir_between(self.nb, prev, here);
+            ant.length -= undone.map_or(1.0, step_of);
             ant.length = ant.length.max(0.0);
             ant.last_dir = match ant.path.len() {
                 1 => None,
                 len => dir_between(self.nb, ant.path[len - 2], prev),
             };
             ant.backtracks += 1;
+            undone.map(usize::from)
         } else {
             ant.status = AntStatus::Dead;
+            None
         }
     }
 }
@@ -868,13 +882,6 @@ fn step_of(d: u8) -> f64 {
 
 fn dir_between(nb: &Neighbourhood, from: CellIndex, to: CellIndex) -> Option<u8> {
     nb.moves(from).find(|&(_, j)| j == to).map(|(d, _)| d as u8)
-}
-
-fn step_cost(nb: &Neighbourhood, from: CellIndex, to: CellIndex) -> f64 {
-    match dir_between(nb, from, to) {
-        Some(d) => step_of(d),
-        _ => 1.0,
-    }
 }
 
 /// Eq. 2: candidate i with probability w_i / Σw. When every weight is zero or the sum is
