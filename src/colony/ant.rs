@@ -208,8 +208,8 @@ pub struct Ant {
     last_dir: Option<u8>,
     generation: u32,
     backtracks: u32,
-    /// The highest potential (see [`Ahead`]) of a cell the ant has visited; `i64::MIN`
-    /// when launched (its walk sets it).
+    /// The highest potential (see [`Ahead`], fixed for a colony) of a cell the ant has
+    /// visited; `i64::MIN` when launched (its walk sets it).
     peak: i64,
     rng: AntRng,
 }
@@ -475,9 +475,10 @@ impl Walk<'_> {
             return 0;
         }
         let target = self.settings.target;
-        let ahead = match self.settings.look_ahead {
-            true => Ahead::of(self.settings.guidance, self.settings.cols),
-            false => None,
+        let ahead = if self.settings.look_ahead {
+            Ahead::of(self.settings.guidance, self.settings.cols)
+        } else {
+            None
         };
         let rise = ahead.map_or([0; 8], |a| a.rise);
         let mut at = Stride::of(ant, ahead);
@@ -617,9 +618,9 @@ impl Walk<'_> {
         }
     }
 
-    #[cold]
     /// A dead end: the ant steps back or dies. Returns the direction of the step undone,
     /// when it stepped back.
+    #[cold]
     fn dead_end(&self, ant: &mut Ant) -> Option<usize> {
         if self.settings.dead_end == DeadEnd::Backtrack && ant.path.len() > 1 {
             // Step back; the dead-end cell stays marked, so it is never entered again.
