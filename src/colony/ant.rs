@@ -311,18 +311,10 @@ pub struct WalkSettings {
     /// [`threshold`]`(q0)`.
     pub q0_threshold: u64,
     pub dead_end: DeadEnd,
-    /// Whether a move may skip the visited marks where the potential of [`Ahead`] shows
-    /// no guided step can lead back: true, except in the tests that check it changes
-    /// nothing.
-    pub look_ahead: bool,
-}
-
-impl WalkSettings {
-    /// Whether moves skip the visited marks on guided steps from the ant's peak potential
-    /// (see [`Ahead`]).
-    pub fn looks_ahead(&self) -> bool {
-        self.look_ahead && Ahead::of(self.guidance, self.cols).is_some()
-    }
+    /// The potential that lets a move skip the visited marks ([`Ahead::of`] the guidance,
+    /// fixed for a colony); None when there is none, and in the tests that check it
+    /// changes nothing.
+    pub ahead: Option<Ahead>,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -475,11 +467,7 @@ impl Walk<'_> {
             return 0;
         }
         let target = self.settings.target;
-        let ahead = if self.settings.look_ahead {
-            Ahead::of(self.settings.guidance, self.settings.cols)
-        } else {
-            None
-        };
+        let ahead = self.settings.ahead;
         let rise = ahead.map_or([0; 8], |a| a.rise);
         let mut at = Stride::of(ant, ahead);
         let mut c = Gathered::default();
@@ -802,7 +790,7 @@ impl Stride {
 /// cell the ant has visited, so it needs no look at the visited marks; since guided
 /// steps are most of the steps, that is most moves.
 #[derive(Clone, Copy, Debug)]
-struct Ahead {
+pub struct Ahead {
     a: i64,
     b: i64,
     cols: usize,
@@ -811,7 +799,8 @@ struct Ahead {
 }
 
 impl Ahead {
-    fn of(guidance: Option<Guidance>, cols: usize) -> Option<Ahead> {
+    /// The potential of `guidance` on a map with `cols` columns, if it admits one.
+    pub fn of(guidance: Option<Guidance>, cols: usize) -> Option<Ahead> {
         let Some(Guidance::Fixed(mask)) = guidance else {
             return None;
         };

@@ -3,7 +3,7 @@
 //! is stepped and on however many threads its ants run.
 
 use super::ant::{
-    Ant, AntStatus, Candidates, Guidance, Marks, Streams, Walk, WalkSettings, q0, threshold,
+    Ahead, Ant, AntStatus, Candidates, Guidance, Marks, Streams, Walk, WalkSettings, q0, threshold,
 };
 use super::heuristic::Heuristic;
 use super::lazy::EAGER_CELLS;
@@ -168,8 +168,8 @@ pub struct Colony {
     views: WholeMapViews,
     /// Forces the pheromone updates eager or lazy (tests); None: chosen per update.
     eager_updates: Option<bool>,
-    /// See [`WalkSettings::look_ahead`].
-    look_ahead: bool,
+    /// See [`WalkSettings::ahead`].
+    ahead: Option<Ahead>,
     /// Moves of the ants walked in bulk in the last iteration (a work estimate).
     last_moves: u64,
     parallel_min_moves: u64,
@@ -243,7 +243,7 @@ impl Colony {
             moves_at_begin: 0,
             views: WholeMapViews::default(),
             eager_updates: None,
-            look_ahead: true,
+            ahead: Ahead::of(guidance, grid.cols()),
             last_moves: 0,
             parallel_min_moves: PARALLEL_MIN_MOVES,
             grid: grid.clone(),
@@ -445,7 +445,7 @@ impl Colony {
             q0: self.q0,
             q0_threshold: threshold(self.q0),
             dead_end: self.config.strategies.dead_end,
-            look_ahead: self.look_ahead,
+            ahead: self.ahead,
         }
     }
 
@@ -643,12 +643,14 @@ impl Colony {
     /// Results do not depend on it.
     #[cfg(test)]
     pub(crate) fn set_look_ahead(&mut self, on: bool) {
-        self.look_ahead = on;
+        self.ahead = on
+            .then(|| Ahead::of(self.guidance, self.grid.cols()))
+            .flatten();
     }
 
     #[cfg(test)]
     pub(crate) fn looks_ahead(&self) -> bool {
-        self.settings().looks_ahead()
+        self.ahead.is_some()
     }
 
     /// Spreads an iteration's ants over threads only when they are expected to make at
