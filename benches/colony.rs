@@ -4,7 +4,8 @@
 //!   Python peer is measured on, on one and on two threads, and on the bundled paper20.
 //! - `dead_end_m50_k100`: `dead_end = die` against `backtrack` on three maps with traps.
 //! - `map_size_m20_k10`: the cost per move on 20×20 against MovingAI's random512-10-0
-//!   (a problem of optimal length ~150), with and without building the colony.
+//!   (a problem of optimal length ~150), with and without building the colony, and with
+//!   the colony of the last run restarted (what a batch of runs pays per run).
 //!
 //! The shared maps are read from `../shared/` beside the checkout, as the tests read them.
 
@@ -151,6 +152,15 @@ fn map_size(c: &mut Criterion) {
             group.throughput(Throughput::Elements(moves_of(&p, &config)));
             group.bench_function(format!("{name} {what} with set-up"), |b| {
                 b.iter(|| one.install(|| black_box(colony(&p, &config).run())))
+            });
+            let mut kept = colony(&p, &config);
+            group.bench_function(format!("{name} {what} restarted"), |b| {
+                b.iter(|| {
+                    one.install(|| {
+                        kept.restart(1);
+                        black_box(kept.run())
+                    })
+                })
             });
             group.bench_function(format!("{name} {what} run only"), |b| {
                 b.iter_batched_ref(

@@ -620,16 +620,65 @@ impl Colony {
         Ok(false)
     }
 
-    /// Starts over from iteration 1 with `seed` (same map and configuration).
+    /// Starts over from iteration 1 with `seed` (same map and configuration): the run is
+    /// the one [`Colony::new`] with `seed` would make, bit for bit. What depends only on
+    /// the problem and the configuration is kept — the map's moves, η′ and the initial τ
+    /// computed so far, the visited marks, the tables' memory — so that a batch of runs
+    /// pays the set-up once per thread rather than once per run (on a 512×512 map,
+    /// allocating and zeroing τ's 16 MB cost more than a run with `die`).
     pub fn restart(&mut self, seed: u64) {
-        *self = Colony::new(
-            &self.grid,
-            self.start,
-            self.target,
-            self.config.clone(),
-            seed,
-        )
-        .expect("a running colony's own settings are valid");
+        // Every field named, so that a new one has to be placed here: kept or reset.
+        let Colony {
+            grid: _,
+            nb: _,
+            start: _,
+            target: _,
+            start_cell: _,
+            target_cell: _,
+            config,
+            seed: old_seed,
+            streams,
+            heuristic: _,
+            pheromone,
+            guidance: _,
+            done,
+            in_iteration,
+            iteration_total,
+            iteration_ants,
+            q0: _,
+            ants,
+            current,
+            marks: _,
+            best,
+            iteration_best,
+            stats,
+            moves,
+            moves_at_begin,
+            views,
+            eager_updates,
+            ahead: _,
+            last_moves,
+            parallel_min_moves,
+        } = self;
+        pheromone.reset();
+        *old_seed = seed;
+        *streams = Streams::new(seed);
+        *done = 0;
+        *in_iteration = false;
+        *iteration_total = config.params.iterations;
+        *iteration_ants = config.params.ants;
+        ants.clear();
+        *current = 0;
+        *best = None;
+        *iteration_best = None;
+        stats.clear();
+        *moves = 0;
+        *moves_at_begin = 0;
+        *views = WholeMapViews::default();
+        *eager_updates = None;
+        *last_moves = 0;
+        *parallel_min_moves = PARALLEL_MIN_MOVES;
+        self.q0 = self.q0_for(1);
     }
 
     /// Makes every pheromone update eager or lazy (None: chosen per update, the default).

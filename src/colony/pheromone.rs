@@ -195,6 +195,8 @@ pub struct Pheromone {
     /// The bounds in force, once an iteration has set them.
     limits: Option<(f64, f64)>,
     initial: InitialTau,
+    /// Every edge's initial τ was stored at set-up ([`Pheromone::build`]'s `eager`).
+    stored_at_start: bool,
 }
 
 /// The eight edges out of one cell, as a move reads them.
@@ -244,12 +246,32 @@ impl Pheromone {
             updates: Vec::new(),
             limits: None,
             initial,
+            stored_at_start: eager,
         };
-        if eager {
-            p.store_initial();
-            p.all_current = true;
-        }
+        p.start_over();
         p
+    }
+
+    /// Back to the initial pheromone, as [`Pheromone::build`] left it, keeping the tables
+    /// (and the initial τ of the cells computed so far, which depends only on the map, S
+    /// and T): a new run on the same problem then costs a pass over the cells' stamps
+    /// rather than the allocation and zeroing of τ. The values read afterwards are those of
+    /// a freshly built pheromone.
+    pub fn reset(&mut self) {
+        self.applied.fill(NEVER_STORED);
+        self.unstored = true;
+        self.all_current = false;
+        self.updates.clear();
+        self.limits = None;
+        self.start_over();
+    }
+
+    /// With `stored_at_start`, every edge's initial τ stored and up to date.
+    fn start_over(&mut self) {
+        if self.stored_at_start {
+            self.store_initial();
+            self.all_current = true;
+        }
     }
 
     /// Whether some cells' initial τ is not stored yet (see [`Pheromone::store_initial`]).

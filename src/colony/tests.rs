@@ -734,3 +734,68 @@ fn looking_ahead_changes_no_run() {
     assert!(looked_ahead >= 10, "{looked_ahead}");
     assert!(looked_ahead < maps.len() * settings.len());
 }
+
+/// A restarted colony keeps its tables (η′, the initial τ computed so far, the marks) but
+/// runs as a new one with the same seed: the same JSON, pheromone on every edge and moves,
+/// whether it restarts after a whole run or partway through an iteration, set up eagerly
+/// or lazily, with dying and backtracking ants, α ≠ 1, the travelled form of η′ and the
+/// uniform initial τ.
+#[test]
+fn a_restarted_colony_runs_as_a_new_one() {
+    let dir =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/movingai");
+    let arena = Map::load(&dir.join("arena.map")).expect("the shared MovingAI maps");
+    let text = std::fs::read_to_string(dir.join("arena.map.scen")).unwrap();
+    let sc = &crate::grid::parse_scen(&text, "arena").unwrap()[60];
+    let (rooms, s, t) = map(ROOMS);
+    let maps = [
+        ("rooms", (rooms, s, t)),
+        ("arena", (arena.grid, sc.start, sc.goal)),
+    ];
+    let settings: &[&[&str]] = &[
+        &[],
+        &["dead_end=backtrack", "alpha=1.5"],
+        &["start_distance=travelled", "pheromone_bounds=false"],
+        &["nonuniform_pheromone=false", "diagonal=always"],
+    ];
+    let outcome = |c: &mut Colony| {
+        while c.step(Grain::Iteration) {}
+        let edges: Vec<u64> = c.pheromone().edges().iter().map(|t| t.to_bits()).collect();
+        (json(&c.result()), edges, c.moves())
+    };
+    let mut compared = 0;
+    for (name, (g, s, t)) in &maps {
+        for set in settings {
+            let mut config = Config::default();
+            config.params.ants = 8;
+            config.params.iterations = if *name == "rooms" { 20 } else { 4 };
+            for a in *set {
+                config.set_assignment(a).unwrap();
+            }
+            for eager_cells in [usize::MAX, 0] {
+                let build = |seed: u64| {
+                    Colony::build(g, *s, *t, config.clone(), seed, eager_cells).unwrap()
+                };
+                let fresh = outcome(&mut build(7));
+                let what = format!("{name} {set:?} eager_cells {eager_cells}");
+                // After a whole run with another seed.
+                let mut c = build(1);
+                outcome(&mut c);
+                c.restart(7);
+                assert!(fresh == outcome(&mut c), "{what}: restarted after a run");
+                // Partway through an iteration, and then once more.
+                let mut c = build(2);
+                c.step(Grain::Iteration);
+                for _ in 0..37 {
+                    c.step(Grain::Move);
+                }
+                c.restart(7);
+                assert!(fresh == outcome(&mut c), "{what}: restarted partway");
+                c.restart(7);
+                assert!(fresh == outcome(&mut c), "{what}: restarted twice");
+                compared += 1;
+            }
+        }
+    }
+    assert_eq!(compared, maps.len() * settings.len() * 2);
+}

@@ -200,18 +200,23 @@ pub fn run_selected(
     let done = AtomicUsize::new(0);
     let results: Vec<Option<Option<RunOutcome>>> = jobs
         .par_iter()
-        .map(|&(a, seed, selected)| {
-            if !selected {
-                return None;
-            }
-            if control.stopped() {
-                return Some(None);
-            }
-            let outcome = run_one(&arms[a], seed, keep);
-            let done = done.fetch_add(1, Ordering::Relaxed) + 1;
-            (control.on_run)(Tick { done, total });
-            Some(outcome)
-        })
+        // Each worker keeps the colony of its last run and restarts it for the next run of
+        // the same arm (the same run as a new colony, without building its tables again).
+        .map_init(
+            || None,
+            |kept: &mut Option<(usize, Colony)>, &(a, seed, selected)| {
+                if !selected {
+                    return None;
+                }
+                if control.stopped() {
+                    return Some(None);
+                }
+                let outcome = run_one(&arms[a], seed, keep, kept, a);
+                let done = done.fetch_add(1, Ordering::Relaxed) + 1;
+                (control.on_run)(Tick { done, total });
+                Some(outcome)
+            },
+        )
         .collect();
     let mut results = results.into_iter();
     Ok(arms
@@ -228,10 +233,27 @@ pub fn run_selected(
         .collect())
 }
 
-fn run_one(arm: &Arm<'_>, seed: u64, keep: Keep) -> Option<RunOutcome> {
+/// One run of `arm` (number `index`) with `seed`, on the colony `kept` from this worker's
+/// last run when that was of the same arm; the colony is kept for the next.
+fn run_one(
+    arm: &Arm<'_>,
+    seed: u64,
+    keep: Keep,
+    kept: &mut Option<(usize, Colony)>,
+    index: usize,
+) -> Option<RunOutcome> {
     let clock = Instant::now();
-    let p = arm.problem;
-    let mut colony = Colony::new(p.grid(), p.start, p.target, arm.config.clone(), seed).ok()?;
+    let colony = match kept {
+        Some((a, colony)) if *a == index => {
+            colony.restart(seed);
+            colony
+        }
+        _ => {
+            let p = arm.problem;
+            let colony = Colony::new(p.grid(), p.start, p.target, arm.config.clone(), seed).ok()?;
+            &mut kept.insert((index, colony)).1
+        }
+    };
     let r = colony.run();
     Some(RunOutcome {
         seed,
