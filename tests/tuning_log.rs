@@ -1,7 +1,7 @@
 //! The tuning log (issue 11 part 4) and the workbench's export (issue 14 part 3), driven
 //! with keys through `App::handle` as the terminal loop drives it: changes made mid-run
 //! are logged where they applied, `P` saves the log beside the preset, `X` exports the
-//! frame, figure, statistics and result, and `antlab run --replay` re-runs the log to
+//! frame, figure, statistics, result and log, and `antlab run --replay` re-runs the log to
 //! the same result JSON, byte for byte. Bad logs are refused with file:line:col, exit 2.
 
 #[path = "common/cli.rs"]
@@ -363,8 +363,8 @@ fn x_exports_frame_figure_statistics_and_result_named_by_map_preset_seed_and_ite
         .collect();
     assert_eq!(
         names,
-        ["csv", "json", "svg", "txt"].map(|x| format!("{stem}.{x}")),
-        "the four files, named by map, preset, seed and iteration"
+        ["csv", "json", "log.ron", "svg", "txt"].map(|x| format!("{stem}.{x}")),
+        "the five files, named by map, preset, seed and iteration"
     );
     let status = &a.ui.message.text;
     assert!(
@@ -450,7 +450,7 @@ fn x_exports_frame_figure_statistics_and_result_named_by_map_preset_seed_and_ite
         "{:?}",
         files_in(&out_dir)
     );
-    assert_eq!(files_in(&out_dir).len(), 8);
+    assert_eq!(files_in(&out_dir).len(), 10);
 }
 
 /// The replay of the app's log as it is now, through the binary, against the app's own
@@ -662,4 +662,45 @@ fn changes_at_ant_and_iteration_boundaries_replay_to_the_same_result() {
     assert!(log.changes[5].change.restarts());
     run_to_end(&mut a);
     assert_replays(&a, dir.path(), "boundaries-end.log.ron");
+}
+
+/// `X` from the tuning log list closes it and exports the workbench behind it, the tuning
+/// log with the rest: replaying the exported log prints the exported result, byte for byte.
+#[test]
+fn x_in_the_tuning_log_exports_with_the_log_and_the_log_replays_to_the_export() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut a = app_on(MAP, 120, 40);
+    a.set_export_dir(dir.path().join("export"));
+    tweaked_run(&mut a);
+    a.press(KeyCode::Char('T'));
+    assert!(a.ui.mode.picker().is_some(), "the log is open");
+    a.press(KeyCode::Char('X'));
+    assert!(a.ui.mode.picker().is_none(), "X closed the list");
+    let exported = files_in(&dir.path().join("export"));
+    let find = |suffix: &str| {
+        exported
+            .iter()
+            .find(|p| p.display().to_string().ends_with(suffix))
+            .unwrap_or_else(|| panic!("no {suffix} among {exported:?}"))
+            .clone()
+    };
+    let (log, json) = (find(".log.ron"), find(".json"));
+    assert!(
+        a.ui.message.text.starts_with("exported ") && a.ui.message.text.contains("ron"),
+        "{}",
+        a.ui.message.text
+    );
+    let frame = std::fs::read_to_string(find(".txt")).expect("the frame");
+    assert!(!frame.contains("tuning log, oldest first"), "{frame}");
+    let out = antlab(&["run", "--replay", &log.display().to_string(), "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        std::fs::read_to_string(json).expect("read the export"),
+        "the exported log replays to the exported result"
+    );
 }

@@ -358,6 +358,29 @@ impl Paired {
     }
 }
 
+/// McNemar's exact test of paired successes: the two-sided p-value of `b` seeds where only
+/// the row found a path against `c` where only the reference did (the seeds where both or
+/// neither found one say nothing about the difference). Under the null each of the
+/// n = b + c discordant seeds goes either way with probability ½: p = min(1, 2·P(X ≤
+/// min(b, c))), X ~ Binomial(n, ½), summed in logarithms so that no term underflows.
+pub fn mcnemar_p(b: usize, c: usize) -> f64 {
+    let n = b + c;
+    let m = b.min(c);
+    let ln2 = std::f64::consts::LN_2;
+    // ln C(n, k) − n·ln 2 for k = 0..=m, then their log-sum-exp.
+    let mut ln_choose = 0.0;
+    let mut terms = Vec::with_capacity(m + 1);
+    for k in 0..=m {
+        if k > 0 {
+            ln_choose += ((n - k + 1) as f64).ln() - (k as f64).ln();
+        }
+        terms.push(ln_choose - n as f64 * ln2);
+    }
+    let top = terms.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let tail = top.exp() * terms.iter().map(|t| (t - top).exp()).sum::<f64>();
+    (2.0 * tail).min(1.0)
+}
+
 /// "p = 0.03", "p = 0.004", "p < 0.001", "p = 1".
 pub fn p_text(p: f64) -> String {
     if p < 0.001 {
@@ -374,6 +397,33 @@ pub fn p_text(p: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// McNemar's exact p against the binomial tail counted with exact integers (n ≤ 60),
+    /// and at hand-computed values.
+    #[test]
+    fn mcnemar_matches_the_exact_binomial_tail() {
+        let choose = |n: u128, k: u128| (0..k).fold(1u128, |acc, i| acc * (n - i) / (i + 1));
+        for n in 0..=60usize {
+            for b in 0..=n {
+                let c = n - b;
+                let m = b.min(c) as u128;
+                let tail: u128 = (0..=m).map(|k| choose(n as u128, k)).sum();
+                let exact = (2.0 * tail as f64 / 2f64.powi(n as i32)).min(1.0);
+                let p = mcnemar_p(b, c);
+                assert!(
+                    (p - exact).abs() <= 1e-12 * exact.max(1e-300),
+                    "b {b} c {c}: {p} against {exact}"
+                );
+            }
+        }
+        // 0 against 6: 2/64; 1 against 9: 2·11/1024; no discordant seed: 1.
+        assert!((mcnemar_p(0, 6) - 0.031_25).abs() < 1e-15);
+        assert!((mcnemar_p(9, 1) - 22.0 / 1024.0).abs() < 1e-15);
+        assert_eq!(mcnemar_p(0, 0), 1.0);
+        // Far past where 2⁻ⁿ underflows, the tail is still there.
+        let p = mcnemar_p(500, 700);
+        assert!(p > 0.0 && p < 1e-7, "{p}");
+    }
 
     /// Every 2ⁿ sign assignment of `ranks` counted one by one: an independent check of
     /// the dynamic programme (small n only).

@@ -1,12 +1,14 @@
 //! Export from the workbench (`X`): the frame as text (as `antlab render` prints it) and as
 //! an SVG figure (as `antlab render --svg` draws it), the run's per-iteration statistics as
 //! CSV, and its result as the JSON `antlab run --json` prints (without the wall time; what
-//! `antlab run --replay` prints for the same run). Into one folder, the file names saying
-//! map, preset, seed and iteration; the writing is an effect, `update` only prepares it.
+//! `antlab run --replay` prints for the same run), and the tuning log that led there (what
+//! `antlab run --replay` runs). Into one folder, the file names saying map, preset, seed
+//! and iteration; the writing is an effect, `update` only prepares it.
 
 use super::app::App;
 use super::effect::{Effect, Written};
 use super::export;
+use super::mode::Mode;
 use super::svg::{self, Figure};
 use crate::experiment::output;
 use std::path::{Path, PathBuf};
@@ -62,6 +64,10 @@ impl App {
 
     /// `X`: the four files of the current state.
     pub(crate) fn export(&mut self) {
+        // From a list (the tuning log, messages…): the workbench behind it is exported.
+        if matches!(self.ui.mode, Mode::Picker { .. }) {
+            self.close_popup();
+        }
         self.sync();
         let (w, h) = self.ui.size;
         let frame = export::to_text(&export::printed(self, w, h));
@@ -81,6 +87,8 @@ impl App {
                 output::iterations_csv(self.colony.stats()),
             ),
             (format!("{stem}.json"), self.result_json()),
+            // What led here, for `antlab run --replay` to run again.
+            (format!("{stem}.log.ron"), self.tuning_log_now().to_ron()),
         ];
         self.effect(Effect::WriteFiles {
             dir: self.export_dir.clone(),

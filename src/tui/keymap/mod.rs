@@ -425,6 +425,15 @@ impl Keymap {
             .and_then(|b| b.hint.map(|h| h.label))
     }
 
+    /// [`Keymap::hint_label`] among the bindings that act in `mode` (a command can be bound
+    /// in several scopes, under different labels).
+    pub fn hint_label_in(&self, command: Command, mode: Scope) -> Option<&'static str> {
+        self.bindings
+            .iter()
+            .find(|b| b.command == command && mode.layers().contains(&b.scope))
+            .and_then(|b| b.hint.map(|h| h.label))
+    }
+
     /// The README's key table (Markdown), one row per help line.
     pub fn markdown(&self) -> String {
         let mut out =

@@ -64,14 +64,33 @@ fn hints(app: &App, width: usize) -> String {
         let open = app.keymap().hint_label(Command::PickerChoose);
         all.retain(|(_, label, _)| Some(*label) != open);
     }
+    // With a reference A pinned, tuning B and comparing it with A is what comes next: the
+    // comparison's keys go before the others of the screen and editing the map (which
+    // rebuilds both) after them, so that at 80 columns the row shows run, step, tune, the
+    // map view and the verdict.
+    if app.reference().is_some() && matches!(app.ui.mode, Mode::Normal) {
+        let label = |c| app.keymap().hint_label_in(c, Scope::Normal);
+        let (ab, edit) = (
+            [label(Command::CycleMapView), label(Command::Verdict)],
+            label(Command::ToggleEdit),
+        );
+        for (_, l, priority) in &mut all {
+            if ab.contains(&Some(*l)) {
+                *priority = 1;
+            } else if edit == Some(*l) {
+                *priority = 3;
+            }
+        }
+    }
     let texts: Vec<String> = all.iter().map(|(k, l, _)| format!("{k} {l}")).collect();
     let mut by_priority: Vec<usize> = (0..all.len()).collect();
     by_priority.sort_by_key(|&i| (all[i].2, i));
     let mut keep = vec![false; all.len()];
+    // Each hint but the first costs its separator, " · ", too.
     let mut used = 0;
     for i in by_priority {
         let w = texts[i].chars().count() + 3;
-        if used + w <= width {
+        if used + w <= width + 3 {
             keep[i] = true;
             used += w;
         }

@@ -1,11 +1,12 @@
 //! The verdict table, a pop-up: what was compared (A, B, seeds, map), then per metric A's
-//! and B's mean ± std, the mean paired difference B − A, the two-sided Wilcoxon p and B's
-//! wins/losses/ties over the seeds, then the plain sentence — every number from the
-//! [`crate::tui::verdict::VerdictResult`] that `paired::verdict` made.
+//! and B's mean ± std, the mean paired difference B − A, the two-sided Wilcoxon p (for
+//! success McNemar's exact p) and B's wins/losses/ties over the seeds, then the plain
+//! sentence — every number from the [`crate::tui::verdict::VerdictResult`] that
+//! `paired::verdict` made.
 
 use super::params::wrap_words;
 use super::{fit_end, paint};
-use crate::experiment::paired::{Metric, PairedTest, p_text};
+use crate::experiment::paired::{Metric, PairedTest, mcnemar_p, p_text};
 use crate::experiment::stats::{Spread, TrialStats};
 use crate::tui::action::Command;
 use crate::tui::app::App;
@@ -24,9 +25,16 @@ const SIDE: usize = 17;
 const DIFF: usize = 9;
 const P: usize = 8;
 
+/// "mean ± std" with `decimals`, fewer when that would not leave a space before the next
+/// column (a 118.5839 ± 4.2197 fills it).
 fn mean_std(s: Option<Spread>, decimals: usize) -> String {
     s.map_or("—".into(), |s| {
-        format!("{:.d$} ± {:.d$}", s.mean, s.std, d = decimals)
+        let text = |d: usize| format!("{:.d$} ± {:.d$}", s.mean, s.std);
+        (1..=decimals)
+            .rev()
+            .map(text)
+            .find(|t| t.chars().count() < SIDE)
+            .unwrap_or_else(|| text(0))
     })
 }
 
@@ -37,11 +45,16 @@ fn turns(t: &TrialStats) -> String {
     }
 }
 
-fn p_cell(t: &PairedTest) -> String {
-    p_text(t.p())
+/// A p-value as the table's column shows it: "0.03", "< 0.001".
+fn p_value(p: f64) -> String {
+    p_text(p)
         .trim_start_matches("p ")
         .trim_start_matches("= ")
         .to_string()
+}
+
+fn p_cell(t: &PairedTest) -> String {
+    p_value(t.p())
 }
 
 fn wlt(wins: usize, losses: usize, ties: usize) -> String {
@@ -97,7 +110,7 @@ fn lines(app: &App, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
         format!("{}/{}", v.a.succeeded, v.a.runs),
         format!("{}/{}", v.b.succeeded, v.b.runs),
         format!("{:+}", v.b.succeeded as i64 - v.a.succeeded as i64),
-        "—".into(),
+        p_value(mcnemar_p(only_b, only_a)),
         wlt(only_b, only_a, n - only_a - only_b),
     )));
     let diff = |m: Metric, d: usize| {
@@ -143,7 +156,7 @@ fn lines(app: &App, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
     out.push(Line::raw(""));
     let runs = v.a_runs.len() + v.b_runs.len();
     let mut foot = format!(
-        "{runs} runs in {:.1} s. p: two-sided Wilcoxon signed-rank, paired by seed; win/loss/tie: seeds where B is better/worse/the same, a failed run worse than any success; B − A: mean over seeds both solved.",
+        "{runs} runs in {:.1} s. p: two-sided Wilcoxon signed-rank, paired by seed (success: McNemar's exact test); win/loss/tie: seeds where B is better/worse/the same, a failed run worse than any success; B − A: mean over seeds both solved.",
         v.seconds
     );
     if app.verdict_inputs() != v.inputs {
@@ -183,4 +196,29 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         super::title_style(app),
     ));
     Paragraph::new(body).block(block).render(popup, buf);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mean_and_std_leave_a_space_before_the_next_column() {
+        let spread = |mean, std| {
+            Some(Spread {
+                best: mean,
+                mean,
+                std,
+            })
+        };
+        assert_eq!(mean_std(spread(28.6274, 0.5), 4), "28.6274 ± 0.5000");
+        // Four decimals would fill the 17 columns: three.
+        assert_eq!(mean_std(spread(118.58394, 4.21972), 4), "118.584 ± 4.220");
+        assert_eq!(mean_std(spread(88.3, 10.51), 2), "88.30 ± 10.51");
+        assert_eq!(mean_std(None, 4), "—");
+        for (mean, std) in [(1234.5678, 123.4567), (99999.9, 9999.9), (7.0, 0.0)] {
+            let text = mean_std(spread(mean, std), 4);
+            assert!(text.chars().count() < SIDE, "{text}");
+        }
+    }
 }
