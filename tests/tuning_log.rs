@@ -445,11 +445,13 @@ fn x_exports_frame_figure_statistics_and_result_named_by_map_preset_seed_and_ite
 
     // A second export of another state does not overwrite the first.
     a.press(KeyCode::Char('X'));
-    assert!(
-        out_dir.join(format!("{stem}-2.txt")).exists(),
-        "{:?}",
-        files_in(&out_dir)
-    );
+    for x in ["txt", "log.ron"] {
+        assert!(
+            out_dir.join(format!("{stem}-2.{x}")).exists(),
+            "{:?}",
+            files_in(&out_dir)
+        );
+    }
     assert_eq!(files_in(&out_dir).len(), 10);
 }
 

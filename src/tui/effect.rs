@@ -176,20 +176,16 @@ fn write_files(
 ) -> Result<Vec<PathBuf>, String> {
     let shown = dir.display();
     std::fs::create_dir_all(dir).map_err(|e| format!("{shown}: {e}"))?;
+    let stem_len = common_stem(files.iter().map(|(name, _)| name.as_str()));
     let named = |n: usize| -> Vec<PathBuf> {
         files
             .iter()
             .map(|(name, _)| {
-                let p = Path::new(name);
-                let stem = p
-                    .file_stem()
-                    .map_or(String::new(), |s| s.to_string_lossy().into_owned());
-                let ext = p
-                    .extension()
-                    .map_or(String::new(), |e| format!(".{}", e.to_string_lossy()));
                 if n < 2 {
                     dir.join(name)
                 } else {
+                    let at = stem_len.or_else(|| name.rfind('.')).unwrap_or(name.len());
+                    let (stem, ext) = name.split_at(at);
                     dir.join(format!("{stem}-{n}{ext}"))
                 }
             })
@@ -208,6 +204,29 @@ fn write_files(
             .map_err(|e| format!("{}: {e}", path.display()))?;
     }
     Ok(paths)
+}
+
+/// The length of the stem `names` share, before a `.` (the files of one export: `x.csv`,
+/// `x.json`, `x.log.ron` share `x`, so a second export is `x-2.csv`, …, `x-2.log.ron`);
+/// for one name its stem before the last `.`; None when they share none.
+fn common_stem<'a>(mut names: impl Iterator<Item = &'a str>) -> Option<usize> {
+    let first = names.next()?;
+    let mut prefix = first.len();
+    let mut many = false;
+    for name in names {
+        many = true;
+        prefix = first
+            .bytes()
+            .zip(name.bytes())
+            .take(prefix)
+            .take_while(|(a, b)| a == b)
+            .count();
+    }
+    while !first.is_char_boundary(prefix) {
+        prefix -= 1;
+    }
+    let head = if many { &first[..prefix] } else { first };
+    head.rfind('.')
 }
 
 /// Runs effects at once, on the calling thread: jobs run to the end before `run` returns,
@@ -323,4 +342,22 @@ fn list_maps(dirs: &[PathBuf], current: Option<&Path>) -> Listing {
         _ => false,
     });
     Listing::Maps { entries, current }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_files_of_an_export_share_their_stem() {
+        let stem = |names: &[&str]| common_stem(names.iter().copied());
+        assert_eq!(stem(&["x.csv", "x.json", "x.log.ron"]), Some(1));
+        let export = ["a.b-msaaco-seed1-k3.txt", "a.b-msaaco-seed1-k3.log.ron"];
+        assert_eq!(stem(&export), Some("a.b-msaaco-seed1-k3".len()));
+        assert_eq!(stem(&["tuned.log.ron"]), Some("tuned.log".len()));
+        assert_eq!(stem(&["noext"]), None);
+        // No shared stem: each name's own.
+        assert_eq!(stem(&["é1.txt", "é2.txt"]), None);
+        assert_eq!(stem(&[]), None);
+    }
 }
