@@ -737,9 +737,9 @@ fn looking_ahead_changes_no_run() {
 
 /// A restarted colony keeps its tables (η′, the initial τ computed so far, the marks) but
 /// runs as a new one with the same seed: the same JSON, pheromone on every edge and moves,
-/// whether it restarts after a whole run or partway through an iteration, set up eagerly
-/// or lazily, with dying and backtracking ants, α ≠ 1, the travelled form of η′ and the
-/// uniform initial τ.
+/// whether it restarts after a whole run, partway through an iteration or after numbers
+/// changed live, set up eagerly or lazily, with dying and backtracking ants, α ≠ 1, the
+/// travelled form of η′ and the uniform initial τ.
 #[test]
 fn a_restarted_colony_runs_as_a_new_one() {
     let dir =
@@ -793,6 +793,25 @@ fn a_restarted_colony_runs_as_a_new_one() {
                 assert!(fresh == outcome(&mut c), "{what}: restarted partway");
                 c.restart(7);
                 assert!(fresh == outcome(&mut c), "{what}: restarted twice");
+                // After numbers changed live (η′ rebuilt, α set), a restart runs as a new
+                // colony with the changed settings.
+                let mut changed = config.clone();
+                for a in ["alpha=1.3", "beta=5", "a=2", "rho=0.3"] {
+                    changed.set_assignment(a).unwrap();
+                }
+                let mut c = build(3);
+                c.step(Grain::Iteration);
+                assert!(
+                    !c.reconfigure(changed.clone()).unwrap(),
+                    "{what}: no restart"
+                );
+                c.step(Grain::Ant);
+                c.restart(7);
+                let mut new = Colony::build(g, *s, *t, changed, 7, eager_cells).unwrap();
+                assert!(
+                    outcome(&mut new) == outcome(&mut c),
+                    "{what}: restarted after changes"
+                );
                 compared += 1;
             }
         }
