@@ -501,18 +501,14 @@ impl Walk<'_> {
                 } else {
                     // τ^α is read only for a choice (a lone candidate needs no weight).
                     let tau = edges.out_of(at.pos, &mut buf);
-                    self.weigh(&at, tau, guided, &eta, &mut c);
-                    let pick = if self.settings.deterministic {
-                        // Eq. 9: with probability q0 the best candidate, else the roulette
-                        // wheel, both from one draw (see `Split`).
-                        match Split::of(&mut ant.rng, self.settings.q0_threshold) {
-                            Split::Below => c.argmax(&mut ant.rng),
-                            Split::Above(u) => c.roulette_at(u),
+                    match self.few(&at, tau, guided, &eta) {
+                        Few::Two(d, w) => d[self.choose(&w, &mut ant.rng) % 2] as u8,
+                        Few::Three(d, w) => d[self.choose(&w, &mut ant.rng) % 3] as u8,
+                        Few::More => {
+                            self.weigh(&at, tau, guided, &eta, &mut c);
+                            c.dirs[self.choose(&c.weights[..c.n], &mut ant.rng) & 7]
                         }
-                    } else {
-                        c.roulette(&mut ant.rng)
-                    };
-                    c.dirs[pick & 7]
+                    }
                 }
             } else {
                 // No candidate survived guidance: the roulette wheel over all of them (3.1,
@@ -540,8 +536,14 @@ impl Walk<'_> {
                     others.trailing_zeros() as u8
                 } else {
                     let tau = edges.out_of(at.pos, &mut buf);
-                    self.weigh(&at, tau, others, &eta, &mut c);
-                    c.dirs[c.roulette(&mut ant.rng) & 7]
+                    match self.few(&at, tau, others, &eta) {
+                        Few::Two(d, w) => d[wheel(&w, uniform(&mut ant.rng)) % 2] as u8,
+                        Few::Three(d, w) => d[wheel(&w, uniform(&mut ant.rng)) % 3] as u8,
+                        Few::More => {
+                            self.weigh(&at, tau, others, &eta, &mut c);
+                            c.dirs[c.roulette(&mut ant.rng) & 7]
+                        }
+                    }
                 }
             };
             // Take the step.
@@ -560,6 +562,60 @@ impl Walk<'_> {
         }
         at.store(ant);
         moves
+    }
+
+    /// The candidates of `dirs` (a bit set of at least two) with their weights τ^α·η^β,
+    /// in direction order (`tau`: τ^α of the edges out of the ant's cell), when there are
+    /// two or three (direction guidance towards T, most choices): in fixed-size arrays,
+    /// which stay in registers — no loop over the bits and no round trip through memory, so
+    /// the choice waits less for its weights. More go through [`Walk::weigh`].
+    #[inline(always)]
+    fn few(
+        &self,
+        at: &Stride,
+        tau: &[f64],
+        dirs: u8,
+        eta: &impl Fn(CellIndex, bool, bool, f64) -> f64,
+    ) -> Few {
+        let g1 = dirs & (dirs - 1);
+        let g2 = g1 & g1.wrapping_sub(1);
+        if g2 & g2.wrapping_sub(1) != 0 {
+            return Few::More;
+        }
+        let weight = |d: usize| {
+            tau[d]
+                * eta(
+                    self.nb.neighbour(at.pos, d),
+                    d & 1 == 1,
+                    at.turns & (1 << d) != 0,
+                    at.length + step_of(d as u8),
+                )
+        };
+        let (d0, d1) = (
+            dirs.trailing_zeros() as usize & 7,
+            g1.trailing_zeros() as usize & 7,
+        );
+        if g2 != 0 {
+            let d2 = g2.trailing_zeros() as usize & 7;
+            Few::Three([d0, d1, d2], [weight(d0), weight(d1), weight(d2)])
+        } else {
+            Few::Two([d0, d1], [weight(d0), weight(d1)])
+        }
+    }
+
+    /// The pick among candidates with weights `w` (two to eight): Eq. 9 with probability q0
+    /// the best, else the roulette wheel, both from one draw (see `Split`); without Eq. 9
+    /// the wheel.
+    #[inline(always)]
+    fn choose(&self, w: &[f64], rng: &mut AntRng) -> usize {
+        if self.settings.deterministic {
+            match Split::of(rng, self.settings.q0_threshold) {
+                Split::Below => best_of(w, rng),
+                Split::Above(u) => wheel(w, u),
+            }
+        } else {
+            wheel(w, uniform(rng))
+        }
     }
 
     /// The directions of `dirs` (a bit set) whose neighbour the ant has not visited.
@@ -631,6 +687,13 @@ impl Walk<'_> {
     }
 }
 
+/// Two or three candidates of a move, directions and weights (see [`Walk::few`]).
+enum Few {
+    Two([usize; 2], [f64; 2]),
+    Three([usize; 3], [f64; 3]),
+    More,
+}
+
 /// The candidates one move gathers: direction and weight, `n` of them (slots from `n` on
 /// hold leftovers).
 #[derive(Default)]
@@ -663,50 +726,61 @@ impl Gathered {
     /// Eq. 2's roulette wheel at the uniform number `u` in [0, 1).
     #[inline(always)]
     fn roulette_at(&self, u: f64) -> usize {
-        if self.n == 1 {
-            // The only candidate (also when its weight is 0 or not finite).
-            return 0;
-        }
-        let w = &self.weights[..self.n];
-        let total: f64 = w.iter().sum();
-        if !is_positive_finite(total) {
-            return ((u * w.len() as f64) as usize).min(w.len() - 1);
-        }
-        let r = u * total;
-        let mut acc = 0.0;
-        for (i, x) in w.iter().enumerate() {
-            acc += x;
-            if r < acc {
-                return i;
-            }
-        }
-        // Rounding left r at the very top: the last candidate with a positive weight.
-        w.iter().rposition(|&x| x > 0.0).unwrap_or(w.len() - 1)
+        wheel(&self.weights[..self.n], u)
     }
 
     /// Eq. 9's argmax (see [`argmax`]).
     #[inline(always)]
     fn argmax(&self, rng: &mut AntRng) -> usize {
-        if self.n == 1 {
-            return 0;
-        }
-        let w = &self.weights[..self.n];
-        let best = w.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        // The candidates equal to the best, as a bit set.
-        let mut ties = 0u32;
-        for (i, &x) in w.iter().enumerate() {
-            ties |= ((x == best) as u32) << i;
-        }
-        let count = ties.count_ones() as usize;
-        if count > 1 {
-            let nth = ((uniform(rng) * count as f64) as usize).min(count - 1);
-            for _ in 0..nth {
-                ties &= ties - 1;
-            }
-        }
-        // With no candidate equal to the best (all NaN), the first.
-        (ties.trailing_zeros() as usize) & 7
+        best_of(&self.weights[..self.n], rng)
     }
+}
+
+/// Eq. 2's roulette wheel over `w` (one to eight weights) at the uniform number `u` in
+/// [0, 1). Called with a fixed-size array, it is unrolled and kept in registers.
+#[inline(always)]
+fn wheel(w: &[f64], u: f64) -> usize {
+    if w.len() == 1 {
+        // The only candidate (also when its weight is 0 or not finite).
+        return 0;
+    }
+    let total: f64 = w.iter().sum();
+    if !is_positive_finite(total) {
+        return ((u * w.len() as f64) as usize).min(w.len() - 1);
+    }
+    let r = u * total;
+    let mut acc = 0.0;
+    for (i, x) in w.iter().enumerate() {
+        acc += x;
+        if r < acc {
+            return i;
+        }
+    }
+    // Rounding left r at the very top: the last candidate with a positive weight.
+    w.iter().rposition(|&x| x > 0.0).unwrap_or(w.len() - 1)
+}
+
+/// Eq. 9's argmax over `w` (one to eight weights), ties broken by the ant's stream.
+#[inline(always)]
+fn best_of(w: &[f64], rng: &mut AntRng) -> usize {
+    if w.len() == 1 {
+        return 0;
+    }
+    let best = w.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    // The candidates equal to the best, as a bit set.
+    let mut ties = 0u32;
+    for (i, &x) in w.iter().enumerate() {
+        ties |= ((x == best) as u32) << i;
+    }
+    let count = ties.count_ones() as usize;
+    if count > 1 {
+        let nth = ((uniform(rng) * count as f64) as usize).min(count - 1);
+        for _ in 0..nth {
+            ties &= ties - 1;
+        }
+    }
+    // With no candidate equal to the best (all NaN), the first.
+    (ties.trailing_zeros() as usize) & 7
 }
 
 /// 0 < x < ∞ (false for NaN): the bit patterns of the positive finite numbers are
@@ -1067,6 +1141,91 @@ mod tests {
         ] {
             assert!(!is_positive_finite(x), "{x}");
         }
+    }
+
+    /// `Walk::few` weighs two or three candidates as `Walk::weigh` gathers them: the same
+    /// directions in the same order and the same weights bit for bit, for every cell of a
+    /// map with walls, every set of two or three of its moves, every last direction and
+    /// each form of η^β; and the wheel and the argmax pick the same from either.
+    #[test]
+    fn few_candidates_weigh_as_the_gathered_ones() {
+        use super::super::params::Config;
+        use crate::grid::{Diagonal, Grid};
+        let mut grid = Grid::new(7, 9);
+        for (r, c) in [(1, 2), (2, 2), (3, 5), (4, 5), (5, 1), (0, 7)] {
+            grid.set_blocked(Pos::new(r, c), true);
+        }
+        let (start, target) = (Pos::new(0, 0), Pos::new(6, 8));
+        let config = Config::default();
+        let nb = Neighbourhood::new(&grid, Diagonal::NoCornerCut);
+        let heuristic = Heuristic::new(&grid, start, target, &config.params, &config.strategies);
+        let pheromone = Pheromone::new(&grid, &nb, start, target, true, 1.0);
+        let walk = Walk {
+            nb: &nb,
+            pheromone: &pheromone,
+            heuristic: &heuristic,
+            settings: WalkSettings {
+                target: grid.index(target),
+                cols: grid.cols(),
+                guidance: None,
+                deterministic: true,
+                q0: 0.5,
+                q0_threshold: threshold(0.5),
+                dead_end: DeadEnd::Die,
+                ahead: None,
+            },
+        };
+        let Eta::Adaptive(table) = heuristic.eta() else {
+            panic!("the default η′ is a table");
+        };
+        let (adaptive, distance) = (adaptive_eta(table), distance_eta(0.3));
+        let travelled = travelled_eta(&heuristic);
+        let etas: [&dyn Fn(CellIndex, bool, bool, f64) -> f64; 3] =
+            [&adaptive, &distance, &travelled];
+        let mut rng = AntRng::seed_from_u64(11);
+        let mut checked = 0;
+        for cell in (0..grid.len()).filter(|&i| grid.is_free(grid.pos(i))) {
+            let mut buf = [0.0; 8];
+            let tau = pheromone.tau_alpha_from(cell, &mut buf).to_vec();
+            let mask = nb.mask(cell);
+            for dirs in (1..=255u8).filter(|&d| d & !mask == 0 && (2..=3).contains(&d.count_ones()))
+            {
+                for last in [None, Some(0), Some(1), Some(4), Some(7)] {
+                    let at = Stride {
+                        pos: cell,
+                        length: 3.5,
+                        turns: last.map_or(0, |l: u8| !(1 << l)),
+                        generation: 1,
+                        phi: 0,
+                        peak: i64::MAX,
+                    };
+                    for eta in etas {
+                        let mut c = Gathered::default();
+                        walk.weigh(&at, &tau, dirs, &eta, &mut c);
+                        let (d, w): (Vec<usize>, Vec<f64>) = match walk.few(&at, &tau, dirs, &eta) {
+                            Few::Two(d, w) => (d.to_vec(), w.to_vec()),
+                            Few::Three(d, w) => (d.to_vec(), w.to_vec()),
+                            Few::More => panic!("{dirs:#b} is two or three"),
+                        };
+                        let gathered: Vec<usize> =
+                            c.dirs[..c.n].iter().map(|&d| d.into()).collect();
+                        assert_eq!(d, gathered, "cell {cell} dirs {dirs:#b}");
+                        let bits = |w: &[f64]| w.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                        assert_eq!(
+                            bits(&w),
+                            bits(&c.weights[..c.n]),
+                            "cell {cell} dirs {dirs:#b}"
+                        );
+                        let u = uniform(&mut rng);
+                        assert_eq!(wheel(&w, u), c.roulette_at(u));
+                        let (mut r1, mut r2) = (rng.clone(), rng.clone());
+                        assert_eq!(best_of(&w, &mut r1), c.argmax(&mut r2));
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert!(checked > 1000, "{checked}");
     }
 
     #[test]
