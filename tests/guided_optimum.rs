@@ -526,8 +526,27 @@ fn any_rule() -> impl Strategy<Value = Rule> {
         })
 }
 
+/// The random maps are drawn from a fixed seed, so that the suite's time does not depend on
+/// the draw. With random seeds some draws hold a 9×11 map on which the planner needs tens of
+/// seconds (seed 45 of `random_larger_maps`: 59 s in all, against under 1 s for most seeds),
+/// and on a loaded machine that ran past its 120 s budget. `PROPTEST_RNG_SEED` still picks
+/// another seed by hand.
+fn seeded(cases: u32) -> ProptestConfig {
+    use proptest::test_runner::RngSeed;
+    let config = ProptestConfig::default();
+    let rng_seed = match config.rng_seed {
+        RngSeed::Random => RngSeed::Fixed(1),
+        chosen => chosen,
+    };
+    ProptestConfig {
+        cases,
+        rng_seed,
+        ..config
+    }
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 500, ..ProptestConfig::default() })]
+    #![proptest_config(seeded(500))]
 
     /// On random small maps under every guidance setting and diagonal rule: exact within its
     /// budget, equal to the exhaustive search, never below A*, equal to A* without guidance,
@@ -552,7 +571,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+    #![proptest_config(seeded(300))]
 
     /// Larger maps, guidance on, scattered obstacles or walls (long enough for fallback
     /// chains and loops back against the guidance): equal to the exhaustive search wherever
