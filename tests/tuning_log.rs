@@ -124,15 +124,10 @@ fn three_mid_run_changes_saved_with_p_replay_to_the_same_json_byte_for_byte() {
         .find(|p| p.extension().is_some_and(|x| x == "json"))
         .expect("the result JSON was exported");
 
-    let out = antlab(&["run", "--replay", &log_path.display().to_string(), "--json"]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let replay = replayed(&log_path, "tuned.log.ron");
     let workbench = std::fs::read(json).expect("read the export");
     assert_eq!(
-        String::from_utf8_lossy(&out.stdout),
+        replay,
         String::from_utf8_lossy(&workbench),
         "the replay prints what the workbench exported"
     );
@@ -147,9 +142,9 @@ fn three_mid_run_changes_saved_with_p_replay_to_the_same_json_byte_for_byte() {
         "{}",
         String::from_utf8_lossy(&elsewhere.stderr)
     );
-    assert_eq!(elsewhere.stdout, out.stdout);
+    assert_eq!(String::from_utf8_lossy(&elsewhere.stdout), replay);
     // And it is the run the workbench shows: its best path and length.
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let v: serde_json::Value = serde_json::from_str(&replay).expect("JSON");
     let best = a.colony().best().expect("a path");
     assert_eq!(v["best_length"].as_f64(), Some(best.length));
     assert_eq!(v["preset"]["a"].as_f64(), Some(1.5));
@@ -223,12 +218,7 @@ fn bad_logs_are_refused_with_file_line_and_column() {
     let good = a.tuning_log_now().to_ron();
     let ok = dir.path().join("good.log.ron");
     std::fs::write(&ok, &good).expect("write");
-    let out = antlab(&["run", "--replay", &ok.display().to_string(), "--json"]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    replayed(&ok, "good.log.ron");
 
     // A typo in a field name: ron's own error, with its position.
     refused(
@@ -455,23 +445,24 @@ fn x_exports_frame_figure_statistics_and_result_named_by_map_preset_seed_and_ite
     assert_eq!(files_in(&out_dir).len(), 10);
 }
 
+/// `antlab run --replay LOG --json`: its stdout, once it exited 0 (`what` names the case).
+fn replayed(log: &Path, what: &str) -> String {
+    let out = antlab(&["run", "--replay", &log.display().to_string(), "--json"]);
+    assert!(
+        out.status.success(),
+        "{what}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
 /// The replay of the app's log as it is now, through the binary, against the app's own
 /// result JSON.
 fn assert_replays(a: &App, dir: &Path, name: &str) -> TuningLog {
     let log = a.tuning_log_now();
     let path = dir.join(name);
     log.save(&path).expect("save the log");
-    let out = antlab(&["run", "--replay", &path.display().to_string(), "--json"]);
-    assert!(
-        out.status.success(),
-        "{name}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert_eq!(
-        String::from_utf8_lossy(&out.stdout),
-        a.result_json(),
-        "{name}"
-    );
+    assert_eq!(replayed(&path, name), a.result_json(), "{name}");
     log
 }
 
@@ -694,14 +685,8 @@ fn x_in_the_tuning_log_exports_with_the_log_and_the_log_replays_to_the_export() 
     );
     let frame = std::fs::read_to_string(find(".txt")).expect("the frame");
     assert!(!frame.contains("tuning log, oldest first"), "{frame}");
-    let out = antlab(&["run", "--replay", &log.display().to_string(), "--json"]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     assert_eq!(
-        String::from_utf8_lossy(&out.stdout),
+        replayed(&log, "the exported log"),
         std::fs::read_to_string(json).expect("read the export"),
         "the exported log replays to the exported result"
     );

@@ -62,7 +62,7 @@ impl App {
         )
     }
 
-    /// `X`: the four files of the current state.
+    /// `X`: the five files of the current state (from a list, of the workbench behind it).
     pub(crate) fn export(&mut self) {
         // From a list (the tuning log, messages…): the workbench behind it is exported.
         if matches!(self.ui.mode, Mode::Picker { .. }) {

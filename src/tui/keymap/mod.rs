@@ -419,18 +419,24 @@ impl Keymap {
 
     /// The label of the status-line hint that `command` shows under, if any.
     pub fn hint_label(&self, command: Command) -> Option<&'static str> {
-        self.bindings
-            .iter()
-            .find(|b| b.command == command)
-            .and_then(|b| b.hint.map(|h| h.label))
+        self.first_hint(command, |_| true)
     }
 
     /// [`Keymap::hint_label`] among the bindings that act in `mode` (a command can be bound
     /// in several scopes, under different labels).
     pub fn hint_label_in(&self, command: Command, mode: Scope) -> Option<&'static str> {
+        self.first_hint(command, |scope| mode.layers().contains(&scope))
+    }
+
+    /// The hint label of the first binding of `command` in a scope `in_scope` accepts.
+    fn first_hint(
+        &self,
+        command: Command,
+        in_scope: impl Fn(Scope) -> bool,
+    ) -> Option<&'static str> {
         self.bindings
             .iter()
-            .find(|b| b.command == command && mode.layers().contains(&b.scope))
+            .find(|b| b.command == command && in_scope(b.scope))
             .and_then(|b| b.hint.map(|h| h.label))
     }
 

@@ -6,7 +6,7 @@
 
 use super::params::wrap_words;
 use super::{fit_end, paint};
-use crate::experiment::paired::{Metric, PairedTest, mcnemar_p, p_text};
+use crate::experiment::paired::{Metric, mcnemar_p, p_text};
 use crate::experiment::stats::{Spread, TrialStats};
 use crate::tui::action::Command;
 use crate::tui::app::App;
@@ -51,10 +51,6 @@ fn p_value(p: f64) -> String {
         .trim_start_matches("p ")
         .trim_start_matches("= ")
         .to_string()
-}
-
-fn p_cell(t: &PairedTest) -> String {
-    p_value(t.p())
 }
 
 fn wlt(wins: usize, losses: usize, ties: usize) -> String {
@@ -124,7 +120,7 @@ fn lines(app: &App, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
             a,
             b,
             diff(m, d),
-            p_cell(t),
+            p_value(t.p()),
             wlt(t.wins, t.losses, t.ties),
         ))
     };
