@@ -295,6 +295,8 @@ pub struct Walk<'a> {
     pub nb: &'a Neighbourhood,
     pub pheromone: &'a Pheromone,
     pub heuristic: &'a Heuristic,
+    /// The moves from each cell at an ant's peak (see [`PeakMoves`]); may be empty.
+    pub peaks: &'a PeakMoves,
     pub settings: WalkSettings,
 }
 
@@ -479,8 +481,54 @@ impl Walk<'_> {
             Some(Guidance::Fixed(m)) => Some(m),
             Some(Guidance::FromCurrent(_)) => None,
         };
+        // Read through a local slice, not `self` (so not loaded again every move).
+        let peaks = &self.peaks.0[..];
         let mut moves = 0;
-        while moves < limit {
+        'moves: while moves < limit {
+            // At the ant's peak, from the table when there is one: no visited marks to look
+            // at, and the candidates' cells without the loads that wait on one another.
+            // One to three moves (with none guided the ant draws among the others, and a
+            // potential allows no more than three).
+            if at.phi == at.peak
+                && let Some(p) = peaks.get(at.pos).filter(|p| p.n != 0)
+            {
+                moves += 1;
+                let k = if p.n == 1 {
+                    // One candidate: it, and no draw.
+                    0
+                } else {
+                    let tau = edges.out_of(at.pos, &mut buf);
+                    let weight = |k: usize| {
+                        let d = usize::from(p.dirs[k] & 7);
+                        tau[d]
+                            * eta(
+                                p.cells[k] as CellIndex,
+                                d & 1 == 1,
+                                at.turns & (1 << d) != 0,
+                                at.length + step_of(d as u8),
+                            )
+                    };
+                    if p.n == 2 {
+                        self.choose(&[weight(0), weight(1)], &mut ant.rng) % 2
+                    } else {
+                        self.choose(&[weight(0), weight(1), weight(2)], &mut ant.rng) % 3
+                    }
+                };
+                let (d, j) = (usize::from(p.dirs[k] & 7), p.cells[k] as CellIndex);
+                ant.path.push(j);
+                marks.mark(j, at.generation);
+                at.pos = j;
+                at.length += step_of(d as u8);
+                at.turns = !(1 << d);
+                // A guided step rises (see `Ahead`): the ant is at its peak again.
+                at.phi += rise[d];
+                at.peak = at.phi;
+                if j == target {
+                    ant.status = AntStatus::Arrived;
+                    break 'moves;
+                }
+                continue;
+            }
             moves += 1;
             let mask = self.nb.mask(at.pos);
             let gmask = fixed.unwrap_or_else(|| self.guidance_mask(at.pos));
@@ -857,6 +905,55 @@ impl Stride {
     }
 }
 
+/// The guided moves out of every cell for an ant at its peak (see [`Ahead`]), where every
+/// guided step is unvisited, so that its candidates depend only on the cell: their cells
+/// and directions, read in one load. The other way, the chain from one cell to the next
+/// runs through three loads that wait on one another (the cell's mask, then a neighbour's
+/// offset, then its η'), and on the 20×20 trap map that chain was most of a move's time.
+/// Built at set-up on maps that get their tables then (see `EAGER_CELLS`); empty on larger
+/// ones, where the ants' time goes to memory instead, and when there is no potential.
+#[derive(Clone, Debug, Default)]
+pub struct PeakMoves(Vec<PeakMove>);
+
+/// One cell's entry in [`PeakMoves`]: its `n` allowed guided moves, in direction order.
+#[derive(Clone, Copy, Debug, Default)]
+#[repr(align(16))]
+struct PeakMove {
+    cells: [u32; 3],
+    dirs: [u8; 3],
+    n: u8,
+}
+
+impl PeakMoves {
+    /// The table for the guided directions of `ahead` on `nb`, or an empty one.
+    pub fn new(nb: &Neighbourhood, guidance: Option<Guidance>, ahead: Option<Ahead>) -> Self {
+        let (Some(Guidance::Fixed(guided)), Some(_)) = (guidance, ahead) else {
+            return PeakMoves::default();
+        };
+        let cells = nb.masks().len();
+        if u32::try_from(cells).is_err() {
+            return PeakMoves::default();
+        }
+        PeakMoves(
+            (0..cells)
+                .map(|cell| {
+                    let mut entry = PeakMove::default();
+                    let dirs = nb.mask(cell) & guided;
+                    if dirs.count_ones() <= 3 {
+                        for d in (0..8).filter(|d| dirs & (1 << d) != 0) {
+                            let k = usize::from(entry.n);
+                            entry.cells[k] = nb.neighbour(cell, d) as u32;
+                            entry.dirs[k] = d as u8;
+                            entry.n += 1;
+                        }
+                    }
+                    entry
+                })
+                .collect(),
+        )
+    }
+}
+
 /// A potential φ = a·x + b·y (paper coordinates, y up) that every guided direction raises,
 /// when the guided directions are fixed and such a one exists (with direction guidance
 /// from S under rule `both` and S, T in no common row or column: the three directions
@@ -1001,6 +1098,51 @@ mod tests {
         assert!(Ahead::of(None, 7).is_none());
         assert!(Ahead::of(Some(Guidance::FromCurrent(GuidanceRule::Both)), 7).is_none());
         assert!(Ahead::of(Some(Guidance::Fixed(0)), 7).is_none());
+    }
+
+    /// Each cell's entry lists its allowed guided moves, in direction order, with their
+    /// cells; the table is there only when the guidance admits a potential.
+    #[test]
+    fn the_peak_table_lists_every_cells_allowed_guided_moves() {
+        use crate::grid::{Diagonal, Grid};
+        let mut grid = Grid::new(6, 7);
+        for (r, c) in [(1, 1), (1, 2), (3, 4), (4, 4), (2, 6), (5, 0)] {
+            grid.set_blocked(Pos::new(r, c), true);
+        }
+        let mut tables = 0;
+        for diagonal in [Diagonal::NoCornerCut, Diagonal::Always, Diagonal::Never] {
+            let nb = Neighbourhood::new(&grid, diagonal);
+            for rule in [GuidanceRule::Both, GuidanceRule::Either] {
+                for (sx, sy) in [(1, -1), (-1, 1), (1, 1), (0, -1)] {
+                    let guidance = Some(Guidance::Fixed(guided_mask(sx, sy, rule)));
+                    let ahead = Ahead::of(guidance, grid.cols());
+                    let table = PeakMoves::new(&nb, guidance, ahead);
+                    assert_eq!(table.0.is_empty(), ahead.is_none(), "{rule:?} {sx} {sy}");
+                    if ahead.is_none() {
+                        continue;
+                    }
+                    tables += 1;
+                    for cell in 0..grid.len() {
+                        let guided = nb.mask(cell) & guided_mask(sx, sy, rule);
+                        let want: Vec<(u8, CellIndex)> = (0..8u8)
+                            .filter(|d| guided & (1 << d) != 0)
+                            .map(|d| (d, nb.neighbour(cell, usize::from(d))))
+                            .collect();
+                        let p = table.0[cell];
+                        let got: Vec<(u8, CellIndex)> = (0..usize::from(p.n))
+                            .map(|k| (p.dirs[k], p.cells[k] as CellIndex))
+                            .collect();
+                        assert_eq!(got, want, "{diagonal:?} {rule:?} {sx} {sy} cell {cell}");
+                    }
+                }
+            }
+        }
+        assert!(tables >= 6, "{tables}");
+        assert!(
+            PeakMoves::new(&Neighbourhood::new(&grid, Diagonal::Always), None, None)
+                .0
+                .is_empty()
+        );
     }
 
     #[test]
@@ -1164,6 +1306,7 @@ mod tests {
             nb: &nb,
             pheromone: &pheromone,
             heuristic: &heuristic,
+            peaks: &PeakMoves::default(),
             settings: WalkSettings {
                 target: grid.index(target),
                 cols: grid.cols(),

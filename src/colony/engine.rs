@@ -3,7 +3,8 @@
 //! is stepped and on however many threads its ants run.
 
 use super::ant::{
-    Ahead, Ant, AntStatus, Candidates, Guidance, Marks, Streams, Walk, WalkSettings, q0, threshold,
+    Ahead, Ant, AntStatus, Candidates, Guidance, Marks, PeakMoves, Streams, Walk, WalkSettings, q0,
+    threshold,
 };
 use super::heuristic::Heuristic;
 use super::lazy::EAGER_CELLS;
@@ -170,6 +171,8 @@ pub struct Colony {
     eager_updates: Option<bool>,
     /// See [`WalkSettings::ahead`].
     ahead: Option<Ahead>,
+    /// The moves at an ant's peak, for `ahead` (empty on a large map).
+    peaks: PeakMoves,
     /// Moves of the ants walked in bulk in the last iteration (a work estimate).
     last_moves: u64,
     parallel_min_moves: u64,
@@ -216,6 +219,12 @@ impl Colony {
             grid.len() <= eager_cells,
         );
         let guidance = Guidance::new(s, start, target);
+        let ahead = Ahead::of(guidance, grid.cols());
+        let peaks = if grid.len() <= eager_cells {
+            PeakMoves::new(&nb, guidance, ahead)
+        } else {
+            PeakMoves::default()
+        };
         let start_cell = grid.index(start);
         let mut colony = Colony {
             nb,
@@ -243,7 +252,8 @@ impl Colony {
             moves_at_begin: 0,
             views: WholeMapViews::default(),
             eager_updates: None,
-            ahead: Ahead::of(guidance, grid.cols()),
+            ahead,
+            peaks,
             last_moves: 0,
             parallel_min_moves: PARALLEL_MIN_MOVES,
             grid: grid.clone(),
@@ -293,6 +303,7 @@ impl Colony {
             nb: &self.nb,
             pheromone: &self.pheromone,
             heuristic: &self.heuristic,
+            peaks: &self.peaks,
             settings: self.settings(),
         };
         self.moves += walk.walk_to_end(&mut self.ants[self.current], &mut self.marks[0]);
@@ -316,6 +327,7 @@ impl Colony {
             nb: &self.nb,
             pheromone: &self.pheromone,
             heuristic: &self.heuristic,
+            peaks: &self.peaks,
             settings: self.settings(),
         };
         walk.advance(&mut self.ants[self.current], &mut self.marks[0]);
@@ -353,6 +365,7 @@ impl Colony {
             nb: &self.nb,
             pheromone: &self.pheromone,
             heuristic: &self.heuristic,
+            peaks: &self.peaks,
             settings: self.settings(),
         };
         let threads = rayon::current_num_threads();
@@ -394,6 +407,7 @@ impl Colony {
                     nb: &self.nb,
                     pheromone: &self.pheromone,
                     heuristic: &self.heuristic,
+                    peaks: &self.peaks,
                     settings,
                 };
                 let (ant, marks) = (&mut self.ants[index], &mut self.marks[0]);
@@ -454,6 +468,7 @@ impl Colony {
             nb: &self.nb,
             pheromone: &self.pheromone,
             heuristic: &self.heuristic,
+            peaks: &self.peaks,
             settings: self.settings(),
         }
     }
@@ -657,6 +672,7 @@ impl Colony {
             views,
             eager_updates,
             ahead: _,
+            peaks: _,
             last_moves,
             parallel_min_moves,
         } = self;
