@@ -566,7 +566,7 @@ impl Colony {
         if !eager {
             store_initial_once_walked(&mut self.pheromone, walked, self.grid.len());
             self.pheromone
-                .settle_cells(ants.iter().flat_map(|a| a.path().iter().copied()));
+                .settle_read(ants.iter().flat_map(|a| a.path().iter().copied()));
         }
         let limits = self.pheromone.limits();
         self.stats.push(IterationStats {

@@ -5,7 +5,7 @@
 
 use crate::grid::CellIndex;
 use bytemuck::allocation::zeroed_slice_box;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 /// Maps with at most this many cells (128×128) get their per-cell tables at set-up, where
 /// they cost well under a millisecond and the ants read plain arrays; larger ones fill them
@@ -62,6 +62,52 @@ impl<const N: usize> Clone for LazyCells<N> {
                 .table
                 .iter()
                 .map(|e| AtomicU64::new(e.load(Ordering::Relaxed)))
+                .collect(),
+        }
+    }
+}
+
+/// One mark per cell that threads may set at once (relaxed: a mark is only ever set, until
+/// the owner clears it), allocated zeroed like [`LazyCells`]; or none at all.
+#[derive(Debug, Default)]
+pub struct CellMarks {
+    marks: Box<[AtomicBool]>,
+}
+
+impl CellMarks {
+    pub fn new(cells: usize) -> Self {
+        CellMarks {
+            marks: zeroed_slice_box(cells),
+        }
+    }
+
+    /// Whether the marks are kept (false for [`CellMarks::default`]).
+    pub fn is_kept(&self) -> bool {
+        !self.marks.is_empty()
+    }
+
+    #[inline(always)]
+    pub fn mark(&self, cell: CellIndex) {
+        if let Some(m) = self.marks.get(cell) {
+            m.store(true, Ordering::Relaxed);
+        }
+    }
+
+    /// Whether `cell` was marked, clearing its mark.
+    pub fn take(&mut self, cell: CellIndex) -> bool {
+        self.marks
+            .get_mut(cell)
+            .is_some_and(|m| std::mem::replace(m.get_mut(), false))
+    }
+}
+
+impl Clone for CellMarks {
+    fn clone(&self) -> Self {
+        CellMarks {
+            marks: self
+                .marks
+                .iter()
+                .map(|m| AtomicBool::new(m.load(Ordering::Relaxed)))
                 .collect(),
         }
     }

@@ -8,8 +8,8 @@
 //! on the edges of the depositing paths. The maps are recorded; a cell's eight edges are
 //! stored together with the number of updates already applied to them, and the missing
 //! maps are applied, in order, when the cell is read. A cell that is deposited on, or that
-//! an ant walked through, is brought up to date at the update itself. So an update costs
-//! the depositing paths and the walked cells, not the map: on a 512×512 map, where ants
+//! an ant read on its walk, is brought up to date at the update itself. So an update costs
+//! the depositing paths and the cells read, not the map: on a 512×512 map, where ants
 //! see a few thousand of its 262,144 cells, this is what keeps the cost per move flat.
 //! The values read are bit for bit those of updating every edge every iteration (the same
 //! operations in the same order; the tests compare the two after every update).
@@ -20,7 +20,7 @@
 //! reinforces), its current value is that trajectory's current value.
 
 use super::heuristic::pow;
-use super::lazy::{EAGER_CELLS, LazyCells};
+use super::lazy::{CellMarks, EAGER_CELLS, LazyCells};
 use crate::grid::{CellIndex, Grid, Neighbourhood, Pos, euclidean};
 
 /// C(0) of Eq. 11: the initial concentration of the original ACO.
@@ -197,6 +197,9 @@ pub struct Pheromone {
     initial: InitialTau,
     /// Every edge's initial τ was stored at set-up ([`Pheromone::build`]'s `eager`).
     stored_at_start: bool,
+    /// On a map not stored at set-up, the cells an ant has read since they were last
+    /// settled (see [`Pheromone::settle_read`]).
+    read: CellMarks,
 }
 
 /// The eight edges out of one cell, as a move reads them.
@@ -247,6 +250,11 @@ impl Pheromone {
             limits: None,
             initial,
             stored_at_start: eager,
+            read: if eager {
+                CellMarks::default()
+            } else {
+                CellMarks::new(grid.len())
+            },
         };
         p.start_over();
         p
@@ -346,6 +354,7 @@ impl Pheromone {
     /// stored values when the cell is up to date, else brought up to date into `buf`.
     #[inline(always)]
     pub fn tau_alpha_from<'a>(&'a self, cell: CellIndex, buf: &'a mut CellEdges) -> &'a [f64] {
+        self.read.mark(cell);
         if self.is_current(cell) {
             let at = cell * 8..cell * 8 + 8;
             if self.alpha == 1.0 {
@@ -658,6 +667,22 @@ impl Pheromone {
         }
     }
 
+    /// [`Pheromone::settle_cells`] for the cells of `cells` that an ant has read since they
+    /// were last settled, on a map not stored at set-up; all of them on the others. Of the
+    /// cells a walk goes through, only those where an ant chose among moves were read (a
+    /// lone move needs no τ), and only those are likely to be read again soon: on a
+    /// 512×512 map, settling every cell walked cost more than the reads it saved.
+    pub fn settle_read(&mut self, cells: impl IntoIterator<Item = CellIndex>) {
+        if !self.read.is_kept() {
+            return self.settle_cells(cells);
+        }
+        for cell in cells {
+            if self.read.take(cell) {
+                self.settle(cell);
+            }
+        }
+    }
+
     /// Brings every edge up to date.
     pub fn settle_all(&mut self) {
         if !self.all_current {
@@ -720,6 +745,37 @@ mod tests {
         let n = Pheromone::new(&g, &nb, Pos::new(0, 0), Pos::new(2, 2), true, 1.0);
         assert!(n.tau(0, 0) < 1.0 && n.tau(0, 0) > 0.0);
         assert_eq!(n.tau(0, 7), 0.0);
+    }
+
+    /// On a map not stored at set-up, settling the cells of a walk settles those an ant
+    /// read, once each, and leaves the others to be caught up when read; on a map stored
+    /// at set-up it settles them all.
+    #[test]
+    fn settling_a_walk_settles_the_cells_read() {
+        let g = Grid::new(4, 5);
+        let nb = Neighbourhood::new(&g, Diagonal::NoCornerCut);
+        let (s, t) = (Pos::new(0, 0), Pos::new(3, 4));
+        let walk: Vec<CellIndex> = vec![0, 6, 12, 18, 19];
+        for stored in [false, true] {
+            let mut p = Pheromone::build(&g, &nb, (s, t), true, 1.0, stored);
+            p.update(&nb, 0.2, &[], None, false);
+            let mut buf = [0.0; 8];
+            for cell in [6, 18] {
+                p.tau_alpha_from(cell, &mut buf);
+            }
+            p.settle_read(walk.iter().copied());
+            let settled: Vec<bool> = walk.iter().map(|&c| p.is_current(c)).collect();
+            let want = if stored {
+                [true; 5]
+            } else {
+                [false, true, false, true, false]
+            };
+            assert_eq!(settled, want, "stored {stored}");
+            // The marks are cleared by settling: after the next update, nothing was read.
+            p.update(&nb, 0.2, &[], None, false);
+            p.settle_read(walk.iter().copied());
+            assert_eq!(walk.iter().any(|&c| p.is_current(c)), stored);
+        }
     }
 
     #[test]
@@ -863,6 +919,16 @@ mod tests {
                 match r.below(7) {
                     0 => lazy.settle_all(),
                     1 => lazy.settle_cells((0..r.below(g.len())).map(|_| r.below(g.len()))),
+                    4 => {
+                        // Reads mark cells; settling the read ones settles some of these.
+                        let mut buf = [0.0; 8];
+                        let read: Vec<CellIndex> =
+                            (0..r.below(g.len())).map(|_| r.below(g.len())).collect();
+                        for &cell in &read[..read.len() / 2] {
+                            lazy.tau_alpha_from(cell, &mut buf);
+                        }
+                        lazy.settle_read(read);
+                    }
                     2 if r.below(8) == 0 => {
                         alpha = [1.0, 0.5, 1.7][r.below(3)];
                         lazy.set_alpha(alpha);
