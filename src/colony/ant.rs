@@ -515,14 +515,7 @@ impl Walk<'_> {
                     }
                 };
                 let (d, j) = (usize::from(p.dirs[k] & 7), p.cells[k] as CellIndex);
-                ant.path.push(j);
-                marks.mark(j, at.generation);
-                at.pos = j;
-                at.length += step_of(d as u8);
-                at.turns = !(1 << d);
-                // A guided step rises (see `Ahead`): the ant is at its peak again.
-                at.phi += rise[d];
-                at.peak = at.phi;
+                at.step(d, j, rise[d], &mut ant.path, marks);
                 if j == target {
                     ant.status = AntStatus::Arrived;
                     break 'moves;
@@ -594,15 +587,9 @@ impl Walk<'_> {
                     }
                 }
             };
-            // Take the step.
-            let j = self.nb.neighbour(at.pos, d as usize);
-            ant.path.push(j);
-            marks.mark(j, at.generation);
-            at.pos = j;
-            at.length += step_of(d);
-            at.turns = !(1 << d);
-            at.phi += rise[usize::from(d & 7)];
-            at.peak = at.peak.max(at.phi);
+            let d = usize::from(d & 7);
+            let j = self.nb.neighbour(at.pos, d);
+            at.step(d, j, rise[d], &mut ant.path, marks);
             if j == target {
                 ant.status = AntStatus::Arrived;
                 break;
@@ -894,6 +881,25 @@ impl Stride {
             phi,
             peak,
         }
+    }
+
+    /// Takes the step in direction `d` into `j`, whose potential is `rise` higher.
+    #[inline(always)]
+    fn step(
+        &mut self,
+        d: usize,
+        j: CellIndex,
+        rise: i64,
+        path: &mut Vec<CellIndex>,
+        marks: &mut Marks,
+    ) {
+        path.push(j);
+        marks.mark(j, self.generation);
+        self.pos = j;
+        self.length += step_of(d as u8);
+        self.turns = !(1 << d);
+        self.phi += rise;
+        self.peak = self.peak.max(self.phi);
     }
 
     #[inline(always)]
