@@ -264,7 +264,8 @@ impl Pheromone {
     /// (and the initial τ of the cells computed so far, which depends only on the map, S
     /// and T): a new run on the same problem then costs a pass over the cells' stamps
     /// rather than the allocation and zeroing of τ. The values read afterwards are those of
-    /// a freshly built pheromone.
+    /// a freshly built pheromone. The marks of the cells read are kept too: a mark left from
+    /// the last run costs at most one settle, and clearing them would cost a pass.
     pub fn reset(&mut self) {
         self.applied.fill(NEVER_STORED);
         self.unstored = true;
