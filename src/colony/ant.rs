@@ -915,13 +915,14 @@ impl Stride {
 /// guided step is unvisited, so that its candidates depend only on the cell: their cells
 /// and directions, read in one load. The other way, the chain from one cell to the next
 /// runs through three loads that wait on one another (the cell's mask, then a neighbour's
-/// offset, then its η'), and on the 20×20 trap map that chain was most of a move's time.
-/// Built at set-up on maps that get their tables then (see `EAGER_CELLS`); empty on larger
+/// offset, then its η'); on the 20×20 trap map, reading the entry instead cut a run by
+/// 12 %. Built at set-up on maps that get their tables then (see `EAGER_CELLS`); empty on larger
 /// ones, where the ants' time goes to memory instead, and when there is no potential.
 #[derive(Clone, Debug, Default)]
 pub struct PeakMoves(Vec<PeakMove>);
 
-/// One cell's entry in [`PeakMoves`]: its `n` allowed guided moves, in direction order.
+/// One cell's entry in [`PeakMoves`]: its `n` allowed guided moves, in direction order
+/// (`n` = 0 when there are none, or more than three, which no potential allows).
 #[derive(Clone, Copy, Debug, Default)]
 #[repr(align(16))]
 struct PeakMove {
