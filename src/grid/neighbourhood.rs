@@ -174,7 +174,7 @@ mod tests {
             x ^= x >> 7;
             x ^= x << 17;
             let p = dense.pos(i);
-            dense.set_blocked(p, x % 3 == 0);
+            dense.set_blocked(p, x.is_multiple_of(3));
         }
         agree_with_can_step(&dense);
         agree_with_can_step(&Grid::new(1, 1));
