@@ -679,7 +679,7 @@ fn x_in_the_tuning_log_exports_with_the_log_and_the_log_replays_to_the_export() 
     };
     let (log, json) = (find(".log.ron"), find(".json"));
     assert!(
-        a.ui.message.text.starts_with("exported ") && a.ui.message.text.contains("ron"),
+        a.ui.message.text.starts_with("exported ") && a.ui.message.text.contains(",log.ron}"),
         "{}",
         a.ui.message.text
     );

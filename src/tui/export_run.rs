@@ -108,9 +108,13 @@ impl App {
         let stem = first
             .file_stem()
             .map_or(String::new(), |s| s.to_string_lossy().into_owned());
+        // What follows the stem in each name: `log.ron` for the log, not `ron`.
         let exts: Vec<String> = paths
             .iter()
-            .filter_map(|p| p.extension().map(|x| x.to_string_lossy().into_owned()))
+            .filter_map(|p| {
+                let name = p.file_name()?.to_string_lossy();
+                Some(name.strip_prefix(&format!("{stem}."))?.to_owned())
+            })
             .collect();
         self.ui.say(format!(
             "exported {stem}.{{{}}} to {}",
