@@ -548,8 +548,9 @@ impl Colony {
         };
         // Eagerly when the ants walked through more cells than the map has (updating every
         // edge is then the cheaper way) or when the whole map is being looked at (the
-        // pheromone overlay reads all of it); else lazily, the walked cells brought up to
-        // date now as they are read again next iteration. The values are the same.
+        // pheromone overlay reads all of it); else lazily, the walked cells that ants read
+        // brought up to date now, as they are likely to be read again next iteration. The
+        // values are the same.
         let walked = self.moves - self.moves_at_begin;
         let eager = self
             .eager_updates

@@ -86,9 +86,13 @@ impl CellMarks {
         !self.marks.is_empty()
     }
 
+    /// Marks `cell`. A mark already set is not written again, so that threads reading the
+    /// same cells do not take the cache line from one another.
     #[inline(always)]
     pub fn mark(&self, cell: CellIndex) {
-        if let Some(m) = self.marks.get(cell) {
+        if let Some(m) = self.marks.get(cell)
+            && !m.load(Ordering::Relaxed)
+        {
             m.store(true, Ordering::Relaxed);
         }
     }

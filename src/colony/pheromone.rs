@@ -8,9 +8,10 @@
 //! on the edges of the depositing paths. The maps are recorded; a cell's eight edges are
 //! stored together with the number of updates already applied to them, and the missing
 //! maps are applied, in order, when the cell is read. A cell that is deposited on, or that
-//! an ant read on its walk, is brought up to date at the update itself. So an update costs
-//! the depositing paths and the cells read, not the map: on a 512×512 map, where ants
-//! see a few thousand of its 262,144 cells, this is what keeps the cost per move flat.
+//! an ant read on the path it walked, is brought up to date at the update itself. So an
+//! update costs the depositing paths and the cells read, not the map: on a 512×512 map,
+//! where ants see a few thousand of its 262,144 cells, this is what keeps the cost per
+//! move flat.
 //! The values read are bit for bit those of updating every edge every iteration (the same
 //! operations in the same order; the tests compare the two after every update).
 //!
@@ -197,8 +198,10 @@ pub struct Pheromone {
     initial: InitialTau,
     /// Every edge's initial τ was stored at set-up ([`Pheromone::build`]'s `eager`).
     stored_at_start: bool,
-    /// On a map not stored at set-up, the cells an ant has read since they were last
-    /// settled (see [`Pheromone::settle_read`]).
+    /// On a map not stored at set-up, the cells an ant has read and that have not been
+    /// settled through [`Pheromone::settle_read`] since. A mark can outlast its reason (a
+    /// cell read and then left by a backtracking ant is on no path to settle; other ways of
+    /// settling leave marks alone): it then costs one settle later, never a value.
     read: CellMarks,
 }
 
