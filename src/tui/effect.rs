@@ -209,7 +209,7 @@ fn write_files(
 /// The length of the stem `names` share, before a `.` (the files of one export: `x.csv`,
 /// `x.json`, `x.log.ron` share `x`, so a second export is `x-2.csv`, …, `x-2.log.ron`);
 /// for one name its stem before the last `.`; None when they share none.
-fn common_stem<'a>(mut names: impl Iterator<Item = &'a str>) -> Option<usize> {
+pub(crate) fn common_stem<'a>(mut names: impl Iterator<Item = &'a str>) -> Option<usize> {
     let first = names.next()?;
     let mut prefix = first.len();
     let mut many = false;

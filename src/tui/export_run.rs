@@ -6,7 +6,7 @@
 //! and iteration; the writing is an effect, `update` only prepares it.
 
 use super::app::App;
-use super::effect::{Effect, Written};
+use super::effect::{Effect, Written, common_stem};
 use super::export;
 use super::mode::Mode;
 use super::svg::{self, Figure};
@@ -105,21 +105,20 @@ impl App {
             return;
         };
         let dir = first.parent().unwrap_or(Path::new("."));
-        let stem = first
-            .file_stem()
-            .map_or(String::new(), |s| s.to_string_lossy().into_owned());
-        // What follows the stem in each name: `log.ron` for the log, not `ron`.
-        let exts: Vec<String> = paths
+        let names: Vec<String> = paths
             .iter()
-            .filter_map(|p| {
-                let name = p.file_name()?.to_string_lossy();
-                Some(name.strip_prefix(&format!("{stem}."))?.to_owned())
-            })
+            .filter_map(|p| Some(p.file_name()?.to_string_lossy().into_owned()))
             .collect();
-        self.ui.say(format!(
-            "exported {stem}.{{{}}} to {}",
-            exts.join(","),
-            dir.join("").display()
-        ));
+        // The stem the files share (as the export named them) and what follows it in each
+        // name: `log.ron` for the log, not `ron`.
+        let files = match common_stem(names.iter().map(String::as_str)) {
+            Some(at) => {
+                let ends: Vec<&str> = names.iter().map(|n| &n[at + 1..]).collect();
+                format!("{}.{{{}}}", &names[0][..at], ends.join(","))
+            }
+            None => names.join(", "),
+        };
+        self.ui
+            .say(format!("exported {files} to {}", dir.join("").display()));
     }
 }
