@@ -499,14 +499,12 @@ impl Walk<'_> {
                 } else {
                     let tau = edges.out_of(at.pos, &mut buf);
                     let weight = |k: usize| {
-                        let d = usize::from(p.dirs[k] & 7);
-                        tau[d]
-                            * eta(
-                                p.cells[k] as CellIndex,
-                                d & 1 == 1,
-                                at.turns & (1 << d) != 0,
-                                at.length + step_of(d as u8),
-                            )
+                        at.weight(
+                            tau,
+                            usize::from(p.dirs[k] & 7),
+                            p.cells[k] as CellIndex,
+                            &eta,
+                        )
                     };
                     if p.n == 2 {
                         self.choose(&[weight(0), weight(1)], &mut ant.rng) % 2
@@ -617,15 +615,7 @@ impl Walk<'_> {
         if g2 & g2.wrapping_sub(1) != 0 {
             return Few::More;
         }
-        let weight = |d: usize| {
-            tau[d]
-                * eta(
-                    self.nb.neighbour(at.pos, d),
-                    d & 1 == 1,
-                    at.turns & (1 << d) != 0,
-                    at.length + step_of(d as u8),
-                )
-        };
+        let weight = |d: usize| at.weight(tau, d, self.nb.neighbour(at.pos, d), eta);
         let (d0, d1) = (
             dirs.trailing_zeros() as usize & 7,
             g1.trailing_zeros() as usize & 7,
@@ -686,13 +676,7 @@ impl Walk<'_> {
             let j = self.nb.neighbour(at.pos, d);
             let slot = c.n & 7;
             c.dirs[slot] = d as u8;
-            c.weights[slot] = tau[d]
-                * eta(
-                    j,
-                    d & 1 == 1,
-                    at.turns & (1 << d) != 0,
-                    at.length + step_of(d as u8),
-                );
+            c.weights[slot] = at.weight(tau, d, j, eta);
             c.n += 1;
         }
     }
@@ -883,6 +867,25 @@ impl Stride {
         }
     }
 
+    /// τ^α·η^β of the step in direction `d` into `j` (Eq. 2's numerator), from `tau`, τ^α
+    /// of the edges out of the ant's cell.
+    #[inline(always)]
+    fn weight(
+        &self,
+        tau: &[f64],
+        d: usize,
+        j: CellIndex,
+        eta: &impl Fn(CellIndex, bool, bool, f64) -> f64,
+    ) -> f64 {
+        tau[d]
+            * eta(
+                j,
+                d & 1 == 1,
+                self.turns & (1 << d) != 0,
+                self.length + step_of(d as u8),
+            )
+    }
+
     /// Takes the step in direction `d` into `j`, whose potential is `rise` higher.
     #[inline(always)]
     fn step(
@@ -916,8 +919,8 @@ impl Stride {
 /// and directions, read in one load. The other way, the chain from one cell to the next
 /// runs through three loads that wait on one another (the cell's mask, then a neighbour's
 /// offset, then its η'); on the 20×20 trap map, reading the entry instead cut a run by
-/// 12 %. Built at set-up on maps that get their tables then (see `EAGER_CELLS`); empty on larger
-/// ones, where the ants' time goes to memory instead, and when there is no potential.
+/// 12 %. Built at set-up on maps that get their tables then (see `EAGER_CELLS`); empty on
+/// larger ones, where the ants' time goes to memory instead, and when there is no potential.
 #[derive(Clone, Debug, Default)]
 pub struct PeakMoves(Vec<PeakMove>);
 
