@@ -126,14 +126,17 @@ fn on_allowed(mask: u8, v: f64) -> CellEdges {
     edges
 }
 
-/// Whether every edge of `mask` (not empty) equals `v` (false for NaN). The first allowed
-/// edge decides most answers; the others are compared as a bit set, without a branch per
-/// edge.
+/// Whether every edge of `mask` (not empty) equals `v` (false for NaN), the first allowed
+/// edge tested first: it decides most answers, in a pass over many cells.
 #[inline]
 fn all_allowed(edges: &CellEdges, mask: u8, v: f64) -> bool {
-    if edges[mask.trailing_zeros() as usize & 7] != v {
-        return false;
-    }
+    edges[mask.trailing_zeros() as usize & 7] == v && lanes_equal(edges, mask, v)
+}
+
+/// Whether every edge of `mask` equals `v` (false for NaN), as one comparison of every
+/// edge: with no load of a chosen edge, the catching up keeps its eight in registers.
+#[inline(always)]
+fn lanes_equal(edges: &CellEdges, mask: u8, v: f64) -> bool {
     let mut equal = 0u8;
     for (d, &e) in edges.iter().enumerate() {
         equal |= u8::from(e == v) << d;
@@ -184,6 +187,13 @@ pub struct Pheromone {
     applied: Vec<u32>,
     /// Every stored edge is up to date (the last update was made eagerly).
     all_current: bool,
+    /// The cells whose `applied` left [`NEVER_STORED`] since the last reset, unless
+    /// `all_written`: a reset then puts back those cells rather than the whole map (on a
+    /// 512×512 map a pass over 1 MiB).
+    written: Vec<CellIndex>,
+    /// Every cell's `applied` may have been written: a pass over the map, or more cells
+    /// than a pass costs to put back one by one.
+    all_written: bool,
     /// Some cells may be [`NEVER_STORED`].
     unstored: bool,
     /// Per cell, the directions a move may take (the edges the bounds apply to).
@@ -241,6 +251,8 @@ impl Pheromone {
             tau: vec![0.0; edges],
             applied: vec![NEVER_STORED; grid.len()],
             all_current: false,
+            written: Vec::new(),
+            all_written: false,
             unstored: true,
             masks: nb.masks().to_vec(),
             tau_alpha: if alpha == 1.0 {
@@ -270,7 +282,15 @@ impl Pheromone {
     /// a freshly built pheromone. The marks of the cells read are kept too: a mark left from
     /// the last run costs at most one settle, and clearing them would cost a pass.
     pub fn reset(&mut self) {
-        self.applied.fill(NEVER_STORED);
+        if self.all_written {
+            self.applied.fill(NEVER_STORED);
+        } else {
+            for &cell in &self.written {
+                self.applied[cell] = NEVER_STORED;
+            }
+        }
+        self.written.clear();
+        self.all_written = false;
         self.unstored = true;
         self.all_current = false;
         self.updates.clear();
@@ -300,6 +320,7 @@ impl Pheromone {
             return;
         }
         self.unstored = false;
+        self.all_written = true;
         let initial = &self.initial;
         // The initial τ of an edge depends only on the cell it enters: once per cell.
         let into: Vec<f64> = if initial.nonuniform {
@@ -404,39 +425,45 @@ impl Pheromone {
     /// The eight edges of `cell` as of now.
     #[inline]
     fn current(&self, cell: CellIndex) -> CellEdges {
-        self.caught_up(cell).0
+        self.caught_up(cell, false).0
     }
 
     /// The eight edges of `cell` as of now, and its state once up to date: a stamp of
-    /// now, or on a reference trajectory.
-    fn caught_up(&self, cell: CellIndex) -> (CellEdges, u32) {
-        let mut out = [0.0; 8];
-        out.copy_from_slice(&self.tau[cell * 8..cell * 8 + 8]);
+    /// now, or on a reference trajectory. The trajectories are compared after every eighth
+    /// update, and with `to_store` also after the last, so that a cell stored follows the
+    /// trajectory it has met: an edge that meets one follows it from then on, so comparing
+    /// less often catches up a few updates more and never changes a value.
+    fn caught_up(&self, cell: CellIndex, to_store: bool) -> (CellEdges, u32) {
+        // The stored edges are loaded only when they are used: a cell never stored has
+        // none, and on a large map its line of τ is rarely in cache.
+        let stored = || -> CellEdges {
+            let mut out = [0.0; 8];
+            out.copy_from_slice(&self.tau[cell * 8..cell * 8 + 8]);
+            out
+        };
         if self.is_current(cell) {
-            return (out, self.now());
+            return (stored(), self.now());
         }
         let mask = self.masks[cell];
         let last = || self.updates[self.updates.len() - 1];
-        let from = match self.applied[cell] {
+        let (mut out, from) = match self.applied[cell] {
             ON_FLOOR => return (on_allowed(mask, last().floor), ON_FLOOR),
             ON_UNIFORM => return (on_allowed(mask, last().uniform), ON_UNIFORM),
-            NEVER_STORED => {
-                out = self.initial.edges(cell, mask);
-                0
-            }
-            stamp => stamp as usize - 1,
+            NEVER_STORED => (self.initial.edges(cell, mask), 0),
+            stamp => (stored(), stamp as usize - 1),
         };
         if mask == 0 {
             // No move out of the cell: its edges are 0 and stay 0.
             return (out, self.now());
         }
         // The missing maps in order, on the eight edges at once, cut short once every
-        // allowed edge meets a reference trajectory. The bounds are applied to all eight
-        // lanes without a test per edge (so that the compiler can use vector
+        // allowed edge is found on a reference trajectory. The bounds are applied to all
+        // eight lanes without a test per edge (so that the compiler can use vector
         // instructions); the edges no move may take, 0 before and after (the bounds leave
         // them alone), are set back to 0 at the end. Lanes do not mix, so the allowed
         // edges get exactly the values of the map applied edge by edge.
-        for u in &self.updates[from..] {
+        let pending = &self.updates[from..];
+        for (done, u) in pending.iter().enumerate() {
             match u.bounds {
                 Some((lo, hi)) => {
                     for v in &mut out {
@@ -449,16 +476,20 @@ impl Pheromone {
                     }
                 }
             }
-            if all_allowed(&out, mask, u.floor) {
-                return (on_allowed(mask, last().floor), ON_FLOOR);
-            }
-            if all_allowed(&out, mask, u.uniform) {
-                return (on_allowed(mask, last().uniform), ON_UNIFORM);
+            if done % 8 == 7 || (to_store && done + 1 == pending.len()) {
+                if lanes_equal(&out, mask, u.floor) {
+                    return (on_allowed(mask, last().floor), ON_FLOOR);
+                }
+                if lanes_equal(&out, mask, u.uniform) {
+                    return (on_allowed(mask, last().uniform), ON_UNIFORM);
+                }
             }
         }
-        for (d, v) in out.iter_mut().enumerate() {
-            if mask & (1 << d) == 0 {
-                *v = 0.0;
+        if mask != 0xFF {
+            for (d, v) in out.iter_mut().enumerate() {
+                if mask & (1 << d) == 0 {
+                    *v = 0.0;
+                }
             }
         }
         (out, self.now())
@@ -506,11 +537,26 @@ impl Pheromone {
         }
     }
 
+    /// Records that `cell`'s `applied` is about to be written (see `written`). Past a
+    /// sixteenth of the map, a pass costs less than as many scattered writes.
+    #[inline]
+    fn note_written(&mut self, cell: CellIndex) {
+        if self.applied[cell] == NEVER_STORED && !self.all_written {
+            if self.written.len() < self.applied.len() / 16 {
+                self.written.push(cell);
+            } else {
+                self.all_written = true;
+                self.written.clear();
+            }
+        }
+    }
+
     /// Stores `cell`'s edges as of now.
     fn materialise(&mut self, cell: CellIndex) {
         if !self.is_current(cell) {
             let edges = self.current(cell);
             self.tau[cell * 8..cell * 8 + 8].copy_from_slice(&edges);
+            self.note_written(cell);
             self.applied[cell] = self.now();
             self.refresh_alpha(cell);
         }
@@ -523,8 +569,24 @@ impl Pheromone {
         if self.is_current(cell) || state == ON_FLOOR || state == ON_UNIFORM {
             return;
         }
-        let (edges, state) = self.caught_up(cell);
+        if state + 1 == self.now() && state != NEVER_STORED {
+            // One update behind (a cell read every iteration): that update in place, as
+            // the eager update makes it. The cell keeps a stamp, with no comparison to the
+            // trajectories: had its edges met one, catching them up gives the same values.
+            let u = self.updates[self.updates.len() - 1];
+            for t in &mut self.tau[cell * 8..cell * 8 + 8] {
+                *t *= u.keep;
+            }
+            if let Some((lo, hi)) = u.bounds {
+                self.clamp_cell(cell, lo, hi);
+            }
+            self.applied[cell] = state + 1;
+            self.refresh_alpha(cell);
+            return;
+        }
+        let (edges, state) = self.caught_up(cell, true);
         self.tau[cell * 8..cell * 8 + 8].copy_from_slice(&edges);
+        self.note_written(cell);
         self.applied[cell] = state;
         self.refresh_alpha(cell);
     }
@@ -620,6 +682,7 @@ impl Pheromone {
     /// again get its edges without catching up every update since (after an eager update
     /// most cells of a large map sit on one). The others are stamped with now.
     fn stamp_all(&mut self) {
+        self.all_written = true;
         let now = self.now();
         let Some(last) = self.updates.last().copied() else {
             self.applied.fill(now);

@@ -748,9 +748,13 @@ fn a_restarted_colony_runs_as_a_new_one() {
     let text = std::fs::read_to_string(dir.join("arena.map.scen")).unwrap();
     let sc = &crate::grid::parse_scen(&text, "arena").unwrap()[60];
     let (rooms, s, t) = map(ROOMS);
+    // A wide open map with S and T close together: not stored at set-up, its ants read a
+    // few hundred of its cells, so a restart puts back only the cells written.
+    let wide = (Grid::new(160, 160), Pos::new(3, 2), Pos::new(11, 15));
     let maps = [
         ("rooms", (rooms, s, t)),
         ("arena", (arena.grid, sc.start, sc.goal)),
+        ("wide", wide),
     ];
     let settings: &[&[&str]] = &[
         &[],
