@@ -216,8 +216,12 @@ pub struct Ant {
 
 impl Ant {
     pub fn new(start: CellIndex) -> Self {
+        // Room for a walk across a 128×128 map before the path first grows: a restarted
+        // colony's ants are new, and each doubling from one cell is a reallocation.
+        let mut path = Vec::with_capacity(256);
+        path.push(start);
         Ant {
-            path: vec![start],
+            path,
             pos: start,
             length: 0.0,
             status: AntStatus::Waiting,
