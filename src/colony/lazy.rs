@@ -44,6 +44,13 @@ impl<const N: usize> LazyCells<N> {
         }
     }
 
+    /// Value `k` of cell `j`, if computed.
+    #[inline(always)]
+    pub fn known(&self, j: CellIndex, k: usize) -> Option<f64> {
+        let bits = self.table[N * j + k].load(Ordering::Relaxed);
+        (bits != 0).then(|| f64::from_bits(bits))
+    }
+
     #[cold]
     #[inline(never)]
     fn fill(&self, j: CellIndex, compute: impl FnOnce(CellIndex) -> [f64; N]) -> [f64; N] {

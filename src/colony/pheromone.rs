@@ -102,15 +102,34 @@ impl InitialTau {
         if !self.nonuniform {
             return on_allowed(mask, C0);
         }
-        let mut edges = [0.0; 8];
-        let mut dirs = mask;
-        while dirs != 0 {
-            let d = dirs.trailing_zeros() as usize;
-            dirs &= dirs - 1;
-            let j = (cell as isize + self.offsets[d]) as CellIndex;
-            edges[d] = self.entering.get(j, 0, |j| [self.entering(j)]);
+        let j = |d: usize| (cell as isize + self.offsets[d]) as CellIndex;
+        // The values not yet computed are computed first, out of line, so that the values
+        // are then read with no call in between: across a call every vector register is
+        // saved to memory, and catching up would load the edges back in pairs from single
+        // stores, which the processor cannot forward.
+        let mut missing = false;
+        for d in 0..8 {
+            missing |= mask & (1 << d) != 0 && self.entering.known(j(d), 0).is_none();
         }
-        edges
+        if missing {
+            self.compute_entering(cell, mask);
+        }
+        std::array::from_fn(|d| {
+            if mask & (1 << d) != 0 {
+                self.entering.known(j(d), 0).unwrap_or(0.0)
+            } else {
+                0.0
+            }
+        })
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn compute_entering(&self, cell: CellIndex, mask: u8) {
+        for d in (0..8).filter(|d| mask & (1 << d) != 0) {
+            let j = (cell as isize + self.offsets[d]) as CellIndex;
+            self.entering.get(j, 0, |j| [self.entering(j)]);
+        }
     }
 }
 
@@ -463,6 +482,18 @@ impl Pheromone {
         // them alone), are set back to 0 at the end. Lanes do not mix, so the allowed
         // edges get exactly the values of the map applied edge by edge.
         let pending = &self.updates[from..];
+        // The edges as of now when `out`, as of update `u`, is on a reference trajectory
+        // (compared with `equal`; the floor only once the bounds have applied).
+        let on_trajectory =
+            |out: &CellEdges, u: &Update, equal: fn(&CellEdges, u8, f64) -> bool| {
+                if !u.floor.is_nan() && equal(out, mask, u.floor) {
+                    Some((on_allowed(mask, last().floor), ON_FLOOR))
+                } else if equal(out, mask, u.uniform) {
+                    Some((on_allowed(mask, last().uniform), ON_UNIFORM))
+                } else {
+                    None
+                }
+            };
         for (done, u) in pending.iter().enumerate() {
             match u.bounds {
                 Some((lo, hi)) => {
@@ -476,14 +507,17 @@ impl Pheromone {
                     }
                 }
             }
-            if done % 8 == 7 || (to_store && done + 1 == pending.len()) {
-                if lanes_equal(&out, mask, u.floor) {
-                    return (on_allowed(mask, last().floor), ON_FLOOR);
-                }
-                if lanes_equal(&out, mask, u.uniform) {
-                    return (on_allowed(mask, last().uniform), ON_UNIFORM);
-                }
+            if done % 8 == 7
+                && let Some(found) = on_trajectory(&out, u, lanes_equal)
+            {
+                return found;
             }
+        }
+        if to_store
+            && !pending.len().is_multiple_of(8)
+            && let Some(found) = on_trajectory(&out, &pending[pending.len() - 1], all_allowed)
+        {
+            return found;
         }
         if mask != 0xFF {
             for (d, v) in out.iter_mut().enumerate() {
