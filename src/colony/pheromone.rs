@@ -67,6 +67,9 @@ struct InitialTau {
     /// Per cell, the initial τ of the edges entering it once computed (a cell not yet
     /// stored may be read many times, and each value is read by eight cells).
     entering: LazyCells<1>,
+    /// With `nonuniform`, the initial τ entering every cell, once a pass over the map has
+    /// computed them (see [`Pheromone::store_initial`]); kept for the runs after a reset.
+    every: Vec<f64>,
 }
 
 impl InitialTau {
@@ -87,6 +90,7 @@ impl InitialTau {
             cols: grid.cols(),
             offsets: nb.offsets(),
             entering: LazyCells::new(cached),
+            every: Vec::new(),
         }
     }
 
@@ -340,13 +344,15 @@ impl Pheromone {
         }
         self.unstored = false;
         self.all_written = true;
+        // The initial τ of an edge depends only on the cell it enters: once per cell, and
+        // once for every run on the problem (a batch restarts its colony for each).
+        if self.initial.nonuniform && self.initial.every.is_empty() {
+            let initial = &self.initial;
+            let every = (0..self.masks.len()).map(|j| initial.entering(j)).collect();
+            self.initial.every = every;
+        }
         let initial = &self.initial;
-        // The initial τ of an edge depends only on the cell it enters: once per cell.
-        let into: Vec<f64> = if initial.nonuniform {
-            (0..self.masks.len()).map(|j| initial.entering(j)).collect()
-        } else {
-            Vec::new()
-        };
+        let into = &initial.every;
         let neighbour = |i: CellIndex, d: usize| (i as isize + initial.offsets[d]) as CellIndex;
         let cells = self.tau.chunks_exact_mut(8).zip(&mut self.applied);
         for (i, ((edges, applied), &mask)) in cells.zip(&self.masks).enumerate() {
