@@ -300,10 +300,11 @@ impl Pheromone {
 
     /// Back to the initial pheromone, as [`Pheromone::build`] left it, keeping the tables
     /// (and the initial τ of the cells computed so far, which depends only on the map, S
-    /// and T): a new run on the same problem then costs a pass over the cells' stamps
-    /// rather than the allocation and zeroing of τ. The values read afterwards are those of
-    /// a freshly built pheromone. The marks of the cells read are kept too: a mark left from
-    /// the last run costs at most one settle, and clearing them would cost a pass.
+    /// and T): a new run on the same problem then costs putting back the stamps written
+    /// (a pass over them all when many were) rather than the allocation and zeroing of τ.
+    /// The values read afterwards are those of a freshly built pheromone. The marks of the
+    /// cells read are kept too: a mark left from the last run costs at most one settle, and
+    /// clearing them would cost a pass.
     pub fn reset(&mut self) {
         if self.all_written {
             self.applied.fill(NEVER_STORED);
