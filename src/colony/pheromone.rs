@@ -841,6 +841,45 @@ mod tests {
         assert!((nonuniform_initial(s, t, Pos::new(0, 1)) - 0.988_869).abs() < 1e-6);
     }
 
+    /// Every allowed edge starts at Eq. 11 for the cell it enters, computed here by hand,
+    /// whether the map is stored at set-up or filled as read, and again after a reset (when
+    /// the values computed in the first run are reused).
+    #[test]
+    fn eq11_on_every_edge_stored_or_read_and_after_a_reset() {
+        let mut g = Grid::new(7, 9);
+        for (r, c) in [(1, 1), (2, 5), (3, 3), (5, 7)] {
+            g.set_blocked(Pos::new(r, c), true);
+        }
+        let nb = Neighbourhood::new(&g, Diagonal::NoCornerCut);
+        let (s, t) = (Pos::new(0, 2), Pos::new(6, 8));
+        let dist = |a: Pos, b: Pos| {
+            let (dr, dc) = (a.row.abs_diff(b.row) as f64, a.col.abs_diff(b.col) as f64);
+            dr.hypot(dc)
+        };
+        let by_hand = |j: Pos| dist(s, t) / (dist(s, j) + dist(j, t));
+        for stored in [true, false] {
+            let mut p = Pheromone::build(&g, &nb, (s, t), true, 1.0, stored);
+            for round in 0..3 {
+                if round == 2 {
+                    p.store_initial();
+                }
+                let mut checked = 0;
+                for cell in 0..g.len() {
+                    for (d, j) in nb.moves(cell) {
+                        let (got, want) = (p.tau(cell, d), by_hand(g.pos(j)));
+                        assert!(
+                            (got - want).abs() <= 1e-12 * want,
+                            "stored {stored} round {round}: edge {cell}·{d}: {got}, by hand {want}"
+                        );
+                        checked += 1;
+                    }
+                }
+                assert!(checked > 200, "{checked}");
+                p.reset();
+            }
+        }
+    }
+
     #[test]
     fn edges_into_obstacles_start_at_zero_and_uniform_elsewhere() {
         let mut g = Grid::new(3, 3);
