@@ -64,24 +64,16 @@ struct InitialTau {
     cols: usize,
     /// Index offset of each direction's neighbour ([`Neighbourhood::offsets`]).
     offsets: [isize; 8],
-    /// Per cell, the initial τ of the edges entering it once computed (a cell not yet
-    /// stored may be read many times, and each value is read by eight cells).
+    /// With `nonuniform`, per cell, the initial τ of the edges entering it once computed:
+    /// a cell not yet stored may be read many times, each value is read by eight cells,
+    /// and the values, which depend only on the map, S and T, serve every run after a
+    /// reset (a batch restarts its colony for each).
     entering: LazyCells<1>,
-    /// With `nonuniform`, the initial τ entering every cell, once a pass over the map has
-    /// computed them (see [`Pheromone::store_initial`]); kept for the runs after a reset.
-    every: Vec<f64>,
 }
 
 impl InitialTau {
-    /// With `lazy`, room for the values computed as cells are read.
-    fn new(
-        nb: &Neighbourhood,
-        grid: &Grid,
-        (start, target): (Pos, Pos),
-        nonuniform: bool,
-        lazy: bool,
-    ) -> Self {
-        let cached = if nonuniform && lazy { grid.len() } else { 0 };
+    fn new(nb: &Neighbourhood, grid: &Grid, (start, target): (Pos, Pos), nonuniform: bool) -> Self {
+        let cached = if nonuniform { grid.len() } else { 0 };
         InitialTau {
             nonuniform,
             start,
@@ -90,7 +82,6 @@ impl InitialTau {
             cols: grid.cols(),
             offsets: nb.offsets(),
             entering: LazyCells::new(cached),
-            every: Vec::new(),
         }
     }
 
@@ -100,13 +91,25 @@ impl InitialTau {
         initial_with(self.d_st, self.start, self.target, pj)
     }
 
+    /// The neighbour of `cell` in direction `d` ([`Neighbourhood::neighbour`]).
+    #[inline(always)]
+    fn neighbour(&self, cell: CellIndex, d: usize) -> CellIndex {
+        (cell as isize + self.offsets[d]) as CellIndex
+    }
+
+    /// The initial τ of an edge into free cell `j` with `nonuniform`, computed once.
+    #[inline(always)]
+    fn into(&self, j: CellIndex) -> f64 {
+        self.entering.get(j, 0, |j| [self.entering(j)])
+    }
+
     /// The initial τ of the edges out of `cell`, whose allowed moves are `mask`.
     #[inline]
     fn edges(&self, cell: CellIndex, mask: u8) -> CellEdges {
         if !self.nonuniform {
             return on_allowed(mask, C0);
         }
-        let j = |d: usize| (cell as isize + self.offsets[d]) as CellIndex;
+        let j = |d: usize| self.neighbour(cell, d);
         // The values not yet computed are computed first, out of line, so that the values
         // are then read with no call in between: across a call every vector register is
         // saved to memory, and catching up would load the edges back in pairs from single
@@ -131,8 +134,7 @@ impl InitialTau {
     #[inline(never)]
     fn compute_entering(&self, cell: CellIndex, mask: u8) {
         for d in (0..8).filter(|d| mask & (1 << d) != 0) {
-            let j = (cell as isize + self.offsets[d]) as CellIndex;
-            self.entering.get(j, 0, |j| [self.entering(j)]);
+            self.into(self.neighbour(cell, d));
         }
     }
 }
@@ -267,7 +269,7 @@ impl Pheromone {
         alpha: f64,
         eager: bool,
     ) -> Self {
-        let initial = InitialTau::new(nb, grid, (start, target), nonuniform, !eager);
+        let initial = InitialTau::new(nb, grid, (start, target), nonuniform);
         let edges = grid.len() * 8;
         let mut p = Pheromone {
             // `vec!` of zeros: no pass over the map.
@@ -345,16 +347,9 @@ impl Pheromone {
         }
         self.unstored = false;
         self.all_written = true;
-        // The initial τ of an edge depends only on the cell it enters: once per cell, and
-        // once for every run on the problem (a batch restarts its colony for each).
-        if self.initial.nonuniform && self.initial.every.is_empty() {
-            let initial = &self.initial;
-            let every = (0..self.masks.len()).map(|j| initial.entering(j)).collect();
-            self.initial.every = every;
-        }
+        // The initial τ of an edge depends only on the cell it enters: once per cell (see
+        // `InitialTau::entering`).
         let initial = &self.initial;
-        let into = &initial.every;
-        let neighbour = |i: CellIndex, d: usize| (i as isize + initial.offsets[d]) as CellIndex;
         let cells = self.tau.chunks_exact_mut(8).zip(&mut self.applied);
         for (i, ((edges, applied), &mask)) in cells.zip(&self.masks).enumerate() {
             if *applied != NEVER_STORED {
@@ -367,14 +362,14 @@ impl Pheromone {
             } else if mask == 0xFF {
                 // Every move allowed (most cells of an open map): no test per edge.
                 for (d, e) in edges.iter_mut().enumerate() {
-                    *e = into[neighbour(i, d)];
+                    *e = initial.into(initial.neighbour(i, d));
                 }
             } else {
                 let mut dirs = mask;
                 while dirs != 0 {
                     let d = dirs.trailing_zeros() as usize;
                     dirs &= dirs - 1;
-                    edges[d] = into[neighbour(i, d)];
+                    edges[d] = initial.into(initial.neighbour(i, d));
                 }
             }
         }
