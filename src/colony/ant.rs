@@ -503,12 +503,8 @@ impl Walk<'_> {
                 } else {
                     let tau = edges.out_of(at.pos, &mut buf);
                     let weight = |k: usize| {
-                        at.weight(
-                            tau,
-                            usize::from(p.dirs[k] & 7),
-                            p.cells[k] as CellIndex,
-                            &eta,
-                        )
+                        let (d, j) = p.step(k);
+                        at.weight(tau, d, j, &eta)
                     };
                     if p.n == 2 {
                         self.choose(&[weight(0), weight(1)], &mut ant.rng) % 2
@@ -516,7 +512,7 @@ impl Walk<'_> {
                         self.choose(&[weight(0), weight(1), weight(2)], &mut ant.rng) % 3
                     }
                 };
-                let (d, j) = (usize::from(p.dirs[k] & 7), p.cells[k] as CellIndex);
+                let (d, j) = p.step(k);
                 at.step(d, j, rise[d], &mut ant.path, marks);
                 if j == target {
                     ant.status = AntStatus::Arrived;
@@ -936,6 +932,14 @@ struct PeakMove {
     cells: [u32; 3],
     dirs: [u8; 3],
     n: u8,
+}
+
+impl PeakMove {
+    /// Move `k`: its direction and the cell it enters.
+    #[inline(always)]
+    fn step(&self, k: usize) -> (usize, CellIndex) {
+        (usize::from(self.dirs[k] & 7), self.cells[k] as CellIndex)
+    }
 }
 
 impl PeakMoves {
