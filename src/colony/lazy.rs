@@ -51,6 +51,25 @@ impl<const N: usize> LazyCells<N> {
         (bits != 0).then(|| f64::from_bits(bits))
     }
 
+    /// Computes the values of every cell not yet computed, so that
+    /// [`LazyCells::computed`] may read any of them.
+    pub fn compute_every(&self, compute: impl Fn(CellIndex) -> [f64; N]) {
+        for j in 0..self.len() {
+            if self.table[N * j..N * j + N]
+                .iter()
+                .any(|e| e.load(Ordering::Relaxed) == 0)
+            {
+                self.fill(j, &compute);
+            }
+        }
+    }
+
+    /// The values as computed so far, read with no test (see [`Computed`]).
+    #[inline(always)]
+    pub fn computed(&self) -> Computed<'_, N> {
+        Computed(&self.table)
+    }
+
     #[cold]
     #[inline(never)]
     fn fill(&self, j: CellIndex, compute: impl FnOnce(CellIndex) -> [f64; N]) -> [f64; N] {
@@ -71,6 +90,21 @@ impl<const N: usize> Clone for LazyCells<N> {
                 .map(|e| AtomicU64::new(e.load(Ordering::Relaxed)))
                 .collect(),
         }
+    }
+}
+
+/// The values of a [`LazyCells`], read with no test of whether each is computed: a value
+/// not computed reads as 0 (a computed value whose bits are 0 is 0), so they are read after
+/// [`LazyCells::compute_every`]. A copy of the table's address and length that a loop keeps
+/// in registers.
+#[derive(Clone, Copy, Debug)]
+pub struct Computed<'a, const N: usize>(&'a [AtomicU64]);
+
+impl<const N: usize> Computed<'_, N> {
+    /// Value `k` of cell `j`.
+    #[inline(always)]
+    pub fn get(self, j: CellIndex, k: usize) -> f64 {
+        f64::from_bits(self.0[N * j + k].load(Ordering::Relaxed))
     }
 }
 

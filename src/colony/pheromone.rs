@@ -21,7 +21,7 @@
 //! reinforces), its current value is that trajectory's current value.
 
 use super::heuristic::pow;
-use super::lazy::{CellMarks, EAGER_CELLS, LazyCells};
+use super::lazy::{CellMarks, Computed, EAGER_CELLS, LazyCells};
 use crate::grid::{CellIndex, Grid, Neighbourhood, Pos, euclidean};
 
 /// C(0) of Eq. 11: the initial concentration of the original ACO.
@@ -130,6 +130,20 @@ impl InitialTau {
         })
     }
 
+    /// Computes the initial τ entering every cell not yet computed.
+    fn compute_every(&self) {
+        if self.nonuniform {
+            self.entering.compute_every(|j| [self.entering(j)]);
+        }
+    }
+
+    /// The initial τ entering each cell, once computed (after
+    /// [`InitialTau::compute_every`]), index 0 of the cell.
+    #[inline(always)]
+    fn computed(&self) -> Computed<'_, 1> {
+        self.entering.computed()
+    }
+
     #[cold]
     #[inline(never)]
     fn compute_entering(&self, cell: CellIndex, mask: u8) {
@@ -206,7 +220,7 @@ impl Update {
 pub struct Pheromone {
     /// τ per edge, index `cell·8 + direction`, as of `applied[cell]`; 0 on edges that no
     /// move may take (they stay 0).
-    tau: Vec<f64>,
+    tau: LineAligned,
     /// Per cell (when not `all_current`): 1 + how many updates its stored edges have been
     /// through, [`NEVER_STORED`], or a reference trajectory ([`ON_FLOOR`], [`ON_UNIFORM`]).
     applied: Vec<u32>,
@@ -224,7 +238,7 @@ pub struct Pheromone {
     /// Per cell, the directions a move may take (the edges the bounds apply to).
     masks: Vec<u8>,
     /// τ^α per edge of the up-to-date cells when α ≠ 1 (with α = 1 τ is read directly).
-    tau_alpha: Vec<f64>,
+    tau_alpha: LineAligned,
     alpha: f64,
     /// Every update so far, in order.
     updates: Vec<Update>,
@@ -242,6 +256,87 @@ pub struct Pheromone {
 
 /// The eight edges out of one cell, as a move reads them.
 pub type CellEdges = [f64; 8];
+
+/// Values per edge, index `cell·8 + direction`, with each cell's eight edges in one cache
+/// line: the values start at a multiple of 64 bytes. A `Vec` of f64 starts at a multiple of
+/// 16, so that most cells' edges spanned two lines; on a 512×512 map, whose τ is rarely in
+/// cache, a choice then often waited for both. The values live in a `vec!` of zeros,
+/// allocated zeroed with no pass over the memory (an allocation aligned to 64 would be
+/// written through), from its first element on a line boundary.
+#[derive(Debug)]
+struct LineAligned {
+    buf: Vec<f64>,
+    first: usize,
+    len: usize,
+}
+
+impl LineAligned {
+    /// `len` zeros.
+    fn zeroed(len: usize) -> Self {
+        // Room for the 0 to 7 values before the first boundary (an f64 is 8-byte aligned).
+        let buf = vec![0.0; len + 7];
+        let first = (buf.as_ptr() as usize).wrapping_neg() % 64 / 8;
+        LineAligned { buf, first, len }
+    }
+
+    /// Every value set to 0, `len` of them.
+    fn zero(&mut self, len: usize) {
+        if len == self.len {
+            self.get_mut().fill(0.0);
+        } else {
+            *self = LineAligned::zeroed(len);
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.len
+    }
+
+    #[inline(always)]
+    fn get(&self) -> &[f64] {
+        &self.buf[self.first..self.first + self.len]
+    }
+
+    #[inline(always)]
+    fn get_mut(&mut self) -> &mut [f64] {
+        let (first, len) = (self.first, self.len);
+        &mut self.buf[first..first + len]
+    }
+}
+
+impl Clone for LineAligned {
+    /// A copy, aligned in its own allocation.
+    fn clone(&self) -> Self {
+        let mut copy = LineAligned::zeroed(self.len);
+        copy.get_mut().copy_from_slice(self.get());
+        copy
+    }
+}
+
+/// Reads τ^α like [`Pheromone::tau_alpha_from`], with the stored values (τ, or τ^α when
+/// α ≠ 1) found once rather than at each read.
+#[derive(Clone, Copy, Debug)]
+pub struct Reader<'p> {
+    pheromone: &'p Pheromone,
+    stored: &'p [f64],
+}
+
+impl<'p> Reader<'p> {
+    /// [`Pheromone::tau_alpha_from`].
+    #[inline(always)]
+    pub fn tau_alpha_from<'a>(&self, cell: CellIndex, buf: &'a mut CellEdges) -> &'a [f64]
+    where
+        'p: 'a,
+    {
+        let p = self.pheromone;
+        p.read.mark(cell);
+        if p.is_current(cell) {
+            &self.stored[cell * 8..cell * 8 + 8]
+        } else {
+            p.caught_up_alpha(cell, buf)
+        }
+    }
+}
 
 impl Pheromone {
     /// Initial pheromone on every allowed edge: C(0), or Eq. 11 when `nonuniform`.
@@ -272,19 +367,14 @@ impl Pheromone {
         let initial = InitialTau::new(nb, grid, (start, target), nonuniform);
         let edges = grid.len() * 8;
         let mut p = Pheromone {
-            // `vec!` of zeros: no pass over the map.
-            tau: vec![0.0; edges],
+            tau: LineAligned::zeroed(edges),
             applied: vec![NEVER_STORED; grid.len()],
             all_current: false,
             written: Vec::new(),
             all_written: false,
             unstored: true,
             masks: nb.masks().to_vec(),
-            tau_alpha: if alpha == 1.0 {
-                Vec::new()
-            } else {
-                vec![0.0; edges]
-            },
+            tau_alpha: LineAligned::zeroed(if alpha == 1.0 { 0 } else { edges }),
             alpha,
             updates: Vec::new(),
             limits: None,
@@ -350,26 +440,33 @@ impl Pheromone {
         // The initial τ of an edge depends only on the cell it enters: once per cell (see
         // `InitialTau::entering`).
         let initial = &self.initial;
-        let cells = self.tau.chunks_exact_mut(8).zip(&mut self.applied);
-        for (i, ((edges, applied), &mask)) in cells.zip(&self.masks).enumerate() {
+        // Every cell's value first, then the pass below reads them with no test of whether
+        // each is known (a pass over a 512×512 map cost 96 instructions a cell with the
+        // test, about a quarter of a restarted run's set-up).
+        initial.compute_every();
+        // In locals, which a store into τ cannot change: through `self` every read of a
+        // value loaded the table's address and length again.
+        let (offsets, entering) = (initial.offsets, initial.computed());
+        let (tau, applied, masks) = (self.tau.get_mut(), &mut self.applied[..], &self.masks[..]);
+        for (i, (applied, &mask)) in applied.iter_mut().zip(masks).enumerate() {
             if *applied != NEVER_STORED {
                 continue;
             }
             // Stored as of no update.
             *applied = 1;
+            let edges = &mut tau[i * 8..i * 8 + 8];
             if !initial.nonuniform {
                 edges.copy_from_slice(&on_allowed(mask, C0));
             } else if mask == 0xFF {
                 // Every move allowed (most cells of an open map): no test per edge.
-                for (d, e) in edges.iter_mut().enumerate() {
-                    *e = initial.into(initial.neighbour(i, d));
+                for (e, off) in edges.iter_mut().zip(offsets) {
+                    *e = entering.get((i as isize + off) as CellIndex, 0);
                 }
             } else {
-                let mut dirs = mask;
-                while dirs != 0 {
-                    let d = dirs.trailing_zeros() as usize;
-                    dirs &= dirs - 1;
-                    edges[d] = initial.into(initial.neighbour(i, d));
+                for (d, (e, off)) in edges.iter_mut().zip(offsets).enumerate() {
+                    if mask & (1 << d) != 0 {
+                        *e = entering.get((i as isize + off) as CellIndex, 0);
+                    }
                 }
             }
         }
@@ -400,16 +497,19 @@ impl Pheromone {
     /// stored values when the cell is up to date, else brought up to date into `buf`.
     #[inline(always)]
     pub fn tau_alpha_from<'a>(&'a self, cell: CellIndex, buf: &'a mut CellEdges) -> &'a [f64] {
-        self.read.mark(cell);
-        if self.is_current(cell) {
-            let at = cell * 8..cell * 8 + 8;
-            if self.alpha == 1.0 {
-                &self.tau[at]
+        self.reader().tau_alpha_from(cell, buf)
+    }
+
+    /// A reader of τ^α for many reads (a walk's): the stored values chosen and found once.
+    #[inline(always)]
+    pub fn reader(&self) -> Reader<'_> {
+        Reader {
+            pheromone: self,
+            stored: if self.alpha == 1.0 {
+                self.tau.get()
             } else {
-                &self.tau_alpha[at]
-            }
-        } else {
-            self.caught_up_alpha(cell, buf)
+                self.tau_alpha.get()
+            },
         }
     }
 
@@ -419,9 +519,9 @@ impl Pheromone {
     pub fn tau_alpha_edges(&self) -> Option<&[f64]> {
         self.all_current.then(|| {
             if self.alpha == 1.0 {
-                &self.tau[..]
+                self.tau.get()
             } else {
-                &self.tau_alpha[..]
+                self.tau_alpha.get()
             }
         })
     }
@@ -459,7 +559,7 @@ impl Pheromone {
         // none, and on a large map its line of τ is rarely in cache.
         let stored = || -> CellEdges {
             let mut out = [0.0; 8];
-            out.copy_from_slice(&self.tau[cell * 8..cell * 8 + 8]);
+            out.copy_from_slice(&self.tau.get()[cell * 8..cell * 8 + 8]);
             out
         };
         if self.is_current(cell) {
@@ -552,9 +652,9 @@ impl Pheromone {
     }
 
     fn refresh_alpha_all(&mut self) {
-        self.tau_alpha.clear();
+        self.tau_alpha
+            .zero(if self.alpha != 1.0 { self.tau.len() } else { 0 });
         if self.alpha != 1.0 {
-            self.tau_alpha.resize(self.tau.len(), 0.0);
             for cell in 0..self.applied.len() {
                 if self.all_current || self.applied[cell] != NEVER_STORED {
                     self.refresh_alpha(cell);
@@ -567,7 +667,10 @@ impl Pheromone {
     fn refresh_alpha(&mut self, cell: CellIndex) {
         if self.alpha != 1.0 {
             let at = cell * 8..cell * 8 + 8;
-            for (ta, &t) in self.tau_alpha[at.clone()].iter_mut().zip(&self.tau[at]) {
+            for (ta, &t) in self.tau_alpha.get_mut()[at.clone()]
+                .iter_mut()
+                .zip(&self.tau.get()[at])
+            {
                 *ta = pow(t, self.alpha);
             }
         }
@@ -591,7 +694,7 @@ impl Pheromone {
     fn materialise(&mut self, cell: CellIndex) {
         if !self.is_current(cell) {
             let edges = self.current(cell);
-            self.tau[cell * 8..cell * 8 + 8].copy_from_slice(&edges);
+            self.tau.get_mut()[cell * 8..cell * 8 + 8].copy_from_slice(&edges);
             self.note_written(cell);
             self.applied[cell] = self.now();
             self.refresh_alpha(cell);
@@ -610,7 +713,7 @@ impl Pheromone {
             // the eager update makes it. The cell keeps a stamp, with no comparison to the
             // trajectories: had its edges met one, catching them up gives the same values.
             let u = self.updates[self.updates.len() - 1];
-            for t in &mut self.tau[cell * 8..cell * 8 + 8] {
+            for t in &mut self.tau.get_mut()[cell * 8..cell * 8 + 8] {
                 *t *= u.keep;
             }
             if let Some((lo, hi)) = u.bounds {
@@ -621,7 +724,7 @@ impl Pheromone {
             return;
         }
         let (edges, state) = self.caught_up(cell, true);
-        self.tau[cell * 8..cell * 8 + 8].copy_from_slice(&edges);
+        self.tau.get_mut()[cell * 8..cell * 8 + 8].copy_from_slice(&edges);
         self.note_written(cell);
         self.applied[cell] = state;
         self.refresh_alpha(cell);
@@ -653,7 +756,7 @@ impl Pheromone {
         let next = self.now() + 1;
         let mut touched = Vec::new();
         if eager {
-            for t in &mut self.tau {
+            for t in self.tau.get_mut() {
                 *t *= keep;
             }
         }
@@ -667,13 +770,13 @@ impl Pheromone {
                 let cell = w[0];
                 if !eager && self.applied[cell] != next {
                     self.materialise(cell);
-                    for t in &mut self.tau[cell * 8..cell * 8 + 8] {
+                    for t in &mut self.tau.get_mut()[cell * 8..cell * 8 + 8] {
                         *t *= keep;
                     }
                     self.applied[cell] = next;
                     touched.push(cell);
                 }
-                self.tau[cell * 8 + d] += amount;
+                self.tau.get_mut()[cell * 8 + d] += amount;
             }
         }
         let previous = self.updates.last().copied();
@@ -724,7 +827,7 @@ impl Pheromone {
             self.applied.fill(now);
             return;
         };
-        let cells = self.tau.chunks_exact(8).zip(&self.masks);
+        let cells = self.tau.get().chunks_exact(8).zip(&self.masks);
         for (applied, (edges, &mask)) in self.applied.iter_mut().zip(cells) {
             let edges: &CellEdges = edges.try_into().expect("eight edges per cell");
             *applied = if mask == 0 {
@@ -742,7 +845,7 @@ impl Pheromone {
     /// Eq. 12 on the allowed edges of one cell.
     #[inline(always)]
     fn clamp_cell(&mut self, cell: CellIndex, lo: f64, hi: f64) {
-        let edges = &mut self.tau[cell * 8..cell * 8 + 8];
+        let edges = &mut self.tau.get_mut()[cell * 8..cell * 8 + 8];
         match self.masks[cell] {
             0 => {}
             // Every move allowed (most cells of an open map): eight clamps in a row, which
@@ -814,6 +917,31 @@ impl Pheromone {
 mod tests {
     use super::*;
     use crate::grid::Diagonal;
+
+    #[test]
+    fn each_cells_edges_lie_in_one_cache_line_also_in_a_copy() {
+        for len in [0, 8, 8 * 401, 8 * 40_000] {
+            let mut t = LineAligned::zeroed(len);
+            assert_eq!(t.get().len(), len);
+            assert!(t.get().iter().all(|&v| v == 0.0));
+            for (i, v) in t.get_mut().iter_mut().enumerate() {
+                *v = i as f64 + 0.5;
+            }
+            let copy = t.clone();
+            for table in [&t, &copy] {
+                assert_eq!(table.get().as_ptr() as usize % 64, 0, "{len} values");
+                assert!(
+                    table
+                        .get()
+                        .iter()
+                        .enumerate()
+                        .all(|(i, &v)| v == i as f64 + 0.5)
+                );
+            }
+            t.zero(len);
+            assert!(t.get().iter().all(|&v| v == 0.0));
+        }
+    }
 
     #[test]
     fn eq13_bounds_by_hand() {
