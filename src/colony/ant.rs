@@ -8,7 +8,7 @@
 
 use super::heuristic::{Eta, Heuristic, LazyEtas};
 use super::params::{DeadEnd, GuidanceReference, GuidanceRule, Q0Schedule, Strategies};
-use super::pheromone::{CellEdges, Pheromone};
+use super::pheromone::{CellEdges, Pheromone, Reader};
 use crate::grid::{CellIndex, Dir, Neighbourhood, Pos};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -161,17 +161,23 @@ pub fn guided_mask(sx: i32, sy: i32, rule: GuidanceRule) -> u8 {
         .fold(0u8, |m, d| m | (1 << d.index()))
 }
 
-/// Reusable visited marks: cell `c` is visited by the current ant when `marks[c] == generation`.
+/// Reusable visited marks: cell `c` is visited by the current ant when its mark equals
+/// `generation`. The marks of a row-major map of `cols` columns are stored after `cols + 1`
+/// unused ones and before as many, so that the eight neighbours of every cell, off the map
+/// or not, can be read without a test (see [`Marks::free_around`]); the unused marks stay 0,
+/// a generation no ant has.
 #[derive(Clone, Debug)]
 pub struct Marks {
     marks: Vec<u32>,
+    cols: usize,
     generation: u32,
 }
 
 impl Marks {
-    pub fn new(cells: usize) -> Self {
+    pub fn new(cells: usize, cols: usize) -> Self {
         Marks {
-            marks: vec![0; cells],
+            marks: vec![0; cells + 2 * (cols + 1)],
+            cols,
             generation: 0,
         }
     }
@@ -186,14 +192,47 @@ impl Marks {
         self.generation
     }
 
+    /// Where the mark of `cell` is kept.
+    #[inline(always)]
+    fn slot(&self, cell: CellIndex) -> usize {
+        cell + self.cols + 1
+    }
+
     #[inline]
     pub fn is_visited(&self, cell: CellIndex, generation: u32) -> bool {
-        self.marks[cell] == generation
+        self.marks[self.slot(cell)] == generation
     }
 
     #[inline]
     fn mark(&mut self, cell: CellIndex, generation: u32) {
-        self.marks[cell] = generation;
+        let slot = self.slot(cell);
+        self.marks[slot] = generation;
+    }
+
+    /// The directions out of `cell` whose neighbour the ant of `generation` has not
+    /// visited, as a bit set over all eight (a neighbour off the map counts as not visited:
+    /// the cell's move mask leaves it out). Three rows of three marks, read with no branch:
+    /// an ant that wanders reads most of them, and a loop over the directions asked for
+    /// waited on a branch per direction (on a 512×512 map, where the marks are rarely in
+    /// cache, the loop was a fifth of the walk).
+    #[inline(always)]
+    fn free_around(&self, cell: CellIndex, generation: u32) -> u8 {
+        let row = |first: usize| -> [u32; 3] {
+            self.marks[first..first + 3]
+                .try_into()
+                .expect("a slice of three")
+        };
+        // The north-west neighbour's slot is `slot(cell) - cols - 1`, which is `cell`.
+        let (above, here, below) = (row(cell), row(cell + self.cols), row(cell + 2 * self.cols));
+        let free = |mark: u32, d: usize| u8::from(mark != generation) << d;
+        free(here[2], Dir::E.index())
+            | free(above[2], Dir::NE.index())
+            | free(above[1], Dir::N.index())
+            | free(above[0], Dir::NW.index())
+            | free(here[0], Dir::W.index())
+            | free(below[0], Dir::SW.index())
+            | free(below[1], Dir::S.index())
+            | free(below[2], Dir::SE.index())
     }
 }
 
@@ -428,7 +467,7 @@ impl Walk<'_> {
         }
         match self.pheromone.tau_alpha_edges() {
             Some(edges) => self.walk_with(ant, marks, limit, UpToDate(edges)),
-            None => self.walk_with(ant, marks, limit, CatchingUp(self.pheromone)),
+            None => self.walk_with(ant, marks, limit, CatchingUp(self.pheromone.reader())),
         }
     }
 
@@ -449,7 +488,7 @@ impl Walk<'_> {
         let eta = lazy_eta(lazy);
         match self.pheromone.tau_alpha_edges() {
             Some(edges) => self.walk_by(ant, marks, limit, &UpToDate(edges), eta),
-            None => self.walk_by(ant, marks, limit, &CatchingUp(self.pheromone), eta),
+            None => self.walk_by(ant, marks, limit, &CatchingUp(self.pheromone.reader()), eta),
         }
     }
 
@@ -526,11 +565,13 @@ impl Walk<'_> {
             // The candidates direction guidance keeps: only the allowed, guided directions
             // are visited (three of eight for a diagonal S→T), the others only when none of
             // these is free.
+            // The unvisited neighbours, once read (not at the ant's peak).
+            let mut free = None;
             let guided = if at.phi == at.peak {
                 // Every guided step leads higher than any cell visited (see `Ahead`).
                 mask & gmask
             } else {
-                self.unvisited(&at, marks, mask & gmask)
+                *free.insert(marks.free_around(at.pos, at.generation)) & mask & gmask
             };
             let d = if guided != 0 {
                 if guided & (guided - 1) == 0 {
@@ -552,7 +593,8 @@ impl Walk<'_> {
             } else {
                 // No candidate survived guidance: the roulette wheel over all of them (3.1,
                 // Fig. 3(b)); with none at all the ant is at a dead end.
-                let others = self.unvisited(&at, marks, mask & !gmask);
+                let free = free.unwrap_or_else(|| marks.free_around(at.pos, at.generation));
+                let others = free & mask & !gmask;
                 if others == 0 {
                     at.store(ant);
                     let undone = self.dead_end(ant);
@@ -641,20 +683,6 @@ impl Walk<'_> {
         } else {
             wheel(w, uniform(rng))
         }
-    }
-
-    /// The directions of `dirs` (a bit set) whose neighbour the ant has not visited.
-    #[inline(always)]
-    fn unvisited(&self, at: &Stride, marks: &Marks, dirs: u8) -> u8 {
-        let mut free = 0;
-        let mut bits = dirs;
-        while bits != 0 {
-            let d = bits.trailing_zeros() as usize & 7;
-            bits &= bits - 1;
-            let j = self.nb.neighbour(at.pos, d);
-            free |= u8::from(!marks.is_visited(j, at.generation)) << d;
-        }
-        free
     }
 
     /// The candidates of `dirs` (a bit set of at least two), in direction order, with their
@@ -825,7 +853,7 @@ impl Edges for UpToDate<'_> {
 }
 
 /// Some cells lag behind the updates (a lazy update): caught up as they are read.
-struct CatchingUp<'p>(&'p Pheromone);
+struct CatchingUp<'p>(Reader<'p>);
 
 impl Edges for CatchingUp<'_> {
     #[inline(always)]
@@ -1078,6 +1106,37 @@ pub fn argmax(weights: &[f64], rng: &mut AntRng) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::grid::{Diagonal, Grid};
+
+    #[test]
+    fn the_free_directions_around_a_cell_are_its_unvisited_neighbours() {
+        // Maps one to four cells wide and tall, and a wider one; marks of the current
+        // generation, of an older one and none, spread over every cell.
+        for (rows, cols) in [(1, 1), (1, 4), (4, 1), (2, 2), (3, 4), (5, 7)] {
+            let grid = Grid::new(rows, cols);
+            let nb = Neighbourhood::new(&grid, Diagonal::Always);
+            let mut marks = Marks::new(grid.len(), cols);
+            let old = marks.next_generation();
+            let now = marks.next_generation();
+            for cell in 0..grid.len() {
+                match (cell * 7 + rows) % 3 {
+                    0 => marks.mark(cell, now),
+                    1 => marks.mark(cell, old),
+                    _ => {}
+                }
+            }
+            for cell in 0..grid.len() {
+                let free = marks.free_around(cell, now);
+                for (d, j) in nb.moves(cell) {
+                    assert_eq!(
+                        free & (1 << d) != 0,
+                        !marks.is_visited(j, now),
+                        "{rows}×{cols}, cell {cell}, direction {d}"
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn a_potential_rises_along_every_guided_direction_when_they_admit_one() {
