@@ -715,10 +715,12 @@ impl Walk<'_> {
     fn dead_end(&self, ant: &mut Ant) -> Option<usize> {
         if self.settings.dead_end == DeadEnd::Backtrack && ant.path.len() > 1 {
             // Step back; the dead-end cell stays marked, so it is never entered again.
-            let here = ant.path.pop().expect("len > 1");
+            ant.path.pop();
             let prev = *ant.path.last().expect("len > 1");
             ant.pos = prev;
-            let undone = dir_between(self.nb, prev, here);
+            // The step undone is the last one taken (the walk stores its direction before
+            // a dead end is handled).
+            let undone = ant.last_dir;
             ant.length -= undone.map_or(1.0, step_of);
             ant.length = ant.length.max(0.0);
             ant.last_dir = match ant.path.len() {

@@ -138,11 +138,17 @@ impl CellMarks {
         }
     }
 
-    /// Whether `cell` was marked, clearing its mark.
+    /// Whether `cell` was marked, clearing its mark (written only when set: most cells
+    /// of the paths taken were not read, and a write dirties a line that is rarely in
+    /// cache on a large map).
     pub fn take(&mut self, cell: CellIndex) -> bool {
-        self.marks
-            .get_mut(cell)
-            .is_some_and(|m| std::mem::replace(m.get_mut(), false))
+        self.marks.get_mut(cell).is_some_and(|m| {
+            let marked = *m.get_mut();
+            if marked {
+                *m.get_mut() = false;
+            }
+            marked
+        })
     }
 }
 
