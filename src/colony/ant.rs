@@ -562,11 +562,11 @@ impl Walk<'_> {
             moves += 1;
             let mask = self.nb.mask(at.pos);
             let gmask = fixed.unwrap_or_else(|| self.guidance_mask(at.pos));
+            // The unvisited neighbours, once read (not at the ant's peak).
+            let mut free = None;
             // The candidates direction guidance keeps: only the allowed, guided directions
             // are visited (three of eight for a diagonal S→T), the others only when none of
             // these is free.
-            // The unvisited neighbours, once read (not at the ant's peak).
-            let mut free = None;
             let guided = if at.phi == at.peak {
                 // Every guided step leads higher than any cell visited (see `Ahead`).
                 mask & gmask
