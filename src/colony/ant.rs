@@ -9,7 +9,7 @@
 use super::heuristic::{Eta, Heuristic, LazyEtas};
 use super::params::{DeadEnd, GuidanceReference, GuidanceRule, Q0Schedule, Strategies};
 use super::pheromone::{CellEdges, Pheromone, Reader};
-use crate::grid::{CellIndex, Dir, Neighbourhood, Pos};
+use crate::grid::{CellIndex, Dir, Grid, Neighbourhood, Pos};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -174,9 +174,10 @@ pub struct Marks {
 }
 
 impl Marks {
-    pub fn new(cells: usize, cols: usize) -> Self {
+    pub fn new(grid: &Grid) -> Self {
+        let cols = grid.cols();
         Marks {
-            marks: vec![0; cells + 2 * (cols + 1)],
+            marks: vec![0; grid.len() + 2 * (cols + 1)],
             cols,
             generation: 0,
         }
@@ -222,8 +223,8 @@ impl Marks {
                 .try_into()
                 .expect("a slice of three")
         };
-        // The north-west neighbour's slot is `slot(cell) - cols - 1`, which is `cell`.
-        let (above, here, below) = (row(cell), row(cell + self.cols), row(cell + 2 * self.cols));
+        let nw = self.slot(cell) - self.cols - 1;
+        let (above, here, below) = (row(nw), row(nw + self.cols), row(nw + 2 * self.cols));
         let free = |mark: u32, d: usize| u8::from(mark != generation) << d;
         free(here[2], Dir::E.index())
             | free(above[2], Dir::NE.index())
@@ -1108,7 +1109,7 @@ pub fn argmax(weights: &[f64], rng: &mut AntRng) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::grid::{Diagonal, Grid};
+    use crate::grid::Diagonal;
 
     #[test]
     fn the_free_directions_around_a_cell_are_its_unvisited_neighbours() {
@@ -1117,7 +1118,7 @@ mod tests {
         for (rows, cols) in [(1, 1), (1, 4), (4, 1), (2, 2), (3, 4), (5, 7)] {
             let grid = Grid::new(rows, cols);
             let nb = Neighbourhood::new(&grid, Diagonal::Always);
-            let mut marks = Marks::new(grid.len(), cols);
+            let mut marks = Marks::new(&grid);
             let old = marks.next_generation();
             let now = marks.next_generation();
             for cell in 0..grid.len() {

@@ -244,7 +244,7 @@ impl Colony {
             q0: 0.0,
             ants: Vec::new(),
             current: 0,
-            marks: vec![Marks::new(grid.len(), grid.cols())],
+            marks: vec![Marks::new(grid)],
             best: None,
             iteration_best: None,
             stats: Vec::new(),
@@ -382,8 +382,7 @@ impl Colony {
             let chunk = (last - first).div_ceil(threads);
             let chunks = (last - first).div_ceil(chunk);
             while self.marks.len() < chunks + 1 {
-                self.marks
-                    .push(Marks::new(self.grid.len(), self.grid.cols()));
+                self.marks.push(Marks::new(&self.grid));
             }
             self.ants[first..last]
                 .par_chunks_mut(chunk)
@@ -856,7 +855,7 @@ impl Colony {
         // A waiting ant is shown as if just launched at S: nothing visited but S.
         let (cands, q0) = if ant.status() == AntStatus::Waiting {
             let mut probe = Ant::new(self.start_cell);
-            let mut marks = Marks::new(self.grid.len(), self.grid.cols());
+            let mut marks = Marks::new(&self.grid);
             probe.launch(&self.streams, (0, 0), &mut marks, self.target_cell);
             if probe.status() != AntStatus::Walking {
                 return None;

@@ -121,9 +121,10 @@ impl InitialTau {
         if missing {
             self.compute_entering(cell, mask);
         }
+        let entering = self.computed();
         std::array::from_fn(|d| {
             if mask & (1 << d) != 0 {
-                self.entering.known(j(d), 0).unwrap_or(0.0)
+                entering.get(j(d), 0)
             } else {
                 0.0
             }
@@ -138,7 +139,8 @@ impl InitialTau {
     }
 
     /// The initial τ entering each cell, once computed (after
-    /// [`InitialTau::compute_every`]), index 0 of the cell.
+    /// [`InitialTau::compute_every`] or [`InitialTau::compute_entering`]), index 0 of the
+    /// cell.
     #[inline(always)]
     fn computed(&self) -> Computed<'_, 1> {
         self.entering.computed()
@@ -505,11 +507,17 @@ impl Pheromone {
     pub fn reader(&self) -> Reader<'_> {
         Reader {
             pheromone: self,
-            stored: if self.alpha == 1.0 {
-                self.tau.get()
-            } else {
-                self.tau_alpha.get()
-            },
+            stored: self.stored_alpha(),
+        }
+    }
+
+    /// The stored τ^α of every edge: τ itself when α = 1.
+    #[inline(always)]
+    fn stored_alpha(&self) -> &[f64] {
+        if self.alpha == 1.0 {
+            self.tau.get()
+        } else {
+            self.tau_alpha.get()
         }
     }
 
@@ -517,13 +525,7 @@ impl Pheromone {
     /// cell is up to date (after an eager update).
     #[inline]
     pub fn tau_alpha_edges(&self) -> Option<&[f64]> {
-        self.all_current.then(|| {
-            if self.alpha == 1.0 {
-                self.tau.get()
-            } else {
-                self.tau_alpha.get()
-            }
-        })
+        self.all_current.then(|| self.stored_alpha())
     }
 
     #[inline(always)]
