@@ -23,9 +23,6 @@
 use super::heuristic::pow;
 use super::lazy::{CellMarks, Computed, EAGER_CELLS, LazyCells};
 use crate::grid::{CellIndex, Grid, Neighbourhood, Pos, euclidean};
-#[cfg(target_os = "linux")]
-use memmap2::Advice;
-use memmap2::{MmapMut, MmapOptions};
 
 /// C(0) of Eq. 11: the initial concentration of the original ACO.
 pub const C0: f64 = 1.0;
@@ -265,58 +262,23 @@ pub type CellEdges = [f64; 8];
 /// Values per edge, index `cell·8 + direction`, with each cell's eight edges in one cache
 /// line: the values start at a multiple of 64 bytes. A `Vec` of f64 starts at a multiple of
 /// 16, so that most cells' edges spanned two lines; on a 512×512 map, whose τ is rarely in
-/// cache, a choice then often waited for both. Either way the memory starts as zeros with
-/// no pass over it.
+/// cache, a choice then often waited for both. The values live in a `vec!` of zeros,
+/// allocated zeroed with no pass over the memory (an allocation aligned to 64 would be
+/// written through), from its first element on a line boundary.
 #[derive(Debug)]
 struct LineAligned {
-    store: Store,
+    buf: Vec<f64>,
+    first: usize,
     len: usize,
 }
-
-#[derive(Debug)]
-enum Store {
-    /// A `vec!` of zeros (an allocation aligned to 64 would be written through), the values
-    /// from its first element on a line boundary.
-    Heap { buf: Vec<f64>, first: usize },
-    /// Pages of their own, for a table of at least [`MAPPED_BYTES`]: page-aligned, zero
-    /// until first touched, and offered to the kernel for huge pages (see
-    /// [`LineAligned::zeroed`]).
-    Mapped(MmapMut),
-}
-
-/// Tables at least this large (a huge page; 512×512 cells' τ is 16 MiB) get pages of their
-/// own rather than a heap allocation.
-const MAPPED_BYTES: usize = 2 << 20;
 
 impl LineAligned {
     /// `len` zeros.
     fn zeroed(len: usize) -> Self {
-        let bytes = len * std::mem::size_of::<f64>();
-        // A fresh colony's ants touch thousands of τ's 4 KiB pages on a large map, each a
-        // page fault, and step onto another page at nearly every vertical move (a page
-        // holds 64 cells of one row). Huge pages, where the system grants them on request
-        // (Linux with transparent huge pages on `madvise`, the common default), cut the
-        // first `backtrack` run on a 512×512 map by an eighth (63.1 → 54.8 ms). A short
-        // `die` run there gains nothing or loses a little (4.0 → 4.35 ms on one problem:
-        // a huge page is zeroed whole). A mapping that fails, or advice not taken, leaves
-        // the plain allocation or the small pages: the same values either way.
-        if bytes >= MAPPED_BYTES
-            && let Ok(map) = MmapOptions::new().len(bytes).map_anon()
-        {
-            #[cfg(target_os = "linux")]
-            let _ = map.advise(Advice::HugePage);
-            return LineAligned {
-                store: Store::Mapped(map),
-                len,
-            };
-        }
         // Room for the 0 to 7 values before the first boundary (an f64 is 8-byte aligned).
         let buf = vec![0.0; len + 7];
         let first = (buf.as_ptr() as usize).wrapping_neg() % 64 / 8;
-        LineAligned {
-            store: Store::Heap { buf, first },
-            len,
-        }
+        LineAligned { buf, first, len }
     }
 
     /// Every value set to 0, `len` of them.
@@ -334,18 +296,13 @@ impl LineAligned {
 
     #[inline(always)]
     fn get(&self) -> &[f64] {
-        match &self.store {
-            Store::Heap { buf, first } => &buf[*first..*first + self.len],
-            Store::Mapped(map) => bytemuck::cast_slice(&map[..]),
-        }
+        &self.buf[self.first..self.first + self.len]
     }
 
     #[inline(always)]
     fn get_mut(&mut self) -> &mut [f64] {
-        match &mut self.store {
-            Store::Heap { buf, first } => &mut buf[*first..*first + self.len],
-            Store::Mapped(map) => bytemuck::cast_slice_mut(&mut map[..]),
-        }
+        let (first, len) = (self.first, self.len);
+        &mut self.buf[first..first + len]
     }
 }
 
@@ -965,15 +922,8 @@ mod tests {
 
     #[test]
     fn each_cells_edges_lie_in_one_cache_line_also_in_a_copy() {
-        // The last two lengths are of at least `MAPPED_BYTES`: pages of their own.
-        for len in [0, 8, 8 * 401, 8 * 40_000, 8 * 512 * 512] {
+        for len in [0, 8, 8 * 401, 8 * 40_000] {
             let mut t = LineAligned::zeroed(len);
-            #[cfg(unix)]
-            assert_eq!(
-                matches!(t.store, Store::Mapped(_)),
-                len * 8 >= MAPPED_BYTES,
-                "{len} values"
-            );
             assert_eq!(t.get().len(), len);
             assert!(t.get().iter().all(|&v| v == 0.0));
             for (i, v) in t.get_mut().iter_mut().enumerate() {
