@@ -94,7 +94,7 @@ impl InitialTau {
     /// The neighbour of `cell` in direction `d` ([`Neighbourhood::neighbour`]).
     #[inline(always)]
     fn neighbour(&self, cell: CellIndex, d: usize) -> CellIndex {
-        (cell as isize + self.offsets[d]) as CellIndex
+        Neighbourhood::shifted(cell, self.offsets[d])
     }
 
     /// The initial τ of an edge into free cell `j` with `nonuniform`, computed once.
@@ -259,6 +259,12 @@ pub struct Pheromone {
 /// The eight edges out of one cell, as a move reads them.
 pub type CellEdges = [f64; 8];
 
+/// How many values the τ^α table holds for `edges` edges: none with α = 1, where τ is read
+/// directly.
+fn tau_alpha_len(alpha: f64, edges: usize) -> usize {
+    if alpha == 1.0 { 0 } else { edges }
+}
+
 /// Values per edge, index `cell·8 + direction`, with each cell's eight edges in one cache
 /// line: the values start at a multiple of 64 bytes. A `Vec` of f64 starts at a multiple of
 /// 16, so that most cells' edges spanned two lines; on a 512×512 map, whose τ is rarely in
@@ -376,7 +382,7 @@ impl Pheromone {
             all_written: false,
             unstored: true,
             masks: nb.masks().to_vec(),
-            tau_alpha: LineAligned::zeroed(if alpha == 1.0 { 0 } else { edges }),
+            tau_alpha: LineAligned::zeroed(tau_alpha_len(alpha, edges)),
             alpha,
             updates: Vec::new(),
             limits: None,
@@ -462,12 +468,12 @@ impl Pheromone {
             } else if mask == 0xFF {
                 // Every move allowed (most cells of an open map): no test per edge.
                 for (e, off) in edges.iter_mut().zip(offsets) {
-                    *e = entering.get((i as isize + off) as CellIndex, 0);
+                    *e = entering.get(Neighbourhood::shifted(i, off), 0);
                 }
             } else {
                 for (d, (e, off)) in edges.iter_mut().zip(offsets).enumerate() {
                     if mask & (1 << d) != 0 {
-                        *e = entering.get((i as isize + off) as CellIndex, 0);
+                        *e = entering.get(Neighbourhood::shifted(i, off), 0);
                     }
                 }
             }
@@ -655,7 +661,7 @@ impl Pheromone {
 
     fn refresh_alpha_all(&mut self) {
         self.tau_alpha
-            .zero(if self.alpha != 1.0 { self.tau.len() } else { 0 });
+            .zero(tau_alpha_len(self.alpha, self.tau.len()));
         if self.alpha != 1.0 {
             for cell in 0..self.applied.len() {
                 if self.all_current || self.applied[cell] != NEVER_STORED {

@@ -75,7 +75,14 @@ impl Neighbourhood {
     /// The neighbour of `cell` in direction `d`; only meaningful when the move is allowed.
     #[inline]
     pub fn neighbour(&self, cell: CellIndex, d: usize) -> CellIndex {
-        (cell as isize + self.offsets[d]) as CellIndex
+        Neighbourhood::shifted(cell, self.offsets[d])
+    }
+
+    /// `cell` moved by one of [`Neighbourhood::offsets`], for a table that keeps a copy of
+    /// them.
+    #[inline(always)]
+    pub fn shifted(cell: CellIndex, offset: isize) -> CellIndex {
+        (cell as isize + offset) as CellIndex
     }
 
     /// The allowed moves out of `cell`, as (direction index, neighbour).
