@@ -346,19 +346,29 @@ fn compare_reference_pairs_every_other_row_like_single_runs() {
         json(&antlab(&a))
     };
     let mut expect = [[0usize; 3]; 3];
+    let mut equal_lengths = 0;
     for seed in 4..10 {
         let (r, b) = (single("aco2", seed), single("msaaco", seed));
+        let value = |v: &Value, key: &str| {
+            v["found"]
+                .as_bool()
+                .unwrap()
+                .then(|| v[key].as_f64().unwrap())
+        };
+        let same_length = matches!(
+            (value(&r, "best_length"), value(&b, "best_length")),
+            (Some(x), Some(y)) if (x - y).abs() <= 1e-9
+        );
+        equal_lengths += usize::from(same_length);
         for (m, key) in ["best_length", "turns", "convergence_iteration"]
             .iter()
             .enumerate()
         {
-            let value = |v: &Value| {
-                v["found"]
-                    .as_bool()
-                    .unwrap()
-                    .then(|| v[key].as_f64().unwrap())
-            };
-            let k = match (value(&r), value(&b)) {
+            // Convergence is compared only where both ended at the same length.
+            if m == 2 && !same_length {
+                continue;
+            }
+            let k = match (value(&r, key), value(&b, key)) {
                 (Some(x), Some(y)) if (x - y).abs() < 1e-9 => 2,
                 (Some(x), Some(y)) => usize::from(x > y),
                 (None, Some(_)) => 1,
@@ -374,10 +384,157 @@ fn compare_reference_pairs_every_other_row_like_single_runs() {
         assert_eq!(got, expect[m], "{metric}: {t}");
         let p = t["p"].as_f64().unwrap();
         assert!((0.0..=1.0).contains(&p), "{metric}: p = {p}");
-        assert_eq!(t["n"].as_u64().unwrap() as usize, 6 - expect[m][2]);
+        let n = t["n"].as_u64().unwrap() as usize;
+        assert_eq!(n, if m == 2 { equal_lengths } else { 6 });
+        assert_eq!(t["nonzero"].as_u64().unwrap() as usize, n - expect[m][2]);
         assert_eq!(t["method"], "exact");
     }
+    let left_out = &paired["convergence"]["left_out"];
+    let left: u64 = ["lengths_differ", "no_path"]
+        .iter()
+        .map(|k| left_out[k].as_u64().unwrap())
+        .sum();
+    assert_eq!(left as usize + equal_lengths, 6);
     assert_eq!(paired["seeds"], 6);
+}
+
+/// `maps/maze.txt` with three walls opened: routes of different lengths, and dead ends
+/// where an ant that cannot step back dies.
+const LOOPS: &str = "; loops: maps/maze.txt with three walls opened
+#####################
+#S#.....#...........#
+#.#.###.#.#####.###.#
+#.#...#...#...#.#.#.#
+#.#########.#.#.#.#.#
+#...........#.#.#.#.#
+#######.#.###.#.#.#.#
+#...#.#.#...#...#.#.#
+#.#.#.#.###.#####.#.#
+#.#.#.#.#...#...#...#
+#.#.#.#.#.#.#.###.###
+#.#...#...#.....#...#
+#.#########.###.###.#
+#.........#...#...#.#
+#.#####.#.###.#.###.#
+#...#...#...#.#.....#
+#.###.#######.#######
+#.#...#.......#.....#
+#.#.###.#########.#.#
+#.#................T#
+#####################
+";
+
+/// The aco preset with `ants`, `iterations` and `dead_end` replaced, written to `dir`.
+fn aco_file(
+    dir: &std::path::Path,
+    name: &str,
+    ants: u32,
+    iterations: u32,
+    dead_end: &str,
+) -> String {
+    let text =
+        std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("presets/aco.ron"))
+            .unwrap()
+            .replace("ants: 50", &format!("ants: {ants}"))
+            .replace("iterations: 100", &format!("iterations: {iterations}"))
+            .replace("dead_end: die", &format!("dead_end: {dead_end}"));
+    let path = dir.join(format!("{name}.ron"));
+    std::fs::write(&path, text).unwrap();
+    path.display().to_string()
+}
+
+#[test]
+fn convergence_is_paired_only_where_both_found_the_same_length() {
+    // A reference that finds a path on few seeds (3 ants, 3 iterations, dying in dead
+    // ends) against a row that always does (backtracking): every failed reference run
+    // used to count as a convergence win.
+    let dir = tempfile::tempdir().unwrap();
+    let map = dir.path().join("loops.txt");
+    std::fs::write(&map, LOOPS).unwrap();
+    let map = map.display().to_string();
+    let weak = aco_file(dir.path(), "weak", 3, 3, "die");
+    let strong = aco_file(dir.path(), "strong", 10, 10, "backtrack");
+    let runs = 20;
+    let compare = |json: bool| {
+        let mut args = vec![
+            "compare",
+            "--map",
+            &map,
+            "--presets",
+            &strong,
+            "--reference",
+            &weak,
+            "--runs",
+            "20",
+            "--guided-budget",
+            "off",
+        ];
+        args.extend(json.then_some("--json"));
+        antlab(&args)
+    };
+    let v = json(&compare(true));
+    let paired = &v["colonies"][1]["paired"];
+    let convergence = &paired["convergence"];
+    // Every seed on its own: which ended at the same length, and which converged first.
+    let single = |preset: &str, seed: u64| {
+        let seed = seed.to_string();
+        json(&antlab(&[
+            "run", "--map", &map, "--preset", preset, "--seed", &seed, "--json",
+        ]))
+    };
+    let (mut equal, mut wlt, mut reference_failed) = (0, [0u64; 3], 0);
+    for seed in 1..=runs {
+        let (row, reference) = (single(&strong, seed), single(&weak, seed));
+        reference_failed += u64::from(reference["found"] == false);
+        let length = |v: &Value| v["best_length"].as_f64().filter(|_| v["found"] == true);
+        if let (Some(a), Some(b)) = (length(&row), length(&reference))
+            && (a - b).abs() <= 1e-9
+        {
+            equal += 1;
+            let k = |v: &Value| v["convergence_iteration"].as_u64().unwrap();
+            let (a, b) = (k(&row), k(&reference));
+            wlt[if a < b {
+                0
+            } else if a > b {
+                1
+            } else {
+                2
+            }] += 1;
+        }
+    }
+    assert!(
+        reference_failed > runs / 2,
+        "the reference fails on most seeds: {reference_failed}"
+    );
+    assert_eq!(paired["reference_found"], runs - reference_failed);
+    assert_eq!(convergence["n"], equal, "{convergence}");
+    assert!(
+        equal < runs - reference_failed,
+        "some found paths differ in length: {equal}"
+    );
+    let got = ["wins", "losses", "ties"].map(|k| convergence[k].as_u64().unwrap());
+    assert_eq!(got, wlt, "{convergence}");
+    assert_eq!(convergence["left_out"]["no_path"], reference_failed);
+    assert_eq!(
+        convergence["left_out"]["lengths_differ"],
+        runs - reference_failed - equal
+    );
+    // Length still counts a failed reference run as a loss of the reference.
+    assert!(paired["length"]["wins"].as_u64().unwrap() >= reference_failed);
+    // The text says the same, naming both directions and what was left out.
+    let text = stdout(&compare(false));
+    let clause = format!(
+        "converges earlier on {}, later on {}, at the same iteration on {} of the {equal} seeds where both found the same length",
+        wlt[0], wlt[1], wlt[2]
+    );
+    let compact = text.split_whitespace().collect::<Vec<_>>().join(" ");
+    assert!(compact.contains(&clause), "{text}");
+    assert!(
+        compact.contains(&format!(
+            "one side or both found no path on {reference_failed} seeds"
+        )),
+        "{text}"
+    );
 }
 
 #[test]

@@ -6,9 +6,15 @@
 //!
 //! Conventions, for every metric (smaller is better for all three):
 //! - the difference of a pair is `row − reference`: negative means the row is better;
-//! - a failed run counts as worse than any success: a row that fails where the reference
-//!   succeeds differs by +∞ (the largest |difference| of all, tied with the other failures),
-//!   a row that succeeds where the reference fails by −∞, and two failures tie;
+//! - length and turns are compared on every pair; convergence (the iteration that first
+//!   reached the run's own final best) only on pairs where both runs found a path of the
+//!   same length (within 1e-9) — between a run that stopped early on a longer path and one
+//!   that went on to a shorter one, "converged earlier" means nothing. The other pairs are
+//!   counted apart ([`LeftOut`]) and are neither wins nor losses;
+//! - for length and turns a failed run counts as worse than any success: a row that fails
+//!   where the reference succeeds differs by +∞ (the largest |difference| of all, tied with
+//!   the other failures), a row that succeeds where the reference fails by −∞, and two
+//!   failures tie;
 //! - zero differences (ties) are dropped before ranking (Wilcoxon's own rule, scipy's
 //!   `zero_method="wilcox"`); length differences are rounded to 1e-9 first, so two paths
 //!   of the same length summed in another order tie;
@@ -48,7 +54,8 @@ pub struct SignedRank {
     /// Two-sided p-value; 1 when every difference is zero.
     pub p: f64,
     pub method: Method,
-    /// Non-zero differences (the test's n).
+    /// Non-zero differences (the signed-rank test's own n: ties are dropped).
+    #[serde(rename = "nonzero")]
     pub n: usize,
     /// Rank sum of the positive differences (W⁺).
     pub w_plus: f64,
@@ -187,30 +194,99 @@ impl Metric {
         }
     }
 
-    /// How a sentence says "better", "worse" and "the same" of this metric.
+    /// How a sentence says "better", "worse" and "the same" of this metric: "is shorter on
+    /// 3, longer on 1, the same length on 16".
     fn words(self) -> [&'static str; 3] {
         match self {
-            Metric::Length => ["is shorter", "is longer", "has the same length"],
-            Metric::Turns => ["has fewer turns", "has more turns", "has the same turns"],
-            Metric::Convergence => [
-                "converges earlier",
-                "converges later",
-                "converges at the same iteration",
-            ],
+            Metric::Length => ["is shorter", "longer", "the same length"],
+            Metric::Turns => ["has fewer turns", "more", "equal"],
+            Metric::Convergence => ["converges earlier", "later", "at the same iteration"],
+        }
+    }
+
+    /// Whether a pair says anything about this metric. Length and turns: every pair (a
+    /// failure is worse than any success). Convergence — the iteration that first reached
+    /// the run's own final best — only pairs that ended at the same length (within 1e-9):
+    /// a run that stopped early on a longer path, or found none, has not "converged
+    /// earlier" (SPEC 7, "Paired comparisons").
+    fn compares(self, row: &RunOutcome, reference: &RunOutcome) -> bool {
+        match self {
+            Metric::Length | Metric::Turns => true,
+            Metric::Convergence => same_length(row, reference),
         }
     }
 }
 
-/// One metric over the pairs: wins (seeds where the row is better than the reference),
-/// losses, ties, and the signed-rank test.
+/// Both runs found a path, of the same length within 1e-9.
+fn same_length(row: &RunOutcome, reference: &RunOutcome) -> bool {
+    match (Metric::Length.value(row), Metric::Length.value(reference)) {
+        (Some(a), Some(b)) => (a - b).abs() <= 1e-9,
+        _ => false,
+    }
+}
+
+/// The pairs a metric leaves out (only convergence leaves any): both found a path but of
+/// different lengths, or one side (or both) found none.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct LeftOut {
+    pub lengths_differ: usize,
+    pub no_path: usize,
+}
+
+impl LeftOut {
+    pub fn total(&self) -> usize {
+        self.lengths_differ + self.no_path
+    }
+
+    fn of(pairs: &[(&RunOutcome, &RunOutcome)]) -> LeftOut {
+        let mut out = LeftOut::default();
+        for (row, reference) in pairs {
+            if !(row.found && reference.found) {
+                out.no_path += 1;
+            } else if !same_length(row, reference) {
+                out.lengths_differ += 1;
+            }
+        }
+        out
+    }
+
+    /// "lengths differ on 5 seeds, a run found no path on 2", or `None` when nothing was
+    /// left out.
+    fn text(&self) -> Option<String> {
+        let seeds = |n: usize| if n == 1 { "seed" } else { "seeds" };
+        let mut parts = Vec::new();
+        if self.lengths_differ > 0 {
+            let n = self.lengths_differ;
+            parts.push(format!("lengths differ on {n} {}", seeds(n)));
+        }
+        if self.no_path > 0 {
+            let n = self.no_path;
+            parts.push(format!(
+                "one side or both found no path on {n} {}",
+                seeds(n)
+            ));
+        }
+        (!parts.is_empty()).then(|| parts.join(", "))
+    }
+}
+
+/// One metric over the pairs it compares ([`Metric::compares`]): wins (seeds where the
+/// row is better than the reference), losses, ties, and the signed-rank test.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct PairedTest {
-    /// The signed-rank test of `row − reference` (its `p` is the two-sided p-value).
+    /// Seeds compared: every pair for length and turns; for convergence the pairs where
+    /// both runs found a path of the same length. `wins + losses + ties = n`.
+    pub n: usize,
+    /// The signed-rank test of `row − reference` (its `p` is the two-sided p-value, its
+    /// `nonzero` the differences that are not ties).
     #[serde(flatten)]
     pub test: SignedRank,
     pub wins: usize,
     pub losses: usize,
     pub ties: usize,
+    /// The pairs left out, and why (convergence only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub left_out: Option<LeftOut>,
 }
 
 impl PairedTest {
@@ -222,15 +298,62 @@ impl PairedTest {
     fn of(metric: Metric, pairs: &[(&RunOutcome, &RunOutcome)]) -> PairedTest {
         let d: Vec<f64> = pairs
             .iter()
+            .filter(|(row, reference)| metric.compares(row, reference))
             .map(|(row, reference)| metric.difference(row, reference))
             .collect();
         let test = signed_rank(&d);
         PairedTest {
+            n: d.len(),
             wins: d.iter().filter(|d| **d < 0.0).count(),
             losses: d.iter().filter(|d| **d > 0.0).count(),
             ties: d.iter().filter(|d| **d == 0.0).count(),
             test,
+            left_out: (metric == Metric::Convergence).then(|| LeftOut::of(pairs)),
         }
+    }
+
+    /// "is shorter on 3, longer on 1, the same length on 16 of 20 seeds, p = 0.0287":
+    /// both directions and the ties, then the two-sided p. Convergence says over which
+    /// seeds ("of the 6 seeds where both found the same length") and which it left out.
+    fn clause(&self, metric: Metric, seeds: usize) -> String {
+        let [better, worse, same] = metric.words();
+        let n = self.n;
+        let (of, all) = match metric {
+            Metric::Convergence if n == 1 => (
+                "of the 1 seed where both found the same length".to_string(),
+                "on the 1 seed where both found the same length".to_string(),
+            ),
+            Metric::Convergence => (
+                format!("of the {n} seeds where both found the same length"),
+                format!("on all {n} seeds where both found the same length"),
+            ),
+            _ => (format!("of {n} seeds"), format!("on all {n} seeds")),
+        };
+        // Only convergence can compare no pair: length and turns compare every seed.
+        let mut text = if n == 0 {
+            format!(
+                "{} not compared: both found the same length on none of the {seeds} seeds",
+                metric.name()
+            )
+        } else if self.ties == n {
+            match metric {
+                Metric::Length => format!("has the same length {all}"),
+                Metric::Turns => format!("has the same turns {all}"),
+                Metric::Convergence => format!("converges at the same iteration {all}"),
+            }
+        } else {
+            format!(
+                "{better} on {}, {worse} on {}, {same} on {} {of}, {}",
+                self.wins,
+                self.losses,
+                self.ties,
+                p_text(self.p())
+            )
+        };
+        if let Some(why) = self.left_out.and_then(|l| l.text()) {
+            text += &format!(" ({why})");
+        }
+        text
     }
 }
 
@@ -318,10 +441,11 @@ impl Paired {
         }
     }
 
-    /// One plain sentence: "B is shorter on 14 of 20 seeds, p = 0.004; has fewer turns on
-    /// 9 of 20 seeds, p = 0.41; converges later on 12 of 20 seeds, p = 0.03." The direction
-    /// of each clause is the test's (which rank sum is larger), the count the seeds that go
-    /// that way.
+    /// One plain sentence, every clause with both directions and the ties: "B is shorter
+    /// on 14, longer on 2, the same length on 4 of 20 seeds, p = 0.00427; has fewer turns
+    /// on 9, more on 8, equal on 3 of 20 seeds, p = 0.410; converges earlier on 2, later
+    /// on 1, at the same iteration on 1 of the 4 seeds where both found the same length,
+    /// p = 0.750 (lengths differ on 16 seeds)."
     pub fn sentence(&self, name: &str) -> String {
         let n = self.seeds;
         if n == 0 {
@@ -335,24 +459,7 @@ impl Paired {
             ));
         }
         for m in Metric::ALL {
-            let t = self.get(m);
-            let [better, worse, same] = m.words();
-            let w = &t.test;
-            clauses.push(if t.ties == n {
-                format!("{same} on all {n} seeds")
-            } else if w.w_minus > w.w_plus {
-                format!("{better} on {} of {n} seeds, {}", t.wins, p_text(t.p()))
-            } else if w.w_plus > w.w_minus {
-                format!("{worse} on {} of {n} seeds, {}", t.losses, p_text(t.p()))
-            } else {
-                let worse = worse.rsplit(' ').next().unwrap_or(worse);
-                format!(
-                    "{better} on {} and {worse} on {} of {n} seeds, {}",
-                    t.wins,
-                    t.losses,
-                    p_text(t.p())
-                )
-            });
+            clauses.push(self.get(m).clause(m, n));
         }
         format!("{name} {}.", clauses.join("; "))
     }
@@ -381,16 +488,36 @@ pub fn mcnemar_p(b: usize, c: usize) -> f64 {
     (2.0 * tail).min(1.0)
 }
 
-/// "p = 0.03", "p = 0.004", "p < 0.001", "p = 1".
+/// A p-value in text, to three significant digits: "p = 0.0287", "p = 0.410", "p =
+/// 0.00123"; below 0.001 in scientific notation ("p = 4.12e-5", as short as 0.00123 so
+/// that a table column fits either); "p = 1" from 0.9995 up. A rounded "p = 0.03" would
+/// hide whether a result sits on the usual 0.05 line or well inside it.
 pub fn p_text(p: f64) -> String {
-    if p < 0.001 {
-        "p < 0.001".into()
-    } else if p < 0.01 {
-        format!("p = {p:.3}")
-    } else if p < 0.995 {
-        format!("p = {p:.2}")
+    format!("p = {}", p_digits(p))
+}
+
+/// The number of [`p_text`].
+pub fn p_digits(p: f64) -> String {
+    if p.is_nan() {
+        return "—".into();
+    }
+    if p >= 0.9995 {
+        return "1".into();
+    }
+    if p <= 0.0 {
+        return "0".into();
+    }
+    // The exponent after rounding to three digits: 0.09996 is 1.00e-1, not 9.996e-2.
+    let sci = format!("{p:.2e}");
+    let exponent: i32 = sci
+        .split_once('e')
+        .and_then(|(_, e)| e.parse().ok())
+        .unwrap_or(0);
+    if exponent < -3 {
+        sci
     } else {
-        "p = 1".into()
+        let decimals = (2 - exponent) as usize;
+        format!("{p:.decimals$}")
     }
 }
 
@@ -633,7 +760,18 @@ mod tests {
         let wlt = |t: &PairedTest| (t.wins, t.losses, t.ties);
         assert_eq!(wlt(&p.length), (2, 1, 2));
         assert_eq!(wlt(&p.turns), (1, 2, 2));
-        assert_eq!(wlt(&p.convergence), (2, 2, 1));
+        // Convergence only where both found the same length: seed 2 alone (9 against 10).
+        assert_eq!(wlt(&p.convergence), (1, 0, 0));
+        assert_eq!(p.convergence.n, 1);
+        assert_eq!(
+            p.convergence.left_out,
+            Some(LeftOut {
+                lengths_differ: 1,
+                no_path: 3
+            })
+        );
+        assert_eq!((p.length.n, p.turns.n), (5, 5));
+        assert_eq!((p.length.left_out, p.turns.left_out), (None, None));
         // Length: d = −1, +∞ (4), −∞ (3): ranks 1, 2.5, 2.5 → W⁺ = 2.5.
         assert_eq!(p.length.test.w_plus, 2.5);
         assert_eq!(p.length.test.n, 3);
@@ -654,28 +792,82 @@ mod tests {
     }
 
     #[test]
-    fn the_sentence_says_direction_count_and_p() {
+    fn the_sentence_names_both_directions_and_pairs_convergence_over_equal_lengths() {
         let reference: Vec<RunOutcome> = (0..10).map(|s| run(s, Some(30.0), 5, 10)).collect();
-        let row: Vec<RunOutcome> = (0..10)
-            .map(|s| run(s, Some(if s < 8 { 29.0 } else { 31.0 }), 5, 10 + s as usize))
+        // Seeds 0–5 the same length (convergence 8, 8, 8, 8, 12, 10), 6–8 shorter, 9
+        // longer; turns 4, 4, 6 on seeds 0–2, else 5.
+        let row: Vec<RunOutcome> = (0..10u64)
+            .map(|s| {
+                let length = match s {
+                    0..=5 => 30.0,
+                    6..=8 => 29.0,
+                    _ => 31.0,
+                };
+                let turns = [4, 4, 6].get(s as usize).copied().unwrap_or(5);
+                let convergence = [8, 8, 8, 8, 12, 10].get(s as usize).copied().unwrap_or(1);
+                run(s, Some(length), turns, convergence)
+            })
             .collect();
         let v = verdict(&reference, &row, "B").unwrap();
-        // Length: eight −1 and two +1: ranks all 5.5, W⁺ = 11; exact two-sided p is
-        // 2·P(W⁺ ≤ 11) = 2·(1 + 10 + 45)/1024 (at most two of ten signs positive).
-        assert_eq!(v.paired.length.p(), 2.0 * 56.0 / 1024.0);
+        // Length: −1 three times, +1 once, all rank 2.5: one positive sign of four, two-
+        // sided p = 2·5/16. Turns: −1, −1, +1: p = 2·4/8, capped at 1. Convergence over the
+        // six equal-length seeds: −2 four times, +2 once (a tie dropped): p = 2·6/32.
+        assert_eq!(v.paired.length.p(), 0.625);
+        assert_eq!(v.paired.convergence.p(), 0.375);
         assert_eq!(
             v.sentence,
-            "B is shorter on 8 of 10 seeds, p = 0.11; has the same turns on all 10 seeds; \
-converges later on 9 of 10 seeds, p = 0.004."
+            "B is shorter on 3, longer on 1, the same length on 6 of 10 seeds, p = 0.625; \
+has fewer turns on 2, more on 1, equal on 7 of 10 seeds, p = 1; converges earlier on 4, later \
+on 1, at the same iteration on 1 of the 6 seeds where both found the same length, p = 0.375 \
+(lengths differ on 4 seeds)."
         );
         let failing: Vec<RunOutcome> = (0..10).map(|s| run(s, None, 0, 0)).collect();
         let v = verdict(&reference, &failing, "C").unwrap();
-        assert!(
-            v.sentence.starts_with("C finds a path on 0 of 10 seeds (the reference on 10); is longer on 10 of 10 seeds, p = 0.002"),
-            "{}",
-            v.sentence
+        assert_eq!(
+            v.sentence,
+            "C finds a path on 0 of 10 seeds (the reference on 10); is shorter on 0, longer \
+on 10, the same length on 0 of 10 seeds, p = 0.00195; has fewer turns on 0, more on 10, equal \
+on 0 of 10 seeds, p = 0.00195; convergence not compared: both found the same length on none \
+of the 10 seeds (one side or both found no path on 10 seeds)."
         );
-        assert_eq!(p_text(0.0004), "p < 0.001");
-        assert_eq!(p_text(1.0), "p = 1");
+    }
+
+    #[test]
+    fn a_reference_that_mostly_fails_gives_no_convergence_wins() {
+        // The reference finds a path on 3 of 12 seeds; the row on all, converging at
+        // iteration 1 every time. Before convergence was paired over equal lengths only,
+        // every failed reference run counted as a convergence win.
+        let reference: Vec<RunOutcome> = (0..12)
+            .map(|s| run(s, (s < 3).then_some(30.0), 5, 40))
+            .collect();
+        let row: Vec<RunOutcome> = (0..12).map(|s| run(s, Some(30.0), 5, 1)).collect();
+        let p = paired(&reference, &row).unwrap();
+        let c = &p.convergence;
+        assert_eq!((c.n, c.wins, c.losses, c.ties), (3, 3, 0, 0));
+        assert_eq!(c.left_out.unwrap().no_path, 9);
+        assert_eq!(c.n + c.left_out.unwrap().total(), p.seeds);
+        let json = serde_json::to_value(c).unwrap();
+        assert_eq!(json["n"], 3);
+        assert_eq!(json["nonzero"], 3);
+        assert_eq!(json["left_out"]["no_path"], 9);
+    }
+
+    #[test]
+    fn p_values_keep_three_significant_digits() {
+        for (p, text) in [
+            (0.0287, "p = 0.0287"),
+            (0.69, "p = 0.690"),
+            (0.09996, "p = 0.100"),
+            (0.001234, "p = 0.00123"),
+            (0.000412, "p = 4.12e-4"),
+            (0.9994, "p = 0.999"),
+            (0.9995, "p = 1"),
+            (1.0, "p = 1"),
+            (0.0, "p = 0"),
+        ] {
+            assert_eq!(p_text(p), text, "{p}");
+        }
+        // Short enough for a table column either way.
+        assert!(p_digits(1.234e-17).chars().count() <= 9);
     }
 }

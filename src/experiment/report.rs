@@ -11,7 +11,7 @@
 
 use super::compare::{Comparison, Contender, compare_with};
 use super::output::{config_json, map_json};
-use super::paired::{Metric, p_text};
+use super::paired::Metric;
 use super::stats::{TrialStats, spread};
 use super::sweep::{Sweep, SweepRow, SweepSpec};
 use super::{Arm, ExperimentError, Keep, Optimum, Problem, RunOutcome, Runner};
@@ -243,10 +243,14 @@ fn best_run(problem: &Problem, config: &Config, runs: &[RunOutcome]) -> Option<B
     })
 }
 
-/// "33.3137 ± 0.2537".
-fn pm(mean: Option<f64>, std: Option<f64>, digits: usize) -> String {
+/// "33.3137 ± 0.2537" over `runs` runs; "33.3137 ± —" over one (see
+/// [`super::table::std_num`]).
+fn pm(mean: Option<f64>, std: Option<f64>, runs: usize, digits: usize) -> String {
     match (mean, std) {
-        (Some(m), Some(s)) => format!("{m:.digits$} ± {s:.digits$}"),
+        (Some(m), Some(_)) => format!(
+            "{m:.digits$} ± {}",
+            super::table::std_num(std, runs, digits)
+        ),
         (Some(m), None) => format!("{m:.digits$}"),
         _ => "—".into(),
     }
@@ -639,8 +643,10 @@ they are the only figures that change from run to run\n\n";
             "Baselines run once (deterministic); each colony preset {} times (seeds {}..{}). \
 Length, turns and convergence: mean ± population std over the runs that found a path; \
 \"best\" the shortest; \"path turns\" the turns of the shortest path found (fewest among equally \
-short ones). Paired: wins/losses/ties against {reference} seed by seed (a failed run is worse \
-than any success) and the two-sided Wilcoxon signed-rank p.\n",
+short ones). Paired: wins/losses/ties against {reference} seed by seed (for length and turns a \
+failed run is worse than any success; convergence only over the seeds where both found a path \
+of the same length, \"of n\") and the two-sided Wilcoxon signed-rank p. A std over one run \
+is \"—\".\n",
             c.runs,
             c.seed,
             c.seed + c.runs as u64 - 1
@@ -664,8 +670,7 @@ than any success) and the two-sided Wilcoxon signed-rank p.\n",
             let st = &r.stats;
             let paired = |metric| {
                 r.paired.as_ref().map_or("(reference)".to_string(), |p| {
-                    let t = p.get(metric);
-                    format!("{}/{}/{}, {}", t.wins, t.losses, t.ties, p_text(t.p()))
+                    super::table::paired_cell(p, metric).replacen("  ", ", ", 1)
                 })
             };
             let _ = writeln!(
@@ -675,13 +680,19 @@ than any success) and the two-sided Wilcoxon signed-rank p.\n",
                 st.success_rate * 100.0,
                 st.succeeded,
                 st.runs,
-                pm(st.length.map(|l| l.mean), st.length.map(|l| l.std), 4),
+                pm(
+                    st.length.map(|l| l.mean),
+                    st.length.map(|l| l.std),
+                    st.succeeded,
+                    4
+                ),
                 st.length.map_or("—".into(), |l| format!("{:.4}", l.best)),
-                pm(st.turns_mean, st.turns_std, 2),
+                pm(st.turns_mean, st.turns_std, st.succeeded, 2),
                 st.best_path_turns.map_or("—".into(), |t| t.to_string()),
                 pm(
                     st.convergence.map(|c| c.mean),
                     st.convergence.map(|c| c.std),
+                    st.succeeded,
                     2
                 ),
                 paired(Metric::Length),
@@ -765,11 +776,17 @@ bars ± 1 population std.\n",
                         p.name(),
                         r.value,
                         st.success_rate * 100.0,
-                        pm(st.length.map(|l| l.mean), st.length.map(|l| l.std), 4),
-                        pm(st.turns_mean, st.turns_std, 2),
+                        pm(
+                            st.length.map(|l| l.mean),
+                            st.length.map(|l| l.std),
+                            st.succeeded,
+                            4
+                        ),
+                        pm(st.turns_mean, st.turns_std, st.succeeded, 2),
                         pm(
                             st.convergence.map(|c| c.mean),
                             st.convergence.map(|c| c.std),
+                            st.succeeded,
                             2
                         ),
                     );

@@ -76,6 +76,16 @@ pub fn num(v: Option<f64>, digits: usize) -> String {
     }
 }
 
+/// A standard deviation over `runs` runs with `digits` decimals: "—" over a single run,
+/// where a population std of 0 would read as "no variation" when nothing could vary;
+/// `-` when there is none at all.
+pub fn std_num(std: Option<f64>, runs: usize, digits: usize) -> String {
+    match std {
+        Some(_) if runs == 1 => "—".into(),
+        _ => num(std, digits),
+    }
+}
+
 fn int(v: Option<usize>) -> String {
     v.map_or("-".into(), |v| v.to_string())
 }
@@ -107,10 +117,10 @@ fn colony_cells(s: &TrialStats, gap: &Gap) -> Vec<String> {
     vec![
         num(l.map(|l| l.best), 4),
         num(l.map(|l| l.mean), 4),
-        num(l.map(|l| l.std), 4),
+        std_num(l.map(|l| l.std), s.succeeded, 4),
         num(c.map(|c| c.best), 0),
         num(c.map(|c| c.mean), 2),
-        num(c.map(|c| c.std), 2),
+        std_num(c.map(|c| c.std), s.succeeded, 2),
         int(s.best_path_turns),
         int(s.turns_best),
         num(s.turns_mean, 2),
@@ -319,27 +329,51 @@ pub fn compare_table(what: &str, c: &Comparison) -> String {
 /// With a reference: every other colony row's wins/losses/ties and two-sided Wilcoxon
 /// signed-rank p per metric, then the sentence that says it.
 fn paired_table(c: &Comparison) -> String {
-    use super::paired::{Metric, p_text};
+    use super::paired::Metric;
     let Some(reference) = &c.reference else {
         return String::new();
     };
-    let mut table = Table::new(&["vs reference", "length", "turns", "convergence"], 1);
+    let mut table = Table::new(
+        &[
+            "vs reference",
+            "length",
+            "turns",
+            "convergence (equal lengths)",
+        ],
+        1,
+    );
     let mut sentences = String::new();
     for r in &c.colonies {
         let Some(p) = &r.paired else { continue };
         let mut row = vec![r.name.clone()];
-        row.extend(Metric::ALL.iter().map(|&m| {
-            let t = p.get(m);
-            format!("{}/{}/{}  {}", t.wins, t.losses, t.ties, p_text(t.p()))
-        }));
+        row.extend(Metric::ALL.iter().map(|&m| paired_cell(p, m)));
         table.push(row);
         sentences += &format!("  {}\n", p.sentence(&r.name));
     }
     format!(
         "\npaired with {reference} seed by seed: wins/losses/ties (a win is a seed where the \
-row is better; a failed run is worse than any success) and the two-sided Wilcoxon \
-signed-rank p\n\n{}{sentences}",
+row is better; for length and turns a failed run is worse than any success; convergence only \
+over the seeds where both found a path of the same length, \"of n\") and the two-sided \
+Wilcoxon signed-rank p\n\n{}{sentences}",
         table.render()
+    )
+}
+
+/// "3/1/16  p = 0.0287"; for convergence "3/1/2 of 6  p = 0.250" (the seeds where both
+/// found the same length).
+pub fn paired_cell(p: &super::paired::Paired, m: super::paired::Metric) -> String {
+    let t = p.get(m);
+    let of = if t.left_out.is_some() {
+        format!(" of {}", t.n)
+    } else {
+        String::new()
+    };
+    format!(
+        "{}/{}/{}{of}  {}",
+        t.wins,
+        t.losses,
+        t.ties,
+        super::paired::p_text(t.p())
     )
 }
 
@@ -359,5 +393,8 @@ mod tests {
         assert_eq!(lines[3], "longer  22.25");
         assert_eq!(num(None, 2), "-");
         assert_eq!(num(Some(f64::INFINITY), 2), "-");
+        assert_eq!(std_num(Some(0.0), 1, 2), "—", "one run has no spread");
+        assert_eq!(std_num(Some(0.0), 2, 2), "0.00");
+        assert_eq!(std_num(None, 0, 2), "-");
     }
 }
