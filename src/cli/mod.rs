@@ -12,6 +12,7 @@ pub mod report;
 pub mod run;
 pub mod shard;
 pub mod snap;
+pub mod summary;
 pub mod sweep;
 pub mod trials;
 pub mod tui;

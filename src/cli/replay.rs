@@ -35,7 +35,7 @@ pub fn run(path: &Path, json: bool, finish: bool) -> CliResult {
             r.preset.name,
             r.colony.seed()
         );
-        emit(&super::run::summary(
+        emit(&super::summary::summary(
             &what,
             &result,
             seconds,
