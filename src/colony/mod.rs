@@ -21,9 +21,9 @@ pub use guided_optimum::{
 };
 pub use params::{
     BestTiebreak, Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, ParamError, Params,
-    Q0Schedule, SetError, StartDistance, Strategies, Variant,
+    Q0Schedule, StartDistance, Strategies, Variant,
 };
-pub use registry::{PARAMS, ParamSpec, Value};
+pub use registry::{PARAMS, ParamSpec, SetError, Value};
 
 #[cfg(test)]
 mod tests;

@@ -322,17 +322,6 @@ pub struct Config {
     pub strategies: Strategies,
 }
 
-/// A `name=value` assignment that could not be applied.
-#[derive(Clone, Debug, Error, PartialEq)]
-pub enum SetError {
-    #[error("unknown parameter {0:?} (expected one of: {names})", names = super::registry::NAMES.join(", "))]
-    Unknown(String),
-    #[error("{name}: {message}")]
-    BadValue { name: String, message: String },
-    #[error(transparent)]
-    Range(#[from] ParamError),
-}
-
 impl Config {
     pub fn variant(v: Variant) -> Config {
         Config {
@@ -344,7 +333,7 @@ impl Config {
 
 #[cfg(test)]
 mod tests {
-    use super::super::registry::Value;
+    use super::super::registry::{SetError, Value};
     use super::*;
 
     #[test]

@@ -12,16 +12,29 @@
 
 use super::params::{
     BestTiebreak, Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, ParamError,
-    Q0Schedule, SetError, StartDistance,
+    Q0Schedule, StartDistance,
 };
 use crate::grid::Diagonal;
 use serde::Serialize;
 use std::fmt;
+use thiserror::Error;
 
 /// Largest colony the engine accepts (M), so a typo cannot exhaust memory.
 pub const MAX_ANTS: usize = 10_000;
 /// Largest number of iterations (K).
 pub const MAX_ITERATIONS: usize = 100_000;
+
+/// A `name=value` assignment that could not be applied. It lives beside the table of names
+/// it is checked against, so that [`super::params`] (the types) needs nothing from here.
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum SetError {
+    #[error("unknown parameter {0:?} (expected one of: {names})", names = NAMES.join(", "))]
+    Unknown(String),
+    #[error("{name}: {message}")]
+    BadValue { name: String, message: String },
+    #[error(transparent)]
+    Range(#[from] ParamError),
+}
 
 /// A parameter's value, typed by its [`Kind`].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
