@@ -119,6 +119,7 @@ fn report_files_are_complete_parse_and_do_not_depend_on_threads() {
     )
     .unwrap();
     assert!(index.contains("Complete: 206 colony runs."), "{index}");
+    the_report_opens_with_how_it_differs_from_the_paper(&index, &one);
     assert!(index.contains(&format!("`antlab report --maps maps/paper20.txt maps/u-trap.txt --presets aco,aco1,aco2,aco3,msaaco --reference msaaco --runs 3 --sweep-runs 2 --seed 1 --set ants=8 --set iterations=10 --out {out_s}`")), "{index}");
     assert!(index.contains("Not run: w_hmax = 0.1"), "{index}");
     let header: Value =
@@ -130,6 +131,67 @@ fn report_files_are_complete_parse_and_do_not_depend_on_threads() {
         serde_json::from_slice(&std::fs::read(out.join("timing.json")).unwrap()).unwrap();
     assert_eq!(timing["threads"], 2);
     assert!(timing["wall_seconds"].as_f64().unwrap() > 0.0);
+}
+
+/// The first section says how the runs differ from the paper; for the shipped paper20 it
+/// shows Table 2's values beside the report's own, with the claims and their tests; for
+/// u-trap (drawn for antlab, no paper environment) it says no paper values exist.
+fn the_report_opens_with_how_it_differs_from_the_paper(index: &str, files: &[(String, Vec<u8>)]) {
+    let first = index.lines().find(|l| l.starts_with("## "));
+    assert_eq!(first, Some("## How this differs from the paper"), "{index}");
+    let section = &index[..index
+        .find("## What this report holds")
+        .expect("the next section")];
+    for want in [
+        "### maps/paper20.txt beside the paper's Table 2 (section 4.1)",
+        "| ACO1 (`aco1`) | 32.3248 |",
+        "| MsAACO (`msaaco`) | 31.5563 |",
+        "maps/u-trap.txt is not among the paper's environments: no paper values exist",
+        "Runs: each preset ran 3 times per map",
+        "iterations 10 (every preset) here, 100 in section 3.6",
+        "| aco1 is shorter than aco (mean length 32.3248 < 34.6274) |",
+        "ACO1's best length 32.3248 is no length a grid path can have",
+        "MsAACO's mean convergence 5.33 ± 0.22 over 20 runs is impossible",
+        "does not implement IACO, IAACO, PS-ACO",
+    ] {
+        assert!(section.contains(want), "{want:?} missing from:\n{section}");
+    }
+    assert!(
+        !section.contains("u-trap.txt beside"),
+        "no paper table for u-trap"
+    );
+    // antlab's column is the comparison's own numbers.
+    let comparison: Value = serde_json::from_slice(
+        &files
+            .iter()
+            .find(|(n, _)| n == "paper20-comparison.json")
+            .unwrap()
+            .1,
+    )
+    .unwrap();
+    let aco = &comparison["colonies"][0];
+    assert_eq!(aco["name"], "aco");
+    let row = format!(
+        "| ACO (`aco`) | 34.0416 | {:.4} | 34.6274 | {:.4} | 11 | {} |",
+        aco["length"]["best"].as_f64().unwrap(),
+        aco["length"]["mean"].as_f64().unwrap(),
+        aco["best_path_turns"]
+    );
+    assert!(section.contains(&row), "{row:?} missing from:\n{section}");
+    let header: Value =
+        serde_json::from_slice(&files.iter().find(|(n, _)| n == "report.json").unwrap().1).unwrap();
+    let (key, d) = header.as_object().unwrap().iter().next().unwrap();
+    assert_eq!(key, "differences_from_the_paper");
+    assert_eq!(
+        d["maps"][1]["paper_values"],
+        "no paper values exist for this map"
+    );
+    let table2 = &d["maps"][0]["paper_values"][0];
+    assert_eq!(table2["table"], "Table 2");
+    assert_eq!(table2["rows"][1]["paper"]["best_length"], 32.3248);
+    let claims = table2["claims"].as_array().unwrap();
+    assert_eq!(claims.len(), 21, "7 pairs × 3 metrics");
+    assert!(claims.iter().all(|c| c["judgement"].is_string()));
 }
 
 #[test]

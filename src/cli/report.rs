@@ -131,6 +131,7 @@ pub fn run_with(args: ReportArgs, source: &Source<'_>) -> CliResult {
             .map(|w| shell_word(w))
             .collect::<Vec<_>>()
             .join(" "),
+        sets: args.set.clone(),
     };
     let total = job_count(&spec);
     let clock = Instant::now();

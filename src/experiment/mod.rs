@@ -11,10 +11,12 @@
 
 pub mod ablate;
 pub mod compare;
+pub mod differences;
 pub mod friedman;
 pub mod guided;
 pub mod output;
 pub mod paired;
+pub mod paper;
 pub mod plot;
 pub mod report;
 pub mod shard;

@@ -42,6 +42,8 @@ pub struct ReportSpec {
     pub sensitivity: Vec<SweepSpec>,
     /// The command line that regenerates the report (written into it).
     pub command: String,
+    /// The `--set` overrides applied to every preset (the difference section lists them).
+    pub sets: Vec<String>,
 }
 
 /// Section 3.6's ranges: a over [1, 9] by 1; w_hmax, w_hmin, q0_initial and ρ over
@@ -480,11 +482,29 @@ impl Report {
         })
     }
 
-    /// The reproducibility header: version, command, seeds, maps (with hashes), presets.
+    /// How these runs differ from the paper's experiments (the report's first section).
+    pub fn differences(&self) -> super::differences::Differences {
+        let s = &self.spec;
+        let comparisons: Vec<&Comparison> = self.maps.iter().map(|m| &m.comparison).collect();
+        super::differences::differences(&super::differences::RunAtHand {
+            maps: &s.maps,
+            comparisons: &comparisons,
+            contenders: &s.contenders,
+            runs: s.runs,
+            sweep_runs: s.sweep_runs,
+            sets: &s.sets,
+        })
+    }
+
+    /// The reproducibility header, after the differences from the paper: version,
+    /// command, seeds, maps (with hashes), presets.
     fn header_json(&self) -> Json {
         let s = &self.spec;
         let (done, total) = self.runs();
+        let mut differences = self.differences().json();
+        strip_timing(&mut differences, "", &mut serde_json::Map::new());
         json!({
+            "differences_from_the_paper": differences,
             "antlab_version": env!("CARGO_PKG_VERSION"),
             "command": s.command,
             "seed": s.seed,
@@ -544,9 +564,11 @@ impl Report {
         let (done, total) = self.runs();
         let names: Vec<&str> = s.maps.iter().map(Problem::name).collect();
         let mut out = format!("# antlab report: {}\n\n", names.join(", "));
-        out += "The experiment section of the MsAACO paper (Cui et al., *Knowledge-Based Systems* \
-288, 2024) regenerated on these maps: the comparison of Tables 2 and 4, the convergence \
-curves and best paths of Figs. 14–18, and the sensitivity study of section 3.6 (Figs. 7–11).\n\n";
+        out += &self.differences().markdown();
+        out += "## What this report holds\n\nThe experiments of the MsAACO paper's section 4 \
+(Cui et al., *Knowledge-Based Systems* 288, 2024) run by antlab on these maps, with the \
+differences above: the comparison of Tables 2 and 4, the convergence curves and best paths of \
+Figs. 14–18, and the sensitivity study of section 3.6 (Figs. 7–11).\n\n";
         let missing = self.missing();
         if missing.is_empty() {
             let _ = writeln!(out, "Complete: {done} colony runs.\n");
