@@ -1,9 +1,7 @@
 //! `antlab path` from the outside: bad input exits 2 with exactly one line naming the file
 //! and line:column (or the flag), and the JSON has SPEC 7's fields.
 
-#[path = "common/cli.rs"]
-mod cli;
-use cli::antlab;
+use crate::common::cli::antlab;
 use std::io::Write;
 
 fn map_file(text: &str, suffix: &str) -> tempfile::NamedTempFile {

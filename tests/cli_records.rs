@@ -5,9 +5,7 @@
 //! `antlab --map F --preset P` is the workbench's command line, and the headless commands
 //! take the bundled map without `--map`.
 
-#[path = "common/cli.rs"]
-mod cli;
-use cli::{antlab, stderr};
+use crate::common::cli::{antlab, stderr};
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::{Command, Output, Stdio};

@@ -3,9 +3,7 @@
 //! the workbench loads, `compare --reference` pairs rows like single runs, and bad flags are
 //! one line with exit code 2. Runs are kept tiny.
 
-#[path = "common/cli.rs"]
-mod cli;
-use cli::{antlab, stderr, stdout};
+use crate::common::cli::{antlab, stderr, stdout};
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::Output;

@@ -4,9 +4,7 @@
 //! rps_test2 (guided optimum = A* 32.7279: any gap is the search's) and dvnam_image_data3
 //! (every guided walk dies).
 
-#[path = "common/cli.rs"]
-mod cli;
-use cli::antlab;
+use crate::common::cli::antlab;
 use serde_json::Value;
 
 const MAPS: &str = "../shared/maps-found";

@@ -4,15 +4,13 @@
 //! small maps and on the public maps; the audit's figures; guidance off = A*; its walk is
 //! one an ant can make; and no colony run ever beats it.
 
-#[path = "common/cli.rs"]
-mod cli;
+use crate::common::cli::antlab;
 use antlab::colony::{
     Budget, Colony, Config, DeadEnd, GuidanceReference, GuidanceRule, GuidedOutcome, Variant,
     guided_optimum,
 };
 use antlab::grid::{Diagonal, Dir, Grid, Map, Pos, check_path, octile, path_length};
 use antlab::search::{Algo, plan};
-use cli::antlab;
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};
 use std::time::Duration;

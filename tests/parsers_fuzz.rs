@@ -3,7 +3,8 @@
 //! and re-parses equal.
 //!
 //! 3,000 cases per test by default; `PROPTEST_CASES=N` runs N per test (the long run in
-//! the README: `PROPTEST_CASES=125000 cargo test --release --test parsers_fuzz`).
+//! the README: `PROPTEST_CASES=1000000 cargo test --release --test it parsers_fuzz::`,
+//! the module's tests alone in the one test target).
 
 use antlab::grid::format::decode_utf8;
 use antlab::grid::{Map, MapFormat, parse_scen, write_scen};

@@ -1,6 +1,6 @@
 //! The README's key table is the keymap's: it is generated from the one table the
 //! workbench's keys, help and hints come from, and this test fails when the README
-//! disagrees. `ANTLAB_WRITE_README=1 cargo test --test readme_keys` writes it.
+//! disagrees. `ANTLAB_WRITE_README=1 cargo test --test it readme_keys` writes it.
 
 use antlab::tui::keymap::Keymap;
 
@@ -32,7 +32,7 @@ fn the_readme_key_table_is_the_keymap() {
         .position(|(a, b)| a != b)
         .unwrap_or(current.lines().count().min(table.lines().count()));
     panic!(
-        "README.md's key table differs from the keymap at table line {}:\n  README: {:?}\n  keymap: {:?}\n(ANTLAB_WRITE_README=1 cargo test --test readme_keys rewrites it)",
+        "README.md's key table differs from the keymap at table line {}:\n  README: {:?}\n  keymap: {:?}\n(ANTLAB_WRITE_README=1 cargo test --test it readme_keys rewrites it)",
         first + 1,
         current.lines().nth(first),
         table.lines().nth(first)

@@ -2,12 +2,11 @@
 //! drives the workbench as a user does — keys and mouse events through `App::handle`, the
 //! frame drawn by the same function as the terminal — and checks what the user sees.
 
-mod common;
+use crate::common::mouse;
 use antlab::grid::{Map, MapFormat, Pos};
 use antlab::preset::Preset;
 use antlab::tui::app::AppSetup;
 use antlab::tui::{App, Event, export};
-use common::mouse;
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEventKind};
 use ratatui::style::Color;

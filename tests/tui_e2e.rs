@@ -2,10 +2,9 @@
 //! same code the terminal loop runs: paint a wall with the mouse and watch the colony
 //! route around it, tune `a` with the keys, save, quit, and survive abuse.
 
-mod common;
+use crate::common::{mouse, run_to_end, type_param};
 use antlab::grid::{Map, Pos};
 use antlab::tui::{App, Event, export};
-use common::{mouse, run_to_end, type_param};
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEventKind};
 
 fn app() -> App {

@@ -4,16 +4,13 @@
 //! frame, figure, statistics, result and log, and `antlab run --replay` re-runs the log to
 //! the same result JSON, byte for byte. Bad logs are refused with file:line:col, exit 2.
 
-#[path = "common/cli.rs"]
-mod cli;
-mod common;
+use crate::common::cli::antlab;
+use crate::common::{run_to_end, select, type_param};
 use antlab::grid::{Endpoints, ProblemSpec};
 use antlab::tui::app::{App, AppSetup};
 use antlab::tui::mode::PickerKind;
 use antlab::tui::{Event, export};
 use antlab::tuning_log::{Change, TuningLog};
-use cli::antlab;
-use common::{run_to_end, select, type_param};
 use ratatui::crossterm::event::KeyCode;
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -1,6 +1,4 @@
 //! Running the built binary, shared by the command-line test files.
-// Each test file is its own crate and uses only some of these.
-#![allow(dead_code)]
 
 use std::process::{Command, Output};
 

@@ -1,6 +1,6 @@
-//! Helpers shared by the workbench's test files.
-// Each test file is its own crate and uses only some of these.
-#![allow(dead_code)]
+//! Helpers shared by the test modules.
+
+pub mod cli;
 
 use antlab::tui::{App, Event};
 use ratatui::crossterm::event::{KeyCode, KeyModifiers, MouseEvent, MouseEventKind};
