@@ -8,15 +8,23 @@
 //! parser, and (found here) a missing map or preset, a size below the workbench's minimum,
 //! an unknown overlay, a bad `--set`, a duplicate name — at the field of the case at fault.
 
+use crate::fsio::{Input, SourceError};
 use crate::search::Algo;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
+
+/// A suite file, and the most of it read.
+pub const SUITE_FILE: Input = Input::new("a snapshot suite", 16 * 1024 * 1024);
+/// A recorded frame, and the most of it read (a frame of the largest size is a few MB).
+pub const FRAME_FILE: Input = Input::new("a recorded frame", 64 * 1024 * 1024);
 
 /// The smallest frame a case may ask for: the workbench's minimum terminal.
 pub const MIN_SIZE: (usize, usize) = (
     crate::tui::MIN_WIDTH as usize,
     crate::tui::MIN_HEIGHT as usize,
 );
+/// The largest frame a case may ask for (as `antlab render --size`).
+pub const MAX_SIZE: (usize, usize) = (crate::tui::edits::MAX_SIDE, crate::tui::edits::MAX_SIDE);
 
 /// A suite file.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
@@ -80,16 +88,6 @@ const OVERLAYS: [&str; 7] = [
     "candidates",
 ];
 
-/// A problem in a suite, at `file:line:col`.
-#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("{file}:{line}:{col}: {message}")]
-pub struct SuiteError {
-    pub file: String,
-    pub line: usize,
-    pub col: usize,
-    pub message: String,
-}
-
 impl Case {
     /// The `antlab render` arguments of this case (run in the suite's folder).
     pub fn render_args(&self) -> Vec<String> {
@@ -132,15 +130,10 @@ pub fn frames_dir(suite: &Path) -> PathBuf {
 
 /// Reads and checks a suite: syntax, fields, and every case's map, preset, overrides, size
 /// and overlays (paths relative to the suite's folder).
-pub fn load(path: &Path) -> Result<Suite, SuiteError> {
+pub fn load(path: &Path) -> Result<Suite, SourceError> {
     let file = path.display().to_string();
-    let at = |line: usize, col: usize, message: String| SuiteError {
-        file: file.clone(),
-        line,
-        col,
-        message,
-    };
-    let text = std::fs::read_to_string(path).map_err(|e| at(1, 1, e.to_string()))?;
+    let at = |line: usize, col: usize, message: String| SourceError::at(&file, line, col, message);
+    let text = crate::fsio::read_text(path, SUITE_FILE)?;
     // `map: "m.txt"` rather than `map: Some("m.txt")`.
     let options =
         ron::Options::default().with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
@@ -189,15 +182,12 @@ pub fn load(path: &Path) -> Result<Suite, SuiteError> {
             return fail("name", "name: a case of that name comes earlier".into());
         }
         if let Some(m) = &case.map
-            && !dir.join(m).is_file()
+            && let Err(e) = crate::grid::Map::load(&dir.join(m))
         {
-            return fail(
-                "map",
-                format!("map: no such file {}", dir.join(m).display()),
-            );
+            return fail("map", format!("map: {e}"));
         }
         let preset_file = dir.join(&case.preset);
-        let preset = if preset_file.is_file() {
+        let preset = if preset_file.exists() {
             crate::preset::Preset::load(&preset_file).map_err(|e| e.to_string())
         } else {
             crate::preset::builtin::resolve(&case.preset)
@@ -220,6 +210,15 @@ pub fn load(path: &Path) -> Result<Suite, SuiteError> {
                 format!(
                     "size ({w}, {h}) is below the smallest frame, ({}, {})",
                     MIN_SIZE.0, MIN_SIZE.1
+                ),
+            );
+        }
+        if w > MAX_SIZE.0 || h > MAX_SIZE.1 {
+            return fail(
+                "size",
+                format!(
+                    "size ({w}, {h}) is above the largest frame, ({}, {})",
+                    MAX_SIZE.0, MAX_SIZE.1
                 ),
             );
         }

@@ -5,7 +5,7 @@
 //! 3,000 cases per test by default; `PROPTEST_CASES=N` runs N per test (the long run in
 //! the README: `PROPTEST_CASES=125000 cargo test --release --test parsers_fuzz`).
 
-use antlab::grid::format::decode_utf8;
+use antlab::fsio::decode_utf8;
 use antlab::grid::{Map, MapFormat, parse_scen, write_scen};
 use antlab::preset::Preset;
 use antlab::tui::keymap::{Key, Keymap, config as keys};
@@ -197,7 +197,7 @@ proptest! {
 
     #[test]
     fn arbitrary_bytes_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..200)) {
-        if let Ok(text) = decode_utf8(&bytes, "fuzz") {
+        if let Ok(text) = decode_utf8(&bytes, "fuzz", "a map file") {
             for f in [MapFormat::Native, MapFormat::Matrix, MapFormat::MovingAi] {
                 check_map_round_trip(&text, f);
             }

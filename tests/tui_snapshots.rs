@@ -3,8 +3,9 @@
 //! carries meaning (the heat map). Review a changed snapshot like code.
 
 use antlab::colony::{Colony, Config};
+use antlab::fsio::SourceError;
 use antlab::grid::{Grid, Map, Pos};
-use antlab::preset::{Preset, PresetError};
+use antlab::preset::Preset;
 use antlab::tui::app::AppSetup;
 use antlab::tui::view::map::{HEAT_COLORS, HEAT_RAMP};
 use antlab::tui::{Action, App, export};
@@ -306,7 +307,7 @@ fn preset_with_a_switch_change_restarts_same_seed() {
         "{}",
         a.ui.message.text
     );
-    let e: Result<Preset, PresetError> = Err(PresetError::File {
+    let e: Result<Preset, SourceError> = Err(SourceError::File {
         file: "p.ron".into(),
         message: "gone".into(),
     });

@@ -7,8 +7,9 @@
 //! writes a sentinel value and the very next event must be the sentinel's — a duplicate
 //! or a stray report would arrive before it.
 
+use antlab::fsio::SourceError;
+use antlab::preset::Preset;
 use antlab::preset::watch::{FileWatcher, WatchEvent};
-use antlab::preset::{Preset, PresetError};
 use std::fs;
 use std::io::Write;
 use std::path::Path;
@@ -112,7 +113,7 @@ fn broken_write_gives_one_error_and_a_fix_recovers() {
 
     vim_save(&path, "(name: \"live\", params: (a: 2.0, rho: 1.5))\n");
     match next_event(&rx) {
-        WatchEvent::Preset(Err(PresetError::At {
+        WatchEvent::Preset(Err(SourceError::At {
             line, col, message, ..
         })) => {
             assert_eq!((line, col), (1, 33));

@@ -6,7 +6,7 @@
 
 use super::shard::Source;
 use super::{CliResult, bad};
-use antlab::experiment::shard::{Part, combine};
+use antlab::experiment::shard::{PART_FILE, Part, combine};
 use clap::{Args, Parser};
 use std::path::PathBuf;
 
@@ -26,7 +26,7 @@ pub fn run(args: MergeArgs) -> CliResult {
     let mut parts = Vec::new();
     for path in &args.parts {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| bad(format!("{file}: {e}")))?;
+        let text = antlab::fsio::read_text(path, PART_FILE).map_err(bad)?;
         let part: Part = serde_json::from_str(&text).map_err(|e| {
             bad(format!(
                 "{file}:{}:{}: not a partial result of `--shard`: {e}",

@@ -47,9 +47,10 @@ pub struct RenderArgs {
 
 pub fn run(args: RenderArgs) -> CliResult {
     let (w, h) = antlab::tui::parse_size(&args.size).ok_or_else(|| {
+        let (min, max) = (antlab::snap::MIN_SIZE, antlab::snap::MAX_SIZE);
         bad(format!(
-            "--size {}: expected COLSxROWS such as 160x50",
-            args.size
+            "--size {}: expected COLSxROWS such as 160x50, from {}x{} to {}x{}",
+            args.size, min.0, min.1, max.0, max.1
         ))
     })?;
     let (min_w, min_h) = (

@@ -110,7 +110,7 @@ fn check(suite: &Path, update: bool) -> CliResult {
     for case in &s.cases {
         let now = render(suite, case)?;
         let path = case.frame_path(suite);
-        let kept = std::fs::read_to_string(&path).ok();
+        let kept = antlab::fsio::read_text_if_exists(&path, snap::FRAME_FILE).map_err(bad)?;
         if kept.as_deref() == Some(now.as_str()) {
             continue;
         }

@@ -14,10 +14,14 @@
 //! machine would have measured. Everything else is identical byte for byte.
 
 use super::{Arm, ArmRuns, Control, ExperimentError, Keep, RunOutcome, run_batch, run_selected};
+use crate::fsio::Input;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
 use std::fmt;
 use std::str::FromStr;
+
+/// A shard's partial result, and the most of it read.
+pub const PART_FILE: Input = Input::new("a partial result", 1024 * 1024 * 1024);
 
 /// The I-th of N slices (1-based).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

@@ -6,7 +6,7 @@ mod geometry;
 mod neighbourhood;
 pub mod problem;
 
-pub use format::{Map, MapError, MapFormat, Scenario, parse_scen, write_scen};
+pub use format::{Map, MapFormat, Scenario, parse_scen, write_scen};
 pub use geometry::{PathCheckError, check_path, euclidean, octile, path_length, turns};
 pub use neighbourhood::Neighbourhood;
 pub use problem::{Endpoints, Problem, ProblemError, ProblemSpec, Source, content_hash};

@@ -6,7 +6,8 @@
 //! The content hash is SHA-256 of the map file's bytes in lowercase hex, exactly what
 //! `sha256sum FILE` prints (for the bundled map, of `maps/paper20.txt`).
 
-use super::{Diagonal, Grid, Map, MapError, MapFormat, Pos, Scenario, parse_scen};
+use super::{Diagonal, Grid, Map, MapFormat, Pos, Scenario, parse_scen};
+use crate::fsio::SourceError;
 use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
 use thiserror::Error;
@@ -62,7 +63,7 @@ pub enum Endpoints {
 #[derive(Clone, Debug, Error, PartialEq)]
 pub enum ProblemError {
     #[error(transparent)]
-    Map(#[from] MapError),
+    Map(#[from] SourceError),
     #[error("{file}: the map marks no {what}: pass {flag} ROW,COL")]
     Missing {
         file: String,
@@ -178,13 +179,7 @@ fn load_map(path: &Path) -> Result<(Map, Source), ProblemError> {
 
 fn load_scenario(scen: &Path, index: usize) -> Result<Scenario, ProblemError> {
     let name = scen.display().to_string();
-    let io = |e: std::io::Error| MapError::Io {
-        file: name.clone(),
-        message: e.to_string(),
-    };
-    let bytes = std::fs::read(scen).map_err(io)?;
-    let text = super::format::decode_utf8(&bytes, &name)?;
-    let all = parse_scen(&text, &name)?;
+    let all = read_scen(scen)?;
     all.get(index)
         .cloned()
         .ok_or_else(|| ProblemError::ScenIndex {
@@ -192,6 +187,12 @@ fn load_scenario(scen: &Path, index: usize) -> Result<Scenario, ProblemError> {
             file: name.clone(),
             count: all.len(),
         })
+}
+
+/// Reads and parses every problem of a MovingAI `.scen` file.
+pub fn read_scen(path: &Path) -> Result<Vec<Scenario>, SourceError> {
+    let text = crate::fsio::read_text(path, super::format::SCEN_FILE)?;
+    parse_scen(&text, &path.display().to_string())
 }
 
 /// A map, its start and target, the diagonal rule, and where it came from.

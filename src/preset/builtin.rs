@@ -1,7 +1,8 @@
 //! The presets shipped in `presets/`, compiled in so that `antlab` works from any directory:
 //! `--preset msaaco` names a built-in preset, `--preset my.ron` a file.
 
-use super::{Preset, PresetError};
+use super::Preset;
+use crate::fsio::SourceError;
 use std::path::{Path, PathBuf};
 
 /// (name, RON text) of every shipped preset.
@@ -31,7 +32,7 @@ pub fn builtin(name: &str) -> Option<Preset> {
 
 /// A `--preset` argument: an existing file, else the name of a shipped preset. Returns the
 /// preset and, for a file, its path (so it can be watched).
-pub fn resolve(arg: &str) -> Result<(Preset, Option<PathBuf>), PresetError> {
+pub fn resolve(arg: &str) -> Result<(Preset, Option<PathBuf>), SourceError> {
     let path = Path::new(arg);
     if path.exists() {
         return Ok((Preset::load(path)?, Some(path.to_path_buf())));
@@ -40,7 +41,7 @@ pub fn resolve(arg: &str) -> Result<(Preset, Option<PathBuf>), PresetError> {
         return Ok((p, None));
     }
     let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
-    Err(PresetError::File {
+    Err(SourceError::File {
         file: arg.to_string(),
         message: format!(
             "no such file, and no shipped preset of that name (shipped: {})",

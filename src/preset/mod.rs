@@ -6,12 +6,12 @@ pub mod builtin;
 pub mod watch;
 
 use crate::colony::{Config, Params, Strategies};
+use crate::fsio::{Input, SourceError};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
-use thiserror::Error;
 
-/// The largest preset file read.
-pub const MAX_PRESET_BYTES: u64 = 1024 * 1024;
+/// A preset file, and the most of it read.
+pub const PRESET_FILE: Input = Input::new("a preset", 1024 * 1024);
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -34,20 +34,6 @@ impl Default for Preset {
     }
 }
 
-/// Why a preset could not be used.
-#[derive(Clone, Debug, Error, PartialEq, Eq)]
-pub enum PresetError {
-    #[error("{file}:{line}:{col}: {message}")]
-    At {
-        file: String,
-        line: usize,
-        col: usize,
-        message: String,
-    },
-    #[error("{file}: {message}")]
-    File { file: String, message: String },
-}
-
 impl Preset {
     pub fn from_config(name: &str, config: &Config, seed: Option<u64>) -> Preset {
         Preset {
@@ -66,8 +52,11 @@ impl Preset {
     }
 
     /// Parses and validates RON text; `file` names the source in errors.
-    pub fn parse(text: &str, file: &str) -> Result<Preset, PresetError> {
-        let preset: Preset = ron::Options::default().from_str(text).map_err(|e| {
+    pub fn parse(text: &str, file: &str) -> Result<Preset, SourceError> {
+        // `seed: 5` as well as `seed: Some(5)`.
+        let options = ron::Options::default()
+            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
+        let preset: Preset = options.from_str(text).map_err(|e| {
             let (line, col) = (e.span.start.line.max(1), e.span.start.col.max(1));
             let mut message = e.code.to_string();
             // ron says "Expected integer" without the field: name the field before the value.
@@ -80,7 +69,7 @@ impl Preset {
             if text[end.min(text.len())..].trim().is_empty() {
                 message = format!("the file ends early (truncated?): {message}");
             }
-            PresetError::At {
+            SourceError::At {
                 file: file.to_string(),
                 line,
                 col,
@@ -89,7 +78,7 @@ impl Preset {
         })?;
         if let Err(e) = preset.config().validate() {
             let (line, col) = field_position(text, e.field).unwrap_or((1, 1));
-            return Err(PresetError::At {
+            return Err(SourceError::At {
                 file: file.to_string(),
                 line,
                 col,
@@ -100,8 +89,8 @@ impl Preset {
     }
 
     /// Reads, parses and validates a preset file.
-    pub fn load(path: &Path) -> Result<Preset, PresetError> {
-        let text = read_text(path, "a preset", MAX_PRESET_BYTES)?;
+    pub fn load(path: &Path) -> Result<Preset, SourceError> {
+        let text = crate::fsio::read_text(path, PRESET_FILE)?;
         Preset::parse(&text, &path.display().to_string())
     }
 
@@ -127,44 +116,6 @@ pub fn label(preset: &Preset, file: Option<&Path>) -> String {
         Some(path) => path.display().to_string(),
         None => preset.name.clone(),
     }
-}
-
-/// Reads a RON file of `what` (a preset, a tuning log): refused when it is a directory or
-/// larger than `limit` bytes; a byte that is not UTF-8 is named by line and column.
-pub(crate) fn read_text(path: &Path, what: &str, limit: u64) -> Result<String, PresetError> {
-    let file = path.display().to_string();
-    let fail = |message: String| PresetError::File {
-        file: file.clone(),
-        message,
-    };
-    let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
-    if meta.is_dir() {
-        return Err(fail(format!("is a directory, not {what} file")));
-    }
-    if meta.len() > limit {
-        return Err(fail(format!(
-            "file is {} bytes; the limit for {what} is {limit} bytes",
-            meta.len()
-        )));
-    }
-    let bytes = std::fs::read(path).map_err(|e| fail(e.to_string()))?;
-    decode_text(&bytes, &file)
-}
-
-/// Decodes a preset file's bytes, naming the line and column of the first non-UTF-8 byte.
-pub(crate) fn decode_text(bytes: &[u8], file: &str) -> Result<String, PresetError> {
-    crate::grid::format::decode_utf8(bytes, file).map_err(|e| match e {
-        crate::grid::MapError::Parse { line, col, .. } => PresetError::At {
-            file: file.to_string(),
-            line,
-            col,
-            message: "invalid UTF-8: expected a RON text file".into(),
-        },
-        crate::grid::MapError::Io { message, .. } => PresetError::File {
-            file: file.to_string(),
-            message,
-        },
-    })
 }
 
 /// The byte offset of 1-based (line, column) in `text` (clamped to its end).

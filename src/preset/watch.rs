@@ -8,8 +8,9 @@
 //! between truncating and writing) is not reported at all, and a file that does not parse
 //! is read again while it is still changing before its error is reported.
 
-use super::{Preset, PresetError};
-use crate::grid::{Map, MapError, format::decode_utf8};
+use super::Preset;
+use crate::fsio::{Input, SourceError, decode_utf8, read_bytes, read_bytes_if_exists};
+use crate::grid::Map;
 use notify::{RecommendedWatcher, RecursiveMode};
 use notify_debouncer_mini::{DebounceEventResult, Debouncer, new_debouncer};
 use std::path::{Path, PathBuf};
@@ -24,11 +25,11 @@ pub const DEBOUNCE: Duration = Duration::from_millis(150);
 #[derive(Debug, Clone, PartialEq)]
 pub enum WatchEvent {
     /// The preset file changed: its new contents, parsed and validated, or why not.
-    Preset(Result<Preset, PresetError>),
+    Preset(Result<Preset, SourceError>),
     /// The preset file was deleted (the last good values stay in force).
     PresetRemoved,
     /// The map file changed.
-    Map(Result<Map, MapError>),
+    Map(Result<Map, SourceError>),
     /// The map file was deleted.
     MapRemoved,
 }
@@ -37,6 +38,16 @@ pub enum WatchEvent {
 enum Kind {
     Preset,
     Map,
+}
+
+impl Kind {
+    /// How the file is read (the bounded reader: a FIFO or device never blocks the watcher).
+    fn input(self) -> Input {
+        match self {
+            Kind::Preset => super::PRESET_FILE,
+            Kind::Map => crate::grid::format::MAP_FILE,
+        }
+    }
 }
 
 #[derive(Debug)]
@@ -141,7 +152,7 @@ impl FileWatcher {
             kind,
             path: dir.join(name),
             display: file.display().to_string(),
-            last: std::fs::read(file).ok(),
+            last: read_bytes(file, kind.input()).ok(),
         };
         if let Ok(mut s) = self.shared.lock() {
             s.files.push(watched);
@@ -152,8 +163,8 @@ impl FileWatcher {
 
 /// Reads a watched file after a change and reports what is new about it.
 fn check(w: &mut Watched, tx: &Sender<WatchEvent>) {
-    let event = match std::fs::read(&w.path) {
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+    let event = match read_bytes_if_exists(&w.path, w.kind.input()) {
+        Ok(None) => {
             if w.last.is_none() {
                 return;
             }
@@ -164,19 +175,14 @@ fn check(w: &mut Watched, tx: &Sender<WatchEvent>) {
             }
         }
         Err(e) => {
-            let message = e.to_string();
+            // The error names the path as the user gave it.
+            let e = SourceError::file(&w.display, e.message());
             match w.kind {
-                Kind::Preset => WatchEvent::Preset(Err(PresetError::File {
-                    file: w.display.clone(),
-                    message,
-                })),
-                Kind::Map => WatchEvent::Map(Err(MapError::Io {
-                    file: w.display.clone(),
-                    message,
-                })),
+                Kind::Preset => WatchEvent::Preset(Err(e)),
+                Kind::Map => WatchEvent::Map(Err(e)),
             }
         }
-        Ok(bytes) => {
+        Ok(Some(bytes)) => {
             // An empty file is an editor between truncating and writing: wait for more.
             if bytes.is_empty() || w.last.as_ref() == Some(&bytes) {
                 return;
@@ -207,7 +213,7 @@ fn settle(w: &Watched, mut bytes: Vec<u8>) -> (Vec<u8>, WatchEvent) {
             break;
         }
         std::thread::sleep(SETTLE_PAUSE);
-        match std::fs::read(&w.path) {
+        match read_bytes(&w.path, w.kind.input()) {
             Ok(again) if again != bytes && !again.is_empty() => {
                 event = parse(w, &again);
                 bytes = again;
@@ -226,10 +232,12 @@ fn is_error(event: &WatchEvent) -> bool {
 fn parse(w: &Watched, bytes: &[u8]) -> WatchEvent {
     match w.kind {
         Kind::Map => WatchEvent::Map(
-            decode_utf8(bytes, &w.display).and_then(|t| Map::parse_detect(&t, &w.display)),
+            decode_utf8(bytes, &w.display, w.kind.input().what)
+                .and_then(|t| Map::parse_detect(&t, &w.display)),
         ),
         Kind::Preset => WatchEvent::Preset(
-            super::decode_text(bytes, &w.display).and_then(|t| Preset::parse(&t, &w.display)),
+            decode_utf8(bytes, &w.display, w.kind.input().what)
+                .and_then(|t| Preset::parse(&t, &w.display)),
         ),
     }
 }

@@ -5,9 +5,10 @@
 use super::jobs::JobEvent;
 use super::mode::{Listing, SaveError};
 use crate::colony::{Grain, Variant};
-use crate::grid::{Map, MapError, Scenario};
+use crate::fsio::SourceError;
+use crate::grid::{Map, Scenario};
+use crate::preset::Preset;
 use crate::preset::watch::WatchEvent;
-use crate::preset::{Preset, PresetError};
 use crate::search::Algo;
 use ratatui::crossterm::event::{KeyEvent, MouseEvent};
 use std::path::PathBuf;
@@ -215,9 +216,9 @@ pub enum Action {
     /// Show exactly this baseline (used by `antlab render`).
     ShowBaseline(Option<Algo>),
     // What the file watcher reports.
-    PresetChanged(Result<Preset, PresetError>),
+    PresetChanged(Result<Preset, SourceError>),
     PresetRemoved,
-    MapChanged(Result<Map, MapError>),
+    MapChanged(Result<Map, SourceError>),
     MapRemoved,
     // What the effects the loop ran report back.
     MapSaved {
@@ -232,7 +233,7 @@ pub enum Action {
     },
     PresetLoaded {
         path: PathBuf,
-        result: Result<Preset, PresetError>,
+        result: Result<Preset, SourceError>,
     },
     MapLoaded {
         path: PathBuf,

@@ -615,12 +615,12 @@ impl App {
     }
 
     /// A preset file changed on disk (what the watcher reports).
-    pub fn apply_preset(&mut self, preset: Result<Preset, crate::preset::PresetError>) {
+    pub fn apply_preset(&mut self, preset: Result<Preset, crate::fsio::SourceError>) {
         self.dispatch(Action::PresetChanged(preset));
     }
 
     /// The map file changed on disk (what the watcher reports).
-    pub fn apply_map(&mut self, map: Result<Map, crate::grid::MapError>) {
+    pub fn apply_map(&mut self, map: Result<Map, crate::fsio::SourceError>) {
         self.dispatch(Action::MapChanged(map));
     }
 }

@@ -6,7 +6,7 @@
 use super::action::Action;
 use super::jobs::{Job, JobContext, JobEvent, JobId};
 use super::mode::{Listing, MapEntry, PresetEntry, SaveError};
-use crate::grid::{Map, parse_scen};
+use crate::grid::Map;
 use crate::preset::{Preset, builtin};
 use std::path::{Path, PathBuf};
 
@@ -268,10 +268,7 @@ fn load_map(path: &Path) -> Result<(Map, Vec<crate::grid::Scenario>), String> {
         ];
         if let Some(scen) = beside.iter().find(|p| p.is_file()) {
             let name = scen.display().to_string();
-            let bytes = std::fs::read(scen).map_err(|e| format!("{name}: {e}"))?;
-            let text =
-                crate::grid::format::decode_utf8(&bytes, &name).map_err(|e| e.to_string())?;
-            problems = parse_scen(&text, &name).map_err(|e| e.to_string())?;
+            problems = crate::grid::problem::read_scen(scen).map_err(|e| e.to_string())?;
             // Only the problems that fit this map (a .scen may list several maps).
             problems.retain(|s| s.check_against(&map.grid, &name).is_ok());
         }

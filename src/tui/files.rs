@@ -6,7 +6,8 @@
 use super::app::{App, Saved, endpoints};
 use super::effect::Effect;
 use super::mode::{MapEntry, NewMap, PickerKind, PromptKind, Question, SaveError};
-use crate::grid::{Map, MapError, Pos, Scenario};
+use crate::fsio::SourceError;
+use crate::grid::{Map, Pos, Scenario};
 use std::path::{Path, PathBuf};
 
 /// The folder the map picker lists beside the working directory.
@@ -106,7 +107,7 @@ impl App {
     }
 
     /// The map file changed on disk: reload it, unless there are unsaved edits (then ask).
-    pub(crate) fn map_file_changed(&mut self, map: Result<Map, MapError>) {
+    pub(crate) fn map_file_changed(&mut self, map: Result<Map, SourceError>) {
         match map {
             Err(e) => self.ui.warn(format!(
                 "{e} — map file not reloaded, the workbench keeps its map"

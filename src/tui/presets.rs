@@ -6,7 +6,8 @@ use super::action::Command;
 use super::app::App;
 use super::effect::Effect;
 use super::mode::{PresetEntry, PromptKind, Question, SaveError};
-use crate::preset::{Preset, PresetError, builtin};
+use crate::fsio::SourceError;
+use crate::preset::{Preset, builtin};
 use std::path::{Path, PathBuf};
 
 /// The folder the picker lists beside the working directory.
@@ -90,7 +91,7 @@ impl App {
 
     /// The watched preset file changed: our own save comes back unchanged and is ignored;
     /// anything else applies live.
-    pub(crate) fn preset_file_changed(&mut self, preset: Result<Preset, PresetError>) {
+    pub(crate) fn preset_file_changed(&mut self, preset: Result<Preset, SourceError>) {
         if let Ok(p) = &preset
             && self.own_preset_save.as_ref() == Some(p)
         {
@@ -130,7 +131,7 @@ impl App {
     /// A preset file read for the picker: applied like a live reload (numbers live, a
     /// switch restarts with the same seed) and watched from now on; a broken file shows
     /// its error and keeps the current values.
-    pub(crate) fn preset_loaded(&mut self, path: PathBuf, result: Result<Preset, PresetError>) {
+    pub(crate) fn preset_loaded(&mut self, path: PathBuf, result: Result<Preset, SourceError>) {
         self.own_preset_save = None;
         match result {
             Ok(p) => {

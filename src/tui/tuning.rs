@@ -8,7 +8,8 @@ use super::app::App;
 use super::mode::{Mode, Prompt, PromptKind};
 use crate::colony::registry::{self, Effect, PARAMS, ParamSpec, Value};
 use crate::colony::{Config, Variant};
-use crate::preset::{Preset, PresetError};
+use crate::fsio::SourceError;
+use crate::preset::Preset;
 
 impl App {
     pub(crate) fn selected_spec(&self) -> &'static ParamSpec {
@@ -140,7 +141,7 @@ impl App {
     /// A preset file changed on disk: apply it like key presses (numbers live, a restart
     /// only when a switch changed); a broken file shows its error and the last good values
     /// keep running.
-    pub(crate) fn reload_preset(&mut self, preset: Result<Preset, PresetError>) {
+    pub(crate) fn reload_preset(&mut self, preset: Result<Preset, SourceError>) {
         self.apply_preset_as(preset, "reloaded");
     }
 
@@ -148,7 +149,7 @@ impl App {
     /// when the preset was valid (applied, or equal to the running values).
     pub(crate) fn apply_preset_as(
         &mut self,
-        preset: Result<Preset, PresetError>,
+        preset: Result<Preset, SourceError>,
         done: &str,
     ) -> bool {
         let preset = match preset {

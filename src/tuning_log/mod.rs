@@ -6,7 +6,7 @@
 //! "Reproducibility"): [`replay`] re-runs it headless, bit for bit.
 //!
 //! A log is RON, written beside a saved preset (`my.ron` → `my.log.ron`). Every error
-//! reading one names the file, line and column ([`LogError`]), including the ones found
+//! reading one names the file, line and column ([`SourceError`]), including the ones found
 //! only while replaying (a change past the end of the run, a map that has changed).
 
 pub mod locate;
@@ -18,8 +18,8 @@ pub use replay::{Replayed, replay};
 
 use crate::colony::registry::{self, Kind, ParamSpec, Value};
 use crate::colony::{Colony, Config};
+use crate::fsio::{Input, SourceError};
 use crate::grid::{Pos, content_hash};
-use crate::preset::read_text;
 use locate::Step;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -28,8 +28,9 @@ use std::path::{Path, PathBuf};
 pub const VERSION: u32 = 1;
 /// What a log's file name ends with, beside its preset's stem.
 pub const SUFFIX: &str = ".log.ron";
-/// The largest log read (a long session of arrow presses is a few hundred kilobytes).
-pub const MAX_LOG_BYTES: u64 = 64 * 1024 * 1024;
+/// A tuning log, and the most of it read (a long session of arrow presses is a few hundred
+/// kilobytes).
+pub const LOG_FILE: Input = Input::new("a tuning log", 64 * 1024 * 1024);
 
 /// Where in a run something happened: during (or just before) iteration `iteration`,
 /// after `moves` ant moves of the run. Between two iterations a position names the next
@@ -228,10 +229,6 @@ pub struct TuningLog {
     pub end: End,
 }
 
-/// Why a log could not be read or replayed: `file:line:col: message`, or `file: message`
-/// (the error type of every RON file antlab reads).
-pub type LogError = crate::preset::PresetError;
-
 /// A log read from text, with the text kept to place later errors in it.
 #[derive(Clone, Debug)]
 pub struct LogFile {
@@ -242,7 +239,7 @@ pub struct LogFile {
 
 impl LogFile {
     /// An error at `path` in the log's text.
-    pub fn error_at(&self, path: &[Step<'_>], message: impl Into<String>) -> LogError {
+    pub fn error_at(&self, path: &[Step<'_>], message: impl Into<String>) -> SourceError {
         at(&self.text, &self.file, path, message)
     }
 
@@ -251,9 +248,9 @@ impl LogFile {
     }
 }
 
-fn at(text: &str, file: &str, path: &[Step<'_>], message: impl Into<String>) -> LogError {
+fn at(text: &str, file: &str, path: &[Step<'_>], message: impl Into<String>) -> SourceError {
     let (line, col) = locate::position(text, path);
-    LogError::At {
+    SourceError::At {
         file: file.to_string(),
         line,
         col,
@@ -288,13 +285,13 @@ impl TuningLog {
 
     /// Parses and checks RON text (everything that can be checked without running);
     /// `file` names the source in errors.
-    pub fn parse(text: &str, file: &str) -> Result<LogFile, LogError> {
+    pub fn parse(text: &str, file: &str) -> Result<LogFile, SourceError> {
         let log: TuningLog = ron::Options::default().from_str(text).map_err(|e| {
             let mut message = e.code.to_string();
             if e.code == ron::Error::Eof {
                 message = format!("the file ends early (truncated?): {message}");
             }
-            LogError::At {
+            SourceError::At {
                 file: file.to_string(),
                 line: e.span.start.line.max(1),
                 col: e.span.start.col.max(1),
@@ -311,8 +308,8 @@ impl TuningLog {
     }
 
     /// Reads and checks a log file.
-    pub fn load(path: &Path) -> Result<LogFile, LogError> {
-        let text = read_text(path, "a tuning log", MAX_LOG_BYTES)?;
+    pub fn load(path: &Path) -> Result<LogFile, SourceError> {
+        let text = crate::fsio::read_text(path, LOG_FILE)?;
         TuningLog::parse(&text, &path.display().to_string())
     }
 
@@ -325,7 +322,7 @@ impl TuningLog {
 impl LogFile {
     /// What can be checked before running: the version, the starting configuration,
     /// every parameter and value, positions in order within a run, the end after the last.
-    fn check(&self) -> Result<(), LogError> {
+    fn check(&self) -> Result<(), SourceError> {
         let log = &self.log;
         if log.version != VERSION {
             return Err(self.error_at(

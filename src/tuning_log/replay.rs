@@ -6,7 +6,7 @@
 //! file.
 
 use super::locate::Step;
-use super::{Change, LogError, LogFile, Position, PresetLabel};
+use super::{Change, LogFile, Position, PresetLabel, SourceError};
 use crate::colony::{Colony, Config, Grain};
 use crate::grid::{Endpoints, Map, MapFormat, Problem, ProblemSpec, Source};
 use std::path::{Path, PathBuf};
@@ -46,7 +46,7 @@ fn advance(colony: &mut Colony, to: Position) -> Result<(), Short> {
 
 /// Replays `f` (a log read from a file in `dir`, where a relative map path is also looked
 /// for when it is not found from the working directory).
-pub fn replay(f: &LogFile, dir: Option<&Path>) -> Result<Replayed, LogError> {
+pub fn replay(f: &LogFile, dir: Option<&Path>) -> Result<Replayed, SourceError> {
     let log = &f.log;
     let mut problem = load_problem(f, dir)?;
     let mut colony = Colony::new(
@@ -127,7 +127,7 @@ fn short(to: Position, s: Short) -> String {
 
 /// The map the log starts on: its text, or its file (from the working directory, else
 /// beside the log) with the hash checked; S and T as the log says.
-fn load_problem(f: &LogFile, dir: Option<&Path>) -> Result<Problem, LogError> {
+fn load_problem(f: &LogFile, dir: Option<&Path>) -> Result<Problem, SourceError> {
     let m = &f.log.map;
     let diagonal = f.log.config.params.diagonal;
     let map_error = |e: String| f.error_at(&[Step::Field("map")], e);

@@ -21,3 +21,59 @@ pub fn stdout(o: &Output) -> String {
 pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
+
+/// [`antlab`] with extra environment variables, killed after `secs` seconds: a hang is a
+/// failure naming the command, not a stuck test.
+pub fn antlab_within(args: &[&str], env: &[(&str, &str)], secs: u64) -> Output {
+    use std::process::Stdio;
+    use std::time::Duration;
+    let mut command = Command::new(env!("CARGO_BIN_EXE_antlab"));
+    command
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped());
+    for (k, v) in env {
+        command.env(k, v);
+    }
+    let child = command.spawn().expect("the binary runs");
+    let id = child.id();
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(child.wait_with_output());
+    });
+    match rx.recv_timeout(Duration::from_secs(secs)) {
+        Ok(out) => out.expect("the binary runs"),
+        Err(_) => {
+            let _ = Command::new("kill").arg("-9").arg(id.to_string()).status();
+            panic!("antlab {args:?} hung for {secs} s");
+        }
+    }
+}
+
+/// Checks that `out` is bad input: exit 2, one line on stderr containing each of `names`,
+/// no panic, nothing on stdout; returns the line.
+pub fn bad_input(args: &[&str], out: &Output, names: &[&str]) -> String {
+    let err = stderr(out);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{args:?}: {:?}: {err}",
+        out.status
+    );
+    assert!(!err.contains("panicked"), "{args:?}: {err}");
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{args:?}: not one line: {err}"
+    );
+    for name in names {
+        assert!(
+            err.contains(name),
+            "{args:?}: does not name {name:?}: {err}"
+        );
+    }
+    assert!(out.stdout.is_empty(), "{args:?}: printed to stdout");
+    err.trim_end().to_string()
+}

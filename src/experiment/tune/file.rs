@@ -17,6 +17,7 @@
 
 use crate::colony::Config;
 use crate::experiment::RunOutcome;
+use crate::fsio::Input;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use std::collections::HashMap;
@@ -26,6 +27,9 @@ use std::path::{Path, PathBuf};
 use thiserror::Error;
 
 const FORMAT: u64 = 1;
+
+/// A race file, and the most of it read (a run is one line of about 200 bytes).
+pub const RACE_FILE: Input = Input::new("a race file", 1024 * 1024 * 1024);
 
 /// Why a race file cannot be used.
 #[derive(Debug, Error, PartialEq)]
@@ -171,7 +175,8 @@ impl RaceFile {
         }
         // A crash may have cut the last line (ignored when read): cut it off, so the next
         // line starts on a line of its own.
-        let bytes = std::fs::read(path).map_err(|e| io(path, e))?;
+        let bytes = crate::fsio::read_bytes(path, RACE_FILE)
+            .map_err(|e| RaceFileError::Io(e.to_string()))?;
         let whole = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
         let file = OpenOptions::new()
             .append(true)
@@ -246,13 +251,12 @@ fn io(path: &Path, e: std::io::Error) -> RaceFileError {
 /// Reads a race file: its inputs, what it holds, and whether the race finished.
 fn read(path: &Path) -> Result<(Value, Journal, bool), RaceFileError> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| io(path, e))?;
-    let text = crate::grid::format::decode_utf8(&bytes, &name).map_err(|e| match e {
-        crate::grid::MapError::Parse { line, col, .. } => RaceFileError::Bad(format!(
-            "{name}:{line}:{col}: invalid UTF-8: not a race file"
-        )),
-        other => RaceFileError::Io(other.to_string()),
+    let bytes = crate::fsio::read_bytes(path, RACE_FILE).map_err(|e| match e.position() {
+        Some(_) => RaceFileError::Bad(e.to_string()),
+        None => RaceFileError::Io(e.to_string()),
     })?;
+    let text = crate::fsio::decode_utf8(&bytes, &name, RACE_FILE.what)
+        .map_err(|e| RaceFileError::Bad(e.to_string()))?;
     let complete = text.ends_with('\n');
     let lines: Vec<&str> = text.lines().collect();
     let usable = if complete || lines.is_empty() {

@@ -2,10 +2,11 @@
 //! spaces, tabs or commas (or not at all). Lines starting with `%` or `;` are comments.
 //! A matrix marks no start or target: they come from the command line.
 
-use super::{Map, MapError, MapFormat, check_size};
+use super::{Map, MapFormat, check_size};
+use crate::fsio::SourceError;
 use crate::grid::{Grid, Pos};
 
-pub(super) fn parse(text: &str, file: &str) -> Result<Map, MapError> {
+pub(super) fn parse(text: &str, file: &str) -> Result<Map, SourceError> {
     let mut blocked = Vec::new();
     let mut rows = 0usize;
     let mut cols = 0usize;
@@ -29,7 +30,7 @@ pub(super) fn parse(text: &str, file: &str) -> Result<Map, MapError> {
                 }
                 ' ' | '\t' | ',' => {}
                 other => {
-                    return Err(MapError::at(
+                    return Err(SourceError::at(
                         file,
                         line_no,
                         c + 1,
@@ -57,11 +58,11 @@ pub(super) fn parse(text: &str, file: &str) -> Result<Map, MapError> {
         check_size(file, line_no, 1, rows, cols)?;
     }
     if rows == 0 {
-        return Err(MapError::at(
+        return Err(SourceError::at(
             file,
             1,
             1,
-            "empty matrix: expected rows of 0 (free) and 1 (obstacle)".into(),
+            "empty matrix: expected rows of 0 (free) and 1 (obstacle)",
         ));
     }
     Ok(Map {
@@ -73,8 +74,15 @@ pub(super) fn parse(text: &str, file: &str) -> Result<Map, MapError> {
     })
 }
 
-fn ragged(file: &str, line: usize, col: usize, cols: usize, first: usize, what: &str) -> MapError {
-    MapError::at(
+fn ragged(
+    file: &str,
+    line: usize,
+    col: usize,
+    cols: usize,
+    first: usize,
+    what: &str,
+) -> SourceError {
+    SourceError::at(
         file,
         line,
         col,

@@ -1,5 +1,5 @@
 //! Map files (SPEC 2): the native text format, MovingAI `.map` and `.scen`, and 0/1
-//! matrices. Every parse error is a [`MapError`] naming the file, line and column.
+//! matrices. Every parse error is a [`SourceError`] naming the file, line and column.
 
 mod matrix;
 mod movingai;
@@ -8,16 +8,18 @@ mod native;
 pub use movingai::{Scenario, parse_scen, write_scen};
 
 use super::{Grid, Pos};
+use crate::fsio::{Input, SourceError};
 use std::fmt;
 use std::path::Path;
-use thiserror::Error;
 
 /// The largest side a map may have, checked before anything is allocated.
 pub const MAX_SIDE: usize = 8192;
 /// The largest number of cells a map may have (4096 × 4096).
 pub const MAX_CELLS: usize = 4096 * 4096;
-/// The largest map file read, checked before reading.
-pub const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
+/// A map file, and the most of it read.
+pub const MAP_FILE: Input = Input::new("a map file", 64 * 1024 * 1024);
+/// A MovingAI scenario file (the largest of the benchmark sets is a few megabytes).
+pub const SCEN_FILE: Input = Input::new("a scenario file", 64 * 1024 * 1024);
 
 /// Which file format a map came from (and is saved back in).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -78,7 +80,7 @@ impl Map {
     }
 
     /// Parses `text` in the given format; `file` names the source in errors.
-    pub fn parse(text: &str, file: &str, format: MapFormat) -> Result<Map, MapError> {
+    pub fn parse(text: &str, file: &str, format: MapFormat) -> Result<Map, SourceError> {
         match format {
             MapFormat::Native => native::parse(text, file),
             MapFormat::MovingAi => movingai::parse_map(text, file),
@@ -87,42 +89,20 @@ impl Map {
     }
 
     /// Parses `text`, recognising its format from the file name and the contents.
-    pub fn parse_detect(text: &str, file: &str) -> Result<Map, MapError> {
+    pub fn parse_detect(text: &str, file: &str) -> Result<Map, SourceError> {
         Map::parse(text, file, detect_format(file, text))
     }
 
     /// Reads and parses a map file of any supported format.
-    pub fn load(path: &Path) -> Result<Map, MapError> {
+    pub fn load(path: &Path) -> Result<Map, SourceError> {
         Map::load_with_bytes(path).map(|(map, _)| map)
     }
 
     /// [`Map::load`], also returning the file's bytes (to hash them).
-    pub fn load_with_bytes(path: &Path) -> Result<(Map, Vec<u8>), MapError> {
+    pub fn load_with_bytes(path: &Path) -> Result<(Map, Vec<u8>), SourceError> {
         let file = path.display().to_string();
-        let io = |e: std::io::Error| MapError::Io {
-            file: file.clone(),
-            message: e.to_string(),
-        };
-        let meta = std::fs::metadata(path).map_err(io)?;
-        if meta.is_dir() {
-            return Err(MapError::Io {
-                file,
-                message: "is a directory, not a map file".into(),
-            });
-        }
-        if meta.len() > MAX_FILE_BYTES {
-            return Err(MapError::at(
-                &file,
-                1,
-                1,
-                format!(
-                    "file is {} bytes; the limit for a map file is {MAX_FILE_BYTES} bytes",
-                    meta.len()
-                ),
-            ));
-        }
-        let bytes = std::fs::read(path).map_err(io)?;
-        let text = decode_utf8(&bytes, &file)?;
+        let bytes = crate::fsio::read_bytes(path, MAP_FILE)?;
+        let text = crate::fsio::decode_utf8(&bytes, &file, MAP_FILE.what)?;
         Ok((Map::parse_detect(&text, &file)?, bytes))
     }
 
@@ -141,27 +121,8 @@ impl Map {
     }
 }
 
-/// Decodes a file's bytes, naming the line and column of the first byte that is not UTF-8.
-pub fn decode_utf8(bytes: &[u8], file: &str) -> Result<String, MapError> {
-    match std::str::from_utf8(bytes) {
-        Ok(s) => Ok(s.strip_prefix('\u{feff}').unwrap_or(s).to_string()),
-        Err(e) => {
-            let good = &bytes[..e.valid_up_to()];
-            let line = good.iter().filter(|&&b| b == b'\n').count() + 1;
-            let line_start = good.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
-            let col = String::from_utf8_lossy(&good[line_start..]).chars().count() + 1;
-            Err(MapError::at(
-                file,
-                line,
-                col,
-                "invalid UTF-8: expected a text map file".into(),
-            ))
-        }
-    }
-}
-
-/// Guesses the format: `.map` or a `type` header is MovingAI, rows of only `0`/`1` and
-/// separators are a matrix, anything else is the native format.
+/// Guesses the format: `.map` or a `type` header is MovingAI, a first row of digits (with
+/// a `0` or `1`) and separators is a matrix, anything else is the native format.
 pub fn detect_format(file: &str, text: &str) -> MapFormat {
     let first = text
         .lines()
@@ -170,38 +131,17 @@ pub fn detect_format(file: &str, text: &str) -> MapFormat {
     if file.ends_with(".map") || first.is_some_and(|l| l.starts_with("type ")) {
         return MapFormat::MovingAi;
     }
+    // A native row has no digits: a first row of digits is a matrix, whose parser then
+    // names a cell other than 0 or 1 (`0 0 2`: the `2`) where it stands.
     match first {
-        Some(l) if l.chars().all(|c| matches!(c, '0' | '1' | ' ' | ',' | '\t')) => {
+        Some(l)
+            if l.contains(['0', '1'])
+                && l.chars()
+                    .all(|c| c.is_ascii_digit() || matches!(c, ' ' | ',' | '\t')) =>
+        {
             MapFormat::Matrix
         }
         _ => MapFormat::Native,
-    }
-}
-
-/// What went wrong reading a map or scenario file.
-#[derive(Clone, Debug, Error, PartialEq, Eq)]
-pub enum MapError {
-    /// A syntax or content error at a place in the file (1-based line and column).
-    #[error("{file}:{line}:{col}: {message}")]
-    Parse {
-        file: String,
-        line: usize,
-        col: usize,
-        message: String,
-    },
-    /// The file could not be read at all.
-    #[error("{file}: {message}")]
-    Io { file: String, message: String },
-}
-
-impl MapError {
-    pub fn at(file: &str, line: usize, col: usize, message: String) -> MapError {
-        MapError::Parse {
-            file: file.to_string(),
-            line,
-            col,
-            message,
-        }
     }
 }
 
@@ -212,9 +152,9 @@ pub(crate) fn check_size(
     col: usize,
     rows: usize,
     cols: usize,
-) -> Result<(), MapError> {
+) -> Result<(), SourceError> {
     if rows == 0 || cols == 0 {
-        return Err(MapError::at(
+        return Err(SourceError::at(
             file,
             line,
             col,
@@ -222,7 +162,7 @@ pub(crate) fn check_size(
         ));
     }
     if rows > MAX_SIDE || cols > MAX_SIDE || rows.saturating_mul(cols) > MAX_CELLS {
-        return Err(MapError::at(
+        return Err(SourceError::at(
             file,
             line,
             col,
@@ -248,15 +188,7 @@ mod tests {
         assert_eq!(detect_format("m.txt", "0 1 0\n1 0 0\n"), MapFormat::Matrix);
         assert_eq!(detect_format("m.csv", "0,1,0\n"), MapFormat::Matrix);
         assert_eq!(detect_format("m.txt", "; c\nS..\n..T\n"), MapFormat::Native);
-    }
-
-    #[test]
-    fn invalid_utf8_names_line_and_column() {
-        let err = decode_utf8(b"S..\n.\xff.\n", "bad.txt").unwrap_err();
-        assert_eq!(
-            err.to_string(),
-            "bad.txt:2:2: invalid UTF-8: expected a text map file"
-        );
+        assert_eq!(detect_format("m.txt", "0 0 2\n"), MapFormat::Matrix);
     }
 
     #[test]

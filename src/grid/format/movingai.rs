@@ -2,7 +2,8 @@
 //! (height before width; `.`, `G`, `S` passable, everything else blocked) and version-1
 //! `.scen` problem lists (width before height; start and goal as x = column, y = row).
 
-use super::{Map, MapError, MapFormat, check_size};
+use super::{Map, MapFormat, check_size};
+use crate::fsio::SourceError;
 use crate::grid::{Grid, Pos};
 
 /// Splits text into (1-based line number, line without `\r`).
@@ -12,11 +13,11 @@ fn numbered_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
         .map(|(i, l)| (i + 1, l.trim_end_matches('\r')))
 }
 
-pub(super) fn parse_map(text: &str, file: &str) -> Result<Map, MapError> {
+pub(super) fn parse_map(text: &str, file: &str) -> Result<Map, SourceError> {
     let mut lines = numbered_lines(text).filter(|(_, l)| !l.trim().is_empty());
-    let mut header = |key: &str| -> Result<(usize, String), MapError> {
+    let mut header = |key: &str| -> Result<(usize, String), SourceError> {
         let (n, line) = lines.next().ok_or_else(|| {
-            MapError::at(
+            SourceError::at(
                 file,
                 text.split('\n').count().max(1),
                 1,
@@ -25,7 +26,7 @@ pub(super) fn parse_map(text: &str, file: &str) -> Result<Map, MapError> {
         })?;
         let mut words = line.split_whitespace();
         if words.next() != Some(key) {
-            return Err(MapError::at(
+            return Err(SourceError::at(
                 file,
                 n,
                 1,
@@ -36,16 +37,16 @@ pub(super) fn parse_map(text: &str, file: &str) -> Result<Map, MapError> {
     };
     let (n, kind) = header("type")?;
     if kind != "octile" {
-        return Err(MapError::at(
+        return Err(SourceError::at(
             file,
             n,
             6,
             format!("map type {kind:?}: expected 'octile'"),
         ));
     }
-    let number = |n: usize, key: &str, v: &str| -> Result<usize, MapError> {
+    let number = |n: usize, key: &str, v: &str| -> Result<usize, SourceError> {
         v.parse::<usize>().map_err(|_| {
-            MapError::at(
+            SourceError::at(
                 file,
                 n,
                 key.len() + 2,
@@ -60,18 +61,18 @@ pub(super) fn parse_map(text: &str, file: &str) -> Result<Map, MapError> {
     check_size(file, hn, 1, rows, cols)?;
     let (mn, m) = header("map")?;
     if !m.is_empty() {
-        return Err(MapError::at(
+        return Err(SourceError::at(
             file,
             mn,
             5,
-            "expected the line 'map' alone".into(),
+            "expected the line 'map' alone",
         ));
     }
     let mut blocked = Vec::with_capacity(rows * cols);
     let mut last = mn;
     for r in 0..rows {
         let (n, line) = lines.next().ok_or_else(|| {
-            MapError::at(
+            SourceError::at(
                 file,
                 last + 1,
                 1,
@@ -81,7 +82,7 @@ pub(super) fn parse_map(text: &str, file: &str) -> Result<Map, MapError> {
         last = n;
         let width = line.chars().count();
         if width != cols {
-            return Err(MapError::at(
+            return Err(SourceError::at(
                 file,
                 n,
                 width.min(cols) + 1,
@@ -91,7 +92,7 @@ pub(super) fn parse_map(text: &str, file: &str) -> Result<Map, MapError> {
         blocked.extend(line.chars().map(|c| !matches!(c, '.' | 'G' | 'S')));
     }
     if let Some((n, _)) = lines.next() {
-        return Err(MapError::at(
+        return Err(SourceError::at(
             file,
             n,
             1,
@@ -153,9 +154,9 @@ impl Scenario {
     }
 
     /// Checks that the problem fits `grid`: the sizes agree and start and goal are free.
-    pub fn check_against(&self, grid: &Grid, file: &str) -> Result<(), MapError> {
+    pub fn check_against(&self, grid: &Grid, file: &str) -> Result<(), SourceError> {
         if (grid.cols(), grid.rows()) != (self.width, self.height) {
-            return Err(MapError::at(
+            return Err(SourceError::at(
                 file,
                 self.line,
                 1,
@@ -170,7 +171,7 @@ impl Scenario {
         }
         for (what, p) in [("start", self.start), ("goal", self.goal)] {
             if !grid.is_free(p) {
-                return Err(MapError::at(
+                return Err(SourceError::at(
                     file,
                     self.line,
                     1,
@@ -186,12 +187,12 @@ impl Scenario {
 }
 
 /// Parses a version-1 `.scen` file (blank lines skipped, CRLF accepted).
-pub fn parse_scen(text: &str, file: &str) -> Result<Vec<Scenario>, MapError> {
+pub fn parse_scen(text: &str, file: &str) -> Result<Vec<Scenario>, SourceError> {
     let mut lines = numbered_lines(text).filter(|(_, l)| !l.trim().is_empty());
     match lines.next() {
         Some((_, l)) if l.split_whitespace().collect::<Vec<_>>() == ["version", "1"] => {}
         Some((n, l)) if l.trim_start().starts_with("version") => {
-            return Err(MapError::at(
+            return Err(SourceError::at(
                 file,
                 n,
                 1,
@@ -199,19 +200,19 @@ pub fn parse_scen(text: &str, file: &str) -> Result<Vec<Scenario>, MapError> {
             ));
         }
         Some((n, _)) => {
-            return Err(MapError::at(
+            return Err(SourceError::at(
                 file,
                 n,
                 1,
-                "expected the header line 'version 1'".into(),
+                "expected the header line 'version 1'",
             ));
         }
         None => {
-            return Err(MapError::at(
+            return Err(SourceError::at(
                 file,
                 1,
                 1,
-                "empty scenario file: expected the header line 'version 1'".into(),
+                "empty scenario file: expected the header line 'version 1'",
             ));
         }
     }
@@ -233,7 +234,7 @@ pub fn parse_scen(text: &str, file: &str) -> Result<Vec<Scenario>, MapError> {
             let col = fields
                 .get(FIELDS.len())
                 .map_or(line.chars().count() + 1, |f| f.0);
-            return Err(MapError::at(
+            return Err(SourceError::at(
                 file,
                 n,
                 col,
@@ -244,10 +245,10 @@ pub fn parse_scen(text: &str, file: &str) -> Result<Vec<Scenario>, MapError> {
                 ),
             ));
         }
-        let int = |i: usize| -> Result<usize, MapError> {
+        let int = |i: usize| -> Result<usize, SourceError> {
             let (col, v) = fields[i];
             v.parse::<usize>().map_err(|_| {
-                MapError::at(
+                SourceError::at(
                     file,
                     n,
                     col,
@@ -261,7 +262,7 @@ pub fn parse_scen(text: &str, file: &str) -> Result<Vec<Scenario>, MapError> {
             .ok()
             .filter(|v| v.is_finite() && *v >= 0.0)
             .ok_or_else(|| {
-                MapError::at(
+                SourceError::at(
                     file,
                     n,
                     ocol,
@@ -277,7 +278,7 @@ pub fn parse_scen(text: &str, file: &str) -> Result<Vec<Scenario>, MapError> {
             (7, gy, height),
         ] {
             if v >= limit {
-                return Err(MapError::at(
+                return Err(SourceError::at(
                     file,
                     n,
                     fields[i].0,

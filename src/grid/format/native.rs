@@ -1,10 +1,11 @@
 //! The native text format: one row per line, `.` free, `#` obstacle, `S` start, `T` target;
 //! lines starting with `;` are comments and are kept in place when the map is written back.
 
-use super::{Comment, Map, MapError, MapFormat, check_size};
+use super::{Comment, Map, MapFormat, check_size};
+use crate::fsio::SourceError;
 use crate::grid::{Grid, Pos};
 
-pub(super) fn parse(text: &str, file: &str) -> Result<Map, MapError> {
+pub(super) fn parse(text: &str, file: &str) -> Result<Map, SourceError> {
     let mut comments = Vec::new();
     let mut blocked = Vec::new();
     let mut rows = 0usize;
@@ -32,12 +33,11 @@ pub(super) fn parse(text: &str, file: &str) -> Result<Map, MapError> {
             continue;
         }
         if let Some(blank) = blank_after_rows {
-            return Err(MapError::at(
+            return Err(SourceError::at(
                 file,
                 blank,
                 1,
-                "blank line inside the map: expected a row of '.', '#', 'S', 'T' or a ';' comment"
-                    .into(),
+                "blank line inside the map: expected a row of '.', '#', 'S', 'T' or a ';' comment",
             ));
         }
         let width = line.chars().count();
@@ -47,7 +47,7 @@ pub(super) fn parse(text: &str, file: &str) -> Result<Map, MapError> {
             check_size(file, line_no, 1, 1, cols)?;
         } else if width != cols {
             let col = width.min(cols) + 1;
-            return Err(MapError::at(
+            return Err(SourceError::at(
                 file,
                 line_no,
                 col,
@@ -72,7 +72,7 @@ pub(super) fn parse(text: &str, file: &str) -> Result<Map, MapError> {
                         (&mut target, "target T")
                     };
                     if let Some((_, l, cc)) = *slot {
-                        return Err(MapError::at(
+                        return Err(SourceError::at(
                             file,
                             line_no,
                             col_no,
@@ -85,7 +85,7 @@ pub(super) fn parse(text: &str, file: &str) -> Result<Map, MapError> {
                     blocked.push(false);
                 }
                 other => {
-                    return Err(MapError::at(
+                    return Err(SourceError::at(
                         file,
                         line_no,
                         col_no,
@@ -100,11 +100,11 @@ pub(super) fn parse(text: &str, file: &str) -> Result<Map, MapError> {
     }
     if rows == 0 {
         let line = text.split('\n').count().max(1);
-        return Err(MapError::at(
+        return Err(SourceError::at(
             file,
             line,
             1,
-            "empty map: expected at least one row of '.', '#', 'S' or 'T'".into(),
+            "empty map: expected at least one row of '.', '#', 'S' or 'T'",
         ));
     }
     Ok(Map {

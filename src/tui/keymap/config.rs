@@ -15,28 +15,15 @@
 //! the workbench says so at start, in one line.
 
 use super::{Key, Keymap};
+use crate::fsio::{Input, SourceError};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use thiserror::Error;
 
 pub const FILE: &str = "keys.ron";
 
-/// The largest keys file read.
-const MAX_BYTES: u64 = 256 * 1024;
-
-#[derive(Debug, Error, PartialEq, Eq)]
-pub enum KeysError {
-    #[error("{file}:{line}:{col}: {message}")]
-    At {
-        file: String,
-        line: usize,
-        col: usize,
-        message: String,
-    },
-    #[error("{file}: {message}")]
-    File { file: String, message: String },
-}
+/// A keys file, and the most of it read.
+const KEYS_FILE: Input = Input::new("a keys file", 256 * 1024);
 
 /// The user's configuration folder for antlab: `$XDG_CONFIG_HOME/antlab` when that is an
 /// absolute path (the XDG rule), else `$HOME/.config/antlab`; None without either.
@@ -86,38 +73,12 @@ impl Loaded {
 }
 
 /// Reads `dir/keys.ron` over `base`; Ok(None) when there is no such file.
-pub fn load(dir: &Path, base: &Keymap) -> Result<Option<Loaded>, KeysError> {
+pub fn load(dir: &Path, base: &Keymap) -> Result<Option<Loaded>, SourceError> {
     let path = dir.join(FILE);
     let file = path.display().to_string();
-    let fail = |message: String| KeysError::File {
-        file: file.clone(),
-        message,
+    let Some(text) = crate::fsio::read_text_if_exists(&path, KEYS_FILE)? else {
+        return Ok(None);
     };
-    let meta = match std::fs::metadata(&path) {
-        Ok(m) => m,
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-        Err(e) => return Err(fail(e.to_string())),
-    };
-    if meta.is_dir() {
-        return Err(fail("is a directory, not a keys file".into()));
-    }
-    if meta.len() > MAX_BYTES {
-        return Err(fail(format!(
-            "file is {} bytes; the limit is {MAX_BYTES}",
-            meta.len()
-        )));
-    }
-    let bytes = std::fs::read(&path).map_err(|e| fail(e.to_string()))?;
-    let text = String::from_utf8(bytes).map_err(|e| {
-        let at = e.utf8_error().valid_up_to();
-        let (line, col) = line_col(&String::from_utf8_lossy(e.as_bytes()), at);
-        KeysError::At {
-            file: file.clone(),
-            line,
-            col,
-            message: "not UTF-8".into(),
-        }
-    })?;
     let (keymap, changed, dropped) = parse(&text, &file, base)?;
     Ok(Some(Loaded {
         keymap,
@@ -140,9 +101,9 @@ pub fn parse(
     text: &str,
     file: &str,
     base: &Keymap,
-) -> Result<(Keymap, usize, Vec<String>), KeysError> {
+) -> Result<(Keymap, usize, Vec<String>), SourceError> {
     let map: BTreeMap<String, Keys> = ron::Options::default().from_str(text).map_err(|e| {
-        KeysError::At {
+        SourceError::At {
             file: file.to_string(),
             line: e.span.start.line.max(1),
             col: e.span.start.col.max(1),
@@ -154,7 +115,7 @@ pub fn parse(
     })?;
     let at = |needle: &str, message: String| {
         let (line, col) = find(text, needle).unwrap_or((1, 1));
-        KeysError::At {
+        SourceError::At {
             file: file.to_string(),
             line,
             col,
@@ -196,8 +157,8 @@ pub fn parse(
     }
     // The first mistake in the file, as a reader would find it.
     if let Some(first) = errors.into_iter().min_by_key(|e| match e {
-        KeysError::At { line, col, .. } => (*line, *col),
-        KeysError::File { .. } => (0, 0),
+        SourceError::At { line, col, .. } => (*line, *col),
+        SourceError::File { .. } => (0, 0),
     }) {
         return Err(first);
     }
@@ -272,7 +233,7 @@ mod tests {
         assert!(
             matches!(
                 &err,
-                KeysError::At {
+                SourceError::At {
                     line: 2,
                     col: 3,
                     ..
@@ -287,7 +248,7 @@ mod tests {
         assert!(
             matches!(
                 &err,
-                KeysError::At {
+                SourceError::At {
                     line: 1,
                     col: 2,
                     ..
@@ -296,9 +257,9 @@ mod tests {
             "{err}"
         );
         let err = parse("{\"normal.run\": 3}", "k.ron", &base).unwrap_err();
-        assert!(matches!(err, KeysError::At { .. }), "{err}");
+        assert!(matches!(err, SourceError::At { .. }), "{err}");
         let err = parse("{\"normal.run\": \"x\"", "k.ron", &base).unwrap_err();
-        assert!(matches!(err, KeysError::At { line: 1, .. }), "{err}");
+        assert!(matches!(err, SourceError::At { line: 1, .. }), "{err}");
     }
 
     #[test]

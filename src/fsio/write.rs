@@ -1,4 +1,4 @@
-//! Atomic file writes shared by map and preset saving: write a temporary file beside the
+//! Atomic file writes shared by every file antlab saves: write a temporary file beside the
 //! target, flush it to disk, then rename it over the target, so a crash or a failed write
 //! never leaves a half-written file behind.
 
