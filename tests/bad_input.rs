@@ -2,62 +2,23 @@
 //! naming the file and line:column (or the flag), no panic, no hang. Files without an entry
 //! in the expectation tables still get the generic checks, so the corpus can grow freely.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
-use std::time::{Duration, Instant};
+use crate::common::cli::{antlab_within, bad_input};
+use crate::common::{files_in, root};
+use std::path::PathBuf;
+use std::process::Output;
 
 fn corpus(sub: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/bad_input")
-        .join(sub)
+    root().join("tests/bad_input").join(sub)
 }
 
-/// Runs antlab with a deadline; a hang is a failure, not a stuck test.
-fn antlab(args: &[&str]) -> Output {
-    let child = Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .args(args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let id = child.id();
-    let start = Instant::now();
-    let (tx, rx) = std::sync::mpsc::channel();
-    std::thread::spawn(move || {
-        let _ = tx.send(child.wait_with_output());
-    });
-    match rx.recv_timeout(Duration::from_secs(20)) {
-        Ok(out) => out.unwrap(),
-        Err(_) => {
-            let _ = Command::new("kill").arg("-9").arg(id.to_string()).status();
-            panic!("antlab {args:?} hung for {:?}", start.elapsed());
-        }
-    }
-}
-
-/// Checks the one-line error and returns it.
+/// Runs antlab with a deadline (a hang is a failure, not a stuck test) and checks the
+/// one-line error naming `must_name`; returns it.
 fn expect_bad_input(args: &[&str], must_name: &str) -> String {
-    let out = antlab(args);
-    let err = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert_eq!(
-        out.status.code(),
-        Some(2),
-        "{args:?}: exit {:?}, stderr {err}",
-        out.status
-    );
-    assert!(!err.contains("panicked"), "{args:?}: {err}");
-    assert_eq!(
-        err.trim_end().lines().count(),
-        1,
-        "{args:?}: not one line: {err}"
-    );
-    assert!(
-        err.contains(must_name),
-        "{args:?}: does not name {must_name}: {err}"
-    );
-    assert!(out.stdout.is_empty(), "{args:?}: printed to stdout");
-    err
+    bad_input(args, &antlab(args), &[must_name])
+}
+
+fn antlab(args: &[&str]) -> Output {
+    antlab_within(args, &[], 20)
 }
 
 /// `file:LINE:COL:` somewhere in the message.
@@ -71,12 +32,7 @@ fn has_line_col(err: &str, file: &str) -> bool {
 }
 
 fn files(sub: &str) -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(corpus(sub))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .collect();
-    v.sort();
-    v
+    files_in(&corpus(sub))
 }
 
 #[test]
@@ -193,7 +149,7 @@ fn scenario_problems_are_refused_with_line_and_column() {
 
 #[test]
 fn every_broken_preset_is_refused_naming_file_and_field() {
-    let map = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/paper20.txt");
+    let map = root().join("maps/paper20.txt");
     let map = map.to_str().unwrap();
     let expected = [
         ("typo-field.ron", ":4:9:", "rhoo"),
@@ -261,7 +217,7 @@ fn absurdly_large_files_are_refused_before_reading() {
         .unwrap()
         .set_len(2 * 1024 * 1024)
         .unwrap();
-    let paper20 = Path::new(env!("CARGO_MANIFEST_DIR")).join("maps/paper20.txt");
+    let paper20 = root().join("maps/paper20.txt");
     let e = expect_bad_input(
         &[
             "run",

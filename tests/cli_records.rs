@@ -1,19 +1,14 @@
-//! Headless results say what ran and read well through pipes (issue 10, headless side):
-//! #6 a file preset is labelled by its path; #7 every result records the values in force,
-//! the seeds and the map (path and SHA-256), enough to run it again; #8 the turns "gap" is
-//! only measured for shortest paths; #13 a closed stdout ends quietly with exit 0; #19
-//! `antlab --map F --preset P` is the workbench's command line, and the headless commands
-//! take the bundled map without `--map`.
+//! Headless results say what ran and read well through pipes: a file preset is labelled by
+//! its path; every result records the values in force, the seeds and the map (path and
+//! SHA-256), enough to run it again; the turns "gap" is only measured for shortest paths; a
+//! closed stdout ends quietly with exit 0; `antlab --map F --preset P` is the workbench's
+//! command line, and the headless commands take the bundled map without `--map`.
 
-use crate::common::cli::{antlab, stderr};
+use crate::common::cli::{antlab, command, json, stderr};
+use crate::common::scratch;
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::{Command, Output, Stdio};
-
-fn json(o: &Output) -> Value {
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    serde_json::from_slice(&o.stdout).expect("one JSON object")
-}
+use std::process::{Command, Stdio};
 
 const SMALL: [&str; 4] = ["--set", "ants=8", "--set", "iterations=6"];
 
@@ -21,12 +16,6 @@ fn small<'a>(args: &[&'a str]) -> Vec<&'a str> {
     let mut v = args.to_vec();
     v.extend(SMALL);
     v
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli_records");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
 }
 
 /// The SHA-256 of a file as coreutils prints it: an independent check of the hash.
@@ -46,7 +35,7 @@ fn sha256sum(path: &str) -> String {
 #[test]
 fn compare_labels_a_file_preset_by_its_path() {
     // A copy of msaaco.ron keeps `name: "msaaco"` inside: the rows must still differ.
-    let file = scratch("my.ron");
+    let file = scratch("cli_records").join("my.ron");
     std::fs::copy(
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("presets/msaaco.ron"),
         &file,
@@ -189,8 +178,8 @@ fn trials_sweep_compare_and_tune_record_what_ran() {
     assert_eq!(c["colonies"][0]["preset"]["direction_guidance"], false);
     assert_eq!(c["map"]["hash"], sha256sum("maps/paper20.txt").as_str());
 
-    let out = scratch("tuned-records.ron");
-    let _ = std::fs::remove_file(scratch("tuned-records.race.jsonl")); // a stale race
+    let out = scratch("cli_records").join("tuned-records.ron");
+    let _ = std::fs::remove_file(scratch("cli_records").join("tuned-records.race.jsonl")); // a stale race
     let out_s = out.display().to_string();
     let r = json(&antlab(&small(&[
         "tune",
@@ -204,7 +193,10 @@ fn trials_sweep_compare_and_tune_record_what_ran() {
         "--out",
         &out_s,
         "--log",
-        &scratch("race.txt").display().to_string(),
+        &scratch("cli_records")
+            .join("race.txt")
+            .display()
+            .to_string(),
         "--json",
     ])));
     let winner = &r["winner"]["preset"];
@@ -229,7 +221,7 @@ fn trials_sweep_compare_and_tune_record_what_ran() {
 fn a_longer_path_with_fewer_turns_has_no_turns_gap() {
     // The shortest paths (8 + √2 + 1) bend twice; a guided ant with η = 1/d prefers the
     // straight steps and takes the longer top row (11) with one turn.
-    let map = scratch("detour.txt");
+    let map = scratch("cli_records").join("detour.txt");
     std::fs::write(&map, "S.........\n.########.\n.........T\n").unwrap();
     let m = map.display().to_string();
     let args = [
@@ -272,9 +264,15 @@ fn a_longer_path_with_fewer_turns_has_no_turns_gap() {
 
 #[test]
 fn a_closed_stdout_ends_every_command_quietly() {
-    let out = scratch("tuned-pipe.ron").display().to_string();
-    let _ = std::fs::remove_file(scratch("tuned-pipe.race.jsonl")); // a stale race
-    let log = scratch("race-pipe.txt").display().to_string();
+    let out = scratch("cli_records")
+        .join("tuned-pipe.ron")
+        .display()
+        .to_string();
+    let _ = std::fs::remove_file(scratch("cli_records").join("tuned-pipe.race.jsonl")); // a stale race
+    let log = scratch("cli_records")
+        .join("race-pipe.txt")
+        .display()
+        .to_string();
     let cases: Vec<Vec<&str>> = vec![
         vec!["path", "--map", "maps/paper20.txt", "--json"],
         vec!["path", "--map", "maps/paper20.txt", "--algo", "all"],
@@ -306,10 +304,7 @@ fn a_closed_stdout_ends_every_command_quietly() {
         // stdout fails with EPIPE (SIGPIPE is ignored by Rust programs).
         let (reader, writer) = std::io::pipe().unwrap();
         drop(reader);
-        let o = Command::new(env!("CARGO_BIN_EXE_antlab"))
-            .args(&args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .stdin(Stdio::null())
+        let o = command(&args)
             .stdout(writer)
             .stderr(Stdio::piped())
             .output()

@@ -3,25 +3,22 @@
 //! optimum, its turns are counted right; an unreachable target ends with `found: false`;
 //! the same seed gives the same JSON in two processes.
 
+use crate::common::cli::{antlab, json};
+use crate::common::root;
 use antlab::colony::{Colony, Config, DeadEnd, Variant};
 use antlab::grid::{Diagonal, Map, Pos, check_path, path_length, turns};
 use antlab::search::{Algo, plan};
-use std::path::{Path, PathBuf};
-use std::process::Command;
-
-fn manifest() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
+use std::path::PathBuf;
 
 /// Our own maps (with S and T) and the public 20×20/30×30 maps (corner to corner).
 fn maps() -> Vec<(String, Map, Pos, Pos)> {
     let mut out = Vec::new();
     for name in ["paper20", "paper30", "u-trap", "maze"] {
-        let m = Map::load(&manifest().join("maps").join(format!("{name}.txt"))).unwrap();
+        let m = Map::load(&root().join("maps").join(format!("{name}.txt"))).unwrap();
         let (s, t) = (m.start.unwrap(), m.target.unwrap());
         out.push((name.to_string(), m, s, t));
     }
-    let found = manifest().join("../shared/maps-found");
+    let found = root().join("../shared/maps-found");
     assert!(
         found.is_dir(),
         "the public maps are missing: expected them in {} (CI puts shared/ beside the clone)",
@@ -96,7 +93,7 @@ fn every_reported_path_is_legal_and_never_beats_astar() {
 
 #[test]
 fn unreachable_target_ends_found_false() {
-    let m = Map::load(&manifest().join("maps/no-path.txt")).unwrap();
+    let m = Map::load(&root().join("maps/no-path.txt")).unwrap();
     let (s, t) = (m.start.unwrap(), m.target.unwrap());
     for variant in Variant::ALL {
         for dead_end in [DeadEnd::Die, DeadEnd::Backtrack] {
@@ -117,24 +114,16 @@ fn unreachable_target_ends_found_false() {
     assert!(!plan(Algo::AStar, &m.grid, s, t, Diagonal::NoCornerCut).found);
 }
 
+/// The JSON of `antlab ARGS…` without its wall-clock time.
 fn run_json(args: &[&str]) -> serde_json::Value {
-    let out = Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let mut v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let mut v = json(&antlab(args));
     v.as_object_mut().unwrap().remove("seconds");
     v
 }
 
 #[test]
 fn two_processes_with_the_same_seed_agree() {
-    let map = manifest().join("maps/paper20.txt");
+    let map = root().join("maps/paper20.txt");
     let map = map.to_str().unwrap();
     let args = [
         "run",
@@ -182,7 +171,7 @@ fn two_processes_with_the_same_seed_agree() {
 
 #[test]
 fn run_rejects_bad_sets_and_presets_with_one_line() {
-    let map = manifest().join("maps/paper20.txt");
+    let map = root().join("maps/paper20.txt");
     let map = map.to_str().unwrap();
     for (args, needle) in [
         (
@@ -196,10 +185,7 @@ fn run_rejects_bad_sets_and_presets_with_one_line() {
     ] {
         let mut all = vec!["run", "--map", map];
         all.extend(args.iter());
-        let out = Command::new(env!("CARGO_BIN_EXE_antlab"))
-            .args(&all)
-            .output()
-            .unwrap();
+        let out = antlab(&all);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{all:?}: {err}");
         assert_eq!(err.lines().count(), 1, "{err}");

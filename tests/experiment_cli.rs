@@ -3,10 +3,10 @@
 //! the workbench loads, `compare --reference` pairs rows like single runs, and bad flags are
 //! one line with exit code 2. Runs are kept tiny.
 
-use crate::common::cli::{antlab, stderr, stdout};
+use crate::common::cli::{antlab, json, stderr, stdout};
+use crate::common::scratch;
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::Output;
 
 const SMALL: [&str; 4] = ["--set", "ants=12", "--set", "iterations=15"];
 
@@ -133,16 +133,10 @@ fn bad_param_and_bad_values_are_one_line_exit_2() {
     }
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("experiment_cli");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
-
 #[test]
 fn sweep_writes_csv_and_svg_with_one_row_per_value() {
-    let csv = scratch("rho.csv");
-    let svg = scratch("rho.svg");
+    let csv = scratch("experiment_cli").join("rho.csv");
+    let svg = scratch("experiment_cli").join("rho.svg");
     let (csv_s, svg_s) = (csv.display().to_string(), svg.display().to_string());
     let o = antlab(&with_small(&[
         "sweep",
@@ -256,9 +250,9 @@ fn compare_lists_every_baseline_and_preset() {
 
 #[test]
 fn tune_writes_a_preset_the_workbench_loads_and_a_log() {
-    let out = scratch("tuned.ron");
-    let log = scratch("race.txt");
-    let _ = std::fs::remove_file(scratch("tuned.race.jsonl")); // a stale race
+    let out = scratch("experiment_cli").join("tuned.ron");
+    let log = scratch("experiment_cli").join("race.txt");
+    let _ = std::fs::remove_file(scratch("experiment_cli").join("tuned.race.jsonl")); // a stale race
     let (out_s, log_s) = (out.display().to_string(), log.display().to_string());
     let o = antlab(&with_small(&[
         "tune",
@@ -294,11 +288,6 @@ fn tune_writes_a_preset_the_workbench_loads_and_a_log() {
 /// `compare --reference`: every other colony row carries the paired tests, and its
 /// wins/losses/ties agree with the single runs (`antlab run --seed S`) of both presets.
 const TINY: [&str; 4] = ["--set", "ants=10", "--set", "iterations=12"];
-
-fn json(o: &Output) -> Value {
-    assert!(o.status.success(), "{}", stderr(o));
-    serde_json::from_slice(&o.stdout).expect("one JSON object")
-}
 
 #[test]
 fn compare_reference_pairs_every_other_row_like_single_runs() {

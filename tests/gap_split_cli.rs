@@ -1,10 +1,9 @@
-//! The guided optimum beside A* and the gap split in `compare` and `trials` (issue 12
-//! part 2), through the binary, on public maps whose guided optima an independent audit
-//! computed: classic_yiqun (guided 39.3137 against A* 37.8995: a structural gap),
-//! rps_test2 (guided optimum = A* 32.7279: any gap is the search's) and dvnam_image_data3
-//! (every guided walk dies).
+//! The guided optimum beside A* and the gap split in `compare` and `trials`, through the
+//! binary, on public maps whose guided optima an independent audit computed: classic_yiqun
+//! (guided 39.3137 against A* 37.8995: a structural gap), rps_test2 (guided optimum = A*
+//! 32.7279: any gap is the search's) and dvnam_image_data3 (every guided walk dies).
 
-use crate::common::cli::antlab;
+use crate::common::cli::{antlab, json};
 use serde_json::Value;
 
 const MAPS: &str = "../shared/maps-found";
@@ -27,14 +26,12 @@ fn small_runs(cmd: &str, map: &str, runs: usize) -> Vec<String> {
 }
 
 /// `cmd` on `map`, four small runs (see `small_runs`), then `extra`; the JSON it prints.
-fn json(cmd: &str, map: &str, extra: &[&str]) -> Value {
+fn small_json(cmd: &str, map: &str, extra: &[&str]) -> Value {
     let mut args = small_runs(cmd, map, 4);
     args.push("--json".into());
     args.extend(extra.iter().map(|a| a.to_string()));
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    let o = antlab(&args);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    serde_json::from_slice(&o.stdout).unwrap()
+    json(&antlab(&args))
 }
 
 fn f(v: &Value) -> f64 {
@@ -48,7 +45,7 @@ fn structural(astar: f64, guided: f64) -> f64 {
 
 #[test]
 fn compare_json_splits_a_structural_gap_on_classic_yiqun() {
-    let v = json(
+    let v = small_json(
         "compare",
         "classic_yiqun_20x20.txt",
         &["--presets", "msaaco,aco"],
@@ -87,7 +84,7 @@ fn compare_json_splits_a_structural_gap_on_classic_yiqun() {
 
 #[test]
 fn trials_json_calls_a_gap_on_rps_test2_the_search_s() {
-    let v = json("trials", "rps_test2_20x20.txt", &[]);
+    let v = small_json("trials", "rps_test2_20x20.txt", &[]);
     let g = &v["guided"];
     assert_eq!(g["exact"], true, "{g}");
     assert!((f(&g["length"]) - 32.727922).abs() < 1e-5, "{g}");
@@ -106,7 +103,7 @@ fn trials_json_calls_a_gap_on_rps_test2_the_search_s() {
 
 #[test]
 fn every_guided_walk_dies_on_dvnam_image_data3() {
-    let v = json("trials", "dvnam_image_data3_20x20.txt", &[]);
+    let v = small_json("trials", "dvnam_image_data3_20x20.txt", &[]);
     let g = &v["guided"];
     assert_eq!(g["found"], false, "{g}");
     assert_eq!(g["every_walk_dies"], true);
@@ -120,7 +117,7 @@ fn every_guided_walk_dies_on_dvnam_image_data3() {
 #[test]
 fn the_guided_budget_can_run_out_or_be_turned_off() {
     // rps_test4 needs 334 states: with 5 the search stops with a proven bound.
-    let v = json("trials", "rps_test4_20x20.txt", &["--guided-budget", "5"]);
+    let v = small_json("trials", "rps_test4_20x20.txt", &["--guided-budget", "5"]);
     let g = &v["guided"];
     assert_eq!(g["exact"], false, "{g}");
     assert!(f(&g["lower_bound"]) <= 49.899495 + 1e-9, "{g}");
@@ -128,9 +125,9 @@ fn the_guided_budget_can_run_out_or_be_turned_off() {
     let text = v["gap"]["text"].as_str().unwrap();
     assert!(text.contains("budget ran out"), "{text}");
     // The default budget suffices there, and finds the audit's 49.8995.
-    let v = json("trials", "rps_test4_20x20.txt", &[]);
+    let v = small_json("trials", "rps_test4_20x20.txt", &[]);
     assert!((f(&v["guided"]["length"]) - 49.899495).abs() < 1e-5);
-    let v = json(
+    let v = small_json(
         "compare",
         "rps_test2_20x20.txt",
         &["--presets", "msaaco", "--guided-budget", "off"],

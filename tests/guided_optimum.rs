@@ -5,6 +5,7 @@
 //! one an ant can make; and no colony run ever beats it.
 
 use crate::common::cli::antlab;
+use crate::common::root;
 use antlab::colony::{
     Budget, Colony, Config, DeadEnd, GuidanceReference, GuidanceRule, GuidedOutcome, Variant,
     guided_optimum,
@@ -12,15 +13,11 @@ use antlab::colony::{
 use antlab::grid::{Diagonal, Dir, Grid, Map, Pos, check_path, octile, path_length};
 use antlab::search::{Algo, plan};
 use proptest::prelude::*;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Duration;
 
-fn manifest() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
 fn found_dir() -> PathBuf {
-    let d = manifest().join("../shared/maps-found");
+    let d = root().join("../shared/maps-found");
     assert!(
         d.join("INDEX.md").is_file(),
         "the public maps are missing: expected them in {}",
@@ -46,7 +43,7 @@ fn public(name: &str) -> Problem {
 }
 
 fn own(name: &str) -> Problem {
-    let map = Map::load(&manifest().join("maps").join(name)).unwrap_or_else(|e| panic!("{e}"));
+    let map = Map::load(&root().join("maps").join(name)).unwrap_or_else(|e| panic!("{e}"));
     let (s, t) = (map.start.unwrap(), map.target.unwrap());
     (map.grid, s, t)
 }
@@ -607,7 +604,7 @@ fn public_path(name: &str) -> String {
 }
 
 fn own_path(name: &str) -> String {
-    manifest().join("maps").join(name).display().to_string()
+    root().join("maps").join(name).display().to_string()
 }
 
 #[test]

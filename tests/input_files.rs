@@ -3,10 +3,7 @@
 //! file and what it is; byte-order marks, plain seeds, matrix cells and frame sizes as the
 //! user wrote them.
 
-#[path = "common/cli.rs"]
-mod cli;
-
-use cli::{antlab_within, bad_input};
+use crate::common::cli::{self, antlab_within, bad_input};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 

@@ -2,8 +2,10 @@
 //! exactly that name, by the registry's step (or to the next choice), the panel shows the
 //! new value, and the value survives a preset file written by `P` and read back.
 
+use crate::common::cli::{antlab, json};
+use crate::common::tui::frame_at;
 use antlab::colony::registry::PARAMS;
-use antlab::tui::{Action, App, export};
+use antlab::tui::{Action, App};
 
 #[test]
 fn every_registry_entry_steps_from_the_panel_and_round_trips_a_preset() {
@@ -19,7 +21,7 @@ fn every_registry_entry_steps_from_the_panel_and_round_trips_a_preset() {
         let changed = antlab::colony::registry::differences(&before, &after);
         assert_eq!(changed.len(), 1, "{}: {changed:?}", spec.name);
         // The panel shows the row with its new value (switches as a box).
-        let text = export::to_text(&export::render_buffer(&app, 160, 50));
+        let text = frame_at(&app, 160, 50);
         let row = text
             .lines()
             .find(|l| l.contains(&format!("▶ {}", spec.name)))
@@ -39,20 +41,9 @@ fn every_registry_entry_steps_from_the_panel_and_round_trips_a_preset() {
 
 /// `antlab run --json` with these arguments (a tiny colony: the values are what is read).
 fn run_json(args: &[String]) -> serde_json::Value {
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .arg("run")
-        .args(["--set", "ants=2", "--set", "iterations=1", "--json"])
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdin(std::process::Stdio::null())
-        .output()
-        .expect("the binary runs");
-    assert!(
-        o.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    serde_json::from_slice(&o.stdout).expect("one JSON object")
+    let mut all = vec!["run", "--set", "ants=2", "--set", "iterations=1", "--json"];
+    all.extend(args.iter().map(String::as_str));
+    json(&antlab(&all))
 }
 
 #[test]

@@ -1,12 +1,13 @@
 //! `antlab render`: the same frame for the same seed, whatever the thread count, and an
 //! SVG that parses as XML with one polyline per drawn path.
 
+use crate::common::cli::command;
 use std::process::Command;
 
 fn render(threads: &str, args: &[&str]) -> Vec<u8> {
-    let out = Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .arg("render")
-        .args(args)
+    let mut all = vec!["render"];
+    all.extend(args);
+    let out = command(&all)
         .env("RAYON_NUM_THREADS", threads)
         .env_remove("NO_COLOR")
         .output()

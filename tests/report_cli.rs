@@ -3,21 +3,19 @@
 //! it lacks; and for trials, sweep, compare and report, three shards merged into exactly
 //! the single-machine output (wall-clock fields aside: see `strip_timing`). Runs are tiny.
 
+use crate::common::cli::command;
+use crate::common::root;
 use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
 
+/// `antlab ARGS…` run in `dir` on `threads` threads.
 fn antlab_in(dir: &Path, threads: &str, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .args(args)
+    command(args)
         .current_dir(dir)
         .env("RAYON_NUM_THREADS", threads)
         .output()
         .expect("the binary runs")
-}
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 fn ok(o: Output) -> Output {
@@ -71,10 +69,10 @@ fn report_files_are_complete_parse_and_do_not_depend_on_threads() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("r");
     let out_s = out.display().to_string();
-    ok(antlab_in(&root(), "1", &report_args(&out_s)));
+    ok(antlab_in(root(), "1", &report_args(&out_s)));
     let one = files(&out);
     std::fs::rename(&out, tmp.path().join("r1")).unwrap();
-    ok(antlab_in(&root(), "2", &report_args(&out_s)));
+    ok(antlab_in(root(), "2", &report_args(&out_s)));
     let two = files(&out);
     let names: Vec<&str> = one.iter().map(|(n, _)| n.as_str()).collect();
     assert_eq!(
@@ -267,7 +265,7 @@ fn three_shards_of_trials_sweep_and_compare_merge_into_the_one_machine_output() 
     for case in cases {
         let mut args = case.clone();
         args.extend(TINY);
-        let (whole, merged, parts) = whole_and_merged(&dir, tmp.path(), &args);
+        let (whole, merged, parts) = whole_and_merged(dir, tmp.path(), &args);
         let (w, m) = (
             String::from_utf8(whole.stdout).unwrap(),
             String::from_utf8(merged.stdout).unwrap(),
@@ -307,10 +305,10 @@ fn three_shards_of_trials_sweep_and_compare_merge_into_the_one_machine_output() 
         let shard = format!("{i}/3");
         let mut a = cases_first();
         a.extend(["--shard", &shard]);
-        std::fs::write(p(i), ok(antlab_in(&dir, "1", &a)).stdout).unwrap();
+        std::fs::write(p(i), ok(antlab_in(dir, "1", &a)).stdout).unwrap();
     }
     let o = antlab_in(
-        &dir,
+        dir,
         "1",
         &["merge", p(1).to_str().unwrap(), p(2).to_str().unwrap()],
     );
@@ -318,7 +316,7 @@ fn three_shards_of_trials_sweep_and_compare_merge_into_the_one_machine_output() 
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(err.trim(), "antlab: missing shard 3/3 of the 3");
     std::fs::write(p(3), "{\"antlab_partial\": 1,\n \"oops\": 2}").unwrap();
-    let o = antlab_in(&dir, "1", &["merge", p(3).to_str().unwrap()]);
+    let o = antlab_in(dir, "1", &["merge", p(3).to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(

@@ -3,20 +3,18 @@
 //! frames that changed and a one-line summary — then `--update`; and bad suites are one
 //! line naming file:line:col with exit code 2.
 
+use crate::common::cli::{command, stderr, stdout};
 use std::path::Path;
 use std::process::{Command, Output};
 
+/// `antlab snap ARGS…` run in `dir`.
 fn snap(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .arg("snap")
-        .args(args)
+    let mut all = vec!["snap"];
+    all.extend(args);
+    command(&all)
         .current_dir(dir)
         .output()
         .expect("the binary runs")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
 }
 
 const SUITE: &str = r#"// Pins the tuned preset.
@@ -42,8 +40,8 @@ fn record_check_change_the_preset_and_see_the_diff() {
     std::fs::write(d.join("frames.ron"), SUITE).unwrap();
 
     let o = snap(d, &["record", "frames.ron"]);
-    assert!(o.status.success(), "{}", text(&o.stderr));
-    assert_eq!(text(&o.stdout), "recorded 3 frames in frames.frames\n");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "recorded 3 frames in frames.frames\n");
     let frame = std::fs::read_to_string(d.join("frames.frames/tuned-k4.txt")).unwrap();
     assert!(
         frame.contains("4/100") && frame.contains("maps/paper20.txt"),
@@ -73,17 +71,17 @@ fn record_check_change_the_preset_and_see_the_diff() {
         .current_dir(d)
         .output()
         .unwrap();
-    assert_eq!(text(&render.stdout), frame);
+    assert_eq!(stdout(&render), frame);
 
     let o = snap(d, &["check", "frames.ron"]);
-    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
-    assert_eq!(text(&o.stdout), "3 of 3 frames match\n");
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "3 of 3 frames match\n");
 
     // A "tuning" of the preset changes its two frames, not aco's.
     std::fs::write(d.join("tuned.ron"), preset.replace("rho: 0.2", "rho: 0.6")).unwrap();
     let o = snap(d, &["check", "frames.ron"]);
     assert_eq!(o.status.code(), Some(1));
-    let out = text(&o.stdout);
+    let out = stdout(&o);
     assert!(
         out.contains("case tuned-k4: render --map maps/paper20.txt --preset tuned.ron"),
         "{out}"
@@ -106,14 +104,14 @@ fn record_check_change_the_preset_and_see_the_diff() {
         out.ends_with("2 of 3 frames changed: tuned-k4, tuned-a2\n"),
         "{out}"
     );
-    let err = text(&o.stderr);
+    let err = stderr(&o);
     assert_eq!(err.lines().count(), 1, "{err}");
 
     let o = snap(d, &["check", "frames.ron", "--update"]);
     assert!(o.status.success());
-    assert!(text(&o.stdout).ends_with("2 of 3 frames changed: tuned-k4, tuned-a2 (updated)\n"));
+    assert!(stdout(&o).ends_with("2 of 3 frames changed: tuned-k4, tuned-a2 (updated)\n"));
     let o = snap(d, &["check", "frames.ron"]);
-    assert_eq!(text(&o.stdout), "3 of 3 frames match\n");
+    assert_eq!(stdout(&o), "3 of 3 frames match\n");
 }
 
 #[test]
@@ -142,7 +140,7 @@ fn bad_suites_are_one_line_with_file_line_col_and_exit_2() {
         for action in ["record", "check"] {
             let o = snap(d, &[action, "bad.ron"]);
             assert_eq!(o.status.code(), Some(2), "{suite}");
-            let err = text(&o.stderr);
+            let err = stderr(&o);
             assert_eq!(err.lines().count(), 1, "{err}");
             assert!(err.starts_with(&format!("antlab: {at}")), "{suite}: {err}");
             assert!(err.contains(what), "{suite}: {err}");

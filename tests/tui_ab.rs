@@ -1,45 +1,12 @@
-//! A/B in the workbench (issue 11 part 2) and the parameter panel's details and resets
-//! (part 1, workbench side), driven by key presses through the app as a user would:
-//! pinning a reference, tweaking B, lockstep stepping, the map views, what restarts both,
-//! and frames of each at 160×50 and 80×24.
+//! A/B in the workbench and the parameter panel's details and resets, driven by key presses
+//! through the app as a user would: pinning a reference, tweaking B, lockstep stepping, the
+//! map views, what restarts both, and frames of each at 160×50 and 80×24.
 
+use crate::common::tui::{app, frame, select, type_param};
 use antlab::colony::{Colony, Config, Grain};
 use antlab::tui::ab::MapView;
 use antlab::tui::{Action, App, Command, export};
 use ratatui::crossterm::event::KeyCode;
-
-fn app(w: u16, h: u16) -> App {
-    let mut a = App::bundled();
-    a.dispatch(Action::Resize(w, h));
-    a
-}
-
-fn frame(a: &App) -> String {
-    let (w, h) = a.ui.size;
-    export::to_text(&export::render_buffer(a, w, h))
-}
-
-/// Selects the parameter `name` with the arrow keys, as a user would.
-fn select(a: &mut App, name: &str) {
-    for _ in 0..antlab::colony::registry::PARAMS.len() {
-        if a.ui.selected < antlab::colony::registry::PARAMS.len()
-            && antlab::colony::registry::PARAMS[a.ui.selected].name == name
-        {
-            return;
-        }
-        a.press(KeyCode::Down);
-    }
-    panic!("{name} is not in the panel");
-}
-
-/// Types `value` for the parameter `name`: select it, Enter, clear, type, Enter.
-fn type_value(a: &mut App, name: &str, value: &str) {
-    select(a, name);
-    a.press(KeyCode::Enter);
-    a.dispatch(Action::Command(Command::PromptClear));
-    a.type_str(value);
-    a.press(KeyCode::Enter);
-}
 
 fn best_length(c: &Colony) -> Option<f64> {
     c.best().map(|p| p.length)
@@ -56,7 +23,7 @@ fn alone(config: &Config, seed: u64) -> Colony {
 /// Pins, sets a = 3 on B, and runs `k` iterations with `n`.
 fn pinned_a3(a: &mut App, k: usize) {
     a.press(KeyCode::Char('A'));
-    type_value(a, "a", "3");
+    type_param(a, "a", "3");
     for _ in 0..k {
         a.press(KeyCode::Char('n'));
     }
@@ -73,7 +40,7 @@ fn pinning_runs_a_and_b_in_lockstep_and_tweaks_change_b_only() {
     assert_eq!(reference.iterations_done(), 0);
     assert_eq!(a.colony().iterations_done(), 0);
     assert_eq!(reference.seed(), a.colony().seed());
-    type_value(&mut a, "a", "3");
+    type_param(&mut a, "a", "3");
     assert_eq!(a.colony().config().params.a, 3.0);
     assert_eq!(a.reference_config().unwrap().params.a, 1.0, "A keeps a = 1");
     // Every grain of B moves A along: a move, an ant, iterations.
@@ -246,7 +213,7 @@ fn a_frame_shares_its_budget_between_a_and_b_on_a_200x200_map() {
     a.dispatch(Action::Tick);
     assert_eq!(a.map().grid.rows(), 200);
     a.press(KeyCode::Char('A'));
-    type_value(&mut a, "a", "3");
+    type_param(&mut a, "a", "3");
     a.press(KeyCode::Char('N'));
     let mut slowest = std::time::Duration::ZERO;
     let mut frames = 0;
@@ -290,8 +257,8 @@ fn the_panel_shows_meaning_equation_and_range_and_marks_changes() {
     // u resets it, U every value.
     a.press(KeyCode::Char('u'));
     assert_eq!(a.colony().config().params.rho, 0.2);
-    type_value(&mut a, "a", "3");
-    type_value(&mut a, "beta", "5");
+    type_param(&mut a, "a", "3");
+    type_param(&mut a, "beta", "5");
     a.press(KeyCode::Char('3'));
     a.press(KeyCode::Char('U'));
     assert_eq!(a.colony().config(), a.preset_config());
@@ -324,7 +291,7 @@ fn snapshot_ab_difference_view_at_80x24() {
 #[test]
 fn snapshot_parameter_panel_with_meaning_and_equation_at_160x50() {
     let mut a = app(160, 50);
-    type_value(&mut a, "a", "3");
+    type_param(&mut a, "a", "3");
     select(&mut a, "a");
     insta::assert_snapshot!(frame(&a));
 }
@@ -332,7 +299,7 @@ fn snapshot_parameter_panel_with_meaning_and_equation_at_160x50() {
 #[test]
 fn snapshot_parameter_panel_with_meaning_and_equation_at_80x24() {
     let mut a = app(80, 24);
-    type_value(&mut a, "q0_initial", "0.3");
+    type_param(&mut a, "q0_initial", "0.3");
     select(&mut a, "q0_initial");
     insta::assert_snapshot!(frame(&a));
 }

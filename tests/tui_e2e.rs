@@ -2,20 +2,14 @@
 //! same code the terminal loop runs: paint a wall with the mouse and watch the colony
 //! route around it, tune `a` with the keys, save, quit, and survive abuse.
 
-use crate::common::{mouse, run_to_end, type_param};
+use crate::common::tui::{app, frame_at, mouse, run_to_end, type_param};
 use antlab::grid::{Map, Pos};
 use antlab::tui::{App, Event, export};
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEventKind};
 
-fn app() -> App {
-    let mut a = App::bundled();
-    a.handle(Event::Resize(120, 40));
-    a
-}
-
 #[test]
 fn a_wall_painted_across_the_best_path_is_avoided() {
-    let mut a = app();
+    let mut a = app(120, 40);
     type_param(&mut a, "iterations", "15");
     assert_eq!(a.colony().config().params.iterations, 15);
     run_to_end(&mut a);
@@ -82,7 +76,7 @@ fn a_wall_painted_across_the_best_path_is_avoided() {
 
 #[test]
 fn changing_a_with_keys_applies_from_the_next_move_without_reset() {
-    let mut a = app();
+    let mut a = app(120, 40);
     a.press(KeyCode::Char('n'));
     a.press(KeyCode::Char('m'));
     a.press(KeyCode::Char('.'));
@@ -120,7 +114,7 @@ fn changing_a_with_keys_applies_from_the_next_move_without_reset() {
             .collect::<Vec<_>>()
     );
     // The panel shows it at once.
-    let text = export::to_text(&export::render_buffer(&a, 120, 40));
+    let text = frame_at(&a, 120, 40);
     assert!(
         text.lines()
             .any(|l| l.contains("▶ a ") && l.contains("1.5")),
@@ -136,7 +130,7 @@ fn changing_a_with_keys_applies_from_the_next_move_without_reset() {
 
 #[test]
 fn variant_keys_keep_numbers_and_restart_with_same_seed() {
-    let mut a = app();
+    let mut a = app(120, 40);
     type_param(&mut a, "beta", "6");
     a.press(KeyCode::Char('n'));
     a.press(KeyCode::Char('3'));
@@ -151,7 +145,7 @@ fn variant_keys_keep_numbers_and_restart_with_same_seed() {
 fn quitting_with_unsaved_edits_asks_and_save_as_writes_the_map() {
     let dir = tempfile::tempdir().expect("temp dir");
     let path = dir.path().join("edited.txt");
-    let mut a = app();
+    let mut a = app(120, 40);
     a.press(KeyCode::Char('e'));
     a.press(KeyCode::Char('l'));
     a.press(KeyCode::Char('x'));
@@ -179,7 +173,7 @@ fn quitting_with_unsaved_edits_asks_and_save_as_writes_the_map() {
 
 #[test]
 fn ctrl_c_quits_at_once() {
-    let mut a = app();
+    let mut a = app(120, 40);
     a.press(KeyCode::Char('e'));
     a.press(KeyCode::Char('l'));
     a.press(KeyCode::Char('x'));
@@ -192,7 +186,7 @@ fn ctrl_c_quits_at_once() {
 
 #[test]
 fn never_panics_on_tiny_terminals_stray_mouse_or_event_bursts() {
-    let mut a = app();
+    let mut a = app(120, 40);
     for (w, h) in [
         (1, 1),
         (0, 0),
@@ -271,7 +265,7 @@ fn a_map_without_s_and_t_gets_them_on_corner_free_cells() {
 
 #[test]
 fn a_changed_map_file_reloads_unless_there_are_unsaved_edits() {
-    let mut a = app();
+    let mut a = app(120, 40);
     a.press(KeyCode::Char('n'));
     let mut m = a.map().clone();
     m.grid.set_blocked(Pos::new(0, 5), true);
@@ -341,25 +335,25 @@ fn a_saved_preset_file_applies_live_through_the_watcher() {
 
 #[test]
 fn tiny_sizes_show_the_notice_and_the_frame_comes_back() {
-    let mut a = app();
+    let mut a = app(120, 40);
     for (w, h) in [(1, 1), (0, 0), (5, 3)] {
         a.handle(Event::Resize(w, h));
         assert!(a.areas().too_small, "{w}×{h}");
         let text = export::to_text(&export::render_buffer(&a, w.max(1), h.max(1)));
         assert!(text.starts_with('T'), "{w}×{h}: the notice, got {text:?}");
     }
-    let wide = export::to_text(&export::render_buffer(&a, 100, 10));
+    let wide = frame_at(&a, 100, 10);
     assert!(wide.contains("terminal is too small"), "{wide}");
     a.handle(Event::Resize(120, 40));
     assert!(!a.areas().too_small);
-    let text = export::to_text(&export::render_buffer(&a, 120, 40));
+    let text = frame_at(&a, 120, 40);
     assert!(text.contains("statistics"), "{text}");
     assert!(!text.contains("too small"), "{text}");
 }
 
 #[test]
 fn a_burst_of_5000_mouse_events_is_handled_and_the_next_key_works() {
-    let mut a = app();
+    let mut a = app(120, 40);
     a.press(KeyCode::Char('e'));
     let g = a.map().grid.clone();
     let vp = a.viewport();
@@ -411,6 +405,6 @@ fn a_burst_of_5000_mouse_events_is_handled_and_the_next_key_works() {
         let expected = if painted { false } else { g.is_free(p) };
         assert_eq!(a.map().grid.is_free(p), expected, "{p}");
     }
-    let text = export::to_text(&export::render_buffer(&a, 120, 40));
+    let text = frame_at(&a, 120, 40);
     assert!(text.contains("statistics"), "{text}");
 }

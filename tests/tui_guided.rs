@@ -1,15 +1,16 @@
-//! The guided optimum in the workbench (issue 12 part 2): a background job computes it
-//! (the frame never waits), the statistics panel shows it beside A* with the gap split of
-//! the current best, a result for an older setting is dropped, Esc cancels it; and when
-//! every ant of an iteration dies the status line says why.
+//! The guided optimum in the workbench: a background job computes it (the frame never
+//! waits), the statistics panel shows it beside A* with the gap split of the current best,
+//! a result for an older setting is dropped, Esc cancels it; and when every ant of an
+//! iteration dies the status line says why.
 
+use crate::common::tui::frame_at;
 use antlab::grid::{Endpoints, Pos, ProblemSpec};
 use antlab::preset::builtin::builtin;
+use antlab::tui::App;
 use antlab::tui::action::{Action, Command};
 use antlab::tui::app::AppSetup;
 use antlab::tui::effect::Effect;
 use antlab::tui::jobs::{Job, JobContext, JobEvent};
-use antlab::tui::{App, export};
 use ratatui::crossterm::event::KeyCode;
 
 const MAPS: &str = "../shared/maps-found";
@@ -37,10 +38,6 @@ fn open(map: &str) -> App {
     .unwrap()
 }
 
-fn frame(a: &App, w: u16, h: u16) -> String {
-    export::to_text(&export::render_buffer(a, w, h))
-}
-
 /// The guided-optimum jobs among `effects`.
 fn guided_jobs(effects: Vec<Effect>) -> Vec<Job> {
     effects
@@ -64,7 +61,7 @@ fn the_stats_show_the_split_once_the_background_job_finishes() {
     let jobs = guided_jobs(a.update(Action::Resize(160, 50)));
     assert_eq!(jobs.len(), 1, "one job for the setting in force");
     // Until it reports, the panel says so; nothing blocked.
-    assert!(frame(&a, 160, 50).contains("guided     computing…"));
+    assert!(frame_at(&a, 160, 50).contains("guided     computing…"));
     assert!(a.guided_optimum().is_none());
     for _ in 0..10 {
         a.press(KeyCode::Char('n'));
@@ -76,7 +73,7 @@ fn the_stats_show_the_split_once_the_background_job_finishes() {
     let g = o.outcome.walk().unwrap().length;
     assert!((g - 39.313708).abs() < 1e-5, "{g}");
     assert!((astar.unwrap() - 37.899495).abs() < 1e-5);
-    let text = frame(&a, 160, 50);
+    let text = frame_at(&a, 160, 50);
     assert!(text.contains("guided     39.3137 (exact)"), "{text}");
     let split = a.gap_split_now().unwrap().to_string();
     let best = a.colony().best().unwrap().length;
@@ -171,7 +168,7 @@ fn stats_panel_with_the_gap_split_at_80x24() {
     for _ in 0..20 {
         a.press(KeyCode::Char('n'));
     }
-    let text = frame(&a, 80, 24);
+    let text = frame_at(&a, 80, 24);
     // The statistics panel: right of the map, above the legend.
     let panel: Vec<String> = text
         .lines()

@@ -1,7 +1,9 @@
-//! Presets from the workbench (issue 5), driven with keys through `App::handle`: `P` saves
-//! the running parameters and seed, `O` picks another preset and applies it like a live
-//! reload; the watcher's echo of our own save changes nothing; bad paths write nothing.
+//! Presets from the workbench, driven with keys through `App::handle`: `P` saves the
+//! running parameters and seed, `O` picks another preset and applies it like a live reload;
+//! the watcher's echo of our own save changes nothing; bad paths write nothing.
 
+use crate::common::files_in;
+use crate::common::tui::sized;
 use antlab::preset::Preset;
 use antlab::tui::app::AppSetup;
 use antlab::tui::mode::{PickerKind, PresetEntry};
@@ -16,9 +18,7 @@ fn app_with(preset_path: Option<&Path>) -> App {
     };
     let mut setup = AppSetup::bundled(preset);
     setup.preset_path = preset_path.map(Path::to_path_buf);
-    let mut a = App::new(setup).expect("valid");
-    a.handle(Event::Resize(120, 40));
-    a
+    sized(App::new(setup).expect("valid"), 120, 40)
 }
 
 /// `P`, replace the prefilled path with `path`, Enter.
@@ -54,15 +54,6 @@ fn presets(a: &App) -> Vec<PresetEntry> {
         Some(PickerKind::Presets(e)) => e.clone(),
         other => panic!("the preset picker is not open: {other:?}"),
     }
-}
-
-fn files_in(dir: &Path) -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
-        .expect("read dir")
-        .map(|e| e.expect("entry").path())
-        .collect();
-    v.sort();
-    v
 }
 
 #[test]

@@ -1,4 +1,4 @@
-//! The real binary in a real pseudo-terminal (issue 7): however the workbench ends — `q`,
+//! The real binary in a real pseudo-terminal: however the workbench ends — `q`,
 //! Ctrl-C, SIGTERM, or a panic — it leaves the alternate screen, turns mouse capture off and
 //! shows the cursor again, and a panic's message comes after that restore (not lost in the
 //! alternate screen). Every wait has a deadline, so a broken build fails instead of hanging.

@@ -2,11 +2,11 @@
 //! function as the terminal and printed as text; colour is asserted separately where it
 //! carries meaning (the heat map). Review a changed snapshot like code.
 
+use crate::common::tui::{app, app_on_unsaved, frame, frame_at, press_n};
 use antlab::colony::{Colony, Config};
 use antlab::fsio::SourceError;
 use antlab::grid::{Grid, Map, Pos};
 use antlab::preset::Preset;
-use antlab::tui::app::AppSetup;
 use antlab::tui::view::map::{HEAT_COLORS, HEAT_RAMP};
 use antlab::tui::{Action, App, export};
 use ratatui::crossterm::event::KeyCode;
@@ -15,43 +15,26 @@ use ratatui::style::Color;
 const W: u16 = 120;
 const H: u16 = 40;
 
-fn app() -> App {
-    let mut a = App::bundled();
-    a.ui.color = true;
-    a.dispatch(Action::Resize(W, H));
-    a
-}
-
-fn frame(app: &App) -> String {
-    export::to_text(&export::render_buffer(app, W, H))
-}
-
-fn presses(app: &mut App, code: KeyCode, n: usize) {
-    for _ in 0..n {
-        app.press(code);
-    }
-}
-
 #[test]
 fn start_screen_default_map() {
-    insta::assert_snapshot!(frame(&app()));
+    insta::assert_snapshot!(frame(&app(W, H)));
 }
 
 #[test]
 fn after_10_iterations_with_pheromone_overlay() {
-    let mut a = app();
+    let mut a = app(W, H);
     a.press(KeyCode::Char('p'));
-    presses(&mut a, KeyCode::Char('n'), 10);
+    press_n(&mut a, KeyCode::Char('n'), 10);
     assert_eq!(a.colony().iterations_done(), 10);
     insta::assert_snapshot!(frame(&a));
 }
 
 #[test]
 fn heat_cells_are_coloured_by_level() {
-    let mut a = app();
+    let mut a = app(W, H);
     a.press(KeyCode::Char('p'));
     a.press(KeyCode::Char('b')); // hide the best path so its cells show their heat
-    presses(&mut a, KeyCode::Char('n'), 10);
+    press_n(&mut a, KeyCode::Char('n'), 10);
     let buf = export::render_buffer(&a, W, H);
     let vp = a.viewport();
     let levels = antlab::tui::view::map::heat_levels(&a);
@@ -104,10 +87,10 @@ fn heat_cells_are_coloured_by_level() {
 
 #[test]
 fn no_color_drops_colours_but_keeps_glyphs() {
-    let mut a = app();
+    let mut a = app(W, H);
     a.ui.color = false;
     a.press(KeyCode::Char('p'));
-    presses(&mut a, KeyCode::Char('n'), 3);
+    press_n(&mut a, KeyCode::Char('n'), 3);
     let buf = export::render_buffer(&a, W, H);
     assert!(
         buf.content()
@@ -116,18 +99,15 @@ fn no_color_drops_colours_but_keeps_glyphs() {
     );
     let mut coloured = a;
     coloured.ui.color = true;
-    assert_eq!(
-        export::to_text(&buf),
-        export::to_text(&export::render_buffer(&coloured, W, H))
-    );
+    assert_eq!(export::to_text(&buf), frame_at(&coloured, W, H));
 }
 
 #[test]
 fn mid_iteration_with_ants_and_candidates() {
-    let mut a = app();
-    presses(&mut a, KeyCode::Char('n'), 2);
-    presses(&mut a, KeyCode::Char('m'), 5);
-    presses(&mut a, KeyCode::Char('.'), 7);
+    let mut a = app(W, H);
+    press_n(&mut a, KeyCode::Char('n'), 2);
+    press_n(&mut a, KeyCode::Char('m'), 5);
+    press_n(&mut a, KeyCode::Char('.'), 7);
     assert!(a.colony().in_iteration());
     let m = a.colony().next_move().expect("an ant is walking");
     assert_eq!(m.ant, 5);
@@ -135,7 +115,7 @@ fn mid_iteration_with_ants_and_candidates() {
 }
 
 fn full_run_k20(variant_key: char) -> String {
-    let mut a = app();
+    let mut a = app(W, H);
     a.press(KeyCode::Char(variant_key));
     a.set_param("iterations", "20");
     a.finish_now();
@@ -171,10 +151,10 @@ fn variant_msaaco_full_run_k20() {
 
 #[test]
 fn edit_mode_with_cursor() {
-    let mut a = app();
+    let mut a = app(W, H);
     a.press(KeyCode::Char('e'));
-    presses(&mut a, KeyCode::Char('j'), 12);
-    presses(&mut a, KeyCode::Char('l'), 4);
+    press_n(&mut a, KeyCode::Char('j'), 12);
+    press_n(&mut a, KeyCode::Char('l'), 4);
     assert_eq!(a.ui.editor.cursor, Pos::new(12, 4));
     let text = frame(&a);
     // SPEC 1: n = r·cols + c + 1, x = c + 0.5, y = rows − 1 − r + 0.5.
@@ -184,24 +164,24 @@ fn edit_mode_with_cursor() {
 
 #[test]
 fn help_overlay() {
-    let mut a = app();
+    let mut a = app(W, H);
     a.press(KeyCode::Char('?'));
     insta::assert_snapshot!(frame(&a));
 }
 
 #[test]
 fn too_small_terminal() {
-    let mut a = app();
+    let mut a = app(W, H);
     a.dispatch(Action::Resize(60, 20));
-    insta::assert_snapshot!(export::to_text(&export::render_buffer(&a, 60, 20)));
+    insta::assert_snapshot!(frame_at(&a, 60, 20));
 }
 
 #[test]
 fn parameter_refused() {
-    let mut a = app();
-    presses(&mut a, KeyCode::Down, 4); // rho
+    let mut a = app(W, H);
+    press_n(&mut a, KeyCode::Down, 4); // rho
     a.press(KeyCode::Enter);
-    presses(&mut a, KeyCode::Backspace, 5);
+    press_n(&mut a, KeyCode::Backspace, 5);
     a.type_str("1.5");
     a.press(KeyCode::Enter);
     assert_eq!(
@@ -228,21 +208,15 @@ fn map_100() -> Map {
 }
 
 fn app_100() -> App {
-    let preset = antlab::preset::builtin::builtin("msaaco").expect("shipped");
-    let mut setup = AppSetup::bundled(preset);
-    setup.problem = antlab::grid::Problem::unsaved(map_100(), "pillars100").expect("valid");
-    let mut a = App::new(setup).expect("valid");
-    a.ui.color = true;
-    a.dispatch(Action::Resize(W, H));
-    a
+    app_on_unsaved(map_100(), "pillars100", W, H)
 }
 
 #[test]
 fn map_100x100_scrolled() {
     let mut a = app_100();
     a.press(KeyCode::Char('e'));
-    presses(&mut a, KeyCode::Char('J'), 6);
-    presses(&mut a, KeyCode::Char('L'), 5);
+    press_n(&mut a, KeyCode::Char('J'), 6);
+    press_n(&mut a, KeyCode::Char('L'), 5);
     assert_eq!(a.ui.editor.cursor, Pos::new(60, 50));
     let vp = a.viewport();
     assert!(vp.row > 0 && vp.col > 0, "scrolled: {vp:?}");
@@ -260,8 +234,8 @@ fn map_100x100_zoomed_out() {
 
 #[test]
 fn preset_error_in_status_line() {
-    let mut a = app();
-    presses(&mut a, KeyCode::Char('n'), 2);
+    let mut a = app(W, H);
+    press_n(&mut a, KeyCode::Char('n'), 2);
     let err = Preset::parse("(params: (rho: 1.5))", "presets/mine.ron").unwrap_err();
     a.apply_preset(Err(err));
     assert_eq!(
@@ -280,8 +254,8 @@ fn preset_error_in_status_line() {
 
 #[test]
 fn preset_reloaded_live_changed_a_parameter() {
-    let mut a = app();
-    presses(&mut a, KeyCode::Char('n'), 3);
+    let mut a = app(W, H);
+    press_n(&mut a, KeyCode::Char('n'), 3);
     let text = "(name: \"msaaco\", params: (a: 2.5, beta: 6.0))";
     a.apply_preset(Preset::parse(text, "presets/mine.ron"));
     assert_eq!(a.colony().config().params.a, 2.5);
@@ -296,8 +270,8 @@ fn preset_reloaded_live_changed_a_parameter() {
 
 #[test]
 fn preset_with_a_switch_change_restarts_same_seed() {
-    let mut a = app();
-    presses(&mut a, KeyCode::Char('n'), 3);
+    let mut a = app(W, H);
+    press_n(&mut a, KeyCode::Char('n'), 3);
     let text = "(strategies: (direction_guidance: false))";
     a.apply_preset(Preset::parse(text, "p.ron"));
     assert_eq!(a.colony().iterations_done(), 0);
@@ -330,17 +304,17 @@ fn preset_with_a_switch_change_restarts_same_seed() {
     );
 }
 
-/// The frame of `a` at `w`×`h`.
-fn frame_at(a: &mut App, w: u16, h: u16) -> String {
+/// The frame of `a` after a resize to `w`×`h`.
+fn resized_frame(a: &mut App, w: u16, h: u16) -> String {
     a.dispatch(Action::Resize(w, h));
-    export::to_text(&export::render_buffer(a, w, h))
+    frame_at(a, w, h)
 }
 
 #[test]
 fn help_overlay_at_160x50_shows_every_key_at_once() {
     let mut a = App::bundled();
     a.press(KeyCode::Char('?'));
-    let text = frame_at(&mut a, 160, 50);
+    let text = resized_frame(&mut a, 160, 50);
     // The first and the last line of the help, and no scrolling.
     assert!(text.contains("run / pause"), "{text}");
     assert!(text.contains("no, and close the question"), "{text}");
@@ -350,19 +324,19 @@ fn help_overlay_at_160x50_shows_every_key_at_once() {
 
 #[test]
 fn start_screen_at_80x24() {
-    insta::assert_snapshot!(frame_at(&mut App::bundled(), 80, 24));
+    insta::assert_snapshot!(resized_frame(&mut App::bundled(), 80, 24));
 }
 
 #[test]
 fn start_screen_at_160x50() {
-    insta::assert_snapshot!(frame_at(&mut App::bundled(), 160, 50));
+    insta::assert_snapshot!(resized_frame(&mut App::bundled(), 160, 50));
 }
 
 #[test]
 fn help_at_80x24_starts_at_the_top_and_says_it_scrolls() {
     let mut a = App::bundled();
     a.press(KeyCode::Char('?'));
-    let text = frame_at(&mut a, 80, 24);
+    let text = resized_frame(&mut a, 80, 24);
     assert!(text.contains("run / pause"), "{text}");
     assert!(text.contains("rows 1–"), "{text}");
     insta::assert_snapshot!(text);
@@ -371,7 +345,7 @@ fn help_at_80x24_starts_at_the_top_and_says_it_scrolls() {
 /// The workbench after a broken save of a preset file with a long path.
 fn preset_error_app() -> App {
     let mut a = App::bundled();
-    presses(&mut a, KeyCode::Char('n'), 2);
+    press_n(&mut a, KeyCode::Char('n'), 2);
     let file = "/home/someone/experiments/2024-06/presets/my-long-preset-name.ron";
     let err = Preset::parse("(name: \"mine\",\n params: (rho: 1.5))", file).unwrap_err();
     a.apply_preset(Err(err));
@@ -381,7 +355,7 @@ fn preset_error_app() -> App {
 #[test]
 fn preset_error_at_80x24_keeps_its_position() {
     let mut a = preset_error_app();
-    let text = frame_at(&mut a, 80, 24);
+    let text = resized_frame(&mut a, 80, 24);
     assert!(text.contains("my-long-preset-name.ron:2:"), "{text}");
     insta::assert_snapshot!(text);
 }
@@ -389,7 +363,7 @@ fn preset_error_at_80x24_keeps_its_position() {
 #[test]
 fn preset_error_at_160x50() {
     let mut a = preset_error_app();
-    let text = frame_at(&mut a, 160, 50);
+    let text = resized_frame(&mut a, 160, 50);
     assert!(text.contains("my-long-preset-name.ron:2:"), "{text}");
     insta::assert_snapshot!(text);
 }
@@ -399,15 +373,15 @@ fn help_overlay_scrolls_when_even_columns_do_not_fit() {
     let mut a = App::bundled();
     a.dispatch(Action::Resize(80, 24));
     a.press(KeyCode::Char('?'));
-    let top = export::to_text(&export::render_buffer(&a, 80, 24));
+    let top = frame_at(&a, 80, 24);
     assert!(top.contains("run / pause"), "{top}");
     assert!(!top.contains("no, and close the question"), "{top}");
-    presses(&mut a, KeyCode::PageDown, 10);
+    press_n(&mut a, KeyCode::PageDown, 10);
     assert!(
         a.ui.mode.help_scroll().is_some(),
         "scrolling keeps the help open"
     );
-    let bottom = export::to_text(&export::render_buffer(&a, 80, 24));
+    let bottom = frame_at(&a, 80, 24);
     assert!(bottom.contains("no, and close the question"), "{bottom}");
     assert!(!bottom.contains("run / pause"), "{bottom}");
     insta::assert_snapshot!(bottom);
@@ -423,7 +397,7 @@ fn help_overlay_scrolls_when_even_columns_do_not_fit() {
 
 #[test]
 fn preset_picker_lists_shipped_presets_and_files() {
-    let mut a = app();
+    let mut a = app(W, H);
     a.press(KeyCode::Char('O'));
     a.press(KeyCode::Down);
     insta::assert_snapshot!(frame(&a));

@@ -3,44 +3,28 @@
 //! one is ignored, Esc cancels a job on a real thread, the map picker opens maps and a
 //! `.scen` file's problems, a user's keys.ron changes the keys, the help and the hints.
 
+use crate::common::tui::{app, frame, retype};
 use antlab::grid::{Map, Pos};
 use antlab::tui::action::{Action, Command};
 use antlab::tui::effect::{self, Effect, Inline};
 use antlab::tui::jobs::{self, JobContext, JobEvent, JobId, JobResult};
 use antlab::tui::keymap::{Keymap, Scope, config as keys};
 use antlab::tui::mode::{MapEntry, Mode, PickerKind};
-use antlab::tui::{App, Event, export};
+use antlab::tui::{App, Event};
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use std::path::Path;
 use std::time::Duration;
-
-fn app() -> App {
-    let mut a = App::bundled();
-    a.handle(Event::Resize(120, 40));
-    a
-}
-
-fn text(a: &App) -> String {
-    export::to_text(&export::render_buffer(a, 120, 40))
-}
-
-fn clear_and_type(a: &mut App, s: &str) {
-    for _ in 0..300 {
-        a.press(KeyCode::Backspace);
-    }
-    a.type_str(s);
-}
 
 #[test]
 fn update_writes_nothing_it_returns_the_save_for_the_loop() {
     let dir = tempfile::tempdir().expect("temp dir");
     let path = dir.path().join("new.txt");
-    let mut a = app();
+    let mut a = app(120, 40);
     a.press(KeyCode::Char('e'));
     a.press(KeyCode::Char('l'));
     a.press(KeyCode::Char('x'));
     a.press(KeyCode::Char('W'));
-    clear_and_type(&mut a, &path.display().to_string());
+    retype(&mut a, &path.display().to_string());
     // The prompt's Enter through `update` alone: a save effect comes back, no file yet.
     let effects = a.update(Action::Command(Command::PromptSubmit));
     assert!(!path.exists(), "update wrote the file itself");
@@ -95,7 +79,7 @@ fn edit_and_tick(a: &mut App, dc: i32) -> Vec<Effect> {
 
 #[test]
 fn baselines_are_planned_by_a_job_and_a_superseded_one_is_ignored() {
-    let mut a = app();
+    let mut a = app(120, 40);
     let astar = |a: &App| {
         a.baseline(antlab::search::Algo::AStar)
             .map(|r| r.path.clone())
@@ -105,7 +89,7 @@ fn baselines_are_planned_by_a_job_and_a_superseded_one_is_ignored() {
     let first = spawned(edit_and_tick(&mut a, 1));
     assert_eq!(first.len(), 1, "one planning job per rebuilt map");
     assert!(a.baselines_pending());
-    assert!(text(&a).contains("planning"), "{}", text(&a));
+    assert!(frame(&a).contains("planning"), "{}", frame(&a));
     // A second edit before the first job reports: the first is cancelled, a second starts.
     let effects = edit_and_tick(&mut a, 1);
     assert!(
@@ -186,7 +170,7 @@ fn a_job_on_a_thread_reports_progress_and_esc_cancels_it() {
 
 #[test]
 fn esc_in_normal_mode_cancels_the_newest_job() {
-    let mut a = app();
+    let mut a = app(120, 40);
     a.press(KeyCode::Char('e'));
     // The baselines' job and the guided optimum's: Esc cancels the newest.
     let jobs: Vec<jobs::Job> = edit_and_tick(&mut a, 1)
@@ -200,9 +184,9 @@ fn esc_in_normal_mode_cancels_the_newest_job() {
     let _ = a.update(Action::Command(Command::ToggleEdit));
     assert_eq!(a.ui.jobs.len(), 2);
     assert!(
-        text(&a).contains("Esc cancels"),
+        frame(&a).contains("Esc cancels"),
         "the hint row says how: {}",
-        text(&a)
+        frame(&a)
     );
     let effects = a.update(Action::Command(Command::Cancel));
     assert!(
@@ -240,7 +224,7 @@ fn choose(a: &mut App, needle: &str) {
 
 #[test]
 fn the_map_picker_opens_a_map_asking_first_when_edits_would_be_lost() {
-    let mut a = app();
+    let mut a = app(120, 40);
     a.press(KeyCode::Char('M'));
     let Some(PickerKind::Maps(entries)) = a.ui.mode.picker().map(|p| p.kind.clone()) else {
         panic!("the map picker is open");
@@ -288,11 +272,11 @@ fn a_typed_movingai_path_offers_the_problems_of_its_scen() {
     let scen = std::fs::read_to_string(format!("{map}.scen"))
         .unwrap_or_else(|e| panic!("{map}.scen (the shared benchmarks beside the clone): {e}"));
     let problems = antlab::grid::parse_scen(&scen, "arena.map.scen").expect("parses");
-    let mut a = app();
+    let mut a = app(120, 40);
     a.press(KeyCode::Char('M'));
     choose(&mut a, "type a path");
     assert!(a.ui.mode.prompt().is_some());
-    clear_and_type(&mut a, map);
+    retype(&mut a, map);
     a.press(KeyCode::Enter);
     let Some(PickerKind::Problems {
         problems: listed, ..
@@ -311,7 +295,7 @@ fn a_typed_movingai_path_offers_the_problems_of_its_scen() {
     // A broken path keeps the map and names the file.
     a.press(KeyCode::Char('M'));
     choose(&mut a, "type a path");
-    clear_and_type(&mut a, "maps/no-such-map.txt");
+    retype(&mut a, "maps/no-such-map.txt");
     a.press(KeyCode::Enter);
     assert!(a.ui.message.error);
     assert!(
@@ -335,7 +319,7 @@ fn keys_ron_changes_the_keys_the_help_and_the_hints() {
         .expect("a file");
     let message = loaded.message().expect("the restart override collides");
     assert!(message.contains("normal.restart"), "{message}");
-    let mut a = app();
+    let mut a = app(120, 40);
     a.set_keymap(loaded.keymap);
     a.press(KeyCode::Char(' '));
     assert_eq!(a.colony().iterations_done(), 1, "space steps now");
@@ -350,10 +334,10 @@ fn keys_ron_changes_the_keys_the_help_and_the_hints() {
         0,
         "r still restarts (its override dropped)"
     );
-    let t = text(&a);
+    let t = frame(&a);
     assert!(t.contains("ctrl-r run"), "the hints follow: {t}");
     a.press(KeyCode::Char('?'));
-    let t = text(&a);
+    let t = frame(&a);
     assert!(
         t.contains("ctrl-r") && t.contains("run / pause"),
         "the help follows: {t}"
@@ -372,18 +356,18 @@ fn keys_ron_changes_the_keys_the_help_and_the_hints() {
 #[test]
 fn the_modified_mark_goes_when_undo_brings_the_file_back() {
     // Modified is against the file: paint a stroke, undo it, and the mark is gone.
-    let mut a = app();
+    let mut a = app(120, 40);
     a.press(KeyCode::Char('e'));
     for _ in 0..5 {
         a.press(KeyCode::Char('l'));
         a.press(KeyCode::Char('x'));
     }
-    assert!(text(&a).contains(" * 20×20"), "{}", text(&a));
+    assert!(frame(&a).contains(" * 20×20"), "{}", frame(&a));
     for _ in 0..5 {
         a.press(KeyCode::Char('u'));
     }
     assert!(!a.is_dirty());
-    assert!(!text(&a).contains(" * 20×20"));
+    assert!(!frame(&a).contains(" * 20×20"));
     assert_eq!(a.start(), Pos::new(0, 0));
 }
 

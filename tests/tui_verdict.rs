@@ -1,26 +1,21 @@
-//! The workbench's verdict (issue 11 part 3): B against A over many seeds, run in the
-//! background through the batch runner and compared with `paired::verdict` — the same
-//! numbers as `antlab compare --reference` for the same map, settings, seeds and runs; keys
-//! are handled while it runs; Esc cancels it; its table.
+//! The workbench's verdict: B against A over many seeds, run in the background through the
+//! batch runner and compared with `paired::verdict` — the same numbers as `antlab compare
+//! --reference` for the same map, settings, seeds and runs; keys are handled while it runs;
+//! Esc cancels it; its table.
 
-use antlab::grid::{Endpoints, ProblemSpec};
+use crate::common::cli::{antlab, json};
+use crate::common::scratch;
+use crate::common::tui::{app_on_with, frame_at};
 use antlab::preset::Preset;
 use antlab::tui::app::AppSetup;
 use antlab::tui::effect::Effect;
 use antlab::tui::jobs::{Flags, JobEvent, spawn_thread};
-use antlab::tui::{Action, App, Command, Event, export};
+use antlab::tui::{Action, App, Command, Event};
 use ratatui::crossterm::event::KeyCode;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command as Process, Stdio};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("tui_verdict");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
 
 /// A small msaaco (10 ants, 20 iterations) as a preset file, with `a` as given.
 fn small_preset(name: &str, a: f64) -> PathBuf {
@@ -29,31 +24,15 @@ fn small_preset(name: &str, a: f64) -> PathBuf {
     p.params.iterations = 20;
     p.params.a = a;
     p.name = name.into();
-    let path = scratch(&format!("{name}.ron"));
+    let path = scratch("tui_verdict").join(format!("{name}.ron"));
     p.save(&path).unwrap();
     path
 }
 
 /// The workbench on `map` with the preset file `preset` and `seed`.
-fn app_on(map: &str, preset: &Path, seed: u64, size: (u16, u16)) -> App {
-    // Relative to the package root (where cargo runs the tests), as a user types it.
-    let problem = ProblemSpec {
-        map: Some(PathBuf::from(map)),
-        ..ProblemSpec::default()
-    }
-    .load(Endpoints::Place)
-    .unwrap();
-    let preset_value = Preset::load(preset).unwrap();
-    let mut a = App::new(AppSetup {
-        problem,
-        config: preset_value.config(),
-        preset: preset_value,
-        preset_path: Some(preset.to_path_buf()),
-        seed,
-    })
-    .unwrap();
-    a.dispatch(Action::Resize(size.0, size.1));
-    a
+fn app_with_preset_file(map: &str, preset: &Path, seed: u64, (w, h): (u16, u16)) -> App {
+    let value = Preset::load(preset).unwrap();
+    app_on_with(map, value, Some(preset), seed, w, h)
 }
 
 fn set(a: &mut App, name: &str, value: &str) {
@@ -68,23 +47,12 @@ fn seeds(a: &mut App, n: usize) {
     a.press(KeyCode::Enter);
 }
 
-fn antlab(args: &[&str]) -> Value {
-    let o = Process::new(env!("CARGO_BIN_EXE_antlab"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdin(Stdio::null())
-        .output()
-        .expect("the binary runs");
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    serde_json::from_slice(&o.stdout).expect("one JSON object")
-}
-
 #[test]
 fn the_verdict_gives_the_numbers_of_compare_reference() {
     let (a_file, b_file) = (small_preset("small-a1", 1.0), small_preset("small-a3", 3.0));
     let (seed, runs) = (5, 12);
     // Through the app, by keys: pin A, B = a 3, 12 seeds, V (the job runs inline here).
-    let mut app = app_on("maps/paper20.txt", &a_file, seed, (120, 40));
+    let mut app = app_with_preset_file("maps/paper20.txt", &a_file, seed, (120, 40));
     app.press(KeyCode::Char('A'));
     set(&mut app, "a", "3");
     seeds(&mut app, runs);
@@ -100,7 +68,7 @@ fn the_verdict_gives_the_numbers_of_compare_reference() {
     let (fa, fb) = (a_file.to_str().unwrap(), b_file.to_str().unwrap());
     let presets = format!("{fa},{fb}");
     let (seed_s, runs_s) = (seed.to_string(), runs.to_string());
-    let cli = antlab(&[
+    let cli = json(&antlab(&[
         "compare",
         "--map",
         "maps/paper20.txt",
@@ -113,7 +81,7 @@ fn the_verdict_gives_the_numbers_of_compare_reference() {
         "--runs",
         &runs_s,
         "--json",
-    ]);
+    ]));
     let rows = cli["colonies"].as_array().unwrap();
     let (ra, rb) = (&rows[0], &rows[1]);
     assert_eq!(rb["preset"]["a"], 3.0);
@@ -153,7 +121,7 @@ fn the_verdict_gives_the_numbers_of_compare_reference() {
 #[test]
 fn without_a_reference_the_verdict_compares_with_the_loaded_preset() {
     let a_file = small_preset("small-a1", 1.0);
-    let mut app = app_on("maps/paper20.txt", &a_file, 1, (120, 40));
+    let mut app = app_with_preset_file("maps/paper20.txt", &a_file, 1, (120, 40));
     app.press(KeyCode::Char('V'));
     assert!(app.ui.message.error, "{}", app.ui.message.text);
     assert!(
@@ -214,7 +182,7 @@ fn snapshot_verdict_table_at_80x24() {
     set(&mut app, "a", "3");
     seeds(&mut app, 8);
     app.press(KeyCode::Char('V'));
-    let text = export::to_text(&export::render_buffer(&app, 80, 24));
+    let text = frame_at(&app, 80, 24);
     let v = app.last_verdict().unwrap();
     assert!(
         text.contains(&format!("{:.4}", v.a.length.unwrap().mean)),
@@ -230,7 +198,7 @@ fn snapshot_verdict_table_at_160x50() {
     set(&mut app, "a", "3");
     seeds(&mut app, 8);
     app.press(KeyCode::Char('V'));
-    let text = export::to_text(&export::render_buffer(&app, 160, 50));
+    let text = frame_at(&app, 160, 50);
     let v = app.last_verdict().unwrap();
     insta::assert_snapshot!(steady(&text).replace(&format!("{:.1} s", v.seconds), "#.# s"));
 }
@@ -302,7 +270,7 @@ fn keys_are_handled_while_the_verdict_runs_and_esc_cancels_it() {
     let mut next_tick = Instant::now();
     let mut progress_seen = false;
     while handled.len() < KEYS {
-        let text = export::to_text(&export::render_buffer(&app, 120, 40));
+        let text = frame_at(&app, 120, 40);
         progress_seen |= text.contains("[verdict runs ");
         let now = Instant::now();
         drawn.extend(undrawn.drain(..).map(|t| now - t));
@@ -337,7 +305,7 @@ fn keys_are_handled_while_the_verdict_runs_and_esc_cancels_it() {
         assert!(app.verdict_running(), "the verdict is still running");
     }
     presser.join().unwrap();
-    let text = export::to_text(&export::render_buffer(&app, 120, 40));
+    let text = frame_at(&app, 120, 40);
     progress_seen |= text.contains("[verdict runs ");
     drawn.extend(undrawn.iter().map(|t| t.elapsed()));
     handled.sort();

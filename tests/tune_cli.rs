@@ -1,47 +1,16 @@
-//! `tune` and `ablate` through the binary (issue 12, parts 3, 4a, 4): a tune interrupted
-//! at a fixed point, by Ctrl-C or by SIGKILL and resumed ends byte for byte where a straight
-//! run ends; the log and winner do not depend on the thread count; `--holdout` reports
-//! every unseen map for the base and the winner; `--initial` presets enter the first race;
-//! `ablate` walks one change at a time; bad input is one line and exit code 2. Colonies
-//! are tiny (8 ants, 6 iterations) so every tune takes well under a second of runs.
+//! `tune` and `ablate` through the binary: a tune interrupted at a fixed point, by Ctrl-C
+//! or by SIGKILL and resumed ends byte for byte where a straight run ends; the log and
+//! winner do not depend on the thread count; `--holdout` reports every unseen map for the
+//! base and the winner; `--initial` presets enter the first race; `ablate` walks one change
+//! at a time; bad input is one line and exit code 2. Colonies are tiny (8 ants, 6
+//! iterations) so every tune takes well under a second of runs.
 
+use crate::common::cli::{antlab, antlab_with, command, stderr, stdout};
+use crate::common::empty_scratch;
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::path::Path;
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
-
-fn antlab_with(args: &[&str], env: &[(&str, &str)]) -> Output {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_antlab"));
-    cmd.args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdin(Stdio::null());
-    for (k, v) in env {
-        cmd.env(k, v);
-    }
-    cmd.output().expect("the binary runs")
-}
-
-fn antlab(args: &[&str]) -> Output {
-    antlab_with(args, &[])
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// A fresh scratch directory for one test.
-fn scratch(test: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("tune_cli")
-        .join(test);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
 
 fn path(dir: &Path, name: &str) -> String {
     dir.join(name).display().to_string()
@@ -114,7 +83,7 @@ fn comparable(text: &str) -> Value {
 
 #[test]
 fn a_tune_stopped_at_a_fixed_point_and_resumed_ends_as_a_straight_run() {
-    let dir = scratch("stop_resume");
+    let dir = empty_scratch("tune_cli/stop_resume");
     let mut straight = tune_args(&dir, "straight", "300");
     straight.push("--json".into());
     let s = antlab(&refs(&straight));
@@ -170,10 +139,7 @@ fn a_tune_stopped_at_a_fixed_point_and_resumed_ends_as_a_straight_run() {
 
 /// Spawns a tune, waits until its race file holds `lines` lines, sends `signal`.
 fn interrupt(args: &[String], race: &Path, lines: usize, signal: &str) -> std::process::ExitStatus {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdin(Stdio::null())
+    let mut child = command(&refs(args))
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
@@ -215,7 +181,7 @@ fn long_args(dir: &Path, tag: &str) -> Vec<String> {
 
 #[test]
 fn ctrl_c_and_a_crash_leave_a_race_file_that_resumes_to_the_same_end() {
-    let dir = scratch("signals");
+    let dir = empty_scratch("tune_cli/signals");
     let s = antlab(&refs(&long_args(&dir, "straight")));
     assert!(s.status.success(), "{}", stderr(&s));
     for (tag, signal, code) in [("int", "-INT", Some(130)), ("kill", "-KILL", None)] {
@@ -240,7 +206,7 @@ fn ctrl_c_and_a_crash_leave_a_race_file_that_resumes_to_the_same_end() {
 
 #[test]
 fn the_same_log_and_winner_on_one_thread_and_on_two() {
-    let dir = scratch("threads");
+    let dir = empty_scratch("tune_cli/threads");
     for (tag, n) in [("one", "1"), ("two", "2")] {
         let o = antlab_with(
             &refs(&tune_args(&dir, tag, "300")),
@@ -254,7 +220,7 @@ fn the_same_log_and_winner_on_one_thread_and_on_two() {
 
 #[test]
 fn holdout_reports_every_unseen_map_for_the_base_and_the_winner() {
-    let dir = scratch("holdout");
+    let dir = empty_scratch("tune_cli/holdout");
     let mut args = tune_args(&dir, "h", "200");
     args.extend([
         "--holdout".into(),
@@ -323,7 +289,7 @@ fn holdout_reports_every_unseen_map_for_the_base_and_the_winner() {
 
 #[test]
 fn initial_presets_enter_the_first_race_and_narrowed_params_are_all_that_vary() {
-    let dir = scratch("initial");
+    let dir = empty_scratch("tune_cli/initial");
     let preset = dir.join("mine.ron");
     std::fs::write(
         &preset,
@@ -363,7 +329,7 @@ fn initial_presets_enter_the_first_race_and_narrowed_params_are_all_that_vary() 
 
 #[test]
 fn cost_limits_make_runs_over_them_count_as_failures() {
-    let dir = scratch("limits");
+    let dir = empty_scratch("tune_cli/limits");
     for (tag, flag, value, says) in [
         (
             "t",
@@ -398,7 +364,7 @@ fn cost_limits_make_runs_over_them_count_as_failures() {
 
 #[test]
 fn ablate_walks_one_change_at_a_time_to_the_target() {
-    let dir = scratch("ablate");
+    let dir = empty_scratch("tune_cli/ablate");
     let to = dir.join("to.ron");
     std::fs::write(
         &to,
@@ -483,7 +449,7 @@ fn ablate_walks_one_change_at_a_time_to_the_target() {
 fn a_movingai_problem_is_named_by_its_scenario_line() {
     // arena.map.scen problem 21: "2 maps/dao/arena.map 49 49 1 12 12 14 11.8284", i.e.
     // start x=1 y=12 → [12, 1], target x=12 y=14 → [14, 12].
-    let dir = scratch("scen");
+    let dir = empty_scratch("tune_cli/scen");
     let mut args = tune_args(&dir, "s", "60");
     let at = args.iter().position(|a| a == "--maps").unwrap();
     args.splice(
@@ -507,7 +473,7 @@ fn a_movingai_problem_is_named_by_its_scenario_line() {
 
 #[test]
 fn bad_input_is_one_line_naming_the_flag_or_file_and_exit_2() {
-    let dir = scratch("bad");
+    let dir = empty_scratch("tune_cli/bad");
     let broken = dir.join("broken.txt");
     std::fs::write(&broken, "S...\n..x.\n...T\n").unwrap();
     let broken_s = broken.display().to_string();

@@ -1,75 +1,35 @@
-//! The tuning log (issue 11 part 4) and the workbench's export (issue 14 part 3), driven
-//! with keys through `App::handle` as the terminal loop drives it: changes made mid-run
-//! are logged where they applied, `P` saves the log beside the preset, `X` exports the
-//! frame, figure, statistics, result and log, and `antlab run --replay` re-runs the log to
-//! the same result JSON, byte for byte. Bad logs are refused with file:line:col, exit 2.
+//! The tuning log and the workbench's export, driven with keys through `App::handle` as the
+//! terminal loop drives it: changes made mid-run are logged where they applied, `P` saves
+//! the log beside the preset, `X` exports the frame, figure, statistics, result and log,
+//! and `antlab run --replay` re-runs the log to the same result JSON, byte for byte. Bad logs are refused with file:line:col, exit 2.
 
 use crate::common::cli::antlab;
-use crate::common::{run_to_end, select, type_param};
-use antlab::grid::{Endpoints, ProblemSpec};
-use antlab::tui::app::{App, AppSetup};
+use crate::common::files_in;
+use crate::common::tui::{app_on, frame_at, press_n, retype, run_to_end, select, type_param};
+use antlab::tui::Event;
+use antlab::tui::app::App;
 use antlab::tui::mode::PickerKind;
-use antlab::tui::{Event, export};
 use antlab::tuning_log::{Change, TuningLog};
 use ratatui::crossterm::event::KeyCode;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 const MAP: &str = "maps/paper20.txt";
 
-/// The workbench on `map` with the msaaco preset and seed 1, at `w × h`.
-fn app_on(map: &str, w: u16, h: u16) -> App {
-    let preset = antlab::preset::builtin::builtin("msaaco").expect("shipped");
-    let problem = ProblemSpec {
-        map: Some(map.into()),
-        ..ProblemSpec::default()
-    }
-    .load(Endpoints::Place)
-    .expect("the map loads");
-    let setup = AppSetup {
-        problem,
-        config: preset.config(),
-        seed: 1,
-        preset,
-        preset_path: None,
-    };
-    let mut a = App::new(setup).expect("valid");
-    a.handle(Event::Resize(w, h));
-    a
-}
-
-fn press_n(a: &mut App, key: char, n: usize) {
-    for _ in 0..n {
-        a.press(KeyCode::Char(key));
-    }
-}
-
 /// `P`, the path typed over the prefilled one, Enter.
 fn save_preset(a: &mut App, path: &Path) {
     a.press(KeyCode::Char('P'));
-    for _ in 0..300 {
-        a.press(KeyCode::Backspace);
-    }
-    a.type_str(&path.display().to_string());
+    retype(a, &path.display().to_string());
     a.press(KeyCode::Enter);
-}
-
-/// The files of `dir`, sorted.
-fn files_in(dir: &Path) -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
-        .map(|d| d.map(|e| e.expect("entry").path()).collect())
-        .unwrap_or_default();
-    v.sort();
-    v
 }
 
 /// Three mid-run changes by key presses: `a` after 37 moves, `q0_initial` three ants
 /// later, `rho` after one more iteration; then the run to its end.
 fn tweaked_run(a: &mut App) {
-    press_n(a, '.', 37);
+    press_n(a, KeyCode::Char('.'), 37);
     select(a, "a");
     a.press(KeyCode::Right);
-    press_n(a, 'm', 3);
+    press_n(a, KeyCode::Char('m'), 3);
     type_param(a, "q0_initial", "0.65");
     a.press(KeyCode::Char('n'));
     select(a, "rho");
@@ -209,7 +169,7 @@ fn bad_logs_are_refused_with_file_line_and_column() {
     std::fs::copy(MAP, &map).expect("copy the map");
     let mut a = app_on(&map.display().to_string(), 120, 40);
     type_param(&mut a, "iterations", "5");
-    press_n(&mut a, '.', 10);
+    press_n(&mut a, KeyCode::Char('.'), 10);
     type_param(&mut a, "beta", "6");
     run_to_end(&mut a);
     let good = a.tuning_log_now().to_ron();
@@ -340,7 +300,7 @@ fn x_exports_frame_figure_statistics_and_result_named_by_map_preset_seed_and_ite
     let out_dir = dir.path().join("exports");
     let mut a = app_on(MAP, 160, 50);
     a.set_export_dir(out_dir.clone());
-    press_n(&mut a, 'n', 10);
+    press_n(&mut a, KeyCode::Char('n'), 10);
     a.press(KeyCode::Char('p')); // the pheromone heat, in the frame and the figure
     a.press(KeyCode::Char('X'));
     let stem = "paper20-msaaco-seed1-k10";
@@ -470,36 +430,36 @@ fn variants_restarts_presets_and_map_edits_replay_to_the_same_result() {
     std::fs::copy(MAP, &map).expect("copy the map");
     let mut a = app_on(&map.display().to_string(), 120, 40);
     type_param(&mut a, "iterations", "12");
-    press_n(&mut a, 'm', 4);
+    press_n(&mut a, KeyCode::Char('m'), 4);
     a.press(KeyCode::Char('3')); // variant aco2: a restart (same seed)
-    press_n(&mut a, '.', 5);
+    press_n(&mut a, KeyCode::Char('.'), 5);
     type_param(&mut a, "beta", "6.5"); // early in the new run
-    press_n(&mut a, 'n', 2);
-    press_n(&mut a, '.', 5);
+    press_n(&mut a, KeyCode::Char('n'), 2);
+    press_n(&mut a, KeyCode::Char('.'), 5);
     a.press(KeyCode::Char('R')); // a new seed
-    press_n(&mut a, 'm', 7);
+    press_n(&mut a, KeyCode::Char('m'), 7);
     // A preset file reloaded: numbers live, the switches of msaaco restart.
     let mut p = antlab::preset::builtin::builtin("msaaco").expect("shipped");
     p.params.iterations = 12;
     p.params.beta = 5.0;
     a.handle(Event::File(antlab::tui::WatchEvent::Preset(Ok(p.clone()))));
-    press_n(&mut a, 'n', 1);
+    press_n(&mut a, KeyCode::Char('n'), 1);
     p.params.alpha = 1.2;
     a.handle(Event::File(antlab::tui::WatchEvent::Preset(Ok(p))));
-    press_n(&mut a, '.', 3);
+    press_n(&mut a, KeyCode::Char('.'), 3);
     // Two obstacles in edit mode, one undone: the colony is rebuilt on the edited map.
     a.press(KeyCode::Char('e'));
-    press_n(&mut a, 'l', 3);
+    press_n(&mut a, KeyCode::Char('l'), 3);
     a.press(KeyCode::Char('x'));
     a.handle(Event::Tick);
-    press_n(&mut a, 'j', 2);
+    press_n(&mut a, KeyCode::Char('j'), 2);
     a.press(KeyCode::Char('x'));
     a.handle(Event::Tick);
     a.press(KeyCode::Char('u'));
     a.press(KeyCode::Enter);
-    press_n(&mut a, 'n', 3);
+    press_n(&mut a, KeyCode::Char('n'), 3);
     a.press(KeyCode::Char('r')); // same seed
-    press_n(&mut a, 'm', 2);
+    press_n(&mut a, KeyCode::Char('m'), 2);
     let log = assert_replays(&a, dir.path(), "mid.log.ron");
     let kinds: Vec<&str> = log
         .changes
@@ -533,7 +493,7 @@ fn variants_restarts_presets_and_map_edits_replay_to_the_same_result() {
     a.press(KeyCode::Enter);
     a.press(KeyCode::Enter);
     type_param(&mut a, "beta", "6"); // before the first move: not marked
-    press_n(&mut a, 'n', 1);
+    press_n(&mut a, KeyCode::Char('n'), 1);
     type_param(&mut a, "a", "2");
     assert_eq!(a.change_iterations(), vec![2]);
     run_to_end(&mut a);
@@ -563,7 +523,7 @@ fn variants_restarts_presets_and_map_edits_replay_to_the_same_result() {
         "{rows:?}"
     );
     assert!(rows.last().unwrap().contains("a 1 → 2"), "{rows:?}");
-    let frame = export::to_text(&export::render_buffer(&a, 120, 40));
+    let frame = frame_at(&a, 120, 40);
     assert!(frame.contains("tuning log"), "{frame}");
 }
 
@@ -571,15 +531,15 @@ fn variants_restarts_presets_and_map_edits_replay_to_the_same_result() {
 /// keys; stepped by `n`/`m` only, so the frame does not depend on the clock.
 fn marked_run(w: u16, h: u16) -> App {
     let mut a = app_on(MAP, w, h);
-    press_n(&mut a, 'n', 3);
+    press_n(&mut a, KeyCode::Char('n'), 3);
     select(&mut a, "a");
     a.press(KeyCode::Right);
-    press_n(&mut a, 'n', 4);
-    press_n(&mut a, 'm', 5);
+    press_n(&mut a, KeyCode::Char('n'), 4);
+    press_n(&mut a, KeyCode::Char('m'), 5);
     select(&mut a, "rho");
     a.press(KeyCode::Left);
     type_param(&mut a, "beta", "6");
-    press_n(&mut a, 'n', 6);
+    press_n(&mut a, KeyCode::Char('n'), 6);
     assert_eq!(a.change_iterations(), vec![4, 8, 8]);
     a
 }
@@ -587,7 +547,7 @@ fn marked_run(w: u16, h: u16) -> App {
 #[test]
 fn the_chart_marks_each_change_at_its_iteration() {
     let a = marked_run(160, 50);
-    let frame = export::to_text(&export::render_buffer(&a, 160, 50));
+    let frame = frame_at(&a, 160, 50);
     let title = frame.lines().next().expect("a frame");
     assert!(title.contains("━ changes (T)"), "{title}");
     insta::assert_snapshot!(frame);
@@ -597,7 +557,7 @@ fn the_chart_marks_each_change_at_its_iteration() {
 fn t_lists_the_tuning_log_at_80x24() {
     let mut a = marked_run(80, 24);
     a.press(KeyCode::Char('T'));
-    let frame = export::to_text(&export::render_buffer(&a, 80, 24));
+    let frame = frame_at(&a, 80, 24);
     assert!(
         frame.contains("tuning log, oldest first (P saves it beside the preset)"),
         "the title is whole: {frame}"
@@ -618,8 +578,8 @@ fn more_iterations_after_the_run_ended_replay_to_the_same_result() {
     run_to_end(&mut a);
     type_param(&mut a, "iterations", "9");
     assert!(!a.colony().is_finished(), "the run goes on");
-    press_n(&mut a, 'n', 2);
-    press_n(&mut a, 'm', 4);
+    press_n(&mut a, KeyCode::Char('n'), 2);
+    press_n(&mut a, KeyCode::Char('m'), 4);
     let log = assert_replays(&a, dir.path(), "more.log.ron");
     assert_eq!(log.changes.len(), 2);
     // Applied where the first run ended: before iteration 7.
@@ -636,17 +596,17 @@ fn changes_at_ant_and_iteration_boundaries_replay_to_the_same_result() {
     type_param(&mut a, "iterations", "8");
     type_param(&mut a, "ants", "10");
     // Every ant of iteration 1 one by one: the last one ends the iteration.
-    press_n(&mut a, 'm', 10);
+    press_n(&mut a, KeyCode::Char('m'), 10);
     assert_eq!(a.colony().iterations_done(), 1);
     type_param(&mut a, "q0_initial", "0.8");
-    press_n(&mut a, '.', 1);
+    press_n(&mut a, KeyCode::Char('.'), 1);
     type_param(&mut a, "ants", "12"); // from the next iteration on
-    press_n(&mut a, 'm', 9);
+    press_n(&mut a, KeyCode::Char('m'), 9);
     select(&mut a, "beta");
     a.press(KeyCode::Right); // before the last ant of iteration 2
-    press_n(&mut a, 'm', 1);
+    press_n(&mut a, KeyCode::Char('m'), 1);
     a.press(KeyCode::Char('2')); // variant aco1: a restart, same seed
-    press_n(&mut a, 'n', 2);
+    press_n(&mut a, KeyCode::Char('n'), 2);
     let log = assert_replays(&a, dir.path(), "boundaries.log.ron");
     assert_eq!(log.changes.len(), 6, "{:#?}", log.changes);
     assert!(log.changes[5].change.restarts());

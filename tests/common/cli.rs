@@ -1,13 +1,28 @@
-//! Running the built binary, shared by the command-line test files.
+//! Running the built binary, as the command-line tests do.
 
-use std::process::{Command, Output};
+use serde_json::Value;
+use std::process::{Command, Output, Stdio};
 
-/// `antlab ARGS…` from the project folder (where `maps/` and `../shared/` resolve), stdin
-/// closed, its output captured.
-pub fn antlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_antlab"))
+/// `antlab ARGS…` ready to run from the package root (where `maps/` and `../shared/`
+/// resolve), stdin closed.
+pub fn command(args: &[&str]) -> Command {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_antlab"));
+    command
         .args(args)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdin(Stdio::null());
+    command
+}
+
+/// `antlab ARGS…` run to its end, its output captured.
+pub fn antlab(args: &[&str]) -> Output {
+    antlab_with(args, &[])
+}
+
+/// [`antlab`] with extra environment variables.
+pub fn antlab_with(args: &[&str], env: &[(&str, &str)]) -> Output {
+    command(args)
+        .envs(env.iter().copied())
         .output()
         .expect("the binary runs")
 }
@@ -20,22 +35,22 @@ pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
+/// The one JSON object a successful command printed.
+pub fn json(o: &Output) -> Value {
+    assert!(o.status.success(), "{}", stderr(o));
+    serde_json::from_slice(&o.stdout).expect("one JSON object")
+}
+
 /// [`antlab`] with extra environment variables, killed after `secs` seconds: a hang is a
 /// failure naming the command, not a stuck test.
 pub fn antlab_within(args: &[&str], env: &[(&str, &str)], secs: u64) -> Output {
-    use std::process::Stdio;
     use std::time::Duration;
-    let mut command = Command::new(env!("CARGO_BIN_EXE_antlab"));
-    command
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .stdin(Stdio::null())
+    let child = command(args)
+        .envs(env.iter().copied())
         .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    for (k, v) in env {
-        command.env(k, v);
-    }
-    let child = command.spawn().expect("the binary runs");
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
     let id = child.id();
     let (tx, rx) = std::sync::mpsc::channel();
     std::thread::spawn(move || {

@@ -1,50 +1,38 @@
-//! Helpers shared by the test modules.
+//! Helpers shared by the test modules: the binary from outside (`cli`), the workbench
+//! driven by keys (`tui`), and the folders a test reads and writes.
 
 pub mod cli;
+pub mod tui;
 
-use antlab::tui::{App, Event};
-use ratatui::crossterm::event::{KeyCode, KeyModifiers, MouseEvent, MouseEventKind};
+use std::path::{Path, PathBuf};
 
-/// A mouse event at terminal cell (`x`, `y`), no modifier held.
-pub fn mouse(kind: MouseEventKind, x: u16, y: u16) -> Event {
-    Event::Mouse(MouseEvent {
-        kind,
-        column: x,
-        row: y,
-        modifiers: KeyModifiers::NONE,
-    })
+/// The package root: where `maps/` and `presets/` are, and where cargo runs the tests.
+pub fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// Chooses the parameter `name` in the panel with the arrow keys.
-pub fn select(a: &mut App, name: &str) {
-    let i = antlab::colony::Config::NAMES
-        .iter()
-        .position(|&n| n == name)
-        .expect("a parameter");
-    while a.ui.selected != i {
-        a.press(KeyCode::Down);
-    }
+/// `$CARGO_TARGET_TMPDIR/DIR`, created if need be: a folder for a test's files, kept after
+/// the run for a look at what it wrote.
+pub fn scratch(dir: &str) -> PathBuf {
+    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(dir);
+    std::fs::create_dir_all(&path).expect("a scratch folder");
+    path
 }
 
-/// Types `value` into the parameter `name` with the keys: select it, Enter, replace, Enter.
-pub fn type_param(a: &mut App, name: &str, value: &str) {
-    select(a, name);
-    a.press(KeyCode::Enter);
-    for _ in 0..30 {
-        a.press(KeyCode::Backspace);
-    }
-    a.type_str(value);
-    a.press(KeyCode::Enter);
+/// [`scratch`], emptied first: for a test that must not find an earlier run's files. `DIR`
+/// must be the test's own, since a test sharing it would lose its files.
+pub fn empty_scratch(dir: &str) -> PathBuf {
+    let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(dir);
+    let _ = std::fs::remove_dir_all(&path);
+    scratch(dir)
 }
 
-/// `N`, then frames until the run ends: the interactive path, budget and all.
-pub fn run_to_end(a: &mut App) {
-    a.press(KeyCode::Char('N'));
-    for _ in 0..100_000 {
-        if a.colony().is_finished() {
-            return;
-        }
-        a.handle(Event::Tick);
-    }
-    panic!("the run did not finish");
+/// The entries of `dir`, sorted.
+pub fn files_in(dir: &Path) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .map(|e| e.expect("a folder entry").path())
+        .collect();
+    v.sort();
+    v
 }

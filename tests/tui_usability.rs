@@ -1,55 +1,27 @@
-//! Issue 10's defects, one test (or two) each, named `dNN_…` by the defect's number. Each
-//! drives the workbench as a user does — keys and mouse events through `App::handle`, the
-//! frame drawn by the same function as the terminal — and checks what the user sees.
+//! The workbench's small things a user meets at once: the panel, errors and titles that fit
+//! at 80×24, prompts before a file is replaced, legends and labels that say what is drawn,
+//! Ctrl keys apart from bare letters. Each test drives the workbench as a user does — keys
+//! and mouse events through `App::handle`, the frame drawn by the same function as the
+//! terminal — and checks what the user sees.
 
-use crate::common::mouse;
+use crate::common::tui::{app, app_on_unsaved, ctrl, frame_at, mouse, press_n, retype, sized};
 use antlab::grid::{Map, MapFormat, Pos};
 use antlab::preset::Preset;
 use antlab::tui::app::AppSetup;
-use antlab::tui::{App, Event, export};
+use antlab::tui::{App, export};
 use ratatui::buffer::Buffer;
-use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers, MouseButton, MouseEventKind};
+use ratatui::crossterm::event::{KeyCode, MouseButton, MouseEventKind};
 use ratatui::style::Color;
 
-fn sized(mut a: App, w: u16, h: u16) -> App {
-    a.handle(Event::Resize(w, h));
-    a.ui.color = true;
-    a
-}
-
-fn app(w: u16, h: u16) -> App {
-    sized(App::bundled(), w, h)
-}
-
-fn app_on(text: &str, name: &str, w: u16, h: u16) -> App {
-    let preset = antlab::preset::builtin::builtin("msaaco").expect("shipped");
-    let mut setup = AppSetup::bundled(preset);
+/// The workbench on the native map `text` (unsaved, named `name`) in a `w × h` terminal.
+fn app_on_text(text: &str, name: &str, w: u16, h: u16) -> App {
     let map = Map::parse(text, name, MapFormat::Native).expect("test map parses");
-    setup.problem = antlab::grid::Problem::unsaved(map, name).expect("room for S and T");
-    sized(App::new(setup).expect("valid"), w, h)
-}
-
-fn text(a: &App, w: u16, h: u16) -> String {
-    export::to_text(&export::render_buffer(a, w, h))
-}
-
-fn press_n(a: &mut App, code: KeyCode, n: usize) {
-    for _ in 0..n {
-        a.press(code);
-    }
-}
-
-fn ctrl(a: &mut App, c: char) {
-    a.handle(Event::Key(KeyEvent::new(
-        KeyCode::Char(c),
-        KeyModifiers::CONTROL,
-    )));
+    app_on_unsaved(map, name, w, h)
 }
 
 /// Replaces the prompt's prefilled text with `s` and presses Enter.
 fn answer_prompt(a: &mut App, s: &str) {
-    press_n(a, KeyCode::Backspace, 300);
-    a.type_str(s);
+    retype(a, s);
     a.press(KeyCode::Enter);
 }
 
@@ -84,9 +56,9 @@ fn cols_with(buf: &Buffer, fg: Color, rows: std::ops::Range<u16>) -> Vec<u16> {
 // ----- 1 -------------------------------------------------------------------------------
 
 #[test]
-fn d01_parameter_panel_is_visible_at_80x24_with_the_selection_and_its_neighbours() {
+fn parameter_panel_is_visible_at_80x24_with_the_selection_and_its_neighbours() {
     let mut a = app(80, 24);
-    let t = text(&a, 80, 24);
+    let t = frame_at(&a, 80, 24);
     assert!(t.contains("▶ ants"), "{t}");
     assert!(t.contains("iterations"), "{t}");
     // Down to `a` (after q0_initial): it and both neighbours are on screen.
@@ -95,13 +67,13 @@ fn d01_parameter_panel_is_visible_at_80x24_with_the_selection_and_its_neighbours
         .position(|&n| n == "a")
         .expect("a");
     press_n(&mut a, KeyCode::Down, i);
-    let t = text(&a, 80, 24);
+    let t = frame_at(&a, 80, 24);
     assert!(t.lines().any(|l| l.contains("▶ a ")), "{t}");
     assert!(t.contains("q0_initial"), "{t}");
     assert!(t.contains("w_hmax"), "{t}");
     // The change the arrow makes is visible too.
     a.press(KeyCode::Right);
-    let t = text(&a, 80, 24);
+    let t = frame_at(&a, 80, 24);
     assert!(
         t.lines().any(|l| l.contains("▶ a ") && l.contains("1.5")),
         "{t}"
@@ -109,19 +81,19 @@ fn d01_parameter_panel_is_visible_at_80x24_with_the_selection_and_its_neighbours
 }
 
 #[test]
-fn d01_a_long_preset_error_keeps_its_line_and_column_at_80x24() {
+fn a_long_preset_error_keeps_its_line_and_column_at_80x24() {
     let mut a = app(80, 24);
     let file = "/home/someone/experiments/2024-06/presets/my-long-preset-name.ron";
     let err = Preset::parse("(params: (rho: 1.5))", file).unwrap_err();
     a.apply_preset(Err(err));
-    let t = text(&a, 80, 24);
+    let t = frame_at(&a, 80, 24);
     assert!(t.contains("my-long-preset-name.ron:1:"), "{t}");
 }
 
 // ----- 2 -------------------------------------------------------------------------------
 
 #[test]
-fn d02_save_as_asks_before_replacing_another_file() {
+fn save_as_asks_before_replacing_another_file() {
     let dir = tempfile::tempdir().expect("temp dir");
     let maze = dir.path().join("maze.txt");
     let original = std::fs::read_to_string("maps/maze.txt").expect("maps/maze.txt");
@@ -137,7 +109,7 @@ fn d02_save_as_asks_before_replacing_another_file() {
         original,
         "the maze is still there"
     );
-    let t = text(&a, 120, 40);
+    let t = frame_at(&a, 120, 40);
     assert!(t.contains("replace"), "a question on screen: {t}");
     // n keeps the file; asked again, y replaces it.
     a.press(KeyCode::Char('n'));
@@ -158,10 +130,10 @@ fn d02_save_as_asks_before_replacing_another_file() {
 // ----- 3 -------------------------------------------------------------------------------
 
 #[test]
-fn d03_the_chart_legend_hides_no_data() {
+fn the_chart_legend_hides_no_data() {
     let mut a = app(160, 50);
     press_n(&mut a, KeyCode::Char('n'), 5);
-    let t = text(&a, 160, 50);
+    let t = frame_at(&a, 160, 50);
     let chart_top = t
         .lines()
         .position(|l| l.contains("convergence"))
@@ -176,7 +148,7 @@ fn d03_the_chart_legend_hides_no_data() {
 // ----- 4 -------------------------------------------------------------------------------
 
 #[test]
-fn d04_a_best_so_far_equal_to_the_optimum_is_drawn_on_its_row() {
+fn a_best_so_far_equal_to_the_optimum_is_drawn_on_its_row() {
     let mut a = app(160, 50);
     a.finish_now();
     let opt = a
@@ -209,7 +181,7 @@ fn d04_a_best_so_far_equal_to_the_optimum_is_drawn_on_its_row() {
 // ----- 5 -------------------------------------------------------------------------------
 
 #[test]
-fn d05_ctrl_letters_are_not_the_bare_letters() {
+fn ctrl_letters_are_not_the_bare_letters() {
     let mut a = app(120, 40);
     ctrl(&mut a, 'n');
     assert_eq!(a.colony().iterations_done(), 0, "Ctrl-N does not step");
@@ -227,7 +199,7 @@ fn d05_ctrl_letters_are_not_the_bare_letters() {
     a.press(KeyCode::Char('x'));
     ctrl(&mut a, 'w');
     assert!(
-        !text(&a, 120, 40).contains("save the map as"),
+        !frame_at(&a, 120, 40).contains("save the map as"),
         "Ctrl-W does not save"
     );
     ctrl(&mut a, 'q');
@@ -237,7 +209,7 @@ fn d05_ctrl_letters_are_not_the_bare_letters() {
 // ----- 6 -------------------------------------------------------------------------------
 
 #[test]
-fn d06_a_file_preset_is_labelled_by_its_path_and_the_title_follows_the_variant_key() {
+fn a_file_preset_is_labelled_by_its_path_and_the_title_follows_the_variant_key() {
     let dir = tempfile::tempdir().expect("temp dir");
     let path = dir.path().join("my.ron");
     // A file whose internal name is a shipped preset's.
@@ -246,7 +218,7 @@ fn d06_a_file_preset_is_labelled_by_its_path_and_the_title_follows_the_variant_k
     let mut setup = AppSetup::bundled(preset);
     setup.preset_path = Some(path.clone());
     let mut a = sized(App::new(setup).expect("valid"), 120, 40);
-    let t = text(&a, 120, 40);
+    let t = frame_at(&a, 120, 40);
     let title = t
         .lines()
         .find(|l| l.contains("parameters"))
@@ -254,7 +226,7 @@ fn d06_a_file_preset_is_labelled_by_its_path_and_the_title_follows_the_variant_k
     assert!(title.contains("my.ron"), "{title}");
     assert!(!title.contains("preset msaaco"), "{title}");
     a.press(KeyCode::Char('1'));
-    let t = text(&a, 120, 40);
+    let t = frame_at(&a, 120, 40);
     let title = t
         .lines()
         .find(|l| l.contains("parameters"))
@@ -268,10 +240,10 @@ fn d06_a_file_preset_is_labelled_by_its_path_and_the_title_follows_the_variant_k
 // ----- 8 -------------------------------------------------------------------------------
 
 #[test]
-fn d08_fewest_turns_is_labelled_among_shortest_paths_and_never_a_negative_gap() {
+fn fewest_turns_is_labelled_among_shortest_paths_and_never_a_negative_gap() {
     let mut a = app(120, 40);
     press_n(&mut a, KeyCode::Char('n'), 3);
-    let t = text(&a, 120, 40);
+    let t = frame_at(&a, 120, 40);
     assert!(t.contains("shortest"), "{t}");
     assert!(!t.contains("gap -") && !t.contains("gap −"), "{t}");
     let ft = a
@@ -288,12 +260,12 @@ fn d08_fewest_turns_is_labelled_among_shortest_paths_and_never_a_negative_gap() 
 // ----- 9 -------------------------------------------------------------------------------
 
 #[test]
-fn d09_the_status_line_and_the_statistics_agree_on_the_iteration() {
+fn the_status_line_and_the_statistics_agree_on_the_iteration() {
     let mut a = app(120, 40);
     a.press(KeyCode::Char('n'));
     assert_eq!(a.colony().iterations_done(), 1);
     assert!(a.ui.message.text.contains("1/100"), "{}", a.ui.message.text);
-    let t = text(&a, 120, 40);
+    let t = frame_at(&a, 120, 40);
     assert!(t.contains("iteration  1/100"), "{t}");
     assert!(!t.contains("2/100"), "{t}");
 }
@@ -301,12 +273,12 @@ fn d09_the_status_line_and_the_statistics_agree_on_the_iteration() {
 // ----- 10 ------------------------------------------------------------------------------
 
 #[test]
-fn d10_the_q0_row_shows_the_q0_in_force() {
+fn the_q0_row_shows_the_q0_in_force() {
     let mut a = app(120, 40);
     press_n(&mut a, KeyCode::Char('n'), 2);
     a.set_param("q0_initial", "0.9");
     let q0 = a.colony().q0();
-    let t = text(&a, 120, 40);
+    let t = frame_at(&a, 120, 40);
     let row = t.lines().find(|l| l.contains("│q0 ")).expect("the q0 row");
     assert!(row.contains(&format!("{q0:.3}")), "{q0}: {row}");
 }
@@ -314,7 +286,7 @@ fn d10_the_q0_row_shows_the_q0_in_force() {
 // ----- 11 ------------------------------------------------------------------------------
 
 #[test]
-fn d11_modified_means_differs_from_the_file() {
+fn modified_means_differs_from_the_file() {
     let mut a = app(120, 40);
     a.press(KeyCode::Char('e'));
     a.press(KeyCode::Char('l'));
@@ -335,7 +307,7 @@ fn d11_modified_means_differs_from_the_file() {
 // ----- 12 ------------------------------------------------------------------------------
 
 #[test]
-fn d12_render_refuses_sizes_below_the_minimum_and_prints_no_interactive_hints() {
+fn render_refuses_sizes_below_the_minimum_and_prints_no_interactive_hints() {
     let bin = env!("CARGO_BIN_EXE_antlab");
     let out = std::process::Command::new(bin)
         .args(["render", "--size", "60x20"])
@@ -367,13 +339,13 @@ fn d12_render_refuses_sizes_below_the_minimum_and_prints_no_interactive_hints() 
 // ----- 14 ------------------------------------------------------------------------------
 
 #[test]
-fn d14_a_sure_move_is_not_99_and_one_candidate_is_singular() {
+fn a_sure_move_is_not_99_and_one_candidate_is_singular() {
     // A corridor: after the first move the ant has exactly one way on.
-    let mut a = app_on("S....T\n", "corridor.txt", 120, 40);
+    let mut a = app_on_text("S....T\n", "corridor.txt", 120, 40);
     a.press(KeyCode::Char('.'));
     let m = a.colony().next_move().expect("walking");
     assert_eq!(m.candidates.len(), 1);
-    let t = text(&a, 120, 40);
+    let t = frame_at(&a, 120, 40);
     let row = t.lines().find(|l| l.contains('@')).expect("the map row");
     assert!(!row.contains("99"), "{row}");
     assert!(
@@ -384,13 +356,13 @@ fn d14_a_sure_move_is_not_99_and_one_candidate_is_singular() {
 }
 
 #[test]
-fn d14_with_q0_the_greedy_candidate_and_q0_are_shown() {
+fn with_q0_the_greedy_candidate_and_q0_are_shown() {
     let mut a = app(120, 40);
     a.press(KeyCode::Char('n'));
     a.press(KeyCode::Char('.'));
     let m = a.colony().next_move().expect("walking");
     assert!(m.q0 > 0.0);
-    let t = text(&a, 120, 40);
+    let t = frame_at(&a, 120, 40);
     assert!(t.contains("greedy"), "{t}");
     assert!(t.contains(&format!("q0 {:.3}", m.q0)), "{t}");
     // On the map the greedy (argmax) candidate stands out; its chance includes q0.
@@ -423,11 +395,11 @@ fn d14_with_q0_the_greedy_candidate_and_q0_are_shown() {
 // ----- 15 ------------------------------------------------------------------------------
 
 #[test]
-fn d15_the_heat_legend_shows_all_eight_levels_and_its_scale() {
+fn the_heat_legend_shows_all_eight_levels_and_its_scale() {
     let mut a = app(120, 40);
     a.press(KeyCode::Char('p'));
     press_n(&mut a, KeyCode::Char('n'), 3);
-    let t = text(&a, 120, 40);
+    let t = frame_at(&a, 120, 40);
     assert!(t.contains("·:-=+*#%"), "{t}");
     let tau = a.colony().cell_pheromone();
     let max = tau.iter().copied().fold(0.0, f64::max);
@@ -447,7 +419,7 @@ fn d15_the_heat_legend_shows_all_eight_levels_and_its_scale() {
 // ----- 16 ------------------------------------------------------------------------------
 
 #[test]
-fn d16_a_drag_shows_the_cell_under_the_cursor() {
+fn a_drag_shows_the_cell_under_the_cursor() {
     let mut a = app(120, 40);
     a.press(KeyCode::Char('e'));
     let vp = a.viewport();
@@ -461,7 +433,7 @@ fn d16_a_drag_shows_the_cell_under_the_cursor() {
 // ----- 17 ------------------------------------------------------------------------------
 
 #[test]
-fn d17_a_random_map_that_walls_t_off_says_so_and_g_draws_another() {
+fn a_random_map_that_walls_t_off_says_so_and_g_draws_another() {
     let mut a = app(120, 40);
     a.press(KeyCode::Char('e'));
     a.press(KeyCode::Char('g'));
@@ -481,9 +453,9 @@ fn d17_a_random_map_that_walls_t_off_says_so_and_g_draws_another() {
 // ----- 18 ------------------------------------------------------------------------------
 
 #[test]
-fn d18_dead_ants_have_their_own_glyph_and_the_stats_say_where_they_died() {
+fn dead_ants_have_their_own_glyph_and_the_stats_say_where_they_died() {
     let trap = std::fs::read_to_string("maps/u-trap.txt").expect("maps/u-trap.txt");
-    let mut a = app_on(&trap, "u-trap.txt", 160, 50);
+    let mut a = app_on_text(&trap, "u-trap.txt", 160, 50);
     // Walk ants of the first iteration one by one until some have died.
     let mut dead = 0;
     for _ in 0..50 {
@@ -499,7 +471,7 @@ fn d18_dead_ants_have_their_own_glyph_and_the_stats_say_where_they_died() {
         }
     }
     assert!(dead >= 2, "ants die in the trap");
-    let t = text(&a, 160, 50);
+    let t = frame_at(&a, 160, 50);
     assert!(t.contains('†'), "{t}");
     let died = t.lines().find(|l| l.contains("died")).expect("a death row");
     let g = &a.map().grid;
@@ -533,7 +505,7 @@ fn clipped_titles(t: &str) -> Vec<String> {
 }
 
 #[test]
-fn d20_no_panel_title_is_clipped_at_any_size() {
+fn no_panel_title_is_clipped_at_any_size() {
     for (w, h) in [
         (80, 24),
         (90, 28),
@@ -548,11 +520,11 @@ fn d20_no_panel_title_is_clipped_at_any_size() {
         press_n(&mut a, KeyCode::Char('n'), 2);
         a.press(KeyCode::Char('p'));
         a.press(KeyCode::Char('o'));
-        let t = text(&a, w, h);
+        let t = frame_at(&a, w, h);
         let bad = clipped_titles(&t);
         assert!(bad.is_empty(), "{w}×{h}: {bad:?}\n{t}");
         a.press(KeyCode::Char('e'));
-        let t = text(&a, w, h);
+        let t = frame_at(&a, w, h);
         let bad = clipped_titles(&t);
         assert!(bad.is_empty(), "{w}×{h} editing: {bad:?}\n{t}");
     }
@@ -561,10 +533,10 @@ fn d20_no_panel_title_is_clipped_at_any_size() {
 // ----- 21 ------------------------------------------------------------------------------
 
 #[test]
-fn d21_a_map_picker_opens_maps_from_the_workbench() {
+fn a_map_picker_opens_maps_from_the_workbench() {
     let mut a = app(120, 40);
     a.press(KeyCode::Char('M'));
-    let t = text(&a, 120, 40);
+    let t = frame_at(&a, 120, 40);
     assert!(t.contains("maze.txt"), "the picker lists maps/: {t}");
     assert!(t.contains("u-trap.txt"), "{t}");
 }
@@ -572,11 +544,11 @@ fn d21_a_map_picker_opens_maps_from_the_workbench() {
 // ----- 22 ------------------------------------------------------------------------------
 
 #[test]
-fn d22_the_chart_x_axis_grows_with_the_iterations_so_far() {
+fn the_chart_x_axis_grows_with_the_iterations_so_far() {
     let mut a = app(160, 50);
     press_n(&mut a, KeyCode::Char('n'), 6);
     let chart = a.areas().chart;
-    let t = text(&a, 160, 50);
+    let t = frame_at(&a, 160, 50);
     let rows: Vec<String> = t
         .lines()
         .map(|l| {
