@@ -1,7 +1,8 @@
 //! `antlab report` and `--shard`/`merge` through the binary: the report's files, byte for
 //! byte the same on 1 and 2 threads (all but timing.json); a Ctrl-C'd report that says what
-//! it lacks; and for trials, sweep, compare and report, three shards merged into exactly
-//! the single-machine output (wall-clock fields aside: see `strip_timing`). Runs are tiny.
+//! it lacks; and for trials, sweep (a grid too), compare and report, three shards merged
+//! into exactly the single-machine output (wall-clock fields aside: see `strip_timing`).
+//! Runs are tiny.
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -224,7 +225,7 @@ fn whole_and_merged(dir: &Path, parts_dir: &Path, args: &[&str]) -> (Output, Out
 fn three_shards_of_trials_sweep_and_compare_merge_into_the_one_machine_output() {
     let dir = root();
     let tmp = tempfile::tempdir().unwrap();
-    let cases: [Vec<&str>; 3] = [
+    let cases: [Vec<&str>; 4] = [
         vec![
             "trials",
             "--map",
@@ -249,6 +250,19 @@ fn three_shards_of_trials_sweep_and_compare_merge_into_the_one_machine_output() 
             "1",
             "--runs",
             "4",
+            "--json",
+        ],
+        vec![
+            "sweep",
+            "--maps",
+            "maps/paper20.txt",
+            "maps/u-trap.txt",
+            "--param",
+            "w_hmax=0.5,0.9",
+            "--param",
+            "w_hmin=0.2,0.7",
+            "--runs",
+            "3",
             "--json",
         ],
         vec![

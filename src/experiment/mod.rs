@@ -13,6 +13,7 @@ pub mod ablate;
 pub mod compare;
 pub mod friedman;
 pub mod guided;
+pub mod landscape;
 pub mod output;
 pub mod paired;
 pub mod plot;

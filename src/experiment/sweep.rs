@@ -67,26 +67,34 @@ impl SweepSpec {
     /// One validated configuration per value: `base` with the parameter set to it. Every
     /// value is checked before anything runs (rho = 1 is an error here, not after an hour).
     pub fn configs(&self, base: &Config) -> Result<Vec<(f64, Config)>, ExperimentError> {
-        let param = registry::numbers()
-            .find(|p| p.name == self.param)
-            .ok_or_else(|| {
-                ExperimentError::Spec(format!(
-                    "--param {}: not a numeric parameter (expected one of: {})",
-                    self.param,
-                    numeric_params().join(", ")
-                ))
-            })?;
-        self.values()?
-            .into_iter()
-            .map(|v| {
-                let mut config = base.clone();
-                config.set_value(param.name, Value::Float(v)).map_err(|e| {
-                    ExperimentError::Spec(format!("--param {} at {v}: {e}", self.param))
-                })?;
-                Ok((v, config))
-            })
-            .collect()
+        configs_of(&self.param, &self.values()?, base)
     }
+}
+
+/// One validated configuration per value of the numeric parameter `name`.
+pub fn configs_of(
+    name: &str,
+    values: &[f64],
+    base: &Config,
+) -> Result<Vec<(f64, Config)>, ExperimentError> {
+    let param = registry::numbers()
+        .find(|p| p.name == name)
+        .ok_or_else(|| {
+            ExperimentError::Spec(format!(
+                "--param {name}: not a numeric parameter (expected one of: {})",
+                numeric_params().join(", ")
+            ))
+        })?;
+    values
+        .iter()
+        .map(|&v| {
+            let mut config = base.clone();
+            config
+                .set_value(param.name, Value::Float(v))
+                .map_err(|e| ExperimentError::Spec(format!("--param {name} at {v}: {e}")))?;
+            Ok((v, config))
+        })
+        .collect()
 }
 
 /// Rounds to 12 significant digits, removing the noise of repeated float addition.
@@ -137,7 +145,20 @@ pub fn sweep_with(
     runs: usize,
     run: &mut Runner<'_>,
 ) -> Result<Sweep, ExperimentError> {
-    let configs = spec.configs(base)?;
+    sweep_values_with(problem, base, &spec.param, &spec.values()?, seed, runs, run)
+}
+
+/// [`sweep_with`] over the given values of `param` (a numeric landscape axis, say).
+pub fn sweep_values_with(
+    problem: &Problem,
+    base: &Config,
+    param: &str,
+    values: &[f64],
+    seed: u64,
+    runs: usize,
+    run: &mut Runner<'_>,
+) -> Result<Sweep, ExperimentError> {
+    let configs = configs_of(param, values, base)?;
     let arms: Vec<Arm<'_>> = configs
         .iter()
         .map(|(_, config)| Arm::new(problem, config.clone(), seed, runs))
@@ -154,7 +175,7 @@ pub fn sweep_with(
         })
         .collect();
     Ok(Sweep {
-        param: spec.param.clone(),
+        param: param.to_string(),
         runs,
         seed,
         rows,

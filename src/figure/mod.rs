@@ -10,6 +10,7 @@
 //! `grid`.
 
 pub mod chart;
+pub mod heatmap;
 pub mod map;
 
 use std::fmt::Write;
