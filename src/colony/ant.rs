@@ -477,7 +477,7 @@ impl Walk<'_> {
     fn walk_with(&self, ant: &mut Ant, marks: &mut Marks, limit: u64, edges: impl Edges) -> u64 {
         match self.heuristic.eta() {
             Eta::Distance(d) => self.walk_by(ant, marks, limit, &edges, distance_eta(d)),
-            Eta::Adaptive(table) => self.walk_by(ant, marks, limit, &edges, adaptive_eta(table)),
+            Eta::Table(table) => self.walk_by(ant, marks, limit, &edges, table_eta(table)),
             Eta::Travelled(h) => self.walk_by(ant, marks, limit, &edges, travelled_eta(h)),
         }
     }
@@ -1066,9 +1066,9 @@ fn distance_eta(diagonal: f64) -> impl Fn(CellIndex, bool, bool, f64) -> f64 {
     move |_, diag, _, _| if diag { diagonal } else { 1.0 }
 }
 
-/// Eq. 6's η'^β from the per-cell table (straight at 2j, turning at 2j + 1).
+/// η^β from the per-cell table (straight at 2j, turning at 2j + 1).
 #[inline(always)]
-fn adaptive_eta(table: &[f64]) -> impl Fn(CellIndex, bool, bool, f64) -> f64 + '_ {
+fn table_eta(table: &[f64]) -> impl Fn(CellIndex, bool, bool, f64) -> f64 + '_ {
     move |j, _, turn, _| table[2 * j + turn as usize]
 }
 
@@ -1398,10 +1398,10 @@ mod tests {
                 ahead: None,
             },
         };
-        let Eta::Adaptive(table) = heuristic.eta() else {
+        let Eta::Table(table) = heuristic.eta() else {
             panic!("the default η′ is a table");
         };
-        let (adaptive, distance) = (adaptive_eta(table), distance_eta(0.3));
+        let (adaptive, distance) = (table_eta(table), distance_eta(0.3));
         let travelled = travelled_eta(&heuristic);
         let etas: [&dyn Fn(CellIndex, bool, bool, f64) -> f64; 3] =
             [&adaptive, &distance, &travelled];

@@ -1,11 +1,12 @@
 //! Heuristic information η (Eq. 3) and the adaptive heuristic η' (Eq. 6–8), precomputed per
-//! cell: for a candidate j, η' depends only on j and on whether the step turns, so the
-//! engine keeps two tables of η'^β and never calls `powf` inside an ant's walk. On a large
+//! cell: for a candidate j, η' depends only on j and on whether the step turns (and η = 1/d_jT
+//! of `eta_distance = target` on j alone), so the engine keeps two tables of η^β and never
+//! calls `powf` inside an ant's walk. On a large
 //! map the table is filled as the ants first read each cell (they see a few thousand of a
 //! 512×512 map's 262,144 cells), with the same operations, so the values are the same.
 
 use super::lazy::{EAGER_CELLS, LazyCells};
-use super::params::{Params, StartDistance, Strategies};
+use super::params::{EtaDistance, Params, StartDistance, Strategies};
 use crate::grid::{CellIndex, Grid, Pos, euclidean};
 
 /// x^e, exact and fast for the common integer exponents.
@@ -19,6 +20,25 @@ pub fn pow(x: f64, e: f64) -> f64 {
         x.powi(e as i32)
     } else {
         x.powf(e)
+    }
+}
+
+/// η at T itself under `eta_distance = target`, where d_jT = 0 and 1/d_jT has no value. The
+/// classic MATLAB grid-ACO demo that this reading comes from (SPEC 3) sets η = 100 at the
+/// target, and so does antlab: finite, so that a roulette over it stays a proportional draw
+/// (an infinite weight would make the wheel's total infinite, and τ = 0 would give 0·∞ =
+/// NaN), and a hundred times the η of any other cell (every other cell has d_jT ≥ 1, so η ≤
+/// 1), so that an ant beside T steps onto it all but surely for the paper's β = 7 and with
+/// high odds for any β ≥ 1 — as an ant that sees its target should.
+pub const ETA_AT_TARGET: f64 = 100.0;
+
+/// η = 1/d_jT of Eq. 3 read with d the distance from candidate j to T (`eta_distance =
+/// target`); [`ETA_AT_TARGET`] at T.
+pub fn target_eta(d_jt: f64) -> f64 {
+    if d_jt == 0.0 {
+        ETA_AT_TARGET
+    } else {
+        1.0 / d_jt
     }
 }
 
@@ -49,11 +69,12 @@ pub struct Heuristic {
 enum Mode {
     /// Eq. 3: η = 1/d_ij, so η^β is 1 for an orthogonal and (1/√2)^β for a diagonal step.
     Distance { diagonal_beta: f64 },
-    /// Eq. 6 with d_Sj Euclidean: η'^β per cell, for a straight (index 2j) and for a
-    /// turning step (2j + 1), interleaved so one move reads one cache line per candidate.
-    Adaptive { table: Vec<f64> },
+    /// η^β per cell, for a straight (index 2j) and for a turning step (2j + 1), interleaved
+    /// so one move reads one cache line per candidate: Eq. 6 with d_Sj Euclidean, or Eq. 3
+    /// with d_jT (the two entries then equal).
+    Table { table: Vec<f64> },
     /// The same table, filled on first read (large maps).
-    AdaptiveLazy(LazyEtas),
+    TableLazy(LazyEtas),
     /// Eq. 6 with d_Sj = distance travelled: G, H and H·d_jT per cell; the rest per step.
     Travelled {
         g: Vec<f64>,
@@ -73,8 +94,9 @@ enum Mode {
 pub enum Eta<'a> {
     /// Eq. 3: (1/√2)^β for a diagonal step, 1 for an orthogonal one.
     Distance(f64),
-    /// Eq. 6 with d_Sj Euclidean: η'^β at `2j` (straight) and `2j + 1` (turning).
-    Adaptive(&'a [f64]),
+    /// A per-cell table (Eq. 6 with d_Sj Euclidean, or Eq. 3 with d_jT): η^β at `2j`
+    /// (straight) and `2j + 1` (turning).
+    Table(&'a [f64]),
     /// Eq. 6 with the distance travelled, or the table filled on first read (see
     /// [`Heuristic::lazy_table`]): [`Heuristic::eta_beta`] per step.
     Travelled(&'a Heuristic),
@@ -86,19 +108,19 @@ impl Heuristic {
     pub fn eta(&self) -> Eta<'_> {
         match &self.mode {
             Mode::Distance { diagonal_beta } => Eta::Distance(*diagonal_beta),
-            Mode::Adaptive { table } => Eta::Adaptive(table),
-            Mode::AdaptiveLazy(_) | Mode::Travelled { .. } | Mode::TravelledLazy { .. } => {
+            Mode::Table { table } => Eta::Table(table),
+            Mode::TableLazy(_) | Mode::Travelled { .. } | Mode::TravelledLazy { .. } => {
                 Eta::Travelled(self)
             }
         }
     }
 
-    /// The η' table filled on first read, on a large map with d_Sj Euclidean (the walk
+    /// The η^β table filled on first read, on a large map (the walk
     /// reads it through its own path, so that the others compile as they did).
     #[inline]
     pub fn lazy_table(&self) -> Option<&LazyEtas> {
         match &self.mode {
-            Mode::AdaptiveLazy(lazy) => Some(lazy),
+            Mode::TableLazy(lazy) => Some(lazy),
             _ => None,
         }
     }
@@ -118,30 +140,34 @@ impl Heuristic {
         eager_cells: usize,
     ) -> Self {
         let d_st = euclidean(start, target);
+        let table = |form: TableForm| {
+            let inputs = EtaInputs {
+                blocked: grid.blocked().to_vec(),
+                cols: grid.cols(),
+                start,
+                target,
+                d_st,
+                params: p.clone(),
+                form,
+            };
+            if grid.len() <= eager_cells {
+                Mode::Table {
+                    table: (0..grid.len()).flat_map(|j| inputs.etas(j)).collect(),
+                }
+            } else {
+                Mode::TableLazy(LazyEtas::new(inputs))
+            }
+        };
         let mode = if !s.adaptive_heuristic || d_st == 0.0 {
-            Mode::Distance {
-                diagonal_beta: pow(std::f64::consts::FRAC_1_SQRT_2, p.beta),
+            match s.eta_distance {
+                EtaDistance::Step => Mode::Distance {
+                    diagonal_beta: pow(std::f64::consts::FRAC_1_SQRT_2, p.beta),
+                },
+                EtaDistance::Target => table(TableForm::Target),
             }
         } else {
-            let cells = 0..grid.len();
             match s.start_distance {
-                StartDistance::Euclidean => {
-                    let inputs = EtaInputs {
-                        blocked: grid.blocked().to_vec(),
-                        cols: grid.cols(),
-                        start,
-                        target,
-                        d_st,
-                        params: p.clone(),
-                    };
-                    if grid.len() <= eager_cells {
-                        Mode::Adaptive {
-                            table: cells.flat_map(|j| inputs.etas(j)).collect(),
-                        }
-                    } else {
-                        Mode::AdaptiveLazy(LazyEtas::new(inputs))
-                    }
-                }
+                StartDistance::Euclidean => table(TableForm::Adaptive),
                 StartDistance::Travelled => {
                     let inputs = TravelledInputs {
                         cols: grid.cols(),
@@ -150,7 +176,8 @@ impl Heuristic {
                         params: p.clone(),
                     };
                     if grid.len() <= eager_cells {
-                        let terms: Vec<[f64; 2]> = cells.map(|j| inputs.terms(j)).collect();
+                        let terms: Vec<[f64; 2]> =
+                            (0..grid.len()).map(|j| inputs.terms(j)).collect();
                         Mode::Travelled {
                             g: terms.iter().map(|t| t[0]).collect(),
                             h_djt: terms.iter().map(|t| t[1]).collect(),
@@ -175,9 +202,9 @@ impl Heuristic {
     pub fn fill_all(&mut self) {
         let placeholder = Mode::Distance { diagonal_beta: 1.0 };
         self.mode = match std::mem::replace(&mut self.mode, placeholder) {
-            Mode::AdaptiveLazy(lazy) => {
+            Mode::TableLazy(lazy) => {
                 let cells = 0..lazy.inputs.blocked.len();
-                Mode::Adaptive {
+                Mode::Table {
                     table: cells
                         .flat_map(|j| [false, true].map(|turn| lazy.get(j, turn)))
                         .collect(),
@@ -209,8 +236,8 @@ impl Heuristic {
                     1.0
                 }
             }
-            Mode::Adaptive { table } => table[2 * j + turn as usize],
-            Mode::AdaptiveLazy(lazy) => lazy.get(j, turn),
+            Mode::Table { table } => table[2 * j + turn as usize],
+            Mode::TableLazy(lazy) => lazy.get(j, turn),
             Mode::Travelled { g, h_djt, a, beta } => {
                 travelled_eta_beta(g[j], h_djt[j], *a, *beta, turn, travelled)
             }
@@ -250,7 +277,16 @@ impl TravelledInputs {
     }
 }
 
-/// What η'^β of a cell (Eq. 6, d_Sj Euclidean) is computed from.
+/// Which η a per-cell table ([`Mode::Table`]) holds.
+#[derive(Clone, Copy, Debug)]
+enum TableForm {
+    /// η' of Eq. 6 with d_Sj Euclidean.
+    Adaptive,
+    /// η = 1/d_jT (Eq. 3 with `eta_distance = target`), the same straight or turning.
+    Target,
+}
+
+/// What η^β of a cell in a [`Mode::Table`] is computed from.
 #[derive(Clone, Debug)]
 struct EtaInputs {
     blocked: Vec<bool>,
@@ -259,10 +295,11 @@ struct EtaInputs {
     target: Pos,
     d_st: f64,
     params: Params,
+    form: TableForm,
 }
 
 impl EtaInputs {
-    /// η'^β into `j`, straight and turning: per cell the distances and H once; no move
+    /// η^β into `j`, straight and turning: per cell the distances and H once; no move
     /// enters an obstacle, so its entries are 0.
     fn etas(&self, j: CellIndex) -> [f64; 2] {
         if self.blocked[j] {
@@ -270,14 +307,20 @@ impl EtaInputs {
         }
         let (p, start, target) = (&self.params, self.start, self.target);
         let pj = Pos::of_index(j, self.cols);
-        let (d_sj, d_jt) = (euclidean(start, pj), euclidean(pj, target));
-        let h = weight_h(p, d_jt, self.d_st);
-        let eta = |turn| pow(adaptive_eta_with_h(p, d_sj, d_jt, h, turn), p.beta);
-        [eta(false), eta(true)]
+        let d_jt = euclidean(pj, target);
+        match self.form {
+            TableForm::Adaptive => {
+                let d_sj = euclidean(start, pj);
+                let h = weight_h(p, d_jt, self.d_st);
+                let eta = |turn| pow(adaptive_eta_with_h(p, d_sj, d_jt, h, turn), p.beta);
+                [eta(false), eta(true)]
+            }
+            TableForm::Target => [pow(target_eta(d_jt), p.beta); 2],
+        }
     }
 }
 
-/// The η'^β table of [`Mode::Adaptive`], filled cell by cell as it is read.
+/// The η^β table of [`Mode::Table`], filled cell by cell as it is read.
 #[derive(Clone, Debug)]
 pub struct LazyEtas {
     table: LazyCells<2>,
@@ -292,7 +335,7 @@ impl LazyEtas {
         }
     }
 
-    /// η'^β into `j`, turning or not: the table's entry `2j + turn` of [`Mode::Adaptive`].
+    /// η^β into `j`, turning or not: the table's entry `2j + turn` of [`Mode::Table`].
     #[inline(always)]
     pub fn get(&self, j: CellIndex, turn: bool) -> f64 {
         self.table.get(j, turn as usize, |j| self.inputs.etas(j))
@@ -302,7 +345,7 @@ impl LazyEtas {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::colony::params::Variant;
+    use crate::colony::params::{EtaDistance, Variant};
 
     const EPS: f64 = 1e-12;
 
@@ -357,6 +400,56 @@ mod tests {
         assert!((plain.eta_beta(j, true, false, 1.0) - 0.5f64.powf(3.5)).abs() < EPS);
     }
 
+    /// `eta_distance = target`: η = 1/d_jT, computed here by hand, the same for a diagonal or
+    /// orthogonal, turning or straight step, ETA_AT_TARGET at T, 0 into an obstacle; and the
+    /// reading is ignored when η' replaces η.
+    #[test]
+    fn target_distance_reads_eta_as_one_over_the_distance_to_t() {
+        let mut g = Grid::new(20, 20);
+        g.set_blocked(Pos::new(5, 5), true);
+        let (s, t) = (Pos::new(0, 0), Pos::new(19, 19));
+        let p = Params::default();
+        let mut st = Variant::Aco.strategies();
+        st.eta_distance = EtaDistance::Target;
+        assert_eq!(st.eta_reading(), Some(EtaDistance::Target));
+        let heur = Heuristic::new(&g, s, t, &p, &st);
+        // (0, 1): d_jT = √(19² + 18²) = √685 = 26.1725…; (18, 18): √2; (19, 18): 1.
+        for (cell, d) in [
+            ((0, 1), 685f64.sqrt()),
+            ((18, 18), 2f64.sqrt()),
+            ((19, 18), 1.0),
+        ] {
+            let j = g.index(Pos::new(cell.0, cell.1));
+            let want = (1.0 / d).powi(7);
+            for (diagonal, turn, travelled) in [(false, false, 1.0), (true, true, 9.5)] {
+                let got = heur.eta_beta(j, diagonal, turn, travelled);
+                assert!(
+                    (got / want - 1.0).abs() < 1e-12,
+                    "{cell:?}: {got} against {want}"
+                );
+            }
+        }
+        let at_t = heur.eta_beta(g.index(t), true, false, 0.0);
+        assert!((at_t / ETA_AT_TARGET.powi(7) - 1.0).abs() < 1e-12, "{at_t}");
+        assert_eq!(
+            heur.eta_beta(g.index(Pos::new(5, 5)), false, false, 0.0),
+            0.0
+        );
+        // With η' on, the reading changes nothing.
+        let mut on = Variant::Aco2.strategies();
+        assert_eq!(on.eta_reading(), None);
+        let step = Heuristic::new(&g, s, t, &p, &on);
+        on.eta_distance = EtaDistance::Target;
+        let target = Heuristic::new(&g, s, t, &p, &on);
+        for j in 0..g.len() {
+            let (a, b) = (
+                step.eta_beta(j, false, true, 2.0),
+                target.eta_beta(j, false, true, 2.0),
+            );
+            assert_eq!(a.to_bits(), b.to_bits(), "cell {j}");
+        }
+    }
+
     #[test]
     fn travelled_start_distance_uses_path_length() {
         let g = Grid::new(5, 5);
@@ -372,7 +465,8 @@ mod tests {
     }
 
     /// The table filled on first read holds, bit for bit, what the table computed at set-up
-    /// holds, for the cells read before and for those never read, straight and turning.
+    /// holds, for the cells read before and for those never read, straight and turning, for
+    /// η' and for η = 1/d_jT.
     #[test]
     fn lazy_table_equals_the_eager_one() {
         let mut g = Grid::new(37, 41);
@@ -382,16 +476,22 @@ mod tests {
         let (s, t) = (Pos::new(3, 2), Pos::new(30, 35));
         g.set_blocked(s, false);
         g.set_blocked(t, false);
-        for (beta, a) in [(7.0, 1.0), (2.5, 0.3)] {
+        let mut target = Variant::Aco1.strategies();
+        target.eta_distance = EtaDistance::Target;
+        for (beta, a, st) in [
+            (7.0, 1.0, Variant::Aco2.strategies()),
+            (2.5, 0.3, Variant::Aco2.strategies()),
+            (7.0, 1.0, target.clone()),
+            (1.5, 1.0, target),
+        ] {
             let p = Params {
                 beta,
                 a,
                 ..Params::default()
             };
-            let st = Variant::Aco2.strategies();
             let eager = Heuristic::build(&g, s, t, &p, &st, usize::MAX);
             let lazy = Heuristic::build(&g, s, t, &p, &st, 0);
-            assert!(matches!(eager.eta(), Eta::Adaptive(_)));
+            assert!(matches!(eager.eta(), Eta::Table(_)));
             let table = lazy
                 .lazy_table()
                 .expect("a map above eager_cells gets the lazy table");
@@ -421,7 +521,7 @@ mod tests {
             }
             filled.fill_all();
             match (filled.eta(), eager.eta()) {
-                (Eta::Adaptive(a), Eta::Adaptive(b)) => assert!(
+                (Eta::Table(a), Eta::Table(b)) => assert!(
                     a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()) && a.len() == b.len()
                 ),
                 _ => panic!("fill_all leaves the adaptive table filled on first read"),

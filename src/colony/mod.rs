@@ -20,8 +20,8 @@ pub use guided_optimum::{
     Budget, GapSplit, GuidedOptimum, GuidedOutcome, GuidedWalk, gap_split, guided_optimum,
 };
 pub use params::{
-    BestTiebreak, Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, ParamError, Params,
-    Q0Schedule, StartDistance, Strategies, Variant,
+    BestTiebreak, Config, DeadEnd, Deposit, EtaDistance, GuidanceReference, GuidanceRule,
+    ParamError, Params, Q0Schedule, StartDistance, Strategies, Variant,
 };
 pub use registry::{PARAMS, ParamSpec, SetError, Value};
 

@@ -142,6 +142,17 @@ option_enum!(
 );
 
 option_enum!(
+    /// What d means in Eq. 3's η = 1/d, the heuristic without `adaptive_heuristic` (SPEC 3,
+    /// strategy 2).
+    EtaDistance {
+        /// d_ij, the step from i to candidate j (1 or √2): Eq. 3 as printed.
+        Step => "step",
+        /// d_jT, the distance from candidate j to T: most grid-ACO codes' reading.
+        Target => "target",
+    }
+);
+
+option_enum!(
     /// How q0 changes over the iterations (Eq. 10).
     Q0Schedule {
         /// Eq. 10 with the second branch read as (2k − 0.4K)/(2K)·q0_initial.
@@ -225,6 +236,17 @@ pub struct Strategies {
     pub deposit: Deposit,
     pub dead_end: DeadEnd,
     pub best_tiebreak: BestTiebreak,
+    /// What d is in η = 1/d (Eq. 3) when `adaptive_heuristic` is off.
+    pub eta_distance: EtaDistance,
+}
+
+impl Strategies {
+    /// The reading of Eq. 3 in force: `None` when `adaptive_heuristic` is on (η' of Eq. 6
+    /// replaces η, and `eta_distance` is read nowhere). For the outputs that say which
+    /// reading a result rests on (`compare`, `report`, the workbench's panel).
+    pub fn eta_reading(&self) -> Option<EtaDistance> {
+        (!self.adaptive_heuristic).then_some(self.eta_distance)
+    }
 }
 
 impl Default for Strategies {
@@ -285,6 +307,7 @@ impl Variant {
             },
             dead_end: DeadEnd::Die,
             best_tiebreak: BestTiebreak::FewerTurns,
+            eta_distance: EtaDistance::Step,
         }
     }
 

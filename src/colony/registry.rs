@@ -11,8 +11,8 @@
 //! typed value, a sweep flag).
 
 use super::params::{
-    BestTiebreak, Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, ParamError,
-    Q0Schedule, StartDistance,
+    BestTiebreak, Config, DeadEnd, Deposit, EtaDistance, GuidanceReference, GuidanceRule,
+    ParamError, Q0Schedule, StartDistance,
 };
 use crate::grid::Diagonal;
 use serde::Serialize;
@@ -534,7 +534,8 @@ choices!(
     Q0Schedule,
     Deposit,
     DeadEnd,
-    BestTiebreak
+    BestTiebreak,
+    EtaDistance
 );
 
 impl Choice for Diagonal {
@@ -627,6 +628,11 @@ const fn when(param: &'static str) -> Option<Condition> {
 }
 
 const ADAPTIVE: Option<Condition> = when("adaptive_heuristic");
+/// Eq. 3's η is read only where Eq. 6's η' does not replace it.
+const NOT_ADAPTIVE: Option<Condition> = Some(Condition {
+    param: "adaptive_heuristic",
+    equals: Value::Bool(false),
+});
 const DETERMINISTIC: Option<Condition> = when("deterministic_transition");
 const GUIDANCE: Option<Condition> = when("direction_guidance");
 
@@ -946,6 +952,16 @@ pub const PARAMS: &[ParamSpec] = &[
         access: access!(choice strategies.best_tiebreak),
         ..STRATEGY
     },
+    ParamSpec {
+        name: "eta_distance",
+        symbol: "d in η = 1/d",
+        equation: "Eq. 3",
+        meaning: "η = 1/d with d the step to the candidate (1 or √2, as printed) or its distance to T",
+        kind: Kind::Choice(EtaDistance::NAMES),
+        condition: NOT_ADAPTIVE,
+        access: access!(choice strategies.eta_distance),
+        ..STRATEGY
+    },
 ];
 
 /// Every name of [`PARAMS`], in order (a compile-time copy for `const` use).
@@ -1211,11 +1227,15 @@ mod tests {
             if let Some(c) = p.condition {
                 let parent = find(c.param).expect("a condition names a registry entry");
                 assert!(parent.is_switch(), "{}", p.name);
-                assert!(p.is_active(&ms), "{} is active in msaaco", p.name);
-                assert!(!p.is_active(&aco), "{} is inactive in aco", p.name);
+                // A condition on a switch being on holds in msaaco and not in aco; one on a
+                // switch being off (Eq. 3's η, which η' replaces), the other way round.
+                let on = c.equals == Value::Bool(true);
+                assert_eq!(p.is_active(&ms), on, "{} in msaaco", p.name);
+                assert_eq!(p.is_active(&aco), !on, "{} in aco", p.name);
             }
         }
         assert!(find("z").unwrap().condition.is_some());
+        assert!(find("eta_distance").unwrap().is_active(&aco));
         assert!(find("alpha").unwrap().is_active(&aco));
     }
 

@@ -137,6 +137,48 @@ fn different_seeds_differ() {
     assert_ne!(a, b);
 }
 
+/// Diagonal steps of a path of positions.
+fn diagonal_steps(path: &[Pos]) -> usize {
+    path.windows(2)
+        .filter(|w| w[0].row != w[1].row && w[0].col != w[1].col)
+        .count()
+}
+
+/// Without η', `eta_distance = step` (η = 1/d_ij: a diagonal weighs (1/√2)^7 ≈ 0.088 of a
+/// straight step) keeps plain ACO on axis-aligned paths through an open room, while `target`
+/// (η = 1/d_jT) walks the diagonal towards T: a shorter best path with many more diagonal
+/// steps, on every seed tried; and the reading is read nowhere once η' is on.
+#[test]
+fn eta_distance_target_walks_diagonals_where_step_does_not() {
+    let room = "S.........\n..........\n..........\n..........\n..........\n\
+                ..........\n..........\n..........\n..........\n.........T\n";
+    for seed in 1..4 {
+        let run = |eta: EtaDistance| {
+            let mut config = small(Variant::Aco);
+            config.strategies.eta_distance = eta;
+            let r = colony(room, config, seed).run();
+            (
+                r.best_length.expect("an open room is crossed"),
+                diagonal_steps(&r.path),
+            )
+        };
+        let ((step_len, step_diag), (target_len, target_diag)) =
+            (run(EtaDistance::Step), run(EtaDistance::Target));
+        assert!(
+            target_len < step_len - 1.0,
+            "seed {seed}: {target_len} against {step_len}"
+        );
+        assert!(
+            target_diag >= step_diag + 4,
+            "seed {seed}: {target_diag} against {step_diag}"
+        );
+    }
+    let mut on = small(Variant::Aco2);
+    let step = json(&colony(ROOMS, on.clone(), 5).run());
+    on.strategies.eta_distance = EtaDistance::Target;
+    assert_eq!(json(&colony(ROOMS, on, 5).run()), step);
+}
+
 #[test]
 fn best_path_is_legal_and_measured_right() {
     let mut found = 0;
