@@ -16,6 +16,7 @@ mod figure_snapshots;
 mod gap_split_cli;
 mod guided_optimum;
 mod input_files;
+mod landscape_cli;
 mod maps_found;
 mod movingai;
 mod paper_claims;

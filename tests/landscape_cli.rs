@@ -2,9 +2,7 @@
 //! equals `trials` run with the cell's values, the heat maps parse as SVG and name both
 //! axes and their metric, and bad axes are one line with exit code 2. Runs are tiny.
 
-#[path = "common/cli.rs"]
-mod cli;
-use cli::{antlab, stderr, stdout};
+use crate::common::cli::{antlab, stderr, stdout};
 use serde_json::Value;
 
 const TINY: [&str; 4] = ["--set", "ants=10", "--set", "iterations=12"];
