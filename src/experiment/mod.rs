@@ -14,6 +14,7 @@ pub mod compare;
 pub mod differences;
 pub mod friedman;
 pub mod guided;
+pub mod landscape;
 pub mod output;
 pub mod paired;
 pub mod paper;
