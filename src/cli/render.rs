@@ -6,7 +6,9 @@ use super::tui::TuiArgs;
 use super::{CliResult, bad};
 use antlab::colony::Grain;
 use antlab::search::Algo;
+use antlab::tui::action::{AtOnce, Setting};
 use antlab::tui::svg::Figure;
+use antlab::tui::ui::Overlays;
 use antlab::tui::{Action, Overlay, export};
 use clap::Args;
 use std::path::PathBuf;
@@ -63,12 +65,12 @@ pub fn run(args: RenderArgs) -> CliResult {
         )));
     }
     let mut app = args.setup.app()?;
-    app.ui.color = args.color;
+    app.dispatch(Action::Set(Setting::Color(args.color)));
     // A printed frame: no key hints (nobody can press them).
-    app.ui.interactive = false;
+    app.dispatch(Action::Set(Setting::Interactive(false)));
     app.dispatch(Action::Resize(w as u16, h as u16));
     // Every overlay off, then the ones asked for.
-    app.ui.overlays = antlab::tui::ui::Overlays::none();
+    let mut overlays = Overlays::none();
     let mut figure = Figure::default();
     for name in args
         .overlays
@@ -86,8 +88,8 @@ pub fn run(args: RenderArgs) -> CliResult {
         };
         match overlay {
             Some(ov) => {
-                if !app.ui.overlays.is_on(ov) {
-                    app.ui.overlays.toggle(ov);
+                if !overlays.is_on(ov) {
+                    overlays.toggle(ov);
                 }
                 match ov {
                     Overlay::Heat => figure.heat = true,
@@ -102,21 +104,18 @@ pub fn run(args: RenderArgs) -> CliResult {
                         "--overlays {name}: {e} (or one of heat, best, iteration, ants, candidates)"
                     ))
                 })?;
-                app.dispatch(Action::ShowBaseline(Some(algo)));
+                overlays.baseline = Some(algo);
                 figure.baselines.push(algo);
             }
         }
     }
-    match args.iterations {
-        Some(k) => app.iterations_now(k),
-        None => app.finish_now(),
-    }
-    for _ in 0..args.moves {
-        if !app.step_raw(Grain::Move) {
-            break;
-        }
-    }
-    let buf = export::printed(&mut app, w as u16, h as u16);
+    app.dispatch(Action::Set(Setting::Overlays(overlays)));
+    app.dispatch(Action::AtOnce(match args.iterations {
+        Some(k) => AtOnce::Steps(Grain::Iteration, k),
+        None => AtOnce::ToEnd,
+    }));
+    app.dispatch(Action::AtOnce(AtOnce::Steps(Grain::Move, args.moves)));
+    let buf = export::printed(&app, w as u16, h as u16);
     let text = if args.color {
         export::to_ansi(&buf)
     } else {

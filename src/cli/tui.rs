@@ -59,7 +59,7 @@ pub fn run(args: TuiArgs) -> CliResult {
         let message = loaded.message();
         app.set_keymap(loaded.keymap);
         if let Some(m) = message {
-            app.ui.warn(m);
+            app.dispatch(antlab::tui::Action::Warn(m));
         }
     }
     use std::io::IsTerminal;

@@ -1,31 +1,21 @@
 //! What can happen to the workbench. The loop receives [`Event`]s; a key becomes a
 //! [`Command`] through the keymap; a mouse event, a tick, a file change, a finished save
-//! or a background job's report is an [`Action`] of its own. [`crate::tui::App::update`] applies one action at a time.
+//! or a background job's report is an [`Action`] of its own, and so is every change made
+//! from outside (a setting of `antlab render`, a user's keymap, work done at once for a
+//! test). [`crate::tui::App::update`] applies one action at a time.
 
+pub use super::command::{Answer, Command};
 use super::jobs::JobEvent;
+use super::keymap::Keymap;
 use super::mode::{Listing, SaveError};
-use crate::colony::{Grain, Variant};
+pub use super::overlay::Overlay;
+use super::overlay::Overlays;
+use crate::colony::Grain;
 use crate::grid::{Map, MapError, Scenario};
 use crate::preset::watch::WatchEvent;
 use crate::preset::{Preset, PresetError};
-use crate::search::Algo;
 use ratatui::crossterm::event::{KeyEvent, MouseEvent};
 use std::path::PathBuf;
-
-/// A layer drawn over the map, each toggled by a key and named in the legend.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Overlay {
-    /// Pheromone heat: per cell the largest τ entering it.
-    Heat,
-    /// The best path so far.
-    Best,
-    /// The best path of the last finished iteration.
-    IterationBest,
-    /// Where each ant of the iteration is.
-    Ants,
-    /// The moving ant's candidates and which survived direction guidance.
-    Candidates,
-}
 
 /// How far the colony runs per frame while running. Every speed is also bounded by the
 /// frame's time budget, so the interface never waits for the colony.
@@ -89,109 +79,41 @@ pub enum Pointer {
     },
 }
 
-/// An answer to the question on the status line.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Answer {
-    Yes,
-    No,
-    /// Save the map first (the quit question).
-    SaveFirst,
+/// What a [`Action::FilesWritten`] report is for (how it is told).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Written {
+    /// A tuning log beside the preset just saved, with this many changes.
+    TuningLog {
+        changes: usize,
+    },
+    Export,
 }
 
-/// What a key binding does: the keymap ([`crate::tui::keymap`]) maps a key in a mode to
-/// one of these, and nothing else produces them.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Command {
-    // Every mode.
-    /// Quit now, unsaved edits or not.
-    ForceQuit,
-    /// Give the terminal back and stop (like any terminal program); redraw on resume.
-    Suspend,
-    /// Draw the whole screen again.
-    Redraw,
-    // The map screen, in normal and edit mode.
-    Help,
-    /// Quit, asking first when the map has unsaved edits.
-    Quit,
-    ToggleEdit,
-    SaveMap,
-    SaveMapAs,
-    /// Save the running parameters and seed as a preset (asks for the path).
-    SavePreset,
-    OpenPresets,
-    OpenMaps,
-    Zoom,
-    Toggle(Overlay),
-    /// No baseline → A* → … → fewest-turns → none.
-    CycleBaseline,
-    /// Scroll the map view by rows and columns.
-    Scroll(i32, i32),
-    /// Close what is open, leave edit mode, or cancel the newest background job.
-    Cancel,
-    /// Release the mouse to the terminal (to select and copy text) or take it back.
-    MouseCapture,
-    /// The messages shown so far, newest first.
-    Messages,
-    /// The tuning log: every change so far and where in the run it applied.
-    TuningLog,
-    /// Write the frame (text, SVG), the statistics (CSV) and the result (JSON).
-    Export,
-    /// The pty tests' panic (only when `App::enable_test_panic` was called).
+/// A setting of the workbench made from outside the keys: by the command line, a user's
+/// configuration, `antlab render` or a test.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Setting {
+    /// The keys from now on (the defaults with a user's `keys.ron`).
+    Keymap(Box<Keymap>),
+    /// Where the export key writes.
+    ExportDir(PathBuf),
+    /// The panic key panics (the pty tests of the panic hook).
     TestPanic,
-    // Normal mode.
-    ToggleRun,
-    Step(Grain),
-    /// Run to the end (within the frame budget, so the interface stays live).
-    RunToEnd,
-    Restart,
-    RestartNewSeed,
-    Faster,
-    Slower,
-    Variant(Variant),
-    /// Move the parameter selection by this many rows.
-    SelectParam(i32),
-    /// Change the selected parameter by one step down (-1) or up (+1).
-    ChangeParam(i32),
-    /// Type a value for the selected parameter.
-    TypeParam,
-    /// The selected parameter back to the loaded preset's value.
-    ResetParam,
-    /// Every parameter back to the loaded preset's values.
-    ResetParams,
-    /// Pin the live settings and seed as the reference A (again: B becomes the new A).
-    PinReference,
-    /// Forget the reference A: one colony again.
-    DropReference,
-    /// The map shows B, A, or where their best paths differ.
-    CycleMapView,
-    /// Run (or show again) the verdict of B against A over many seeds.
-    Verdict,
-    /// Type how many seeds the verdict runs.
-    VerdictSeeds,
-    /// Close the verdict table.
-    CloseVerdict,
-    // Edit mode.
-    MoveCursor(i32, i32),
-    ToggleObstacle,
-    PutStart,
-    PutTarget,
-    Undo,
-    ClearMap,
-    ToggleEraser,
-    NewMap,
-    RandomMap,
-    // The help.
-    HelpScroll(i32),
-    CloseHelp,
-    // A list (a picker, the messages).
-    PickerMove(i32),
-    PickerChoose,
-    // The prompt.
-    PromptSubmit,
-    PromptBackspace,
-    PromptClear,
-    // A question.
-    Answer(Answer),
+    /// Colour on or off.
+    Color(bool),
+    /// False for a frame printed by `antlab render`: no key hints.
+    Interactive(bool),
+    /// Exactly these overlays on.
+    Overlays(Overlays),
+}
+
+/// Colony work done at once ([`Action::AtOnce`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AtOnce {
+    /// To the end of the run (and say how it ended).
+    ToEnd,
+    /// This many grains, fewer when the run ends first ([`Grain::Run`]: to the end).
+    Steps(Grain, usize),
 }
 
 /// Everything [`crate::tui::App::update`] understands.
@@ -212,8 +134,13 @@ pub enum Action {
         name: String,
         value: String,
     },
-    /// Show exactly this baseline (used by `antlab render`).
-    ShowBaseline(Option<Algo>),
+    /// Run the colony at once, outside the frame budget: for tests, scripts and `antlab
+    /// render`, never the interactive loop.
+    AtOnce(AtOnce),
+    /// A setting from outside the keys.
+    Set(Setting),
+    /// A problem to show on the status line (a warning of the loop or the command line).
+    Warn(String),
     // What the file watcher reports.
     PresetChanged(Result<Preset, PresetError>),
     PresetRemoved,
@@ -243,7 +170,7 @@ pub enum Action {
     Job(JobEvent),
     /// Files written for a tuning log or an export (their paths), or why not.
     FilesWritten {
-        purpose: super::effect::Written,
+        purpose: Written,
         result: Result<Vec<PathBuf>, String>,
     },
 }

@@ -1,23 +1,47 @@
-//! The workbench's model: the planning problem being edited, the colony running on it,
-//! the baselines, and the UI state. [`App::update`] is the one place where any of it
-//! changes; it does no I/O — saves, loads, background jobs and terminal actions come back
-//! from it as [`Effect`]s for the caller to run ([`App::apply`] runs them with a
-//! [`Host`]). Drawing only reads the app.
+//! The workbench: a router over the components that own its state ([`super::model`]) and
+//! the interface's own state ([`Ui`]). [`App::update`] is the one way anything of it
+//! changes: it routes an action to the component it concerns, handing it a [`Ctx`] (its
+//! messages, pop-ups, effects and jobs), and carries what that change means for the
+//! others — an edited map rebuilds the colonies and plans the baselines again, a changed
+//! setting asks for a new guided optimum. `update` does no I/O: saves, loads, background
+//! jobs, terminal actions and exports come back from it as [`Effect`]s for the caller to
+//! run ([`App::apply`] runs them with a [`Host`], drawing what an export asks for). The
+//! other `pub fn`s that change the app (`press`, `set_keymap`, `finish_now`, …) are
+//! actions dispatched through `update`. Drawing only reads the app, through its
+//! [`Scene`]. (The `ui` field is public so tests and renderers can read the interface
+//! state; the workbench itself never writes it from outside `update`.)
 
-use super::action::{Action, Command, Event};
-use super::effect::{self, Effect, Host, Inline};
-use super::jobs::JobContext;
+use super::action::{Action, AtOnce, Command, Event, Setting};
+use super::command::Answer;
+use super::ctx::{Ctx, Outbox, job_running};
+use super::effect::{self, Effect, Host, Inline, TerminalEffect, Written};
+use super::export;
+use super::jobs::{JobEvent, JobResult};
 use super::keymap::{Key, Keymap, Scope};
-use super::mode::Mode;
+use super::layout::{Areas, Viewport, help_layout, param_at};
+use super::mode::{Listing, Mode, PickerKind, PresetEntry, Prompt, PromptKind, Question};
+use super::model::baselines::Baselines;
+use super::model::bench::{self, Bench, Deaths};
+use super::model::guided::Guided;
+use super::model::log::Log;
+use super::model::preset::LoadedPreset;
+use super::model::reference::MapView;
+use super::model::verdict::{VerdictInputs, VerdictResult};
+use super::model::workspace::{Replaced, Workspace, bresenham};
+use super::svg::{self, Figure};
 use super::ui::{Run, Ui};
-use crate::colony::{Colony, ColonyError, Config, Grain};
-use crate::grid::{Grid, Map, Pos, Problem};
-use crate::preset::Preset;
+use super::view::Scene;
+use crate::colony::registry::{self, PARAMS, ParamSpec, Value};
+use crate::colony::{Colony, ColonyError, Config, GapSplit, Grain, GuidedOptimum, Variant};
+use crate::grid::{Map, Pos, Problem};
 use crate::preset::watch::WatchEvent;
+use crate::preset::{Preset, PresetError, builtin};
 use crate::search::{Algo, SearchResult};
-use std::collections::{HashMap, VecDeque};
-use std::path::PathBuf;
-use std::time::Duration;
+use crate::tuning_log::{PresetLabel, Recorder, TuningLog};
+use ratatui::layout::Rect;
+use std::borrow::Cow;
+use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
 use thiserror::Error;
 
 /// Why the workbench could not open a problem.
@@ -53,105 +77,27 @@ impl AppSetup {
     }
 }
 
-/// A map state to go back to with undo.
-#[derive(Clone, Debug)]
-pub(crate) struct Snapshot {
-    pub map: Map,
-    pub start: Pos,
-    pub target: Pos,
+/// A component's [`Ctx`] from the app's keymap, interface state and outbox.
+macro_rules! cx {
+    ($app:expr) => {
+        &mut Ctx::new(&$app.keymap, &mut $app.ui, &mut $app.outbox)
+    };
 }
-
-/// What the map's file holds (or the bundled map), to tell whether the map differs.
-#[derive(Clone, Debug)]
-pub(crate) struct Saved {
-    pub grid: Grid,
-    pub start: Pos,
-    pub target: Pos,
-    /// Cells that differ from `grid` now; None when the sizes differ.
-    pub differing: Option<usize>,
-}
-
-/// How long the colony's work takes, so a frame never starts more than fits its budget.
-#[derive(Clone, Copy, Debug, Default)]
-pub(crate) struct Pace {
-    /// Measured wall time of the last whole iteration, if one was measured.
-    pub iteration: Option<Duration>,
-    /// Time spent so far on the iteration under way.
-    pub spent: Duration,
-}
-
-/// Where the ants of this run died, counted at the end of each iteration.
-#[derive(Clone, Debug, Default)]
-pub struct Deaths {
-    /// Deaths per cell.
-    pub cells: HashMap<usize, u32>,
-    pub total: u64,
-    /// Iterations counted.
-    pub iterations: usize,
-}
-
-impl Deaths {
-    /// The `n` cells where most ants died, most first (ties by cell order).
-    pub fn worst(&self, n: usize) -> Vec<(usize, u32)> {
-        let mut v: Vec<(usize, u32)> = self.cells.iter().map(|(&c, &k)| (c, k)).collect();
-        v.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
-        v.truncate(n);
-        v
-    }
-}
-
-/// Undo keeps this many map states.
-pub(crate) const UNDO_DEPTH: usize = 200;
 
 pub struct App {
-    pub(crate) map: Map,
-    pub(crate) map_name: String,
-    pub(crate) map_path: Option<PathBuf>,
-    pub(crate) start: Pos,
-    pub(crate) target: Pos,
-    pub(crate) preset_name: String,
-    pub(crate) preset_path: Option<PathBuf>,
-    /// The values of the preset loaded: the panel marks what differs from them, and the
-    /// reset keys go back to them (and a variant key's switches are told apart).
-    pub(crate) preset_config: Config,
-    pub(crate) colony: Colony,
-    pub(crate) baselines: Vec<SearchResult>,
-    /// Bumped by every change of the map (or the diagonal rule): a baselines job planned
-    /// for an older generation reports too late and is ignored.
-    pub(crate) generation: u64,
-    /// The generation the baselines are of.
-    pub(crate) baselines_of: u64,
-    /// The map changed since the colony was built: it is rebuilt (same seed) once per
-    /// frame, so a mouse drag over fifty cells restarts the run once.
-    pub(crate) stale: bool,
-    /// What the map's file holds; None for a map that has no file yet.
-    pub(crate) saved: Option<Saved>,
-    pub(crate) undo: Vec<Snapshot>,
-    pub(crate) pace: Pace,
-    pub(crate) deaths: Deaths,
-    /// Random maps drawn so far (each draw differs).
-    pub(crate) random_draws: u64,
-    /// The density typed for the last random map (offered again).
-    pub(crate) last_density: Option<String>,
-    /// The preset last written: when the watcher brings it back, it is our own save and is
-    /// not applied again (as [`App::apply_map`] does for map saves).
-    pub(crate) own_preset_save: Option<Preset>,
-    /// The panic key panics (see [`App::enable_test_panic`]).
-    pub(crate) test_panic: bool,
-    /// The signal that ended the workbench, if one did.
-    pub(crate) terminated_by: Option<i32>,
-    pub(crate) keymap: Keymap,
-    /// Effects asked for by the action being applied; [`App::update`] hands them out.
-    pub(crate) pending: Vec<Effect>,
-    pub(crate) next_job: u64,
-    /// Every live change so far, for the tuning log (see `tuning_log.rs`).
-    pub(crate) log: crate::tuning_log::Recorder,
+    workspace: Workspace,
+    baselines: Baselines,
+    bench: Bench,
+    preset: LoadedPreset,
+    guided: Guided,
+    keymap: Keymap,
+    outbox: Outbox,
     /// Where the export key writes.
-    pub(crate) export_dir: PathBuf,
-    /// The guided optimum beside A* ([`super::guided`]).
-    pub(crate) guided: super::guided::GuidedPanel,
-    /// The reference colony A beside this one (B), its map view and the verdict.
-    pub(crate) ab: super::ab::Ab,
+    export_dir: PathBuf,
+    /// The panic key panics (see [`Setting::TestPanic`]).
+    test_panic: bool,
+    /// The signal that ended the workbench, if one did.
+    terminated_by: Option<i32>,
     pub ui: Ui,
 }
 
@@ -164,64 +110,32 @@ impl App {
             config,
             seed,
         } = setup;
-        let log =
-            super::tuning_log::recorder(&problem, &preset, preset_path.as_deref(), &config, seed);
-        let Problem {
-            map,
-            start,
-            target,
-            source,
-            ..
-        } = problem;
-        let (map_name, map_path, placed) = (source.name, source.path, source.placed);
-        let colony = Colony::new(&map.grid, start, target, config, seed)?;
+        let log = Log::new(&problem, &preset, preset_path.as_deref(), &config, seed);
+        let placed = problem.source.placed;
+        let workspace = Workspace::new(problem);
+        let colony = bench::colony(&workspace, config, seed)?;
+        let (start, target) = (workspace.start(), workspace.target());
         let mut ui = Ui::new(start);
         ui.color = color_wanted();
-        let saved = Some(Saved {
-            grid: map.grid.clone(),
+        let baselines = Baselines::planned(
+            workspace.grid(),
             start,
             target,
-            differing: Some(0),
-        });
+            colony.config().params.diagonal,
+        );
         let mut app = App {
-            baselines: Vec::new(),
-            generation: 0,
-            baselines_of: 0,
-            map,
-            map_name,
-            map_path,
-            start,
-            target,
-            preset_name: preset.name.clone(),
-            preset_config: preset.config(),
-            preset_path,
-            colony,
-            stale: false,
-            saved,
-            undo: Vec::new(),
-            pace: Pace::default(),
-            deaths: Deaths::default(),
-            random_draws: 0,
-            last_density: None,
-            own_preset_save: None,
+            baselines,
+            bench: Bench::new(colony, log),
+            preset: LoadedPreset::new(&preset, preset_path),
+            workspace,
+            guided: Guided::default(),
+            keymap: Keymap::defaults(),
+            outbox: Outbox::default(),
+            export_dir: PathBuf::from(export::EXPORT_DIR),
             test_panic: false,
             terminated_by: None,
-            keymap: Keymap::defaults(),
-            pending: Vec::new(),
-            next_job: 0,
-            log,
-            export_dir: PathBuf::from(super::export_run::EXPORT_DIR),
-            guided: Default::default(),
-            ab: Default::default(),
             ui,
         };
-        app.baselines = super::background::plan_baselines(
-            &app.map.grid,
-            app.start,
-            app.target,
-            app.colony.config().params.diagonal,
-            &JobContext::inline(),
-        );
         if placed {
             app.ui.say(format!(
                 "the map marks no S/T: placed S at {start} and T at {target} (the top-left and bottom-right free cells)"
@@ -235,9 +149,9 @@ impl App {
     fn greet(&mut self) {
         let text = format!(
             "{} · preset {} · seed {} — {} lists every key",
-            self.map_name,
-            self.preset_label(),
-            self.colony.seed(),
+            self.workspace.name(),
+            self.preset.label(),
+            self.bench.seed(),
             self.key(Command::Help),
         );
         self.ui.say(text);
@@ -245,15 +159,24 @@ impl App {
 
     /// The bundled map with the msaaco preset and seed 1: what `antlab` opens.
     pub fn bundled() -> App {
-        let preset = crate::preset::builtin::builtin("msaaco").unwrap_or_default();
+        let preset = builtin::builtin("msaaco").unwrap_or_default();
         App::new(AppSetup::bundled(preset)).expect("the bundled map and preset are valid")
     }
 
-    /// Uses `keymap` (the defaults with a user's `keys.ron`) from now on.
-    pub fn set_keymap(&mut self, keymap: Keymap) {
-        self.keymap = keymap;
-        if self.ui.message.text.ends_with("lists every key") {
-            self.greet();
+    // ----- read-only view -----------------------------------------------------------
+
+    /// What a frame is drawn from.
+    pub fn scene(&self) -> Scene<'_> {
+        Scene {
+            workspace: &self.workspace,
+            baselines: &self.baselines,
+            bench: &self.bench,
+            preset: &self.preset,
+            guided: &self.guided,
+            keymap: &self.keymap,
+            ui: &self.ui,
+            message: Cow::Borrowed(&self.ui.message),
+            interactive: self.ui.interactive,
         }
     }
 
@@ -266,81 +189,86 @@ impl App {
         self.keymap.label(command)
     }
 
-    // ----- read-only view -----------------------------------------------------------
-
     pub fn colony(&self) -> &Colony {
-        &self.colony
+        self.bench.colony()
     }
 
     pub fn map(&self) -> &Map {
-        &self.map
+        self.workspace.map()
     }
 
     pub fn map_name(&self) -> &str {
-        &self.map_name
+        self.workspace.name()
     }
 
     pub fn start(&self) -> Pos {
-        self.start
+        self.workspace.start()
     }
 
     pub fn target(&self) -> Pos {
-        self.target
+        self.workspace.target()
     }
 
     pub fn preset_name(&self) -> &str {
-        &self.preset_name
+        self.preset.name()
     }
 
     /// How titles and messages name the preset: its file when it came from one, else its
     /// (shipped) name.
     pub fn preset_label(&self) -> String {
-        match &self.preset_path {
-            Some(p) => p.display().to_string(),
-            None => self.preset_name.clone(),
-        }
+        self.preset.label()
     }
 
     /// True when the running switches are no longer the loaded preset's (a variant key).
     pub fn switches_changed(&self) -> bool {
-        self.colony.config().strategies != self.preset_config.strategies
+        self.bench.config().strategies != self.preset.config().strategies
     }
 
     /// The values of the preset loaded (what the panel compares with).
     pub fn preset_config(&self) -> &Config {
-        &self.preset_config
+        self.preset.config()
     }
 
-    pub fn preset_path(&self) -> Option<&std::path::Path> {
-        self.preset_path.as_deref()
+    pub fn preset_path(&self) -> Option<&Path> {
+        self.preset.path()
     }
 
-    pub fn map_path(&self) -> Option<&std::path::Path> {
-        self.map_path.as_deref()
+    pub fn map_path(&self) -> Option<&Path> {
+        self.workspace.path()
     }
 
-    /// Makes the panic key panic, for the pseudo-terminal tests of the panic hook (the
-    /// binary calls this only when `ANTLAB_TEST_PANIC=1`; nothing else does).
-    pub fn enable_test_panic(&mut self) {
-        self.test_panic = true;
+    /// `config` in words: the loaded preset's label, with the values that differ from it.
+    pub fn config_label(&self, config: &Config) -> String {
+        self.preset.config_label(config)
     }
 
     /// The map differs from its file (or has none yet).
     pub fn is_dirty(&self) -> bool {
-        match &self.saved {
-            None => true,
-            Some(s) => s.differing != Some(0) || s.start != self.start || s.target != self.target,
-        }
+        self.workspace.is_dirty()
     }
 
     /// The map changed and the colony has not been rebuilt on it yet.
     pub fn is_stale(&self) -> bool {
-        self.stale
+        self.workspace.is_stale()
     }
 
     /// The baselines are being planned again for the map as it is now.
     pub fn baselines_pending(&self) -> bool {
-        self.baselines_of != self.generation
+        self.baselines.pending()
+    }
+
+    /// Every baseline's result (in [`Algo::ALL`] order) for the map as it was last planned.
+    pub fn baselines(&self) -> &[SearchResult] {
+        self.baselines.all()
+    }
+
+    pub fn baseline(&self, algo: Algo) -> Option<&SearchResult> {
+        self.baselines.get(algo)
+    }
+
+    /// Where this run's ants died so far.
+    pub fn deaths(&self) -> &Deaths {
+        self.bench.deaths()
     }
 
     /// The signal that ended the workbench (its number), if one did.
@@ -352,18 +280,115 @@ impl App {
         self.ui.quit
     }
 
-    /// Every baseline's result (in [`Algo::ALL`] order) for the map as it was last planned.
-    pub fn baselines(&self) -> &[SearchResult] {
-        &self.baselines
+    /// The reference colony A, when one is pinned.
+    pub fn reference(&self) -> Option<&Colony> {
+        self.bench.reference().colony()
     }
 
-    pub fn baseline(&self, algo: Algo) -> Option<&SearchResult> {
-        self.baselines.iter().find(|r| r.algo == algo)
+    /// A's settings, when one is pinned.
+    pub fn reference_config(&self) -> Option<&Config> {
+        self.bench.reference().config()
     }
 
-    /// Where this run's ants died so far.
-    pub fn deaths(&self) -> &Deaths {
-        &self.deaths
+    /// What the map panel shows (always B without a reference).
+    pub fn map_view(&self) -> MapView {
+        self.bench.reference().map_view()
+    }
+
+    /// The colony the map panel draws: A when it shows A, else B.
+    pub fn map_colony(&self) -> &Colony {
+        self.bench.reference().shown(self.bench.colony())
+    }
+
+    /// What a verdict now would compare.
+    pub fn verdict_inputs(&self) -> VerdictInputs {
+        self.scene().verdict_inputs()
+    }
+
+    /// The verdict under way, if any.
+    pub fn verdict_running(&self) -> bool {
+        job_running(&self.ui, super::model::reference::VERDICT_JOB)
+    }
+
+    /// The last verdict that finished.
+    pub fn last_verdict(&self) -> Option<&VerdictResult> {
+        self.bench.reference().last_verdict()
+    }
+
+    /// The guided optimum of the setting in force, once computed (and the A* length).
+    pub fn guided_optimum(&self) -> Option<(&GuidedOptimum, Option<f64>)> {
+        self.guided.optimum(self.scene().guided_for())
+    }
+
+    /// The gap split of the current best (`None` until the guided optimum is known).
+    pub fn gap_split_now(&self) -> Option<GapSplit> {
+        self.scene().gap_split_now()
+    }
+
+    /// The tuning log so far.
+    pub fn tuning_log(&self) -> &Recorder {
+        self.bench.log().recorder()
+    }
+
+    /// The iterations of this run's changes, for the chart's marks.
+    pub fn change_iterations(&self) -> Vec<usize> {
+        self.bench.log().change_iterations()
+    }
+
+    /// How results name the preset now.
+    fn preset_now(&self) -> PresetLabel {
+        PresetLabel {
+            name: self.preset.label(),
+            file: self.preset.path().map(Path::to_path_buf),
+        }
+    }
+
+    /// The log as `P` saves it: up to where the colony is now.
+    pub fn tuning_log_now(&self) -> TuningLog {
+        self.bench
+            .log()
+            .now(self.bench.position(), self.preset_now())
+    }
+
+    /// The run's result as `antlab run --json` prints it (without the wall time): what
+    /// `antlab run --replay` prints for the saved log.
+    pub fn result_json(&self) -> String {
+        self.bench
+            .log()
+            .result_json(self.bench.colony(), &self.preset_now())
+    }
+
+    pub fn export_dir(&self) -> &Path {
+        &self.export_dir
+    }
+
+    /// `MAP-PRESET-seedN-kK`: what the exported files are called (before the extension).
+    pub fn export_stem(&self) -> String {
+        export::stem(&self.scene())
+    }
+
+    /// The cursor cell as the paper numbers it: `n=25 (4.5, 7.5)` (SPEC 1).
+    pub fn cursor_info(&self) -> String {
+        self.workspace.cursor_info(self.ui.editor.cursor)
+    }
+
+    /// The layout of the terminal size the app was last told about.
+    pub fn areas(&self) -> Areas {
+        self.ui.view.areas(self.ui.size, self.workspace.grid())
+    }
+
+    pub fn areas_in(&self, area: Rect) -> Areas {
+        self.ui.view.areas_in(area, self.workspace.grid())
+    }
+
+    /// The viewport of the map panel at `map_area` (origin clamped to the map).
+    pub fn viewport_in(&self, map_area: Rect) -> Viewport {
+        self.ui.view.viewport_in(map_area, self.workspace.grid())
+    }
+
+    /// The viewport for the current terminal size.
+    pub fn viewport(&self) -> Viewport {
+        self.ui.view.viewport(self.ui.size, self.workspace.grid())
     }
 
     // ----- events in, effects out ---------------------------------------------------
@@ -403,11 +428,21 @@ impl App {
     }
 
     /// Applies `action` and then every effect it asks for, with `host` running them,
-    /// until nothing more comes back. What the event loop does with each event.
+    /// until nothing more comes back. What the event loop does with each event. An export
+    /// is drawn here, from the app as the action left it.
     pub fn apply(&mut self, action: Action, host: &mut dyn Host) {
         let mut queue = VecDeque::from([action]);
         while let Some(a) = queue.pop_front() {
             for e in self.update(a) {
+                let e = match e {
+                    Effect::Export(x) => {
+                        let (w, h) = x.size;
+                        let frame = export::to_text(&export::printed(&*self, w, h));
+                        let figure = svg::figure(&*self, &Figure::of(&x.overlays));
+                        x.with_pictures(frame, figure)
+                    }
+                    e => e,
+                };
                 if let Some(next) = effect::run(e, host) {
                     queue.push_back(next);
                 }
@@ -441,168 +476,39 @@ impl App {
         }
     }
 
-    /// Asks for `effect` (run by whoever applies the action; see [`App::update`]).
-    pub(crate) fn effect(&mut self, effect: Effect) {
-        self.pending.push(effect);
+    /// Uses `keymap` (the defaults with a user's `keys.ron`) from now on.
+    pub fn set_keymap(&mut self, keymap: Keymap) {
+        self.dispatch(Action::Set(Setting::Keymap(Box::new(keymap))));
     }
 
-    // ----- the one place where things change ----------------------------------------
-
-    /// Applies one action and returns the effects it asks for (saves, loads, jobs,
-    /// terminal actions), in order, for the caller to run. Nothing else changes the app,
-    /// and `update` itself touches no file, thread or terminal; the one outside thing it
-    /// reads is the clock, for the colony's per-frame time budget on [`Action::Tick`].
-    #[must_use = "the effects must be run (App::apply does)"]
-    pub fn update(&mut self, action: Action) -> Vec<Effect> {
-        match action {
-            Action::Command(c) => self.command(c),
-            Action::Type(c) => {
-                if let Mode::Prompt { prompt, .. } = &mut self.ui.mode {
-                    prompt.text.push(c);
-                }
-            }
-            Action::Tick => self.tick(),
-            Action::Pointer(p) => self.pointer(p),
-            Action::Resize(w, h) => {
-                self.ui.size = (w, h);
-                // A large map opens where S is (until the view is moved).
-                if self.ui.view == Default::default() {
-                    self.ensure_visible(self.start);
-                }
-                self.clamp_view();
-            }
-            Action::Terminated(n) => {
-                self.terminated_by = Some(n);
-                self.ui.quit = true;
-            }
-            Action::SetParam { name, value } => self.set_param_now(&name, &value),
-            Action::ShowBaseline(a) => self.ui.overlays.baseline = a,
-            Action::PresetChanged(r) => self.preset_file_changed(r),
-            Action::PresetRemoved => self.ui.warn(format!(
-                "the preset file was removed: the current values keep running ({} saves them again)",
-                self.key(Command::SavePreset)
-            )),
-            Action::MapChanged(r) => self.map_file_changed(r),
-            Action::MapRemoved => {
-                self.ui.warn(format!(
-                    "the map file was removed: the map in the workbench is kept ({} saves it again)",
-                    self.key(Command::SaveMap)
-                ));
-                self.saved = None;
-            }
-            Action::MapSaved {
-                path,
-                result,
-                then_quit,
-            } => self.map_saved(path, result, then_quit),
-            Action::PresetSaved {
-                path,
-                preset,
-                result,
-            } => self.preset_saved(path, preset, result),
-            Action::PresetLoaded { path, result } => self.preset_loaded(path, result),
-            Action::MapLoaded { path, result } => self.map_loaded(path, result),
-            Action::Listed(l) => self.listed(l),
-            Action::Job(ev) => self.job_event(ev),
-            Action::FilesWritten { purpose, result } => self.files_written(purpose, result),
-        }
-        self.refresh_guided();
-        std::mem::take(&mut self.pending)
+    /// Exports go to `dir` from now on.
+    pub fn set_export_dir(&mut self, dir: PathBuf) {
+        self.dispatch(Action::Set(Setting::ExportDir(dir)));
     }
 
-    /// Restarts the run with `seed` (after rebuilding on an edited map).
-    pub(crate) fn restart(&mut self, seed: u64, what: &str) {
-        self.sync();
-        let at = self.log_position();
-        self.colony.restart(seed);
-        self.log.restart(at, seed);
-        self.restart_reference(seed);
-        self.run_reset();
-        self.ui.run = Run::Paused;
-        self.ui.say(format!("{what} (seed {seed})"));
-    }
-
-    /// Forgets what was measured about the run (after a restart or a rebuild).
-    pub(crate) fn run_reset(&mut self) {
-        self.pace = Pace::default();
-        self.deaths = Deaths::default();
-        if self.ui.run == Run::ToEnd {
-            self.ui.run = Run::Running;
-        }
-    }
-
-    /// Builds the colony again if the map changed, and plans the baselines anew in the
-    /// background.
-    pub(crate) fn sync(&mut self) {
-        if !self.stale {
-            return;
-        }
-        self.stale = false;
-        let at = self.log_position();
-        match Colony::new(
-            &self.map.grid,
-            self.start,
-            self.target,
-            self.colony.config().clone(),
-            self.colony.seed(),
-        ) {
-            Ok(c) => {
-                self.colony = c;
-                self.log_map(at);
-                self.rebuild_reference();
-            }
-            // S and T are kept free by every edit, so this cannot happen; say so if it does.
-            Err(e) => self.ui.warn(format!("cannot run on this map: {e}")),
-        }
-        self.run_reset();
-        self.replan_baselines();
-    }
-
-    /// Runs any effects left by direct calls (outside [`App::update`]) at once.
-    fn settle(&mut self) {
-        for e in std::mem::take(&mut self.pending) {
-            if let Some(a) = effect::run(e, &mut Inline) {
-                self.dispatch(a);
-            }
-        }
+    /// Makes the panic key panic, for the pseudo-terminal tests of the panic hook (the
+    /// binary does this only when `ANTLAB_TEST_PANIC=1`; nothing else does).
+    pub fn enable_test_panic(&mut self) {
+        self.dispatch(Action::Set(Setting::TestPanic));
     }
 
     /// Runs the colony until its end at once, ignoring the frame budget: for tests and
     /// `antlab render`, never for the interactive loop.
     pub fn finish_now(&mut self) {
-        self.sync();
-        while self.step_colony(Grain::Iteration) {}
-        self.settle();
-        self.say_finished();
+        self.dispatch(Action::AtOnce(AtOnce::ToEnd));
     }
 
     /// One grain at once, outside the interface's budget (see [`App::finish_now`]);
     /// false when the run had already finished.
     pub fn step_raw(&mut self, grain: Grain) -> bool {
-        self.sync();
-        let stepped = match grain {
-            Grain::Run => {
-                let mut any = false;
-                while self.step_colony(Grain::Iteration) {
-                    any = true;
-                }
-                any
-            }
-            g => self.step_colony(g),
-        };
-        self.settle();
-        stepped
+        let finished = !self.is_stale() && self.colony().is_finished();
+        self.dispatch(Action::AtOnce(AtOnce::Steps(grain, 1)));
+        !finished
     }
 
     /// Runs `k` more iterations at once (see [`App::finish_now`]).
     pub fn iterations_now(&mut self, k: usize) {
-        self.sync();
-        for _ in 0..k {
-            if !self.step_colony(Grain::Iteration) {
-                break;
-            }
-        }
-        self.settle();
+        self.dispatch(Action::AtOnce(AtOnce::Steps(Grain::Iteration, k)));
     }
 
     /// Validates `name = value` and applies it live, or refuses it with the reason (what
@@ -615,7 +521,7 @@ impl App {
     }
 
     /// A preset file changed on disk (what the watcher reports).
-    pub fn apply_preset(&mut self, preset: Result<Preset, crate::preset::PresetError>) {
+    pub fn apply_preset(&mut self, preset: Result<Preset, PresetError>) {
         self.dispatch(Action::PresetChanged(preset));
     }
 
@@ -623,19 +529,1020 @@ impl App {
     pub fn apply_map(&mut self, map: Result<Map, crate::grid::MapError>) {
         self.dispatch(Action::MapChanged(map));
     }
+
+    // ----- the one place where things change ----------------------------------------
+
+    /// Applies one action and returns the effects it asks for (saves, loads, jobs,
+    /// terminal actions, exports), in order, for the caller to run. Nothing else changes
+    /// the app, and `update` itself touches no file, thread or terminal; the one outside
+    /// thing it reads is the clock, for the colony's per-frame time budget on
+    /// [`Action::Tick`].
+    #[must_use = "the effects must be run (App::apply does)"]
+    pub fn update(&mut self, action: Action) -> Vec<Effect> {
+        // A setting or a warning changes nothing a guided optimum depends on.
+        let refresh = !matches!(action, Action::Set(_) | Action::Warn(_));
+        match action {
+            Action::Command(c) => self.command(c),
+            Action::Type(c) => self.ui.edit_prompt(|t| t.push(c)),
+            Action::Tick => self.tick(),
+            Action::Pointer(p) => self.pointer(p),
+            Action::Resize(w, h) => {
+                self.ui.size = (w, h);
+                // A large map opens where S is (until the view is moved).
+                if self.ui.view == Default::default() {
+                    self.ensure_visible(self.workspace.start());
+                }
+                self.clamp_view();
+            }
+            Action::Terminated(n) => {
+                self.terminated_by = Some(n);
+                self.ui.quit = true;
+            }
+            Action::SetParam { name, value } => self.set_param_text(&name, &value),
+            Action::AtOnce(at) => self.at_once(at),
+            Action::Set(s) => self.set(s),
+            Action::Warn(w) => self.ui.warn(w),
+            Action::PresetChanged(r) => {
+                if self.preset.is_news(&r) {
+                    self.apply_preset_as(r, "reloaded");
+                }
+            }
+            Action::PresetRemoved => self.ui.warn(format!(
+                "the preset file was removed: the current values keep running ({} saves them again)",
+                self.key(Command::SavePreset)
+            )),
+            Action::MapChanged(r) => {
+                if self.workspace.file_changed(r, cx!(self)) == Replaced::Installed {
+                    self.map_replaced("the map file changed: reloaded, run restarted");
+                }
+            }
+            Action::MapRemoved => {
+                self.ui.warn(format!(
+                    "the map file was removed: the map in the workbench is kept ({} saves it again)",
+                    self.key(Command::SaveMap)
+                ));
+                self.workspace.file_removed();
+            }
+            Action::MapSaved {
+                path,
+                result,
+                then_quit,
+            } => {
+                if self.workspace.saved(path, result, cx!(self)) && then_quit {
+                    self.ui.quit = true;
+                }
+            }
+            Action::PresetSaved {
+                path,
+                preset,
+                result,
+            } => {
+                if self.preset.saved(&path, preset, result, cx!(self)) {
+                    Log::save_beside(&path, &self.tuning_log_now(), cx!(self));
+                    self.effect(Effect::WatchPreset(Some(path)));
+                }
+            }
+            Action::PresetLoaded { path, result } => self.preset_loaded(path, result),
+            Action::MapLoaded { path, result } => {
+                let opened = self.workspace.map_loaded(path, result, cx!(self));
+                if let Some(o) = opened {
+                    self.map_opened(o);
+                }
+            }
+            Action::Listed(l) => self.listed(l),
+            Action::Job(ev) => self.job_event(ev),
+            Action::FilesWritten { purpose, result } => self.files_written(purpose, result),
+        }
+        if refresh {
+            self.refresh_guided();
+        }
+        self.outbox.take()
+    }
+
+    /// Asks for `effect` (run by whoever applies the action).
+    fn effect(&mut self, effect: Effect) {
+        cx!(self).effect(effect);
+    }
+
+    fn set(&mut self, setting: Setting) {
+        match setting {
+            Setting::Keymap(k) => {
+                self.keymap = *k;
+                if self.ui.message.text.ends_with("lists every key") {
+                    self.greet();
+                }
+            }
+            Setting::ExportDir(dir) => self.export_dir = dir,
+            Setting::TestPanic => self.test_panic = true,
+            Setting::Color(on) => self.ui.color = on,
+            Setting::Interactive(on) => self.ui.interactive = on,
+            Setting::Overlays(o) => self.ui.overlays = o,
+        }
+    }
+
+    /// What a key's command does: routed to the component it concerns.
+    fn command(&mut self, c: Command) {
+        let cursor = self.ui.editor.cursor;
+        match c {
+            Command::ForceQuit => self.ui.quit = true,
+            Command::Suspend => self.effect(Effect::Terminal(TerminalEffect::Suspend {
+                mouse: self.ui.mouse,
+            })),
+            Command::Redraw => self.effect(Effect::Terminal(TerminalEffect::Redraw)),
+            Command::Help => self.ui.open_help(),
+            Command::CloseHelp | Command::CloseVerdict => self.ui.close_popup(),
+            Command::HelpScroll(d) => {
+                let (w, h) = self.ui.size;
+                let max = help_layout(Rect::new(0, 0, w, h), &self.keymap.help_rows()).max_scroll();
+                self.ui.scroll_help(d, max);
+            }
+            Command::Quit => self.quit(),
+            Command::ToggleEdit => self.toggle_edit(),
+            Command::SaveMap => self.workspace.save(false, cx!(self)),
+            Command::SaveMapAs => self.workspace.ask_save_as(cx!(self)),
+            Command::SavePreset => self.preset.ask_path(cx!(self)),
+            Command::OpenPresets => self.preset.open_list(cx!(self)),
+            Command::OpenMaps => self.workspace.open_maps(cx!(self)),
+            Command::Zoom => self.zoom(),
+            Command::Toggle(o) => self.ui.toggle_overlay(o),
+            Command::CycleBaseline => self.cycle_baseline(),
+            Command::Scroll(dr, dc) => {
+                let size = self.ui.size;
+                self.ui.view.scroll(dr, dc, size, self.workspace.grid());
+            }
+            Command::Cancel => self.cancel(),
+            Command::MouseCapture => self.toggle_mouse(),
+            Command::Messages => self.ui.open_messages(),
+            Command::TuningLog => {
+                let rows = self.bench.log().rows();
+                let last = rows.len() - 1;
+                self.ui.open_picker(PickerKind::TuningLog(rows), last);
+            }
+            Command::Export => self.export(),
+            Command::TestPanic => {
+                if self.test_panic {
+                    panic!("ANTLAB_TEST_PANIC test hook: `!` pressed");
+                }
+            }
+            Command::ToggleRun => self.toggle_run(),
+            Command::Step(g) => self.step_now(g),
+            Command::RunToEnd => self.run_to_end(),
+            Command::Restart => self.restart(self.bench.seed(), "restarted"),
+            Command::RestartNewSeed => {
+                let seed = self.bench.seed().wrapping_add(1);
+                self.restart(seed, "restarted with a new seed");
+            }
+            Command::Faster => self.ui.change_speed(1),
+            Command::Slower => self.ui.change_speed(-1),
+            Command::Variant(v) => self.set_variant(v),
+            Command::SelectParam(d) => {
+                let n = PARAMS.len() as i32;
+                self.ui.selected = (self.ui.selected as i32 + d).rem_euclid(n) as usize;
+            }
+            Command::ChangeParam(d) => {
+                let spec = self.selected_spec();
+                let value = spec.stepped(self.bench.config(), d);
+                self.set_param_value(spec.name, value);
+            }
+            Command::TypeParam => {
+                let spec = self.selected_spec();
+                let current = spec.get(self.bench.config()).to_string();
+                self.ui.open_prompt(PromptKind::Param(spec.name), &current);
+            }
+            Command::ResetParam => self.reset_param(),
+            Command::ResetParams => self.reset_params(),
+            Command::PinReference => self.pin_reference(),
+            Command::DropReference => self.bench.reference_mut().drop_reference(cx!(self)),
+            Command::CycleMapView => self.bench.reference_mut().cycle_view(cx!(self)),
+            Command::Verdict => self.verdict(),
+            Command::VerdictSeeds => self.bench.reference().ask_seeds(cx!(self)),
+            Command::MoveCursor(dr, dc) => {
+                let p = self.workspace.moved(cursor, dr, dc);
+                self.ui.editor.cursor = p;
+                self.ensure_visible(p);
+                self.ui.say(self.workspace.cursor_info(p));
+            }
+            Command::ToggleObstacle => self.workspace.toggle_obstacle(cursor, cx!(self)),
+            Command::PutStart => self.workspace.put_endpoint(cursor, true, cx!(self)),
+            Command::PutTarget => self.workspace.put_endpoint(cursor, false, cx!(self)),
+            Command::Undo => {
+                if self.workspace.undo(cx!(self)) {
+                    self.ui.editor.cursor = self.workspace.start();
+                    self.clamp_view();
+                }
+            }
+            Command::ClearMap => self.workspace.clear(cx!(self)),
+            Command::ToggleEraser => {
+                let e = &mut self.ui.editor;
+                e.eraser = !e.eraser;
+                let tool = if e.eraser { "erase" } else { "paint" };
+                self.ui.say(format!(
+                    "mouse tool: {tool} (the right button or shift always erases)"
+                ));
+            }
+            Command::NewMap => self.ui.open_prompt(PromptKind::NewMap, "40x40"),
+            Command::RandomMap => self.workspace.ask_random_map(cx!(self)),
+            Command::PickerMove(d) => self.ui.move_picker(d),
+            Command::PickerChoose => self.choose(),
+            Command::PromptSubmit => self.submit_prompt(),
+            Command::PromptBackspace => self.ui.edit_prompt(|t| {
+                t.pop();
+            }),
+            Command::PromptClear => self.ui.edit_prompt(String::clear),
+            Command::Answer(a) => self.answer(a),
+        }
+    }
+
+    // ----- what one component's change means for the others ------------------------
+
+    /// Builds the colonies again if the map changed, and plans the baselines anew in the
+    /// background.
+    fn sync(&mut self) {
+        if !self.workspace.take_stale() {
+            return;
+        }
+        self.bench.rebuild(&self.workspace, cx!(self));
+        self.replan_baselines();
+    }
+
+    fn replan_baselines(&mut self) {
+        let ws = &self.workspace;
+        let rule = self.bench.config().params.diagonal;
+        self.baselines
+            .replan(ws.grid(), ws.start(), ws.target(), rule, cx!(self));
+    }
+
+    /// Starts a guided-optimum job when the map, S, T or the guidance setting changed
+    /// since the last one; after every action.
+    fn refresh_guided(&mut self) {
+        if self.workspace.is_stale() {
+            return; // the map is rebuilt on the next frame, with a new generation
+        }
+        let now = self.scene().guided_for();
+        let (grid, config) = (self.workspace.grid(), self.bench.config());
+        self.guided.refresh(now, grid, config, cx!(self));
+    }
+
+    /// Restarts the run with `seed` (after rebuilding on an edited map).
+    fn restart(&mut self, seed: u64, what: &str) {
+        self.sync();
+        self.bench.restart(seed, cx!(self));
+        self.ui.run = Run::Paused;
+        self.ui.say(format!("{what} (seed {seed})"));
+    }
+
+    /// Applies a validated configuration (after rebuilding on an edited map).
+    fn apply_config(&mut self, next: Config, what: &str) {
+        self.sync();
+        if self.bench.reconfigure(next, what, cx!(self)) {
+            self.replan_baselines();
+        }
+    }
+
+    /// The workspace took a map from its file: the colonies run on it, the view keeps it
+    /// in sight.
+    fn map_replaced(&mut self, what: &str) {
+        self.keep_cursor_on_map();
+        self.sync();
+        self.ui.say(format!("{what} (seed {})", self.bench.seed()));
+    }
+
+    /// The workspace opened another map: the colonies run on it, the view starts at S.
+    fn map_opened(&mut self, opened: super::model::workspace::Opened) {
+        self.keep_cursor_on_map();
+        self.sync();
+        let s = self.workspace.start();
+        self.ui.view = Default::default();
+        self.ui.editor.cursor = s;
+        self.clamp_view();
+        self.ui
+            .say(opened.message(s, self.workspace.target(), self.bench.seed()));
+    }
+
+    fn keep_cursor_on_map(&mut self) {
+        if !self.workspace.grid().contains(self.ui.editor.cursor) {
+            self.ui.editor.cursor = self.workspace.start();
+        }
+        self.clamp_view();
+    }
+
+    fn clamp_view(&mut self) {
+        let size = self.ui.size;
+        self.ui.view.clamp(size, self.workspace.grid());
+    }
+
+    fn ensure_visible(&mut self, p: Pos) {
+        let size = self.ui.size;
+        self.ui.view.ensure_visible(p, size, self.workspace.grid());
+    }
+
+    // ----- tuning -------------------------------------------------------------------
+
+    fn selected_spec(&self) -> &'static ParamSpec {
+        &PARAMS[self.ui.selected.min(PARAMS.len() - 1)]
+    }
+
+    /// Parses a typed `name = value` and applies it live, or refuses it with the reason.
+    fn set_param_text(&mut self, name: &str, text: &str) {
+        match registry::lookup(name).and_then(|spec| spec.parse(text)) {
+            Ok(value) => self.set_param_value(name, value),
+            Err(e) => self.refuse(name, e),
+        }
+    }
+
+    /// Validates `name = value` and applies it live, or refuses it with the reason.
+    pub fn set_param_value(&mut self, name: &str, value: Value) {
+        let mut next = self.bench.config().clone();
+        match next.set_value(name, value) {
+            Ok(()) => {
+                let shown = next.value(name).unwrap_or(value);
+                self.apply_config(next, &format!("{name} = {shown}"));
+            }
+            Err(e) => self.refuse(name, e),
+        }
+    }
+
+    fn refuse(&mut self, name: &str, e: impl std::fmt::Display) {
+        let kept = self
+            .bench
+            .config()
+            .value(name)
+            .map_or(String::new(), |v| v.to_string());
+        self.ui.warn(format!("refused: {e} (kept {name} = {kept})"));
+    }
+
+    /// `1`–`5`: the Table 1 variant's switches, keeping every number.
+    fn set_variant(&mut self, v: Variant) {
+        let mut next = self.bench.config().clone();
+        next.strategies = v.strategies();
+        self.apply_config(next, &format!("variant {}", v.name()));
+    }
+
+    /// The selected parameter back to the preset's value.
+    fn reset_param(&mut self) {
+        let spec = self.selected_spec();
+        let want = spec.get(self.preset.config());
+        if spec.get(self.bench.config()) == want {
+            self.ui.say(format!(
+                "{} = {want} already (the preset's value)",
+                spec.name
+            ));
+            return;
+        }
+        self.set_param_value(spec.name, want);
+    }
+
+    /// Every parameter back to the preset's values.
+    fn reset_params(&mut self) {
+        let next = self.preset.config().clone();
+        let changes: Vec<String> = registry::differences(self.bench.config(), &next)
+            .into_iter()
+            .map(|(p, now, back)| format!("{} {now} → {back}", p.name))
+            .collect();
+        if changes.is_empty() {
+            self.ui.say(format!(
+                "every value is the preset's already ({})",
+                self.preset.label()
+            ));
+            return;
+        }
+        let what = format!("reset to the preset: {}", changes.join(", "));
+        self.apply_config(next, &what);
+    }
+
+    /// A preset (loaded or reloaded, `done` says which) applied like key presses: numbers
+    /// live, a restart only when a switch changed; a broken one shows its error and the
+    /// last good values keep running. True when it was valid (applied, or equal to the
+    /// running values).
+    fn apply_preset_as(&mut self, preset: Result<Preset, PresetError>, done: &str) -> bool {
+        let preset = match preset {
+            Ok(p) => p,
+            Err(e) => {
+                // The position first: a long path must not push it off the line.
+                self.ui.warn(format!(
+                    "{e} — preset not applied, the last good values keep running"
+                ));
+                return false;
+            }
+        };
+        let next = preset.config();
+        if let Err(e) = next.validate() {
+            self.ui.warn(format!(
+                "preset {}: {e} — not applied, the last good values keep running",
+                preset.name
+            ));
+            return false;
+        }
+        let changes: Vec<String> = registry::differences(self.bench.config(), &next)
+            .into_iter()
+            .map(|(p, a, b)| format!("{} {a} → {b}", p.name))
+            .collect();
+        self.preset.loaded(&preset);
+        if changes.is_empty() {
+            self.ui
+                .say(format!("preset {} {done}: nothing changed", preset.name));
+            return true;
+        }
+        let what = format!("preset {} {done}: {}", preset.name, changes.join(", "));
+        self.apply_config(next, &what);
+        true
+    }
+
+    /// A preset file read for the picker: applied like a live reload and watched from now
+    /// on; a broken file shows its error and keeps the current values.
+    fn preset_loaded(&mut self, path: PathBuf, result: Result<Preset, PresetError>) {
+        self.preset.forget_own_save();
+        match result {
+            Ok(p) => {
+                if self.apply_preset_as(Ok(p), "loaded") {
+                    self.preset.set_path(Some(path), cx!(self));
+                }
+            }
+            Err(e) => self.ui.warn(format!(
+                "{e} — preset not loaded, the current values keep running ({} lists the presets again)",
+                self.key(Command::OpenPresets)
+            )),
+        }
+    }
+
+    // ----- the reference A ----------------------------------------------------------
+
+    /// Pins the live settings and seed as A (again: B becomes the new A); both colonies
+    /// restart together from iteration 1 with the same seed.
+    fn pin_reference(&mut self) {
+        self.sync();
+        if let Some(what) = self.bench.pin(&self.workspace, &self.preset, cx!(self)) {
+            self.restart(self.bench.seed(), &what);
+        }
+    }
+
+    /// The verdict key: the last verdict again, or a new one in the background.
+    fn verdict(&mut self) {
+        if self.verdict_running() {
+            self.ui.warn(format!(
+                "a verdict is running (progress below; {} cancels it)",
+                self.key(Command::Cancel)
+            ));
+            return;
+        }
+        self.sync();
+        let inputs = self.scene().verdict_inputs();
+        let diagonal = inputs.b.params.diagonal;
+        let ws = &self.workspace;
+        let cx = cx!(self);
+        self.bench
+            .reference_mut()
+            .verdict(inputs, || ws.problem(diagonal), cx);
+    }
+
+    // ----- running ------------------------------------------------------------------
+
+    /// One frame passed: rebuild on an edited map, and run within the budget.
+    fn tick(&mut self) {
+        self.sync();
+        if !self.ui.running() || self.ui.mode.is_editing() {
+            return;
+        }
+        let (speed, now) = (self.ui.speed(), self.scene().guided_for());
+        let (guided, grid) = (&self.guided, self.workspace.grid());
+        let cx = cx!(self);
+        self.bench
+            .frame(speed, &mut |b| guided.tell_if_all_died(now, b, grid, cx));
+        self.follow_moving_ant();
+        if self.bench.colony().is_finished() {
+            self.ui.run = Run::Paused;
+            self.bench.say_finished(cx!(self));
+        }
+    }
+
+    /// One move, ant or iteration now.
+    fn step_now(&mut self, grain: Grain) {
+        self.sync();
+        if self.ui.mode.is_editing() {
+            self.ui.warn(format!(
+                "leave edit mode ({}) to step the colony",
+                self.key(Command::ToggleEdit)
+            ));
+            return;
+        }
+        self.ui.run = Run::Paused;
+        let now = self.scene().guided_for();
+        let (guided, grid) = (&self.guided, self.workspace.grid());
+        let cx = cx!(self);
+        let stepped = self
+            .bench
+            .step_timed(grain, &mut |b| guided.tell_if_all_died(now, b, grid, cx));
+        let Some(ended) = stepped else {
+            self.bench.say_finished(cx!(self));
+            return;
+        };
+        self.follow_moving_ant();
+        let what = match grain {
+            Grain::Move => "one move",
+            Grain::Ant => "one ant",
+            Grain::Iteration => "one iteration",
+            Grain::Run => "the whole run",
+        };
+        if self.bench.colony().is_finished() {
+            self.bench.say_finished(cx!(self));
+        } else {
+            // The statistics' k/K, so the two never disagree.
+            self.ui.say(format!(
+                "{what}: iteration {}",
+                self.bench.iteration_label()
+            ));
+            if ended {
+                let cx = cx!(self);
+                self.guided
+                    .tell_if_all_died(now, self.bench.colony(), self.workspace.grid(), cx);
+            }
+        }
+    }
+
+    /// Colony work at once, outside the frame budget.
+    fn at_once(&mut self, at: AtOnce) {
+        self.sync();
+        let now = self.scene().guided_for();
+        let (guided, grid) = (&self.guided, self.workspace.grid());
+        let cx = cx!(self);
+        let mut told = |b: &Colony| guided.tell_if_all_died(now, b, grid, cx);
+        match at {
+            AtOnce::ToEnd => {
+                self.bench.at_once(Grain::Run, 1, &mut told);
+                self.bench.say_finished(cx!(self));
+            }
+            AtOnce::Steps(grain, times) => self.bench.at_once(grain, times, &mut told),
+        }
+    }
+
+    /// While stepping move by move, the view follows the moving ant.
+    fn follow_moving_ant(&mut self) {
+        let c = self.bench.colony();
+        if !c.in_iteration() {
+            return;
+        }
+        let Some(ant) = c.current_ant().and_then(|i| c.ants().get(i)) else {
+            return;
+        };
+        let grid = self.workspace.grid();
+        let p = grid.pos(ant.position());
+        let size = self.ui.size;
+        self.ui.view.follow(p, size, grid);
+    }
+
+    /// Whether the colony may start running now; says why not when it may not.
+    fn may_run(&mut self) -> bool {
+        if self.ui.mode.is_editing() {
+            self.ui.warn(format!(
+                "leave edit mode ({}) to run the colony",
+                self.key(Command::ToggleEdit)
+            ));
+            return false;
+        }
+        if self.bench.colony().is_finished() {
+            self.bench.say_finished(cx!(self));
+            return false;
+        }
+        true
+    }
+
+    fn toggle_run(&mut self) {
+        if !self.may_run() {
+            return;
+        }
+        if self.ui.running() {
+            self.ui.run = Run::Paused;
+            self.ui.say("paused");
+        } else {
+            self.ui.run = Run::Running;
+            self.ui
+                .say(format!("running at {}", self.ui.speed().label()));
+        }
+    }
+
+    fn run_to_end(&mut self) {
+        if !self.may_run() {
+            return;
+        }
+        self.ui.run = Run::ToEnd;
+        self.ui.say(format!(
+            "running to the end at full speed ({} pauses)",
+            self.key(Command::ToggleRun)
+        ));
+    }
+
+    // ----- the interface ------------------------------------------------------------
+
+    fn toggle_edit(&mut self) {
+        self.ui.editor.drag = None;
+        if !self.ui.mode.is_editing() {
+            self.ui.mode = Mode::Edit;
+            self.ui.run = Run::Paused;
+            let c = self.ui.editor.cursor;
+            self.ensure_visible(c);
+            self.ui.say(format!(
+                "edit mode: {} — each edit restarts the run on the new map (same seed)",
+                self.workspace.cursor_info(c)
+            ));
+        } else {
+            self.ui.mode = Mode::Normal;
+            self.sync();
+            self.ui.say(if self.workspace.is_dirty() {
+                format!(
+                    "left edit mode: unsaved edits ({} saves)",
+                    self.key(Command::SaveMap)
+                )
+            } else {
+                "left edit mode".to_string()
+            });
+        }
+    }
+
+    fn zoom(&mut self) {
+        self.ui.view.zoomed_out = !self.ui.view.zoomed_out;
+        self.clamp_view();
+        let c = if self.ui.mode.is_editing() {
+            self.ui.editor.cursor
+        } else {
+            self.workspace.start()
+        };
+        self.ensure_visible(c);
+        self.ui.say(if self.ui.view.zoomed_out {
+            "zoomed out: one character per cell"
+        } else {
+            "zoomed in: two characters per cell"
+        });
+    }
+
+    /// No baseline → A* → … → fewest-turns → none.
+    fn cycle_baseline(&mut self) {
+        let next = match self.ui.overlays.baseline {
+            None => Some(Algo::ALL[0]),
+            Some(a) => {
+                let i = Algo::ALL.iter().position(|&b| b == a).unwrap_or(0);
+                Algo::ALL.get(i + 1).copied()
+            }
+        };
+        self.ui.overlays.baseline = next;
+        match next.and_then(|a| self.baselines.get(a)) {
+            Some(r) if r.found => self.ui.say(format!(
+                "baseline {}: length {:.4}, {} turns",
+                r.algo.name(),
+                r.length,
+                r.turns
+            )),
+            Some(r) => self
+                .ui
+                .say(format!("baseline {}: T is unreachable", r.algo.name())),
+            None => self.ui.say("baseline path hidden"),
+        }
+    }
+
+    fn toggle_mouse(&mut self) {
+        self.ui.mouse = !self.ui.mouse;
+        self.effect(Effect::Terminal(TerminalEffect::MouseCapture(
+            self.ui.mouse,
+        )));
+        let key = self.key(Command::MouseCapture);
+        if self.ui.mouse {
+            self.ui.say(format!(
+                "mouse captured again: clicks and drags paint the map ({key} frees it)"
+            ));
+        } else {
+            self.ui.say(format!(
+                "mouse freed: select and copy text with it ({key} takes it back)"
+            ));
+        }
+    }
+
+    /// Esc: close what is open, leave edit mode, or cancel the newest background job.
+    fn cancel(&mut self) {
+        match &self.ui.mode {
+            Mode::Picker { .. } => {
+                self.ui.close_popup();
+                self.ui.say("closed, nothing chosen");
+            }
+            Mode::Prompt { .. } | Mode::Question { .. } => {
+                self.ui.close_popup();
+                self.ui.say("cancelled");
+            }
+            Mode::Help { .. } | Mode::Verdict { .. } => self.ui.close_popup(),
+            Mode::Edit => self.toggle_edit(),
+            Mode::Normal => {
+                if let Some(what) = cx!(self).cancel_newest_job() {
+                    self.ui.say(format!("cancelling: {what}"));
+                }
+            }
+        }
+    }
+
+    fn quit(&mut self) {
+        if self.workspace.is_dirty() {
+            self.ui.ask(Question::Quit);
+        } else {
+            self.ui.quit = true;
+        }
+    }
+
+    /// The prompt's line, handed to what it was typed for.
+    fn submit_prompt(&mut self) {
+        let Mode::Prompt { prompt, .. } = &self.ui.mode else {
+            return;
+        };
+        let Prompt { kind, text } = prompt.clone();
+        self.ui.close_popup();
+        match kind {
+            PromptKind::Param(name) => self.set_param_text(name, &text),
+            PromptKind::SaveAs => self.workspace.save_as(text.trim(), cx!(self)),
+            PromptKind::NewMap => {
+                if self.workspace.new_map(&text, cx!(self)) {
+                    self.ui.editor.cursor = self.workspace.start();
+                    self.ui.view = Default::default();
+                }
+            }
+            PromptKind::RandomMap => {
+                let (seed, rule) = (self.bench.seed(), self.bench.config().params.diagonal);
+                self.workspace.random_map(&text, seed, rule, cx!(self));
+            }
+            PromptKind::SavePreset => {
+                let (config, seed) = (self.bench.config(), self.bench.seed());
+                self.preset.save_to(text.trim(), config, seed, cx!(self));
+            }
+            PromptKind::OpenMap => self.workspace.open_map_path(text.trim(), cx!(self)),
+            PromptKind::VerdictSeeds => {
+                self.bench.reference_mut().set_seeds(text.trim(), cx!(self))
+            }
+        }
+    }
+
+    /// A folder listing came back: open the picker it was for.
+    fn listed(&mut self, listing: Listing) {
+        match listing {
+            Listing::Presets { entries, current } => self
+                .ui
+                .open_picker(PickerKind::Presets(entries), current.unwrap_or(0)),
+            Listing::Maps { entries, current } => {
+                // The first file (after "type a path") unless the loaded map is listed.
+                let first = current.unwrap_or(usize::from(entries.len() > 1));
+                self.ui.open_picker(PickerKind::Maps(entries), first)
+            }
+        }
+    }
+
+    /// Enter in a list: does what the chosen row offers, and closes the list.
+    fn choose(&mut self) {
+        let Mode::Picker { picker, .. } = &self.ui.mode else {
+            return;
+        };
+        let (kind, selected) = (picker.kind.clone(), picker.selected);
+        self.ui.close_popup();
+        match kind {
+            PickerKind::Presets(entries) => match entries.into_iter().nth(selected) {
+                Some(PresetEntry::Shipped(name)) => {
+                    if let Some(p) = builtin::builtin(name)
+                        && self.apply_preset_as(Ok(p), "loaded")
+                    {
+                        self.preset.set_path(None, cx!(self));
+                    }
+                    self.preset.forget_own_save();
+                }
+                Some(PresetEntry::File(path)) => self.effect(Effect::LoadPreset(path)),
+                None => {}
+            },
+            PickerKind::Maps(entries) => {
+                if let Some(e) = entries.into_iter().nth(selected) {
+                    self.workspace.choose_map(e, cx!(self));
+                }
+            }
+            PickerKind::Problems {
+                map,
+                path,
+                problems,
+            } => {
+                if let Some(s) = problems.get(selected) {
+                    let (start, goal) = (Some(s.start), Some(s.goal));
+                    let opened = self.workspace.offer(*map, path, start, goal, cx!(self));
+                    if let Some(o) = opened {
+                        self.map_opened(o);
+                    }
+                }
+            }
+            PickerKind::Messages(_) | PickerKind::TuningLog(_) => {}
+        }
+    }
+
+    fn answer(&mut self, a: Answer) {
+        let Mode::Question { question, .. } = &self.ui.mode else {
+            return;
+        };
+        let question = question.clone();
+        let closes = match (&question, a) {
+            (Question::Quit, Answer::Yes) => false,
+            (Question::Quit, Answer::SaveFirst) => true,
+            // An answer this question does not take: keep asking.
+            (_, Answer::SaveFirst) => false,
+            _ => true,
+        };
+        if closes {
+            self.ui.close_popup();
+        }
+        match (question, a) {
+            (Question::Quit, Answer::Yes) => self.ui.quit = true,
+            (Question::Quit, Answer::SaveFirst) => self.workspace.save(true, cx!(self)),
+            (Question::Quit, Answer::No) => self.ui.say("not quitting"),
+            (Question::ReloadMap(map), Answer::Yes) => {
+                if self.workspace.replace(*map, cx!(self)) == Replaced::Installed {
+                    self.map_replaced("reloaded the map file");
+                }
+            }
+            (Question::ReloadMap(_), Answer::No) => self
+                .ui
+                .say("kept the edited map (the file on disk differs)"),
+            (Question::ReplaceMapFile(path), Answer::Yes) => {
+                self.workspace.save_to(path, true, false, cx!(self))
+            }
+            (Question::ReplacePresetFile(path), Answer::Yes) => {
+                let (config, seed) = (self.bench.config(), self.bench.seed());
+                self.preset
+                    .save_to_path(path, true, config, seed, cx!(self));
+            }
+            (Question::ReplaceMapFile(p) | Question::ReplacePresetFile(p), Answer::No) => self
+                .ui
+                .say(format!("not saved: {} kept as it was", p.display())),
+            (Question::DiscardEdits(new), Answer::Yes) => {
+                if let Some(o) = self.workspace.open(*new, cx!(self)) {
+                    self.map_opened(o);
+                }
+            }
+            (Question::DiscardEdits(_), Answer::No) => self.ui.say("kept the edited map"),
+            (_, Answer::SaveFirst) => {}
+        }
+    }
+
+    /// The mouse: a click selects a parameter or (in edit mode) paints a cell, a drag
+    /// paints a line, the wheel scrolls. Where a click lands comes from the layout, the
+    /// same rectangles the frame is drawn in.
+    fn pointer(&mut self, p: super::action::Pointer) {
+        use super::action::Pointer;
+        if !matches!(self.ui.mode, Mode::Normal | Mode::Edit) {
+            return;
+        }
+        let areas = self.areas();
+        if areas.too_small {
+            return;
+        }
+        let vp = self.viewport_in(areas.map);
+        match p {
+            Pointer::Down { x, y, erase } => {
+                if let Some(i) = param_at(areas.params, self.ui.selected, PARAMS.len(), x, y) {
+                    self.ui.selected = i;
+                    return;
+                }
+                let Some(cell) = vp.cell_at(x, y) else {
+                    return;
+                };
+                if self.ui.mode != Mode::Edit {
+                    self.ui.say(format!(
+                        "{cell}: press {} to edit the map, then click and drag to paint",
+                        self.key(Command::ToggleEdit)
+                    ));
+                    return;
+                }
+                let erase = erase || self.ui.editor.eraser;
+                self.workspace.remember();
+                self.ui.editor.cursor = cell;
+                self.workspace.set_cell(cell, !erase);
+                self.ui.editor.drag = Some((cell, erase));
+                self.ui.say(self.workspace.cursor_info(cell));
+            }
+            Pointer::Drag { x, y, .. } => {
+                let (Some((last, erase)), Some(cell)) = (self.ui.editor.drag, vp.cell_at(x, y))
+                else {
+                    return;
+                };
+                // Drag events skip cells when the mouse moves fast: fill the gap.
+                for c in bresenham(last, cell) {
+                    self.workspace.set_cell(c, !erase);
+                }
+                self.ui.editor.cursor = cell;
+                self.ui.editor.drag = Some((cell, erase));
+                self.ui.say(self.workspace.cursor_info(cell));
+            }
+            Pointer::Up => self.ui.editor.drag = None,
+            Pointer::Scroll { down } => {
+                let size = self.ui.size;
+                let d = if down { 3 } else { -3 };
+                self.ui.view.scroll(d, 0, size, self.workspace.grid());
+            }
+        }
+    }
+
+    // ----- export and files ---------------------------------------------------------
+
+    /// `X`: the five files of the current state (from a list, of the workbench behind it),
+    /// drawn and written by whoever applies the action.
+    fn export(&mut self) {
+        // From a list (the tuning log, messages…): the workbench behind it is exported.
+        if matches!(self.ui.mode, Mode::Picker { .. }) {
+            self.ui.close_popup();
+        }
+        self.sync();
+        let files = vec![
+            (
+                "csv",
+                crate::experiment::output::iterations_csv(self.bench.colony().stats()),
+            ),
+            ("json", self.result_json()),
+            // What led here, for `antlab run --replay` to run again.
+            ("log.ron", self.tuning_log_now().to_ron()),
+        ];
+        self.effect(Effect::Export(effect::Export {
+            dir: self.export_dir.clone(),
+            stem: self.export_stem(),
+            size: self.ui.size,
+            overlays: self.ui.overlays.clone(),
+            files,
+        }));
+    }
+
+    /// What a file write reported.
+    fn files_written(&mut self, purpose: Written, result: Result<Vec<PathBuf>, String>) {
+        match (purpose, result) {
+            (Written::TuningLog { changes }, Ok(paths)) => {
+                let shown = paths
+                    .first()
+                    .map_or(String::new(), |p| p.display().to_string());
+                let preset = self.preset.label();
+                self.ui.say(format!(
+                    "saved preset {preset} and its tuning log {shown} ({changes} change{}); antlab run --replay {shown} re-runs it",
+                    if changes == 1 { "" } else { "s" }
+                ));
+            }
+            (Written::TuningLog { .. }, Err(e)) => self
+                .ui
+                .warn(format!("the preset was saved, but not its tuning log: {e}")),
+            (Written::Export, Ok(paths)) => match export::exported(&paths) {
+                Some(text) => self.ui.say(text),
+                None => self.ui.warn("nothing exported: no files"),
+            },
+            (Written::Export, Err(e)) => self.ui.warn(format!("nothing exported: {e}")),
+        }
+    }
+
+    // ----- background jobs ----------------------------------------------------------
+
+    fn job_event(&mut self, ev: JobEvent) {
+        match ev {
+            JobEvent::Progress { id, done, total } => {
+                if let Some(j) = self.ui.jobs.iter_mut().find(|j| j.id == id) {
+                    (j.done, j.total) = (done, total);
+                }
+            }
+            JobEvent::Done { id, result } => {
+                let Some(i) = self.ui.jobs.iter().position(|j| j.id == id) else {
+                    return;
+                };
+                let job = self.ui.jobs.remove(i);
+                if job.cancelling {
+                    // A superseded job says nothing: a newer one of its kind is on its way.
+                    if !job_running(&self.ui, job.what) {
+                        self.ui.say(format!("cancelled: {}", job.what));
+                    }
+                    return;
+                }
+                self.job_finished(result);
+            }
+        }
+    }
+
+    /// A background job's result, handed to the component that asked for it.
+    fn job_finished(&mut self, result: JobResult) {
+        match result {
+            JobResult::Baselines {
+                generation,
+                results,
+            } => self.baselines.planned_for(generation, results),
+            JobResult::Guided { of, optimum, astar } => {
+                let now = self.scene().guided_for();
+                self.guided.done(of, optimum, astar, now);
+            }
+            JobResult::Verdict(v) => self.bench.reference_mut().verdict_finished(*v, cx!(self)),
+            JobResult::Failed(why) => self.ui.warn(why),
+            JobResult::Cancelled => {}
+        }
+    }
 }
 
-/// Resolves S and T: the given ones, else the map's, else the top-left and bottom-right
-/// free cells (SPEC 2, [`crate::grid::problem::place`]). The flag is true when any was
-/// placed automatically.
-pub(crate) fn endpoints(
-    map: &Map,
-    start: Option<Pos>,
-    target: Option<Pos>,
-) -> Option<(Pos, Pos, bool)> {
-    let (start, target) = (start.or(map.start), target.or(map.target));
-    let placed = start.is_none() || target.is_none();
-    crate::grid::problem::place(&map.grid, start, target).map(|(s, t)| (s, t, placed))
+impl<'a> From<&'a App> for Scene<'a> {
+    fn from(app: &'a App) -> Scene<'a> {
+        app.scene()
+    }
+}
+
+impl<'a> From<&'a mut App> for Scene<'a> {
+    fn from(app: &'a mut App) -> Scene<'a> {
+        app.scene()
+    }
 }
 
 /// Colour unless NO_COLOR is set to a non-empty value (https://no-color.org).

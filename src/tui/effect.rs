@@ -4,8 +4,10 @@
 //! `update` as an [`Action`]. So `update` stays a function of the app and the action.
 
 use super::action::Action;
+pub use super::action::Written;
 use super::jobs::{Job, JobContext, JobEvent, JobId};
 use super::mode::{Listing, MapEntry, PresetEntry, SaveError};
+use super::overlay::Overlays;
 use crate::grid::{Map, parse_scen};
 use crate::preset::{Preset, builtin};
 use std::path::{Path, PathBuf};
@@ -53,16 +55,46 @@ pub enum Effect {
         fresh: bool,
         purpose: Written,
     },
+    /// Export the state into `dir`: the frame as `antlab render` prints it (at `size`) and
+    /// the figure with the overlays on, drawn by whoever applies the action (the app has to
+    /// be there to be drawn: [`crate::tui::App::apply`]), then `files` (statistics, result,
+    /// log); all named `STEM.EXT`, written like [`Effect::WriteFiles`] with `fresh`.
+    Export(Export),
 }
 
-/// What a [`Effect::WriteFiles`] is for (how its report is told).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Written {
-    /// A tuning log beside the preset just saved, with this many changes.
-    TuningLog {
-        changes: usize,
-    },
-    Export,
+/// What [`Effect::Export`] writes.
+#[derive(Debug)]
+pub struct Export {
+    pub dir: PathBuf,
+    pub stem: String,
+    /// The terminal size the frame is drawn at.
+    pub size: (u16, u16),
+    /// The overlays the frame shows; the figure draws those it can.
+    pub overlays: Overlays,
+    /// The files that are no pictures, each (extension, text).
+    pub files: Vec<(&'static str, String)>,
+}
+
+impl Export {
+    /// The export as files to write, given the frame and the figure as drawn.
+    pub fn with_pictures(self, frame: String, figure: String) -> Effect {
+        let stem = &self.stem;
+        let mut files = vec![
+            (format!("{stem}.txt"), frame),
+            (format!("{stem}.svg"), figure),
+        ];
+        files.extend(
+            self.files
+                .into_iter()
+                .map(|(x, t)| (format!("{stem}.{x}"), t)),
+        );
+        Effect::WriteFiles {
+            dir: self.dir,
+            files,
+            fresh: true,
+            purpose: Written::Export,
+        }
+    }
 }
 
 /// What only the loop that owns the terminal can do.
@@ -164,6 +196,16 @@ pub fn run(effect: Effect, host: &mut dyn Host) -> Option<Action> {
         } => Some(Action::FilesWritten {
             purpose,
             result: write_files(&dir, &files, fresh),
+        }),
+        // Only the app can draw itself: an export that reaches here unconverted writes
+        // nothing, and says so.
+        Effect::Export(x) => Some(Action::FilesWritten {
+            purpose: Written::Export,
+            result: Err(format!(
+                "{}: the frame of {} was not drawn (exports run through App::apply)",
+                x.dir.display(),
+                x.stem
+            )),
         }),
     }
 }

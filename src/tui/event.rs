@@ -125,8 +125,9 @@ pub fn watch(app: &mut App, tx: &Sender<Event>) -> Option<FileWatcher> {
             Some(w)
         }
         Err(e) => {
-            app.ui
-                .warn(format!("not watching the preset and map files: {e}"));
+            app.dispatch(super::Action::Warn(format!(
+                "not watching the preset and map files: {e}"
+            )));
             None
         }
     }
@@ -239,7 +240,7 @@ pub fn run(
     spawn_input(tx);
     let mut next_tick = Instant::now();
     loop {
-        host.term.draw(|f| view::draw(app, f))?;
+        host.term.draw(|f| view::draw(&*app, f))?;
         if app.should_quit() {
             break;
         }
@@ -273,8 +274,9 @@ pub fn run(
                 app.apply(a, &mut host);
             }
         }
-        for w in host.warnings.drain(..) {
-            app.ui.warn(w);
+        let warnings: Vec<String> = host.warnings.drain(..).collect();
+        for w in warnings {
+            app.apply(super::Action::Warn(w), &mut host);
         }
     }
     signals.close();

@@ -1,52 +1,98 @@
 //! Frames as text: the workbench drawn into a `TestBackend` buffer by the same render
-//! function as the terminal, then printed plain (snapshots, `antlab render`) or with ANSI
-//! colour (`antlab render --color`).
+//! function as the terminal, then printed plain (snapshots, `antlab render`, the export)
+//! or with ANSI colour (`antlab render --color`); and what the export key's files are
+//! called and said to be. Everything here draws a [`Scene`] (an `&App` is one).
 
-use super::app::App;
+use super::view::Scene;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
 use ratatui::style::{Color, Modifier};
 use std::fmt::Write;
 
+/// The folder exports go to unless `--export-dir` says otherwise (beside the working
+/// directory).
+pub const EXPORT_DIR: &str = "antlab-export";
+
 /// The frame the workbench shows at `width × height`.
-pub fn render_buffer(app: &App, width: u16, height: u16) -> Buffer {
+pub fn render_buffer<'a>(scene: impl Into<Scene<'a>>, width: u16, height: u16) -> Buffer {
+    let scene = scene.into();
     let mut term = match Terminal::new(TestBackend::new(width, height)) {
         Ok(t) => t,
         Err(never) => match never {},
     };
-    match term.draw(|f| super::view::draw(app, f)) {
+    match term.draw(|f| super::view::draw(&scene, f)) {
         Ok(f) => f.buffer.clone(),
         Err(never) => match never {},
     }
 }
 
 /// What a printed frame's status line says: map, preset, seed, iterations.
-pub fn summary(app: &App) -> String {
-    let c = app.colony();
-    format!(
-        "{} · preset {} · seed {} · {} of {} iterations",
-        app.map_name(),
-        app.preset_label(),
-        c.seed(),
-        c.iterations_done(),
-        c.iterations_total()
-    )
+pub fn summary<'a>(scene: impl Into<Scene<'a>>) -> String {
+    scene.into().summary()
 }
 
 /// The frame as `antlab render` prints it: no key hints (nobody can press them) and the
-/// [`summary`] on the status line. The app is drawn so and then left as it was.
-pub fn printed(app: &mut App, width: u16, height: u16) -> Buffer {
-    let interactive = std::mem::replace(&mut app.ui.interactive, false);
-    let text = summary(app);
-    let message = std::mem::replace(
-        &mut app.ui.message,
-        super::ui::Message { text, error: false },
-    );
-    let buf = render_buffer(app, width, height);
-    app.ui.interactive = interactive;
-    app.ui.message = message;
-    buf
+/// [`summary`] on the status line.
+pub fn printed<'a>(scene: impl Into<Scene<'a>>, width: u16, height: u16) -> Buffer {
+    render_buffer(scene.into().printed(), width, height)
+}
+
+/// `name` with everything but letters, digits, `.`, `_` and `-` made `-`.
+fn file_part(name: &str) -> String {
+    let s: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-') {
+                c
+            } else {
+                '-'
+            }
+        })
+        .collect();
+    let s = s.trim_matches('-').to_string();
+    if s.is_empty() { "unnamed".into() } else { s }
+}
+
+/// A file's stem, else the name itself.
+fn file_stem(name: &str, path: Option<&std::path::Path>) -> String {
+    path.and_then(|p| p.file_stem())
+        .map_or_else(|| name.to_string(), |s| s.to_string_lossy().into_owned())
+}
+
+/// `MAP-PRESET-seedN-kK`: what the exported files are called (before the extension).
+pub fn stem(scene: &Scene) -> String {
+    let map = file_stem(scene.map_name(), scene.workspace.path());
+    let preset = file_stem(scene.preset_name(), scene.preset.path());
+    let c = scene.colony();
+    format!(
+        "{}-{}-seed{}-k{}",
+        file_part(&map),
+        file_part(&preset),
+        c.seed(),
+        c.iterations_done()
+    )
+}
+
+/// What the status line says of the files an export wrote (short enough for 80
+/// columns): `exported x.{txt,svg,csv,json,log.ron} to dir/`; None when there were none.
+pub fn exported(paths: &[std::path::PathBuf]) -> Option<String> {
+    let first = paths.first()?;
+    let dir = first.parent().unwrap_or(std::path::Path::new("."));
+    let names: Vec<String> = paths
+        .iter()
+        .filter_map(|p| Some(p.file_name()?.to_string_lossy().into_owned()))
+        .collect();
+    // The stem the files share (as the export named them) and what follows it in each
+    // name: `log.ron` for the log, not `ron`.
+    let files = match super::effect::common_stem(names.iter().map(String::as_str)) {
+        Some(at) => {
+            let ends: Vec<&str> = names.iter().map(|n| &n[at + 1..]).collect();
+            format!("{}.{{{}}}", &names[0][..at], ends.join(","))
+        }
+        None => names.join(", "),
+    };
+    Some(format!("exported {files} to {}", dir.join("").display()))
 }
 
 /// One line per row, trailing spaces removed.

@@ -4,10 +4,14 @@
 //! [`JobContext::cancelled`] between pieces of work (Esc cancels the newest job) and may
 //! report progress; what it returns comes back to [`crate::tui::App::update`].
 //!
-//! To add a kind of job: a [`JobResult`] variant for what it returns, a call to
-//! `App::spawn_job(what, move |ctx| …)` where it starts, and a match arm in
-//! `App::job_finished` for its result.
+//! To add a kind of job: a [`JobResult`] variant for what it returns (its payload a type of
+//! this module or of one that imports nothing of the workbench, like
+//! [`super::model::verdict`]), a call to `Ctx::spawn(what, move |ctx| …)` in the
+//! component that starts it, and a match arm in `App::job_finished` that hands the result
+//! to that component.
 
+use crate::experiment::guided::GuidanceKey;
+use crate::grid::Pos;
 use crate::search::SearchResult;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -15,6 +19,32 @@ use std::sync::atomic::{AtomicBool, Ordering};
 /// Which job a report is about.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct JobId(pub u64);
+
+/// What a guided optimum was computed for: the map (by its generation, bumped by every
+/// edit), S, T and the guidance setting.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct GuidedFor {
+    pub generation: u64,
+    pub start: Pos,
+    pub target: Pos,
+    pub key: GuidanceKey,
+}
+
+impl GuidedFor {
+    /// The setting of map `generation`, S, T and `config`.
+    pub fn of(
+        generation: u64,
+        (start, target): (Pos, Pos),
+        config: &crate::colony::Config,
+    ) -> GuidedFor {
+        GuidedFor {
+            generation,
+            start,
+            target,
+            key: GuidanceKey::of(config),
+        }
+    }
+}
 
 /// What a finished job hands back.
 #[derive(Clone, Debug, PartialEq)]
@@ -26,12 +56,12 @@ pub enum JobResult {
     },
     /// The guided optimum (and the A* length) for the setting `of`.
     Guided {
-        of: super::guided::GuidedFor,
+        of: GuidedFor,
         optimum: Arc<crate::colony::GuidedOptimum>,
         astar: Option<f64>,
     },
     /// A verdict of B against A over many seeds.
-    Verdict(Box<super::verdict::VerdictResult>),
+    Verdict(Box<super::model::verdict::VerdictResult>),
     /// The job could not do its work: why, in a line for the status line.
     Failed(String),
     /// The job saw its cancel flag and stopped.

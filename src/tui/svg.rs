@@ -4,7 +4,8 @@
 //! legend entry) and pheromone heat as cell fill opacity; a title naming preset, map, seed and
 //! iteration. The drawing itself is [`crate::figure::map`]; this file only says what to draw.
 
-use super::app::App;
+use super::overlay::Overlays;
+use super::view::Scene;
 use super::view::map::heat_levels;
 use crate::figure::map::{MapFigure, PathLayer, svg};
 use crate::figure::{Marker, Style, style};
@@ -19,6 +20,18 @@ pub struct Figure {
     pub baselines: Vec<Algo>,
 }
 
+impl Figure {
+    /// What a figure of the frame with `overlays` on draws.
+    pub fn of(overlays: &Overlays) -> Figure {
+        Figure {
+            heat: overlays.heat,
+            best: overlays.best,
+            iteration_best: overlays.iteration_best,
+            baselines: overlays.baseline.into_iter().collect(),
+        }
+    }
+}
+
 /// The colony's best path: solid, thick, red (the paper draws its own path in red).
 const BEST: Style = Style {
     color: "#d62728",
@@ -31,13 +44,14 @@ fn label(name: &str, length: f64, turns: usize) -> String {
     format!("{name}: length {length:.2}, {turns} turns")
 }
 
-/// The figure of the app's current state.
-pub fn figure(app: &App, what: &Figure) -> String {
-    let g = &app.map().grid;
-    let c = app.colony();
+/// The figure of the workbench's current state.
+pub fn figure<'a>(scene: impl Into<Scene<'a>>, what: &Figure) -> String {
+    let scene = scene.into();
+    let g = &scene.map().grid;
+    let c = scene.colony();
     let mut paths = Vec::new();
     for &a in &what.baselines {
-        if let Some(r) = app.baseline(a).filter(|r| r.found) {
+        if let Some(r) = scene.baseline(a).filter(|r| r.found) {
             let i = Algo::ALL.iter().position(|&b| b == a).unwrap_or(0);
             paths.push(PathLayer {
                 id: format!("baseline-{}", a.name()),
@@ -67,7 +81,7 @@ pub fn figure(app: &App, what: &Figure) -> String {
         });
     }
     let heat = what.heat.then(|| {
-        heat_levels(app)
+        heat_levels(&scene)
             .iter()
             .map(|&l| l as f64 / 8.0)
             .collect::<Vec<f64>>()
@@ -75,8 +89,8 @@ pub fn figure(app: &App, what: &Figure) -> String {
     svg(&MapFigure {
         title: format!(
             "{} on {} ({}×{}), seed {}, iteration {}/{}",
-            app.preset_name(),
-            app.map_name(),
+            scene.preset_name(),
+            scene.map_name(),
             g.rows(),
             g.cols(),
             c.seed(),
@@ -84,8 +98,8 @@ pub fn figure(app: &App, what: &Figure) -> String {
             c.iterations_total()
         ),
         grid: g,
-        start: app.start(),
-        target: app.target(),
+        start: scene.start(),
+        target: scene.target(),
         heat,
         paths,
         caption: what

@@ -1,75 +1,18 @@
-//! What the interface shows, apart from the domain: the mode, overlays, the selected
-//! parameter, the map cursor and viewport, speed, the messages, the background jobs. The
-//! mouse's hit-test rectangles are not stored here: they come from
-//! [`crate::tui::layout`], a pure function of the terminal size kept in [`Ui::size`].
+//! What the interface shows, apart from the domain: the mode and its pop-ups, overlays, the
+//! selected parameter, the map cursor and viewport, whether and how fast the colony runs,
+//! the messages, the background jobs. The mouse's hit-test rectangles are not stored here:
+//! they come from [`crate::tui::layout`], a pure function of the terminal size kept in
+//! [`Ui::size`]. Every change of the workbench reaches this through
+//! [`crate::tui::App::update`]: directly for what is only the interface's (a pop-up, an
+//! overlay, the speed), through a component's [`crate::tui::ctx::Ctx`] for its messages.
 
-use super::action::{Overlay, Speed};
+use super::action::Speed;
 use super::jobs::Running;
-use super::mode::Mode;
+use super::mode::{Mode, Picker, PickerKind, Prompt, PromptKind, Question};
+pub use super::overlay::{Overlay, Overlays};
+pub use super::viewport::View;
 use crate::grid::Pos;
-use crate::search::Algo;
 use std::collections::VecDeque;
-
-/// Which overlays are on.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Overlays {
-    pub heat: bool,
-    pub best: bool,
-    pub iteration_best: bool,
-    pub ants: bool,
-    pub candidates: bool,
-    /// The baseline whose path is drawn, if any.
-    pub baseline: Option<Algo>,
-}
-
-impl Default for Overlays {
-    fn default() -> Self {
-        Overlays {
-            heat: false,
-            best: true,
-            iteration_best: false,
-            ants: true,
-            candidates: true,
-            baseline: None,
-        }
-    }
-}
-
-impl Overlays {
-    pub fn is_on(&self, o: Overlay) -> bool {
-        match o {
-            Overlay::Heat => self.heat,
-            Overlay::Best => self.best,
-            Overlay::IterationBest => self.iteration_best,
-            Overlay::Ants => self.ants,
-            Overlay::Candidates => self.candidates,
-        }
-    }
-
-    pub fn toggle(&mut self, o: Overlay) -> bool {
-        let slot = match o {
-            Overlay::Heat => &mut self.heat,
-            Overlay::Best => &mut self.best,
-            Overlay::IterationBest => &mut self.iteration_best,
-            Overlay::Ants => &mut self.ants,
-            Overlay::Candidates => &mut self.candidates,
-        };
-        *slot = !*slot;
-        *slot
-    }
-
-    /// Every overlay off (what `antlab render` starts from).
-    pub fn none() -> Overlays {
-        Overlays {
-            heat: false,
-            best: false,
-            iteration_best: false,
-            ants: false,
-            candidates: false,
-            baseline: None,
-        }
-    }
-}
 
 /// The message on the status line and whether it reports a problem.
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
@@ -87,15 +30,6 @@ pub struct Editor {
     /// The last cell of a mouse drag (for the Bresenham line to the next one) and whether
     /// the drag erases.
     pub drag: Option<(Pos, bool)>,
-}
-
-/// Which part of the map is on screen: the top-left cell shown, and the zoom.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub struct View {
-    pub row: usize,
-    pub col: usize,
-    /// One character per cell instead of two.
-    pub zoomed_out: bool,
 }
 
 /// Whether the colony runs by itself.
@@ -187,6 +121,112 @@ impl Ui {
             text: text.into(),
             error: true,
         });
+    }
+
+    /// The run restarted: a run to the end goes on at the chosen speed.
+    pub fn run_restarted(&mut self) {
+        if self.run == Run::ToEnd {
+            self.run = Run::Running;
+        }
+    }
+
+    pub fn change_speed(&mut self, delta: i32) {
+        let last = Speed::LEVELS.len() as i32 - 1;
+        if self.run == Run::ToEnd {
+            self.run = Run::Running;
+        }
+        self.speed = (self.speed as i32 + delta).clamp(0, last) as usize;
+        self.say(format!("speed {}", self.speed().label()));
+    }
+
+    pub fn toggle_overlay(&mut self, o: Overlay) {
+        let on = self.overlays.toggle(o);
+        let name = match o {
+            Overlay::Heat => "pheromone heat",
+            Overlay::Best => "best path",
+            Overlay::IterationBest => "iteration's best path",
+            Overlay::Ants => "ants",
+            Overlay::Candidates => "candidates",
+        };
+        self.say(format!("{name} {}", if on { "shown" } else { "hidden" }));
+    }
+
+    // ----- pop-ups --------------------------------------------------------------------
+
+    /// Back to normal or edit mode, whichever is under the pop-up.
+    pub fn close_popup(&mut self) {
+        self.mode = Mode::of(self.mode.base());
+    }
+
+    pub fn open_help(&mut self) {
+        self.mode = Mode::Help {
+            scroll: 0,
+            back: self.mode.base(),
+        };
+    }
+
+    /// Scrolls the help by `delta` rows, no further than `max`.
+    pub fn scroll_help(&mut self, delta: i32, max: u16) {
+        if let Mode::Help { scroll, .. } = &mut self.mode {
+            *scroll = (*scroll as i32 + delta).clamp(0, max as i32) as u16;
+        }
+    }
+
+    /// A line to type on the status line, prefilled with `text`.
+    pub fn open_prompt(&mut self, kind: PromptKind, text: &str) {
+        self.mode = Mode::Prompt {
+            prompt: Prompt {
+                kind,
+                text: text.to_string(),
+            },
+            back: self.mode.base(),
+        };
+    }
+
+    /// The prompt's text as typed: a character more, one less, or none.
+    pub fn edit_prompt(&mut self, edit: impl FnOnce(&mut String)) {
+        if let Mode::Prompt { prompt, .. } = &mut self.mode {
+            edit(&mut prompt.text);
+        }
+    }
+
+    /// Opens a question over the current mode (replacing any other pop-up).
+    pub fn ask(&mut self, question: Question) {
+        self.mode = Mode::Question {
+            question,
+            back: self.mode.base(),
+        };
+    }
+
+    /// Opens a list over the current mode, `selected` chosen (within its rows).
+    pub fn open_picker(&mut self, kind: PickerKind, selected: usize) {
+        let picker = Picker { kind, selected };
+        let selected = selected.min(picker.len().saturating_sub(1));
+        self.mode = Mode::Picker {
+            picker: Picker { selected, ..picker },
+            back: self.mode.base(),
+        };
+    }
+
+    pub fn move_picker(&mut self, delta: i32) {
+        if let Mode::Picker { picker, .. } = &mut self.mode {
+            let last = picker.len().saturating_sub(1) as i64;
+            picker.selected = (picker.selected as i64 + delta as i64).clamp(0, last) as usize;
+        }
+    }
+
+    /// The messages shown so far, newest first, as a list to read.
+    pub fn open_messages(&mut self) {
+        let mut all = vec![self.message.text.clone()];
+        all.extend(self.history.iter().map(|m| m.text.clone()));
+        all.retain(|m| !m.is_empty());
+        self.open_picker(PickerKind::Messages(all), 0);
+    }
+
+    pub fn show_verdict(&mut self) {
+        self.mode = Mode::Verdict {
+            back: self.mode.base(),
+        };
     }
 
     fn show(&mut self, m: Message) {

@@ -235,7 +235,7 @@ fn find(text: &str, needle: &str) -> Option<(usize, usize)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::tui::action::Command;
+    use crate::tui::command::Command;
     use crate::tui::keymap::Scope;
 
     #[test]

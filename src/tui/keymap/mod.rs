@@ -14,7 +14,7 @@ pub mod table;
 pub use key::Key;
 pub use table::{Hint, TABLE};
 
-use crate::tui::action::Command;
+use crate::tui::command::Command;
 use crate::tui::mode::Mode;
 use std::collections::HashMap;
 

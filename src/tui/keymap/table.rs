@@ -3,7 +3,8 @@
 //! key, add a row here (and a [`Command`] if it does something new).
 
 use crate::colony::{Grain, Variant};
-use crate::tui::action::{Answer, Command, Overlay};
+use crate::tui::command::{Answer, Command};
+use crate::tui::overlay::Overlay;
 
 use super::Scope;
 

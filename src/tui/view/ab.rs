@@ -3,11 +3,11 @@
 //! title's view name and the legend's entry. Each panel calls in here when a reference is
 //! pinned and draws as before when none is.
 
+use super::Scene;
 use super::paint;
 use crate::colony::Colony;
-use crate::tui::ab::MapView;
-use crate::tui::action::Command;
-use crate::tui::app::App;
+use crate::tui::command::Command;
+use crate::tui::model::reference::MapView;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::text::{Line, Span};
 
@@ -53,27 +53,27 @@ pub(super) fn signed(v: f64, decimals: usize, width: usize) -> String {
 /// The widths of A's and B's columns (each followed by a space) and of B − A in a panel
 /// `width` wide: B − A keeps a signed 4-decimal difference below 10 before A and B give way.
 fn columns(width: usize) -> (usize, usize) {
-    let room = width.saturating_sub(super::stats::LABEL_W + 2);
+    let room = width.saturating_sub(super::LABEL_W + 2);
     let col = (room.saturating_sub(DIFF_MIN) / 2).clamp(COLUMN_MIN, COLUMN);
     (col, room.saturating_sub(2 * col).max(COLUMN_MIN))
 }
 
 /// One row: the label, A's value, B's, and B − A, in columns of `col`.
-fn row(app: &App, label: &str, col: usize, [a, b, d]: [String; 3]) -> Line<'static> {
-    super::stats::row(app, label, format!("{a:<col$} {b:<col$} {d}"))
+fn row(scene: &Scene, label: &str, col: usize, [a, b, d]: [String; 3]) -> Line<'static> {
+    super::stat_row(scene, label, format!("{a:<col$} {b:<col$} {d}"))
 }
 
 /// The statistics' rows comparing A and B (with their priorities, 0 kept longest), when a
 /// reference is pinned: best length, turns, convergence iteration, ants at T, in a panel
 /// `width` wide.
-pub(super) fn stats_rows(app: &App, width: usize) -> Option<Vec<(u8, Line<'static>)>> {
-    let a = app.reference()?;
+pub(super) fn stats_rows(scene: &Scene, width: usize) -> Option<Vec<(u8, Line<'static>)>> {
+    let a = scene.reference()?;
     let (col, diff_w) = columns(width);
-    let b = app.colony();
+    let b = scene.colony();
     let dash = || "—".to_string();
-    let gray = paint(app, Style::new().fg(Color::Gray));
+    let gray = paint(scene, Style::new().fg(Color::Gray));
     let head = Line::from(vec![
-        Span::styled(" ".repeat(super::stats::LABEL_W), gray),
+        Span::styled(" ".repeat(super::LABEL_W), gray),
         Span::styled(
             format!("{:<col$} {:<col$} B − A", "A", "B"),
             gray.add_modifier(Modifier::UNDERLINED),
@@ -81,7 +81,7 @@ pub(super) fn stats_rows(app: &App, width: usize) -> Option<Vec<(u8, Line<'stati
     ]);
     let (ab, bb) = (a.best(), b.best());
     let best = row(
-        app,
+        scene,
         "best",
         col,
         [
@@ -99,9 +99,14 @@ pub(super) fn stats_rows(app: &App, width: usize) -> Option<Vec<(u8, Line<'stati
         _ => dash(),
     };
     let (at, bt) = (ab.map(|p| p.turns), bb.map(|p| p.turns));
-    let turns = row(app, "turns", col, [whole(at), whole(bt), diff(at, bt)]);
+    let turns = row(scene, "turns", col, [whole(at), whole(bt), diff(at, bt)]);
     let (ac, bc) = (a.convergence_iteration(), b.convergence_iteration());
-    let converged = row(app, "converged", col, [whole(ac), whole(bc), diff(ac, bc)]);
+    let converged = row(
+        scene,
+        "converged",
+        col,
+        [whole(ac), whole(bc), diff(ac, bc)],
+    );
     // Success: the ants that reached T in each colony's last iteration.
     let last = |c: &Colony| {
         c.stats()
@@ -111,7 +116,7 @@ pub(super) fn stats_rows(app: &App, width: usize) -> Option<Vec<(u8, Line<'stati
     let share = |v: Option<(usize, usize)>| v.map_or_else(dash, |(s, m)| format!("{s}/{m}"));
     let (al, bl) = (last(a), last(b));
     let at_t = row(
-        app,
+        scene,
         "at T",
         col,
         [share(al), share(bl), diff(al.map(|v| v.0), bl.map(|v| v.0))],
@@ -126,8 +131,8 @@ pub(super) fn stats_rows(app: &App, width: usize) -> Option<Vec<(u8, Line<'stati
 }
 
 /// A's best-so-far per iteration (for the chart), when a reference is pinned.
-pub(super) fn reference_curve(app: &App) -> Option<Vec<(f64, f64)>> {
-    let a = app.reference()?;
+pub(super) fn reference_curve(scene: &Scene) -> Option<Vec<(f64, f64)>> {
+    let a = scene.reference()?;
     Some(
         a.stats()
             .iter()
@@ -138,13 +143,13 @@ pub(super) fn reference_curve(app: &App) -> Option<Vec<(f64, f64)>> {
 
 /// Per cell: 1 on A's best path only, 2 on B's only, 3 on both (0 elsewhere), when the
 /// map shows the difference.
-pub(super) fn diff_cells(app: &App) -> Option<Vec<u8>> {
-    if app.map_view() != MapView::Diff {
+pub(super) fn diff_cells(scene: &Scene) -> Option<Vec<u8>> {
+    if scene.map_view() != MapView::Diff {
         return None;
     }
-    let a = app.reference()?;
-    let mut cells = vec![0u8; app.map().grid.len()];
-    for (c, bit) in [(a, 1u8), (app.colony(), 2u8)] {
+    let a = scene.reference()?;
+    let mut cells = vec![0u8; scene.map().grid.len()];
+    for (c, bit) in [(a, 1u8), (scene.colony(), 2u8)] {
         for &i in c.best().map(|p| p.cells.as_slice()).unwrap_or(&[]) {
             if let Some(m) = cells.get_mut(i) {
                 *m |= bit;
@@ -166,25 +171,25 @@ pub(super) fn diff_look(class: u8) -> Option<(char, Style)> {
 }
 
 /// What the map title adds: which colony the map shows, when a reference is pinned.
-pub(super) fn map_title(app: &App) -> Option<String> {
-    app.reference()?;
-    Some(format!(" · {}", app.map_view().label()))
+pub(super) fn map_title(scene: &Scene) -> Option<String> {
+    scene.reference()?;
+    Some(format!(" · {}", scene.map_view().label()))
 }
 
 /// The legend's entry for the map views: its key, glyphs and what is shown now.
-pub(super) fn legend_item(app: &App) -> Option<(String, Vec<Span<'static>>, String)> {
-    app.reference()?;
-    let key = if app.ui.interactive {
-        app.key(Command::CycleMapView)
+pub(super) fn legend_item(scene: &Scene) -> Option<(String, Vec<Span<'static>>, String)> {
+    scene.reference()?;
+    let key = if scene.interactive {
+        scene.key(Command::CycleMapView)
     } else {
         String::new()
     };
     let glyphs = vec![
-        Span::styled(A_ONLY.to_string(), paint(app, diff_look(1)?.1)),
-        Span::styled(B_ONLY.to_string(), paint(app, diff_look(2)?.1)),
-        Span::styled(BOTH.to_string(), paint(app, diff_look(3)?.1)),
+        Span::styled(A_ONLY.to_string(), paint(scene, diff_look(1)?.1)),
+        Span::styled(B_ONLY.to_string(), paint(scene, diff_look(2)?.1)),
+        Span::styled(BOTH.to_string(), paint(scene, diff_look(3)?.1)),
     ];
-    let name = match app.map_view() {
+    let name = match scene.map_view() {
         MapView::Diff => "A only, B only, both".to_string(),
         v => format!("map shows {}", v.label()),
     };
@@ -203,12 +208,9 @@ mod tests {
         assert_eq!(columns(60), (8, 31));
         assert_eq!(columns(20), (5, 5));
         // From the narrowest that holds three of the narrowest columns.
-        for w in super::super::stats::LABEL_W + 2 + 3 * COLUMN_MIN..80 {
+        for w in super::super::LABEL_W + 2 + 3 * COLUMN_MIN..80 {
             let (col, diff) = columns(w);
-            assert!(
-                super::super::stats::LABEL_W + 2 * (col + 1) + diff <= w,
-                "{w}"
-            );
+            assert!(super::super::LABEL_W + 2 * (col + 1) + diff <= w, "{w}");
         }
     }
 

@@ -5,9 +5,9 @@
 //! With a reference pinned, A's best-so-far is drawn under B's, dimmer, and the title
 //! names both.
 
+use super::Scene;
 use super::{fit_end, paint};
-use crate::tui::action::Command;
-use crate::tui::app::App;
+use crate::tui::command::Command;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Style};
@@ -28,7 +28,7 @@ fn nice_ceil(v: f64) -> f64 {
 
 /// The title: what the chart is, the colours of its lines, and K; shortened to fit.
 fn title(
-    app: &App,
+    scene: &Scene,
     area: Rect,
     kk: usize,
     optimum: bool,
@@ -36,8 +36,8 @@ fn title(
     changes: bool,
 ) -> Line<'static> {
     let room = (area.width as usize).saturating_sub(4);
-    let t = super::title_style(app);
-    let swatch = |c: Color| paint(app, Style::new().fg(c));
+    let t = super::title_style(scene);
+    let swatch = |c: Color| paint(scene, Style::new().fg(c));
     // Each line's name: long, short, shortest.
     let names = |n: [&str; 3]| n.map(str::to_string);
     let mut items: Vec<([String; 3], Color)> = if ab {
@@ -56,7 +56,7 @@ fn title(
         items.push((names(["optimum (A*)", "A*", "A*"]), Color::Green));
     }
     if changes {
-        let key = app.key(Command::TuningLog);
+        let key = scene.key(Command::TuningLog);
         let short = format!("changes ({key})");
         items.push((
             [
@@ -107,13 +107,13 @@ fn title(
     )
 }
 
-pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
-    let c = app.colony();
+pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
+    let c = scene.colony();
     let stats = c.stats();
     let kk = c.iterations_total().max(1);
-    let optimum = app
+    let optimum = scene
         .baseline(crate::search::Algo::AStar)
-        .filter(|r| r.found && !app.baselines_pending())
+        .filter(|r| r.found && !scene.baselines_pending())
         .map(|r| r.length);
     let best: Vec<(f64, f64)> = stats
         .iter()
@@ -123,12 +123,12 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         .iter()
         .filter_map(|s| Some((s.k as f64, s.mean?)))
         .collect();
-    let reference = super::ab::reference_curve(app);
+    let reference = super::ab::reference_curve(scene);
     let a_best = reference.clone().unwrap_or_default();
     let drawn = !(best.is_empty() && mean.is_empty() && a_best.is_empty());
-    let changes = drawn && !app.change_iterations().is_empty();
+    let changes = drawn && !scene.change_iterations().is_empty();
     let block = Block::bordered().title(title(
-        app,
+        scene,
         area,
         kk,
         optimum.is_some(),
@@ -141,10 +141,10 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         if inner.height > 0 {
             let text = if !stats.is_empty() {
                 "no ant has reached T yet".to_string()
-            } else if app.ui.interactive {
+            } else if scene.interactive {
                 format!(
                     "no iteration yet ({} runs one)",
-                    app.key(Command::Step(crate::colony::Grain::Iteration))
+                    scene.key(Command::Step(crate::colony::Grain::Iteration))
                 )
             } else {
                 "no iteration yet".into()
@@ -154,7 +154,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
                 inner.y,
                 text,
                 inner.width.saturating_sub(1) as usize,
-                paint(app, Style::new().fg(Color::DarkGray)),
+                paint(scene, Style::new().fg(Color::DarkGray)),
             );
         }
         return;
@@ -189,19 +189,19 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let opt_line: Vec<(f64, f64)> = optimum.map_or(Vec::new(), |o| vec![(x_start, o), (x_end, o)]);
     // Drawn bottom-up: the optimum, the mean, then the best so far on top.
     let mut sets = Vec::new();
-    let marks = super::marks::change_lines(app, (x_start, x_end), lo, hi);
+    let marks = super::marks::change_lines(scene, (x_start, x_end), lo, hi);
     for m in &marks {
-        sets.push(dataset(app, Color::Magenta, m));
+        sets.push(dataset(scene, Color::Magenta, m));
     }
     if !opt_line.is_empty() {
-        sets.push(dataset(app, Color::Green, &opt_line));
+        sets.push(dataset(scene, Color::Green, &opt_line));
     }
-    sets.push(dataset(app, Color::Yellow, &mean));
+    sets.push(dataset(scene, Color::Yellow, &mean));
     if !a_best.is_empty() {
-        sets.push(dataset(app, super::ab::A_COLOR, &a_best));
+        sets.push(dataset(scene, super::ab::A_COLOR, &a_best));
     }
-    sets.push(dataset(app, Color::Cyan, &best));
-    let gray = paint(app, Style::new().fg(Color::Gray));
+    sets.push(dataset(scene, Color::Cyan, &best));
+    let gray = paint(scene, Style::new().fg(Color::Gray));
     // Whole iterations only: the middle label where the middle is one.
     let mid = (x_start + x_end) / 2.0;
     let mut x_labels = vec![format!("{x_start:.0}")];
@@ -226,11 +226,11 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         .render(area, buf);
 }
 
-fn dataset<'a>(app: &App, color: Color, data: &'a [(f64, f64)]) -> Dataset<'a> {
+fn dataset<'a>(scene: &Scene, color: Color, data: &'a [(f64, f64)]) -> Dataset<'a> {
     Dataset::default()
         .marker(Marker::Braille)
         .graph_type(GraphType::Line)
-        .style(paint(app, Style::new().fg(color)))
+        .style(paint(scene, Style::new().fg(color)))
         .data(data)
 }
 

@@ -2,8 +2,8 @@
 //! width allows; it scrolls when even those do not fit (see
 //! [`crate::tui::layout::help_layout`]).
 
+use super::Scene;
 use super::fit_end;
-use crate::tui::app::App;
 use crate::tui::keymap::HelpSection;
 use crate::tui::layout::{HELP_COLUMN_W, help_layout};
 use ratatui::buffer::Buffer;
@@ -35,9 +35,9 @@ fn rows(sections: &[HelpSection]) -> Vec<Line<'static>> {
     out
 }
 
-pub fn render(app: &App, scroll: u16, area: Rect, buf: &mut Buffer) {
-    let sections = app.keymap().help();
-    let l = help_layout(area, &app.keymap().help_rows());
+pub fn render(scene: &Scene, scroll: u16, area: Rect, buf: &mut Buffer) {
+    let sections = scene.keymap().help();
+    let l = help_layout(area, &scene.keymap().help_rows());
     let scroll = scroll.min(l.max_scroll());
     Clear.render(l.popup, buf);
     // How to scroll and close is on the status line (the help's own hints).

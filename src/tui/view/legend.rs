@@ -1,12 +1,13 @@
 //! The legend: every overlay with its key, its glyph and whether it is on.
 
+use super::Scene;
 use super::map::{
     ANT, BASELINE, BEST, DEAD_ANT, DISCARDED, HEAT_COLORS, HEAT_RAMP, ITERATION_BEST, MOVING_ANT,
     OBSTACLE, SURE, TRAIL, heat_scale,
 };
 use super::paint;
-use crate::tui::action::{Command, Overlay};
-use crate::tui::app::App;
+use crate::tui::command::Command;
+use crate::tui::overlay::Overlay;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
@@ -33,12 +34,12 @@ impl Item {
     }
 }
 
-fn items(app: &App) -> Vec<Item> {
-    let o = &app.ui.overlays;
-    let st = |c: Color| paint(app, Style::new().fg(c).add_modifier(Modifier::BOLD));
+fn items(scene: &Scene) -> Vec<Item> {
+    let o = &scene.ui.overlays;
+    let st = |c: Color| paint(scene, Style::new().fg(c).add_modifier(Modifier::BOLD));
     let key = |c: Command| {
-        if app.ui.interactive {
-            app.key(c)
+        if scene.interactive {
+            scene.key(c)
         } else {
             String::new()
         }
@@ -46,11 +47,11 @@ fn items(app: &App) -> Vec<Item> {
     let heat: Vec<Span> = HEAT_RAMP
         .iter()
         .zip(HEAT_COLORS)
-        .map(|(&ch, col)| Span::styled(ch.to_string(), paint(app, Style::new().fg(col))))
+        .map(|(&ch, col)| Span::styled(ch.to_string(), paint(scene, Style::new().fg(col))))
         .collect();
     // The scale the levels are drawn on: log (or linear) between the least and the most
     // pheromone on the map.
-    let scale = match o.heat.then(|| heat_scale(app)).flatten() {
+    let scale = match o.heat.then(|| heat_scale(scene)).flatten() {
         Some((lo, hi, true)) => format!("τ log {lo:.3}…{hi:.3}"),
         Some((lo, hi, false)) => format!("τ linear {lo:.3}…{hi:.3}"),
         None => "heat τ (log scale)".into(),
@@ -60,7 +61,7 @@ fn items(app: &App) -> Vec<Item> {
         .map_or("baseline".to_string(), |a| format!("baseline {}", a.name()));
     let sure: String = SURE.iter().collect();
     // With a reference pinned, the map views come first (what the map shows now).
-    let views = super::ab::legend_item(app).map(|(key, glyph, name)| Item {
+    let views = super::ab::legend_item(scene).map(|(key, glyph, name)| Item {
         key,
         glyph,
         name,
@@ -124,7 +125,7 @@ fn items(app: &App) -> Vec<Item> {
                 key: String::new(),
                 glyph: vec![Span::styled(
                     format!("{OBSTACLE}{OBSTACLE}"),
-                    paint(app, Style::new().fg(Color::Gray)),
+                    paint(scene, Style::new().fg(Color::Gray)),
                 )],
                 name: "obstacle".into(),
                 on: None,
@@ -133,13 +134,13 @@ fn items(app: &App) -> Vec<Item> {
         .collect()
 }
 
-pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
-    let block = super::panel(app, area, "legend (key glyph name)");
+pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
+    let block = super::panel(scene, area, "legend (key glyph name)");
     let width = block.inner(area).width as usize;
     let mut lines: Vec<Line> = Vec::new();
     let mut current: Vec<Span> = Vec::new();
     let mut used = 0;
-    for it in items(app) {
+    for it in items(scene) {
         let w = it.width();
         if used > 0 && used + 2 + w > width {
             lines.push(Line::from(std::mem::take(&mut current)));
@@ -161,13 +162,13 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             current.extend(
                 it.glyph
                     .into_iter()
-                    .map(|s| s.style(paint(app, Style::new().fg(Color::DarkGray)))),
+                    .map(|s| s.style(paint(scene, Style::new().fg(Color::DarkGray)))),
             );
         } else {
             current.extend(it.glyph);
         }
         let name_style = if dim {
-            paint(app, Style::new().fg(Color::DarkGray))
+            paint(scene, Style::new().fg(Color::DarkGray))
         } else {
             Style::new()
         };

@@ -2,10 +2,10 @@
 //! with the overlays drawn as glyphs, so they read without colour and in snapshots;
 //! colour only reinforces them.
 
+use super::Scene;
 use super::paint;
 use crate::grid::Pos;
-use crate::tui::action::Command;
-use crate::tui::app::App;
+use crate::tui::command::Command;
 use crate::tui::layout::Viewport;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -64,8 +64,8 @@ pub struct Odds {
 
 /// The moving ant's candidates with the chance of each, and the q0 in force (0 when the
 /// deterministic transition is off or the guidance fell back to the roulette wheel).
-pub fn odds(app: &App) -> Option<(Vec<Odds>, f64)> {
-    odds_of(app.colony())
+pub fn odds(scene: &Scene) -> Option<(Vec<Odds>, f64)> {
+    odds_of(scene.colony())
 }
 
 /// [`odds`] of colony `c`.
@@ -118,8 +118,9 @@ struct Layers {
 /// Heat level 1..=8 of each cell (0 for none). τ spans orders of magnitude under the
 /// max–min bounds (τ_max/τ_min = z = 400), so levels are logarithmic between the smallest
 /// and the largest τ on the map; linear between them when they are within a factor of 4.
-pub fn heat_levels(app: &App) -> Vec<u8> {
-    let tau = app.map_colony().cell_pheromone();
+pub fn heat_levels<'a>(scene: impl Into<Scene<'a>>) -> Vec<u8> {
+    let scene = &scene.into();
+    let tau = scene.map_colony().cell_pheromone();
     let (min, max, log) = scale_of(&tau);
     let n = HEAT_RAMP.len() as f64;
     tau.iter()
@@ -141,8 +142,8 @@ pub fn heat_levels(app: &App) -> Vec<u8> {
 
 /// The least and the most pheromone on the map and whether the heat levels are
 /// logarithmic between them (see [`heat_levels`]); None when there is no pheromone.
-pub fn heat_scale(app: &App) -> Option<(f64, f64, bool)> {
-    let (min, max, log) = scale_of(&app.map_colony().cell_pheromone());
+pub fn heat_scale(scene: &Scene) -> Option<(f64, f64, bool)> {
+    let (min, max, log) = scale_of(&scene.map_colony().cell_pheromone());
     (max > 0.0).then_some((min, max, log))
 }
 
@@ -157,14 +158,14 @@ fn scale_of(tau: &[f64]) -> (f64, f64, bool) {
 }
 
 impl Layers {
-    fn of(app: &App) -> Layers {
+    fn of(scene: &Scene) -> Layers {
         // A's layers when the map shows A; none but the two best paths for A against B.
-        let c = app.map_colony();
-        let g = &app.map().grid;
+        let c = scene.map_colony();
+        let g = &scene.map().grid;
         let mut marks = vec![0u8; g.len()];
-        let diff = super::ab::diff_cells(app).filter(|_| !app.is_stale());
-        let fresh = !app.is_stale() && diff.is_none();
-        let o = &app.ui.overlays;
+        let diff = super::ab::diff_cells(scene).filter(|_| !scene.is_stale());
+        let fresh = !scene.is_stale() && diff.is_none();
+        let o = &scene.ui.overlays;
         let mut mark = |cells: &mut dyn Iterator<Item = usize>, bit: u8| {
             for i in cells {
                 if let Some(m) = marks.get_mut(i) {
@@ -178,7 +179,7 @@ impl Layers {
         if let Some(b) = c.iteration_best().filter(|_| fresh && o.iteration_best) {
             mark(&mut b.cells.iter().copied(), ITER_BIT);
         }
-        if let Some(r) = o.baseline.and_then(|a| app.baseline(a)) {
+        if let Some(r) = o.baseline.and_then(|a| scene.baseline(a)) {
             mark(&mut r.path.iter().map(|&p| g.index(p)), BASE_BIT);
         }
         let mut moving = None;
@@ -208,7 +209,7 @@ impl Layers {
         }
         Layers {
             marks,
-            heat: (fresh && o.heat).then(|| heat_levels(app)),
+            heat: (fresh && o.heat).then(|| heat_levels(scene)),
             moving,
             candidates,
             diff,
@@ -228,8 +229,8 @@ pub fn chance_glyphs(chance: f64) -> [char; 2] {
 }
 
 /// What one cell shows: two characters and a style.
-fn look(app: &App, l: &Layers, p: Pos) -> ([char; 2], Style) {
-    let g = &app.map().grid;
+fn look(scene: &Scene, l: &Layers, p: Pos) -> ([char; 2], Style) {
+    let g = &scene.map().grid;
     let i = g.index(p);
     let s = Style::new();
     let base_second = if l.marks[i] & BASE_BIT != 0 {
@@ -237,14 +238,14 @@ fn look(app: &App, l: &Layers, p: Pos) -> ([char; 2], Style) {
     } else {
         ' '
     };
-    if app.ui.mode.is_editing() && app.ui.editor.cursor == p {
+    if scene.ui.mode.is_editing() && scene.ui.editor.cursor == p {
         return (
             ['[', ']'],
             s.fg(Color::Yellow)
                 .add_modifier(Modifier::REVERSED | Modifier::BOLD),
         );
     }
-    if p == app.start() {
+    if p == scene.start() {
         return (
             ['S', ' '],
             s.fg(Color::Black)
@@ -252,7 +253,7 @@ fn look(app: &App, l: &Layers, p: Pos) -> ([char; 2], Style) {
                 .add_modifier(Modifier::BOLD),
         );
     }
-    if p == app.target() {
+    if p == scene.target() {
         return (
             ['T', ' '],
             s.fg(Color::Black)
@@ -331,24 +332,24 @@ fn look(app: &App, l: &Layers, p: Pos) -> ([char; 2], Style) {
     ([FREE, ' '], s.fg(Color::DarkGray))
 }
 
-pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
+pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
     if area.width < 3 || area.height < 3 {
         return;
     }
-    let g = &app.map().grid;
-    let vp: Viewport = app.viewport_in(area);
-    let editing = app.ui.mode.is_editing();
+    let g = &scene.map().grid;
+    let vp: Viewport = scene.viewport_in(area);
+    let editing = scene.ui.mode.is_editing();
     let mut tail = format!(
         "{} {}×{}",
-        if app.is_dirty() { " *" } else { "" },
+        if scene.is_dirty() { " *" } else { "" },
         g.rows(),
         g.cols()
     );
-    if let Some(view) = super::ab::map_title(app) {
+    if let Some(view) = super::ab::map_title(scene) {
         tail.push_str(&view);
     }
     if editing {
-        tail.push_str(if app.ui.editor.eraser {
+        tail.push_str(if scene.ui.editor.eraser {
             " · EDIT (erase)"
         } else {
             " · EDIT"
@@ -360,25 +361,28 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let title = super::fit_end(
         &format!(
             "{}{tail}",
-            super::fit_start(app.map_name(), name_room.max(8))
+            super::fit_start(scene.map_name(), name_room.max(8))
         ),
         room,
     );
     let mut block = Block::bordered()
-        .title(Line::styled(format!(" {title} "), super::title_style(app)))
+        .title(Line::styled(
+            format!(" {title} "),
+            super::title_style(scene),
+        ))
         .border_style(paint(
-            app,
+            scene,
             Style::new().fg(if editing { Color::Yellow } else { Color::Gray }),
         ));
     let bottom = if vp.rows < g.rows() || vp.cols < g.cols() {
-        let keys = if app.ui.interactive {
+        let keys = if scene.interactive {
             format!(
                 " · {}{}{}{} {}",
-                app.key(Command::Scroll(0, -5)),
-                app.key(Command::Scroll(5, 0)),
-                app.key(Command::Scroll(-5, 0)),
-                app.key(Command::Scroll(0, 5)),
-                app.key(Command::Zoom)
+                scene.key(Command::Scroll(0, -5)),
+                scene.key(Command::Scroll(5, 0)),
+                scene.key(Command::Scroll(-5, 0)),
+                scene.key(Command::Scroll(0, 5)),
+                scene.key(Command::Zoom)
             )
         } else {
             String::new()
@@ -391,20 +395,20 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             vp.col + vp.cols.saturating_sub(1),
         )
     } else {
-        format!("S {} → T {}", app.start(), app.target())
+        format!("S {} → T {}", scene.start(), scene.target())
     };
     let bottom = format!(" {} ", super::fit_end(&bottom, room));
     block = block.title_bottom(Line::from(bottom));
     block.render(area, buf);
-    let layers = Layers::of(app);
+    let layers = Layers::of(scene);
     for dr in 0..vp.rows {
         for dc in 0..vp.cols {
             let p = Pos::new(vp.row + dr, vp.col + dc);
             let Some((x, y)) = vp.screen_of(p) else {
                 continue;
             };
-            let (chars, style) = look(app, &layers, p);
-            let style = paint(app, style);
+            let (chars, style) = look(scene, &layers, p);
+            let style = paint(scene, style);
             for (k, ch) in chars.iter().take(vp.cell_w as usize).enumerate() {
                 if let Some(cell) = buf.cell_mut((x + k as u16, y)) {
                     cell.set_char(*ch).set_style(style);

@@ -2,11 +2,11 @@
 //! way, just before the iteration it first applied to (a change between iterations k − 1
 //! and k, or during k, sits at k − ½), so a bend in the curve can be read against it.
 
-use crate::tui::app::App;
+use super::Scene;
 
 /// The lines, from `lo` to `hi`, within the x axis `x_start..=x_end`.
-pub fn change_lines(app: &App, x: (f64, f64), lo: f64, hi: f64) -> Vec<[(f64, f64); 2]> {
-    let mut ks = app.change_iterations();
+pub fn change_lines(scene: &Scene, x: (f64, f64), lo: f64, hi: f64) -> Vec<[(f64, f64); 2]> {
+    let mut ks = scene.change_iterations();
     ks.dedup();
     ks.into_iter()
         .map(|k| {

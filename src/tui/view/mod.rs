@@ -1,6 +1,7 @@
-//! Drawing: a frame is a pure function of the [`App`] (`impl Widget for &App`), one file
-//! per panel, each drawn in the rectangle [`crate::tui::layout`] gives it (the same ones
-//! the mouse is hit-tested against).
+//! Drawing: a frame is a pure function of a [`Scene`] (`impl Widget for &Scene`: the
+//! components and the interface state, borrowed read-only), one file per panel, each drawn
+//! in the rectangle [`crate::tui::layout`] gives it (the same ones the mouse is hit-tested
+//! against). Nothing here knows the [`crate::tui::App`]; it lends its scene to be drawn.
 
 mod ab;
 mod chart;
@@ -10,11 +11,13 @@ pub mod map;
 mod marks;
 mod params;
 mod picker;
+mod scene;
 mod stats;
 mod status;
 mod verdict;
 
-use super::app::App;
+pub use scene::Scene;
+
 use super::mode::Mode;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -23,8 +26,8 @@ use ratatui::text::Line;
 use ratatui::widgets::{Block, Widget};
 
 /// A style that is dropped when colour is off (NO_COLOR); modifiers are kept.
-pub(crate) fn paint(app: &App, style: Style) -> Style {
-    if app.ui.color {
+pub(crate) fn paint(scene: &Scene, style: Style) -> Style {
+    if scene.ui.color {
         style
     } else {
         Style {
@@ -35,9 +38,9 @@ pub(crate) fn paint(app: &App, style: Style) -> Style {
     }
 }
 
-pub(crate) fn title_style(app: &App) -> Style {
+pub(crate) fn title_style(scene: &Scene) -> Style {
     paint(
-        app,
+        scene,
         Style::new().fg(Color::Cyan).add_modifier(Modifier::BOLD),
     )
 }
@@ -71,16 +74,30 @@ pub(crate) fn fit_start(text: &str, room: usize) -> String {
     out
 }
 
+/// Width of the statistics panel's row labels.
+pub(crate) const LABEL_W: usize = 11;
+
+/// A row of the statistics panel: its label in a gray column, its value bold.
+pub(crate) fn stat_row(scene: &Scene, label: &str, value: String) -> Line<'static> {
+    Line::from(vec![
+        ratatui::text::Span::styled(
+            format!("{label:<LABEL_W$}"),
+            paint(scene, Style::new().fg(Color::Gray)),
+        ),
+        ratatui::text::Span::styled(value, Style::new().add_modifier(Modifier::BOLD)),
+    ])
+}
+
 /// A bordered panel titled ` title ` (shortened to fit the top border).
-pub(crate) fn panel(app: &App, area: Rect, title: &str) -> Block<'static> {
+pub(crate) fn panel(scene: &Scene, area: Rect, title: &str) -> Block<'static> {
     let room = (area.width as usize).saturating_sub(4);
     Block::bordered().title(Line::styled(
         format!(" {} ", fit_end(title, room)),
-        title_style(app),
+        title_style(scene),
     ))
 }
 
-impl Widget for &App {
+impl Widget for &Scene<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let a = self.areas_in(area);
         if a.too_small {
@@ -102,7 +119,7 @@ impl Widget for &App {
     }
 }
 
-/// Draws the app into a frame: what the event loop calls.
-pub fn draw(app: &App, frame: &mut ratatui::Frame) {
-    frame.render_widget(app, frame.area());
+/// Draws `scene` (an `&App` is one) into a frame: what the event loop calls.
+pub fn draw<'a>(scene: impl Into<Scene<'a>>, frame: &mut ratatui::Frame) {
+    frame.render_widget(&scene.into(), frame.area());
 }

@@ -5,12 +5,12 @@
 //! the preset's (and the reference A's) value when the live one differs, and its meaning —
 //! shortened at a word with `…` when the panel has no room for all of it.
 
+use super::Scene;
 use super::{fit_start, paint};
 use crate::colony::Variant;
 use crate::colony::registry::{Effect, ParamSpec};
 use crate::colony::registry::{PARAMS, Value};
-use crate::tui::action::Command;
-use crate::tui::app::App;
+use crate::tui::command::Command;
 use crate::tui::layout::param_rows;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -20,10 +20,10 @@ use ratatui::widgets::{Block, Widget};
 
 /// The panel's title: the variant running and where the values came from (a file preset
 /// by its path), shortened to fit.
-fn title(app: &App, area: Rect) -> String {
-    let config = app.colony().config();
+fn title(scene: &Scene, area: Rect) -> String {
+    let config = scene.colony().config();
     let variant = Variant::of(&config.strategies).map_or("custom switches", |v| v.name());
-    let source = app.preset_label();
+    let source = scene.preset_label();
     let room = (area.width as usize).saturating_sub(4);
     if source == variant {
         return format!("parameters · {variant}");
@@ -38,11 +38,11 @@ fn title(app: &App, area: Rect) -> String {
     format!("{head}{}", fit_start(&source, left))
 }
 
-pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
-    let config = app.colony().config();
+pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
+    let config = scene.colony().config();
     let block = Block::bordered().title(Line::styled(
-        format!(" {} ", title(app, area)),
-        super::title_style(app),
+        format!(" {} ", title(scene, area)),
+        super::title_style(scene),
     ));
     let inner = block.inner(area);
     block.render(area, buf);
@@ -51,16 +51,16 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     }
     let keys = format!(
         "{}–{}",
-        app.key(Command::Variant(Variant::Aco)),
-        app.key(Command::Variant(Variant::MsAaco))
+        scene.key(Command::Variant(Variant::Aco)),
+        scene.key(Command::Variant(Variant::MsAaco))
     );
     let variant = match Variant::of(&config.strategies) {
-        Some(v) if app.ui.interactive => format!("variant {} ({keys} switch)", v.name()),
+        Some(v) if scene.interactive => format!("variant {} ({keys} switch)", v.name()),
         Some(v) => format!("variant {}", v.name()),
-        None if app.ui.interactive => format!("variant: custom switches ({keys} presets)"),
+        None if scene.interactive => format!("variant: custom switches ({keys} presets)"),
         None => "variant: custom switches".into(),
     };
-    let layout = param_rows(area, app.ui.selected, PARAMS.len());
+    let layout = param_rows(area, scene.ui.selected, PARAMS.len());
     let (first, rows) = (layout.first, layout.rows);
     if layout.header {
         buf.set_stringn(
@@ -68,16 +68,16 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             inner.y,
             variant,
             inner.width as usize,
-            paint(app, Style::new().fg(Color::Gray)),
+            paint(scene, Style::new().fg(Color::Gray)),
         );
     }
-    let preset = app.preset_config();
+    let preset = scene.preset_config();
     let w = inner.width as usize;
     for (k, spec) in PARAMS.iter().enumerate().skip(first).take(rows) {
         let name = spec.name;
         let y = inner.y + layout.list_top() + (k - first) as u16;
         let changed = spec.differs(config, preset);
-        let selected = k == app.ui.selected;
+        let selected = k == scene.ui.selected;
         let value = spec.get(config);
         let shown = if let Value::Bool(on) = value {
             if on { "[x]" } else { "[ ]" }.to_string()
@@ -101,7 +101,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             label.push('…');
         }
         let pad = w.saturating_sub(2 + label.chars().count() + vw);
-        let style = if selected && app.ui.color {
+        let style = if selected && scene.ui.color {
             Style::new()
                 .fg(Color::Black)
                 .bg(Color::Cyan)
@@ -109,9 +109,9 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         } else if selected {
             Style::new().add_modifier(Modifier::REVERSED | Modifier::BOLD)
         } else if changed {
-            paint(app, Style::new().fg(Color::Yellow))
+            paint(scene, Style::new().fg(Color::Yellow))
         } else if spec.is_switch() {
-            paint(app, Style::new().fg(Color::LightBlue))
+            paint(scene, Style::new().fg(Color::LightBlue))
         } else {
             Style::new()
         };
@@ -125,14 +125,14 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         buf.set_line(inner.x, y, &line, inner.width);
     }
     let detail_y = inner.y + layout.list_top() + rows as u16;
-    let spec = &PARAMS[app.ui.selected.min(PARAMS.len() - 1)];
-    let lines = details(app, spec, w, layout.detail as usize);
+    let spec = &PARAMS[scene.ui.selected.min(PARAMS.len() - 1)];
+    let lines = details(scene, spec, w, layout.detail as usize);
     for (i, line) in lines.into_iter().enumerate() {
         buf.set_line(inner.x, detail_y + i as u16, &line, inner.width);
     }
     let hint_y = detail_y + layout.detail;
-    if layout.hint > 0 && app.ui.interactive {
-        let k = |c| app.key(c);
+    if layout.hint > 0 && scene.interactive {
+        let k = |c| scene.key(c);
         let items = vec![
             (
                 0,
@@ -160,7 +160,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
                 ),
             ),
         ];
-        let gray = paint(app, Style::new().fg(Color::DarkGray));
+        let gray = paint(scene, Style::new().fg(Color::DarkGray));
         for (i, text) in pack(items, w, layout.hint as usize).into_iter().enumerate() {
             let y = hint_y + i as u16;
             if y < inner.bottom() {
@@ -185,11 +185,11 @@ fn applies(spec: &ParamSpec) -> &'static str {
 /// The selected parameter's details in `rows` lines of `width`: the facts first
 /// (`ρ · Eq. 4 · [0, 1) · live · *preset 0.2`; on a narrow panel the least important give
 /// way), then the meaning in the lines left, ending in `…` at a word when it does not fit.
-fn details(app: &App, spec: &ParamSpec, width: usize, rows: usize) -> Vec<Line<'static>> {
+fn details(scene: &Scene, spec: &ParamSpec, width: usize, rows: usize) -> Vec<Line<'static>> {
     if rows == 0 || width == 0 {
         return Vec::new();
     }
-    let config = app.colony().config();
+    let config = scene.colony().config();
     // (priority, text) in the order shown; 0 is kept longest.
     let mut facts: Vec<(u8, String)> = Vec::new();
     if !spec.symbol.is_empty() && spec.symbol != spec.name {
@@ -198,12 +198,12 @@ fn details(app: &App, spec: &ParamSpec, width: usize, rows: usize) -> Vec<Line<'
     facts.push((1, spec.equation.to_string()));
     facts.push((0, spec.range_text()));
     facts.push((3, applies(spec).to_string()));
-    let preset = app.preset_config();
+    let preset = scene.preset_config();
     if spec.differs(config, preset) {
         facts.push((1, format!("{CHANGED}preset {}", spec.get(preset))));
     }
     // A's value, when it is neither B's nor (already said) the preset's.
-    if let Some(a) = app.reference_config()
+    if let Some(a) = scene.reference_config()
         && spec.differs(config, a)
         && spec.differs(preset, a)
     {
@@ -223,10 +223,10 @@ fn details(app: &App, spec: &ParamSpec, width: usize, rows: usize) -> Vec<Line<'
     let fact_rows = if rows >= 4 { 2 } else { 1 };
     let facts = pack(facts, width, fact_rows);
     let bold = paint(
-        app,
+        scene,
         Style::new().fg(Color::White).add_modifier(Modifier::BOLD),
     );
-    let gray = paint(app, Style::new().fg(Color::Gray));
+    let gray = paint(scene, Style::new().fg(Color::Gray));
     let mut out: Vec<Line> = facts
         .iter()
         .map(|l| Line::styled(l.clone(), bold))

@@ -1,8 +1,8 @@
 //! A list pop-up: the preset picker, the map picker, a `.scen` file's problems, the
 //! messages (each in full, wrapped). Its keys are on the status line (the list's hints).
 
+use super::Scene;
 use super::fit_end;
-use crate::tui::app::App;
 use crate::tui::layout::list_popup;
 use crate::tui::mode::{Picker, PickerKind};
 use ratatui::buffer::Buffer;
@@ -21,7 +21,7 @@ fn wrapped(text: &str, width: usize) -> Text<'static> {
     Text::from(lines)
 }
 
-pub fn render(app: &App, picker: &Picker, area: Rect, buf: &mut Buffer) {
+pub fn render(scene: &Scene, picker: &Picker, area: Rect, buf: &mut Buffer) {
     let labels = picker.labels();
     let title = format!(" {} ", picker.title());
     let widest = labels
@@ -61,7 +61,7 @@ pub fn render(app: &App, picker: &Picker, area: Rect, buf: &mut Buffer) {
     };
     Clear.render(popup, buf);
     // Without colour (NO_COLOR) the chosen row is shown reversed instead.
-    let highlight = if app.ui.color {
+    let highlight = if scene.ui.color {
         Style::new().fg(Color::Black).bg(Color::Cyan)
     } else {
         Style::new().add_modifier(Modifier::REVERSED)

@@ -3,29 +3,18 @@
 //! the fewest turns a shortest path can have (fewest-turns), the moving ant's choice.
 //! When the panel is short the least important rows give way first.
 
+use super::Scene;
 use super::map::odds;
 use super::paint;
 use crate::colony::AntStatus;
 use crate::search::Algo;
-use crate::tui::app::App;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::style::{Color, Modifier, Style};
-use ratatui::text::{Line, Span};
+use ratatui::style::{Color, Style};
+use ratatui::text::Line;
 use ratatui::widgets::{Paragraph, Widget};
 
-/// Width of the row labels.
-pub(super) const LABEL_W: usize = 11;
-
-pub(super) fn row(app: &App, label: &str, value: String) -> Line<'static> {
-    Line::from(vec![
-        Span::styled(
-            format!("{label:<LABEL_W$}"),
-            paint(app, Style::new().fg(Color::Gray)),
-        ),
-        Span::styled(value, Style::new().add_modifier(Modifier::BOLD)),
-    ])
-}
+use super::{LABEL_W, stat_row as row};
 
 fn len(v: Option<f64>) -> String {
     v.map_or("—".into(), |v| format!("{v:.4}"))
@@ -36,9 +25,9 @@ fn plural(n: usize, one: &str, many: &str) -> String {
 }
 
 /// Where ants died in this run (iterations finished, and the one under way), worst first.
-fn deaths(app: &App) -> (u64, Vec<(usize, u32)>) {
-    let c = app.colony();
-    let d = app.deaths();
+fn deaths(scene: &Scene) -> (u64, Vec<(usize, u32)>) {
+    let c = scene.colony();
+    let d = scene.deaths();
     let mut cells = d.cells.clone();
     let mut total = d.total;
     if c.in_iteration() {
@@ -53,38 +42,42 @@ fn deaths(app: &App) -> (u64, Vec<(usize, u32)>) {
 }
 
 /// The rows with their priority (0 is kept longest when the panel is short).
-fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
-    let c = app.colony();
-    let state = if app.ui.mode.is_editing() {
+fn lines(scene: &Scene, width: usize) -> Vec<(u8, Line<'static>)> {
+    let c = scene.colony();
+    let state = if scene.ui.mode.is_editing() {
         "editing"
     } else if c.is_finished() {
         "finished"
-    } else if app.ui.running() {
+    } else if scene.ui.running() {
         "running"
     } else {
         "paused"
     };
-    let k = app.iteration_label();
+    let k = scene.iteration_label();
     let mut out = vec![
-        (0, row(app, "iteration", format!("{k} · {state}"))),
-        (8, row(app, "speed", app.ui.speed().label())),
+        (0, row(scene, "iteration", format!("{k} · {state}"))),
+        (8, row(scene, "speed", scene.ui.speed().label())),
     ];
     let best = c.best();
-    if let Some(rows) = super::ab::stats_rows(app, width) {
+    if let Some(rows) = super::ab::stats_rows(scene, width) {
         // A reference is pinned: A | B | B − A instead of B's best and convergence.
         out.extend(rows);
     } else {
         out.push((
             0,
             match best {
-                Some(b) => row(app, "best", format!("{:.4} · {} turns", b.length, b.turns)),
-                None => row(app, "best", "— (none reached T yet)".into()),
+                Some(b) => row(
+                    scene,
+                    "best",
+                    format!("{:.4} · {} turns", b.length, b.turns),
+                ),
+                None => row(scene, "best", "— (none reached T yet)".into()),
             },
         ));
         out.push((
             4,
             row(
-                app,
+                scene,
                 "converged",
                 c.convergence_iteration()
                     .map_or("—".into(), |k| format!("at iteration {k}")),
@@ -97,37 +90,37 @@ fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
             out.push((
                 5,
                 row(
-                    app,
+                    scene,
                     "last iter",
                     format!("best {} (k={})", len(s.best), s.k),
                 ),
             ));
-            out.push((6, row(app, "", format!("mean {}", len(s.mean)))));
+            out.push((6, row(scene, "", format!("mean {}", len(s.mean)))));
             out.push((
                 4,
                 row(
-                    app,
+                    scene,
                     "ants",
                     format!("{} at T · {} dead · M {}", s.succeeded, s.dead, p.ants),
                 ),
             ));
         }
         None => {
-            let hint = if app.ui.interactive {
+            let hint = if scene.interactive {
                 format!(
                     "— ({} runs one)",
-                    app.key(crate::tui::Command::Step(crate::colony::Grain::Iteration))
+                    scene.key(crate::tui::Command::Step(crate::colony::Grain::Iteration))
                 )
             } else {
                 "—".into()
             };
-            out.push((5, row(app, "last iter", hint)));
-            out.push((4, row(app, "ants", format!("M {}", p.ants))));
+            out.push((5, row(scene, "last iter", hint)));
+            out.push((4, row(scene, "ants", format!("M {}", p.ants))));
         }
     }
-    let (died, worst) = deaths(app);
+    let (died, worst) = deaths(scene);
     if died > 0 {
-        let g = &app.map().grid;
+        let g = &scene.map().grid;
         let mut v = format!("{died}");
         for (i, (cell, n)) in worst.iter().enumerate() {
             let part = format!(
@@ -140,22 +133,26 @@ fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
             }
             v.push_str(&part);
         }
-        out.push((2, row(app, "died", v)));
+        out.push((2, row(scene, "died", v)));
     }
     // The q0 in force now (a change of q0_initial applies from the next move).
-    out.push((3, row(app, "q0", format!("{:.3}", c.q0()))));
+    out.push((3, row(scene, "q0", format!("{:.3}", c.q0()))));
     if let Some(s) = c.stats().last()
         && let (Some(lo), Some(hi)) = (s.tau_min, s.tau_max)
     {
-        out.push((7, row(app, "τ bounds", format!("{lo:.4} … {hi:.4}"))));
+        out.push((7, row(scene, "τ bounds", format!("{lo:.4} … {hi:.4}"))));
     }
     // While the baselines are planned again for an edited map the old ones are not shown
     // against the new run.
-    let planning = app.baselines_pending();
-    match app.baseline(Algo::AStar) {
+    let planning = scene.baselines_pending();
+    match scene.baseline(Algo::AStar) {
         Some(opt) if planning => out.push((
             1,
-            row(app, "optimum", format!("planning… (was {:.4})", opt.length)),
+            row(
+                scene,
+                "optimum",
+                format!("planning… (was {:.4})", opt.length),
+            ),
         )),
         Some(opt) if opt.found => {
             let gap = best.map_or(String::new(), |b| {
@@ -164,28 +161,28 @@ fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
             });
             out.push((
                 1,
-                row(app, "optimum", format!("{:.4} (A*){gap}", opt.length)),
+                row(scene, "optimum", format!("{:.4} (A*){gap}", opt.length)),
             ));
         }
-        Some(_) => out.push((1, row(app, "optimum", "none: T unreachable".into()))),
-        None => out.push((1, row(app, "optimum", "planning…".into()))),
+        Some(_) => out.push((1, row(scene, "optimum", "none: T unreachable".into()))),
+        None => out.push((1, row(scene, "optimum", "planning…".into()))),
     }
-    guided_rows(app, width, &mut out);
+    guided_rows(scene, width, &mut out);
     // Fewest-turns is the fewest turns among the shortest paths: a longer path may turn
     // less, so it is no bound on the colony's turns, and no "gap" to it is shown.
-    if let Some(ft) = app
+    if let Some(ft) = scene
         .baseline(Algo::FewestTurns)
         .filter(|r| r.found && !planning)
     {
         let mut v = format!("{} at fewest", plural(ft.turns, "turn", "turns"));
         // The colony's best turns, when it is itself a shortest path (and it fits).
-        if let (Some(b), Some(opt)) = (best, app.baseline(Algo::AStar))
+        if let (Some(b), Some(opt)) = (best, scene.baseline(Algo::AStar))
             && (b.length - opt.length).abs() < 1e-9
             && LABEL_W + v.chars().count() + 10 <= width
         {
             v.push_str(&format!(" · best {}", b.turns));
         }
-        out.push((2, row(app, "shortest", v)));
+        out.push((2, row(scene, "shortest", v)));
     }
     if c.in_iteration()
         && let Some(m) = c.next_move()
@@ -194,12 +191,16 @@ fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
         let n = plural(m.candidates.len(), "candidate", "candidates");
         out.push((
             3,
-            row(app, "moving ant", format!("#{} at {} · {n}", m.ant, m.from)),
+            row(
+                scene,
+                "moving ant",
+                format!("#{} at {} · {n}", m.ant, m.from),
+            ),
         ));
         out.push((
             3,
             row(
-                app,
+                scene,
                 "",
                 if m.fallback {
                     "none guided: roulette over all".into()
@@ -208,7 +209,7 @@ fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
                 },
             ),
         ));
-        if let Some((odds, q0)) = odds(app)
+        if let Some((odds, q0)) = odds(scene)
             && q0 > 0.0
         {
             let greedy: Vec<String> = odds
@@ -219,7 +220,7 @@ fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
             out.push((
                 3,
                 row(
-                    app,
+                    scene,
                     "",
                     format!("greedy {} with q0 {q0:.3}", greedy.join(" or ")),
                 ),
@@ -228,26 +229,26 @@ fn lines(app: &App, width: usize) -> Vec<(u8, Line<'static>)> {
     }
     out.push((
         8,
-        row(app, "moves", format!("{} · seed {}", c.moves(), c.seed())),
+        row(scene, "moves", format!("{} · seed {}", c.moves(), c.seed())),
     ));
-    if let Some(r) = app.ui.overlays.baseline.and_then(|a| app.baseline(a)) {
+    if let Some(r) = scene.ui.overlays.baseline.and_then(|a| scene.baseline(a)) {
         let v = if r.found {
             format!("{} {:.4} · {} turns", r.algo.name(), r.length, r.turns)
         } else {
             format!("{}: no path", r.algo.name())
         };
-        out.push((5, row(app, "baseline", v)));
+        out.push((5, row(scene, "baseline", v)));
     }
     out
 }
 
 /// The guided optimum beside A* (computed in the background) and the gap split of the
 /// current best, word-wrapped to the panel.
-fn guided_rows(app: &App, width: usize, out: &mut Vec<(u8, Line<'static>)>) {
+fn guided_rows(scene: &Scene, width: usize, out: &mut Vec<(u8, Line<'static>)>) {
     use crate::colony::GuidedOutcome;
-    let Some((o, _)) = app.guided_optimum() else {
-        if app.baseline(Algo::AStar).is_some_and(|r| r.found) {
-            out.push((1, row(app, "guided", "computing…".into())));
+    let Some((o, _)) = scene.guided_optimum() else {
+        if scene.baseline(Algo::AStar).is_some_and(|r| r.found) {
+            out.push((1, row(scene, "guided", "computing…".into())));
         }
         return;
     };
@@ -261,14 +262,14 @@ fn guided_rows(app: &App, width: usize, out: &mut Vec<(u8, Line<'static>)>) {
     };
     let room = width.saturating_sub(LABEL_W).max(12);
     for (i, part) in wrap(&v, room).into_iter().enumerate() {
-        out.push((1, row(app, if i == 0 { "guided" } else { "" }, part)));
+        out.push((1, row(scene, if i == 0 { "guided" } else { "" }, part)));
     }
     // No best yet in a run still going: nothing to split (unless no guided walk exists).
-    let c = app.colony();
+    let c = scene.colony();
     if c.best().is_none() && !c.is_finished() && o.outcome != GuidedOutcome::EveryWalkDies {
         return;
     }
-    let Some(split) = app.gap_split_now() else {
+    let Some(split) = scene.gap_split_now() else {
         return;
     };
     // The row above gives the guided optimum: the sentence need not say it again.
@@ -284,7 +285,7 @@ fn guided_rows(app: &App, width: usize, out: &mut Vec<(u8, Line<'static>)>) {
     }
     // Kept with the optimum when the panel is short, so the sentence is never cut.
     for (i, part) in wrap(&text, room).into_iter().enumerate() {
-        out.push((1, row(app, if i == 0 { "gap" } else { "" }, part)));
+        out.push((1, row(scene, if i == 0 { "gap" } else { "" }, part)));
     }
 }
 
@@ -314,11 +315,11 @@ fn wrap(text: &str, width: usize) -> Vec<String> {
     lines
 }
 
-pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
-    let block = super::panel(app, area, "statistics");
+pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
+    let block = super::panel(scene, area, "statistics");
     let inner = block.inner(area);
     let room = inner.height as usize;
-    let all = lines(app, inner.width as usize);
+    let all = lines(scene, inner.width as usize);
     // When the rows do not fit, the least important give way (keeping their order).
     let mut order: Vec<usize> = (0..all.len()).collect();
     order.sort_by_key(|&i| (all[i].0, i));
@@ -332,7 +333,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         .filter_map(|((_, l), k)| k.then_some(l))
         .collect();
     // With room to spare, the last iterations as a small table.
-    let stats = app.colony().stats();
+    let stats = scene.colony().stats();
     if room > lines.len() + 3 && !stats.is_empty() {
         lines.push(Line::raw(""));
         lines.push(Line::styled(
@@ -340,7 +341,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
                 "{:>5} {:>9} {:>9} {:>4} {:>4}",
                 "k", "best", "mean", "ok", "dead"
             ),
-            paint(app, Style::new().fg(Color::Gray)),
+            paint(scene, Style::new().fg(Color::Gray)),
         ));
         let n = (room - lines.len()).min(stats.len());
         for s in &stats[stats.len() - n..] {

@@ -3,9 +3,9 @@
 //! row instead of losing its end. And the notice shown instead of everything on a
 //! too-small terminal.
 
+use super::Scene;
 use super::paint;
-use crate::tui::action::{Answer, Command};
-use crate::tui::app::App;
+use crate::tui::command::{Answer, Command};
 use crate::tui::keymap::Scope;
 use crate::tui::layout::{MIN_HEIGHT, MIN_WIDTH};
 use crate::tui::mode::{Mode, PromptKind, Question};
@@ -16,13 +16,13 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget, Wrap};
 
 /// The question's text with the keys that answer it.
-fn question_text(app: &App, q: &Question) -> String {
-    let yes = app.key(Command::Answer(Answer::Yes));
-    let no = app.key(Command::Answer(Answer::No));
+fn question_text(scene: &Scene, q: &Question) -> String {
+    let yes = scene.key(Command::Answer(Answer::Yes));
+    let no = scene.key(Command::Answer(Answer::No));
     match q {
         Question::Quit => format!(
             "unsaved map edits: {yes} quit without saving · {} save and quit · {no} stay",
-            app.key(Command::Answer(Answer::SaveFirst))
+            scene.key(Command::Answer(Answer::SaveFirst))
         ),
         Question::ReloadMap(_) => format!(
             "the map file changed on disk but the map has unsaved edits: {yes} reload it (edits lost) · {no} keep the edits"
@@ -55,21 +55,21 @@ fn prompt_label(kind: &PromptKind) -> String {
 }
 
 /// The hints of the mode that fit `width`: the least important dropped first.
-fn hints(app: &App, width: usize) -> String {
-    let mut all = app.keymap().hints(Scope::of(&app.ui.mode));
+fn hints(scene: &Scene, width: usize) -> String {
+    let mut all = scene.keymap().hints(Scope::of(&scene.ui.mode));
     // A list that is only read has nothing to open.
-    if let Mode::Picker { picker, .. } = &app.ui.mode
+    if let Mode::Picker { picker, .. } = &scene.ui.mode
         && !picker.chooses()
     {
-        let open = app.keymap().hint_label(Command::PickerChoose);
+        let open = scene.keymap().hint_label(Command::PickerChoose);
         all.retain(|(_, label, _)| Some(*label) != open);
     }
     // With a reference A pinned, tuning B and comparing it with A is what comes next: the
     // comparison's keys go before the others of the screen and editing the map (which
     // rebuilds both) after them, so that at 80 columns the row shows run, step, tune, the
     // map view and the verdict.
-    if app.reference().is_some() && matches!(app.ui.mode, Mode::Normal) {
-        let label = |c| app.keymap().hint_label_in(c, Scope::Normal);
+    if scene.reference().is_some() && matches!(scene.ui.mode, Mode::Normal) {
+        let label = |c| scene.keymap().hint_label_in(c, Scope::Normal);
         let (ab, edit) = (
             [label(Command::CycleMapView), label(Command::Verdict)],
             label(Command::ToggleEdit),
@@ -104,8 +104,8 @@ fn hints(app: &App, width: usize) -> String {
 }
 
 /// The background jobs, for the hint row: what runs, how far, and how to cancel it.
-fn jobs(app: &App) -> Option<String> {
-    let j = app.ui.jobs.last()?;
+fn jobs(scene: &Scene) -> Option<String> {
+    let j = scene.ui.jobs.last()?;
     let progress = if j.total > 0 {
         format!(" {}/{}", j.done, j.total)
     } else {
@@ -114,7 +114,7 @@ fn jobs(app: &App) -> Option<String> {
     let cancel = if j.cancelling {
         String::new()
     } else {
-        format!(" · {} cancels", app.key(Command::Cancel))
+        format!(" · {} cancels", scene.key(Command::Cancel))
     };
     Some(format!("[{}{progress}…{cancel}]", j.what))
 }
@@ -139,10 +139,10 @@ fn wrap(text: &str, width: usize) -> Vec<String> {
     out
 }
 
-pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
-    let (text, style) = match &app.ui.mode {
+pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
+    let (text, style) = match &scene.ui.mode {
         Mode::Question { question, .. } => (
-            question_text(app, question),
+            question_text(scene, question),
             Style::new()
                 .fg(Color::Black)
                 .bg(Color::Yellow)
@@ -152,23 +152,23 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             format!("{}{}▏", prompt_label(&prompt.kind), prompt.text),
             Style::new().fg(Color::White).bg(Color::Blue),
         ),
-        _ if app.ui.message.error => (
-            app.ui.message.text.clone(),
+        _ if scene.message.error => (
+            scene.message.text.clone(),
             Style::new()
                 .fg(Color::LightRed)
                 .add_modifier(Modifier::BOLD),
         ),
-        _ => (app.ui.message.text.clone(), Style::new().fg(Color::White)),
+        _ => (scene.message.text.clone(), Style::new().fg(Color::White)),
     };
-    let style = paint(app, style);
+    let style = paint(scene, style);
     let width = area.width as usize;
     let mut lines = wrap(&format!(" {text}"), width);
     let hint_row = area.height > 1;
-    let gray = paint(app, Style::new().fg(Color::DarkGray));
+    let gray = paint(scene, Style::new().fg(Color::DarkGray));
     // A message of two lines takes the hints' row; a longer one ends in an ellipsis and
     // the messages list shows it whole.
     if lines.len() > 2 {
-        let more = format!("… ({} shows it all)", app.key(Command::Messages));
+        let more = format!("… ({} shows it all)", scene.key(Command::Messages));
         let keep = width.saturating_sub(more.chars().count());
         lines[1] = lines[1].chars().take(keep).collect::<String>() + &more;
         lines.truncate(2);
@@ -182,28 +182,28 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         buf.set_style(row, style);
         buf.set_stringn(area.x, row.y, l, width, style);
     }
-    if hint_row && lines.len() == 1 && app.ui.interactive {
+    if hint_row && lines.len() == 1 && scene.interactive {
         let mut spans = Vec::new();
         let mut room = width.saturating_sub(1);
-        if let Some(j) = jobs(app) {
+        if let Some(j) = jobs(scene) {
             room = room.saturating_sub(j.chars().count() + 1);
             spans.push(Span::styled(
                 format!(" {j}"),
-                paint(app, Style::new().fg(Color::Yellow)),
+                paint(scene, Style::new().fg(Color::Yellow)),
             ));
         }
-        spans.push(Span::styled(format!(" {}", hints(app, room)), gray));
+        spans.push(Span::styled(format!(" {}", hints(scene, room)), gray));
         buf.set_line(area.x, area.y + 1, &Line::from(spans), area.width);
     }
 }
 
 /// Drawn instead of the panels when the terminal is below the minimum.
-pub fn too_small(app: &App, area: Rect, buf: &mut Buffer) {
+pub fn too_small(scene: &Scene, area: Rect, buf: &mut Buffer) {
     let text = format!(
         "The terminal is too small: {}×{}. antlab needs at least {MIN_WIDTH}×{MIN_HEIGHT}. Enlarge the window (or press {} to quit).",
         area.width,
         area.height,
-        app.key(Command::Quit)
+        scene.key(Command::Quit)
     );
     Paragraph::new(text)
         .wrap(Wrap { trim: true })

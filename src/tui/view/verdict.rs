@@ -1,17 +1,17 @@
 //! The verdict table, a pop-up: what was compared (A, B, seeds, map), then per metric A's
 //! and B's mean ± std, the mean paired difference B − A, the two-sided Wilcoxon p (for
 //! success McNemar's exact p) and B's wins/losses/ties over the seeds, then the plain
-//! sentence — every number from the [`crate::tui::verdict::VerdictResult`] that
+//! sentence — every number from the [`crate::tui::model::verdict::VerdictResult`] that
 //! `paired::verdict` made.
 
+use super::Scene;
 use super::params::wrap_words;
 use super::{fit_end, paint};
 use crate::experiment::paired::{Metric, mcnemar_p, p_text};
 use crate::experiment::stats::{Spread, TrialStats};
-use crate::tui::action::Command;
-use crate::tui::app::App;
+use crate::tui::command::Command;
 use crate::tui::layout::{STATUS_HEIGHT, centered};
-use crate::tui::verdict::VerdictResult;
+use crate::tui::model::verdict::VerdictResult;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
@@ -62,13 +62,13 @@ fn cells(label: &str, a: String, b: String, d: String, p: String, w: String) -> 
 }
 
 /// Every line of the pop-up, for a result and the inside width.
-fn lines(app: &App, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
+fn lines(scene: &Scene, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
     let i = &v.inputs;
-    let gray = paint(app, Style::new().fg(Color::Gray));
+    let gray = paint(scene, Style::new().fg(Color::Gray));
     let bold = Style::new().add_modifier(Modifier::BOLD);
     let side = |who: &str, what: String, c: Color| {
         Line::from(vec![
-            Span::styled(format!("{who} "), paint(app, bold.fg(c))),
+            Span::styled(format!("{who} "), paint(scene, bold.fg(c))),
             Span::raw(fit_end(&what, width.saturating_sub(2))),
         ])
     };
@@ -155,10 +155,10 @@ fn lines(app: &App, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
         "{runs} runs in {:.1} s. p: two-sided Wilcoxon signed-rank, paired by seed (success: McNemar's exact test); win/loss/tie: seeds where B is better/worse/the same, a failed run worse than any success; B − A: mean over seeds both solved.",
         v.seconds
     );
-    if app.verdict_inputs() != v.inputs {
+    if scene.verdict_inputs() != v.inputs {
         foot.push_str(&format!(
             " The map or the settings changed since: {} runs a new verdict.",
-            app.key(Command::Verdict)
+            scene.key(Command::Verdict)
         ));
     }
     for l in wrap_words(&foot, width, 4) {
@@ -167,8 +167,8 @@ fn lines(app: &App, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
     out
 }
 
-pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
-    let Some(v) = app.last_verdict() else {
+pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
+    let Some(v) = scene.last_verdict() else {
         return;
     };
     let room = Rect {
@@ -177,7 +177,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     };
     let w = (WIDTH + 2).min(room.width);
     let inner_w = w.saturating_sub(2) as usize;
-    let body = lines(app, v, inner_w);
+    let body = lines(scene, v, inner_w);
     let h = (body.len() as u16 + 2).min(room.height);
     let popup = centered(room, w, h);
     let i = &v.inputs;
@@ -189,7 +189,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     Clear.render(popup, buf);
     let block = Block::bordered().title(Line::styled(
         fit_end(&title, inner_w),
-        super::title_style(app),
+        super::title_style(scene),
     ));
     Paragraph::new(body).block(block).render(popup, buf);
 }

@@ -1,0 +1,110 @@
+//! What a key binding does: the keymap ([`crate::tui::keymap`]) maps a key in a mode to a
+//! [`Command`], and nothing else produces them.
+
+use super::overlay::Overlay;
+use crate::colony::{Grain, Variant};
+
+/// An answer to the question on the status line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Answer {
+    Yes,
+    No,
+    /// Save the map first (the quit question).
+    SaveFirst,
+}
+
+/// What a key binding does: the keymap ([`crate::tui::keymap`]) maps a key in a mode to
+/// one of these, and nothing else produces them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Command {
+    // Every mode.
+    /// Quit now, unsaved edits or not.
+    ForceQuit,
+    /// Give the terminal back and stop (like any terminal program); redraw on resume.
+    Suspend,
+    /// Draw the whole screen again.
+    Redraw,
+    // The map screen, in normal and edit mode.
+    Help,
+    /// Quit, asking first when the map has unsaved edits.
+    Quit,
+    ToggleEdit,
+    SaveMap,
+    SaveMapAs,
+    /// Save the running parameters and seed as a preset (asks for the path).
+    SavePreset,
+    OpenPresets,
+    OpenMaps,
+    Zoom,
+    Toggle(Overlay),
+    /// No baseline → A* → … → fewest-turns → none.
+    CycleBaseline,
+    /// Scroll the map view by rows and columns.
+    Scroll(i32, i32),
+    /// Close what is open, leave edit mode, or cancel the newest background job.
+    Cancel,
+    /// Release the mouse to the terminal (to select and copy text) or take it back.
+    MouseCapture,
+    /// The messages shown so far, newest first.
+    Messages,
+    /// The tuning log: every change so far and where in the run it applied.
+    TuningLog,
+    /// Write the frame (text, SVG), the statistics (CSV) and the result (JSON).
+    Export,
+    /// The pty tests' panic (only when `App::enable_test_panic` was called).
+    TestPanic,
+    // Normal mode.
+    ToggleRun,
+    Step(Grain),
+    /// Run to the end (within the frame budget, so the interface stays live).
+    RunToEnd,
+    Restart,
+    RestartNewSeed,
+    Faster,
+    Slower,
+    Variant(Variant),
+    /// Move the parameter selection by this many rows.
+    SelectParam(i32),
+    /// Change the selected parameter by one step down (-1) or up (+1).
+    ChangeParam(i32),
+    /// Type a value for the selected parameter.
+    TypeParam,
+    /// The selected parameter back to the loaded preset's value.
+    ResetParam,
+    /// Every parameter back to the loaded preset's values.
+    ResetParams,
+    /// Pin the live settings and seed as the reference A (again: B becomes the new A).
+    PinReference,
+    /// Forget the reference A: one colony again.
+    DropReference,
+    /// The map shows B, A, or where their best paths differ.
+    CycleMapView,
+    /// Run (or show again) the verdict of B against A over many seeds.
+    Verdict,
+    /// Type how many seeds the verdict runs.
+    VerdictSeeds,
+    /// Close the verdict table.
+    CloseVerdict,
+    // Edit mode.
+    MoveCursor(i32, i32),
+    ToggleObstacle,
+    PutStart,
+    PutTarget,
+    Undo,
+    ClearMap,
+    ToggleEraser,
+    NewMap,
+    RandomMap,
+    // The help.
+    HelpScroll(i32),
+    CloseHelp,
+    // A list (a picker, the messages).
+    PickerMove(i32),
+    PickerChoose,
+    // The prompt.
+    PromptSubmit,
+    PromptBackspace,
+    PromptClear,
+    // A question.
+    Answer(Answer),
+}

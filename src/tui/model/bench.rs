@@ -1,0 +1,408 @@
+//! The bench: the live colony **B** and what runs and is recorded beside it — the
+//! reference **A** ([`Reference`], stepped in lockstep), the tuning log ([`Log`]), the
+//! deaths counted per cell, and the pace of the colony's work. Every change of B goes
+//! through here, so A and the log always follow: a restart restarts A with the same seed
+//! and is logged, a rebuild on a changed map rebuilds A, a live change is logged where in
+//! the run it applied.
+//!
+//! Stepping: single steps on a key, and a per-frame time budget while running, so a frame
+//! never waits long for the colony (a 200×200 map with M = 100 included). Every step goes
+//! through [`Bench::step`], which lets A catch up, counts where the ants of each finished
+//! iteration died, and calls back after each iteration that ends.
+
+use super::log::Log;
+use super::preset::LoadedPreset;
+use super::reference::Reference;
+use super::workspace::Workspace;
+use crate::colony::{AntStatus, Colony, ColonyError, Config, Grain, registry};
+use crate::tui::action::{Command, Speed};
+use crate::tui::ctx::Ctx;
+use crate::tuning_log::Position;
+use std::collections::HashMap;
+use std::time::{Duration, Instant};
+
+/// Wall time the colony may use per frame while running (the loop draws at ~30 fps).
+pub const FRAME_BUDGET: Duration = Duration::from_millis(8);
+
+/// How long the colony's work takes, so a frame never starts more than fits its budget.
+#[derive(Clone, Copy, Debug, Default)]
+struct Pace {
+    /// Measured wall time of the last whole iteration, if one was measured.
+    iteration: Option<Duration>,
+    /// Time spent so far on the iteration under way.
+    spent: Duration,
+}
+
+/// Where the ants of this run died, counted at the end of each iteration.
+#[derive(Clone, Debug, Default)]
+pub struct Deaths {
+    /// Deaths per cell.
+    pub cells: HashMap<usize, u32>,
+    pub total: u64,
+    /// Iterations counted.
+    pub iterations: usize,
+}
+
+impl Deaths {
+    /// The `n` cells where most ants died, most first (ties by cell order).
+    pub fn worst(&self, n: usize) -> Vec<(usize, u32)> {
+        let mut v: Vec<(usize, u32)> = self.cells.iter().map(|(&c, &k)| (c, k)).collect();
+        v.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
+        v.truncate(n);
+        v
+    }
+}
+
+/// Called with B after each iteration of it that ends.
+pub type OnIteration<'a> = &'a mut dyn FnMut(&Colony);
+
+/// The live colony and what runs and is recorded beside it.
+#[derive(Debug)]
+pub struct Bench {
+    colony: Colony,
+    reference: Reference,
+    log: Log,
+    pace: Pace,
+    deaths: Deaths,
+}
+
+impl Bench {
+    pub fn new(colony: Colony, log: Log) -> Bench {
+        Bench {
+            colony,
+            reference: Reference::default(),
+            log,
+            pace: Pace::default(),
+            deaths: Deaths::default(),
+        }
+    }
+
+    /// The live colony B.
+    pub fn colony(&self) -> &Colony {
+        &self.colony
+    }
+
+    pub fn config(&self) -> &Config {
+        self.colony.config()
+    }
+
+    pub fn seed(&self) -> u64 {
+        self.colony.seed()
+    }
+
+    pub fn reference(&self) -> &Reference {
+        &self.reference
+    }
+
+    /// The reference, for what changes it alone (the map view, the verdict, dropping it).
+    pub fn reference_mut(&mut self) -> &mut Reference {
+        &mut self.reference
+    }
+
+    pub fn log(&self) -> &Log {
+        &self.log
+    }
+
+    /// Where this run's ants died so far.
+    pub fn deaths(&self) -> &Deaths {
+        &self.deaths
+    }
+
+    /// Where B is in its run now.
+    pub fn position(&self) -> Position {
+        Position::of(&self.colony)
+    }
+
+    /// `k/K`: the iterations finished, or `k/K under way` for the one being walked.
+    pub fn iteration_label(&self) -> String {
+        let c = &self.colony;
+        if c.in_iteration() {
+            format!(
+                "{}/{} under way",
+                c.current_iteration(),
+                c.iterations_total()
+            )
+        } else {
+            format!("{}/{}", c.iterations_done(), c.iterations_total())
+        }
+    }
+
+    // ----- restarts, rebuilds, changes --------------------------------------------------
+
+    /// Forgets what was measured about the run (after a restart or a rebuild).
+    fn measures_reset(&mut self, cx: &mut Ctx) {
+        self.pace = Pace::default();
+        self.deaths = Deaths::default();
+        cx.run_restarted();
+    }
+
+    /// B (and A) again from the start with `seed`, logged.
+    pub fn restart(&mut self, seed: u64, cx: &mut Ctx) {
+        let at = self.position();
+        self.colony.restart(seed);
+        self.log.restart(at, seed);
+        self.reference.restart(seed);
+        self.measures_reset(cx);
+    }
+
+    /// B (and A) built again on the workspace's map as it is now, same settings and seed;
+    /// logged as a map edit.
+    pub fn rebuild(&mut self, ws: &Workspace, cx: &mut Ctx) {
+        let at = self.position();
+        let ends = (ws.start(), ws.target());
+        match Colony::new(
+            ws.grid(),
+            ends.0,
+            ends.1,
+            self.colony.config().clone(),
+            self.colony.seed(),
+        ) {
+            Ok(c) => {
+                self.colony = c;
+                self.log
+                    .map(at, ws.grid(), ends, ws.name(), ws.path().map(Into::into));
+                self.reference
+                    .rebuild(ws.grid(), ends, self.colony.seed(), cx);
+            }
+            // S and T are kept free by every edit, so this cannot happen; say so if it does.
+            Err(e) => cx.warn(format!("cannot run on this map: {e}")),
+        }
+        self.measures_reset(cx);
+    }
+
+    /// Applies a validated configuration to B: live for numbers, a restart with the same
+    /// seed for a switch, option or diagonal rule (the message says which); logged. True
+    /// when the diagonal rule changed (the baselines are planned again).
+    pub fn reconfigure(&mut self, next: Config, what: &str, cx: &mut Ctx) -> bool {
+        let diagonal_changed = next.params.diagonal != self.colony.config().params.diagonal;
+        let seed = self.colony.seed();
+        let (at, old) = (self.position(), self.colony.config().clone());
+        match self.colony.reconfigure(next) {
+            Ok(true) => {
+                self.reference.restart(seed);
+                self.measures_reset(cx);
+                cx.say(format!(
+                    "{what}: a switch changed, so the run restarted (same seed {seed})"
+                ));
+            }
+            Ok(false) => cx.say(format!(
+                "{what}: applied from the next move (no reset){}",
+                if what
+                    .split(' ')
+                    .next()
+                    .and_then(registry::find)
+                    .is_some_and(|p| p.effect == registry::Effect::NextIteration)
+                {
+                    "; M and K count from the next iteration"
+                } else {
+                    ""
+                }
+            )),
+            Err(e) => {
+                cx.warn(format!("refused: {e}"));
+                return false;
+            }
+        }
+        self.log.set(at, what, &old, self.colony.config());
+        diagonal_changed
+    }
+
+    /// Pins B's settings and seed as A on the workspace's map (again: B becomes the new A);
+    /// what to say once both restarted, or None (with the reason said) when A cannot run.
+    pub fn pin(&mut self, ws: &Workspace, preset: &LoadedPreset, cx: &mut Ctx) -> Option<String> {
+        let (seed, config) = (self.colony.seed(), self.colony.config().clone());
+        let a = match Colony::new(ws.grid(), ws.start(), ws.target(), config, seed) {
+            Ok(a) => a,
+            Err(e) => {
+                cx.warn(format!("cannot pin a reference: {e}"));
+                return None;
+            }
+        };
+        let label = preset.config_label(a.config());
+        Some(if self.reference.pin(a) {
+            format!("B is the new reference A = {label}; both restarted")
+        } else {
+            format!(
+                "pinned A = {label}; changes now go to B, both restarted ({} map view, {} verdict, {} drops A)",
+                cx.key(Command::CycleMapView),
+                cx.key(Command::Verdict),
+                cx.key(Command::DropReference)
+            )
+        })
+    }
+
+    // ----- stepping -------------------------------------------------------------------
+
+    /// One grain of B (never more than one iteration); false when the run had already
+    /// finished. A catches up; the deaths of an iteration that ends are counted, and
+    /// `on_iteration` is called.
+    pub fn step(&mut self, grain: Grain, on_iteration: OnIteration) -> bool {
+        debug_assert!(
+            grain != Grain::Run,
+            "a whole run is stepped iteration by iteration"
+        );
+        let before = self.colony.iterations_done();
+        let stepped = self.colony.step(grain);
+        // The reference A (if pinned) keeps up, inside the same timing.
+        self.reference.follow(&self.colony);
+        if self.colony.iterations_done() > before {
+            self.count_deaths();
+            on_iteration(&self.colony);
+        }
+        stepped
+    }
+
+    /// The ants of the iteration just finished that died, by cell.
+    fn count_deaths(&mut self) {
+        let done = self.colony.iterations_done();
+        if done != self.deaths.iterations + 1 {
+            // The run was restarted since the last count.
+            self.deaths = Default::default();
+            if done != 1 {
+                return;
+            }
+        }
+        self.deaths.iterations = done;
+        for ant in self.colony.ants() {
+            if ant.status() == AntStatus::Dead {
+                *self.deaths.cells.entry(ant.position()).or_insert(0) += 1;
+                self.deaths.total += 1;
+            }
+        }
+    }
+
+    /// One frame's work while running at `speed`, within [`FRAME_BUDGET`].
+    pub fn frame(&mut self, speed: Speed, on_iteration: OnIteration) {
+        let deadline = Instant::now() + FRAME_BUDGET;
+        match speed {
+            Speed::Moves(n) => self.repeat(n, deadline, Grain::Move, on_iteration),
+            Speed::Ants(n) => self.repeat(n, deadline, Grain::Ant, on_iteration),
+            Speed::Iterations(n) => {
+                for _ in 0..n {
+                    if !self.iteration_within(deadline, on_iteration) || Instant::now() >= deadline
+                    {
+                        break;
+                    }
+                }
+            }
+            Speed::Max => {
+                while self.iteration_within(deadline, on_iteration) && Instant::now() < deadline {}
+            }
+        }
+    }
+
+    fn repeat(&mut self, n: u32, deadline: Instant, grain: Grain, on_iteration: OnIteration) {
+        for _ in 0..n {
+            let t = Instant::now();
+            let before = self.colony.iterations_done();
+            if !self.step(grain, on_iteration) {
+                break;
+            }
+            self.account(t, before);
+            if Instant::now() >= deadline {
+                break;
+            }
+        }
+    }
+
+    /// Advances towards the end of the iteration under way without passing `deadline` by
+    /// more than one ant: the whole iteration at once (on every thread) when the last one
+    /// fitted in the budget, otherwise ant by ant. Returns true when the iteration ended.
+    fn iteration_within(&mut self, deadline: Instant, on_iteration: OnIteration) -> bool {
+        let before = self.colony.iterations_done();
+        let remaining = deadline.saturating_duration_since(Instant::now());
+        let fits = self.pace.iteration.is_some_and(|d| d <= remaining);
+        if fits && !self.colony.in_iteration() {
+            let t = Instant::now();
+            if !self.step(Grain::Iteration, on_iteration) {
+                return false;
+            }
+            self.pace.iteration = Some(t.elapsed());
+            self.pace.spent = Duration::ZERO;
+            return true;
+        }
+        loop {
+            let t = Instant::now();
+            if !self.step(Grain::Ant, on_iteration) {
+                return false;
+            }
+            self.account(t, before);
+            if self.colony.iterations_done() > before {
+                return true;
+            }
+            if Instant::now() >= deadline {
+                return false;
+            }
+        }
+    }
+
+    /// Adds the time of a partial step to the iteration's cost; closes it when it ended.
+    fn account(&mut self, t: Instant, before: usize) {
+        self.pace.spent += t.elapsed();
+        if self.colony.iterations_done() > before {
+            self.pace.iteration = Some(self.pace.spent);
+            self.pace.spent = Duration::ZERO;
+        }
+    }
+
+    /// One move, ant or iteration now, timed for the frame budget; None when the run had
+    /// already finished, else whether an iteration ended. A single move or ant is always
+    /// quick; an iteration on a huge map may take a while, which is what the key asks for.
+    pub fn step_timed(&mut self, grain: Grain, on_iteration: OnIteration) -> Option<bool> {
+        let t = Instant::now();
+        let before = self.colony.iterations_done();
+        if !self.step(grain, on_iteration) {
+            return None;
+        }
+        if grain == Grain::Iteration && !self.colony.in_iteration() {
+            self.pace.iteration = Some(t.elapsed());
+            self.pace.spent = Duration::ZERO;
+        } else {
+            self.account(t, before);
+        }
+        Some(self.colony.iterations_done() > before)
+    }
+
+    /// `times` grains at once, ignoring the frame budget (for tests and `antlab render`),
+    /// fewer when the run ends first; [`Grain::Run`]: to the end, iteration by iteration.
+    pub fn at_once(&mut self, grain: Grain, times: usize, on_iteration: OnIteration) {
+        if grain == Grain::Run {
+            while self.step(Grain::Iteration, on_iteration) {}
+            return;
+        }
+        for _ in 0..times {
+            if !self.step(grain, on_iteration) {
+                break;
+            }
+        }
+    }
+
+    /// The message when the run has finished (how to go again, when a person reads it).
+    pub fn say_finished(&self, cx: &mut Ctx) {
+        let c = &self.colony;
+        let keys = if cx.interactive() {
+            format!(
+                " — {} restarts, {} with a new seed",
+                cx.key(Command::Restart),
+                cx.key(Command::RestartNewSeed)
+            )
+        } else {
+            String::new()
+        };
+        let text = match c.best() {
+            Some(b) => format!(
+                "run finished: best {:.4} ({} turns), converged at iteration {}{keys}",
+                b.length,
+                b.turns,
+                c.convergence_iteration().unwrap_or(b.iteration)
+            ),
+            None => format!("run finished: no ant reached T{keys}"),
+        };
+        cx.say(text);
+    }
+}
+
+/// B on a problem, for a bench to start with.
+pub fn colony(ws: &Workspace, config: Config, seed: u64) -> Result<Colony, ColonyError> {
+    Colony::new(ws.grid(), ws.start(), ws.target(), config, seed)
+}
