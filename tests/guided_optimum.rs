@@ -4,25 +4,20 @@
 //! small maps and on the public maps; the audit's figures; guidance off = A*; its walk is
 //! one an ant can make; and no colony run ever beats it.
 
-#[path = "common/cli.rs"]
-mod cli;
+use crate::common::cli::antlab;
+use crate::common::root;
 use antlab::colony::{
     Budget, Colony, Config, DeadEnd, GuidanceReference, GuidanceRule, GuidedOutcome, Variant,
     guided_optimum,
 };
 use antlab::grid::{Diagonal, Dir, Grid, Map, Pos, check_path, octile, path_length};
 use antlab::search::{Algo, plan};
-use cli::antlab;
 use proptest::prelude::*;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::Duration;
 
-fn manifest() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
 fn found_dir() -> PathBuf {
-    let d = manifest().join("../shared/maps-found");
+    let d = root().join("../shared/maps-found");
     assert!(
         d.join("INDEX.md").is_file(),
         "the public maps are missing: expected them in {}",
@@ -48,7 +43,7 @@ fn public(name: &str) -> Problem {
 }
 
 fn own(name: &str) -> Problem {
-    let map = Map::load(&manifest().join("maps").join(name)).unwrap_or_else(|e| panic!("{e}"));
+    let map = Map::load(&root().join("maps").join(name)).unwrap_or_else(|e| panic!("{e}"));
     let (s, t) = (map.start.unwrap(), map.target.unwrap());
     (map.grid, s, t)
 }
@@ -609,7 +604,7 @@ fn public_path(name: &str) -> String {
 }
 
 fn own_path(name: &str) -> String {
-    manifest().join("maps").join(name).display().to_string()
+    root().join("maps").join(name).display().to_string()
 }
 
 #[test]

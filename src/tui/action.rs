@@ -11,9 +11,10 @@ use super::mode::{Listing, SaveError};
 pub use super::overlay::Overlay;
 use super::overlay::Overlays;
 use crate::colony::Grain;
-use crate::grid::{Map, MapError, Scenario};
+use crate::fsio::SourceError;
+use crate::grid::{Map, Scenario};
+use crate::preset::Preset;
 use crate::preset::watch::WatchEvent;
-use crate::preset::{Preset, PresetError};
 use ratatui::crossterm::event::{KeyEvent, MouseEvent};
 use std::path::PathBuf;
 
@@ -142,9 +143,9 @@ pub enum Action {
     /// A problem to show on the status line (a warning of the loop or the command line).
     Warn(String),
     // What the file watcher reports.
-    PresetChanged(Result<Preset, PresetError>),
+    PresetChanged(Result<Preset, SourceError>),
     PresetRemoved,
-    MapChanged(Result<Map, MapError>),
+    MapChanged(Result<Map, SourceError>),
     MapRemoved,
     // What the effects the loop ran report back.
     MapSaved {
@@ -159,7 +160,7 @@ pub enum Action {
     },
     PresetLoaded {
         path: PathBuf,
-        result: Result<Preset, PresetError>,
+        result: Result<Preset, SourceError>,
     },
     MapLoaded {
         path: PathBuf,

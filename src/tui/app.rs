@@ -35,7 +35,8 @@ use crate::colony::registry::{self, PARAMS, ParamSpec, Value};
 use crate::colony::{Colony, ColonyError, Config, GapSplit, Grain, GuidedOptimum, Variant};
 use crate::grid::{Map, Pos, Problem};
 use crate::preset::watch::WatchEvent;
-use crate::preset::{Preset, PresetError, builtin};
+use crate::fsio::SourceError;
+use crate::preset::{Preset, builtin};
 use crate::search::{Algo, SearchResult};
 use crate::tuning_log::{PresetLabel, Recorder, TuningLog};
 use ratatui::layout::Rect;
@@ -521,12 +522,12 @@ impl App {
     }
 
     /// A preset file changed on disk (what the watcher reports).
-    pub fn apply_preset(&mut self, preset: Result<Preset, PresetError>) {
+    pub fn apply_preset(&mut self, preset: Result<Preset, SourceError>) {
         self.dispatch(Action::PresetChanged(preset));
     }
 
     /// The map file changed on disk (what the watcher reports).
-    pub fn apply_map(&mut self, map: Result<Map, crate::grid::MapError>) {
+    pub fn apply_map(&mut self, map: Result<Map, crate::fsio::SourceError>) {
         self.dispatch(Action::MapChanged(map));
     }
 
@@ -914,7 +915,7 @@ impl App {
     /// live, a restart only when a switch changed; a broken one shows its error and the
     /// last good values keep running. True when it was valid (applied, or equal to the
     /// running values).
-    fn apply_preset_as(&mut self, preset: Result<Preset, PresetError>, done: &str) -> bool {
+    fn apply_preset_as(&mut self, preset: Result<Preset, SourceError>, done: &str) -> bool {
         let preset = match preset {
             Ok(p) => p,
             Err(e) => {
@@ -950,7 +951,7 @@ impl App {
 
     /// A preset file read for the picker: applied like a live reload and watched from now
     /// on; a broken file shows its error and keeps the current values.
-    fn preset_loaded(&mut self, path: PathBuf, result: Result<Preset, PresetError>) {
+    fn preset_loaded(&mut self, path: PathBuf, result: Result<Preset, SourceError>) {
         self.preset.forget_own_save();
         match result {
             Ok(p) => {

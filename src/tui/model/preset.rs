@@ -6,7 +6,8 @@
 //! ([`super::bench::Bench::reconfigure`]).
 
 use crate::colony::{Config, registry};
-use crate::preset::{Preset, PresetError};
+use crate::fsio::SourceError;
+use crate::preset::Preset;
 use crate::tui::ctx::Ctx;
 use crate::tui::effect::Effect;
 use crate::tui::mode::{PromptKind, Question, SaveError};
@@ -87,7 +88,7 @@ impl LoadedPreset {
     }
 
     /// The watched file changed: false when it is our own save coming back (ignored once).
-    pub fn is_news(&mut self, preset: &Result<Preset, PresetError>) -> bool {
+    pub fn is_news(&mut self, preset: &Result<Preset, SourceError>) -> bool {
         let own = matches!(preset, Ok(p) if self.own_save.as_ref() == Some(p));
         self.own_save = None;
         !own

@@ -11,7 +11,8 @@
 //! restarts it once. Whether the map is modified is kept against what its file holds,
 //! cell by cell, so undoing every edit (or toggling a cell twice) leaves it unmodified.
 
-use crate::grid::{Diagonal, Grid, Map, MapError, Pos, Problem, Scenario};
+use crate::fsio::SourceError;
+use crate::grid::{Diagonal, Grid, Map, Pos, Problem, Scenario};
 use crate::search::{self, Algo};
 use crate::tui::action::Command;
 use crate::tui::ctx::Ctx;
@@ -485,7 +486,7 @@ impl Workspace {
     }
 
     /// The map file changed on disk: reload it, unless there are unsaved edits (then ask).
-    pub fn file_changed(&mut self, map: Result<Map, MapError>, cx: &mut Ctx) -> Replaced {
+    pub fn file_changed(&mut self, map: Result<Map, SourceError>, cx: &mut Ctx) -> Replaced {
         match map {
             Err(e) => {
                 cx.warn(format!(
