@@ -15,6 +15,7 @@ mod experiment_cli;
 mod figure_snapshots;
 mod gap_split_cli;
 mod guided_optimum;
+mod import_cycles;
 mod input_files;
 mod landscape_cli;
 mod maps_found;
