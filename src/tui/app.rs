@@ -24,18 +24,18 @@ use super::model::baselines::Baselines;
 use super::model::bench::{self, Bench, Deaths};
 use super::model::guided::Guided;
 use super::model::log::Log;
-use super::model::preset::LoadedPreset;
+use super::model::preset::{LoadedPreset, transitions};
 use super::model::reference::MapView;
 use super::model::verdict::{VerdictInputs, VerdictResult};
 use super::model::workspace::{Replaced, Workspace, bresenham};
 use super::svg::{self, Figure};
 use super::ui::{Run, Ui};
 use super::view::Scene;
-use crate::colony::registry::{self, PARAMS, ParamSpec, Value};
+use crate::colony::registry::{PARAMS, ParamSpec, Value};
 use crate::colony::{Colony, ColonyError, Config, GapSplit, Grain, GuidedOptimum, Variant};
+use crate::fsio::SourceError;
 use crate::grid::{Map, Pos, Problem};
 use crate::preset::watch::WatchEvent;
-use crate::fsio::SourceError;
 use crate::preset::{Preset, builtin};
 use crate::search::{Algo, SearchResult};
 use crate::tuning_log::{PresetLabel, Recorder, TuningLog};
@@ -845,31 +845,18 @@ impl App {
 
     /// Parses a typed `name = value` and applies it live, or refuses it with the reason.
     fn set_param_text(&mut self, name: &str, text: &str) {
-        match registry::lookup(name).and_then(|spec| spec.parse(text)) {
-            Ok(value) => self.set_param_value(name, value),
-            Err(e) => self.refuse(name, e),
+        match self.bench.with_text(name, text) {
+            Ok((next, what)) => self.apply_config(next, &what),
+            Err(refusal) => self.ui.warn(refusal),
         }
     }
 
     /// Validates `name = value` and applies it live, or refuses it with the reason.
     pub fn set_param_value(&mut self, name: &str, value: Value) {
-        let mut next = self.bench.config().clone();
-        match next.set_value(name, value) {
-            Ok(()) => {
-                let shown = next.value(name).unwrap_or(value);
-                self.apply_config(next, &format!("{name} = {shown}"));
-            }
-            Err(e) => self.refuse(name, e),
+        match self.bench.with_value(name, value) {
+            Ok((next, what)) => self.apply_config(next, &what),
+            Err(refusal) => self.ui.warn(refusal),
         }
-    }
-
-    fn refuse(&mut self, name: &str, e: impl std::fmt::Display) {
-        let kept = self
-            .bench
-            .config()
-            .value(name)
-            .map_or(String::new(), |v| v.to_string());
-        self.ui.warn(format!("refused: {e} (kept {name} = {kept})"));
     }
 
     /// `1`–`5`: the Table 1 variant's switches, keeping every number.
@@ -896,10 +883,7 @@ impl App {
     /// Every parameter back to the preset's values.
     fn reset_params(&mut self) {
         let next = self.preset.config().clone();
-        let changes: Vec<String> = registry::differences(self.bench.config(), &next)
-            .into_iter()
-            .map(|(p, now, back)| format!("{} {now} → {back}", p.name))
-            .collect();
+        let changes = transitions(self.bench.config(), &next);
         if changes.is_empty() {
             self.ui.say(format!(
                 "every value is the preset's already ({})",
@@ -934,10 +918,7 @@ impl App {
             ));
             return false;
         }
-        let changes: Vec<String> = registry::differences(self.bench.config(), &next)
-            .into_iter()
-            .map(|(p, a, b)| format!("{} {a} → {b}", p.name))
-            .collect();
+        let changes = transitions(self.bench.config(), &next);
         self.preset.loaded(&preset);
         if changes.is_empty() {
             self.ui

@@ -14,7 +14,8 @@ use super::log::Log;
 use super::preset::LoadedPreset;
 use super::reference::Reference;
 use super::workspace::Workspace;
-use crate::colony::{AntStatus, Colony, ColonyError, Config, Grain, registry};
+use crate::colony::registry::{self, Value};
+use crate::colony::{AntStatus, Colony, ColonyError, Config, Grain};
 use crate::tui::action::{Command, Speed};
 use crate::tui::ctx::Ctx;
 use crate::tuning_log::Position;
@@ -205,6 +206,36 @@ impl Bench {
         }
         self.log.set(at, what, &old, self.colony.config());
         diagonal_changed
+    }
+
+    /// B's configuration with `name` set to `value`, and the change in words (`a = 3`);
+    /// or why it is refused (`refused: … (kept a = 1)`).
+    pub fn with_value(&self, name: &str, value: Value) -> Result<(Config, String), String> {
+        let mut next = self.colony.config().clone();
+        match next.set_value(name, value) {
+            Ok(()) => {
+                let shown = next.value(name).unwrap_or(value);
+                Ok((next, format!("{name} = {shown}")))
+            }
+            Err(e) => Err(self.refusal(name, e)),
+        }
+    }
+
+    /// [`Bench::with_value`] of a typed value.
+    pub fn with_text(&self, name: &str, text: &str) -> Result<(Config, String), String> {
+        match registry::lookup(name).and_then(|spec| spec.parse(text)) {
+            Ok(value) => self.with_value(name, value),
+            Err(e) => Err(self.refusal(name, e)),
+        }
+    }
+
+    fn refusal(&self, name: &str, e: impl std::fmt::Display) -> String {
+        let kept = self
+            .colony
+            .config()
+            .value(name)
+            .map_or(String::new(), |v| v.to_string());
+        format!("refused: {e} (kept {name} = {kept})")
     }
 
     /// Pins B's settings and seed as A on the workspace's map (again: B becomes the new A);

@@ -202,3 +202,11 @@ pub fn changes(from: &Config, to: &Config) -> String {
         .collect::<Vec<_>>()
         .join(", ")
 }
+
+/// Each value that differs between `from` and `to`, as `a 1 → 3`.
+pub fn transitions(from: &Config, to: &Config) -> Vec<String> {
+    registry::differences(from, to)
+        .into_iter()
+        .map(|(p, a, b)| format!("{} {a} → {b}", p.name))
+        .collect()
+}
