@@ -2,14 +2,14 @@
 //! whole run go through the same move function, so a run is the same bit for bit however it
 //! is stepped and on however many threads its ants run.
 
-use super::ant::{
-    Ahead, Ant, AntStatus, Candidates, Guidance, Marks, PeakMoves, Streams, Walk, WalkSettings, q0,
-    threshold,
-};
 use super::heuristic::Heuristic;
 use super::lazy::EAGER_CELLS;
 use super::params::{Config, Deposit};
 use super::pheromone::{Pheromone, bounds};
+use super::walk::{
+    Ahead, Ant, AntStatus, Candidates, Guidance, Marks, PeakMoves, Streams, Walk, WalkSettings, q0,
+    threshold,
+};
 use crate::grid::{CellIndex, Dir, Grid, Neighbourhood, Pos, turns};
 use rayon::prelude::*;
 use serde::Serialize;

@@ -3,7 +3,6 @@
 //! steppable run with its statistics. No I/O, no terminal, no files: a pure state machine
 //! that the TUI steps, the CLI scripts and the tests drive in isolation.
 
-pub mod ant;
 mod engine;
 pub mod guided_optimum;
 pub mod heuristic;
@@ -11,8 +10,8 @@ mod lazy;
 pub mod params;
 pub mod pheromone;
 pub mod registry;
+pub mod walk;
 
-pub use ant::{Ant, AntStatus};
 pub use engine::{
     CandidateView, Colony, ColonyError, FoundPath, Grain, IterationStats, MoveView, RunResult,
 };
@@ -24,6 +23,7 @@ pub use params::{
     ParamError, Params, Q0Schedule, StartDistance, Strategies, Variant,
 };
 pub use registry::{PARAMS, ParamSpec, SetError, Value};
+pub use walk::{Ant, AntStatus, uniform};
 
 #[cfg(test)]
 mod tests;

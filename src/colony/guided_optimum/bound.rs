@@ -255,8 +255,8 @@ impl Space<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::colony::ant::guided_mask;
     use crate::colony::params::GuidanceRule;
+    use crate::colony::walk::guided_mask;
 
     #[test]
     fn potentials_follow_the_rule() {

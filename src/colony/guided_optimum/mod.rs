@@ -47,8 +47,8 @@ mod search;
 
 pub use gap::{GapSplit, gap_split};
 
-use super::ant::Guidance;
 use super::params::Config;
+use super::walk::Guidance;
 use crate::grid::{CellIndex, Grid, Neighbourhood, Pos};
 use bound::{LABELS, Label, potentials};
 use search::Entry;

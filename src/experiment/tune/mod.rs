@@ -413,7 +413,7 @@ fn draw(
                     space.uniform_probabilities(),
                 )
             } else {
-                let u = crate::colony::ant::uniform(rng) * total;
+                let u = crate::colony::uniform(rng) * total;
                 let mut acc = 0.0;
                 let mut parent = elites[elites.len() - 1];
                 for (e, w) in elites.iter().zip(&weights) {

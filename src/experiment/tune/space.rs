@@ -7,8 +7,8 @@
 //! inactive parameters the same candidate.
 
 use crate::colony::Config;
-use crate::colony::ant::uniform;
 use crate::colony::registry::{self, Domain, ParamSpec, Scale, Value};
+use crate::colony::uniform;
 use crate::experiment::ExperimentError;
 use rand_chacha::ChaCha8Rng;
 
