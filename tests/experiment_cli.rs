@@ -246,6 +246,31 @@ fn compare_lists_every_baseline_and_preset() {
     for name in ["astar", "jps", "fewest-turns", "aco1", "aco3", "msaaco"] {
         assert!(text.contains(name), "{name} missing in\n{text}");
     }
+    // The reading of Eq. 3 in force where adaptive_heuristic is off, and only there.
+    assert_eq!(
+        v["eta_distance_without_adaptive_heuristic"],
+        serde_json::json!({"aco": "step"})
+    );
+    assert!(text.contains("eta_distance = step (aco, aco1);"), "{text}");
+    let target = antlab(&with_small(&[
+        "compare",
+        "--presets",
+        "aco2,aco1",
+        "--runs",
+        "1",
+        "--set",
+        "eta_distance=target",
+    ]));
+    let text = stdout(&target);
+    assert!(text.contains("eta_distance = target (aco1);"), "{text}");
+    let adaptive = antlab(&with_small(&[
+        "compare",
+        "--presets",
+        "msaaco",
+        "--runs",
+        "1",
+    ]));
+    assert!(!stdout(&adaptive).contains("eta_distance"), "η' replaces η");
 }
 
 #[test]

@@ -152,6 +152,8 @@ fn the_report_opens_with_how_it_differs_from_the_paper(index: &str, files: &[(St
         "ACO1's best length 32.3248 is no length a grid path can have",
         "MsAACO's mean convergence 5.33 ± 0.22 over 20 runs is impossible",
         "does not implement IACO, IAACO, PS-ACO",
+        "| `eta_distance` | step (aco, aco1) |",
+        "η = 1/d (Eq. 3) in the rows without adaptive_heuristic: eta_distance = step (aco, aco1)",
     ] {
         assert!(section.contains(want), "{want:?} missing from:\n{section}");
     }

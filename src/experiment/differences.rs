@@ -11,6 +11,7 @@ use super::paired::{Metric, PairedTest, p_text, paired};
 use super::paper::{
     self, Counterpart, Impossible, NOT_IMPLEMENTED, PaperRow, PaperTable, ShippedMap,
 };
+use crate::colony::Config;
 use crate::colony::registry;
 use serde_json::{Value as Json, json};
 
@@ -261,18 +262,30 @@ pub struct Differences {
 /// The values of `name` across `contenders`, grouped: "1 (every preset)", "all (aco,
 /// aco1); best-so-far (msaaco)"; only presets where it is active count.
 fn in_force(name: &str, contenders: &[Contender]) -> Option<String> {
+    in_force_of(
+        name,
+        contenders.iter().map(|c| (c.name.as_str(), &c.config)),
+    )
+}
+
+/// [`in_force`] over (name, configuration) rows.
+pub fn in_force_of<'a>(
+    name: &str,
+    rows: impl IntoIterator<Item = (&'a str, &'a Config)>,
+) -> Option<String> {
     let spec = registry::find(name)?;
+    let rows: Vec<(&str, &Config)> = rows.into_iter().collect();
     let mut groups: Vec<(String, Vec<&str>)> = Vec::new();
-    for c in contenders.iter().filter(|c| spec.is_active(&c.config)) {
-        let v = spec.get(&c.config).to_string();
+    for (row, config) in rows.iter().filter(|r| spec.is_active(r.1)) {
+        let v = spec.get(config).to_string();
         match groups.iter_mut().find(|g| g.0 == v) {
-            Some(g) => g.1.push(&c.name),
-            None => groups.push((v, vec![&c.name])),
+            Some(g) => g.1.push(row),
+            None => groups.push((v, vec![row])),
         }
     }
     match groups.as_slice() {
         [] => None,
-        [(v, names)] if names.len() == contenders.len() => Some(format!("{v} (every preset)")),
+        [(v, names)] if names.len() == rows.len() => Some(format!("{v} (every preset)")),
         _ => Some(
             groups
                 .iter()
@@ -281,6 +294,36 @@ fn in_force(name: &str, contenders: &[Contender]) -> Option<String> {
                 .join("; "),
         ),
     }
+}
+
+/// One line naming the reading of Eq. 3 in force in the rows without
+/// `adaptive_heuristic` (where η = 1/d decides the walk), or `None` when every row has it:
+/// "η = 1/d (Eq. 3) without adaptive_heuristic: eta_distance = step (aco, aco1) — d the
+/// step to the candidate …".
+pub fn eta_line<'a>(rows: impl IntoIterator<Item = (&'a str, &'a Config)>) -> Option<String> {
+    let rows: Vec<(&str, &Config)> = rows.into_iter().collect();
+    let off: Vec<(&str, &Config)> = rows
+        .iter()
+        .copied()
+        .filter(|(_, c)| c.strategies.eta_reading().is_some())
+        .collect();
+    let values = in_force_of("eta_distance", off.iter().copied())?;
+    let values = if off.len() == rows.len() {
+        values
+    } else {
+        values.replace(
+            " (every preset)",
+            &format!(
+                " ({})",
+                off.iter().map(|r| r.0).collect::<Vec<_>>().join(", ")
+            ),
+        )
+    };
+    Some(format!(
+        "η = 1/d (Eq. 3) in the rows without adaptive_heuristic: eta_distance = {values}; \
+`step` is d_ij, the step to the candidate (1 or √2, Eq. 3 as printed), `target` the \
+candidate's distance to T"
+    ))
 }
 
 /// The table's parameters (its preset's) that some report preset does not share.
@@ -553,6 +596,9 @@ no antlab value.",
         .iter()
         .filter_map(|&(name, paper)| Some((name, in_force(name, run.contenders)?, paper)))
         .collect();
+    if let Some(eta) = eta_line(run.contenders.iter().map(|c| (c.name.as_str(), &c.config))) {
+        items.push(format!("{eta}."));
+    }
     items.push(
         "Readings: where the paper is ambiguous or silent, SPEC decides; the table below gives \
 the reading in force in each preset and what the paper says."

@@ -222,9 +222,21 @@ pub fn compare_json(c: &Comparison) -> Value {
             v
         })
         .collect();
+    // The reading of Eq. 3 each row without adaptive_heuristic rests on.
+    let eta: serde_json::Map<String, Value> = c
+        .colonies
+        .iter()
+        .filter_map(|r| {
+            Some((
+                r.name.clone(),
+                json!(r.config.strategies.eta_reading()?.name()),
+            ))
+        })
+        .collect();
     json!({
         "reference": c.reference,
         "diagonal": c.rule.name(),
+        "eta_distance_without_adaptive_heuristic": eta,
         "runs": c.runs,
         "seed": c.seed,
         "optimum": optimum_json(&c.optimum),

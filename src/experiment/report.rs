@@ -660,6 +660,11 @@ they are the only figures that change from run to run\n\n";
             c.rule,
             optimum.strip_prefix('o').unwrap_or(&optimum)
         );
+        if let Some(eta) =
+            super::differences::eta_line(c.colonies.iter().map(|r| (r.name.as_str(), &r.config)))
+        {
+            let _ = writeln!(out, "{eta}.\n");
+        }
         let _ = writeln!(
             out,
             "Baselines run once (deterministic); each colony preset {} times (seeds {}..{}). \

@@ -309,6 +309,12 @@ pub fn compare_table(what: &str, c: &Comparison) -> String {
         c.rule, c.runs, c.seed
     );
     out += &optimum_line(&c.optimum);
+    if let Some(eta) =
+        super::differences::eta_line(c.colonies.iter().map(|r| (r.name.as_str(), &r.config)))
+    {
+        out += &eta;
+        out += "\n";
+    }
     out += "baselines run once (deterministic)\n";
     out += LEGEND;
     out += "\n";
