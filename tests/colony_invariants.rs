@@ -10,20 +10,21 @@ use antlab::grid::{Diagonal, Map, Pos, check_path, path_length, turns};
 use antlab::search::{Algo, plan};
 use std::path::PathBuf;
 
-/// Our own maps (with S and T) and the public 20×20/30×30 maps (corner to corner).
-fn maps() -> Vec<(String, Map, Pos, Pos)> {
+/// Our own maps, with their S and T.
+fn own_maps() -> Vec<(String, Map, Pos, Pos)> {
     let mut out = Vec::new();
     for name in ["paper20", "paper30", "u-trap", "maze"] {
         let m = Map::load(&root().join("maps").join(format!("{name}.txt"))).unwrap();
         let (s, t) = (m.start.unwrap(), m.target.unwrap());
         out.push((name.to_string(), m, s, t));
     }
-    let found = root().join("../shared/maps-found");
-    assert!(
-        found.is_dir(),
-        "the public maps are missing: expected them in {} (CI puts shared/ beside the clone)",
-        found.display()
-    );
+    out
+}
+
+/// Every third public 20×20/30×30 map, corner to corner.
+fn public_maps() -> Vec<(String, Map, Pos, Pos)> {
+    let mut out = Vec::new();
+    let found = crate::common::shared::public_maps();
     let mut files: Vec<PathBuf> = std::fs::read_dir(&found)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -45,12 +46,28 @@ fn maps() -> Vec<(String, Map, Pos, Pos)> {
 }
 
 #[test]
-fn every_reported_path_is_legal_and_never_beats_astar() {
-    let maps = maps();
-    assert!(maps.len() >= 8, "too few maps: {}", maps.len());
+fn every_reported_path_is_legal_and_never_beats_astar_on_our_maps() {
+    check_every_run(&own_maps());
+}
+
+#[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
+fn every_reported_path_is_legal_and_never_beats_astar_on_the_public_maps() {
+    let maps = public_maps();
+    assert!(maps.len() >= 4, "too few maps: {}", maps.len());
+    check_every_run(&maps);
+}
+
+/// Each variant under a diagonal rule, three seeds (the last backtracking) on each map: the
+/// reported path is legal, its length is the sum of its steps and never below A*'s, its
+/// turns are counted right, and most runs find one.
+fn check_every_run(maps: &[(String, Map, Pos, Pos)]) {
     let mut runs = 0;
     let mut found = 0;
-    for (name, map, s, t) in &maps {
+    for (name, map, s, t) in maps {
         for (vi, variant) in Variant::ALL.into_iter().enumerate() {
             let rule = Diagonal::ALL[vi % 4];
             let astar = plan(Algo::AStar, &map.grid, *s, *t, rule);

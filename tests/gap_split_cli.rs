@@ -4,14 +4,13 @@
 //! 32.7279: any gap is the search's) and dvnam_image_data3 (every guided walk dies).
 
 use crate::common::cli::{antlab, json};
+use crate::common::shared::public_map;
 use serde_json::Value;
-
-const MAPS: &str = "../shared/maps-found";
 
 /// The arguments of `cmd` on `map` of ../shared/maps-found (S 0,0, T 19,19) with `runs`
 /// small runs (M = 20, K = 30).
 fn small_runs(cmd: &str, map: &str, runs: usize) -> Vec<String> {
-    let map = format!("{MAPS}/{map}");
+    let map = public_map(map);
     let args = [cmd, "--map", &map, "--start", "0,0", "--target", "19,19"];
     let runs = runs.to_string();
     let small = [
@@ -44,6 +43,10 @@ fn structural(astar: f64, guided: f64) -> f64 {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn compare_json_splits_a_structural_gap_on_classic_yiqun() {
     let v = small_json(
         "compare",
@@ -83,6 +86,10 @@ fn compare_json_splits_a_structural_gap_on_classic_yiqun() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn trials_json_calls_a_gap_on_rps_test2_the_search_s() {
     let v = small_json("trials", "rps_test2_20x20.txt", &[]);
     let g = &v["guided"];
@@ -102,6 +109,10 @@ fn trials_json_calls_a_gap_on_rps_test2_the_search_s() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn every_guided_walk_dies_on_dvnam_image_data3() {
     let v = small_json("trials", "dvnam_image_data3_20x20.txt", &[]);
     let g = &v["guided"];
@@ -115,6 +126,10 @@ fn every_guided_walk_dies_on_dvnam_image_data3() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn the_guided_budget_can_run_out_or_be_turned_off() {
     // rps_test4 needs 334 states: with 5 the search stops with a proven bound.
     let v = small_json("trials", "rps_test4_20x20.txt", &["--guided-budget", "5"]);
@@ -137,8 +152,12 @@ fn the_guided_budget_can_run_out_or_be_turned_off() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn the_table_says_the_split_and_a_bad_budget_is_one_line() {
-    let map = format!("{MAPS}/classic_yiqun_20x20.txt");
+    let map = public_map("classic_yiqun_20x20.txt");
     let mut args = small_runs("compare", "classic_yiqun_20x20.txt", 3);
     args.extend(["--presets".into(), "msaaco".into()]);
     let o = antlab(&args.iter().map(String::as_str).collect::<Vec<_>>());
@@ -160,14 +179,18 @@ fn the_table_says_the_split_and_a_bad_budget_is_one_line() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn tune_reports_the_winner_s_gap_split_per_map() {
     let dir = std::env::temp_dir().join(format!("antlab-gap-tune-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let out = dir.join("t.ron");
     let out = out.to_str().unwrap();
     let (a, b) = (
-        format!("{MAPS}/classic_yiqun_20x20.txt"),
-        format!("{MAPS}/rps_test2_20x20.txt"),
+        public_map("classic_yiqun_20x20.txt"),
+        public_map("rps_test2_20x20.txt"),
     );
     let o = antlab(&[
         "tune",
@@ -206,9 +229,13 @@ fn tune_reports_the_winner_s_gap_split_per_map() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn report_adds_the_guided_optimum_and_the_split_to_its_map_table() {
     let dir = std::env::temp_dir().join(format!("antlab-gap-report-{}", std::process::id()));
-    let map = format!("{MAPS}/classic_yiqun_20x20.txt");
+    let map = public_map("classic_yiqun_20x20.txt");
     let o = antlab(&[
         "report",
         "--maps",

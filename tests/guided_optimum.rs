@@ -17,13 +17,7 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 fn found_dir() -> PathBuf {
-    let d = root().join("../shared/maps-found");
-    assert!(
-        d.join("INDEX.md").is_file(),
-        "the public maps are missing: expected them in {}",
-        d.display()
-    );
-    d
+    crate::common::shared::public_maps()
 }
 
 /// A planning problem: the map, S and T.
@@ -282,6 +276,10 @@ fn same(a: Option<f64>, b: Option<f64>) -> bool {
 /// The audit's figures (`both`, `start`, no-corner-cut, printed with 4 decimals) and the A*
 /// lengths beside them.
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn audit_figures() {
     type Case = (&'static str, Problem, Option<f64>, f64);
     let cases: [Case; 5] = [
@@ -346,6 +344,10 @@ const ENUMERABLE: [&str; 15] = [
 
 /// On every enumerable map both searches agree.
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn agrees_with_exhaustive_search_on_the_maps() {
     for name in ENUMERABLE {
         let (g, s, t) = if name.ends_with("_20x20.txt") {
@@ -368,6 +370,10 @@ fn agrees_with_exhaustive_search_on_the_maps() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn without_guidance_it_is_the_astar_length() {
     let off = Rule {
         guidance: false,
@@ -397,6 +403,10 @@ fn without_guidance_it_is_the_astar_length() {
 /// A colony (die, the guidance of its variant) never finds a path shorter than the guided
 /// optimum of the same settings, over the Table 1 variants, diagonal rules and seeds.
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn no_colony_beats_it() {
     let mut problems: Vec<(String, Problem)> = [
         "classic_yiqun_20x20.txt",
@@ -630,6 +640,10 @@ fn cli_exact_walk_with_spec_fields() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn cli_every_guided_walk_dies() {
     let map = public_path("dvnam_image_data3_20x20.txt");
     let args = [
@@ -653,6 +667,10 @@ fn cli_every_guided_walk_dies() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn cli_budget_runs_out_with_a_proven_bound() {
     let map = public_path("rps_test4_20x20.txt");
     let v = json_of(&[
@@ -690,6 +708,10 @@ fn cli_guidance_off_and_backtrack_are_said() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn cli_bad_input_is_one_line_and_exit_2() {
     let map = own_path("u-trap.txt");
     let public = public_path("classic_yiqun_20x20.txt");
@@ -722,6 +744,10 @@ fn cli_bad_input_is_one_line_and_exit_2() {
 /// A set cancel flag stops the search at once: no exact answer, no more than one state
 /// looked at, and a bound no higher than the true optimum (rps_test4 needs 334 states).
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn a_cancelled_search_stops_with_a_sound_bound() {
     let (g, s, t) = public("rps_test4_20x20.txt");
     let config = Config::variant(Variant::MsAaco);

@@ -2,9 +2,7 @@
 //! equals `trials` run with the cell's values, the heat maps parse as SVG and name both
 //! axes and their metric, and bad axes are one line with exit code 2. Runs are tiny.
 
-#[path = "common/cli.rs"]
-mod cli;
-use cli::{antlab, stderr, stdout};
+use crate::common::cli::{antlab, json, stderr, stdout};
 use serde_json::Value;
 
 const TINY: [&str; 4] = ["--set", "ants=10", "--set", "iterations=12"];
@@ -12,9 +10,7 @@ const TINY: [&str; 4] = ["--set", "ants=10", "--set", "iterations=12"];
 fn json_of(args: &[&str]) -> Value {
     let mut a = args.to_vec();
     a.extend(TINY);
-    let o = antlab(&a);
-    assert!(o.status.success(), "{args:?}: {}", stderr(&o));
-    serde_json::from_str(&stdout(&o)).unwrap()
+    json(&antlab(&a))
 }
 
 #[test]

@@ -6,13 +6,7 @@ use antlab::search::{Algo, plan};
 use std::path::PathBuf;
 
 fn dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/maps-found");
-    assert!(
-        d.join("INDEX.md").is_file(),
-        "maps-found not found: looked for {} (the shared/ folder must sit beside the clone)",
-        d.display()
-    );
-    d
+    crate::common::shared::public_maps()
 }
 
 /// `_20x20` at the end of a file name: (rows, cols).
@@ -26,6 +20,10 @@ fn dims(name: &str) -> (usize, usize) {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn every_map_loads_with_the_size_in_its_name() {
     let mut count = 0;
     for entry in std::fs::read_dir(dir()).expect("read maps-found") {
@@ -73,6 +71,10 @@ fn index_lengths() -> Vec<(String, Option<f64>)> {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn astar_matches_index_rule_a_lengths() {
     let rows = index_lengths();
     assert!(rows.len() >= 20, "INDEX.md rows: {}", rows.len());

@@ -1,5 +1,5 @@
 //! The optimal baselines against Sturtevant's MovingAI benchmarks (read at test time from
-//! `../shared/benchmarks/movingai/`, see its SOURCE.md): A*, Dijkstra, JPS and fewest-turns
+//! `../shared/benchmarks/movingai/`, see its SOURCE.md; ignored when it is absent): A*, Dijkstra, JPS and fewest-turns
 //! must each find the printed optimal length of every problem of the small maps, and of an
 //! evenly spread sample (with the longest problem) of each 512×512 map, under MovingAI's
 //! rule, no corner cutting.
@@ -13,14 +13,7 @@ use std::path::PathBuf;
 const SAMPLE_512: usize = 151;
 
 fn bench_dir() -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/movingai");
-    assert!(
-        dir.join("SOURCE.md").is_file(),
-        "MovingAI benchmarks not found: looked for {} (the shared/ folder must sit beside the \
-         repository clone)",
-        dir.display()
-    );
-    dir
+    crate::common::shared::movingai()
 }
 
 /// `k` indices spread evenly over `0..n`, plus `must` (the longest problem).
@@ -98,21 +91,37 @@ fn sample_512() -> Vec<(Algo, Option<usize>)> {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_movingai),
+    ignore = "needs MovingAI's benchmarks: looked in ../shared/benchmarks/movingai (or $ANTLAB_SHARED_DIR/benchmarks/movingai); the maps and scenarios come from https://movingai.com/benchmarks/"
+)]
 fn dao_arena() {
     check("arena.map", "arena.map.scen", &every_problem());
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_movingai),
+    ignore = "needs MovingAI's benchmarks: looked in ../shared/benchmarks/movingai (or $ANTLAB_SHARED_DIR/benchmarks/movingai); the maps and scenarios come from https://movingai.com/benchmarks/"
+)]
 fn dao_den312d() {
     check("den312d.map", "den312d.map.scen", &every_problem());
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_movingai),
+    ignore = "needs MovingAI's benchmarks: looked in ../shared/benchmarks/movingai (or $ANTLAB_SHARED_DIR/benchmarks/movingai); the maps and scenarios come from https://movingai.com/benchmarks/"
+)]
 fn dao_den101d() {
     check("den101d.map", "den101d.map.scen", &every_problem());
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_movingai),
+    ignore = "needs MovingAI's benchmarks: looked in ../shared/benchmarks/movingai (or $ANTLAB_SHARED_DIR/benchmarks/movingai); the maps and scenarios come from https://movingai.com/benchmarks/"
+)]
 fn cities_berlin_0_256() {
     check(
         "Berlin_0_256.map",
@@ -122,6 +131,10 @@ fn cities_berlin_0_256() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_movingai),
+    ignore = "needs MovingAI's benchmarks: looked in ../shared/benchmarks/movingai (or $ANTLAB_SHARED_DIR/benchmarks/movingai); the maps and scenarios come from https://movingai.com/benchmarks/"
+)]
 fn mapf_maze_32_32_2() {
     check(
         "maze-32-32-2.map",
@@ -131,6 +144,10 @@ fn mapf_maze_32_32_2() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_movingai),
+    ignore = "needs MovingAI's benchmarks: looked in ../shared/benchmarks/movingai (or $ANTLAB_SHARED_DIR/benchmarks/movingai); the maps and scenarios come from https://movingai.com/benchmarks/"
+)]
 fn mapf_room_32_32_4() {
     check(
         "room-32-32-4.map",
@@ -140,11 +157,19 @@ fn mapf_room_32_32_4() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_movingai),
+    ignore = "needs MovingAI's benchmarks: looked in ../shared/benchmarks/movingai (or $ANTLAB_SHARED_DIR/benchmarks/movingai); the maps and scenarios come from https://movingai.com/benchmarks/"
+)]
 fn mazes_maze512_32_0_sample() {
     check("maze512-32-0.map", "maze512-32-0.map.scen", &sample_512());
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_movingai),
+    ignore = "needs MovingAI's benchmarks: looked in ../shared/benchmarks/movingai (or $ANTLAB_SHARED_DIR/benchmarks/movingai); the maps and scenarios come from https://movingai.com/benchmarks/"
+)]
 fn random_random512_10_0_sample() {
     check(
         "random512-10-0.map",
@@ -154,6 +179,10 @@ fn random_random512_10_0_sample() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_movingai),
+    ignore = "needs MovingAI's benchmarks: looked in ../shared/benchmarks/movingai (or $ANTLAB_SHARED_DIR/benchmarks/movingai); the maps and scenarios come from https://movingai.com/benchmarks/"
+)]
 fn rooms_8room_000_sample() {
     check("8room_000.map", "8room_000.map.scen", &sample_512());
 }

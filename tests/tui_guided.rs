@@ -13,12 +13,10 @@ use antlab::tui::effect::Effect;
 use antlab::tui::jobs::{Job, JobContext, JobEvent};
 use ratatui::crossterm::event::KeyCode;
 
-const MAPS: &str = "../shared/maps-found";
-
 /// The workbench on a public map (S 0,0, T 19,19) with msaaco, its effects not yet run.
 fn open(map: &str) -> App {
     let problem = ProblemSpec {
-        map: Some(format!("{}/{MAPS}/{map}", env!("CARGO_MANIFEST_DIR")).into()),
+        map: Some(crate::common::shared::public_maps().join(map)),
         scen: None,
         scen_index: 0,
         start: Some(Pos::new(0, 0)),
@@ -56,6 +54,10 @@ fn finish(a: &mut App, job: Job) {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn the_stats_show_the_split_once_the_background_job_finishes() {
     let mut a = open("classic_yiqun_20x20.txt");
     let jobs = guided_jobs(a.update(Action::Resize(160, 50)));
@@ -92,6 +94,10 @@ fn the_stats_show_the_split_once_the_background_job_finishes() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn a_guidance_change_starts_again_and_the_stale_result_is_dropped() {
     let mut a = open("rps_test2_20x20.txt");
     let old = guided_jobs(a.update(Action::Resize(120, 40)));
@@ -138,6 +144,10 @@ fn a_guidance_change_starts_again_and_the_stale_result_is_dropped() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn when_every_ant_dies_the_status_line_says_why() {
     // Before the guided optimum is known: where most died, and that it is coming.
     let mut a = open("dvnam_image_data3_20x20.txt");
@@ -162,6 +172,10 @@ fn when_every_ant_dies_the_status_line_says_why() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn stats_panel_with_the_gap_split_at_80x24() {
     let mut a = open("classic_yiqun_20x20.txt");
     a.dispatch(Action::Resize(80, 24)); // jobs run inline here

@@ -264,13 +264,14 @@ fn the_map_picker_opens_a_map_asking_first_when_edits_would_be_lost() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_movingai),
+    ignore = "needs MovingAI's benchmarks: looked in ../shared/benchmarks/movingai (or $ANTLAB_SHARED_DIR/benchmarks/movingai); the maps and scenarios come from https://movingai.com/benchmarks/"
+)]
 fn a_typed_movingai_path_offers_the_problems_of_its_scen() {
-    let map = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../shared/benchmarks/movingai/arena.map"
-    );
+    let map = &crate::common::shared::movingai_file("arena.map");
     let scen = std::fs::read_to_string(format!("{map}.scen"))
-        .unwrap_or_else(|e| panic!("{map}.scen (the shared benchmarks beside the clone): {e}"));
+        .unwrap_or_else(|e| panic!("{map}.scen: {e}"));
     let problems = antlab::grid::parse_scen(&scen, "arena.map.scen").expect("parses");
     let mut a = app(120, 40);
     a.press(KeyCode::Char('M'));

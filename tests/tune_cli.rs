@@ -446,6 +446,10 @@ fn ablate_walks_one_change_at_a_time_to_the_target() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_movingai),
+    ignore = "needs MovingAI's benchmarks: looked in ../shared/benchmarks/movingai (or $ANTLAB_SHARED_DIR/benchmarks/movingai); the maps and scenarios come from https://movingai.com/benchmarks/"
+)]
 fn a_movingai_problem_is_named_by_its_scenario_line() {
     // arena.map.scen problem 21: "2 maps/dao/arena.map 49 49 1 12 12 14 11.8284", i.e.
     // start x=1 y=12 → [12, 1], target x=12 y=14 → [14, 12].
@@ -454,7 +458,10 @@ fn a_movingai_problem_is_named_by_its_scenario_line() {
     let at = args.iter().position(|a| a == "--maps").unwrap();
     args.splice(
         at + 1..at + 3,
-        ["../shared/benchmarks/movingai/arena.map.scen:21".to_string()],
+        [format!(
+            "{}:21",
+            crate::common::shared::movingai_file("arena.map.scen")
+        )],
     );
     args.push("--json".into());
     let o = antlab(&refs(&args));

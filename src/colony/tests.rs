@@ -26,6 +26,26 @@ S.....#.....
 .....#.....T
 ";
 
+/// The project's own maps (maps/), so the engine's tests need nothing from outside the clone.
+const MAZE: &str = include_str!("../../maps/maze.txt");
+const PAPER30: &str = include_str!("../../maps/paper30.txt");
+const U_TRAP: &str = include_str!("../../maps/u-trap.txt");
+
+/// `text` repeated `k` × `k` times, with S in the top-left copy and T in the bottom-right
+/// one: a large map with real obstacles from a small one.
+fn tiled(text: &str, k: usize) -> (Grid, Pos, Pos) {
+    let (small, s, t) = map(text);
+    let (rows, cols) = (small.rows(), small.cols());
+    let mut g = Grid::new(rows * k, cols * k);
+    for r in 0..rows * k {
+        for c in 0..cols * k {
+            g.set_blocked(Pos::new(r, c), !small.is_free(Pos::new(r % rows, c % cols)));
+        }
+    }
+    let far = |p: Pos| Pos::new(p.row + rows * (k - 1), p.col + cols * (k - 1));
+    (g, s, far(t))
+}
+
 fn colony(text: &str, config: Config, seed: u64) -> Colony {
     let (g, s, t) = map(text);
     Colony::new(&g, s, t, config, seed).unwrap()
@@ -582,20 +602,12 @@ fn lazily_filled_tables_read_as_the_eager_ones() {
 /// two threads, with dying and backtracking ants and with the η', τ^α and travelled forms.
 #[test]
 fn lazy_set_up_gives_the_eager_runs() {
-    let dir =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/movingai");
-    let load = |name: &str, scen: usize| {
-        let m = Map::load(&dir.join(name)).expect("the shared MovingAI maps");
-        let text = std::fs::read_to_string(dir.join(format!("{name}.scen"))).unwrap();
-        let sc = &crate::grid::parse_scen(&text, name).unwrap()[scen];
-        (m.grid, sc.start, sc.goal)
-    };
     let (rooms, s, t) = map(ROOMS);
-    // random512-10-0 is above EAGER_CELLS: Colony::new sets it up lazily.
+    // paper30 tiled 5 × 5 (150 × 150) is above EAGER_CELLS: Colony::new sets it up lazily.
     let maps = [
         ("rooms", (rooms, s, t)),
-        ("arena", load("arena.map", 60)),
-        ("random512", load("random512-10-0.map", 361)),
+        ("maze", map(MAZE)),
+        ("paper30 × 25", tiled(PAPER30, 5)),
     ];
     assert!(maps[2].1.0.len() > lazy::EAGER_CELLS);
     let settings: &[&[&str]] = &[
@@ -656,13 +668,11 @@ fn lazy_set_up_gives_the_eager_runs() {
 /// reference, stepped by run and by move.
 #[test]
 fn looking_ahead_changes_no_run() {
-    let traps = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/peer-aco/maps/grid20_traps.txt");
-    let traps = Map::load(&traps).expect("the shared peer map");
+    let (trap, trap_s, trap_t) = map(U_TRAP);
     let (rooms, s, t) = map(ROOMS);
     let mut maps = vec![
-        (traps.grid.clone(), Pos::new(0, 0), Pos::new(19, 19)),
-        (traps.grid, Pos::new(19, 0), Pos::new(0, 19)),
+        (trap.clone(), trap_s, trap_t),
+        (trap, Pos::new(19, 0), Pos::new(0, 19)),
         (rooms.clone(), s, t),
         (rooms.clone(), t, s),
         // S and T in one row, then in one column: no potential for rule `both`.
@@ -742,18 +752,13 @@ fn looking_ahead_changes_no_run() {
 /// travelled form of η′ and the uniform initial τ.
 #[test]
 fn a_restarted_colony_runs_as_a_new_one() {
-    let dir =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/movingai");
-    let arena = Map::load(&dir.join("arena.map")).expect("the shared MovingAI maps");
-    let text = std::fs::read_to_string(dir.join("arena.map.scen")).unwrap();
-    let sc = &crate::grid::parse_scen(&text, "arena").unwrap()[60];
     let (rooms, s, t) = map(ROOMS);
     // A wide open map with S and T close together: not stored at set-up, its ants read a
     // few hundred of its cells, so a restart puts back only the cells written.
     let wide = (Grid::new(160, 160), Pos::new(3, 2), Pos::new(11, 15));
     let maps = [
         ("rooms", (rooms, s, t)),
-        ("arena", (arena.grid, sc.start, sc.goal)),
+        ("paper30", map(PAPER30)),
         ("wide", wide),
     ];
     let settings: &[&[&str]] = &[

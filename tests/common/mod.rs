@@ -2,6 +2,7 @@
 //! driven by keys (`tui`), and the folders a test reads and writes.
 
 pub mod cli;
+pub mod shared;
 pub mod tui;
 
 use std::path::{Path, PathBuf};
