@@ -27,6 +27,7 @@ mod registry_panel;
 mod render_cli;
 mod report_cli;
 mod search_props;
+mod shared_data;
 mod snap_cli;
 mod tui_ab;
 mod tui_e2e;
