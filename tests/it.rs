@@ -31,6 +31,8 @@ mod snap_cli;
 mod tui_ab;
 mod tui_e2e;
 mod tui_guided;
+mod tui_input;
+mod tui_panels;
 mod tui_presets;
 mod tui_pty;
 mod tui_snapshots;

@@ -185,9 +185,10 @@ impl App {
         &self.keymap
     }
 
-    /// The key of a command as shown, for messages ("e edits the map").
+    /// The key of a command as shown, for messages ("e edits the map"): the one that
+    /// works on the screen under the message.
     pub fn key(&self, command: Command) -> String {
-        self.keymap.label(command)
+        self.keymap.label_for(command, &self.ui.mode)
     }
 
     pub fn colony(&self) -> &Colony {
@@ -416,7 +417,20 @@ impl App {
     /// closing the help (any unbound key closes it).
     fn key_action(&self, key: Key) -> Option<Action> {
         let mode = Scope::of(&self.ui.mode);
-        match self.keymap.command(mode, key) {
+        let command = self.keymap.command(mode, key);
+        // On a terminal too small to show the workbench only quitting acts (and answering
+        // the quit's question, which the notice shows).
+        if self.areas().too_small {
+            return match (command, &self.ui.mode) {
+                (Some(c @ (Command::Quit | Command::ForceQuit)), _) => Some(Action::Command(c)),
+                (Some(c @ Command::Answer(_)), Mode::Question { .. }) => Some(Action::Command(c)),
+                (Some(Command::Cancel), Mode::Question { .. }) => {
+                    Some(Action::Command(Command::Cancel))
+                }
+                _ => None,
+            };
+        }
+        match command {
             Some(Command::TestPanic) if !self.test_panic => None,
             Some(c) => Some(Action::Command(c)),
             None => match &self.ui.mode {
@@ -565,7 +579,8 @@ impl App {
             Action::Warn(w) => self.ui.warn(w),
             Action::PresetChanged(r) => {
                 if self.preset.is_news(&r) {
-                    self.apply_preset_as(r, "reloaded");
+                    let label = self.preset.label();
+                    self.apply_preset_as(r, &label, "reloaded");
                 }
             }
             Action::PresetRemoved => self.ui.warn(format!(
@@ -899,7 +914,12 @@ impl App {
     /// live, a restart only when a switch changed; a broken one shows its error and the
     /// last good values keep running. True when it was valid (applied, or equal to the
     /// running values).
-    fn apply_preset_as(&mut self, preset: Result<Preset, SourceError>, done: &str) -> bool {
+    fn apply_preset_as(
+        &mut self,
+        preset: Result<Preset, SourceError>,
+        label: &str,
+        done: &str,
+    ) -> bool {
         let preset = match preset {
             Ok(p) => p,
             Err(e) => {
@@ -913,8 +933,7 @@ impl App {
         let next = preset.config();
         if let Err(e) = next.validate() {
             self.ui.warn(format!(
-                "preset {}: {e} — not applied, the last good values keep running",
-                preset.name
+                "preset {label}: {e} — not applied, the last good values keep running"
             ));
             return false;
         }
@@ -922,10 +941,10 @@ impl App {
         self.preset.loaded(&preset);
         if changes.is_empty() {
             self.ui
-                .say(format!("preset {} {done}: nothing changed", preset.name));
+                .say(format!("preset {label} {done}: nothing changed"));
             return true;
         }
-        let what = format!("preset {} {done}: {}", preset.name, changes.join(", "));
+        let what = format!("preset {label} {done}: {}", changes.join(", "));
         self.apply_config(next, &what);
         true
     }
@@ -936,7 +955,7 @@ impl App {
         self.preset.forget_own_save();
         match result {
             Ok(p) => {
-                if self.apply_preset_as(Ok(p), "loaded") {
+                if self.apply_preset_as(Ok(p), &path.display().to_string(), "loaded") {
                     self.preset.set_path(Some(path), cx!(self));
                 }
             }
@@ -1282,7 +1301,7 @@ impl App {
             PickerKind::Presets(entries) => match entries.into_iter().nth(selected) {
                 Some(PresetEntry::Shipped(name)) => {
                     if let Some(p) = builtin::builtin(name)
-                        && self.apply_preset_as(Ok(p), "loaded")
+                        && self.apply_preset_as(Ok(p), name, "loaded")
                     {
                         self.preset.set_path(None, cx!(self));
                     }

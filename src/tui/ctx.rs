@@ -37,9 +37,10 @@ impl<'a> Ctx<'a> {
         Ctx { keys, ui, out }
     }
 
-    /// The key of a command as shown, for messages ("e edits the map").
+    /// The key of a command as shown, for messages ("e edits the map"): the one that
+    /// works on the screen under the message.
     pub fn key(&self, command: Command) -> String {
-        self.keys.label(command)
+        self.keys.label_for(command, &self.ui.mode)
     }
 
     pub fn say(&mut self, text: impl Into<String>) {

@@ -38,7 +38,7 @@ pub fn printed<'a>(scene: impl Into<Scene<'a>>, width: u16, height: u16) -> Buff
     render_buffer(scene.into().printed(), width, height)
 }
 
-/// `name` with everything but letters, digits, `.`, `_` and `-` made `-`.
+/// `name` with everything but letters, digits, `.`, `_` and `-` made `-`, one at a time.
 fn file_part(name: &str) -> String {
     let s: String = name
         .chars()
@@ -50,7 +50,15 @@ fn file_part(name: &str) -> String {
             }
         })
         .collect();
-    let s = s.trim_matches('-').to_string();
+    // One dash for a run of them (`paper20 (bundled)` is `paper20-bundled`): the parts
+    // of a name are joined by `-`, so a double one would read as an empty part.
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        if !(c == '-' && out.ends_with('-')) {
+            out.push(c);
+        }
+    }
+    let s = out.trim_matches('-').to_string();
     if s.is_empty() { "unnamed".into() } else { s }
 }
 

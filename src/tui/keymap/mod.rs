@@ -252,6 +252,18 @@ impl Keymap {
             .unwrap_or_else(|| "(unbound)".into())
     }
 
+    /// The key of `command` as shown where a user is: its first binding that acts in `mode`
+    /// (the map screen's keys under a pop-up), else its first binding anywhere (a message
+    /// names the key that works when it is read).
+    pub fn label_for(&self, command: Command, mode: &Mode) -> String {
+        let layers = Scope::of(&Mode::of(mode.base())).layers();
+        self.bindings
+            .iter()
+            .find(|b| b.command == command && !b.keys.is_empty() && layers.contains(&b.scope))
+            .map(|b| b.keys[0].label())
+            .unwrap_or_else(|| self.label(command))
+    }
+
     /// Replaces the keys of the bindings named in `overrides` (`scope.name` → keys). Every
     /// name must exist (the caller checks; unknown ones are ignored here). Overrides that
     /// collide are dropped again — those bindings keep their default keys — and the reasons

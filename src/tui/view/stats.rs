@@ -16,6 +16,23 @@ use ratatui::widgets::{Paragraph, Widget};
 
 use super::{LABEL_W, stat_row as row};
 
+/// The q0 the next move takes: the iteration's under way; between iterations the one the
+/// next iteration's schedule gives (the colony keeps the finished iteration's until it
+/// starts the next). A change of q0_initial applies from the next move.
+fn q0_now(c: &crate::colony::Colony) -> f64 {
+    if c.in_iteration() || c.is_finished() {
+        return c.q0();
+    }
+    let (p, s) = (&c.config().params, &c.config().strategies);
+    crate::colony::ant::q0(
+        s.q0_schedule,
+        p.q0_initial,
+        c.iterations_done() + 1,
+        c.iterations_total(),
+        p.n,
+    )
+}
+
 fn len(v: Option<f64>) -> String {
     v.map_or("—".into(), |v| format!("{v:.4}"))
 }
@@ -135,8 +152,7 @@ fn lines(scene: &Scene, width: usize) -> Vec<(u8, Line<'static>)> {
         }
         out.push((2, row(scene, "died", v)));
     }
-    // The q0 in force now (a change of q0_initial applies from the next move).
-    out.push((3, row(scene, "q0", format!("{:.3}", c.q0()))));
+    out.push((3, row(scene, "q0", format!("{:.3}", q0_now(c)))));
     if let Some(s) = c.stats().last()
         && let (Some(lo), Some(hi)) = (s.tau_min, s.tau_max)
     {

@@ -197,14 +197,18 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
     }
 }
 
-/// Drawn instead of the panels when the terminal is below the minimum.
+/// Drawn instead of the panels when the terminal is below the minimum (with the question
+/// of quitting, when one is asked: only quitting acts there).
 pub fn too_small(scene: &Scene, area: Rect, buf: &mut Buffer) {
-    let text = format!(
+    let mut text = format!(
         "The terminal is too small: {}×{}. antlab needs at least {MIN_WIDTH}×{MIN_HEIGHT}. Enlarge the window (or press {} to quit).",
         area.width,
         area.height,
         scene.key(Command::Quit)
     );
+    if let Some(q) = scene.ui.mode.question() {
+        text = format!("{text}\n\n{}", question_text(scene, q));
+    }
     Paragraph::new(text)
         .wrap(Wrap { trim: true })
         .render(area, buf);

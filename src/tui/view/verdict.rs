@@ -25,11 +25,17 @@ const SIDE: usize = 17;
 const DIFF: usize = 9;
 const P: usize = 8;
 
-/// "mean ± std" with `decimals`, fewer when that would not leave a space before the next
-/// column (a 118.5839 ± 4.2197 fills it).
-fn mean_std(s: Option<Spread>, decimals: usize) -> String {
+/// "mean ± std" of `n` values with `decimals`, fewer when that would not leave a space
+/// before the next column (a 118.5839 ± 4.2197 fills it); one value has no spread to show.
+fn mean_std(s: Option<Spread>, n: usize, decimals: usize) -> String {
     s.map_or("—".into(), |s| {
-        let text = |d: usize| format!("{:.d$} ± {:.d$}", s.mean, s.std);
+        let text = |d: usize| {
+            if n == 1 {
+                format!("{:.d$}", s.mean)
+            } else {
+                format!("{:.d$} ± {:.d$}", s.mean, s.std)
+            }
+        };
         (1..=decimals)
             .rev()
             .map(text)
@@ -40,6 +46,7 @@ fn mean_std(s: Option<Spread>, decimals: usize) -> String {
 
 fn turns(t: &TrialStats) -> String {
     match (t.turns_mean, t.turns_std) {
+        (Some(m), Some(_)) if t.succeeded == 1 => format!("{m:.2}"),
         (Some(m), Some(s)) => format!("{m:.2} ± {s:.2}"),
         _ => "—".into(),
     }
@@ -68,8 +75,8 @@ fn lines(scene: &Scene, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
     let bold = Style::new().add_modifier(Modifier::BOLD);
     let side = |who: &str, what: String, c: Color| {
         Line::from(vec![
-            Span::styled(format!("{who} "), paint(scene, bold.fg(c))),
-            Span::raw(fit_end(&what, width.saturating_sub(2))),
+            Span::styled(format!("{who} = "), paint(scene, bold.fg(c))),
+            Span::raw(fit_end(&what, width.saturating_sub(4))),
         ])
     };
     let a_what = if i.pinned {
@@ -126,8 +133,8 @@ fn lines(scene: &Scene, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
     };
     out.push(metric_row(
         "best length",
-        mean_std(v.a.length, 4),
-        mean_std(v.b.length, 4),
+        mean_std(v.a.length, v.a.succeeded, 4),
+        mean_std(v.b.length, v.b.succeeded, 4),
         Metric::Length,
         4,
     ));
@@ -140,8 +147,8 @@ fn lines(scene: &Scene, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
     ));
     out.push(metric_row(
         "convergence",
-        mean_std(v.a.convergence, 2),
-        mean_std(v.b.convergence, 2),
+        mean_std(v.a.convergence, v.a.succeeded, 2),
+        mean_std(v.b.convergence, v.b.succeeded, 2),
         Metric::Convergence,
         2,
     ));
@@ -207,13 +214,21 @@ mod tests {
                 std,
             })
         };
-        assert_eq!(mean_std(spread(28.6274, 0.5), 4), "28.6274 ± 0.5000");
+        assert_eq!(mean_std(spread(28.6274, 0.5), 2, 4), "28.6274 ± 0.5000");
         // Four decimals would fill the 17 columns: three.
-        assert_eq!(mean_std(spread(118.58394, 4.21972), 4), "118.584 ± 4.220");
-        assert_eq!(mean_std(spread(88.3, 10.51), 2), "88.30 ± 10.51");
-        assert_eq!(mean_std(None, 4), "—");
+        assert_eq!(
+            mean_std(spread(118.58394, 4.21972), 2, 4),
+            "118.584 ± 4.220"
+        );
+        assert_eq!(mean_std(spread(88.3, 10.51), 2, 2), "88.30 ± 10.51");
+        assert_eq!(mean_std(None, 0, 4), "—");
+        assert_eq!(
+            mean_std(spread(722.215, 0.0), 1, 3),
+            "722.215",
+            "one run has no spread"
+        );
         for (mean, std) in [(1234.5678, 123.4567), (99999.9, 9999.9), (7.0, 0.0)] {
-            let text = mean_std(spread(mean, std), 4);
+            let text = mean_std(spread(mean, std), 2, 4);
             assert!(text.chars().count() < SIDE, "{text}");
         }
     }
