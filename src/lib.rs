@@ -10,6 +10,7 @@ pub mod experiment;
 pub mod figure;
 pub mod fsio;
 pub mod grid;
+pub mod limits;
 pub mod preset;
 pub mod search;
 pub mod snap;

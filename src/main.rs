@@ -55,11 +55,23 @@ enum Command {
     Snap(cli::snap::SnapArgs),
 }
 
+/// Running out of memory is one line and exit code 2, not an abort (see `antlab::limits`).
+#[global_allocator]
+static ALLOCATOR: antlab::limits::Guarded = antlab::limits::Guarded;
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => return cli::clap_exit(e),
     };
+    match antlab::limits::start() {
+        Ok(note) => {
+            if let Some(line) = note {
+                let _ = cli::emit_err(&format!("antlab: {line}\n"));
+            }
+        }
+        Err(e) => return cli::exit_code(Err(cli::bad(e))),
+    }
     let result = match cli.command {
         None => cli::tui::run(cli.tui),
         Some(Command::Tui(a)) => cli::tui::run(a),

@@ -198,10 +198,8 @@ pub fn load(path: &Path) -> Result<Suite, SourceError> {
             Ok(p) => p.config(),
             Err(e) => return fail("preset", format!("preset: {e}")),
         };
-        for s in &case.set {
-            if let Err(e) = config.set_assignment(s) {
-                return fail("set", format!("set {s}: {e}"));
-            }
+        if let Err((s, e)) = crate::preset::apply_assignments(&mut config, &case.set) {
+            return fail("set", format!("set {s}: {e}"));
         }
         let (w, h) = case.size;
         if w < MIN_SIZE.0 || h < MIN_SIZE.1 {

@@ -189,3 +189,80 @@ fn frame_sizes_name_their_limits_in_render_and_in_suites() {
     let e = bad_input(&args, &out, &[&format!("{name}:2:")]);
     assert!(e.contains("(1000, 1000)") && !e.contains("--size"), "{e}");
 }
+
+#[test]
+fn a_replay_finds_its_map_by_content_and_names_the_log_when_none_matches() {
+    use antlab::tuning_log::{End, MapRecord, Position, PresetLabel, TuningLog, VERSION};
+    let logs = tempfile::tempdir().unwrap();
+    let elsewhere = tempfile::tempdir().unwrap();
+    let map = std::fs::read_to_string("maps/paper20.txt").unwrap();
+    std::fs::write(logs.path().join("m.txt"), &map).unwrap();
+    // The same name in the working folder, with an obstacle on T.
+    let mut other: Vec<String> = map.lines().map(str::to_string).collect();
+    let last = other.len() - 1;
+    other[last].replace_range(19..20, "#");
+    std::fs::write(elsewhere.path().join("m.txt"), other.join("\n") + "\n").unwrap();
+    let problem = antlab::grid::ProblemSpec {
+        map: Some(logs.path().join("m.txt")),
+        ..Default::default()
+    }
+    .load(antlab::grid::Endpoints::Require)
+    .unwrap();
+    let mut config = antlab::colony::Config::default();
+    config.params.iterations = 2;
+    let mut colony = antlab::colony::Colony::new(
+        problem.grid(),
+        problem.start,
+        problem.target,
+        config.clone(),
+        1,
+    )
+    .unwrap();
+    colony.run();
+    let label = PresetLabel {
+        name: "msaaco".into(),
+        file: None,
+    };
+    let log = TuningLog {
+        version: VERSION,
+        map: MapRecord {
+            name: "m.txt".into(),
+            path: Some("m.txt".into()),
+            absolute: None,
+            hash: problem.source.hash.clone(),
+            text: None,
+            start: problem.start,
+            target: problem.target,
+            scenario: None,
+        },
+        seed: 1,
+        preset: label.clone(),
+        config,
+        changes: Vec::new(),
+        end: End {
+            at: Position::of(&colony),
+            preset: label,
+        },
+    };
+    let file = logs.path().join("p.log.ron");
+    log.save(&file).unwrap();
+    let name = file.to_str().unwrap();
+    let run = |dir: &Path| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_antlab"))
+            .args(["run", "--replay", name])
+            .current_dir(dir)
+            .output()
+            .unwrap()
+    };
+    let out = run(elsewhere.path());
+    assert_eq!(out.status.code(), Some(0), "{}", cli::stderr(&out));
+    // No file with the log's content anywhere: the log and the hash are named, no flag.
+    std::fs::write(logs.path().join("m.txt"), other.join("\n") + "\n").unwrap();
+    let out = run(elsewhere.path());
+    let e = bad_input(
+        &["run", "--replay", name],
+        &out,
+        &[name, "differs from the one this log was recorded on"],
+    );
+    assert!(!e.contains("--target"), "{e}");
+}

@@ -1,6 +1,6 @@
 //! Arbitrary input to every parser (native, MovingAI map and scen, 0/1 matrix, RON preset,
-//! the workbench's keys.ron and key names): never a panic, and whatever parses writes back
-//! and re-parses equal.
+//! the workbench's keys.ron and key names, tuning logs, snapshot suites, merge parts, race
+//! files): never a panic, and whatever parses writes back and re-parses equal.
 //!
 //! 3,000 cases per test by default; `PROPTEST_CASES=N` runs N per test (the long run in
 //! the README: `PROPTEST_CASES=125000 cargo test --release --test parsers_fuzz`).
@@ -11,6 +11,159 @@ use antlab::preset::Preset;
 use antlab::tui::keymap::{Key, Keymap, config as keys};
 use proptest::prelude::*;
 use std::sync::OnceLock;
+
+/// `sample` with up to three edits: a cut, or a few syntax characters put in, at random
+/// places — nearly valid input, which reaches deeper into a parser than noise.
+fn mutated(sample: &'static str) -> impl Strategy<Value = String> {
+    let edit = (
+        any::<usize>(),
+        any::<bool>(),
+        "[(){}\\[\\]:,\"0-9a-z.\\- \n]{0,4}",
+    );
+    prop::collection::vec(edit, 0..4).prop_map(move |edits| {
+        let mut text = sample.to_string();
+        for (at, cut, insert) in edits {
+            let mut at = at % (text.len() + 1);
+            while !text.is_char_boundary(at) {
+                at -= 1;
+            }
+            if cut {
+                text.truncate(at);
+            } else {
+                text.insert_str(at, &insert);
+            }
+        }
+        text
+    })
+}
+
+/// A new file holding `text`, for the properties whose parser reads a file; removed when
+/// dropped. A new name every case: rewriting one file truncates it, which makes ext4 write
+/// it to disk at once (auto_da_alloc), a thousand times slower than the parse.
+struct Scratch(std::path::PathBuf);
+
+impl Scratch {
+    fn new(name: &str, text: &str) -> Scratch {
+        static DIR: OnceLock<tempfile::TempDir> = OnceLock::new();
+        static N: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let dir = DIR.get_or_init(|| tempfile::tempdir().unwrap()).path();
+        let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let folder = dir.join(n.to_string());
+        std::fs::create_dir(&folder).unwrap();
+        let path = folder.join(name);
+        std::fs::write(&path, text).unwrap();
+        Scratch(path)
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        if let Some(folder) = self.0.parent() {
+            let _ = std::fs::remove_dir_all(folder);
+        }
+    }
+}
+
+fn bundled() -> &'static [antlab::grid::Problem] {
+    static P: OnceLock<Vec<antlab::grid::Problem>> = OnceLock::new();
+    P.get_or_init(|| vec![antlab::grid::Problem::bundled()])
+}
+
+/// A valid tuning log (the bundled map, one change), as the workbench writes it.
+fn log_sample() -> &'static str {
+    static S: OnceLock<String> = OnceLock::new();
+    S.get_or_init(|| {
+        use antlab::tuning_log::*;
+        let problem = antlab::grid::Problem::bundled();
+        let text = problem.map.to_text();
+        let at = |iteration, moves| Position { iteration, moves };
+        let spec = antlab::colony::registry::lookup("rho").unwrap();
+        let change = ParamChange::new(
+            spec,
+            antlab::colony::registry::Value::Float(0.2),
+            antlab::colony::registry::Value::Float(0.3),
+        );
+        TuningLog {
+            version: VERSION,
+            map: MapRecord {
+                name: "paper20".into(),
+                path: None,
+                absolute: None,
+                hash: antlab::grid::content_hash(text.as_bytes()),
+                text: Some(text),
+                start: problem.start,
+                target: problem.target,
+                scenario: None,
+            },
+            seed: 1,
+            preset: PresetLabel {
+                name: "msaaco".into(),
+                file: None,
+            },
+            config: antlab::colony::Config::default(),
+            changes: vec![Entry {
+                at: at(2, 120),
+                change: Change::Set {
+                    what: "rho".into(),
+                    params: vec![change],
+                },
+            }],
+            end: End {
+                at: at(5, 700),
+                preset: PresetLabel {
+                    name: "msaaco".into(),
+                    file: None,
+                },
+            },
+        }
+        .to_ron()
+    })
+}
+
+const SUITE_SAMPLE: &str = "(cases: [\n  (name: \"a\", preset: \"msaaco\", seed: 1, iterations: 2,\n   overlays: [\"best\"], set: [\"a=2\"], size: (80, 24)),\n])\n";
+
+/// A valid shard part of `trials` (two runs).
+fn part_sample() -> &'static str {
+    static S: OnceLock<String> = OnceLock::new();
+    S.get_or_init(|| {
+        use antlab::experiment::shard::{Campaign, Shard};
+        use antlab::experiment::{Arm, Control, Keep};
+        let p = antlab::grid::Problem::bundled();
+        let mut c = antlab::colony::Config::default();
+        c.params.ants = 3;
+        c.params.iterations = 3;
+        let mut campaign = Campaign::shard(Shard { index: 1, count: 2 }, Control::none());
+        campaign
+            .run(&[Arm::new(&p, c, 1, 4)], Keep::default())
+            .unwrap();
+        serde_json::to_string(&campaign.part("trials", vec!["trials".into()]).unwrap()).unwrap()
+    })
+}
+
+/// A valid race file: header, a candidate, two runs.
+fn race_sample() -> &'static str {
+    static S: OnceLock<String> = OnceLock::new();
+    S.get_or_init(|| {
+        use antlab::experiment::tune::file::RaceFile;
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("race.jsonl");
+        let mut f = RaceFile::create(&path, &serde_json::json!({"seed": 1}), false).unwrap();
+        f.candidate(0, &antlab::colony::Config::default()).unwrap();
+        let o = antlab::experiment::RunOutcome {
+            seed: 1,
+            found: true,
+            length: Some(34.0),
+            turns: Some(5),
+            convergence: Some(3),
+            seconds: 0.01,
+            moves: 300,
+            curve: None,
+        };
+        f.runs(&[(0, 0, 0, &o)]).unwrap();
+        drop(f);
+        std::fs::read_to_string(&path).unwrap()
+    })
+}
 
 /// Cases per test: `PROPTEST_CASES` when set, else 3,000.
 fn cases() -> u32 {
@@ -205,6 +358,40 @@ proptest! {
             let _ = parse_scen(&text, "fuzz");
             let _ = Preset::parse(&text, "fuzz");
             let _ = keys::parse(&text, "fuzz", keymap());
+        }
+    }
+
+    #[test]
+    fn tuning_logs_never_panic_and_round_trip(text in mutated(log_sample())) {
+        if let Ok(f) = antlab::tuning_log::TuningLog::parse(&text, "fuzz.log.ron") {
+            let again = antlab::tuning_log::TuningLog::parse(&f.log.to_ron(), "fuzz.log.ron");
+            prop_assert_eq!(again.map(|g| g.log), Ok(f.log));
+        }
+    }
+
+    #[test]
+    fn snapshot_suites_never_panic(text in mutated(SUITE_SAMPLE)) {
+        let file = Scratch::new("suite.ron", &text);
+        let path = &file.0;
+        if let Err(e) = antlab::snap::load(path) {
+            prop_assert!(e.to_string().starts_with(&path.display().to_string()), "{}", e);
+        }
+    }
+
+    #[test]
+    fn merge_parts_never_panic(text in mutated(part_sample())) {
+        if let Ok(part) = serde_json::from_str::<antlab::experiment::shard::Part>(&text) {
+            let _ = antlab::experiment::shard::combine(vec![("fuzz".into(), part)]);
+        }
+    }
+
+    #[test]
+    fn race_files_never_panic(text in mutated(race_sample())) {
+        let file = Scratch::new("race.jsonl", &text);
+        let inputs = serde_json::json!({"seed": 1});
+        let maps = bundled();
+        if let Err(e) = antlab::experiment::tune::file::RaceFile::resume(&file.0, &inputs, maps) {
+            prop_assert!(e.to_string().contains("race.jsonl"), "{}", e);
         }
     }
 

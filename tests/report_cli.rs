@@ -160,7 +160,13 @@ fn ctrl_c_leaves_a_valid_partial_report_that_says_what_is_missing() {
         .unwrap();
     assert!(killed.success());
     let o = child.wait_with_output().unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // Partial results exit 130, as every stopped command does.
+    assert_eq!(
+        o.status.code(),
+        Some(130),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let index = std::fs::read_to_string(out.join("index.md")).unwrap();
     assert!(index.contains("PARTIAL REPORT (stopped early)"), "{index}");
     assert!(

@@ -281,7 +281,8 @@ fn holdout_reports_every_unseen_map_for_the_base_and_the_winner() {
         "{section}"
     );
     let mut with_json = args.clone();
-    with_json.push("--json".into());
+    // The same --out again: replacing it is asked for.
+    with_json.extend(["--json".into(), "--force".into()]);
     let j = antlab(&refs(&with_json));
     assert!(j.status.success(), "{}", stderr(&j));
     let v: Value = serde_json::from_str(&stdout(&j)).unwrap();
@@ -550,7 +551,7 @@ fn bad_input_is_one_line_naming_the_flag_or_file_and_exit_2() {
             // The same flags as `other` but another budget.
             resume_args(&tune_args(&dir, "other", "120"), &other_s),
             format!(
-                "{other_s}: belongs to other inputs: --budget differs (100 in the file, 120 here)"
+                "{other_s}: belongs to other inputs: --budget differs (budget is 100 in the file, 120 here)"
             ),
         ),
         (

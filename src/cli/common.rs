@@ -8,8 +8,8 @@ use antlab::grid::{Diagonal, Endpoints, Pos, Problem, ProblemSpec};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::io::IsTerminal;
-use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::Duration;
 
 /// Where the planning problem comes from.
@@ -20,10 +20,10 @@ pub struct MapArgs {
     #[arg(long, short = 'm', value_name = "FILE")]
     pub map: Option<PathBuf>,
     /// Start cell as ROW,COL (row 0 at the top); overrides the map's S
-    #[arg(long, value_name = "R,C")]
+    #[arg(long, value_name = "R,C", allow_hyphen_values = true)]
     pub start: Option<Pos>,
     /// Target cell as ROW,COL; overrides the map's T
-    #[arg(long, value_name = "R,C")]
+    #[arg(long, value_name = "R,C", allow_hyphen_values = true)]
     pub target: Option<Pos>,
     /// MovingAI .scen file: take start and target from one of its problems (see --scen-index);
     /// the map is found by the scenario's map name beside the .scen when --map is not given
@@ -65,10 +65,10 @@ pub struct MapsArgs {
     #[arg(long, value_name = "FILE", num_args = 1.., required = true)]
     pub maps: Vec<PathBuf>,
     /// Start cell ROW,COL for every map (overrides S)
-    #[arg(long, value_name = "R,C")]
+    #[arg(long, value_name = "R,C", allow_hyphen_values = true)]
     pub start: Option<Pos>,
     /// Target cell ROW,COL for every map (overrides T)
-    #[arg(long, value_name = "R,C")]
+    #[arg(long, value_name = "R,C", allow_hyphen_values = true)]
     pub target: Option<Pos>,
 }
 
@@ -161,11 +161,8 @@ pub fn load_config(
 )> {
     let (preset, preset_path) = antlab::preset::builtin::resolve(preset).map_err(bad)?;
     let mut config = preset.config();
-    for s in sets {
-        config
-            .set_assignment(s)
-            .map_err(|e| bad(format!("--set {s}: {e}")))?;
-    }
+    antlab::preset::apply_assignments(&mut config, sets)
+        .map_err(|(s, e)| bad(format!("--set {s}: {e}")))?;
     Ok((preset, preset_path, config))
 }
 
@@ -239,19 +236,83 @@ impl Setup {
     }
 }
 
-/// A `--runs` value: at least one.
+/// A `--runs` value: at least one, and no more than one command's results hold.
 pub fn check_runs(runs: usize) -> anyhow::Result<()> {
     if runs == 0 {
         return Err(bad("--runs 0: must be at least 1"));
     }
-    Ok(())
+    match antlab::experiment::too_many_runs(runs) {
+        Some(why) => Err(bad(format!("--runs {runs}: {why}"))),
+        None => Ok(()),
+    }
 }
+
+/// Checks, before any work, that `path` (the value of `flag`) can be written as a file: not
+/// a folder, in a folder that exists and takes new files. Nothing is left behind.
+pub fn check_output_file(flag: &str, path: &Path) -> anyhow::Result<()> {
+    let fail = |why: String| bad(format!("{flag} {}: {why}", path.display()));
+    if path.is_dir() {
+        return Err(fail("is a folder; expected a file name".into()));
+    }
+    let folder = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    if !folder.exists() {
+        return Err(fail(format!(
+            "the folder {} does not exist",
+            folder.display()
+        )));
+    }
+    if !folder.is_dir() {
+        return Err(fail(format!("{} is not a folder", folder.display())));
+    }
+    writable(folder).map_err(|e| fail(format!("cannot write in {}: {e}", folder.display())))
+}
+
+/// Checks, before any work, that `path` (the value of `flag`) can be made a folder of
+/// results: a folder that takes new files, or one that can be made below an existing one.
+pub fn check_output_dir(flag: &str, path: &Path) -> anyhow::Result<()> {
+    let fail = |why: String| bad(format!("{flag} {}: {why}", path.display()));
+    let mut existing = path;
+    while !existing.exists() {
+        existing = match existing.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => Path::new("."),
+        };
+    }
+    if !existing.is_dir() {
+        return Err(fail(if existing == path {
+            "is a file; expected a folder".into()
+        } else {
+            format!(
+                "{} is a file, so no folder can be made in it",
+                existing.display()
+            )
+        }));
+    }
+    writable(existing).map_err(|e| fail(format!("cannot write in {}: {e}", existing.display())))
+}
+
+/// Whether a file can be made in `folder` (tried with a temporary file, removed at once).
+fn writable(folder: &Path) -> Result<(), String> {
+    tempfile::Builder::new()
+        .prefix(".antlab-check-")
+        .tempfile_in(folder)
+        .map(drop)
+        .map_err(|e| antlab::fsio::describe(&e))
+}
+
+static STOP: AtomicBool = AtomicBool::new(false);
+/// Runs finished and runs asked for, over every progress bar of the process.
+static DONE: AtomicUsize = AtomicUsize::new(0);
+static TOTAL: AtomicUsize = AtomicUsize::new(0);
 
 /// The Ctrl-C flag of this process: the first call installs the handler, which asks the
 /// experiment to stop after the runs in progress (a second Ctrl-C still interrupts, since
-/// the handler only sets the flag and the runs check it between runs).
+/// the handler only sets the flag and the runs check it between runs). SIGTERM and SIGHUP
+/// stop the same way.
 pub fn stop_flag() -> &'static AtomicBool {
-    static STOP: AtomicBool = AtomicBool::new(false);
     static INSTALLED: std::sync::Once = std::sync::Once::new();
     INSTALLED.call_once(|| {
         let first = ctrlc::set_handler(|| {
@@ -259,13 +320,23 @@ pub fn stop_flag() -> &'static AtomicBool {
                 // Second Ctrl-C: the user means it.
                 std::process::exit(130);
             }
-            eprintln!("\nantlab: stopping after the runs in progress (Ctrl-C again to quit now)");
+            let _ = super::emit_err(
+                "\nantlab: stopping after the runs in progress (Ctrl-C again to quit now)\n",
+            );
         });
         if let Err(e) = first {
-            eprintln!("antlab: Ctrl-C will not stop cleanly: {e}");
+            let _ = super::emit_err(&format!("antlab: Ctrl-C will not stop cleanly: {e}\n"));
         }
     });
     &STOP
+}
+
+/// When a stop request (Ctrl-C, SIGTERM) left runs undone: what the command wrote is
+/// partial, and this says so (the exit code is then 130).
+pub fn stopped_early() -> Option<String> {
+    let (done, total) = (DONE.load(Ordering::Relaxed), TOTAL.load(Ordering::Relaxed));
+    (STOP.load(Ordering::Relaxed) && done < total)
+        .then(|| format!("stopped after {done} of {total} runs: the results written are partial"))
 }
 
 /// A progress bar with an ETA on stderr, hidden when stderr is not a terminal.
@@ -286,11 +357,13 @@ impl Progress {
                 .unwrap_or_else(|_| ProgressStyle::default_bar());
         bar.set_style(style);
         bar.set_message(what.to_string());
+        TOTAL.fetch_add(total, Ordering::Relaxed);
         Progress { bar }
     }
 
     pub fn tick(&self) {
         self.bar.inc(1);
+        DONE.fetch_add(1, Ordering::Relaxed);
     }
 
     /// Runs `f` with a [`Control`] that ticks this bar and watches Ctrl-C, then clears it.
@@ -347,10 +420,17 @@ pub fn contenders(
 }
 
 /// A search budget as `STATES`, `SECONDSs` or `STATES,SECONDSs` (the parts given); zero is
-/// refused (a search that may not look at a single state proves nothing).
+/// refused (a search that may not look at a single state proves nothing), and so is a part
+/// given twice or a time no clock holds.
 pub fn budget_parts(s: &str) -> Result<(Option<usize>, Option<Duration>), String> {
     let (mut states, mut time) = (None, None);
-    for part in s.split(',').map(str::trim) {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    if parts.len() > 2 {
+        return Err(format!(
+            "{s:?}: expected STATES, SECONDSs or STATES,SECONDSs (at most one of each)"
+        ));
+    }
+    for part in parts {
         if let Some(secs) = part.strip_suffix('s') {
             let secs: f64 = secs
                 .trim()
@@ -358,6 +438,14 @@ pub fn budget_parts(s: &str) -> Result<(Option<usize>, Option<Duration>), String
                 .map_err(|_| format!("{part:?} is not a number of seconds"))?;
             if !(secs > 0.0 && secs.is_finite()) {
                 return Err(format!("{part:?}: the time must be more than 0 seconds"));
+            }
+            if secs > MAX_BUDGET_SECONDS {
+                return Err(format!(
+                    "{part:?}: at most {MAX_BUDGET_SECONDS}s (a year) for one search"
+                ));
+            }
+            if time.is_some() {
+                return Err(format!("{s:?}: the time is given twice"));
             }
             time = Some(Duration::from_secs_f64(secs));
         } else {
@@ -368,11 +456,18 @@ pub fn budget_parts(s: &str) -> Result<(Option<usize>, Option<Duration>), String
             if n == 0 {
                 return Err("0 states: the budget must allow at least one".into());
             }
+            if states.is_some() {
+                return Err(format!("{s:?}: the states are given twice"));
+            }
             states = Some(n);
         }
     }
     Ok((states, time))
 }
+
+/// The longest search time a budget may name: a year, far below what a `Duration` or a
+/// clock's arithmetic overflows at.
+const MAX_BUDGET_SECONDS: f64 = 365.0 * 24.0 * 3600.0;
 
 /// `default` with the parts of [`budget_parts`] that were given in place of its own.
 pub fn budget_or(default: Budget, (states, time): (Option<usize>, Option<Duration>)) -> Budget {

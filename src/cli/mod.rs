@@ -65,9 +65,12 @@ pub fn emit(text: &str) -> CliResult {
     write_to(&mut std::io::stdout().lock(), text)
 }
 
-/// [`emit`] for stderr (the race log).
+/// [`emit`] for stderr (the race log, notes, errors). A stderr that cannot be written to
+/// (closed by `2>&1 | head`) is not a reason to stop: what stderr says is never a result,
+/// so the command goes on and writes its results.
 pub fn emit_err(text: &str) -> CliResult {
-    write_to(&mut std::io::stderr().lock(), text)
+    let _ = write_to(&mut std::io::stderr().lock(), text);
+    Ok(())
 }
 
 fn write_to(out: &mut impl std::io::Write, text: &str) -> CliResult {
@@ -106,8 +109,13 @@ pub fn clap_exit(e: clap::Error) -> ExitCode {
 }
 
 /// Prints the error (one line) and maps it to the exit code: 2 for bad input, 130 for a
-/// command stopped by Ctrl-C, 1 otherwise.
+/// command stopped by Ctrl-C or SIGTERM (also when it wrote partial results), 1 otherwise.
 pub fn exit_code(result: CliResult) -> ExitCode {
+    // Results written after a stop request are partial, and the exit code says so.
+    let result = match (result, common::stopped_early()) {
+        (Ok(()), Some(partial)) => Err(anyhow::Error::new(Interrupted(partial))),
+        (other, _) => other,
+    };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if e.downcast_ref::<ClosedPipe>().is_some() => ExitCode::SUCCESS,

@@ -63,6 +63,9 @@ pub fn run(args: RenderArgs) -> CliResult {
             args.size
         )));
     }
+    if let Some(svg) = &args.svg {
+        super::common::check_output_file("--svg", svg)?;
+    }
     let mut app = args.setup.app()?;
     app.ui.color = args.color;
     // A printed frame: no key hints (nobody can press them).

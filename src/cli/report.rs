@@ -2,7 +2,7 @@
 //! `index.md`, SVG figures, and the CSV and JSON behind every table and figure — plus the
 //! wall-clock figures in `timing.json`.
 
-use super::common::{check_runs, contenders};
+use super::common::{check_output_dir, check_runs, contenders};
 use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit_err};
 use antlab::experiment::report::{self, ReportSpec, job_count, paper_sensitivity};
@@ -77,6 +77,8 @@ fn shell_word(s: &str) -> String {
 /// `report` with its runs from `source` (here, or merged shards).
 pub fn run_with(args: ReportArgs, source: &Source<'_>) -> CliResult {
     check_runs(args.runs)?;
+    // The folder is checked before the first run, not after the last.
+    check_output_dir("--out", &args.out)?;
     if args.sweep_runs == 0 {
         return Err(bad("--sweep-runs 0: must be at least 1"));
     }

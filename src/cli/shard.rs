@@ -23,6 +23,10 @@ pub fn campaign<T>(
     total: usize,
     body: impl FnOnce(&mut Campaign<'_>) -> anyhow::Result<T>,
 ) -> anyhow::Result<Option<T>> {
+    // All the runs, not a shard's slice: the merge holds them all.
+    if let Some(why) = antlab::experiment::too_many_runs(total) {
+        return Err(bad(format!("{command}: {total} runs in all: {why}")));
+    }
     match source {
         Source::Merged(m) => {
             let mut c = Campaign::merged(m);

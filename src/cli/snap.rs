@@ -84,7 +84,8 @@ fn render(suite: &Path, case: &Case) -> anyhow::Result<String> {
 fn write_frame(suite: &Path, case: &Case, text: &str) -> CliResult {
     let path = case.frame_path(suite);
     if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| bad(format!("{}: {e}", dir.display())))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| bad(format!("{}: {}", dir.display(), antlab::fsio::describe(&e))))?;
     }
     antlab::fsio::write_atomic(&path, text.as_bytes())
         .map_err(|e| bad(format!("{}: {e}", path.display())))
@@ -92,6 +93,7 @@ fn write_frame(suite: &Path, case: &Case, text: &str) -> CliResult {
 
 fn record(suite: &Path) -> CliResult {
     let s = load(suite)?;
+    super::common::check_output_dir("the frames of", &snap::frames_dir(suite))?;
     for case in &s.cases {
         let frame = render(suite, case)?;
         write_frame(suite, case, &frame)?;
@@ -105,6 +107,9 @@ fn record(suite: &Path) -> CliResult {
 
 fn check(suite: &Path, update: bool) -> CliResult {
     let s = load(suite)?;
+    if update {
+        super::common::check_output_dir("the frames of", &snap::frames_dir(suite))?;
+    }
     let mut changed = Vec::new();
     let mut out = String::new();
     for case in &s.cases {

@@ -1,7 +1,7 @@
 //! `antlab sweep` (SPEC 7): section 3.6's sensitivity study of one parameter, as a table
 //! and a text plot, or JSON; optionally CSV and an SVG chart (Figs. 7–11's three panels).
 
-use super::common::{ColonyArgs, check_runs};
+use super::common::{ColonyArgs, check_output_file, check_runs};
 use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit};
 use antlab::experiment::sweep::{SweepSpec, sweep_with};
@@ -58,6 +58,11 @@ pub fn run(args: SweepArgs) -> CliResult {
 /// `sweep` with its runs from `source` (here, or merged shards).
 pub fn run_with(args: SweepArgs, source: &Source<'_>) -> CliResult {
     check_runs(args.runs)?;
+    for (flag, path) in [("--csv", &args.csv), ("--svg", &args.svg)] {
+        if let Some(path) = path {
+            check_output_file(flag, path)?;
+        }
+    }
     let setup = args.colony.load()?;
     let spec = SweepSpec {
         param: args.param.clone(),

@@ -62,6 +62,13 @@ pub fn run(args: TuiArgs) -> CliResult {
             app.ui.warn(m);
         }
     }
+    if std::env::var_os("TERM").is_some_and(|t| t == "dumb") {
+        return Err(bad(
+            "TERM=dumb: the workbench moves the cursor and colours cells, which a dumb \
+             terminal cannot show; run it in a terminal such as xterm (`antlab render` prints \
+             a frame as text)",
+        ));
+    }
     use std::io::IsTerminal;
     if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
         return Err(anyhow::anyhow!(

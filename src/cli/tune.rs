@@ -3,7 +3,7 @@
 //! `--resume` continues after Ctrl-C or a crash. With `--holdout`, the winner and the base
 //! are checked on maps the race never saw.
 
-use super::common::{GuidedArgs, MapsArgs, Progress, load_config};
+use super::common::{GuidedArgs, MapsArgs, Progress, check_output_file, load_config};
 use super::{CliResult, Interrupted, bad, emit, emit_err};
 use antlab::colony::Config;
 use antlab::experiment::guided::{self, RowGuided};
@@ -78,6 +78,9 @@ pub struct TuneArgs {
     /// Continue the race in FILE (same flags as the run that wrote it)
     #[arg(long, value_name = "FILE")]
     pub resume: Option<PathBuf>,
+    /// Replace an existing --out file and race file (a new race, not --resume)
+    #[arg(long)]
+    pub force: bool,
     /// Print the tune as one JSON object on stdout
     #[arg(long)]
     pub json: bool,
@@ -153,15 +156,32 @@ pub fn run(args: TuneArgs) -> CliResult {
         ));
     }
     Plan::new(&spec, space.params().len(), instances.len()).map_err(tune_error)?;
+    if let Some(why) = antlab::experiment::too_many_runs(args.budget) {
+        return Err(bad(format!("--budget {}: {why}", args.budget)));
+    }
+    // Every output is checked before the first run, not after the race.
+    check_output_file("--out", &args.out)?;
+    if let Some(log) = &args.log {
+        check_output_file("--log", log)?;
+    }
+    if args.resume.is_none() && !args.force && args.out.exists() {
+        return Err(bad(format!(
+            "--out {}: exists; pass --force to replace it (or --resume its race file)",
+            args.out.display()
+        )));
+    }
     let inputs = tune::inputs(&instances, &space, &spec);
+    // The race file is a flag's file: failing to make or read it is bad input too.
+    let race_error = |e: tune::file::RaceFileError| bad(TuneError::from(e));
     let (file, journal) = match &args.resume {
-        Some(path) => RaceFile::resume(path, &inputs).map_err(|e| tune_error(e.into()))?,
+        Some(path) => RaceFile::resume(path, &inputs, &instances).map_err(race_error)?,
         None => {
             let path = args
                 .race
                 .clone()
                 .unwrap_or_else(|| default_race_path(&args.out));
-            let file = RaceFile::create(&path, &inputs).map_err(|e| tune_error(e.into()))?;
+            check_output_file("--race", &path)?;
+            let file = RaceFile::create(&path, &inputs, args.force).map_err(race_error)?;
             (file, Default::default())
         }
     };
@@ -185,16 +205,27 @@ pub fn run(args: TuneArgs) -> CliResult {
         }
         Err(e) => return Err(tune_error(e)),
     };
-    let text = log::race_log(&tuned);
-    match &args.log {
-        Some(path) => antlab::fsio::write_atomic(path, text.as_bytes())
-            .map_err(|e| bad(format!("--log {}: {e}", path.display())))?,
-        None => emit_err(&text)?,
-    }
+    // The winner first: a log that cannot be written (a closed stderr, a full disk) never
+    // costs the result, and a result that cannot be written says how to get it again.
+    let again = |flag: &str, path: &Path, e: std::io::Error| {
+        anyhow::anyhow!(
+            "{flag} {}: {}; the race is finished in {r}: the same command with --resume {r} \
+             writes its results without racing again",
+            path.display(),
+            antlab::fsio::describe(&e),
+            r = race_path.display()
+        )
+    };
     let winner = tuned.winner();
     Preset::from_config("tuned", &winner.config, None)
         .save(&args.out)
-        .map_err(|e| bad(format!("--out {}: {e}", args.out.display())))?;
+        .map_err(|e| again("--out", &args.out, e))?;
+    let text = log::race_log(&tuned);
+    match &args.log {
+        Some(path) => antlab::fsio::write_atomic(path, text.as_bytes())
+            .map_err(|e| again("--log", path, e))?,
+        None => emit_err(&text)?,
+    }
     report(
         &args,
         &tuned,

@@ -15,6 +15,7 @@ pub mod friedman;
 pub mod guided;
 pub mod output;
 pub mod paired;
+pub mod plausible;
 pub mod plot;
 pub mod report;
 pub mod shard;
@@ -154,6 +155,60 @@ pub struct ArmRuns {
     pub interrupted: bool,
 }
 
+/// The most memory the results of one command's runs may take. Results are kept until the
+/// end (medians, paired tests and merges need them all), so a command asking for more runs
+/// than fit is refused before any run starts, instead of growing until the kernel kills it.
+pub const MAX_RESULT_BYTES: usize = 1 << 30;
+
+/// What the batch runner holds per run: the job, its place among the results, the outcome.
+const RUN_BYTES: usize = std::mem::size_of::<(usize, u64, bool)>()
+    + std::mem::size_of::<Option<Option<RunOutcome>>>()
+    + std::mem::size_of::<RunOutcome>()
+    + std::mem::size_of::<u64>();
+
+/// The most runs one command holds (without per-iteration curves; see [`MAX_RESULT_BYTES`]).
+pub const MAX_RUNS: usize = MAX_RESULT_BYTES / RUN_BYTES;
+
+/// Why `runs` runs cannot be one command's (more than [`MAX_RUNS`]); `None` when they can.
+pub fn too_many_runs(runs: usize) -> Option<String> {
+    (runs > MAX_RUNS).then(|| {
+        format!(
+            "more than one command holds ({MAX_RUNS} runs, whose results take about {} MiB); \
+             ask for fewer runs",
+            MAX_RESULT_BYTES >> 20
+        )
+    })
+}
+
+/// Refuses a batch whose results (with the per-iteration curves `keep` asks for) cannot fit.
+fn check_batch(arms: &[Arm<'_>], keep: Keep) -> Result<(), ExperimentError> {
+    let mut bytes = 0usize;
+    let mut runs = 0usize;
+    for arm in arms {
+        let curve = if keep.curve {
+            arm.config.params.iterations * std::mem::size_of::<Option<f64>>()
+        } else {
+            0
+        };
+        runs = runs.saturating_add(arm.seeds.len());
+        bytes = bytes.saturating_add(arm.seeds.len().saturating_mul(RUN_BYTES + curve));
+    }
+    if bytes > MAX_RESULT_BYTES {
+        return Err(ExperimentError::Spec(format!(
+            "{runs} runs{}: their results would take {} MiB, more than the {} MiB one command \
+             holds; ask for fewer runs",
+            if keep.curve {
+                " with their per-iteration curves"
+            } else {
+                ""
+            },
+            bytes >> 20,
+            MAX_RESULT_BYTES >> 20
+        )));
+    }
+    Ok(())
+}
+
 /// The batch runner every experiment uses (trials, sweep, compare, tune, a workbench
 /// verdict, a report): all (arm, seed) runs of all arms in one parallel pool, results per
 /// arm in seed order — the same numbers on 1 thread or 64. Every arm is checked before any
@@ -180,6 +235,7 @@ pub fn run_selected(
     control: Control<'_>,
     select: &(dyn Fn(usize) -> bool + Sync),
 ) -> Result<Vec<ArmRuns>, ExperimentError> {
+    check_batch(arms, keep)?;
     for arm in arms {
         let p = arm.problem;
         Colony::new(p.grid(), p.start, p.target, arm.config.clone(), 0).map_err(|source| {
@@ -189,17 +245,26 @@ pub fn run_selected(
             }
         })?;
     }
-    let jobs: Vec<(usize, u64, bool)> = arms
-        .iter()
-        .enumerate()
-        .flat_map(|(a, arm)| arm.seeds.iter().map(move |&s| (a, s)))
-        .enumerate()
-        .map(|(j, (a, s))| (a, s, select(j)))
-        .collect();
+    let count: usize = arms.iter().map(|a| a.seeds.len()).sum();
+    let no_room = |_| {
+        ExperimentError::Spec(format!(
+            "{count} runs: not enough memory for their results on this machine"
+        ))
+    };
+    let mut jobs: Vec<(usize, u64, bool)> = Vec::new();
+    crate::limits::try_reserve(&mut jobs, count).map_err(no_room)?;
+    jobs.extend(
+        arms.iter()
+            .enumerate()
+            .flat_map(|(a, arm)| arm.seeds.iter().map(move |&s| (a, s)))
+            .enumerate()
+            .map(|(j, (a, s))| (a, s, select(j))),
+    );
     let total = jobs.iter().filter(|j| j.2).count();
     let done = AtomicUsize::new(0);
-    let results: Vec<Option<Option<RunOutcome>>> = jobs
-        .par_iter()
+    let mut results: Vec<Option<Option<RunOutcome>>> = Vec::new();
+    crate::limits::try_reserve(&mut results, count).map_err(no_room)?;
+    jobs.par_iter()
         // Each worker keeps the colony of its last run and restarts it for the next run of
         // the same arm (the same run as a new colony, without building its tables again).
         .map_init(
@@ -217,7 +282,7 @@ pub fn run_selected(
                 Some(outcome)
             },
         )
-        .collect();
+        .collect_into_vec(&mut results);
     let mut results = results.into_iter();
     Ok(arms
         .iter()

@@ -13,6 +13,7 @@
 //! ones the shards measured (each run's own seconds, then averaged as usual), not what one
 //! machine would have measured. Everything else is identical byte for byte.
 
+use super::plausible::{Optima, impossible};
 use super::{Arm, ArmRuns, Control, ExperimentError, Keep, RunOutcome, run_batch, run_selected};
 use crate::fsio::Input;
 use serde::{Deserialize, Serialize};
@@ -110,7 +111,9 @@ pub struct Merged {
     pub interrupted: bool,
     jobs: usize,
     maps: Vec<String>,
-    runs: HashMap<(usize, u64), RunOutcome>,
+    /// Every run, with the index in `files` of the part that held it.
+    runs: HashMap<(usize, u64), (RunOutcome, usize)>,
+    files: Vec<String>,
 }
 
 /// Checks that `parts` (each with the file it came from) are the N slices of one command —
@@ -118,14 +121,25 @@ pub struct Merged {
 pub fn combine(parts: Vec<(String, Part)>) -> Result<Merged, MergeError> {
     let (first_file, first) = parts.first().ok_or(MergeError::Empty)?.clone();
     let n = first.shard.count;
-    let mut seen = vec![None::<String>; n];
+    // Shard index → the file that holds it (a map: a part may claim any N).
+    let mut seen: HashMap<usize, String> = HashMap::new();
     let mut runs = HashMap::new();
     let mut interrupted = false;
-    for (file, p) in &parts {
+    for (index, (file, p)) in parts.iter().enumerate() {
         let mismatch = |what: &str| MergeError::Mismatch {
             file: file.clone(),
             message: format!("{what} differs from {first_file}'s: not a part of the same campaign"),
         };
+        // The part's own numbers first: they index everything below.
+        let Shard { index: i, count } = p.shard;
+        if count == 0 || i == 0 || i > count {
+            return Err(MergeError::Mismatch {
+                file: file.clone(),
+                message: format!(
+                    "shard {i}/{count}: expected I/N with 1 ≤ I ≤ N (not a part `--shard` wrote)"
+                ),
+            });
+        }
         if p.command != first.command || p.args != first.args {
             return Err(mismatch("the command"));
         }
@@ -138,27 +152,52 @@ pub fn combine(parts: Vec<(String, Part)>) -> Result<Merged, MergeError> {
         if p.shard.count != n || p.jobs != first.jobs || p.arms != first.arms {
             return Err(mismatch("the number of shards or jobs"));
         }
-        if let Some(other) = &seen[p.shard.index - 1] {
+        if let Some(other) = seen.insert(i, file.clone()) {
             return Err(MergeError::Mismatch {
                 file: file.clone(),
                 message: format!("shard {} is also in {other}", p.shard),
             });
         }
-        seen[p.shard.index - 1] = Some(file.clone());
         interrupted |= p.interrupted;
         for j in &p.outcomes {
-            runs.insert((j.arm, j.outcome.seed), j.outcome.clone());
+            if j.arm >= p.arms {
+                return Err(MergeError::Mismatch {
+                    file: file.clone(),
+                    message: format!(
+                        "a run of arm {}, but the campaign has {} arms",
+                        j.arm, p.arms
+                    ),
+                });
+            }
+            let key = (j.arm, j.outcome.seed);
+            if let Some((_, other)) = runs.insert(key, (j.outcome.clone(), index)) {
+                return Err(MergeError::Mismatch {
+                    file: file.clone(),
+                    message: format!(
+                        "the run of arm {}, seed {} is also in {}: shards hold disjoint runs",
+                        j.arm, j.outcome.seed, parts[other].0
+                    ),
+                });
+            }
         }
     }
-    let missing: Vec<String> = (1..=n)
-        .filter(|i| seen[i - 1].is_none())
-        .map(|i| format!("{i}/{n}"))
-        .collect();
-    if !missing.is_empty() {
+    if seen.len() < n {
+        // Named up to ten; every part is a file given, so there are few when N is sane.
+        let missing: Vec<String> = (1..=n)
+            .filter(|i| !seen.contains_key(i))
+            .take(10)
+            .map(|i| format!("{i}/{n}"))
+            .collect();
+        let more = n - seen.len() - missing.len();
         return Err(MergeError::Parts(format!(
-            "missing shard{} {} of the {n}",
-            if missing.len() > 1 { "s" } else { "" },
-            missing.join(", ")
+            "missing shard{} {}{} of the {n}",
+            if n - seen.len() > 1 { "s" } else { "" },
+            missing.join(", "),
+            if more > 0 {
+                format!(" and {more} more")
+            } else {
+                String::new()
+            }
         )));
     }
     Ok(Merged {
@@ -168,6 +207,7 @@ pub fn combine(parts: Vec<(String, Part)>) -> Result<Merged, MergeError> {
         jobs: first.jobs,
         maps: first.maps,
         runs,
+        files: parts.into_iter().map(|(file, _)| file).collect(),
     })
 }
 
@@ -190,6 +230,8 @@ pub struct Campaign<'c> {
     jobs: usize,
     used: usize,
     maps: Vec<String>,
+    /// The A* optima the merged runs are checked against.
+    optima: Optima,
 }
 
 impl<'c> Campaign<'c> {
@@ -220,6 +262,7 @@ impl<'c> Campaign<'c> {
             jobs: 0,
             used: 0,
             maps: Vec::new(),
+            optima: Optima::default(),
         }
     }
 
@@ -262,22 +305,31 @@ impl<'c> Campaign<'c> {
             }
             Mode::Merged(merged) => {
                 let mut used = 0;
-                let out = arms
-                    .iter()
-                    .enumerate()
-                    .map(|(a, arm)| {
-                        let found: Vec<RunOutcome> = arm
-                            .seeds
-                            .iter()
-                            .filter_map(|&s| merged.runs.get(&(arm0 + a, s)).cloned())
-                            .collect();
-                        used += found.len();
-                        ArmRuns {
-                            interrupted: found.len() < arm.seeds.len(),
-                            outcomes: found,
+                let mut out = Vec::with_capacity(arms.len());
+                for (a, arm) in arms.iter().enumerate() {
+                    let rule = arm.config.params.diagonal;
+                    let mut found = Vec::new();
+                    for &seed in &arm.seeds {
+                        let Some((o, file)) = merged.runs.get(&(arm0 + a, seed)) else {
+                            continue;
+                        };
+                        let optimum = self.optima.of(arm.problem, rule);
+                        if let Some(why) = impossible(o, &arm.config, optimum) {
+                            return Err(ExperimentError::Spec(format!(
+                                "{}: the run of arm {}, seed {seed} on {} cannot be true: {why}",
+                                merged.files[*file],
+                                arm0 + a,
+                                arm.problem.name()
+                            )));
                         }
-                    })
-                    .collect();
+                        found.push(o.clone());
+                    }
+                    used += found.len();
+                    out.push(ArmRuns {
+                        interrupted: found.len() < arm.seeds.len(),
+                        outcomes: found,
+                    });
+                }
                 self.used += used;
                 Ok(out)
             }
@@ -425,5 +477,58 @@ mod tests {
         let mut short = Campaign::merged(&merged);
         short.run(&batches[0], Keep { curve: true }).unwrap();
         assert!(short.check_merged().is_err());
+    }
+
+    fn parts_of(p: &crate::grid::Problem, count: usize) -> Vec<(String, Part)> {
+        let arms = [Arm::new(p, small("aco"), 1, 4)];
+        (1..=count)
+            .map(|index| {
+                let mut c = Campaign::shard(Shard { index, count }, Control::none());
+                c.run(&arms, Keep::default()).unwrap();
+                (format!("part{index}"), c.part("test", Vec::new()).unwrap())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_part_whose_shard_is_out_of_range_is_refused_not_indexed() {
+        let p = paper20();
+        let parts = parts_of(&p, 3);
+        for (index, count) in [(5, 3), (0, 3), (1, 0), (2, usize::MAX)] {
+            let mut bad = parts.clone();
+            bad[1].1.shard = Shard { index, count };
+            let e = combine(bad).unwrap_err().to_string();
+            assert!(e.starts_with("part2: "), "{index}/{count}: {e}");
+        }
+        let mut huge = parts.clone();
+        for (_, part) in &mut huge {
+            part.shard.count = usize::MAX;
+        }
+        let e = combine(huge).unwrap_err().to_string();
+        assert!(e.contains("and 18446744073709551602 more"), "{e}");
+    }
+
+    #[test]
+    fn a_merged_run_that_cannot_be_true_is_refused_naming_its_part() {
+        let p = paper20();
+        let mut parts = parts_of(&p, 2);
+        let o = &mut parts[1].1.outcomes[0].outcome;
+        o.found = true;
+        o.length = Some(-5.0);
+        o.turns = Some(0);
+        o.convergence = Some(1);
+        let merged = combine(parts).unwrap();
+        let mut again = Campaign::merged(&merged);
+        let e = again
+            .run(&[Arm::new(&p, small("aco"), 1, 4)], Keep::default())
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("part2: the run of arm 0, seed 2"), "{e}");
+        assert!(e.contains("length -5: not a path length"), "{e}");
+        let mut twice = parts_of(&p, 2);
+        let stolen = twice[0].1.outcomes[0].clone();
+        twice[1].1.outcomes.push(stolen);
+        let e = combine(twice).unwrap_err().to_string();
+        assert!(e.contains("is also in part1"), "{e}");
     }
 }

@@ -69,6 +69,21 @@ pub fn read_bytes_if_exists(path: &Path, input: Input) -> Result<Option<Vec<u8>>
     Ok(Some(bytes))
 }
 
+/// Checks, without reading or blocking, that `path` is a regular file (before it is opened
+/// for writing, which would wait on a FIFO).
+pub fn check_regular(path: &Path, input: Input) -> Result<(), SourceError> {
+    let file = name(path);
+    let handle = open(path).map_err(|e| SourceError::file(&file, describe(&e)))?;
+    let meta = handle
+        .metadata()
+        .map_err(|e| SourceError::file(&file, describe(&e)))?;
+    if meta.is_file() {
+        Ok(())
+    } else {
+        Err(SourceError::file(&file, not_regular(&meta, input.what)))
+    }
+}
+
 /// The text of the regular file at `path` (see [`read_bytes`] and [`decode_utf8`]).
 pub fn read_text(path: &Path, input: Input) -> Result<String, SourceError> {
     let bytes = read_bytes(path, input)?;

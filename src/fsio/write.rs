@@ -21,8 +21,13 @@ pub fn write_atomic_with(
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
+    let name = path
+        .file_name()
+        .map_or_else(|| "file".into(), |n| n.to_string_lossy().into_owned());
+    remove_stale(dir, &name);
+    let prefix = format!("{}{}.", temp_prefix(&name), std::process::id());
     let mut tmp = tempfile::Builder::new()
-        .prefix(".antlab-")
+        .prefix(&prefix)
         .suffix(".tmp")
         .tempfile_in(dir)?;
     tmp.write_all(contents)?;
@@ -47,6 +52,60 @@ pub fn write_atomic_with(
     // The rename consumed the temporary file; forget it so its drop does not delete `path`.
     let _ = tmp_path.keep();
     Ok(())
+}
+
+/// What the temporary files of saves of `name` start with; then the writer's process id,
+/// `.`, six random characters and `.tmp`.
+fn temp_prefix(name: &str) -> String {
+    format!(".antlab-{name}.")
+}
+
+/// Removes the temporary files a save of `name` in `dir` left when its process was killed
+/// between writing and renaming (`kill -9`, a full disk): those whose process is gone. A
+/// save under way in another process keeps its file.
+fn remove_stale(dir: &Path, name: &str) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    let prefix = temp_prefix(name);
+    for entry in entries.flatten() {
+        let file = entry.file_name();
+        let Some(rest) = file.to_str().and_then(|f| f.strip_prefix(&prefix)) else {
+            continue;
+        };
+        if let Some(pid) = writer_of(rest)
+            && !alive(pid)
+        {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
+}
+
+/// The process id in `PID.XXXXXX.tmp`, the rest of a temporary file's name; `None` for
+/// any other name.
+fn writer_of(rest: &str) -> Option<u32> {
+    let (pid, random) = rest.strip_suffix(".tmp")?.split_once('.')?;
+    let random_ok = random.len() == 6 && random.chars().all(|c| c.is_ascii_alphanumeric());
+    let pid_ok = !pid.is_empty() && pid.chars().all(|c| c.is_ascii_digit());
+    (random_ok && pid_ok).then(|| pid.parse().ok()).flatten()
+}
+
+/// Whether process `pid` still runs (on other systems: assumed so, nothing is removed).
+fn alive(pid: u32) -> bool {
+    #[cfg(unix)]
+    {
+        let Ok(pid) = i32::try_from(pid) else {
+            return true;
+        };
+        // SAFETY: signal 0 only asks whether the process exists; nothing is sent.
+        let r = unsafe { libc::kill(pid, 0) };
+        r == 0 || std::io::Error::last_os_error().raw_os_error() != Some(libc::ESRCH)
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = pid;
+        true
+    }
 }
 
 #[cfg(test)]
@@ -83,6 +142,28 @@ mod tests {
         std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o600)).unwrap();
         write_atomic(&path, b"y").unwrap();
         assert_eq!(mode(&path), 0o600);
+    }
+
+    #[test]
+    fn stale_temporary_files_of_a_dead_writer_are_removed_on_the_next_save() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("map.txt");
+        // A process id no process has (above the kernel's largest), one that runs (ours),
+        // and the files of another target.
+        let dead = dir.path().join(".antlab-map.txt.4194305.Ab3dE9.tmp");
+        let live = dir
+            .path()
+            .join(format!(".antlab-map.txt.{}.Zz9yY8.tmp", std::process::id()));
+        let other = dir.path().join(".antlab-map.txt.2.4194305.Ab3dE9.tmp");
+        for p in [&dead, &live, &other] {
+            std::fs::write(p, "half").unwrap();
+        }
+        write_atomic(&path, b"new").unwrap();
+        assert!(!dead.exists(), "a dead writer's file is removed");
+        assert!(live.exists() && other.exists(), "others are kept");
+        assert_eq!(writer_of("12.abcdef.tmp"), Some(12));
+        assert_eq!(writer_of("12.abc.tmp"), None);
+        assert_eq!(writer_of("x.abcdef.tmp"), None);
     }
 
     #[test]

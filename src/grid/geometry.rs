@@ -22,7 +22,8 @@ pub fn octile(a: Pos, b: Pos) -> f64 {
 /// Sum of step costs (1 orthogonal, √2 diagonal). Non-adjacent consecutive cells are
 /// measured by their Euclidean distance; [`check_path`] rejects them.
 pub fn path_length(path: &[Pos]) -> f64 {
-    path.windows(2).map(|w| euclidean(w[0], w[1])).sum()
+    // An empty sum of f64 is -0.0, which prints as "-0.000000" for a path from S to S.
+    path.windows(2).map(|w| euclidean(w[0], w[1])).sum::<f64>() + 0.0
 }
 
 /// Number of direction changes along the path (k straight segments give k − 1 turns).
@@ -146,6 +147,10 @@ mod tests {
 
     #[test]
     fn length_sums_steps() {
+        assert!(
+            path_length(&[Pos::new(3, 3)]).is_sign_positive(),
+            "S = T is +0"
+        );
         let path = [p(0, 0), p(1, 1), p(1, 2)];
         assert!((path_length(&path) - (1.0 + SQRT_2)).abs() < 1e-12);
     }

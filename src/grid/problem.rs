@@ -88,7 +88,7 @@ pub enum ProblemError {
         pos: Pos,
         file: String,
     },
-    #[error("--scen-index {index}: {file} has {count} problems (indices 0 to {})", count.saturating_sub(1))]
+    #[error("--scen-index {index}: {file} has {}", problems(*count))]
     ScenIndex {
         index: usize,
         file: String,
@@ -98,6 +98,15 @@ pub enum ProblemError {
         "{0}: no room for S and T (fewer than two free cells, or S/T on an obstacle or outside the map)"
     )]
     NoRoom(String),
+}
+
+/// How many problems a scenario file has, with the indices to choose from.
+fn problems(count: usize) -> String {
+    match count {
+        0 => "no problems".into(),
+        1 => "1 problem (index 0)".into(),
+        n => format!("{n} problems (indices 0 to {})", n - 1),
+    }
 }
 
 /// What the command line (or a caller) asks for; [`ProblemSpec::load`] resolves it.

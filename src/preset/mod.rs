@@ -109,6 +109,44 @@ impl Preset {
     }
 }
 
+/// Applies `name=value` assignments (as `--set` gives them) in order and validates the
+/// final configuration once: `--set w_hmin=0.95 --set w_hmax=1` is the same as the other
+/// order. On an error, the assignment to blame (the one naming the field a constraint
+/// failed on, else the last) and why; `config` is then unchanged.
+pub fn apply_assignments(
+    config: &mut Config,
+    assignments: &[String],
+) -> Result<(), (String, crate::colony::registry::SetError)> {
+    use crate::colony::registry::{self, SetError};
+    let mut next = config.clone();
+    for a in assignments {
+        let (name, value) = a.split_once('=').ok_or_else(|| {
+            let e = SetError::BadValue {
+                name: a.clone(),
+                message: "expected NAME=VALUE".into(),
+            };
+            (a.clone(), e)
+        })?;
+        let put = registry::lookup(name.trim()).and_then(|spec| {
+            spec.parse(value.trim())
+                .and_then(|v| spec.put(&mut next, v))
+        });
+        put.map_err(|e| (a.clone(), e))?;
+    }
+    if let Err(e) = next.validate() {
+        let blamed = assignments
+            .iter()
+            .rev()
+            .find(|a| a.split('=').next().map(str::trim) == Some(e.field))
+            .or(assignments.last())
+            .cloned()
+            .unwrap_or_default();
+        return Err((blamed, SetError::Range(e)));
+    }
+    *config = next;
+    Ok(())
+}
+
 /// How results label a preset (issue 10 #6): a shipped preset by its name, a file by its
 /// path — two files may carry the same internal `name` (a copy of msaaco.ron edited).
 pub fn label(preset: &Preset, file: Option<&Path>) -> String {
@@ -133,11 +171,16 @@ fn offset_of(text: &str, line: usize, col: usize) -> usize {
     text.len()
 }
 
-/// The field whose value sits at (line, col): the last `name:` before it on that line.
+/// The field whose value sits at (line, col): the last `name:` before it on that line,
+/// when nothing between them ends that field's value (a `,` or `)`: then the error is not
+/// in its value, and naming it would blame the wrong field).
 fn field_before(text: &str, line: usize, col: usize) -> Option<String> {
     let l = text.lines().nth(line.checked_sub(1)?)?;
     let upto: String = l.chars().take(col.saturating_sub(1)).collect();
     let colon = upto.rfind(':')?;
+    if upto[colon..].contains([',', ')']) {
+        return None;
+    }
     let name: String = upto[..colon]
         .trim_end()
         .chars()
@@ -240,6 +283,40 @@ mod tests {
             assert!(e.starts_with("p.ron:4:9: "), "{field}={value}: {e}");
             assert!(e.contains(&format!("{field} = ")), "{field}={value}: {e}");
         }
+    }
+
+    #[test]
+    fn a_ron_error_is_prefixed_with_its_own_field_only() {
+        let e = Preset::parse("(params: (ants: 5), bogus: 3)", "p.ron").unwrap_err();
+        assert!(!e.to_string().contains("ants:"), "{e}");
+        assert!(e.to_string().contains("bogus"), "{e}");
+        let e = Preset::parse("(params: (ants: 5, rho: true))", "p.ron").unwrap_err();
+        assert_eq!(e.to_string(), "p.ron:1:24: rho: Expected float");
+    }
+
+    #[test]
+    fn a_seed_is_a_plain_number_or_some() {
+        for text in ["(seed: 5)", "(seed: Some(5))"] {
+            assert_eq!(
+                Preset::parse(text, "p.ron").unwrap().seed,
+                Some(5),
+                "{text}"
+            );
+        }
+    }
+
+    #[test]
+    fn assignments_are_validated_once_all_are_applied() {
+        let sets = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        for order in [["w_hmin=0.95", "w_hmax=1"], ["w_hmax=1", "w_hmin=0.95"]] {
+            let mut c = Config::default();
+            apply_assignments(&mut c, &sets(&order)).unwrap();
+            assert_eq!((c.params.w_hmin, c.params.w_hmax), (0.95, 1.0));
+        }
+        let mut c = Config::default();
+        let (blamed, e) = apply_assignments(&mut c, &sets(&["w_hmin=0.95", "ants=3"])).unwrap_err();
+        assert_eq!(blamed, "w_hmin=0.95", "{e}");
+        assert_eq!(c, Config::default(), "unchanged on an error");
     }
 
     #[test]

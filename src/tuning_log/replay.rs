@@ -8,7 +8,7 @@
 use super::locate::Step;
 use super::{Change, LogFile, Position, PresetLabel, SourceError};
 use crate::colony::{Colony, Config, Grain};
-use crate::grid::{Endpoints, Map, MapFormat, Problem, ProblemSpec, Source};
+use crate::grid::{Endpoints, Map, MapFormat, Problem, Source, content_hash};
 use std::path::{Path, PathBuf};
 
 /// A replayed run: the colony where the log ends, what it ran on, how the preset was named.
@@ -153,29 +153,31 @@ fn load_problem(f: &LogFile, dir: Option<&Path>) -> Result<Problem, SourceError>
             .map_err(|e| map_error(e.to_string()))?
         }
         (None, Some(path)) => {
-            let found = find_map(path, m.absolute.as_deref(), dir);
-            let spec = ProblemSpec {
-                map: Some(found.clone()),
-                start: Some(m.start),
-                target: Some(m.target),
-                diagonal,
-                ..ProblemSpec::default()
-            };
-            let p = spec.load(Endpoints::Require).map_err(|e| {
-                f.error_at(&[Step::Field("map"), Step::Field("path")], e.to_string())
-            })?;
-            if p.source.hash != m.hash {
-                return Err(f.error_at(
-                    &[Step::Field("map"), Step::Field("hash")],
-                    format!(
-                        "the map {} differs from the one this log was recorded on (sha256 {} now, {} in the log)",
-                        found.display(),
-                        short_hash(&p.source.hash),
-                        short_hash(&m.hash)
-                    ),
-                ));
+            let (found, map) = find_map(path, m.absolute.as_deref(), dir, &m.hash)
+                .map_err(|e| f.error_at(&[Step::Field("map"), Step::Field(e.0)], e.1))?;
+            // The map is the one recorded: S and T are the log's own, checked as its fields.
+            let name = found.display().to_string();
+            for (field, p) in [("start", m.start), ("target", m.target)] {
+                crate::grid::problem::check_endpoint(&map.grid, &name, field, p).map_err(|e| {
+                    f.error_at(&[Step::Field("map"), Step::Field(field)], e.to_string())
+                })?;
             }
-            p
+            let source = Source {
+                name,
+                path: Some(found),
+                hash: m.hash.clone(),
+                scenario: None,
+                placed: false,
+            };
+            Problem::new(
+                map,
+                source,
+                Some(m.start),
+                Some(m.target),
+                diagonal,
+                Endpoints::Require,
+            )
+            .map_err(|e| map_error(e.to_string()))?
         }
         (None, None) => {
             return Err(map_error("the map has neither a path nor its text".into()));
@@ -195,15 +197,61 @@ fn load_problem(f: &LogFile, dir: Option<&Path>) -> Result<Problem, SourceError>
     Ok(problem)
 }
 
-/// `path` as given when it exists, else beside the log, else where it was when the log
-/// began (`absolute`); as given when none exists (the error names it).
-fn find_map(path: &Path, absolute: Option<&Path>, dir: Option<&Path>) -> PathBuf {
+/// The file of the log's map: of `path` as given, `path` beside the log and where it was
+/// when the log began (`absolute`), the first whose content hash is the log's (another map
+/// of the same name in the working folder is passed over). Else the log's field to blame
+/// and why, naming every file looked at.
+fn find_map(
+    path: &Path,
+    absolute: Option<&Path>,
+    dir: Option<&Path>,
+    hash: &str,
+) -> Result<(PathBuf, Map), (&'static str, String)> {
     let beside = dir.filter(|_| path.is_relative()).map(|d| d.join(path));
-    std::iter::once(path.to_path_buf())
+    let mut looked = Vec::new();
+    for p in std::iter::once(path.to_path_buf())
         .chain(beside)
         .chain(absolute.map(Path::to_path_buf))
-        .find(|p| p.exists())
-        .unwrap_or_else(|| path.to_path_buf())
+    {
+        let same = |q: &PathBuf| {
+            q == &p || std::fs::canonicalize(q).ok() == std::fs::canonicalize(&p).ok()
+        };
+        if !p.exists() || looked.iter().any(|(q, _): &(PathBuf, String)| same(q)) {
+            continue;
+        }
+        match Map::load_with_bytes(&p) {
+            Ok((map, bytes)) if content_hash(&bytes) == hash => return Ok((p, map)),
+            Ok((_, bytes)) => {
+                let h = short_hash(&content_hash(&bytes));
+                looked.push((p, format!("sha256 {h}")));
+            }
+            Err(e) => looked.push((p, e.message().to_string())),
+        }
+    }
+    if looked.is_empty() {
+        return Err((
+            "path",
+            format!(
+                "no such file {} (looked from the working folder, beside the log and at its \
+                 old absolute path)",
+                path.display()
+            ),
+        ));
+    }
+    let seen: Vec<String> = looked
+        .iter()
+        .map(|(p, what)| format!("{} ({what})", p.display()))
+        .collect();
+    Err((
+        "hash",
+        format!(
+            "the map {} differs from the one this log was recorded on (sha256 {} in the \
+             log), wherever it was looked for: {}",
+            path.display(),
+            short_hash(hash),
+            seen.join(", ")
+        ),
+    ))
 }
 
 fn short_hash(h: &str) -> String {

@@ -337,9 +337,10 @@ impl<'a> Bench<'a> {
             if held != &config {
                 let file = self.file.as_ref().map(|f| f.path().display().to_string());
                 return Err(TuneError::Spec(format!(
-                    "{}: candidate #{id} differs from this tune's: the file was written by \
-                     another antlab version",
-                    file.unwrap_or_default()
+                    "{}: candidate #{id} is not the one this tune draws ({}): the file was \
+                     written by another antlab version",
+                    file.unwrap_or_default(),
+                    super::file::config_difference(held, &config)
                 )));
             }
         } else if let Some(f) = &mut self.file {
