@@ -581,3 +581,79 @@ fn the_table_shows_the_paired_block_and_a_bad_reference_is_exit_2() {
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(err.contains("nosuch"), "{err}");
 }
+
+/// Whether row `a` dominates row `b` by the compare JSON's own means (SPEC 7: no worse on
+/// mean gap, mean turns and moves per run, better on one, at the same success rate).
+fn dominates_by_means(a: &Value, b: &Value) -> bool {
+    let point = |r: &Value| {
+        Some([
+            r["gap_percent"]["mean"].as_f64()?,
+            r["turns"]["mean"].as_f64()?,
+            r["moves_per_run"].as_f64()?,
+        ])
+    };
+    let (Some(x), Some(y)) = (point(a), point(b)) else {
+        return false;
+    };
+    let same = |p: f64, q: f64| (p - q).abs() <= 1e-9 * p.abs().max(q.abs()).max(1.0);
+    same(
+        a["success_rate"].as_f64().unwrap(),
+        b["success_rate"].as_f64().unwrap(),
+    ) && x.iter().zip(&y).all(|(p, q)| p <= q || same(*p, *q))
+        && x.iter().zip(&y).any(|(p, q)| p < q && !same(*p, *q))
+}
+
+#[test]
+fn dominated_by_agrees_with_the_rows_own_means() {
+    let v = json(&antlab(&with_small(&[
+        "compare",
+        "--runs",
+        "4",
+        "--guided-budget",
+        "off",
+        "--json",
+    ])));
+    let rows = v["colonies"].as_array().unwrap();
+    let mut dominated = 0;
+    for b in rows {
+        let by: Vec<&Value> = rows.iter().filter(|a| dominates_by_means(a, b)).collect();
+        match b["dominated_by"].as_str() {
+            Some(name) => {
+                dominated += 1;
+                let a = rows.iter().find(|r| r["name"] == name).unwrap();
+                assert!(
+                    dominates_by_means(a, b),
+                    "{name} does not dominate {}",
+                    b["name"]
+                );
+            }
+            None => assert!(
+                by.is_empty(),
+                "{} is dominated by {}",
+                b["name"],
+                by[0]["name"]
+            ),
+        }
+    }
+    assert!(
+        dominated > 0,
+        "some row of five is dominated on paper20: {v}"
+    );
+    // The table names the same rows.
+    let text = stdout(&antlab(&with_small(&[
+        "compare",
+        "--runs",
+        "4",
+        "--guided-budget",
+        "off",
+    ])));
+    for r in rows {
+        let name = r["name"].as_str().unwrap();
+        let line = text
+            .lines()
+            .find(|l| l.split_whitespace().next() == Some(name))
+            .unwrap();
+        let last = line.split_whitespace().last().unwrap();
+        assert_eq!(last, r["dominated_by"].as_str().unwrap_or("-"), "{line}");
+    }
+}

@@ -33,6 +33,7 @@ fn stats(length: f64, turns: f64, conv: f64, spread: f64) -> TrialStats {
         best_path_turns: Some(turns as usize),
         success_rate: 1.0,
         seconds_per_run: 0.0,
+        moves_per_run: 0.0,
     }
 }
 

@@ -69,6 +69,23 @@ impl Comparison {
         Ok(())
     }
 
+    /// Each colony row's point in the three objectives (SPEC 7).
+    pub fn objectives(&self) -> Vec<super::objectives::Objectives> {
+        self.colonies
+            .iter()
+            .map(|r| super::objectives::Objectives::of(&r.stats, &self.optimum))
+            .collect()
+    }
+
+    /// For each colony row, the name of a row that dominates it in the three objectives
+    /// (see [`super::objectives::dominated_by`]), or `None`.
+    pub fn dominated_by(&self) -> Vec<Option<&str>> {
+        super::objectives::dominated_by(&self.objectives())
+            .into_iter()
+            .map(|d| d.map(|j| self.colonies[j].name.as_str()))
+            .collect()
+    }
+
     /// Adds to every colony row the guided optimum of its guidance setting (one search per
     /// distinct setting) and the split of its gap ([`super::guided`]).
     pub fn add_guided(&mut self, problem: &Problem, budget: &Budget) {

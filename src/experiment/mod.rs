@@ -15,6 +15,7 @@ pub mod differences;
 pub mod friedman;
 pub mod guided;
 pub mod landscape;
+pub mod objectives;
 pub mod output;
 pub mod paired;
 pub mod paper;

@@ -124,6 +124,7 @@ pub fn stats_json(s: &TrialStats, optimum: &Optimum) -> Value {
         "best_path_turns": s.best_path_turns,
         "success_rate": s.success_rate,
         "seconds_per_run": s.seconds_per_run,
+        "moves_per_run": s.moves_per_run,
         "gap_percent": {"best": gap.best, "mean": gap.mean},
         "turns_gap": gap.turns,
     })
@@ -204,12 +205,23 @@ pub fn compare_json(c: &Comparison) -> Value {
             })
         })
         .collect();
+    let dominated = c.dominated_by();
     let colonies: Vec<Value> = c
         .colonies
         .iter()
-        .map(|r| {
+        .zip(&dominated)
+        .map(|(r, dominated_by)| {
             let mut v = stats_json(&r.stats, &c.optimum);
             v["name"] = json!(r.name);
+            // SPEC 7's three objectives, and the row that dominates this one in them.
+            let o = super::objectives::Objectives::of(&r.stats, &c.optimum);
+            v["objectives"] = json!({
+                "gap_percent": o.gap,
+                "turns": o.turns,
+                "moves_per_run": o.cost,
+                "success_rate": o.success_rate,
+            });
+            v["dominated_by"] = json!(dominated_by);
             if let Some(file) = &r.file {
                 v["preset_file"] = json!(file.display().to_string());
             }

@@ -201,6 +201,7 @@ mod tests {
                     best_path_turns: mean.map(|m| m as usize),
                     success_rate: if mean.is_some() { 1.0 } else { 0.0 },
                     seconds_per_run: 0.0,
+                    moves_per_run: 0.0,
                 },
             })
             .collect();

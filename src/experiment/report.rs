@@ -670,7 +670,9 @@ they are the only figures that change from run to run\n\n";
             "Baselines run once (deterministic); each colony preset {} times (seeds {}..{}). \
 Length, turns and convergence: mean ± population std over the runs that found a path; \
 \"best\" the shortest; \"path turns\" the turns of the shortest path found (fewest among equally \
-short ones). Paired: wins/losses/ties against {reference} seed by seed (for length and turns a \
+short ones). Moves/run: ant moves per run, counted (the cost); dominated by: a row no worse on mean gap, \
+mean turns and moves/run and better on one, at the same success rate (SPEC 7's three \
+objectives). Paired: wins/losses/ties against {reference} seed by seed (for length and turns a \
 failed run is worse than any success; convergence only over the seeds where both found a path \
 of the same length, \"of n\") and the two-sided Wilcoxon signed-rank p. A std over one run \
 is \"—\".\n",
@@ -678,8 +680,8 @@ is \"—\".\n",
             c.seed,
             c.seed + c.runs as u64 - 1
         );
-        out.push_str("| algorithm | success | length | best length | turns | path turns | convergence | length vs ref | turns vs ref | convergence vs ref | guided optimum | gap split (mean length) |\n");
-        out.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        out.push_str("| algorithm | success | length | best length | turns | path turns | convergence | moves/run | dominated by | length vs ref | turns vs ref | convergence vs ref | guided optimum | gap split (mean length) |\n");
+        out.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         for b in &c.baselines {
             let (l, t) = if b.found {
                 (format!("{:.4}", b.length), b.turns.to_string())
@@ -688,12 +690,13 @@ is \"—\".\n",
             };
             let _ = writeln!(
                 out,
-                "| {} | {} | {l} | {l} | {t} | {t} | — | | | | | |",
+                "| {} | {} | {l} | {l} | {t} | {t} | — | — | | | | | | |",
                 b.algo.name(),
                 if b.found { "100%" } else { "0%" }
             );
         }
-        for r in &c.colonies {
+        let dominated = c.dominated_by();
+        for (r, dominated_by) in c.colonies.iter().zip(&dominated) {
             let st = &r.stats;
             let paired = |metric| {
                 r.paired.as_ref().map_or("(reference)".to_string(), |p| {
@@ -702,7 +705,7 @@ is \"—\".\n",
             };
             let _ = writeln!(
                 out,
-                "| {} | {:.0}% ({}/{}) | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                "| {} | {:.0}% ({}/{}) | {} | {} | {} | {} | {} | {:.0} | {} | {} | {} | {} | {} | {} |",
                 r.name,
                 st.success_rate * 100.0,
                 st.succeeded,
@@ -722,6 +725,8 @@ is \"—\".\n",
                     st.succeeded,
                     2
                 ),
+                st.moves_per_run,
+                dominated_by.unwrap_or("—"),
                 paired(Metric::Length),
                 paired(Metric::Turns),
                 paired(Metric::Convergence),
@@ -835,7 +840,7 @@ fn pretty(v: &Json) -> String {
 
 /// The CSV columns of a batch's summary ([`stats_cells`]).
 const STATS_COLUMNS: &str = "runs,succeeded,success_rate,length_mean,length_std,length_best,\
-turns_mean,turns_std,best_path_turns,convergence_mean,convergence_std";
+turns_mean,turns_std,best_path_turns,convergence_mean,convergence_std,moves_per_run";
 
 /// A batch's summary as CSV cells, in [`STATS_COLUMNS`] order (empty where nothing was found).
 fn stats_cells(st: &TrialStats) -> Vec<String> {
@@ -851,14 +856,22 @@ fn stats_cells(st: &TrialStats) -> Vec<String> {
         opt(st.best_path_turns),
         opt(st.convergence.map(|c| c.mean)),
         opt(st.convergence.map(|c| c.std)),
+        st.moves_per_run.to_string(),
     ]
 }
 
 fn comparison_csv(m: &MapResult) -> String {
-    let mut out = format!(
+    let header = format!(
         "algorithm,kind,{STATS_COLUMNS},length_wins,length_losses,length_ties,length_p,turns_wins,turns_losses,turns_ties,turns_p,\
-convergence_wins,convergence_losses,convergence_ties,convergence_p,{GUIDED_COLUMNS}\n",
+convergence_wins,convergence_losses,convergence_ties,convergence_p,{GUIDED_COLUMNS},dominated_by"
     );
+    let columns = header.split(',').count();
+    let mut out = header + "\n";
+    let line = |cells: Vec<String>| {
+        let mut cells: Vec<String> = cells.iter().map(|c| csv_cell(c)).collect();
+        cells.resize(columns, String::new());
+        cells.join(",") + "\n"
+    };
     let c = &m.comparison;
     for b in &c.baselines {
         let (l, t) = if b.found {
@@ -866,15 +879,29 @@ convergence_wins,convergence_losses,convergence_ties,convergence_p,{GUIDED_COLUM
         } else {
             (String::new(), String::new())
         };
-        let _ = writeln!(
-            out,
-            "{},baseline,1,{},{},{l},0,{l},{t},0,{t},,,,,,,,,,,,,,,,,,,,,,,,,",
-            b.algo.name(),
-            u8::from(b.found),
-            u8::from(b.found)
-        );
+        let found = u8::from(b.found).to_string();
+        let zero = |v: &str| {
+            if v.is_empty() {
+                String::new()
+            } else {
+                "0".into()
+            }
+        };
+        out += &line(vec![
+            b.algo.name().into(),
+            "baseline".into(),
+            "1".into(),
+            found.clone(),
+            found,
+            l.clone(),
+            zero(&l),
+            l,
+            t.clone(),
+            zero(&t),
+            t,
+        ]);
     }
-    for r in &c.colonies {
+    for (r, dominated_by) in c.colonies.iter().zip(c.dominated_by()) {
         let mut cells = vec![r.name.clone(), "colony".into()];
         cells.extend(stats_cells(&r.stats));
         for metric in Metric::ALL {
@@ -892,12 +919,8 @@ convergence_wins,convergence_losses,convergence_ties,convergence_p,{GUIDED_COLUM
             }
         }
         cells.extend(guided_cells(r.guided.as_ref()));
-        out += &cells
-            .iter()
-            .map(|c| csv_cell(c))
-            .collect::<Vec<_>>()
-            .join(",");
-        out += "\n";
+        cells.push(dominated_by.unwrap_or_default().to_string());
+        out += &line(cells);
     }
     out
 }

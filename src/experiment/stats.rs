@@ -60,6 +60,9 @@ pub struct TrialStats {
     pub best_path_turns: Option<usize>,
     pub success_rate: f64,
     pub seconds_per_run: f64,
+    /// Mean ant moves per run, over every run ([`RunOutcome::moves`]): the cost objective,
+    /// counted and so the same on any machine.
+    pub moves_per_run: f64,
 }
 
 impl TrialStats {
@@ -90,6 +93,7 @@ impl TrialStats {
                 .map(|(_, t)| t),
             success_rate: per_run(found.len() as f64),
             seconds_per_run: per_run(outcomes.iter().map(|o| o.seconds).sum()),
+            moves_per_run: per_run(outcomes.iter().map(|o| o.moves as f64).sum()),
         }
     }
 
@@ -169,6 +173,7 @@ mod tests {
         assert_eq!((s.runs, s.succeeded), (5, 4));
         assert_eq!(s.success_rate, 0.8);
         assert_eq!(s.seconds_per_run, 0.5);
+        assert_eq!(s.moves_per_run, 100.0, "over every run, failed ones too");
         let l = s.length.unwrap();
         assert_eq!((l.best, l.mean), (30.0, 30.75));
         // Deviations −0.75, −0.75, 1.25, 0.25: variance 2.75 / 4.

@@ -128,11 +128,12 @@ fn colony_cells(s: &TrialStats, gap: &Gap) -> Vec<String> {
         num(gap.mean, 2),
         signed(gap.turns),
         percent(s.success_rate),
+        format!("{:.0}", s.moves_per_run),
         format!("{:.1} ms", s.seconds_per_run * 1e3),
     ]
 }
 
-const COLONY_HEADER: [&str; 14] = [
+const COLONY_HEADER: [&str; 15] = [
     "best",
     "mean",
     "std",
@@ -146,6 +147,7 @@ const COLONY_HEADER: [&str; 14] = [
     "mean gap %",
     "Δturns",
     "success",
+    "moves/run",
     "time/run",
 ];
 
@@ -153,7 +155,7 @@ const LEGEND: &str = "length and convergence: best / mean / population std over 
 that found a path; path turns: turns of the shortest path found; min/mean turns: over the \
 runs' best paths; gap %: above the A* length; Δturns: path turns − the fewest turns among \
 shortest paths, shown only when the shortest path found is a shortest path (a longer path may \
-bend less)\n";
+bend less); moves/run: ant moves per run, counted (the cost objective); time/run: wall clock\n";
 
 /// A row of Tables 4–9 for one batch of trials.
 pub fn trials_table(what: &str, t: &Trials) -> String {
@@ -271,6 +273,7 @@ pub fn sweep_table(what: &str, s: &Sweep) -> String {
 pub fn compare_table(what: &str, c: &Comparison) -> String {
     let mut header = vec!["algorithm", "expanded"];
     header.extend(COLONY_HEADER);
+    header.push("dominated by");
     let mut table = Table::new(&header, 1);
     for b in &c.baselines {
         let (len, turns) = if b.found {
@@ -296,12 +299,16 @@ pub fn compare_table(what: &str, c: &Comparison) -> String {
             num(gap, 2),
             signed(dturns),
             percent(if b.found { 1.0 } else { 0.0 }),
+            "-".into(),
             format!("{:.3} ms", b.seconds * 1e3),
+            "-".into(),
         ]);
     }
-    for r in &c.colonies {
+    let dominated = c.dominated_by();
+    for (r, d) in c.colonies.iter().zip(&dominated) {
         let mut row = vec![r.name.clone(), "-".into()];
         row.extend(colony_cells(&r.stats, &r.stats.gap(&c.optimum)));
+        row.push(d.unwrap_or("-").to_string());
         table.push(row);
     }
     let mut out = format!(
@@ -319,6 +326,7 @@ pub fn compare_table(what: &str, c: &Comparison) -> String {
     out += LEGEND;
     out += "\n";
     out += &table.render();
+    out += &dominance_line(&dominated);
     let guided: Vec<(&str, &RowGuided)> = c
         .colonies
         .iter()
@@ -330,6 +338,19 @@ pub fn compare_table(what: &str, c: &Comparison) -> String {
         out += "stopped early: colony rows hold the runs finished so far\n";
     }
     out
+}
+
+/// What "dominated by" means, and which rows are on the front.
+pub fn dominance_line(dominated: &[Option<&str>]) -> String {
+    if dominated.len() < 2 {
+        return String::new();
+    }
+    format!(
+        "dominated by: a row no worse on mean gap %, mean turns and moves/run and better on \
+one, at the same success rate (SPEC 7's three objectives); {} of {} rows dominated\n",
+        dominated.iter().filter(|d| d.is_some()).count(),
+        dominated.len()
+    )
 }
 
 /// With a reference: every other colony row's wins/losses/ties and two-sided Wilcoxon
