@@ -24,7 +24,10 @@ pub const MIN_SIZE: (usize, usize) = (
     crate::tui::MIN_HEIGHT as usize,
 );
 /// The largest frame a case may ask for (as `antlab render --size`).
-pub const MAX_SIZE: (usize, usize) = (crate::tui::model::workspace::MAX_SIDE, crate::tui::model::workspace::MAX_SIDE);
+pub const MAX_SIZE: (usize, usize) = (
+    crate::tui::model::workspace::MAX_SIDE,
+    crate::tui::model::workspace::MAX_SIDE,
+);
 
 /// A suite file.
 #[derive(Clone, Debug, PartialEq, Deserialize)]

@@ -7,8 +7,8 @@ use super::lazy::EAGER_CELLS;
 use super::params::{Config, Deposit};
 use super::pheromone::{Pheromone, bounds};
 use super::walk::{
-    Ahead, Ant, AntStatus, Candidates, Guidance, Marks, PeakMoves, Streams, Walk, WalkSettings, q0,
-    threshold,
+    Ahead, Ant, AntStatus, Candidate, Guidance, Marks, PeakMoves, Reference, Stand, Streams, Walk,
+    WalkSettings, q0, threshold,
 };
 use crate::grid::{CellIndex, Dir, Grid, Neighbourhood, Pos, turns};
 use rayon::prelude::*;
@@ -463,16 +463,6 @@ impl Colony {
         }
     }
 
-    fn walk(&self) -> Walk<'_> {
-        Walk {
-            nb: &self.nb,
-            pheromone: &self.pheromone,
-            heuristic: &self.heuristic,
-            peaks: &self.peaks,
-            settings: self.settings(),
-        }
-    }
-
     fn end_iteration(&mut self) {
         let k = self.done + 1;
         let p = &self.config.params;
@@ -841,74 +831,80 @@ impl Colony {
             .map(|s| s.k)
     }
 
-    /// The candidates of the ant about to move (None between iterations or when it has
-    /// none left).
-    pub fn next_move(&self) -> Option<MoveView> {
-        let i = self.current_ant()?;
-        let waiting = Ant::new(self.start_cell);
-        let ant = if self.in_iteration {
-            &self.ants[i]
-        } else {
-            &waiting
-        };
-        let walk = self.walk();
-        // A waiting ant is shown as if just launched at S: nothing visited but S.
-        let (cands, q0) = if ant.status() == AntStatus::Waiting {
-            let mut probe = Ant::new(self.start_cell);
-            let mut marks = Marks::new(&self.grid);
-            probe.launch(&self.streams, (0, 0), &mut marks, self.target_cell);
-            if probe.status() != AntStatus::Walking {
-                return None;
-            }
-            (
-                self.view_candidates(&walk, &probe, &walk.candidates(&probe, &marks)),
-                self.q0,
-            )
-        } else if ant.status() == AntStatus::Walking {
-            let c = walk.candidates(ant, &self.marks[0]);
-            (self.view_candidates(&walk, ant, &c), self.q0)
-        } else {
-            return None;
-        };
-        let (candidates, fallback) = cands;
-        Some(MoveView {
-            ant: i,
-            from: self.grid.pos(ant.position()),
-            candidates,
-            fallback,
-            q0,
-        })
+    /// The reference move ([`Reference`]) over this colony's map, settings and pheromone,
+    /// with the q0 of the iteration under way (or of the next one).
+    pub fn reference(&self) -> Reference<'_> {
+        Reference {
+            grid: &self.grid,
+            start: self.start,
+            target: self.target,
+            config: &self.config,
+            pheromone: &self.pheromone,
+            q0: if self.in_iteration {
+                self.q0
+            } else {
+                self.q0_for(self.done + 1)
+            },
+        }
     }
 
-    fn view_candidates(
-        &self,
-        walk: &Walk<'_>,
-        ant: &Ant,
-        c: &Candidates,
-    ) -> (Vec<CandidateView>, bool) {
-        let fallback = c.guided == 0;
-        let considered = |i: usize| fallback || c.guided & (1 << i) != 0;
-        let weights: Vec<f64> = (0..c.len)
-            .map(|i| walk.weight(ant, c.dirs[i], c.cells[i]))
-            .collect();
-        let total: f64 = (0..c.len)
-            .filter(|&i| considered(i))
-            .map(|i| weights[i])
+    /// The candidates of the ant about to move, by the reference move (None between
+    /// iterations or when it has none left). A waiting ant is shown as if just launched at
+    /// S: nothing visited but S.
+    pub fn next_move(&self) -> Option<MoveView> {
+        let i = self.current_ant()?;
+        let ant = self.ants.get(i).filter(|_| self.in_iteration);
+        let status = ant.map_or(AntStatus::Waiting, Ant::status);
+        let (cell, last, travelled) = match (ant, status) {
+            (_, AntStatus::Waiting) if self.start != self.target => (self.start, None, 0.0),
+            (Some(a), AntStatus::Walking) => {
+                (self.grid.pos(a.position()), a.last_step(), a.length())
+            }
+            _ => return None,
+        };
+        let visited = |p: Pos| match ant.filter(|_| status == AntStatus::Walking) {
+            Some(a) => a.has_visited(&self.marks[0], self.grid.index(p)),
+            None => p == self.start,
+        };
+        let stand = Stand {
+            cell,
+            last,
+            travelled,
+            visited: &visited,
+        };
+        let reference = self.reference();
+        let all = reference.candidates(&stand);
+        let fallback = !all.is_empty() && all.iter().all(|c| !c.guided);
+        let considered = |c: &Candidate| fallback || c.guided;
+        let weights: Vec<f64> = all.iter().map(|c| reference.weight(&stand, c)).collect();
+        let total: f64 = all
+            .iter()
+            .zip(&weights)
+            .filter(|(c, _)| considered(c))
+            .map(|(_, w)| w)
             .sum();
-        let out = (0..c.len)
-            .map(|i| CandidateView {
-                cell: self.grid.pos(c.cells[i]),
-                dir: Dir::from_index(c.dirs[i] as usize),
-                guided: c.guided & (1 << i) != 0,
-                weight: weights[i],
-                probability: if considered(i) && total > 0.0 {
-                    weights[i] / total
+        let candidates = all
+            .iter()
+            .zip(&weights)
+            .map(|(c, &weight)| CandidateView {
+                cell: c.cell,
+                dir: c.dir,
+                guided: c.guided,
+                weight,
+                probability: if considered(c) && total > 0.0 {
+                    weight / total
                 } else {
                     0.0
                 },
             })
             .collect();
-        (out, fallback && c.len > 0)
+        Some(MoveView {
+            ant: i,
+            from: cell,
+            candidates,
+            fallback,
+            q0: self.q0,
+        })
     }
 
     /// The run's outcome so far.

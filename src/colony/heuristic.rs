@@ -23,6 +23,17 @@ pub fn pow(x: f64, e: f64) -> f64 {
     }
 }
 
+/// η = 1/d_ij of Eq. 3 read with d the step (`eta_distance = step`): 1 for an orthogonal
+/// step, 1/√2 (the correctly rounded constant, not 1 / `SQRT_2`, which is one unit of the
+/// last place lower) for a diagonal one.
+pub fn step_eta(diagonal: bool) -> f64 {
+    if diagonal {
+        std::f64::consts::FRAC_1_SQRT_2
+    } else {
+        1.0
+    }
+}
+
 /// η at T itself under `eta_distance = target`, where d_jT = 0 and 1/d_jT has no value. The
 /// classic MATLAB grid-ACO demo that this reading comes from (SPEC 3) sets η = 100 at the
 /// target, and so does antlab: finite, so that a roulette over it stays a proportional draw
@@ -161,7 +172,7 @@ impl Heuristic {
         let mode = if !s.adaptive_heuristic || d_st == 0.0 {
             match s.eta_distance {
                 EtaDistance::Step => Mode::Distance {
-                    diagonal_beta: pow(std::f64::consts::FRAC_1_SQRT_2, p.beta),
+                    diagonal_beta: pow(step_eta(true), p.beta),
                 },
                 EtaDistance::Target => table(TableForm::Target),
             }

@@ -150,6 +150,16 @@ impl Ant {
         self.status
     }
 
+    /// The direction of the step into the ant's cell (none before the first step).
+    pub fn last_step(&self) -> Option<Dir> {
+        self.last_dir.map(|d| Dir::from_index(usize::from(d)))
+    }
+
+    /// Whether the ant has visited `cell` (by its marks in `marks`, the buffer it walks on).
+    pub fn has_visited(&self, marks: &Marks, cell: CellIndex) -> bool {
+        marks.is_visited(cell, self.generation)
+    }
+
     /// Steps taken back from dead ends (with `dead_end = backtrack`).
     pub fn backtracks(&self) -> u32 {
         self.backtracks

@@ -1,12 +1,13 @@
 //! The fast walk: the move of [`super::reference`] taken with precomputed tables, fixed
 //! arrays of at most eight candidates and no allocation, in one monomorphised loop per way of
-//! reading τ^α and of computing η^β. The property test in `walk::tests` holds it to the
-//! reference move by move.
+//! reading τ^α and of computing η^β. The property test `walk::fast_takes_the_reference_moves`
+//! holds it to the reference move by move.
 
 use super::ant::{Ant, AntStatus, Marks};
 use super::peaks::Ahead;
 use super::streams::{AntRng, Split, uniform};
-use super::{Candidates, Guidance, Walk, dir_between, step_of};
+use super::tally::{Way, tally};
+use super::{Guidance, Walk, dir_between, step_of};
 use crate::colony::heuristic::{Eta, Heuristic, LazyEtas};
 use crate::colony::params::DeadEnd;
 use crate::colony::pheromone::{CellEdges, Reader};
@@ -17,38 +18,6 @@ impl Walk<'_> {
         let s = &self.settings;
         s.guidance
             .map_or(0xFF, |g| g.mask_at(cur, s.target, s.cols))
-    }
-
-    /// The ant's candidates: free, unvisited neighbours allowed by the diagonal rule.
-    pub fn candidates(&self, ant: &Ant, marks: &Marks) -> Candidates {
-        let cur = ant.position();
-        let mask = self.nb.mask(cur);
-        let gmask = self.guidance_mask(cur);
-        let mut c = Candidates::default();
-        for d in 0..8u8 {
-            if mask & (1 << d) != 0 {
-                let j = self.nb.neighbour(cur, d as usize);
-                if !marks.is_visited(j, ant.generation) {
-                    if gmask & (1 << d) != 0 {
-                        c.guided |= 1 << c.len;
-                    }
-                    c.dirs[c.len] = d;
-                    c.cells[c.len] = j;
-                    c.len += 1;
-                }
-            }
-        }
-        c
-    }
-
-    /// τ^α·η^β of the step from the ant's cell in direction `d` into `j` (Eq. 2's numerator).
-    pub fn weight(&self, ant: &Ant, d: u8, j: CellIndex) -> f64 {
-        let cur = ant.position();
-        let turn = ant.last_dir.is_some_and(|l| l != d);
-        let eta = self
-            .heuristic
-            .eta_beta(j, d & 1 == 1, turn, ant.length + step_of(d));
-        self.pheromone.tau_alpha(cur, d as usize) * eta
     }
 
     /// One move of a walking ant: choose and take a step, or handle the dead end.
@@ -70,8 +39,14 @@ impl Walk<'_> {
             return self.walk_lazy_eta(ant, marks, limit, lazy);
         }
         match self.pheromone.tau_alpha_edges() {
-            Some(edges) => self.walk_with(ant, marks, limit, UpToDate(edges)),
-            None => self.walk_with(ant, marks, limit, CatchingUp(self.pheromone.reader())),
+            Some(edges) => {
+                tally(Way::UpToDate);
+                self.walk_with(ant, marks, limit, UpToDate(edges))
+            }
+            None => {
+                tally(Way::CatchingUp);
+                self.walk_with(ant, marks, limit, CatchingUp(self.pheromone.reader()))
+            }
         }
     }
 
@@ -79,9 +54,18 @@ impl Walk<'_> {
     #[inline(always)]
     fn walk_with(&self, ant: &mut Ant, marks: &mut Marks, limit: u64, edges: impl Edges) -> u64 {
         match self.heuristic.eta() {
-            Eta::Distance(d) => self.walk_by(ant, marks, limit, &edges, distance_eta(d)),
-            Eta::Table(table) => self.walk_by(ant, marks, limit, &edges, table_eta(table)),
-            Eta::Travelled(h) => self.walk_by(ant, marks, limit, &edges, travelled_eta(h)),
+            Eta::Distance(d) => {
+                tally(Way::EtaStep);
+                self.walk_by(ant, marks, limit, &edges, distance_eta(d))
+            }
+            Eta::Table(table) => {
+                tally(Way::EtaTable);
+                self.walk_by(ant, marks, limit, &edges, table_eta(table))
+            }
+            Eta::Travelled(h) => {
+                tally(Way::EtaTravelled);
+                self.walk_by(ant, marks, limit, &edges, travelled_eta(h))
+            }
         }
     }
 
@@ -90,9 +74,16 @@ impl Walk<'_> {
     #[inline(never)]
     fn walk_lazy_eta(&self, ant: &mut Ant, marks: &mut Marks, limit: u64, lazy: &LazyEtas) -> u64 {
         let eta = lazy_eta(lazy);
+        tally(Way::EtaTableFilledOnRead);
         match self.pheromone.tau_alpha_edges() {
-            Some(edges) => self.walk_by(ant, marks, limit, &UpToDate(edges), eta),
-            None => self.walk_by(ant, marks, limit, &CatchingUp(self.pheromone.reader()), eta),
+            Some(edges) => {
+                tally(Way::UpToDate);
+                self.walk_by(ant, marks, limit, &UpToDate(edges), eta)
+            }
+            None => {
+                tally(Way::CatchingUp);
+                self.walk_by(ant, marks, limit, &CatchingUp(self.pheromone.reader()), eta)
+            }
         }
     }
 
@@ -140,6 +131,7 @@ impl Walk<'_> {
                 && let Some(p) = peaks.get(at.pos).filter(|p| p.n != 0)
             {
                 moves += 1;
+                tally([Way::PeakLone, Way::PeakTwo, Way::PeakThree][usize::from(p.n - 1) % 3]);
                 let k = if p.n == 1 {
                     // One candidate: it, and no draw.
                     0
@@ -173,6 +165,7 @@ impl Walk<'_> {
             // these is free.
             let guided = if at.phi == at.peak {
                 // Every guided step leads higher than any cell visited (see `Ahead`).
+                tally(Way::AheadWithoutTable);
                 mask & gmask
             } else {
                 *free.insert(marks.free_around(at.pos, at.generation)) & mask & gmask
@@ -181,14 +174,22 @@ impl Walk<'_> {
                 if guided & (guided - 1) == 0 {
                     // One candidate: it, and no draw (whatever q or the wheel's number, the
                     // ant takes it).
+                    tally(Way::GuidedLone);
                     guided.trailing_zeros() as u8
                 } else {
                     // τ^α is read only for a choice (a lone candidate needs no weight).
                     let tau = edges.out_of(at.pos, &mut buf);
                     match self.few(&at, tau, guided, &eta) {
-                        Few::Two(d, w) => d[self.choose(&w, &mut ant.rng) % 2] as u8,
-                        Few::Three(d, w) => d[self.choose(&w, &mut ant.rng) % 3] as u8,
+                        Few::Two(d, w) => {
+                            tally(Way::GuidedTwo);
+                            d[self.choose(&w, &mut ant.rng) % 2] as u8
+                        }
+                        Few::Three(d, w) => {
+                            tally(Way::GuidedThree);
+                            d[self.choose(&w, &mut ant.rng) % 3] as u8
+                        }
                         Few::More => {
+                            tally(Way::GuidedMore);
                             self.weigh(&at, tau, guided, &eta, &mut c);
                             c.dirs[self.choose(&c.weights[..c.n], &mut ant.rng) & 7]
                         }
@@ -203,8 +204,10 @@ impl Walk<'_> {
                     at.store(ant);
                     let undone = self.dead_end(ant);
                     if ant.status != AntStatus::Walking {
+                        tally(Way::Died);
                         break;
                     }
+                    tally(Way::SteppedBack);
                     // Back one step: φ falls by that step's rise (found without a division),
                     // and the peak stays (the cell left stays visited).
                     at = match undone {
@@ -218,13 +221,21 @@ impl Walk<'_> {
                     continue;
                 }
                 if others & (others - 1) == 0 {
+                    tally(Way::FallbackLone);
                     others.trailing_zeros() as u8
                 } else {
                     let tau = edges.out_of(at.pos, &mut buf);
                     match self.few(&at, tau, others, &eta) {
-                        Few::Two(d, w) => d[wheel(&w, uniform(&mut ant.rng)) % 2] as u8,
-                        Few::Three(d, w) => d[wheel(&w, uniform(&mut ant.rng)) % 3] as u8,
+                        Few::Two(d, w) => {
+                            tally(Way::FallbackTwo);
+                            d[wheel(&w, uniform(&mut ant.rng)) % 2] as u8
+                        }
+                        Few::Three(d, w) => {
+                            tally(Way::FallbackThree);
+                            d[wheel(&w, uniform(&mut ant.rng)) % 3] as u8
+                        }
                         Few::More => {
+                            tally(Way::FallbackMore);
                             self.weigh(&at, tau, others, &eta, &mut c);
                             c.dirs[c.roulette(&mut ant.rng) & 7]
                         }
@@ -357,21 +368,7 @@ struct Gathered {
 }
 
 impl Gathered {
-    #[cfg(test)]
-    fn of(weights: &[f64]) -> Gathered {
-        assert!(
-            (1..=8).contains(&weights.len()),
-            "one to eight weights, one per direction"
-        );
-        let mut g = Gathered {
-            n: weights.len(),
-            ..Gathered::default()
-        };
-        g.weights[..weights.len()].copy_from_slice(weights);
-        g
-    }
-
-    /// Eq. 2's roulette wheel (see [`roulette`]), with a draw of its own.
+    /// Eq. 2's roulette wheel (see [`wheel`]), with a draw of its own.
     #[inline(always)]
     fn roulette(&self, rng: &mut AntRng) -> usize {
         self.roulette_at(uniform(rng))
@@ -381,12 +378,6 @@ impl Gathered {
     #[inline(always)]
     fn roulette_at(&self, u: f64) -> usize {
         wheel(&self.weights[..self.n], u)
-    }
-
-    /// Eq. 9's argmax (see [`argmax`]).
-    #[cfg(test)]
-    fn argmax(&self, rng: &mut AntRng) -> usize {
-        best_of(&self.weights[..self.n], rng)
     }
 }
 
@@ -428,6 +419,7 @@ fn best_of(w: &[f64], rng: &mut AntRng) -> usize {
     }
     let count = ties.count_ones() as usize;
     if count > 1 {
+        tally(Way::TieForTheBest);
         let nth = ((uniform(rng) * count as f64) as usize).min(count - 1);
         for _ in 0..nth {
             ties &= ties - 1;
@@ -573,46 +565,61 @@ fn travelled_eta(h: &Heuristic) -> impl Fn(CellIndex, bool, bool, f64) -> f64 + 
     move |j, diag, turn, travelled| h.eta_beta(j, diag, turn, travelled)
 }
 
-/// Eq. 2: candidate i with probability w_i / Σw. When every weight is zero or the sum is
-/// not finite (τ or η underflowed or overflowed), all candidates are equally likely.
-/// At most eight weights (one per direction); the move itself calls [`Gathered::roulette`].
-#[cfg(test)]
-pub fn roulette(weights: &[f64], rng: &mut AntRng) -> usize {
-    Gathered::of(weights).roulette(rng)
-}
-
-/// Eq. 9's argmax, ties broken uniformly by the ant's random stream. At most eight weights.
-#[cfg(test)]
-pub fn argmax(weights: &[f64], rng: &mut AntRng) -> usize {
-    Gathered::of(weights).argmax(rng)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::colony::heuristic::Heuristic;
     use crate::colony::pheromone::Pheromone;
-    use crate::colony::walk::streams::ant_rng;
     use crate::colony::walk::{PeakMoves, WalkSettings, threshold};
     use crate::grid::{Neighbourhood, Pos};
-    use rand::SeedableRng;
+    use rand::{Rng, SeedableRng};
 
+    /// The unrolled wheel and argmax pick what the reference's plain `roulette` and `argmax`
+    /// pick, for one to eight weights with zeros, subnormals, huge values, infinities and
+    /// NaN among them, at uniform numbers across [0, 1) and at its very top, and take the
+    /// same draws for a tie (the fixed arrays of two and three the walk passes too).
     #[test]
-    fn roulette_follows_weights_and_survives_zeros() {
-        let mut rng = ant_rng(7, 1, 0);
-        let mut counts = [0usize; 3];
-        for _ in 0..30_000 {
-            counts[roulette(&[1.0, 2.0, 0.0], &mut rng)] += 1;
+    fn wheel_and_best_of_pick_as_the_reference() {
+        use crate::colony::walk::reference;
+        let odd = [
+            0.0,
+            5e-324,
+            1e-300,
+            1e300,
+            f64::MAX,
+            f64::INFINITY,
+            f64::NAN,
+            0.5,
+            0.5,
+        ];
+        let mut rng = AntRng::seed_from_u64(3);
+        let mut checked = 0;
+        for round in 0..20_000 {
+            let n = 1 + round % 8;
+            let w: Vec<f64> = (0..n)
+                .map(|_| match rng.next_u64() % 4 {
+                    0 => odd[(rng.next_u64() % odd.len() as u64) as usize],
+                    1 => 0.25,
+                    _ => uniform(&mut rng),
+                })
+                .collect();
+            let u = if round % 50 == 0 {
+                1.0 - f64::EPSILON / 2.0
+            } else {
+                uniform(&mut rng)
+            };
+            assert_eq!(wheel(&w, u), reference::roulette(&w, u), "{w:?} at {u}");
+            let (mut a, mut b) = (rng.clone(), rng.clone());
+            let pick = best_of(&w, &mut a);
+            assert_eq!(pick, reference::argmax(&w, &mut b), "{w:?}");
+            assert_eq!(a.next_u64(), b.next_u64(), "{w:?}: the draws taken");
+            if let [x, y] = w[..] {
+                assert_eq!(wheel(&[x, y], u), wheel(&w, u));
+                assert_eq!(best_of(&[x, y], &mut rng.clone()), pick);
+            }
+            checked += 1;
         }
-        assert_eq!(counts[2], 0);
-        let ratio = counts[1] as f64 / counts[0] as f64;
-        assert!((ratio - 2.0).abs() < 0.1, "{counts:?}");
-        let mut seen = [false; 3];
-        for _ in 0..200 {
-            seen[roulette(&[0.0, 0.0, 0.0], &mut rng)] = true;
-            assert!(roulette(&[f64::INFINITY, 1.0, 1.0], &mut rng) < 3);
-        }
-        assert_eq!(seen, [true; 3]);
+        assert_eq!(checked, 20_000);
     }
 
     #[test]
@@ -712,23 +719,12 @@ mod tests {
                         let u = uniform(&mut rng);
                         assert_eq!(wheel(&w, u), c.roulette_at(u));
                         let (mut r1, mut r2) = (rng.clone(), rng.clone());
-                        assert_eq!(best_of(&w, &mut r1), c.argmax(&mut r2));
+                        assert_eq!(best_of(&w, &mut r1), best_of(&c.weights[..c.n], &mut r2));
                         checked += 1;
                     }
                 }
             }
         }
         assert!(checked > 1000, "{checked}");
-    }
-
-    #[test]
-    fn argmax_breaks_ties_randomly() {
-        let mut rng = ant_rng(1, 1, 1);
-        assert_eq!(argmax(&[0.1, 0.9, 0.3], &mut rng), 1);
-        let mut seen = [false; 3];
-        for _ in 0..100 {
-            seen[argmax(&[0.5, 0.2, 0.5], &mut rng)] = true;
-        }
-        assert_eq!(seen, [true, false, true]);
     }
 }

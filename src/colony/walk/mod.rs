@@ -2,18 +2,25 @@
 //! `diagonal`), direction guidance (3.1) with its roulette fallback, the pseudo-random
 //! proportional rule (Eq. 9) with the q0 schedule (Eq. 10), and the roulette wheel (Eq. 2).
 //!
+//! - [`reference`]: the move as the paper states it, written plainly (read this first);
 //! - [`ant`]: an ant's state and the visited marks;
-//! - [`fast`]: the walk the colony runs, over precomputed tables;
+//! - [`fast`]: the walk the colony runs, the reference's moves over precomputed tables;
 //! - [`peaks`]: the look-ahead that lets a guided step skip the visited marks;
 //! - [`streams`]: the ants' random streams and the draws a move makes.
 
 pub mod ant;
 mod fast;
 pub mod peaks;
+pub mod reference;
 pub mod streams;
+mod tally;
+
+#[cfg(test)]
+mod fast_takes_the_reference_moves;
 
 pub use ant::{Ant, AntStatus, Marks};
 pub use peaks::{Ahead, PeakMoves};
+pub use reference::{Candidate, Reference, Stand};
 pub use streams::{AntRng, Split, Streams, ant_rng, threshold, uniform};
 
 use super::heuristic::Heuristic;
@@ -113,16 +120,6 @@ impl Guidance {
             }
         }
     }
-}
-
-/// The candidates of one move, in direction order.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct Candidates {
-    pub len: usize,
-    pub dirs: [u8; 8],
-    pub cells: [CellIndex; 8],
-    /// Bit i set when candidate i survives direction guidance.
-    pub guided: u8,
 }
 
 /// The cost of a step in direction `d`: √2 for a diagonal, 1 otherwise.
