@@ -1,23 +1,22 @@
 //! `antlab report` and `--shard`/`merge` through the binary: the report's files, byte for
 //! byte the same on 1 and 2 threads (all but timing.json); a Ctrl-C'd report that says what
-//! it lacks; and for trials, sweep, compare and report, three shards merged into exactly
-//! the single-machine output (wall-clock fields aside: see `strip_timing`). Runs are tiny.
+//! it lacks; and for trials, sweep (a grid too), compare and report, three shards merged
+//! into exactly the single-machine output (wall-clock fields aside: see `strip_timing`).
+//! Runs are tiny.
 
+use crate::common::cli::command;
+use crate::common::root;
 use serde_json::Value;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output};
 
+/// `antlab ARGS…` run in `dir` on `threads` threads.
 fn antlab_in(dir: &Path, threads: &str, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .args(args)
+    command(args)
         .current_dir(dir)
         .env("RAYON_NUM_THREADS", threads)
         .output()
         .expect("the binary runs")
-}
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 fn ok(o: Output) -> Output {
@@ -71,10 +70,10 @@ fn report_files_are_complete_parse_and_do_not_depend_on_threads() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("r");
     let out_s = out.display().to_string();
-    ok(antlab_in(&root(), "1", &report_args(&out_s)));
+    ok(antlab_in(root(), "1", &report_args(&out_s)));
     let one = files(&out);
     std::fs::rename(&out, tmp.path().join("r1")).unwrap();
-    ok(antlab_in(&root(), "2", &report_args(&out_s)));
+    ok(antlab_in(root(), "2", &report_args(&out_s)));
     let two = files(&out);
     let names: Vec<&str> = one.iter().map(|(n, _)| n.as_str()).collect();
     assert_eq!(
@@ -119,6 +118,7 @@ fn report_files_are_complete_parse_and_do_not_depend_on_threads() {
     )
     .unwrap();
     assert!(index.contains("Complete: 206 colony runs."), "{index}");
+    the_report_opens_with_how_it_differs_from_the_paper(&index, &one);
     assert!(index.contains(&format!("`antlab report --maps maps/paper20.txt maps/u-trap.txt --presets aco,aco1,aco2,aco3,msaaco --reference msaaco --runs 3 --sweep-runs 2 --seed 1 --set ants=8 --set iterations=10 --out {out_s}`")), "{index}");
     assert!(index.contains("Not run: w_hmax = 0.1"), "{index}");
     let header: Value =
@@ -130,6 +130,69 @@ fn report_files_are_complete_parse_and_do_not_depend_on_threads() {
         serde_json::from_slice(&std::fs::read(out.join("timing.json")).unwrap()).unwrap();
     assert_eq!(timing["threads"], 2);
     assert!(timing["wall_seconds"].as_f64().unwrap() > 0.0);
+}
+
+/// The first section says how the runs differ from the paper; for the shipped paper20 it
+/// shows Table 2's values beside the report's own, with the claims and their tests; for
+/// u-trap (drawn for antlab, no paper environment) it says no paper values exist.
+fn the_report_opens_with_how_it_differs_from_the_paper(index: &str, files: &[(String, Vec<u8>)]) {
+    let first = index.lines().find(|l| l.starts_with("## "));
+    assert_eq!(first, Some("## How this differs from the paper"), "{index}");
+    let section = &index[..index
+        .find("## What this report holds")
+        .expect("the next section")];
+    for want in [
+        "### maps/paper20.txt beside the paper's Table 2 (section 4.1)",
+        "| ACO1 (`aco1`) | 32.3248 |",
+        "| MsAACO (`msaaco`) | 31.5563 |",
+        "maps/u-trap.txt is not among the paper's environments: no paper values exist",
+        "Runs: each preset ran 3 times per map",
+        "iterations 10 (every preset) here, 100 in section 3.6",
+        "| aco1 is shorter than aco (mean length 32.3248 < 34.6274) |",
+        "ACO1's best length 32.3248 is no length a grid path can have",
+        "MsAACO's mean convergence 5.33 ± 0.22 over 20 runs is impossible",
+        "does not implement IACO, IAACO, PS-ACO",
+        "| `eta_distance` | step (aco, aco1) |",
+        "η = 1/d (Eq. 3) in the rows without adaptive_heuristic: eta_distance = step (aco, aco1)",
+    ] {
+        assert!(section.contains(want), "{want:?} missing from:\n{section}");
+    }
+    assert!(
+        !section.contains("u-trap.txt beside"),
+        "no paper table for u-trap"
+    );
+    // antlab's column is the comparison's own numbers.
+    let comparison: Value = serde_json::from_slice(
+        &files
+            .iter()
+            .find(|(n, _)| n == "paper20-comparison.json")
+            .unwrap()
+            .1,
+    )
+    .unwrap();
+    let aco = &comparison["colonies"][0];
+    assert_eq!(aco["name"], "aco");
+    let row = format!(
+        "| ACO (`aco`) | 34.0416 | {:.4} | 34.6274 | {:.4} | 11 | {} |",
+        aco["length"]["best"].as_f64().unwrap(),
+        aco["length"]["mean"].as_f64().unwrap(),
+        aco["best_path_turns"]
+    );
+    assert!(section.contains(&row), "{row:?} missing from:\n{section}");
+    let header: Value =
+        serde_json::from_slice(&files.iter().find(|(n, _)| n == "report.json").unwrap().1).unwrap();
+    let (key, d) = header.as_object().unwrap().iter().next().unwrap();
+    assert_eq!(key, "differences_from_the_paper");
+    assert_eq!(
+        d["maps"][1]["paper_values"],
+        "no paper values exist for this map"
+    );
+    let table2 = &d["maps"][0]["paper_values"][0];
+    assert_eq!(table2["table"], "Table 2");
+    assert_eq!(table2["rows"][1]["paper"]["best_length"], 32.3248);
+    let claims = table2["claims"].as_array().unwrap();
+    assert_eq!(claims.len(), 21, "7 pairs × 3 metrics");
+    assert!(claims.iter().all(|c| c["judgement"].is_string()));
 }
 
 #[test]
@@ -230,7 +293,7 @@ fn whole_and_merged(dir: &Path, parts_dir: &Path, args: &[&str]) -> (Output, Out
 fn three_shards_of_trials_sweep_and_compare_merge_into_the_one_machine_output() {
     let dir = root();
     let tmp = tempfile::tempdir().unwrap();
-    let cases: [Vec<&str>; 3] = [
+    let cases: [Vec<&str>; 4] = [
         vec![
             "trials",
             "--map",
@@ -258,6 +321,19 @@ fn three_shards_of_trials_sweep_and_compare_merge_into_the_one_machine_output() 
             "--json",
         ],
         vec![
+            "sweep",
+            "--maps",
+            "maps/paper20.txt",
+            "maps/u-trap.txt",
+            "--param",
+            "w_hmax=0.5,0.9",
+            "--param",
+            "w_hmin=0.2,0.7",
+            "--runs",
+            "3",
+            "--json",
+        ],
+        vec![
             "compare",
             "--map",
             "maps/paper20.txt",
@@ -273,7 +349,7 @@ fn three_shards_of_trials_sweep_and_compare_merge_into_the_one_machine_output() 
     for case in cases {
         let mut args = case.clone();
         args.extend(TINY);
-        let (whole, merged, parts) = whole_and_merged(&dir, tmp.path(), &args);
+        let (whole, merged, parts) = whole_and_merged(dir, tmp.path(), &args);
         let (w, m) = (
             String::from_utf8(whole.stdout).unwrap(),
             String::from_utf8(merged.stdout).unwrap(),
@@ -313,10 +389,10 @@ fn three_shards_of_trials_sweep_and_compare_merge_into_the_one_machine_output() 
         let shard = format!("{i}/3");
         let mut a = cases_first();
         a.extend(["--shard", &shard]);
-        std::fs::write(p(i), ok(antlab_in(&dir, "1", &a)).stdout).unwrap();
+        std::fs::write(p(i), ok(antlab_in(dir, "1", &a)).stdout).unwrap();
     }
     let o = antlab_in(
-        &dir,
+        dir,
         "1",
         &["merge", p(1).to_str().unwrap(), p(2).to_str().unwrap()],
     );
@@ -324,7 +400,7 @@ fn three_shards_of_trials_sweep_and_compare_merge_into_the_one_machine_output() 
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(err.trim(), "antlab: missing shard 3/3 of the 3");
     std::fs::write(p(3), "{\"antlab_partial\": 1,\n \"oops\": 2}").unwrap();
-    let o = antlab_in(&dir, "1", &["merge", p(3).to_str().unwrap()]);
+    let o = antlab_in(dir, "1", &["merge", p(3).to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(

@@ -1,23 +1,22 @@
-//! The guided optimum in the workbench (issue 12 part 2): a background job computes it
-//! (the frame never waits), the statistics panel shows it beside A* with the gap split of
-//! the current best, a result for an older setting is dropped, Esc cancels it; and when
-//! every ant of an iteration dies the status line says why.
+//! The guided optimum in the workbench: a background job computes it (the frame never
+//! waits), the statistics panel shows it beside A* with the gap split of the current best,
+//! a result for an older setting is dropped, Esc cancels it; and when every ant of an
+//! iteration dies the status line says why.
 
+use crate::common::tui::frame_at;
 use antlab::grid::{Endpoints, Pos, ProblemSpec};
 use antlab::preset::builtin::builtin;
+use antlab::tui::App;
 use antlab::tui::action::{Action, Command};
 use antlab::tui::app::AppSetup;
 use antlab::tui::effect::Effect;
 use antlab::tui::jobs::{Job, JobContext, JobEvent};
-use antlab::tui::{App, export};
 use ratatui::crossterm::event::KeyCode;
-
-const MAPS: &str = "../shared/maps-found";
 
 /// The workbench on a public map (S 0,0, T 19,19) with msaaco, its effects not yet run.
 fn open(map: &str) -> App {
     let problem = ProblemSpec {
-        map: Some(format!("{}/{MAPS}/{map}", env!("CARGO_MANIFEST_DIR")).into()),
+        map: Some(crate::common::shared::public_maps().join(map)),
         scen: None,
         scen_index: 0,
         start: Some(Pos::new(0, 0)),
@@ -35,10 +34,6 @@ fn open(map: &str) -> App {
         preset_path: None,
     })
     .unwrap()
-}
-
-fn frame(a: &App, w: u16, h: u16) -> String {
-    export::to_text(&export::render_buffer(a, w, h))
 }
 
 /// The guided-optimum jobs among `effects`.
@@ -59,12 +54,16 @@ fn finish(a: &mut App, job: Job) {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn the_stats_show_the_split_once_the_background_job_finishes() {
     let mut a = open("classic_yiqun_20x20.txt");
     let jobs = guided_jobs(a.update(Action::Resize(160, 50)));
     assert_eq!(jobs.len(), 1, "one job for the setting in force");
     // Until it reports, the panel says so; nothing blocked.
-    assert!(frame(&a, 160, 50).contains("guided     computing…"));
+    assert!(frame_at(&a, 160, 50).contains("guided     computing…"));
     assert!(a.guided_optimum().is_none());
     for _ in 0..10 {
         a.press(KeyCode::Char('n'));
@@ -76,7 +75,7 @@ fn the_stats_show_the_split_once_the_background_job_finishes() {
     let g = o.outcome.walk().unwrap().length;
     assert!((g - 39.313708).abs() < 1e-5, "{g}");
     assert!((astar.unwrap() - 37.899495).abs() < 1e-5);
-    let text = frame(&a, 160, 50);
+    let text = frame_at(&a, 160, 50);
     assert!(text.contains("guided     39.3137 (exact)"), "{text}");
     let split = a.gap_split_now().unwrap().to_string();
     let best = a.colony().best().unwrap().length;
@@ -95,6 +94,10 @@ fn the_stats_show_the_split_once_the_background_job_finishes() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn a_guidance_change_starts_again_and_the_stale_result_is_dropped() {
     let mut a = open("rps_test2_20x20.txt");
     let old = guided_jobs(a.update(Action::Resize(120, 40)));
@@ -141,6 +144,10 @@ fn a_guidance_change_starts_again_and_the_stale_result_is_dropped() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn when_every_ant_dies_the_status_line_says_why() {
     // Before the guided optimum is known: where most died, and that it is coming.
     let mut a = open("dvnam_image_data3_20x20.txt");
@@ -165,13 +172,17 @@ fn when_every_ant_dies_the_status_line_says_why() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn stats_panel_with_the_gap_split_at_80x24() {
     let mut a = open("classic_yiqun_20x20.txt");
     a.dispatch(Action::Resize(80, 24)); // jobs run inline here
     for _ in 0..20 {
         a.press(KeyCode::Char('n'));
     }
-    let text = frame(&a, 80, 24);
+    let text = frame_at(&a, 80, 24);
     // The statistics panel: right of the map, above the legend.
     let panel: Vec<String> = text
         .lines()

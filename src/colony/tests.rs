@@ -26,6 +26,26 @@ S.....#.....
 .....#.....T
 ";
 
+/// The project's own maps (maps/), so the engine's tests need nothing from outside the clone.
+const MAZE: &str = include_str!("../../maps/maze.txt");
+const PAPER30: &str = include_str!("../../maps/paper30.txt");
+const U_TRAP: &str = include_str!("../../maps/u-trap.txt");
+
+/// `text` repeated `k` × `k` times, with S in the top-left copy and T in the bottom-right
+/// one: a large map with real obstacles from a small one.
+fn tiled(text: &str, k: usize) -> (Grid, Pos, Pos) {
+    let (small, s, t) = map(text);
+    let (rows, cols) = (small.rows(), small.cols());
+    let mut g = Grid::new(rows * k, cols * k);
+    for r in 0..rows * k {
+        for c in 0..cols * k {
+            g.set_blocked(Pos::new(r, c), !small.is_free(Pos::new(r % rows, c % cols)));
+        }
+    }
+    let far = |p: Pos| Pos::new(p.row + rows * (k - 1), p.col + cols * (k - 1));
+    (g, s, far(t))
+}
+
 fn colony(text: &str, config: Config, seed: u64) -> Colony {
     let (g, s, t) = map(text);
     Colony::new(&g, s, t, config, seed).unwrap()
@@ -135,6 +155,48 @@ fn different_seeds_differ() {
     let a = json(&colony(ROOMS, small(Variant::Aco), 1).run());
     let b = json(&colony(ROOMS, small(Variant::Aco), 2).run());
     assert_ne!(a, b);
+}
+
+/// Diagonal steps of a path of positions.
+fn diagonal_steps(path: &[Pos]) -> usize {
+    path.windows(2)
+        .filter(|w| w[0].row != w[1].row && w[0].col != w[1].col)
+        .count()
+}
+
+/// Without η', `eta_distance = step` (η = 1/d_ij: a diagonal weighs (1/√2)^7 ≈ 0.088 of a
+/// straight step) keeps plain ACO on axis-aligned paths through an open room, while `target`
+/// (η = 1/d_jT) walks the diagonal towards T: a shorter best path with many more diagonal
+/// steps, on every seed tried; and the reading is read nowhere once η' is on.
+#[test]
+fn eta_distance_target_walks_diagonals_where_step_does_not() {
+    let room = "S.........\n..........\n..........\n..........\n..........\n\
+                ..........\n..........\n..........\n..........\n.........T\n";
+    for seed in 1..4 {
+        let run = |eta: EtaDistance| {
+            let mut config = small(Variant::Aco);
+            config.strategies.eta_distance = eta;
+            let r = colony(room, config, seed).run();
+            (
+                r.best_length.expect("an open room is crossed"),
+                diagonal_steps(&r.path),
+            )
+        };
+        let ((step_len, step_diag), (target_len, target_diag)) =
+            (run(EtaDistance::Step), run(EtaDistance::Target));
+        assert!(
+            target_len < step_len - 1.0,
+            "seed {seed}: {target_len} against {step_len}"
+        );
+        assert!(
+            target_diag >= step_diag + 4,
+            "seed {seed}: {target_diag} against {step_diag}"
+        );
+    }
+    let mut on = small(Variant::Aco2);
+    let step = json(&colony(ROOMS, on.clone(), 5).run());
+    on.strategies.eta_distance = EtaDistance::Target;
+    assert_eq!(json(&colony(ROOMS, on, 5).run()), step);
 }
 
 #[test]
@@ -582,20 +644,12 @@ fn lazily_filled_tables_read_as_the_eager_ones() {
 /// two threads, with dying and backtracking ants and with the η', τ^α and travelled forms.
 #[test]
 fn lazy_set_up_gives_the_eager_runs() {
-    let dir =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/movingai");
-    let load = |name: &str, scen: usize| {
-        let m = Map::load(&dir.join(name)).expect("the shared MovingAI maps");
-        let text = std::fs::read_to_string(dir.join(format!("{name}.scen"))).unwrap();
-        let sc = &crate::grid::parse_scen(&text, name).unwrap()[scen];
-        (m.grid, sc.start, sc.goal)
-    };
     let (rooms, s, t) = map(ROOMS);
-    // random512-10-0 is above EAGER_CELLS: Colony::new sets it up lazily.
+    // paper30 tiled 5 × 5 (150 × 150) is above EAGER_CELLS: Colony::new sets it up lazily.
     let maps = [
         ("rooms", (rooms, s, t)),
-        ("arena", load("arena.map", 60)),
-        ("random512", load("random512-10-0.map", 361)),
+        ("maze", map(MAZE)),
+        ("paper30 × 25", tiled(PAPER30, 5)),
     ];
     assert!(maps[2].1.0.len() > lazy::EAGER_CELLS);
     let settings: &[&[&str]] = &[
@@ -656,13 +710,11 @@ fn lazy_set_up_gives_the_eager_runs() {
 /// reference, stepped by run and by move.
 #[test]
 fn looking_ahead_changes_no_run() {
-    let traps = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/peer-aco/maps/grid20_traps.txt");
-    let traps = Map::load(&traps).expect("the shared peer map");
+    let (trap, trap_s, trap_t) = map(U_TRAP);
     let (rooms, s, t) = map(ROOMS);
     let mut maps = vec![
-        (traps.grid.clone(), Pos::new(0, 0), Pos::new(19, 19)),
-        (traps.grid, Pos::new(19, 0), Pos::new(0, 19)),
+        (trap.clone(), trap_s, trap_t),
+        (trap, Pos::new(19, 0), Pos::new(0, 19)),
         (rooms.clone(), s, t),
         (rooms.clone(), t, s),
         // S and T in one row, then in one column: no potential for rule `both`.
@@ -742,18 +794,13 @@ fn looking_ahead_changes_no_run() {
 /// travelled form of η′ and the uniform initial τ.
 #[test]
 fn a_restarted_colony_runs_as_a_new_one() {
-    let dir =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/benchmarks/movingai");
-    let arena = Map::load(&dir.join("arena.map")).expect("the shared MovingAI maps");
-    let text = std::fs::read_to_string(dir.join("arena.map.scen")).unwrap();
-    let sc = &crate::grid::parse_scen(&text, "arena").unwrap()[60];
     let (rooms, s, t) = map(ROOMS);
     // A wide open map with S and T close together: not stored at set-up, its ants read a
     // few hundred of its cells, so a restart puts back only the cells written.
     let wide = (Grid::new(160, 160), Pos::new(3, 2), Pos::new(11, 15));
     let maps = [
         ("rooms", (rooms, s, t)),
-        ("arena", (arena.grid, sc.start, sc.goal)),
+        ("paper30", map(PAPER30)),
         ("wide", wide),
     ];
     let settings: &[&[&str]] = &[

@@ -11,7 +11,7 @@
 
 use super::compare::{Comparison, Contender, compare_with};
 use super::output::{config_json, map_json};
-use super::paired::{Metric, p_text};
+use super::paired::Metric;
 use super::stats::{TrialStats, spread};
 use super::sweep::{Sweep, SweepRow, SweepSpec};
 use super::{Arm, ExperimentError, Keep, Optimum, Problem, RunOutcome, Runner};
@@ -42,6 +42,8 @@ pub struct ReportSpec {
     pub sensitivity: Vec<SweepSpec>,
     /// The command line that regenerates the report (written into it).
     pub command: String,
+    /// The `--set` overrides applied to every preset (the difference section lists them).
+    pub sets: Vec<String>,
 }
 
 /// Section 3.6's ranges: a over [1, 9] by 1; w_hmax, w_hmin, q0_initial and ρ over
@@ -243,10 +245,14 @@ fn best_run(problem: &Problem, config: &Config, runs: &[RunOutcome]) -> Option<B
     })
 }
 
-/// "33.3137 ± 0.2537".
-fn pm(mean: Option<f64>, std: Option<f64>, digits: usize) -> String {
+/// "33.3137 ± 0.2537" over `runs` runs; "33.3137 ± —" over one (see
+/// [`super::table::std_num`]).
+fn pm(mean: Option<f64>, std: Option<f64>, runs: usize, digits: usize) -> String {
     match (mean, std) {
-        (Some(m), Some(s)) => format!("{m:.digits$} ± {s:.digits$}"),
+        (Some(m), Some(_)) => format!(
+            "{m:.digits$} ± {}",
+            super::table::std_num(std, runs, digits)
+        ),
         (Some(m), None) => format!("{m:.digits$}"),
         _ => "—".into(),
     }
@@ -476,11 +482,29 @@ impl Report {
         })
     }
 
-    /// The reproducibility header: version, command, seeds, maps (with hashes), presets.
+    /// How these runs differ from the paper's experiments (the report's first section).
+    pub fn differences(&self) -> super::differences::Differences {
+        let s = &self.spec;
+        let comparisons: Vec<&Comparison> = self.maps.iter().map(|m| &m.comparison).collect();
+        super::differences::differences(&super::differences::RunAtHand {
+            maps: &s.maps,
+            comparisons: &comparisons,
+            contenders: &s.contenders,
+            runs: s.runs,
+            sweep_runs: s.sweep_runs,
+            sets: &s.sets,
+        })
+    }
+
+    /// The reproducibility header, after the differences from the paper: version,
+    /// command, seeds, maps (with hashes), presets.
     fn header_json(&self) -> Json {
         let s = &self.spec;
         let (done, total) = self.runs();
+        let mut differences = self.differences().json();
+        strip_timing(&mut differences, "", &mut serde_json::Map::new());
         json!({
+            "differences_from_the_paper": differences,
             "antlab_version": env!("CARGO_PKG_VERSION"),
             "command": s.command,
             "seed": s.seed,
@@ -540,9 +564,11 @@ impl Report {
         let (done, total) = self.runs();
         let names: Vec<&str> = s.maps.iter().map(Problem::name).collect();
         let mut out = format!("# antlab report: {}\n\n", names.join(", "));
-        out += "The experiment section of the MsAACO paper (Cui et al., *Knowledge-Based Systems* \
-288, 2024) regenerated on these maps: the comparison of Tables 2 and 4, the convergence \
-curves and best paths of Figs. 14–18, and the sensitivity study of section 3.6 (Figs. 7–11).\n\n";
+        out += &self.differences().markdown();
+        out += "## What this report holds\n\nThe experiments of the MsAACO paper's section 4 \
+(Cui et al., *Knowledge-Based Systems* 288, 2024) run by antlab on these maps, with the \
+differences above: the comparison of Tables 2 and 4, the convergence curves and best paths of \
+Figs. 14–18, and the sensitivity study of section 3.6 (Figs. 7–11).\n\n";
         let missing = self.missing();
         if missing.is_empty() {
             let _ = writeln!(out, "Complete: {done} colony runs.\n");
@@ -634,13 +660,20 @@ they are the only figures that change from run to run\n\n";
             c.rule,
             optimum.strip_prefix('o').unwrap_or(&optimum)
         );
+        if let Some(eta) =
+            super::differences::eta_line(c.colonies.iter().map(|r| (r.name.as_str(), &r.config)))
+        {
+            let _ = writeln!(out, "{eta}.\n");
+        }
         let _ = writeln!(
             out,
             "Baselines run once (deterministic); each colony preset {} times (seeds {}..{}). \
 Length, turns and convergence: mean ± population std over the runs that found a path; \
 \"best\" the shortest; \"path turns\" the turns of the shortest path found (fewest among equally \
-short ones). Paired: wins/losses/ties against {reference} seed by seed (a failed run is worse \
-than any success) and the two-sided Wilcoxon signed-rank p.\n",
+short ones). Paired: wins/losses/ties against {reference} seed by seed (for length and turns a \
+failed run is worse than any success; convergence only over the seeds where both found a path \
+of the same length, \"of n\") and the two-sided Wilcoxon signed-rank p. A std over one run \
+is \"—\".\n",
             c.runs,
             c.seed,
             c.seed + c.runs as u64 - 1
@@ -664,8 +697,7 @@ than any success) and the two-sided Wilcoxon signed-rank p.\n",
             let st = &r.stats;
             let paired = |metric| {
                 r.paired.as_ref().map_or("(reference)".to_string(), |p| {
-                    let t = p.get(metric);
-                    format!("{}/{}/{}, {}", t.wins, t.losses, t.ties, p_text(t.p()))
+                    super::table::paired_cell(p, metric).replacen("  ", ", ", 1)
                 })
             };
             let _ = writeln!(
@@ -675,13 +707,19 @@ than any success) and the two-sided Wilcoxon signed-rank p.\n",
                 st.success_rate * 100.0,
                 st.succeeded,
                 st.runs,
-                pm(st.length.map(|l| l.mean), st.length.map(|l| l.std), 4),
+                pm(
+                    st.length.map(|l| l.mean),
+                    st.length.map(|l| l.std),
+                    st.succeeded,
+                    4
+                ),
                 st.length.map_or("—".into(), |l| format!("{:.4}", l.best)),
-                pm(st.turns_mean, st.turns_std, 2),
+                pm(st.turns_mean, st.turns_std, st.succeeded, 2),
                 st.best_path_turns.map_or("—".into(), |t| t.to_string()),
                 pm(
                     st.convergence.map(|c| c.mean),
                     st.convergence.map(|c| c.std),
+                    st.succeeded,
                     2
                 ),
                 paired(Metric::Length),
@@ -765,11 +803,17 @@ bars ± 1 population std.\n",
                         p.name(),
                         r.value,
                         st.success_rate * 100.0,
-                        pm(st.length.map(|l| l.mean), st.length.map(|l| l.std), 4),
-                        pm(st.turns_mean, st.turns_std, 2),
+                        pm(
+                            st.length.map(|l| l.mean),
+                            st.length.map(|l| l.std),
+                            st.succeeded,
+                            4
+                        ),
+                        pm(st.turns_mean, st.turns_std, st.succeeded, 2),
                         pm(
                             st.convergence.map(|c| c.mean),
                             st.convergence.map(|c| c.std),
+                            st.succeeded,
                             2
                         ),
                     );
