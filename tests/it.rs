@@ -35,6 +35,7 @@ mod tui_presets;
 mod tui_pty;
 mod tui_snapshots;
 mod tui_structure;
+mod tui_time_travel;
 mod tui_usability;
 mod tui_verdict;
 mod tune_cli;

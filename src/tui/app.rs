@@ -26,6 +26,7 @@ use super::model::guided::Guided;
 use super::model::log::Log;
 use super::model::preset::LoadedPreset;
 use super::model::reference::MapView;
+use super::model::timeline::{Goal, Replayed};
 use super::model::verdict::{VerdictInputs, VerdictResult};
 use super::model::workspace::{Replaced, Workspace, bresenham};
 use super::svg::{self, Figure};
@@ -33,9 +34,9 @@ use super::ui::{Run, Ui};
 use super::view::Scene;
 use crate::colony::registry::{self, PARAMS, ParamSpec, Value};
 use crate::colony::{Colony, ColonyError, Config, GapSplit, Grain, GuidedOptimum, Variant};
+use crate::fsio::SourceError;
 use crate::grid::{Map, Pos, Problem};
 use crate::preset::watch::WatchEvent;
-use crate::fsio::SourceError;
 use crate::preset::{Preset, builtin};
 use crate::search::{Algo, SearchResult};
 use crate::tuning_log::{PresetLabel, Recorder, TuningLog};
@@ -617,6 +618,7 @@ impl App {
         if refresh {
             self.refresh_guided();
         }
+        self.bench.cancel_stale_jump(cx!(self));
         self.outbox.take()
     }
 
@@ -688,6 +690,11 @@ impl App {
             Command::ToggleRun => self.toggle_run(),
             Command::Step(g) => self.step_now(g),
             Command::RunToEnd => self.run_to_end(),
+            Command::StepBack(g) => self.step_back(g),
+            Command::GoToIteration => {
+                let k = self.bench.colony().iterations_done().to_string();
+                self.ui.open_prompt(PromptKind::GoToIteration, &k);
+            }
             Command::Restart => self.restart(self.bench.seed(), "restarted"),
             Command::RestartNewSeed => {
                 let seed = self.bench.seed().wrapping_add(1);
@@ -1132,6 +1139,69 @@ impl App {
         ));
     }
 
+    // ----- time travel --------------------------------------------------------------
+
+    /// `,` and `<`: one move or one iteration back.
+    fn step_back(&mut self, grain: Grain) {
+        self.sync();
+        let (t, c) = (self.bench.travel(), self.bench.colony());
+        let goal = match grain {
+            Grain::Move => t.move_back(c),
+            _ => t.iteration_back(c),
+        };
+        self.travel_to(goal);
+    }
+
+    /// To the end of iteration `k` (typed, or clicked on the chart).
+    fn go_to_iteration(&mut self, k: usize) {
+        self.sync();
+        let goal = self.bench.travel().iteration(k, self.bench.colony());
+        self.travel_to(goal);
+    }
+
+    fn travel_to(&mut self, goal: Result<Goal, String>) {
+        if self.ui.mode.is_editing() {
+            self.ui.warn(format!(
+                "leave edit mode ({}) to go back in the run",
+                self.key(Command::ToggleEdit)
+            ));
+            return;
+        }
+        match goal {
+            Ok(g) => {
+                self.ui.run = Run::Paused;
+                self.bench.travel_to(g, cx!(self));
+            }
+            Err(why) => self.ui.warn(why),
+        }
+    }
+
+    /// A jump's replay came: the run is there now (unless it moved on meanwhile).
+    fn travelled(&mut self, r: Replayed) {
+        let goal = r.goal;
+        if !self.bench.travelled(r) {
+            self.ui
+                .say("the run moved on before the jump was ready: it was dropped");
+            return;
+        }
+        self.follow_moving_ant();
+        let ahead = match self.bench.travel().ahead() {
+            0 => String::new(),
+            n => format!(
+                " · {n} later change{} kept: going on makes {} again, a change now replaces {}",
+                if n == 1 { "" } else { "s" },
+                if n == 1 { "it" } else { "them" },
+                if n == 1 { "it" } else { "them" },
+            ),
+        };
+        self.ui.say(format!(
+            "at {}: iteration {}, move {}{ahead}",
+            goal.label(),
+            self.bench.iteration_label(),
+            self.bench.colony().moves()
+        ));
+    }
+
     // ----- the interface ------------------------------------------------------------
 
     fn toggle_edit(&mut self) {
@@ -1273,6 +1343,12 @@ impl App {
             PromptKind::VerdictSeeds => {
                 self.bench.reference_mut().set_seeds(text.trim(), cx!(self))
             }
+            PromptKind::GoToIteration => match text.trim().parse::<usize>() {
+                Ok(k) => self.go_to_iteration(k),
+                Err(_) => self.ui.warn(format!(
+                    "refused: {text:?} is not an iteration number (0 is the start)"
+                )),
+            },
         }
     }
 
@@ -1397,6 +1473,11 @@ impl App {
             Pointer::Down { x, y, erase } => {
                 if let Some(i) = param_at(areas.params, self.ui.selected, PARAMS.len(), x, y) {
                     self.ui.selected = i;
+                    return;
+                }
+                let on_chart = super::view::chart_iteration_at(&self.scene(), areas.chart, x, y);
+                if let Some(k) = on_chart.filter(|_| self.ui.mode == Mode::Normal) {
+                    self.go_to_iteration(k);
                     return;
                 }
                 let Some(cell) = vp.cell_at(x, y) else {
@@ -1528,6 +1609,7 @@ impl App {
                 self.guided.done(of, optimum, astar, now);
             }
             JobResult::Verdict(v) => self.bench.reference_mut().verdict_finished(*v, cx!(self)),
+            JobResult::Travelled(r) => self.travelled(*r),
             JobResult::Failed(why) => self.ui.warn(why),
             JobResult::Cancelled => {}
         }

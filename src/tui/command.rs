@@ -58,6 +58,11 @@ pub enum Command {
     Step(Grain),
     /// Run to the end (within the frame budget, so the interface stays live).
     RunToEnd,
+    /// One move back ([`Grain::Move`]) or one iteration back ([`Grain::Iteration`]) in
+    /// the run, exactly (a replay from its start).
+    StepBack(Grain),
+    /// Type the iteration to go to (back or forward).
+    GoToIteration,
     Restart,
     RestartNewSeed,
     Faster,

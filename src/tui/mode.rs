@@ -109,6 +109,8 @@ pub enum PromptKind {
     OpenMap,
     /// How many seeds the verdict runs.
     VerdictSeeds,
+    /// The iteration to go to in the run.
+    GoToIteration,
 }
 
 #[derive(Clone, Debug, PartialEq, Eq)]

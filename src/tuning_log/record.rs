@@ -16,6 +16,8 @@ pub struct Recorder {
     log: TuningLog,
     /// The problem as the log knows it now (after the map changes logged).
     problem: Problem,
+    /// The problem the log began with (to know it again when map changes are taken out).
+    first: Problem,
     /// Per entry: it started the run over.
     restarted: Vec<bool>,
 }
@@ -59,6 +61,7 @@ impl Recorder {
                 changes: Vec::new(),
             },
             problem: problem.clone(),
+            first: problem.clone(),
             restarted: Vec::new(),
         }
     }
@@ -141,8 +144,43 @@ impl Recorder {
 
     /// The entries made during the run under way (after the last restart).
     pub fn this_run(&self) -> &[Entry] {
-        let from = self.restarted.iter().rposition(|&r| r).map_or(0, |i| i + 1);
-        &self.log.changes[from..]
+        &self.log.changes[self.run_began()..]
+    }
+
+    /// Where the entries of the run under way begin.
+    fn run_began(&self) -> usize {
+        self.restarted.iter().rposition(|&r| r).map_or(0, |i| i + 1)
+    }
+
+    /// Takes the entries of the run under way after its first `keep` out of the log and
+    /// returns them, oldest first: the workbench went back in the run to before them, and
+    /// the log keeps what a replay to there needs. The problem as the log knows it goes
+    /// back with any map change taken.
+    pub fn take_after(&mut self, keep: usize) -> Vec<Entry> {
+        let at = (self.run_began() + keep).min(self.log.changes.len());
+        self.restarted.truncate(at);
+        let taken = self.log.changes.split_off(at);
+        if taken.iter().any(|e| matches!(e.change, Change::Map(_))) {
+            self.problem = self.first.clone();
+            for e in &self.log.changes {
+                if let Change::Map(m) = &e.change {
+                    m.apply(&mut self.problem)
+                        .expect("a map change the log holds applies again");
+                }
+            }
+        }
+        taken
+    }
+
+    /// Puts an entry taken by [`Recorder::take_after`] back at the end of the log (the
+    /// workbench went on along that history again).
+    pub fn put_back(&mut self, entry: Entry) {
+        if let Change::Map(m) = &entry.change {
+            m.apply(&mut self.problem)
+                .expect("a map change the log held applies again");
+        }
+        let restarted = entry.change.restarts();
+        self.push(entry.at, entry.change, restarted);
     }
 
     /// The problem as the log knows it now.

@@ -6,7 +6,7 @@
 //! file.
 
 use super::locate::Step;
-use super::{Change, LogFile, Position, PresetLabel, SourceError};
+use super::{Change, LogFile, ParamChange, Position, PresetLabel, SourceError};
 use crate::colony::{Colony, Config, Grain};
 use crate::grid::{Endpoints, Map, MapFormat, Problem, ProblemSpec, Source};
 use std::path::{Path, PathBuf};
@@ -67,23 +67,10 @@ pub fn replay(f: &LogFile, dir: Option<&Path>) -> Result<Replayed, SourceError> 
             .map_err(|s| f.error_at(&here(&[Step::Field("at")]), short(entry.at, s)))?;
         match &entry.change {
             Change::Set { params, .. } => {
-                let mut next: Config = colony.config().clone();
-                for (j, p) in params.iter().enumerate() {
-                    let place =
-                        |field| here(&[Step::Field("params"), Step::Index(j), Step::Field(field)]);
-                    let (spec, old, new) = p
-                        .checked()
-                        .map_err(|(field, m)| f.error_at(&place(field), m))?;
-                    let now = spec.get(&next);
-                    if now != old {
-                        return Err(f.error_at(
-                            &place("old"),
-                            format!("{} is {now} here, the log says {old}: the log does not match this run", spec.name),
-                        ));
-                    }
-                    spec.put(&mut next, new)
-                        .map_err(|e| f.error_at(&place("new"), e.to_string()))?;
-                }
+                let next = set_params(colony.config(), params).map_err(|(j, field, m)| {
+                    let place = here(&[Step::Field("params"), Step::Index(j), Step::Field(field)]);
+                    f.error_at(&place, m)
+                })?;
                 colony
                     .reconfigure(next)
                     .map_err(|e| f.error_at(&here(&[Step::Field("params")]), e.to_string()))?;
@@ -114,6 +101,34 @@ pub fn replay(f: &LogFile, dir: Option<&Path>) -> Result<Replayed, SourceError> 
         problem,
         preset: log.end.preset.clone(),
     })
+}
+
+/// `config` with the parameters of a [`Change::Set`] set to their new values, each found
+/// at its old value first: what the change does, in a replay and when the workbench goes
+/// along its history again. The error names the parameter (its index in `params`), the
+/// field at fault and why.
+pub fn set_params(
+    config: &Config,
+    params: &[ParamChange],
+) -> Result<Config, (usize, &'static str, String)> {
+    let mut next = config.clone();
+    for (j, p) in params.iter().enumerate() {
+        let (spec, old, new) = p.checked().map_err(|(field, m)| (j, field, m))?;
+        let now = spec.get(&next);
+        if now != old {
+            return Err((
+                j,
+                "old",
+                format!(
+                    "{} is {now} here, the log says {old}: the log does not match this run",
+                    spec.name
+                ),
+            ));
+        }
+        spec.put(&mut next, new)
+            .map_err(|e| (j, "new", e.to_string()))?;
+    }
+    Ok(next)
 }
 
 fn short(to: Position, s: Short) -> String {

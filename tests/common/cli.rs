@@ -90,3 +90,10 @@ pub fn bad_input(args: &[&str], out: &Output, names: &[&str]) -> String {
     assert!(out.stdout.is_empty(), "{args:?}: printed to stdout");
     err.trim_end().to_string()
 }
+
+/// What `antlab run --replay LOG --json` prints (it must succeed).
+pub fn replay_json(log: &std::path::Path) -> String {
+    let out = antlab(&["run", "--replay", &log.display().to_string(), "--json"]);
+    assert!(out.status.success(), "{}: {}", log.display(), stderr(&out));
+    stdout(&out)
+}

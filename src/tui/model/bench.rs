@@ -13,12 +13,14 @@
 use super::log::Log;
 use super::preset::LoadedPreset;
 use super::reference::Reference;
+pub use super::timeline::Deaths;
+use super::timeline::{self, Goal, Origin, Replayed};
+use super::travel::Travel;
 use super::workspace::Workspace;
-use crate::colony::{AntStatus, Colony, ColonyError, Config, Grain, registry};
+use crate::colony::{Colony, ColonyError, Config, Grain, registry};
 use crate::tui::action::{Command, Speed};
 use crate::tui::ctx::Ctx;
 use crate::tuning_log::Position;
-use std::collections::HashMap;
 use std::time::{Duration, Instant};
 
 /// Wall time the colony may use per frame while running (the loop draws at ~30 fps).
@@ -33,26 +35,6 @@ struct Pace {
     spent: Duration,
 }
 
-/// Where the ants of this run died, counted at the end of each iteration.
-#[derive(Clone, Debug, Default)]
-pub struct Deaths {
-    /// Deaths per cell.
-    pub cells: HashMap<usize, u32>,
-    pub total: u64,
-    /// Iterations counted.
-    pub iterations: usize,
-}
-
-impl Deaths {
-    /// The `n` cells where most ants died, most first (ties by cell order).
-    pub fn worst(&self, n: usize) -> Vec<(usize, u32)> {
-        let mut v: Vec<(usize, u32)> = self.cells.iter().map(|(&c, &k)| (c, k)).collect();
-        v.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(&b.0)));
-        v.truncate(n);
-        v
-    }
-}
-
 /// Called with B after each iteration of it that ends.
 pub type OnIteration<'a> = &'a mut dyn FnMut(&Colony);
 
@@ -64,16 +46,20 @@ pub struct Bench {
     log: Log,
     pace: Pace,
     deaths: Deaths,
+    /// The run's history, for going back in it (and forward again).
+    travel: Travel,
 }
 
 impl Bench {
     pub fn new(colony: Colony, log: Log) -> Bench {
+        let origin = origin(&colony, &log);
         Bench {
             colony,
             reference: Reference::default(),
             log,
             pace: Pace::default(),
             deaths: Deaths::default(),
+            travel: Travel::new(origin),
         }
     }
 
@@ -103,6 +89,11 @@ impl Bench {
         &self.log
     }
 
+    /// The run's history (where a jump goes, the changes ahead of the present).
+    pub fn travel(&self) -> &Travel {
+        &self.travel
+    }
+
     /// Where this run's ants died so far.
     pub fn deaths(&self) -> &Deaths {
         &self.deaths
@@ -129,10 +120,12 @@ impl Bench {
 
     // ----- restarts, rebuilds, changes --------------------------------------------------
 
-    /// Forgets what was measured about the run (after a restart or a rebuild).
+    /// Forgets what was measured about the run (after a restart or a rebuild): a new run
+    /// begins, and its history with it.
     fn measures_reset(&mut self, cx: &mut Ctx) {
         self.pace = Pace::default();
         self.deaths = Deaths::default();
+        self.travel.began(origin(&self.colony, &self.log), cx);
         cx.run_restarted();
     }
 
@@ -177,33 +170,37 @@ impl Bench {
         let diagonal_changed = next.params.diagonal != self.colony.config().params.diagonal;
         let seed = self.colony.seed();
         let (at, old) = (self.position(), self.colony.config().clone());
-        match self.colony.reconfigure(next) {
-            Ok(true) => {
-                self.reference.restart(seed);
-                self.measures_reset(cx);
-                cx.say(format!(
-                    "{what}: a switch changed, so the run restarted (same seed {seed})"
-                ));
-            }
-            Ok(false) => cx.say(format!(
-                "{what}: applied from the next move (no reset){}",
-                if what
-                    .split(' ')
-                    .next()
-                    .and_then(registry::find)
-                    .is_some_and(|p| p.effect == registry::Effect::NextIteration)
-                {
-                    "; M and K count from the next iteration"
-                } else {
-                    ""
-                }
-            )),
+        let restarted = match self.colony.reconfigure(next) {
+            Ok(restarted) => restarted,
             Err(e) => {
                 cx.warn(format!("refused: {e}"));
                 return false;
             }
-        }
+        };
         self.log.set(at, what, &old, self.colony.config());
+        if restarted {
+            self.reference.restart(seed);
+            self.measures_reset(cx);
+            cx.say(format!(
+                "{what}: a switch changed, so the run restarted (same seed {seed})"
+            ));
+            return diagonal_changed;
+        }
+        let dropped = self.travel.changed();
+        cx.say(format!(
+            "{what}: applied from the next move (no reset){}{}",
+            if what
+                .split(' ')
+                .next()
+                .and_then(registry::find)
+                .is_some_and(|p| p.effect == registry::Effect::NextIteration)
+            {
+                "; M and K count from the next iteration"
+            } else {
+                ""
+            },
+            dropped_note(dropped)
+        ));
         diagonal_changed
     }
 
@@ -235,40 +232,91 @@ impl Bench {
 
     /// One grain of B (never more than one iteration); false when the run had already
     /// finished. A catches up; the deaths of an iteration that ends are counted, and
-    /// `on_iteration` is called.
+    /// `on_iteration` is called. A change ahead of the present (after a jump back) is made
+    /// again where it was made: the grain is walked move by move in the iteration that
+    /// holds it.
     pub fn step(&mut self, grain: Grain, on_iteration: OnIteration) -> bool {
         debug_assert!(
             grain != Grain::Run,
             "a whole run is stepped iteration by iteration"
         );
-        let before = self.colony.iterations_done();
-        let stepped = self.colony.step(grain);
-        // The reference A (if pinned) keeps up, inside the same timing.
-        self.reference.follow(&self.colony);
-        if self.colony.iterations_done() > before {
-            self.count_deaths();
-            on_iteration(&self.colony);
+        let here = self.colony.current_iteration();
+        if grain == Grain::Move || self.travel.next_ahead().is_none_or(|p| p.iteration > here) {
+            return self.step_once(grain, on_iteration);
+        }
+        let (done, ant) = (self.colony.iterations_done(), self.colony.current_ant());
+        let mut stepped = false;
+        while self.step_once(Grain::Move, on_iteration) {
+            stepped = true;
+            let c = &self.colony;
+            if c.iterations_done() > done || (grain == Grain::Ant && c.current_ant() != ant) {
+                break;
+            }
         }
         stepped
     }
 
-    /// The ants of the iteration just finished that died, by cell.
-    fn count_deaths(&mut self) {
-        let done = self.colony.iterations_done();
-        if done != self.deaths.iterations + 1 {
-            // The run was restarted since the last count.
-            self.deaths = Default::default();
-            if done != 1 {
-                return;
-            }
+    fn step_once(&mut self, grain: Grain, on_iteration: OnIteration) -> bool {
+        let before = self.colony.iterations_done();
+        let stepped = self.colony.step(grain);
+        // The reference A (if pinned) keeps up, inside the same timing.
+        self.reference.follow(&self.colony);
+        let ended = self.colony.iterations_done() > before;
+        if ended {
+            self.deaths.count(&self.colony);
+            on_iteration(&self.colony);
         }
-        self.deaths.iterations = done;
-        for ant in self.colony.ants() {
-            if ant.status() == AntStatus::Dead {
-                *self.deaths.cells.entry(ant.position()).or_insert(0) += 1;
-                self.deaths.total += 1;
-            }
+        if stepped {
+            self.travel.stepped(ended, self.colony.moves());
+            self.make_due();
         }
+        stepped
+    }
+
+    /// The changes ahead that were made where the run is now, made again (and logged
+    /// again) in their order.
+    fn make_due(&mut self) {
+        let here = self.position();
+        while let Some(e) = self.travel.take_due(here) {
+            if timeline::apply(&e.change, &mut self.colony).is_err() {
+                // Cannot happen (they were made in this very run): the history ends here.
+                self.travel.changed();
+                break;
+            }
+            self.log.put_back(e);
+        }
+        self.travel.drop_passed(here);
+    }
+
+    // ----- time travel ----------------------------------------------------------------
+
+    /// Goes to `goal` in the run: a replay from its start in the background (see
+    /// [`super::travel`]).
+    pub fn travel_to(&mut self, goal: Goal, cx: &mut Ctx) {
+        let a = self.reference.config().cloned();
+        self.travel
+            .jump(goal, &self.colony, a.as_ref(), self.log.recorder(), cx);
+    }
+
+    /// A jump's replay came back: B, A and the counts are the replay's (true), unless the
+    /// run moved on meanwhile (false: it is dropped).
+    pub fn travelled(&mut self, r: Replayed) -> bool {
+        if !self.travel.arrived(&r, self.log.recorder_mut()) {
+            return false;
+        }
+        self.colony = r.b;
+        if let Some(a) = r.a {
+            self.reference.travelled(a);
+        }
+        self.deaths = r.deaths;
+        self.pace = Pace::default();
+        true
+    }
+
+    /// Cancels a jump asked for before the run last moved or changed (its result would be
+    /// dropped).
+    pub fn cancel_stale_jump(&mut self, cx: &mut Ctx) {
+        self.travel.cancel_if_stale(cx);
     }
 
     /// One frame's work while running at `speed`, within [`FRAME_BUDGET`].
@@ -399,6 +447,25 @@ impl Bench {
             None => format!("run finished: no ant reached T{keys}"),
         };
         cx.say(text);
+    }
+}
+
+/// How the run of `colony` began, with the map as `log` knows it now (at a restart, a
+/// rebuild or a switch: when a run begins).
+fn origin(colony: &Colony, log: &Log) -> Origin {
+    Origin {
+        problem: log.recorder().problem().clone(),
+        config: colony.config().clone(),
+        seed: colony.seed(),
+    }
+}
+
+/// What a change in the past says about the changes it replaced.
+fn dropped_note(n: usize) -> String {
+    match n {
+        0 => String::new(),
+        1 => " — it replaces the 1 later change of this run's history".into(),
+        n => format!(" — it replaces the {n} later changes of this run's history"),
     }
 }
 

@@ -43,6 +43,16 @@ impl Log {
         &self.recorder
     }
 
+    /// The recorder, for a jump in the run to take the changes after its goal out of it.
+    pub fn recorder_mut(&mut self) -> &mut Recorder {
+        &mut self.recorder
+    }
+
+    /// A change taken out by a jump back, made again where it was made.
+    pub fn put_back(&mut self, entry: crate::tuning_log::Entry) {
+        self.recorder.put_back(entry);
+    }
+
     /// The configuration changed from `old` (at `at`) to `new`; `what` is the message's
     /// subject ("a = 2", "variant aco3", "preset x reloaded").
     pub fn set(&mut self, at: Position, what: &str, old: &Config, new: &Config) {

@@ -12,6 +12,8 @@
 //!   tuning [`log`].
 //! - [`preset`]: the preset loaded, saved and picked.
 //! - [`guided`]: the guided optimum of the map and setting in force.
+//! - [`travel`]: going back in the run under way (and forward again), a replay from its
+//!   start ([`timeline`]) in the background.
 //!
 //! The interface's own state (the mode and its pop-ups, the overlays, the view, the
 //! messages) is [`crate::tui::ui::Ui`]; drawing reads all of them through
@@ -23,5 +25,7 @@ pub mod guided;
 pub mod log;
 pub mod preset;
 pub mod reference;
+pub mod timeline;
+pub mod travel;
 pub mod verdict;
 pub mod workspace;

@@ -160,6 +160,14 @@ impl Reference {
         }
     }
 
+    /// B went back (or forward) in its run: A is `a`, replayed beside it (unless A was
+    /// dropped meanwhile).
+    pub fn travelled(&mut self, a: Colony) {
+        if self.colony.is_some() {
+            self.colony = Some(a);
+        }
+    }
+
     /// B restarted with `seed`: so does A.
     pub fn restart(&mut self, seed: u64) {
         if let Some(a) = self.colony.as_mut() {
@@ -299,7 +307,7 @@ fn target_for(b: &Colony, a_ants: usize) -> (usize, usize) {
 }
 
 /// Steps `a` until it is where `b` is ([`target_for`]), never past it.
-fn catch_up(a: &mut Colony, b: &Colony) {
+pub(super) fn catch_up(a: &mut Colony, b: &Colony) {
     while !a.is_finished() {
         let a_ants = if a.in_iteration() {
             a.ants().len()

@@ -9,7 +9,7 @@ use super::Scene;
 use super::{fit_end, paint};
 use crate::tui::command::Command;
 use ratatui::buffer::Buffer;
-use ratatui::layout::Rect;
+use ratatui::layout::{Margin, Position, Rect};
 use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
@@ -107,32 +107,128 @@ fn title(
     )
 }
 
+/// What the chart draws: its lines, the axes' bounds and labels. The same for drawing and
+/// for telling which iteration a click is on ([`iteration_at`]).
+struct Plot {
+    kk: usize,
+    optimum: Option<f64>,
+    best: Vec<(f64, f64)>,
+    mean: Vec<(f64, f64)>,
+    /// A's best so far, when a reference is pinned.
+    reference: Option<Vec<(f64, f64)>>,
+    /// The y axis's bounds and the x axis's (whole iterations).
+    y: (f64, f64),
+    x: (f64, f64),
+    x_labels: Vec<String>,
+    y_labels: [String; 3],
+}
+
+impl Plot {
+    fn of(scene: &Scene) -> Plot {
+        let c = scene.colony();
+        let stats = c.stats();
+        let kk = c.iterations_total().max(1);
+        let optimum = scene
+            .baseline(crate::search::Algo::AStar)
+            .filter(|r| r.found && !scene.baselines_pending())
+            .map(|r| r.length);
+        let best: Vec<(f64, f64)> = stats
+            .iter()
+            .filter_map(|s| Some((s.k as f64, s.best_so_far?)))
+            .collect();
+        let mean: Vec<(f64, f64)> = stats
+            .iter()
+            .filter_map(|s| Some((s.k as f64, s.mean?)))
+            .collect();
+        let reference = super::ab::reference_curve(scene);
+        let a_best = reference.as_deref().unwrap_or_default();
+        let values = || best.iter().chain(&mean).chain(a_best).map(|p| p.1);
+        let hi = values().fold(f64::NEG_INFINITY, f64::max);
+        // No path is shorter than the optimum: the axis starts there, so a best-so-far equal
+        // to it lies on the bottom row with the optimum's line.
+        let lo = optimum.unwrap_or_else(|| values().fold(f64::INFINITY, f64::min));
+        let hi = if hi - lo < 1e-9 {
+            lo + 1.0
+        } else {
+            hi + (hi - lo) * 0.05
+        };
+        let lo = if optimum.is_some() {
+            lo
+        } else {
+            (lo - (hi - lo) * 0.05).max(0.0)
+        };
+        // The iterations so far, growing to K (the early ones are what a tuner watches).
+        let done = stats
+            .last()
+            .map_or(1, |s| s.k)
+            .max(a_best.last().map_or(1, |p| p.0 as usize));
+        let x_end = nice_ceil(done as f64).min(kk as f64).max(done as f64);
+        // From 0 on round scales (0 5 10), else from the first iteration (1 2).
+        let x_start = if x_end >= 10.0 || x_end <= 1.0 {
+            0.0
+        } else {
+            1.0
+        };
+        // Whole iterations only: the middle label where the middle is one.
+        let mid = (x_start + x_end) / 2.0;
+        let mut x_labels = vec![format!("{x_start:.0}")];
+        if mid.fract() == 0.0 {
+            x_labels.push(format!("{mid:.0}"));
+        }
+        x_labels.push(format!("{x_end:.0}"));
+        Plot {
+            kk,
+            optimum,
+            y_labels: [
+                format!("{lo:.1}"),
+                format!("{:.1}", (lo + hi) / 2.0),
+                format!("{hi:.1}"),
+            ],
+            y: (lo, hi),
+            x: (x_start, x_end),
+            x_labels,
+            best,
+            mean,
+            reference,
+        }
+    }
+
+    /// Something to draw: a line with a point.
+    fn drawn(&self) -> bool {
+        !(self.best.is_empty()
+            && self.mean.is_empty()
+            && self.reference.as_ref().is_none_or(Vec::is_empty))
+    }
+
+    /// Where the plotting area is inside the chart's border `inner`, as ratatui's chart
+    /// lays it out: the y labels (or the first x label, less one) on the left, at most a
+    /// third of the width, then the y axis; the x labels and the x axis on the bottom rows.
+    fn graph_area(&self, inner: Rect) -> Rect {
+        let labels = self.y_labels.iter().map(|l| l.chars().count()).max();
+        let first_x = self.x_labels.first().map_or(0, |l| l.chars().count());
+        let left = (labels.unwrap_or(0).max(first_x.saturating_sub(1)) as u16).min(inner.width / 3);
+        let x = inner.x + left + 1;
+        Rect::new(
+            x,
+            inner.y,
+            inner.right().saturating_sub(x),
+            inner.height.saturating_sub(2),
+        )
+    }
+}
+
 pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
+    let plot = Plot::of(scene);
     let c = scene.colony();
     let stats = c.stats();
-    let kk = c.iterations_total().max(1);
-    let optimum = scene
-        .baseline(crate::search::Algo::AStar)
-        .filter(|r| r.found && !scene.baselines_pending())
-        .map(|r| r.length);
-    let best: Vec<(f64, f64)> = stats
-        .iter()
-        .filter_map(|s| Some((s.k as f64, s.best_so_far?)))
-        .collect();
-    let mean: Vec<(f64, f64)> = stats
-        .iter()
-        .filter_map(|s| Some((s.k as f64, s.mean?)))
-        .collect();
-    let reference = super::ab::reference_curve(scene);
-    let a_best = reference.clone().unwrap_or_default();
-    let drawn = !(best.is_empty() && mean.is_empty() && a_best.is_empty());
+    let drawn = plot.drawn();
     let changes = drawn && !scene.change_iterations().is_empty();
     let block = Block::bordered().title(title(
         scene,
         area,
-        kk,
-        optimum.is_some(),
-        reference.is_some(),
+        plot.kk,
+        plot.optimum.is_some(),
+        plot.reference.is_some(),
         changes,
     ));
     if !drawn {
@@ -159,56 +255,25 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
         }
         return;
     }
-    let values = || best.iter().chain(&mean).chain(&a_best).map(|p| p.1);
-    let hi = values().fold(f64::NEG_INFINITY, f64::max);
-    // No path is shorter than the optimum: the axis starts there, so a best-so-far equal to
-    // it lies on the bottom row with the optimum's line.
-    let lo = optimum.unwrap_or_else(|| values().fold(f64::INFINITY, f64::min));
-    let hi = if hi - lo < 1e-9 {
-        lo + 1.0
-    } else {
-        hi + (hi - lo) * 0.05
-    };
-    let lo = if optimum.is_some() {
-        lo
-    } else {
-        (lo - (hi - lo) * 0.05).max(0.0)
-    };
-    // The iterations so far, growing to K (the early ones are what a tuner watches).
-    let done = stats
-        .last()
-        .map_or(1, |s| s.k)
-        .max(a_best.last().map_or(1, |p| p.0 as usize));
-    let x_end = nice_ceil(done as f64).min(kk as f64).max(done as f64);
-    // From 0 on round scales (0 5 10), else from the first iteration (1 2).
-    let x_start = if x_end >= 10.0 || x_end <= 1.0 {
-        0.0
-    } else {
-        1.0
-    };
-    let opt_line: Vec<(f64, f64)> = optimum.map_or(Vec::new(), |o| vec![(x_start, o), (x_end, o)]);
+    let ((x_start, x_end), (lo, hi)) = (plot.x, plot.y);
+    let opt_line: Vec<(f64, f64)> = plot
+        .optimum
+        .map_or(Vec::new(), |o| vec![(x_start, o), (x_end, o)]);
     // Drawn bottom-up: the optimum, the mean, then the best so far on top.
     let mut sets = Vec::new();
-    let marks = super::marks::change_lines(scene, (x_start, x_end), lo, hi);
+    let marks = super::marks::change_lines(scene, plot.x, lo, hi);
     for m in &marks {
         sets.push(dataset(scene, Color::Magenta, m));
     }
     if !opt_line.is_empty() {
         sets.push(dataset(scene, Color::Green, &opt_line));
     }
-    sets.push(dataset(scene, Color::Yellow, &mean));
-    if !a_best.is_empty() {
-        sets.push(dataset(scene, super::ab::A_COLOR, &a_best));
+    sets.push(dataset(scene, Color::Yellow, &plot.mean));
+    if let Some(a) = plot.reference.as_ref().filter(|a| !a.is_empty()) {
+        sets.push(dataset(scene, super::ab::A_COLOR, a));
     }
-    sets.push(dataset(scene, Color::Cyan, &best));
+    sets.push(dataset(scene, Color::Cyan, &plot.best));
     let gray = paint(scene, Style::new().fg(Color::Gray));
-    // Whole iterations only: the middle label where the middle is one.
-    let mid = (x_start + x_end) / 2.0;
-    let mut x_labels = vec![format!("{x_start:.0}")];
-    if mid.fract() == 0.0 {
-        x_labels.push(format!("{mid:.0}"));
-    }
-    x_labels.push(format!("{x_end:.0}"));
     Chart::new(sets)
         .block(block)
         .legend_position(None)
@@ -216,14 +281,37 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
             Axis::default()
                 .style(gray)
                 .bounds([x_start, x_end])
-                .labels(x_labels),
+                .labels(plot.x_labels.clone()),
         )
-        .y_axis(Axis::default().style(gray).bounds([lo, hi]).labels([
-            format!("{lo:.1}"),
-            format!("{:.1}", (lo + hi) / 2.0),
-            format!("{hi:.1}"),
-        ]))
+        .y_axis(
+            Axis::default()
+                .style(gray)
+                .bounds([lo, hi])
+                .labels(plot.y_labels.clone()),
+        )
         .render(area, buf);
+}
+
+/// The iteration under a click at (`x`, `y`) on the chart drawn in `area`: the one whose
+/// point is drawn in that column (within the iterations finished), if the click is on the
+/// plotting area.
+pub fn iteration_at(scene: &Scene, area: Rect, x: u16, y: u16) -> Option<usize> {
+    let plot = Plot::of(scene);
+    if !plot.drawn() {
+        return None;
+    }
+    let g = plot.graph_area(area.inner(Margin::new(1, 1)));
+    if g.width == 0 || !g.contains(Position::new(x, y)) {
+        return None;
+    }
+    // The canvas has two Braille dots per column: a value v lands on dot
+    // (v − start)/(end − start)·(2w − 1); the column's dots are its 2c and 2c + 1.
+    let dots = (2 * g.width - 1) as f64;
+    let at = (2 * (x - g.x)) as f64 + 0.5;
+    let (start, end) = plot.x;
+    let k = (start + at / dots * (end - start)).round().max(1.0) as usize;
+    let done = scene.colony().stats().last().map_or(0, |s| s.k);
+    (done > 0).then(|| k.min(done))
 }
 
 fn dataset<'a>(scene: &Scene, color: Color, data: &'a [(f64, f64)]) -> Dataset<'a> {

@@ -16,6 +16,7 @@ mod stats;
 mod status;
 mod verdict;
 
+pub use chart::iteration_at as chart_iteration_at;
 pub use scene::Scene;
 
 use super::mode::Mode;
