@@ -39,19 +39,27 @@ fn mutated(sample: &'static str) -> impl Strategy<Value = String> {
 }
 
 /// A new file holding `text`, for the properties whose parser reads a file; removed when
-/// dropped. A new name every case: rewriting one file truncates it, which makes ext4 write
-/// it to disk at once (auto_da_alloc), a thousand times slower than the parse.
+/// dropped. In memory (`/dev/shm`) where there is one, and a new name every case: on a disk,
+/// making and removing a file costs a thousand times the parse (a file truncated and
+/// rewritten is even written through at once by ext4).
 struct Scratch(std::path::PathBuf);
 
 impl Scratch {
     fn new(name: &str, text: &str) -> Scratch {
         static DIR: OnceLock<tempfile::TempDir> = OnceLock::new();
         static N: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-        let dir = DIR.get_or_init(|| tempfile::tempdir().unwrap()).path();
+        let dir = DIR
+            .get_or_init(|| {
+                let shm = std::path::Path::new("/dev/shm");
+                match shm.is_dir() {
+                    true => tempfile::tempdir_in(shm),
+                    false => tempfile::tempdir(),
+                }
+                .unwrap()
+            })
+            .path();
         let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        let folder = dir.join(n.to_string());
-        std::fs::create_dir(&folder).unwrap();
-        let path = folder.join(name);
+        let path = dir.join(format!("{n}-{name}"));
         std::fs::write(&path, text).unwrap();
         Scratch(path)
     }
@@ -59,9 +67,7 @@ impl Scratch {
 
 impl Drop for Scratch {
     fn drop(&mut self) {
-        if let Some(folder) = self.0.parent() {
-            let _ = std::fs::remove_dir_all(folder);
-        }
+        let _ = std::fs::remove_file(&self.0);
     }
 }
 
