@@ -349,13 +349,20 @@ fn outputs_are_checked_before_the_first_run() {
 
 #[test]
 fn a_closed_log_stream_never_costs_the_tuned_preset() {
-    let dir = tempfile::tempdir().unwrap();
-    let args = tiny_tune(dir.path(), "60");
-    let script = format!("antlab {} 2>&1 | head -5", args.join(" "));
-    let out = sh(&script, 120);
-    assert!(out.status.success());
-    let tuned = std::fs::read_to_string(dir.path().join("tuned.ron")).expect("tuned.ron written");
-    assert!(tuned.contains("params"), "{tuned}");
+    // `head -0` closes the pipe before the race log is written; `head -5` after its first
+    // lines (with a log longer than the pipe holds, the same as `head -0`).
+    for head in ["head -0", "head -5"] {
+        let dir = tempfile::tempdir().unwrap();
+        let args = tiny_tune(dir.path(), "60");
+        let script = format!("antlab {} 2>&1 | {head}", args.join(" "));
+        let out = sh(&script, 120);
+        assert!(out.status.success());
+        let tuned = std::fs::read_to_string(dir.path().join("tuned.ron"));
+        assert!(
+            tuned.is_ok_and(|t| t.contains("params")),
+            "{head}: tuned.ron written"
+        );
+    }
 }
 
 #[test]
