@@ -5,7 +5,7 @@
 //! command line, and the headless commands take the bundled map without `--map`.
 
 use crate::common::cli::{antlab, command, json, stderr};
-use crate::common::scratch;
+use crate::common::empty_scratch;
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
@@ -34,8 +34,9 @@ fn sha256sum(path: &str) -> String {
 
 #[test]
 fn compare_labels_a_file_preset_by_its_path() {
+    let dir = empty_scratch("cli_records/file_preset");
     // A copy of msaaco.ron keeps `name: "msaaco"` inside: the rows must still differ.
-    let file = scratch("cli_records").join("my.ron");
+    let file = dir.join("my.ron");
     std::fs::copy(
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("presets/msaaco.ron"),
         &file,
@@ -120,6 +121,7 @@ fn run_records_every_value_the_seed_and_the_map_and_reruns_from_them() {
 
 #[test]
 fn trials_sweep_compare_and_tune_record_what_ran() {
+    let dir = empty_scratch("cli_records/records");
     let t = json(&antlab(&small(&[
         "trials",
         "--map",
@@ -178,8 +180,7 @@ fn trials_sweep_compare_and_tune_record_what_ran() {
     assert_eq!(c["colonies"][0]["preset"]["direction_guidance"], false);
     assert_eq!(c["map"]["hash"], sha256sum("maps/paper20.txt").as_str());
 
-    let out = scratch("cli_records").join("tuned-records.ron");
-    let _ = std::fs::remove_file(scratch("cli_records").join("tuned-records.race.jsonl")); // a stale race
+    let out = dir.join("tuned-records.ron");
     let out_s = out.display().to_string();
     let r = json(&antlab(&small(&[
         "tune",
@@ -193,10 +194,7 @@ fn trials_sweep_compare_and_tune_record_what_ran() {
         "--out",
         &out_s,
         "--log",
-        &scratch("cli_records")
-            .join("race.txt")
-            .display()
-            .to_string(),
+        &dir.join("race.txt").display().to_string(),
         "--json",
     ])));
     let winner = &r["winner"]["preset"];
@@ -219,9 +217,10 @@ fn trials_sweep_compare_and_tune_record_what_ran() {
 
 #[test]
 fn a_longer_path_with_fewer_turns_has_no_turns_gap() {
+    let dir = empty_scratch("cli_records/turns_gap");
     // The shortest paths (8 + √2 + 1) bend twice; a guided ant with η = 1/d prefers the
     // straight steps and takes the longer top row (11) with one turn.
-    let map = scratch("cli_records").join("detour.txt");
+    let map = dir.join("detour.txt");
     std::fs::write(&map, "S.........\n.########.\n.........T\n").unwrap();
     let m = map.display().to_string();
     let args = [
@@ -264,15 +263,9 @@ fn a_longer_path_with_fewer_turns_has_no_turns_gap() {
 
 #[test]
 fn a_closed_stdout_ends_every_command_quietly() {
-    let out = scratch("cli_records")
-        .join("tuned-pipe.ron")
-        .display()
-        .to_string();
-    let _ = std::fs::remove_file(scratch("cli_records").join("tuned-pipe.race.jsonl")); // a stale race
-    let log = scratch("cli_records")
-        .join("race-pipe.txt")
-        .display()
-        .to_string();
+    let dir = empty_scratch("cli_records/closed_stdout");
+    let out = dir.join("tuned-pipe.ron").display().to_string();
+    let log = dir.join("race-pipe.txt").display().to_string();
     let cases: Vec<Vec<&str>> = vec![
         vec!["path", "--map", "maps/paper20.txt", "--json"],
         vec!["path", "--map", "maps/paper20.txt", "--algo", "all"],

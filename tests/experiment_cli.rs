@@ -4,7 +4,7 @@
 //! one line with exit code 2. Runs are kept tiny.
 
 use crate::common::cli::{antlab, json, stderr, stdout};
-use crate::common::scratch;
+use crate::common::empty_scratch;
 use serde_json::Value;
 use std::path::PathBuf;
 
@@ -135,8 +135,9 @@ fn bad_param_and_bad_values_are_one_line_exit_2() {
 
 #[test]
 fn sweep_writes_csv_and_svg_with_one_row_per_value() {
-    let csv = scratch("experiment_cli").join("rho.csv");
-    let svg = scratch("experiment_cli").join("rho.svg");
+    let dir = empty_scratch("experiment_cli/sweep_files");
+    let csv = dir.join("rho.csv");
+    let svg = dir.join("rho.svg");
     let (csv_s, svg_s) = (csv.display().to_string(), svg.display().to_string());
     let o = antlab(&with_small(&[
         "sweep",
@@ -275,9 +276,9 @@ fn compare_lists_every_baseline_and_preset() {
 
 #[test]
 fn tune_writes_a_preset_the_workbench_loads_and_a_log() {
-    let out = scratch("experiment_cli").join("tuned.ron");
-    let log = scratch("experiment_cli").join("race.txt");
-    let _ = std::fs::remove_file(scratch("experiment_cli").join("tuned.race.jsonl")); // a stale race
+    let dir = empty_scratch("experiment_cli/tune");
+    let out = dir.join("tuned.ron");
+    let log = dir.join("race.txt");
     let (out_s, log_s) = (out.display().to_string(), log.display().to_string());
     let o = antlab(&with_small(&[
         "tune",

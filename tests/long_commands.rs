@@ -4,10 +4,7 @@
 //! are partial; a race file refuses edits and a second writer; a closed log stream never
 //! costs a result.
 
-#[path = "common/cli.rs"]
-mod cli;
-
-use cli::{antlab_within, bad_input, stderr, stdout};
+use crate::common::cli::{antlab_within, bad_input, stderr, stdout};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};

@@ -16,7 +16,7 @@ fn between_iterations_the_statistics_show_the_q0_of_the_next_iteration() {
     assert!(!c.in_iteration());
     let (p, s) = (&c.config().params, &c.config().strategies);
     let at = |k: usize| {
-        antlab::colony::ant::q0(s.q0_schedule, p.q0_initial, k, c.iterations_total(), p.n)
+        antlab::colony::walk::q0(s.q0_schedule, p.q0_initial, k, c.iterations_total(), p.n)
     };
     let (finished, next) = (at(2), at(3));
     assert_ne!(

@@ -24,7 +24,7 @@ fn q0_now(c: &crate::colony::Colony) -> f64 {
         return c.q0();
     }
     let (p, s) = (&c.config().params, &c.config().strategies);
-    crate::colony::ant::q0(
+    crate::colony::walk::q0(
         s.q0_schedule,
         p.q0_initial,
         c.iterations_done() + 1,
