@@ -6,6 +6,7 @@
 //! Arrows point one way: `colony` and `search` use only `grid`.
 
 pub mod colony;
+pub mod config_dir;
 pub mod experiment;
 pub mod figure;
 pub mod fsio;

@@ -2,7 +2,7 @@
 
 mod cli;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -53,6 +53,10 @@ enum Command {
     Merge(cli::merge::MergeArgs),
     /// Snapshot suites: record text frames of cases, check them again in your own CI
     Snap(cli::snap::SnapArgs),
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell)
+    Completions(cli::completions::CompletionsArgs),
+    /// Print the manual page, or write one per subcommand with --out DIR
+    Man(cli::man::ManArgs),
 }
 
 /// Running out of memory is one line and exit code 2, not an abort (see `antlab::limits`).
@@ -86,6 +90,8 @@ fn main() -> ExitCode {
         Some(Command::Report(a)) => cli::report::run(a),
         Some(Command::Merge(a)) => cli::merge::run(a),
         Some(Command::Snap(a)) => cli::snap::run(a),
+        Some(Command::Completions(a)) => cli::completions::run(a, Cli::command()),
+        Some(Command::Man(a)) => cli::man::run(a, Cli::command()),
     };
     cli::exit_code(result)
 }

@@ -11,6 +11,7 @@ mod bad_input;
 mod cli_path;
 mod cli_records;
 mod colony_invariants;
+mod completions_cli;
 mod experiment_cli;
 mod figure_snapshots;
 mod gap_split_cli;

@@ -64,6 +64,7 @@ fn environment(cmd: &mut Command, config: &std::path::Path) {
     cmd.current_dir(env!("CARGO_MANIFEST_DIR"))
         .env("TERM", "xterm-256color")
         .env("XDG_CONFIG_HOME", config)
+        .env_remove("ANTLAB_CONFIG_DIR")
         .env_remove("ANTLAB_TEST_PANIC")
         .env_remove("NO_COLOR");
 }
@@ -314,6 +315,36 @@ fn a_colliding_keys_ron_is_reported_at_start_and_the_rest_applies() {
     pty.expect(0, "normal.step_iteration");
     pty.expect(0, "keeps");
     // The other override applies: q is no longer quit, ctrl-q is.
+    pty.send("q");
+    pty.send("n");
+    pty.expect(mark, "one iteration");
+    pty.send("\x11");
+    assert_eq!(pty.exit_code(), 0);
+}
+
+#[test]
+fn antlab_config_dir_names_the_folder_of_keys_ron_over_xdg() {
+    // XDG_CONFIG_HOME's antlab/keys.ron unbinds nothing; ANTLAB_CONFIG_DIR's moves quit.
+    let xdg = tempfile::tempdir().expect("temp dir");
+    std::fs::create_dir_all(xdg.path().join("antlab")).expect("mkdir");
+    std::fs::write(xdg.path().join("antlab/keys.ron"), "{}").expect("write");
+    let mine = tempfile::tempdir().expect("temp dir");
+    std::fs::write(
+        mine.path().join("keys.ron"),
+        "{\"screen.quit\": \"ctrl-q\"}",
+    )
+    .expect("write");
+    let mut cmd = Command::new("sh");
+    cmd.arg("-c")
+        .arg("stty cols 120 rows 40 && exec \"$0\" \"$@\"")
+        .arg(env!("CARGO_BIN_EXE_antlab"))
+        .args(["tui", "--map", "maps/paper20.txt"]);
+    environment(&mut cmd, xdg.path());
+    cmd.env("ANTLAB_CONFIG_DIR", mine.path());
+    let Some(mut pty) = start(cmd) else {
+        return;
+    };
+    let mark = pty.first_frame();
     pty.send("q");
     pty.send("n");
     pty.expect(mark, "one iteration");

@@ -4,6 +4,8 @@
 pub mod ablate;
 pub mod common;
 pub mod compare;
+pub mod completions;
+pub mod man;
 pub mod merge;
 pub mod path;
 pub mod render;

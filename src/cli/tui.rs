@@ -51,8 +51,8 @@ impl TuiArgs {
 
 pub fn run(args: TuiArgs) -> CliResult {
     let mut app = args.app()?;
-    // The user's keys.ron ($XDG_CONFIG_HOME/antlab, else ~/.config/antlab): a typo is bad
-    // input; overrides that collide are dropped and named on the status line.
+    // The user's keys.ron (in antlab's configuration folder): a typo is bad input;
+    // overrides that collide are dropped and named on the status line.
     if let Some(dir) = keys::default_dir()
         && let Some(loaded) = keys::load(&dir, app.keymap()).map_err(bad)?
     {

@@ -6,13 +6,15 @@
 //! bursts are debounced (one save is several events). Each settled change is read and
 //! parsed once; identical contents are not reported twice, an empty file (an editor
 //! between truncating and writing) is not reported at all, and a file that does not parse
-//! is read again while it is still changing before its error is reported.
+//! is read again while it is still changing before its error is reported. When the
+//! backend says events were lost (a `Rescan`: the kernel's queue overflowed), every watched
+//! file is read again, so a save made meanwhile is not missed.
 
 use super::Preset;
 use crate::fsio::{Input, SourceError, decode_utf8, read_bytes, read_bytes_if_exists};
 use crate::grid::Map;
 use notify::{RecommendedWatcher, RecursiveMode};
-use notify_debouncer_mini::{DebounceEventResult, Debouncer, new_debouncer};
+use notify_debouncer_mini::{DebounceEventResult, DebouncedEventBatch, Debouncer, new_debouncer};
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::Sender;
 use std::sync::{Arc, Mutex};
@@ -86,15 +88,8 @@ impl FileWatcher {
         }));
         let handler_state = Arc::clone(&shared);
         let debouncer = new_debouncer(DEBOUNCE, move |res: DebounceEventResult| {
-            let Ok(events) = res else { return };
-            let Ok(mut state) = handler_state.lock() else {
-                return;
-            };
-            let state = &mut *state;
-            for w in &mut state.files {
-                if events.iter().any(|e| e.path == w.path) {
-                    check(w, &state.tx);
-                }
+            if let Ok(mut state) = handler_state.lock() {
+                handle(&mut state, res);
             }
         })?;
         let mut watcher = FileWatcher {
@@ -158,6 +153,28 @@ impl FileWatcher {
             s.files.push(watched);
         }
         Ok(())
+    }
+}
+
+/// Checks the watched files a batch of the debouncer touches: those it names, or all of
+/// them after a `Rescan`.
+fn handle(state: &mut Shared, res: DebounceEventResult) {
+    let Shared { files, tx } = state;
+    for w in files.iter_mut() {
+        if touches(&res, &w.path) {
+            check(w, tx);
+        }
+    }
+}
+
+/// Whether the debouncer's `res` may have changed `path`.
+fn touches(res: &DebounceEventResult, path: &Path) -> bool {
+    match res {
+        Ok(DebouncedEventBatch::Events(events)) => events.iter().any(|e| e.path == path),
+        Ok(DebouncedEventBatch::Rescan) => true,
+        // A batch kind a later notify adds: reading the file again costs one read.
+        Ok(_) => true,
+        Err(_) => false,
     }
 }
 
@@ -239,5 +256,73 @@ fn parse(w: &Watched, bytes: &[u8]) -> WatchEvent {
             decode_utf8(bytes, &w.display, w.kind.input().what)
                 .and_then(|t| Preset::parse(&t, &w.display)),
         ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use notify_debouncer_mini::{DebouncedEvent, DebouncedEventKind};
+    use std::sync::mpsc;
+
+    fn preset_text(a: f64) -> String {
+        format!("(name: \"live\", params: (a: {a:?}, rho: 0.3))\n")
+    }
+
+    fn watched(kind: Kind, path: &Path) -> Watched {
+        Watched {
+            kind,
+            path: path.to_path_buf(),
+            display: path.display().to_string(),
+            last: read_bytes(path, kind.input()).ok(),
+        }
+    }
+
+    /// What each event says, in short: `preset a`, `map ROWSxCOLS`.
+    fn said(rx: &mpsc::Receiver<WatchEvent>) -> Vec<String> {
+        rx.try_iter()
+            .map(|e| match e {
+                WatchEvent::Preset(Ok(p)) => format!("preset {}", p.params.a),
+                WatchEvent::Map(Ok(m)) => format!("map {}x{}", m.grid.rows(), m.grid.cols()),
+                other => format!("{other:?}"),
+            })
+            .collect()
+    }
+
+    /// The kernel's queue overflowed (no event names the files, a `Rescan` follows): both
+    /// watched files are read again and their changes reported; an ordinary batch reads
+    /// only the files it names, and an error reads none.
+    #[test]
+    fn a_rescan_reads_every_watched_file_again() {
+        let dir = tempfile::tempdir().unwrap();
+        let (preset, map) = (dir.path().join("live.ron"), dir.path().join("m.txt"));
+        std::fs::write(&preset, preset_text(1.0)).unwrap();
+        std::fs::write(&map, "S..\n..T\n").unwrap();
+        let (tx, rx) = mpsc::channel();
+        let mut state = Shared {
+            files: vec![watched(Kind::Preset, &preset), watched(Kind::Map, &map)],
+            tx,
+        };
+        std::fs::write(&preset, preset_text(2.0)).unwrap();
+        std::fs::write(&map, "S...\n...T\n").unwrap();
+        handle(&mut state, Ok(DebouncedEventBatch::Events(Vec::new())));
+        assert!(
+            said(&rx).is_empty(),
+            "a batch naming neither file reads neither"
+        );
+        handle(&mut state, Ok(DebouncedEventBatch::Rescan));
+        assert_eq!(said(&rx), ["preset 2", "map 2x4"]);
+        handle(&mut state, Ok(DebouncedEventBatch::Rescan));
+        assert!(said(&rx).is_empty(), "nothing new: nothing reported twice");
+
+        std::fs::write(&preset, preset_text(3.0)).unwrap();
+        std::fs::write(&map, "S.\n.T\n").unwrap();
+        let only_map = DebouncedEvent::new(map.clone(), DebouncedEventKind::Any);
+        handle(&mut state, Ok(DebouncedEventBatch::Events(vec![only_map])));
+        assert_eq!(said(&rx), ["map 2x2"]);
+        handle(&mut state, Err(notify::Error::generic("backend failed")));
+        assert!(said(&rx).is_empty());
+        handle(&mut state, Ok(DebouncedEventBatch::Rescan));
+        assert_eq!(said(&rx), ["preset 3"]);
     }
 }

@@ -1,6 +1,6 @@
-//! `keys.ron`: a user's changes to the default keys, read at start from
-//! `$XDG_CONFIG_HOME/antlab/keys.ron`, else `~/.config/antlab/keys.ron` (gitui's
-//! `key_bindings.ron` is the model). It names only the bindings it changes, by the names
+//! `keys.ron`: a user's changes to the default keys, read at start from antlab's
+//! configuration folder (`crate::config_dir`: `$ANTLAB_CONFIG_DIR`, else
+//! `~/.config/antlab` or the platform's; gitui's `key_bindings.ron` is the model). It names only the bindings it changes, by the names
 //! of the README's key table, each with one key or a list (an empty list unbinds):
 //!
 //! ```ron
@@ -25,23 +25,9 @@ pub const FILE: &str = "keys.ron";
 /// A keys file, and the most of it read.
 const KEYS_FILE: Input = Input::new("a keys file", 256 * 1024);
 
-/// The user's configuration folder for antlab: `$XDG_CONFIG_HOME/antlab` when that is an
-/// absolute path (the XDG rule), else `$HOME/.config/antlab`; None without either.
+/// The user's configuration folder for antlab, where `keys.ron` is read.
 pub fn default_dir() -> Option<PathBuf> {
-    config_dir(
-        std::env::var_os("XDG_CONFIG_HOME").map(PathBuf::from),
-        std::env::var_os("HOME").map(PathBuf::from),
-    )
-}
-
-/// [`default_dir`] from given variables (for tests).
-pub fn config_dir(xdg: Option<PathBuf>, home: Option<PathBuf>) -> Option<PathBuf> {
-    match xdg.filter(|p| p.is_absolute()) {
-        Some(x) => Some(x.join("antlab")),
-        None => home
-            .filter(|h| !h.as_os_str().is_empty())
-            .map(|h| h.join(".config").join("antlab")),
-    }
+    crate::config_dir::dir()
 }
 
 /// What a `keys.ron` gave: the keymap in force and the overrides dropped for colliding.
@@ -289,14 +275,5 @@ mod tests {
             Some(Command::Restart)
         );
         assert!(load(&dir.path().join("none"), &base).unwrap().is_none());
-    }
-
-    #[test]
-    fn the_folder_follows_xdg_then_home() {
-        let p = |s: &str| Some(PathBuf::from(s));
-        assert_eq!(config_dir(p("/x"), p("/h")), p("/x/antlab"));
-        assert_eq!(config_dir(p("relative"), p("/h")), p("/h/.config/antlab"));
-        assert_eq!(config_dir(None, p("/h")), p("/h/.config/antlab"));
-        assert_eq!(config_dir(None, None), None);
     }
 }

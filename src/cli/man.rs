@@ -1,0 +1,68 @@
+//! `antlab man [--out DIR]`: the manual pages (clap_mangen), made from the same clap
+//! definitions as `--help`: antlab.1 on stdout, or antlab.1 and a page per subcommand
+//! (antlab-run.1, …) written into DIR.
+
+use super::{CliResult, bad, emit};
+use antlab::fsio::write_atomic;
+use clap::{Args, Command};
+use clap_mangen::Man;
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+#[command(after_help = "Install:\n  \
+antlab man --out ~/.local/share/man/man1   (then: man antlab, man antlab-tune)")]
+pub struct ManArgs {
+    /// Write antlab.1 and one page per subcommand (antlab-SUBCOMMAND.1) into DIR, created if
+    /// need be, instead of printing antlab.1
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+}
+
+/// Prints or writes the pages of `cli` (the whole command line, from main).
+pub fn run(args: ManArgs, cli: Command) -> CliResult {
+    let Some(dir) = args.out else {
+        return emit(&page(&Man::new(cli))?);
+    };
+    let mut cli = cli.disable_help_subcommand(true);
+    cli.build();
+    let mut pages = Vec::new();
+    collect(cli, &mut pages);
+    let fail = |e: std::io::Error| bad(format!("--out {}: {e}", dir.display()));
+    std::fs::create_dir_all(&dir).map_err(fail)?;
+    let mut names = Vec::new();
+    for man in &pages {
+        let name = man.get_filename();
+        write_atomic(&dir.join(&name), page(man)?.as_bytes()).map_err(fail)?;
+        names.push(name);
+    }
+    names.sort();
+    emit(&format!(
+        "wrote {} manual pages into {}: {}\n",
+        names.len(),
+        dir.display(),
+        names.join(" ")
+    ))
+}
+
+/// The page of `cmd` and of each visible subcommand under it, as clap_mangen names them.
+fn collect(cmd: Command, pages: &mut Vec<Man>) {
+    for sub in cmd.get_subcommands().filter(|s| !s.is_hide_set()) {
+        collect(sub.clone(), pages);
+    }
+    pages.push(Man::new(cmd));
+}
+
+/// The roff text of `man`, its `.TH` title line first, as man pages begin. clap_mangen's
+/// roff opens with the two lines that define the apostrophe string `\*(Aq`; moved below
+/// the title they still come before any use of it.
+fn page(man: &Man) -> anyhow::Result<String> {
+    let mut roff = Vec::new();
+    man.render(&mut roff)?;
+    let text = String::from_utf8_lossy(&roff);
+    let mut lines: Vec<&str> = text.lines().collect();
+    if let Some(i) = lines.iter().position(|l| l.starts_with(".TH ")) {
+        let title = lines.remove(i);
+        lines.insert(0, title);
+    }
+    Ok(lines.join("\n") + "\n")
+}
