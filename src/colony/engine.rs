@@ -3,7 +3,7 @@
 //! is stepped and on however many threads its ants run.
 
 use super::heuristic::Heuristic;
-use super::lazy::EAGER_CELLS;
+use super::lazy_cells::EAGER_CELLS;
 use super::params::{Config, Deposit};
 use super::pheromone::{Pheromone, bounds};
 use super::walk::{

@@ -5,7 +5,7 @@
 //! map the table is filled as the ants first read each cell (they see a few thousand of a
 //! 512×512 map's 262,144 cells), with the same operations, so the values are the same.
 
-use super::lazy::{EAGER_CELLS, LazyCells};
+use super::lazy_cells::{EAGER_CELLS, LazyCells};
 use super::params::{EtaDistance, Params, StartDistance, Strategies};
 use crate::grid::{CellIndex, Grid, Pos, euclidean};
 

@@ -6,7 +6,7 @@
 mod engine;
 pub mod guided_optimum;
 pub mod heuristic;
-mod lazy;
+mod lazy_cells;
 pub mod params;
 pub mod pheromone;
 pub mod registry;

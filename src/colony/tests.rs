@@ -639,7 +639,7 @@ fn lazy_set_up_gives_the_eager_runs() {
         ("arena", load("arena.map", 60)),
         ("random512", load("random512-10-0.map", 361)),
     ];
-    assert!(maps[2].1.0.len() > lazy::EAGER_CELLS);
+    assert!(maps[2].1.0.len() > lazy_cells::EAGER_CELLS);
     let settings: &[&[&str]] = &[
         &[],
         &["dead_end=backtrack", "alpha=1.5"],

@@ -15,7 +15,7 @@
 use super::reference::PlainAnt;
 use super::streams::ant_rng;
 use super::tally::{self, Way};
-use crate::colony::lazy::EAGER_CELLS;
+use crate::colony::lazy_cells::EAGER_CELLS;
 use crate::colony::params::{
     BestTiebreak, Config, DeadEnd, Deposit, EtaDistance, GuidanceReference, GuidanceRule,
     Q0Schedule, StartDistance,
