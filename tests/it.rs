@@ -30,6 +30,7 @@ mod search_props;
 mod snap_cli;
 mod tui_ab;
 mod tui_e2e;
+mod tui_files;
 mod tui_guided;
 mod tui_input;
 mod tui_panels;

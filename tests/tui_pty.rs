@@ -356,3 +356,40 @@ fn ctrl_z_suspends_like_any_terminal_program_and_fg_resumes() {
     pty.send("exit\n");
     assert_eq!(pty.exit_code(), 0);
 }
+
+#[test]
+fn typing_the_path_of_a_fifo_into_the_map_picker_never_freezes_the_workbench() {
+    // A FIFO opened for reading waits for a writer: the workbench must neither open it
+    // on its UI thread nor take it for a map.
+    let dir = std::env::temp_dir().join(format!("antlab-pty-fifo-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary folder");
+    let fifo = dir.join("pipe.map");
+    let _ = std::fs::remove_file(&fifo);
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if !made.is_ok_and(|s| s.success()) {
+        eprintln!("\n!!!!! SKIPPED: mkfifo is not available here !!!!!\n");
+        return;
+    }
+    let Some(mut pty) = spawn(false) else { return };
+    let mut mark = pty.first_frame();
+    // M, the first row ("type a path…"), Enter; only the status line is read back (a
+    // frame writes only the cells that changed).
+    let pause = || std::thread::sleep(Duration::from_millis(300));
+    pty.send("M");
+    pause();
+    pty.send("\x1b[H");
+    pause();
+    pty.send("\r");
+    pause();
+    pty.send("\x15");
+    pty.send(&fifo.display().to_string());
+    pty.send("\r");
+    pty.expect(mark, "FIFO");
+    // Keys still act: a step, then q.
+    mark = pty.out.len();
+    pty.send("n");
+    pty.expect(mark, "one iteration");
+    pty.send("q");
+    assert_eq!(pty.exit_code(), 0);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -88,6 +88,10 @@ pub enum Written {
         changes: usize,
     },
     Export,
+    /// S and T as a problem line of a MovingAI map's `.scen`, the problem's 0-based index.
+    Scenario {
+        index: usize,
+    },
 }
 
 /// A setting of the workbench made from outside the keys: by the command line, a user's
@@ -189,4 +193,6 @@ pub enum Event {
     Job(JobEvent),
     /// SIGTERM, SIGHUP or SIGINT arrived (its number): quit now, restoring the terminal.
     Signal(i32),
+    /// What file work run off the loop's thread reported (see `Host::io`).
+    Io(Box<Action>),
 }

@@ -410,6 +410,7 @@ impl App {
             },
             Event::Signal(n) => Action::Terminated(n),
             Event::Job(j) => Action::Job(j),
+            Event::Io(a) => *a,
         })
     }
 
@@ -1340,8 +1341,10 @@ impl App {
         let closes = match (&question, a) {
             (Question::Quit, Answer::Yes) => false,
             (Question::Quit, Answer::SaveFirst) => true,
+            (Question::EndpointsFormat { .. }, Answer::NativeText | Answer::ScenLine) => true,
+            (Question::EndpointsFormat { .. }, Answer::Yes) => false,
             // An answer this question does not take: keep asking.
-            (_, Answer::SaveFirst) => false,
+            (_, Answer::SaveFirst | Answer::NativeText | Answer::ScenLine) => false,
             _ => true,
         };
         if closes {
@@ -1356,27 +1359,67 @@ impl App {
                     self.map_replaced("reloaded the map file");
                 }
             }
-            (Question::ReloadMap(_), Answer::No) => self
-                .ui
-                .say("kept the edited map (the file on disk differs)"),
+            (Question::ReloadMap(_), Answer::No) => {
+                self.workspace.keep_edits_over_disk();
+                self.ui.say(format!(
+                    "kept the edited map (the file on disk differs: {} asks before replacing it)",
+                    self.key(Command::SaveMap)
+                ));
+            }
             (Question::ReplaceMapFile(path), Answer::Yes) => {
-                self.workspace.save_to(path, true, false, cx!(self))
+                self.workspace.replace_file(path, cx!(self))
             }
             (Question::ReplacePresetFile(path), Answer::Yes) => {
                 let (config, seed) = (self.bench.config(), self.bench.seed());
                 self.preset
                     .save_to_path(path, true, config, seed, cx!(self));
             }
-            (Question::ReplaceMapFile(p) | Question::ReplacePresetFile(p), Answer::No) => self
-                .ui
-                .say(format!("not saved: {} kept as it was", p.display())),
+            (Question::ReplaceMapFile(p) | Question::ReplacePresetFile(p), Answer::No) => {
+                self.workspace.save_declined();
+                self.ui
+                    .say(format!("not saved: {} kept as it was", p.display()));
+            }
+            (
+                Question::ReplaceTuningLog {
+                    preset, replace, ..
+                },
+                Answer::Yes,
+            ) => {
+                let (config, seed) = (self.bench.config(), self.bench.seed());
+                self.preset
+                    .save_to_path_with(preset, replace, true, config, seed, cx!(self));
+            }
+            (Question::ReplaceTuningLog { log, .. }, Answer::No) => self.ui.say(format!(
+                "not saved: {} kept as it was, and the preset not saved either",
+                log.display()
+            )),
+            (
+                Question::EndpointsFormat {
+                    path, then_quit, ..
+                },
+                Answer::NativeText,
+            ) => self.workspace.save_native(&path, then_quit, cx!(self)),
+            (
+                Question::EndpointsFormat {
+                    path,
+                    replace,
+                    then_quit,
+                },
+                Answer::ScenLine,
+            ) => self
+                .workspace
+                .save_with_scenario(path, replace, then_quit, cx!(self)),
+            (Question::EndpointsFormat { .. }, Answer::No) => {
+                self.ui.say("not saved: S and T stay in the workbench")
+            }
             (Question::DiscardEdits(new), Answer::Yes) => {
                 if let Some(o) = self.workspace.open(*new, cx!(self)) {
                     self.map_opened(o);
                 }
             }
             (Question::DiscardEdits(_), Answer::No) => self.ui.say("kept the edited map"),
-            (_, Answer::SaveFirst) => {}
+            (Question::EndpointsFormat { .. }, Answer::Yes)
+            | (_, Answer::SaveFirst | Answer::NativeText | Answer::ScenLine) => {}
         }
     }
 
@@ -1470,6 +1513,9 @@ impl App {
     fn files_written(&mut self, purpose: Written, result: Result<Vec<PathBuf>, String>) {
         match (purpose, result) {
             (Written::TuningLog { changes }, Ok(paths)) => {
+                if let Some(log) = paths.first() {
+                    self.preset.log_written(log);
+                }
                 let shown = paths
                     .first()
                     .map_or(String::new(), |p| p.display().to_string());
@@ -1487,6 +1533,14 @@ impl App {
                 None => self.ui.warn("nothing exported: no files"),
             },
             (Written::Export, Err(e)) => self.ui.warn(format!("nothing exported: {e}")),
+            (Written::Scenario { index }, Ok(paths)) => {
+                if let Some(file) = paths.first() {
+                    self.workspace.scenario_saved(file, index, cx!(self));
+                }
+            }
+            (Written::Scenario { .. }, Err(e)) => self.ui.warn(format!(
+                "the map was saved, but S and T not added to its .scen: {e}"
+            )),
         }
     }
 

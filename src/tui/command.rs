@@ -11,6 +11,10 @@ pub enum Answer {
     No,
     /// Save the map first (the quit question).
     SaveFirst,
+    /// Save the map as native text, which keeps S and T (a MovingAI map's question).
+    NativeText,
+    /// Save the MovingAI map, and S and T as a problem line of its `.scen`.
+    ScenLine,
 }
 
 /// What a key binding does: the keymap ([`crate::tui::keymap`]) maps a key in a mode to

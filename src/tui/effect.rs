@@ -2,6 +2,10 @@
 //! cancel background jobs, act on the terminal. `update` only returns these; the event
 //! loop runs them (and tests run them inline), and what they report comes back to
 //! `update` as an [`Action`]. So `update` stays a function of the app and the action.
+//!
+//! Files are read and written off the loop's thread ([`Host::io`]): a file that takes
+//! long to open (a FIFO, a slow or hung file system) never holds a frame. Saves write
+//! through a symbolic link to its target, and their errors name the file asked for.
 
 use super::action::Action;
 pub use super::action::Written;
@@ -15,19 +19,34 @@ use std::path::{Path, PathBuf};
 /// Something for the loop to do.
 #[derive(Debug)]
 pub enum Effect {
-    /// Write `map` to `path` atomically; unless `replace`, refuse when a file is there.
+    /// Write `map` to `path` atomically; unless `replace`, refuse when a file is there. A
+    /// MovingAI map keeps the glyphs of `glyphs_from` (the file it came from) for every
+    /// cell that is as that file has it (a `T` tree stays a `T`).
     SaveMap {
         path: PathBuf,
         map: Map,
         replace: bool,
         then_quit: bool,
+        glyphs_from: Option<PathBuf>,
     },
+    /// Write `preset` to `path`; unless `replace`, refuse when a file is there, and unless
+    /// `replace_log`, when its tuning log is beside it (it is written next).
     SavePreset {
         path: PathBuf,
         preset: Preset,
         replace: bool,
+        replace_log: bool,
     },
     LoadPreset(PathBuf),
+    /// Add S → T on `grid` as a problem line to the `.scen` beside the MovingAI map `map`
+    /// (`X.map.scen`, else `X.scen`; a new `X.map.scen` when neither is there), its optimal
+    /// length by A* under MovingAI's rule.
+    AddScenario {
+        map: PathBuf,
+        grid: crate::grid::Grid,
+        start: crate::grid::Pos,
+        goal: crate::grid::Pos,
+    },
     /// Read a map and, for a MovingAI map, the `.scen` beside it.
     LoadMap(PathBuf),
     /// The shipped presets and the `*.ron` of these folders; `current` is the loaded file.
@@ -119,58 +138,19 @@ pub trait Host {
     fn terminal(&mut self, t: TerminalEffect);
     fn watch_map(&mut self, path: Option<&Path>);
     fn watch_preset(&mut self, path: Option<&Path>);
+    /// Runs file work: on a thread of its own, reporting through the loop's channel (None
+    /// here), or at once (its report returned).
+    fn io(&mut self, work: Io) -> Option<Action> {
+        work()
+    }
 }
+
+/// File work for [`Host::io`], and what it reports.
+pub type Io = Box<dyn FnOnce() -> Option<Action> + Send>;
 
 /// Runs one effect with `host`; returns what it reports back to `update`.
 pub fn run(effect: Effect, host: &mut dyn Host) -> Option<Action> {
     match effect {
-        Effect::SaveMap {
-            path,
-            map,
-            replace,
-            then_quit,
-        } => {
-            let result = check_target(&path, replace)
-                .and_then(|()| map.save(&path).map_err(|e| SaveError::Io(e.to_string())));
-            Some(Action::MapSaved {
-                path,
-                result,
-                then_quit,
-            })
-        }
-        Effect::SavePreset {
-            path,
-            preset,
-            replace,
-        } => {
-            let result = check_target(&path, replace)
-                .and_then(|()| preset.save(&path).map_err(|e| SaveError::Io(e.to_string())));
-            Some(Action::PresetSaved {
-                path,
-                preset,
-                result,
-            })
-        }
-        Effect::LoadPreset(path) => {
-            let result = Preset::load(&path);
-            Some(Action::PresetLoaded { path, result })
-        }
-        Effect::LoadMap(path) => {
-            let result = load_map(&path);
-            Some(Action::MapLoaded { path, result })
-        }
-        Effect::ListPresets {
-            dirs,
-            current,
-            shipped,
-        } => Some(Action::Listed(list_presets(
-            &dirs,
-            current.as_deref(),
-            shipped.as_deref(),
-        ))),
-        Effect::ListMaps { dirs, current } => {
-            Some(Action::Listed(list_maps(&dirs, current.as_deref())))
-        }
         Effect::Spawn(job) => host.spawn(job),
         Effect::Cancel(id) => {
             host.cancel(id);
@@ -188,15 +168,6 @@ pub fn run(effect: Effect, host: &mut dyn Host) -> Option<Action> {
             host.terminal(t);
             None
         }
-        Effect::WriteFiles {
-            dir,
-            files,
-            fresh,
-            purpose,
-        } => Some(Action::FilesWritten {
-            purpose,
-            result: write_files(&dir, &files, fresh),
-        }),
         // Only the app can draw itself: an export that reaches here unconverted writes
         // nothing, and says so.
         Effect::Export(x) => Some(Action::FilesWritten {
@@ -207,7 +178,244 @@ pub fn run(effect: Effect, host: &mut dyn Host) -> Option<Action> {
                 x.stem
             )),
         }),
+        file => host.io(Box::new(move || file_work(file))),
     }
+}
+
+/// What a file effect does, and reports (None for an effect that is no file work).
+fn file_work(effect: Effect) -> Option<Action> {
+    Some(match effect {
+        Effect::SaveMap {
+            path,
+            map,
+            replace,
+            then_quit,
+            glyphs_from,
+        } => {
+            let result = check_target(&path, replace).and_then(|()| {
+                let text = map_text(&map, glyphs_from.as_deref());
+                write_through(&path, text.as_bytes())
+            });
+            Action::MapSaved {
+                path,
+                result,
+                then_quit,
+            }
+        }
+        Effect::SavePreset {
+            path,
+            preset,
+            replace,
+            replace_log,
+        } => {
+            let log = crate::tuning_log::path_beside(&path);
+            let result = check_target(&path, replace)
+                .and_then(|()| match replace_log || !log.exists() {
+                    true => Ok(()),
+                    false => Err(SaveError::LogExists(log)),
+                })
+                .and_then(|()| write_through(&path, preset.to_ron().as_bytes()));
+            Action::PresetSaved {
+                path,
+                preset,
+                result,
+            }
+        }
+        Effect::LoadPreset(path) => {
+            let result = Preset::load(&path);
+            Action::PresetLoaded { path, result }
+        }
+        Effect::AddScenario {
+            map,
+            grid,
+            start,
+            goal,
+        } => match add_scenario(&map, &grid, start, goal) {
+            Ok((scen, index)) => Action::FilesWritten {
+                purpose: Written::Scenario { index },
+                result: Ok(vec![scen]),
+            },
+            Err(e) => Action::FilesWritten {
+                purpose: Written::Scenario { index: 0 },
+                result: Err(e),
+            },
+        },
+        Effect::LoadMap(path) => {
+            let result = load_map(&path);
+            Action::MapLoaded { path, result }
+        }
+        Effect::ListPresets {
+            dirs,
+            current,
+            shipped,
+        } => Action::Listed(list_presets(&dirs, current.as_deref(), shipped.as_deref())),
+        Effect::ListMaps { dirs, current } => Action::Listed(list_maps(&dirs, current.as_deref())),
+        Effect::WriteFiles {
+            dir,
+            files,
+            fresh,
+            purpose,
+        } => Action::FilesWritten {
+            purpose,
+            result: write_files(&dir, &files, fresh),
+        },
+        _ => return None,
+    })
+}
+
+/// The `.scen` of a MovingAI map: `X.map.scen` or `X.scen`, whichever is there (the
+/// first when both are), else `X.map.scen` (what the map picker reads first).
+fn scen_beside(map: &Path) -> PathBuf {
+    let beside = [
+        PathBuf::from(format!("{}.scen", map.display())),
+        map.with_extension("scen"),
+    ];
+    beside
+        .iter()
+        .find(|p| p.is_file())
+        .unwrap_or(&beside[0])
+        .clone()
+}
+
+/// Appends S → T to the `.scen` beside `map` (see [`Effect::AddScenario`]); the file and
+/// the new problem's index.
+fn add_scenario(
+    map: &Path,
+    grid: &crate::grid::Grid,
+    start: crate::grid::Pos,
+    goal: crate::grid::Pos,
+) -> Result<(PathBuf, usize), String> {
+    let scen = scen_beside(map);
+    let shown = scen.display().to_string();
+    let optimal = crate::search::plan(
+        crate::search::Algo::AStar,
+        grid,
+        start,
+        goal,
+        crate::grid::Diagonal::NoCornerCut,
+    );
+    if !optimal.found {
+        return Err(format!(
+            "{shown}: T is unreachable from S under MovingAI's rule, so no problem line"
+        ));
+    }
+    let old = crate::fsio::read_text_if_exists(&scen, crate::grid::format::SCEN_FILE)
+        .map_err(|e| e.to_string())?;
+    let index = match &old {
+        Some(_) => crate::grid::problem::read_scen(&scen)
+            .map_err(|e| e.to_string())?
+            .len(),
+        None => 0,
+    };
+    let problem = crate::grid::Scenario {
+        bucket: (optimal.length / 4.0) as u32,
+        map: map
+            .file_name()
+            .map_or_else(String::new, |n| n.to_string_lossy().into_owned()),
+        width: grid.cols(),
+        height: grid.rows(),
+        start,
+        goal,
+        optimal: optimal.length,
+        optimal_text: format!("{:.8}", optimal.length),
+        line: 0,
+    };
+    let written = crate::grid::format::write_scen(&[problem]);
+    let line = written.trim_start_matches("version 1\n");
+    let text = match old {
+        Some(mut t) => {
+            if !t.is_empty() && !t.ends_with('\n') {
+                t.push('\n');
+            }
+            t + line
+        }
+        None => written.clone(),
+    };
+    write_through(&scen, text.as_bytes()).map_err(|e| format!("{shown}: {e}"))?;
+    Ok((scen, index))
+}
+
+/// Writes `bytes` to `path` atomically, through a symbolic link to the file it names (the
+/// link stays a link); an error names `path` and says what failed in a few words, never
+/// the temporary file's name.
+fn write_through(path: &Path, bytes: &[u8]) -> Result<(), SaveError> {
+    crate::fsio::write_atomic(&link_target(path), bytes)
+        .map_err(|e| SaveError::Io(crate::fsio::describe(&e)))
+}
+
+/// The file a chain of symbolic links at `path` ends in (`path` itself when it is none);
+/// a relative link is read from the link's folder.
+pub fn link_target(path: &Path) -> PathBuf {
+    let mut at = path.to_path_buf();
+    // A loop of links ends somewhere: the write then fails on it and says so.
+    for _ in 0..40 {
+        let is_link = std::fs::symlink_metadata(&at).is_ok_and(|m| m.file_type().is_symlink());
+        let Some(to) = is_link.then(|| std::fs::read_link(&at).ok()).flatten() else {
+            break;
+        };
+        at = match at.parent() {
+            Some(dir) if to.is_relative() => dir.join(to),
+            _ => to,
+        };
+    }
+    at
+}
+
+/// `map` as the text its file holds: a MovingAI map keeps each cell's glyph of the file
+/// `glyphs_from` where the cell is as that file has it (`T` trees, `W` water stay);
+/// changed cells and every other format are written as the format's writer writes them.
+fn map_text(map: &Map, glyphs_from: Option<&Path>) -> String {
+    let text = map.to_text();
+    if map.format != crate::grid::MapFormat::MovingAi {
+        return text;
+    }
+    let Some(old) = glyphs_from.and_then(|p| Map::load_with_bytes(p).ok()) else {
+        return text;
+    };
+    let (old_map, bytes) = old;
+    let (g, o) = (&map.grid, &old_map.grid);
+    if old_map.format != map.format || o.rows() != g.rows() || o.cols() != g.cols() {
+        return text;
+    }
+    let old_text = String::from_utf8_lossy(&bytes);
+    let old_rows = movingai_rows(&old_text, g.rows());
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let first = lines.len().saturating_sub(g.rows());
+    for (r, (line, old_row)) in lines[first..].iter_mut().zip(&old_rows).enumerate() {
+        let old_chars: Vec<char> = old_row.chars().collect();
+        if old_chars.len() != g.cols() {
+            continue;
+        }
+        *line = line
+            .chars()
+            .enumerate()
+            .map(|(c, now)| {
+                let p = crate::grid::Pos::new(r, c);
+                if o.is_free(p) == g.is_free(p) {
+                    old_chars[c]
+                } else {
+                    now
+                }
+            })
+            .collect();
+    }
+    let mut out = lines.join("\n");
+    out.push('\n');
+    out
+}
+
+/// The last `rows` lines of a MovingAI file's grid (after its `map` line).
+fn movingai_rows(text: &str, rows: usize) -> Vec<String> {
+    let lines: Vec<&str> = text.lines().map(|l| l.trim_end_matches('\r')).collect();
+    let start = lines
+        .iter()
+        .position(|l| l.trim() == "map")
+        .map_or(0, |i| i + 1);
+    lines[start..]
+        .iter()
+        .take(rows)
+        .map(|l| l.to_string())
+        .collect()
 }
 
 /// Writes `files` into `dir` (see [`Effect::WriteFiles`]); the paths written.
@@ -242,8 +450,7 @@ fn write_files(
         named(1)
     };
     for (path, (_, text)) in paths.iter().zip(files) {
-        crate::fsio::write_atomic(path, text.as_bytes())
-            .map_err(|e| format!("{}: {e}", path.display()))?;
+        write_through(path, text.as_bytes()).map_err(|e| format!("{}: {e}", path.display()))?;
     }
     Ok(paths)
 }

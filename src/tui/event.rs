@@ -1,9 +1,10 @@
-//! The event loop: one channel of `Tick | Key | Mouse | Resize | File | Job | Signal`
+//! The event loop: one channel of `Tick | Key | Mouse | Resize | File | Job | Io | Signal`
 //! events, one `update` per event, one draw per batch. Input, the file watcher and the
 //! background jobs only send; the colony runs inside `Tick` within a frame budget, so a
 //! burst of events never waits on it. The loop is the [`Host`] that runs the effects
-//! `update` returns: file work at once, jobs on their own threads, the terminal's own
-//! actions (suspend, redraw, mouse capture) on the terminal.
+//! `update` returns: file work and jobs on threads of their own (their reports come back
+//! as events), the terminal's own actions (suspend, redraw, mouse capture) on the
+//! terminal.
 
 use super::app::App;
 use super::effect::{Host, TerminalEffect};
@@ -141,6 +142,22 @@ struct LoopHost {
     flags: Flags,
     /// Warnings from effects, shown on the status line after the batch.
     warnings: Vec<String>,
+    /// The file work under way: the loop waits for it (a while) before it ends, so a save
+    /// just asked for is not cut short.
+    io: Vec<std::thread::JoinHandle<()>>,
+}
+
+/// How long the end of the loop waits for file work still under way.
+const IO_GRACE: Duration = Duration::from_secs(5);
+
+impl LoopHost {
+    /// Waits for the file work under way, at most [`IO_GRACE`] in all.
+    fn finish_io(&mut self) {
+        let deadline = Instant::now() + IO_GRACE;
+        while self.io.iter().any(|t| !t.is_finished()) && Instant::now() < deadline {
+            std::thread::sleep(Duration::from_millis(10));
+        }
+    }
 }
 
 impl Host for LoopHost {
@@ -155,6 +172,19 @@ impl Host for LoopHost {
 
     fn cancel(&mut self, id: JobId) {
         self.flags.cancel(id);
+    }
+
+    /// File work on a thread of its own: a file that takes long to open never holds a
+    /// frame (and a read that never ends holds only its thread).
+    fn io(&mut self, work: super::effect::Io) -> Option<super::action::Action> {
+        let tx = self.tx.clone();
+        self.io.retain(|t| !t.is_finished());
+        self.io.push(std::thread::spawn(move || {
+            if let Some(report) = work() {
+                let _ = tx.send(Event::Io(Box::new(report)));
+            }
+        }));
+        None
     }
 
     fn terminal(&mut self, t: TerminalEffect) {
@@ -233,6 +263,7 @@ pub fn run(
         watcher,
         flags: Flags::default(),
         warnings: Vec::new(),
+        io: Vec::new(),
     };
     let size = host.term.size()?;
     app.apply(super::Action::Resize(size.width, size.height), &mut host);
@@ -280,6 +311,7 @@ pub fn run(
         }
     }
     signals.close();
+    host.finish_io();
     drop(host);
     Ok(())
 }

@@ -137,6 +137,21 @@ pub enum Question {
     ReplaceMapFile(PathBuf),
     /// Replace this existing file with the preset?
     ReplacePresetFile(PathBuf),
+    /// Replace the tuning log beside the preset (saved to `preset`, replacing a file there
+    /// when `replace`) with this session's?
+    ReplaceTuningLog {
+        preset: PathBuf,
+        log: PathBuf,
+        replace: bool,
+    },
+    /// The map is to be saved to `path` (replacing a file there when `replace`, then
+    /// quitting when `then_quit`) in a format that cannot hold S and T (MovingAI): how to
+    /// keep them?
+    EndpointsFormat {
+        path: PathBuf,
+        replace: bool,
+        then_quit: bool,
+    },
     /// Open another map, losing the unsaved edits?
     DiscardEdits(Box<NewMap>),
 }
@@ -275,6 +290,9 @@ pub enum SaveError {
     Exists,
     /// The path names a directory.
     IsDirectory,
+    /// The preset's tuning log is already beside it (this path) and replacing it was not
+    /// agreed to.
+    LogExists(PathBuf),
     Io(String),
 }
 
@@ -283,6 +301,9 @@ impl std::fmt::Display for SaveError {
         match self {
             SaveError::Exists => write!(f, "a file is already there"),
             SaveError::IsDirectory => write!(f, "is a directory (type a file name)"),
+            SaveError::LogExists(log) => {
+                write!(f, "its tuning log {} is already there", log.display())
+            }
             SaveError::Io(e) => write!(f, "{e}"),
         }
     }

@@ -260,6 +260,8 @@ pub const TABLE: &[Section] = &[
             row("yes", &["y"], Command::Answer(Answer::Yes), "yes"),
             row("no", &["n"], Command::Answer(Answer::No), "no"),
             row("save_first", &["w"], Command::Answer(Answer::SaveFirst), "save the map first, then quit"),
+            row("native_text", &["t"], Command::Answer(Answer::NativeText), "save as native text (keeps S and T)"),
+            row("scen_line", &["s"], Command::Answer(Answer::ScenLine), "save the .map, S and T in its .scen"),
             row("cancel", &["esc"], Command::Cancel, "no, and close the question").hint(0, "cancel"),
         ],
         notes: &[],

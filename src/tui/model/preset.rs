@@ -25,6 +25,9 @@ pub struct LoadedPreset {
     /// The preset last written: when the watcher brings it back, it is our own save and is
     /// not applied again.
     own_save: Option<Preset>,
+    /// The tuning log last written beside a preset: saving there again replaces it
+    /// without a question (any other log already there is asked about).
+    own_log: Option<PathBuf>,
 }
 
 impl LoadedPreset {
@@ -34,6 +37,7 @@ impl LoadedPreset {
             config: preset.config(),
             path,
             own_save: None,
+            own_log: None,
         }
     }
 
@@ -82,6 +86,11 @@ impl LoadedPreset {
         self.path = path;
     }
 
+    /// The tuning log `log` was written by this session.
+    pub fn log_written(&mut self, log: &Path) {
+        self.own_log = Some(log.to_path_buf());
+    }
+
     /// Forgets our own last save (another preset was chosen or loaded).
     pub fn forget_own_save(&mut self) {
         self.own_save = None;
@@ -127,6 +136,22 @@ impl LoadedPreset {
         seed: u64,
         cx: &mut Ctx,
     ) {
+        let log = crate::tuning_log::path_beside(&path);
+        let ours = self.own_log.as_ref() == Some(&log);
+        self.save_to_path_with(path, replace, ours, running, seed, cx);
+    }
+
+    /// [`LoadedPreset::save_to_path`], replacing the tuning log beside it when
+    /// `replace_log`.
+    pub fn save_to_path_with(
+        &self,
+        path: PathBuf,
+        replace: bool,
+        replace_log: bool,
+        running: &Config,
+        seed: u64,
+        cx: &mut Ctx,
+    ) {
         // Named after the file it goes to.
         let name = path
             .file_stem()
@@ -139,6 +164,7 @@ impl LoadedPreset {
             path,
             preset,
             replace,
+            replace_log,
         });
     }
 
@@ -166,6 +192,15 @@ impl LoadedPreset {
             }
             Err(SaveError::Exists) => {
                 cx.ask(Question::ReplacePresetFile(path.to_path_buf()));
+                false
+            }
+            Err(SaveError::LogExists(log)) => {
+                // Asked only once the preset file itself may be replaced.
+                cx.ask(Question::ReplaceTuningLog {
+                    preset: path.to_path_buf(),
+                    log,
+                    replace: true,
+                });
                 false
             }
             Err(SaveError::IsDirectory) => {

@@ -12,7 +12,7 @@
 //! cell by cell, so undoing every edit (or toggling a cell twice) leaves it unmodified.
 
 use crate::fsio::SourceError;
-use crate::grid::{Diagonal, Grid, Map, Pos, Problem, Scenario};
+use crate::grid::{Diagonal, Grid, Map, MapFormat, Pos, Problem, Scenario};
 use crate::search::{self, Algo};
 use crate::tui::action::Command;
 use crate::tui::ctx::Ctx;
@@ -66,6 +66,14 @@ pub struct Workspace {
     random_draws: u64,
     /// The density typed for the last random map (offered again).
     last_density: Option<String>,
+    /// S and T as a `.scen` problem of the map's file has them (a MovingAI map's file
+    /// cannot hold them itself).
+    scenario: Option<(Pos, Pos)>,
+    /// The file on disk changed since it was read or saved, and its change was not taken:
+    /// saving over it asks first.
+    disk_changed: bool,
+    /// The save under way is to add S and T to the map's `.scen` once it has worked.
+    scen_after_save: bool,
 }
 
 /// What became of a map that replaced the workspace's (a reload, a pick).
@@ -93,6 +101,7 @@ impl Workspace {
             target,
             differing: Some(0),
         });
+        let scenario = source.scenario.is_some().then_some((start, target));
         Workspace {
             map,
             name: source.name,
@@ -104,6 +113,9 @@ impl Workspace {
             stale: false,
             random_draws: 0,
             last_density: None,
+            scenario,
+            disk_changed: false,
+            scen_after_save: false,
         }
     }
 
@@ -404,10 +416,11 @@ impl Workspace {
     }
 
     /// Saves to the map's file (asks for a path when it has none), then quits if `quit`
-    /// and the save worked.
+    /// and the save worked. A file that changed on disk since is replaced only after a
+    /// question.
     pub fn save(&mut self, quit: bool, cx: &mut Ctx) {
         match self.path.clone() {
-            Some(p) => self.save_to(p, true, quit, cx),
+            Some(p) => self.save_to(p, !self.disk_changed, quit, cx),
             None => {
                 cx.open_prompt(PromptKind::SaveAs, "map.txt");
                 cx.say("the map has no file yet: type a path to save it to");
@@ -430,13 +443,30 @@ impl Workspace {
             return;
         }
         let path = PathBuf::from(path);
-        // Replacing the file the map came from needs no question; any other file does.
-        let replace = self.path.as_deref() == Some(path.as_path());
+        // Replacing the file the map came from needs no question (unless it changed on
+        // disk); any other file does.
+        let replace = self.path.as_deref() == Some(path.as_path()) && !self.disk_changed;
         self.save_to(path, replace, false, cx);
     }
 
-    /// Asks the loop to write the map (with its S and T) to `path`.
+    /// Asks the loop to write the map (with its S and T) to `path` — first asking how to
+    /// keep S and T when the map's format has no room for them and no `.scen` problem of
+    /// its file holds them.
     pub fn save_to(&mut self, path: PathBuf, replace: bool, then_quit: bool, cx: &mut Ctx) {
+        if self.map.format == MapFormat::MovingAi
+            && self.scenario != Some((self.start, self.target))
+        {
+            cx.ask(Question::EndpointsFormat {
+                path,
+                replace,
+                then_quit,
+            });
+            return;
+        }
+        self.write_to(path, replace, then_quit, cx);
+    }
+
+    fn write_to(&mut self, path: PathBuf, replace: bool, then_quit: bool, cx: &mut Ctx) {
         let mut map = self.map.clone();
         map.start = Some(self.start);
         map.target = Some(self.target);
@@ -445,7 +475,56 @@ impl Workspace {
             map,
             replace,
             then_quit,
+            glyphs_from: self.path.clone(),
         });
+    }
+
+    /// S and T kept by saving the map as native text beside `path` (`X.map` → `X.txt`),
+    /// which is its file from then on.
+    pub fn save_native(&mut self, path: &Path, then_quit: bool, cx: &mut Ctx) {
+        self.map.format = MapFormat::Native;
+        self.write_to(path.with_extension("txt"), false, then_quit, cx);
+    }
+
+    /// S and T kept as a problem line of the `.scen` beside the MovingAI map saved to
+    /// `path` (added once the map is saved).
+    pub fn save_with_scenario(
+        &mut self,
+        path: PathBuf,
+        replace: bool,
+        then_quit: bool,
+        cx: &mut Ctx,
+    ) {
+        self.scen_after_save = true;
+        self.write_to(path, replace, then_quit, cx);
+    }
+
+    /// S and T are problem `index` of the `.scen` `file` now.
+    pub fn scenario_saved(&mut self, file: &Path, index: usize, cx: &mut Ctx) {
+        self.scenario = Some((self.start, self.target));
+        cx.say(format!(
+            "S {} → T {} saved as problem {index} of {}",
+            self.start,
+            self.target,
+            file.display()
+        ));
+    }
+
+    /// Replacing the file at `path` was agreed to (how S and T are kept was settled
+    /// before the question).
+    pub fn replace_file(&mut self, path: PathBuf, cx: &mut Ctx) {
+        self.write_to(path, true, false, cx);
+    }
+
+    /// A save was declined: nothing waits for it.
+    pub fn save_declined(&mut self) {
+        self.scen_after_save = false;
+    }
+
+    /// The file on disk changed and the edits were kept: the next save asks before it
+    /// replaces the file.
+    pub fn keep_edits_over_disk(&mut self) {
+        self.disk_changed = true;
     }
 
     /// What the save reported; true when it worked.
@@ -455,7 +534,16 @@ impl Workspace {
                 self.map.start = Some(self.start);
                 self.map.target = Some(self.target);
                 self.mark_saved();
+                self.disk_changed = false;
                 cx.say(format!("saved {}", path.display()));
+                if std::mem::take(&mut self.scen_after_save) {
+                    cx.effect(Effect::AddScenario {
+                        map: path.clone(),
+                        grid: self.map.grid.clone(),
+                        start: self.start,
+                        goal: self.target,
+                    });
+                }
                 self.set_file(Some(path.clone()), path.display().to_string(), cx);
                 true
             }
@@ -464,6 +552,7 @@ impl Workspace {
                 false
             }
             Err(e) => {
+                self.scen_after_save = false;
                 cx.warn(format!("not saved: {}: {e}", path.display()));
                 false
             }
@@ -546,6 +635,7 @@ impl Workspace {
         self.target = t;
         self.stale = true;
         self.mark_saved();
+        self.disk_changed = false;
         self.set_file(path, name, cx);
     }
 
@@ -652,7 +742,10 @@ impl Workspace {
         match endpoints(&map, start, target) {
             Some((s, t, placed)) => {
                 let (rows, cols) = (map.grid.rows(), map.grid.cols());
+                // S and T given with the map are a `.scen` problem of it (the picker's).
+                let from_scen = start.is_some() && target.is_some();
                 self.install(map, s, t, Some(path), name.clone(), cx);
+                self.scenario = from_scen.then_some((s, t));
                 // Another map: the old one's states are no edits of this one.
                 self.undo.clear();
                 Some(Opened {

@@ -35,6 +35,17 @@ fn question_text(scene: &Scene, q: &Question) -> String {
             "{} is already there: {yes} replace it with the preset · {no} keep it",
             p.display()
         ),
+        Question::ReplaceTuningLog { log, .. } => format!(
+            "{} (the preset's tuning log) is already there: {yes} replace it with this session's · {no} keep it (nothing saved)",
+            log.display()
+        ),
+        Question::EndpointsFormat { path, .. } => format!(
+            "{} is a MovingAI map, which cannot hold S and T: {} save as native text {} · {} save it and S, T as a line of its .scen · {no} cancel",
+            path.display(),
+            scene.key(Command::Answer(Answer::NativeText)),
+            path.with_extension("txt").display(),
+            scene.key(Command::Answer(Answer::ScenLine)),
+        ),
         Question::DiscardEdits(new) => format!(
             "open {}? the map's unsaved edits would be lost: {yes} open it · {no} keep editing",
             new.path.display()
