@@ -168,7 +168,7 @@ fn every_broken_preset_is_refused_naming_file_and_field() {
             "ants = 0: must be between 1 and 10000",
         ),
         ("ants-absurd.ron", ":3:9:", "must be between 1 and 10000"),
-        ("wrong-type.ron", ":3:14:", "ants: Expected integer"),
+        ("wrong-type.ron", ":3:15:", "ants: Expected integer"),
         ("wrong-enum.ron", ":3:", "everybody"),
         (
             "truncated.ron",

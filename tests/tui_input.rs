@@ -84,3 +84,22 @@ fn a_click_on_the_map_names_the_key_that_enters_edit_mode() {
     let m = b.ui.message.text.clone();
     assert!(m.contains("press ctrl-e to edit the map"), "{m}");
 }
+
+#[test]
+fn a_bad_value_is_reported_at_its_own_column() {
+    // In keys.ron: at the key that does not parse, not at the binding's name.
+    let keys = "{\n  \"normal.run\": \"ctrl-qq\",\n}\n";
+    let err = antlab::tui::keymap::config::parse(
+        keys,
+        "keys.ron",
+        &antlab::tui::keymap::Keymap::defaults(),
+    )
+    .expect_err("ctrl-qq is no key");
+    assert_eq!(err.position(), Some((2, 17)), "{err}");
+    assert_eq!(&keys.lines().nth(1).unwrap()[16..17], "\"");
+    // In a preset: at the `x` of `beta: x7.0`, not the blank before it.
+    let preset = "(\n  params: (beta: x7.0),\n)\n";
+    let err = antlab::preset::Preset::parse(preset, "p.ron").expect_err("x7.0 is no number");
+    assert_eq!(err.position(), Some((2, 18)), "{err}");
+    assert_eq!(&preset.lines().nth(1).unwrap()[17..18], "x");
+}

@@ -57,7 +57,9 @@ impl Preset {
         let options = ron::Options::default()
             .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME);
         let preset: Preset = options.from_str(text).map_err(|e| {
-            let (line, col) = (e.span.start.line.max(1), e.span.start.col.max(1));
+            // ron's span of a bad value starts at the white space before it: point at the
+            // value itself.
+            let (line, col) = past_blanks(text, e.span.start.line.max(1), e.span.start.col.max(1));
             let mut message = e.code.to_string();
             // ron says "Expected integer" without the field: name the field before the value.
             if let Some(field) = field_before(text, line, col)
@@ -115,6 +117,24 @@ pub fn label(preset: &Preset, file: Option<&Path>) -> String {
     match file {
         Some(path) => path.display().to_string(),
         None => preset.name.clone(),
+    }
+}
+
+/// The first (line, column), 1-based, at or after (`line`, `col`) that is no blank (space or
+/// tab) of its line; (`line`, `col`) itself when the rest of the line is blank.
+fn past_blanks(text: &str, line: usize, col: usize) -> (usize, usize) {
+    let Some(l) = text.lines().nth(line - 1) else {
+        return (line, col);
+    };
+    let blanks = l
+        .chars()
+        .skip(col - 1)
+        .take_while(|c| *c == ' ' || *c == '\t')
+        .count();
+    if l.chars().count() > col - 1 + blanks {
+        (line, col + blanks)
+    } else {
+        (line, col)
     }
 }
 

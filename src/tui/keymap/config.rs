@@ -150,7 +150,17 @@ pub fn parse(
         for k in spelled {
             match Key::parse(&k) {
                 Ok(key) => parsed.push(key),
-                Err(e) => errors.push(at(&quoted, format!("{name}: {e}"))),
+                Err(e) => {
+                    // At the key that does not parse, not at the binding's name.
+                    let (line, col) = find_value(text, &quoted, &format!("\"{k}\""))
+                        .unwrap_or_else(|| find(text, &quoted).unwrap_or((1, 1)));
+                    errors.push(SourceError::At {
+                        file: file.to_string(),
+                        line,
+                        col,
+                        message: format!("{name}: {e}"),
+                    });
+                }
             }
         }
         overrides.push((name, parsed));
@@ -182,15 +192,31 @@ fn line_col(text: &str, at: usize) -> (usize, usize) {
 
 /// Where `needle` first appears outside a `//` comment.
 fn find(text: &str, needle: &str) -> Option<(usize, usize)> {
+    find_from(text, 0, needle).map(|at| line_col(text, at))
+}
+
+/// The byte offset where `needle` first appears outside a `//` comment at or after
+/// `from`.
+fn find_from(text: &str, from: usize, needle: &str) -> Option<usize> {
     let mut offset = 0;
     for line in text.split_inclusive('\n') {
-        let code = line.split("//").next().unwrap_or(line);
-        if let Some(i) = code.find(needle) {
-            return Some(line_col(text, offset + i));
+        let end = offset + line.len();
+        if end > from {
+            let code = line.split("//").next().unwrap_or(line);
+            let skip = from.saturating_sub(offset).min(code.len());
+            if let Some(i) = code.get(skip..).and_then(|c| c.find(needle)) {
+                return Some(offset + skip + i);
+            }
         }
-        offset += line.len();
+        offset = end;
     }
     None
+}
+
+/// Where the value `value` of the binding `name` stands (the first after the name).
+fn find_value(text: &str, name: &str, value: &str) -> Option<(usize, usize)> {
+    let at = find_from(text, 0, name)?;
+    find_from(text, at + name.len(), value).map(|v| line_col(text, v))
 }
 
 #[cfg(test)]
