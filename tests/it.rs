@@ -34,6 +34,7 @@ mod shared_data;
 mod snap_cli;
 mod tui_ab;
 mod tui_e2e;
+mod tui_files;
 mod tui_guided;
 mod tui_input;
 mod tui_panels;
