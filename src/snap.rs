@@ -24,7 +24,10 @@ pub const MIN_SIZE: (usize, usize) = (
     crate::tui::MIN_HEIGHT as usize,
 );
 /// The largest frame a case may ask for (as `antlab render --size`).
-pub const MAX_SIZE: (usize, usize) = (crate::tui::model::workspace::MAX_SIDE, crate::tui::model::workspace::MAX_SIDE);
+pub const MAX_SIZE: (usize, usize) = (
+    crate::tui::model::workspace::MAX_SIDE,
+    crate::tui::model::workspace::MAX_SIDE,
+);
 
 /// A suite file.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
@@ -198,10 +201,8 @@ pub fn load(path: &Path) -> Result<Suite, SourceError> {
             Ok(p) => p.config(),
             Err(e) => return fail("preset", format!("preset: {e}")),
         };
-        for s in &case.set {
-            if let Err(e) = config.set_assignment(s) {
-                return fail("set", format!("set {s}: {e}"));
-            }
+        if let Err((s, e)) = crate::preset::apply_assignments(&mut config, &case.set) {
+            return fail("set", format!("set {s}: {e}"));
         }
         let (w, h) = case.size;
         if w < MIN_SIZE.0 || h < MIN_SIZE.1 {

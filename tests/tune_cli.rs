@@ -247,7 +247,8 @@ fn holdout_reports_every_unseen_map_for_the_base_and_the_winner() {
         "{section}"
     );
     let mut with_json = args.clone();
-    with_json.push("--json".into());
+    // The same --out again: replacing it is asked for.
+    with_json.extend(["--json".into(), "--force".into()]);
     let j = antlab(&refs(&with_json));
     assert!(j.status.success(), "{}", stderr(&j));
     let v: Value = serde_json::from_str(&stdout(&j)).unwrap();
@@ -446,6 +447,10 @@ fn ablate_walks_one_change_at_a_time_to_the_target() {
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_movingai),
+    ignore = "needs MovingAI's benchmarks: looked in ../shared/benchmarks/movingai (or $ANTLAB_SHARED_DIR/benchmarks/movingai); the maps and scenarios come from https://movingai.com/benchmarks/"
+)]
 fn a_movingai_problem_is_named_by_its_scenario_line() {
     // arena.map.scen problem 21: "2 maps/dao/arena.map 49 49 1 12 12 14 11.8284", i.e.
     // start x=1 y=12 → [12, 1], target x=12 y=14 → [14, 12].
@@ -454,7 +459,10 @@ fn a_movingai_problem_is_named_by_its_scenario_line() {
     let at = args.iter().position(|a| a == "--maps").unwrap();
     args.splice(
         at + 1..at + 3,
-        ["../shared/benchmarks/movingai/arena.map.scen:21".to_string()],
+        [format!(
+            "{}:21",
+            crate::common::shared::movingai_file("arena.map.scen")
+        )],
     );
     args.push("--json".into());
     let o = antlab(&refs(&args));
@@ -516,7 +524,7 @@ fn bad_input_is_one_line_naming_the_flag_or_file_and_exit_2() {
             // The same flags as `other` but another budget.
             resume_args(&tune_args(&dir, "other", "120"), &other_s),
             format!(
-                "{other_s}: belongs to other inputs: --budget differs (100 in the file, 120 here)"
+                "{other_s}: belongs to other inputs: --budget differs (budget is 100 in the file, 120 here)"
             ),
         ),
         (

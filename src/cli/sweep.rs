@@ -4,7 +4,7 @@
 //! landscape: every pair of values × the same seeds, a table, CSV, JSON and one heat map
 //! per metric.
 
-use super::common::{ColonyArgs, MapsArgs, check_runs};
+use super::common::{ColonyArgs, MapsArgs, check_output_file, check_runs};
 use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit};
 use antlab::experiment::landscape::output::{
@@ -145,6 +145,11 @@ fn plan(args: &SweepArgs) -> anyhow::Result<Plan> {
 /// `sweep` with its runs from `source` (here, or merged shards).
 pub fn run_with(args: SweepArgs, source: &Source<'_>) -> CliResult {
     check_runs(args.runs)?;
+    for (flag, path) in [("--csv", &args.csv), ("--svg", &args.svg)] {
+        if let Some(path) = path {
+            check_output_file(flag, path)?;
+        }
+    }
     let plan = plan(&args)?;
     let setup = args.colony.load()?;
     let (param, values) = match plan {

@@ -24,7 +24,7 @@ use super::model::baselines::Baselines;
 use super::model::bench::{self, Bench, Deaths};
 use super::model::guided::Guided;
 use super::model::log::Log;
-use super::model::preset::LoadedPreset;
+use super::model::preset::{LoadedPreset, transitions};
 use super::model::reference::MapView;
 use super::model::timeline::{Goal, Replayed};
 use super::model::verdict::{VerdictInputs, VerdictResult};
@@ -32,7 +32,7 @@ use super::model::workspace::{Replaced, Workspace, bresenham};
 use super::svg::{self, Figure};
 use super::ui::{Run, Ui};
 use super::view::Scene;
-use crate::colony::registry::{self, PARAMS, ParamSpec, Value};
+use crate::colony::registry::{PARAMS, ParamSpec, Value};
 use crate::colony::{Colony, ColonyError, Config, GapSplit, Grain, GuidedOptimum, Variant};
 use crate::fsio::SourceError;
 use crate::grid::{Map, Pos, Problem};
@@ -186,9 +186,10 @@ impl App {
         &self.keymap
     }
 
-    /// The key of a command as shown, for messages ("e edits the map").
+    /// The key of a command as shown, for messages ("e edits the map"): the one that
+    /// works on the screen under the message.
     pub fn key(&self, command: Command) -> String {
-        self.keymap.label(command)
+        self.keymap.label_for(command, &self.ui.mode)
     }
 
     pub fn colony(&self) -> &Colony {
@@ -417,7 +418,20 @@ impl App {
     /// closing the help (any unbound key closes it).
     fn key_action(&self, key: Key) -> Option<Action> {
         let mode = Scope::of(&self.ui.mode);
-        match self.keymap.command(mode, key) {
+        let command = self.keymap.command(mode, key);
+        // On a terminal too small to show the workbench only quitting acts (and answering
+        // the quit's question, which the notice shows).
+        if self.areas().too_small {
+            return match (command, &self.ui.mode) {
+                (Some(c @ (Command::Quit | Command::ForceQuit)), _) => Some(Action::Command(c)),
+                (Some(c @ Command::Answer(_)), Mode::Question { .. }) => Some(Action::Command(c)),
+                (Some(Command::Cancel), Mode::Question { .. }) => {
+                    Some(Action::Command(Command::Cancel))
+                }
+                _ => None,
+            };
+        }
+        match command {
             Some(Command::TestPanic) if !self.test_panic => None,
             Some(c) => Some(Action::Command(c)),
             None => match &self.ui.mode {
@@ -566,7 +580,8 @@ impl App {
             Action::Warn(w) => self.ui.warn(w),
             Action::PresetChanged(r) => {
                 if self.preset.is_news(&r) {
-                    self.apply_preset_as(r, "reloaded");
+                    let label = self.preset.label();
+                    self.apply_preset_as(r, &label, "reloaded");
                 }
             }
             Action::PresetRemoved => self.ui.warn(format!(
@@ -852,31 +867,18 @@ impl App {
 
     /// Parses a typed `name = value` and applies it live, or refuses it with the reason.
     fn set_param_text(&mut self, name: &str, text: &str) {
-        match registry::lookup(name).and_then(|spec| spec.parse(text)) {
-            Ok(value) => self.set_param_value(name, value),
-            Err(e) => self.refuse(name, e),
+        match self.bench.with_text(name, text) {
+            Ok((next, what)) => self.apply_config(next, &what),
+            Err(refusal) => self.ui.warn(refusal),
         }
     }
 
     /// Validates `name = value` and applies it live, or refuses it with the reason.
     pub fn set_param_value(&mut self, name: &str, value: Value) {
-        let mut next = self.bench.config().clone();
-        match next.set_value(name, value) {
-            Ok(()) => {
-                let shown = next.value(name).unwrap_or(value);
-                self.apply_config(next, &format!("{name} = {shown}"));
-            }
-            Err(e) => self.refuse(name, e),
+        match self.bench.with_value(name, value) {
+            Ok((next, what)) => self.apply_config(next, &what),
+            Err(refusal) => self.ui.warn(refusal),
         }
-    }
-
-    fn refuse(&mut self, name: &str, e: impl std::fmt::Display) {
-        let kept = self
-            .bench
-            .config()
-            .value(name)
-            .map_or(String::new(), |v| v.to_string());
-        self.ui.warn(format!("refused: {e} (kept {name} = {kept})"));
     }
 
     /// `1`–`5`: the Table 1 variant's switches, keeping every number.
@@ -903,10 +905,7 @@ impl App {
     /// Every parameter back to the preset's values.
     fn reset_params(&mut self) {
         let next = self.preset.config().clone();
-        let changes: Vec<String> = registry::differences(self.bench.config(), &next)
-            .into_iter()
-            .map(|(p, now, back)| format!("{} {now} → {back}", p.name))
-            .collect();
+        let changes = transitions(self.bench.config(), &next);
         if changes.is_empty() {
             self.ui.say(format!(
                 "every value is the preset's already ({})",
@@ -922,7 +921,12 @@ impl App {
     /// live, a restart only when a switch changed; a broken one shows its error and the
     /// last good values keep running. True when it was valid (applied, or equal to the
     /// running values).
-    fn apply_preset_as(&mut self, preset: Result<Preset, SourceError>, done: &str) -> bool {
+    fn apply_preset_as(
+        &mut self,
+        preset: Result<Preset, SourceError>,
+        label: &str,
+        done: &str,
+    ) -> bool {
         let preset = match preset {
             Ok(p) => p,
             Err(e) => {
@@ -936,22 +940,18 @@ impl App {
         let next = preset.config();
         if let Err(e) = next.validate() {
             self.ui.warn(format!(
-                "preset {}: {e} — not applied, the last good values keep running",
-                preset.name
+                "preset {label}: {e} — not applied, the last good values keep running"
             ));
             return false;
         }
-        let changes: Vec<String> = registry::differences(self.bench.config(), &next)
-            .into_iter()
-            .map(|(p, a, b)| format!("{} {a} → {b}", p.name))
-            .collect();
+        let changes = transitions(self.bench.config(), &next);
         self.preset.loaded(&preset);
         if changes.is_empty() {
             self.ui
-                .say(format!("preset {} {done}: nothing changed", preset.name));
+                .say(format!("preset {label} {done}: nothing changed"));
             return true;
         }
-        let what = format!("preset {} {done}: {}", preset.name, changes.join(", "));
+        let what = format!("preset {label} {done}: {}", changes.join(", "));
         self.apply_config(next, &what);
         true
     }
@@ -962,7 +962,7 @@ impl App {
         self.preset.forget_own_save();
         match result {
             Ok(p) => {
-                if self.apply_preset_as(Ok(p), "loaded") {
+                if self.apply_preset_as(Ok(p), &path.display().to_string(), "loaded") {
                     self.preset.set_path(Some(path), cx!(self));
                 }
             }
@@ -1377,7 +1377,7 @@ impl App {
             PickerKind::Presets(entries) => match entries.into_iter().nth(selected) {
                 Some(PresetEntry::Shipped(name)) => {
                     if let Some(p) = builtin::builtin(name)
-                        && self.apply_preset_as(Ok(p), "loaded")
+                        && self.apply_preset_as(Ok(p), name, "loaded")
                     {
                         self.preset.set_path(None, cx!(self));
                     }
