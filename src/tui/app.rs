@@ -1194,12 +1194,21 @@ impl App {
                 if n == 1 { "it" } else { "them" },
             ),
         };
-        self.ui.say(format!(
-            "at {}: iteration {}, move {}{ahead}",
-            goal.label(),
-            self.bench.iteration_label(),
-            self.bench.colony().moves()
-        ));
+        let c = self.bench.colony();
+        let at = match goal {
+            Goal::At(_) => format!(
+                "at move {} of the run (iteration {})",
+                c.moves(),
+                self.bench.iteration_label()
+            ),
+            Goal::EndOf(0) => "at the start of the run".into(),
+            Goal::EndOf(_) => format!(
+                "at the end of iteration {} (move {})",
+                self.bench.iteration_label(),
+                c.moves()
+            ),
+        };
+        self.ui.say(format!("{at}{ahead}"));
     }
 
     // ----- the interface ------------------------------------------------------------

@@ -92,7 +92,7 @@ impl Goal {
     /// How messages name it: `iteration 5` (its end), `iteration 6, move 1234`.
     pub fn label(self) -> String {
         match self {
-            Goal::At(p) => format!("iteration {}, move {}", p.iteration, p.moves),
+            Goal::At(p) => format!("move {} (in iteration {})", p.moves, p.iteration),
             Goal::EndOf(0) => "the start".into(),
             Goal::EndOf(k) => format!("the end of iteration {k}"),
         }
