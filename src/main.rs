@@ -49,6 +49,8 @@ enum Command {
     Render(cli::render::RenderArgs),
     /// The paper's experiment section for some maps: tables, figures and data in a folder
     Report(cli::report::ReportArgs),
+    /// What a race file of `tune` says: parameter importance, the races, figures
+    Race(cli::race::RaceArgs),
     /// Combine the partial results of `--shard I/N` runs into the single-machine output
     Merge(cli::merge::MergeArgs),
     /// Snapshot suites: record text frames of cases, check them again in your own CI
@@ -72,6 +74,7 @@ fn main() -> ExitCode {
         Some(Command::Ablate(a)) => cli::ablate::run(a),
         Some(Command::Render(a)) => cli::render::run(a),
         Some(Command::Report(a)) => cli::report::run(a),
+        Some(Command::Race(a)) => cli::race::run(a),
         Some(Command::Merge(a)) => cli::merge::run(a),
         Some(Command::Snap(a)) => cli::snap::run(a),
     };

@@ -6,6 +6,7 @@ pub mod common;
 pub mod compare;
 pub mod merge;
 pub mod path;
+pub mod race;
 pub mod render;
 pub mod replay;
 pub mod report;

@@ -7,6 +7,7 @@ use super::common::{GuidedArgs, MapsArgs, Progress, load_config};
 use super::{CliResult, Interrupted, bad, emit, emit_err};
 use antlab::colony::Config;
 use antlab::experiment::guided::{self, RowGuided};
+use antlab::experiment::race_analysis::figures;
 use antlab::experiment::stats::TrialStats;
 use antlab::experiment::tune::file::RaceFile;
 use antlab::experiment::tune::{
@@ -277,6 +278,8 @@ fn report(
         )
     });
     let changes = log::changes(&tuned.params, &tuned.candidates[0].config, &winner.config);
+    // Which parameters mattered, as `antlab race` reads the same file.
+    let importance = antlab::experiment::race_analysis::load(race_path).ok();
     if args.json {
         let mut v = log::tune_json(tuned);
         v["out"] = args.out.display().to_string().into();
@@ -294,6 +297,9 @@ fn report(
         v["winner_gap"] = gaps_json(&train_gaps);
         if held.is_some() {
             v["holdout"]["winner_gap"] = gaps_json(&held_gaps);
+        }
+        if let Some(a) = &importance {
+            v["importance"] = figures::importance_json(a, 5);
         }
         return emit(&format!("{}\n", serde_json::to_string(&v)?));
     }
@@ -338,6 +344,9 @@ fn report(
 moves/run: ant moves, counted\n";
     out += &gaps_text("the winner on the race's maps", &train_gaps);
     out += &gaps_text("the winner on the holdout maps", &held_gaps);
+    if let Some(a) = &importance {
+        out += &figures::top_params_text(a, 5);
+    }
     emit(&out)
 }
 

@@ -5,7 +5,7 @@
 //! of every scale is the bright one, and the bar says which end that is. A cell can be
 //! marked as the best (a star) and outlined (the base preset's).
 
-use super::{esc, header, num, tick_label, ticks, wrap};
+use super::{caption_lines, document, esc, num, tick_label, ticks};
 use std::fmt::Write;
 
 /// What one cell shows.
@@ -18,6 +18,15 @@ pub enum Shade {
     Missing(String),
     /// Nothing to show (not run): white.
     Blank,
+}
+
+/// Which end of a colour scale is the good one (drawn bright, and labelled "better").
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Better {
+    Lower,
+    Higher,
+    /// Neither: a count or a share (the bright end is the high one).
+    Neither,
 }
 
 /// One grid with its axes and colour bar.
@@ -34,7 +43,7 @@ pub struct HeatPanel {
     pub cells: Vec<Vec<Shade>>,
     /// What the colour means, with its unit.
     pub scale_label: String,
-    pub lower_is_better: bool,
+    pub better: Better,
     /// Fixed ends of the colour scale (a success rate's 0–100); else the data's, rounded out.
     pub range: Option<(f64, f64)>,
     /// (row, column) of the cell to mark with a star.
@@ -118,7 +127,7 @@ fn layout(p: &HeatPanel) -> Layout {
             * 6.6
     };
     let row_every = thin(p.rows.len(), 30);
-    let col_every = thin(p.columns.len(), 24);
+    let col_every = thin(p.columns.len(), 40);
     let col_chars = label_w(&p.columns, col_every);
     let rotate = col_chars > cw * 0.9;
     let left = 26.0 + label_w(&p.rows, row_every) + 8.0;
@@ -226,34 +235,14 @@ pub fn svg(h: &HeatMap) -> String {
         body.push_str("</g>\n");
         y += 20.0;
     }
-    for line in h
-        .caption
-        .iter()
-        .flat_map(|c| wrap(c, ((width - 40.0) / 6.2).max(40.0) as usize))
-    {
-        let _ = writeln!(
-            body,
-            r##"<text x="20" y="{}" font-size="11" fill="#333333">{}</text>"##,
-            num(y + 10.0),
-            esc(&line)
-        );
-        y += 15.0;
-    }
-    let height = (y + 10.0).ceil();
-    let width = width.ceil();
-    let mut out = header(width, height, &h.title);
-    out += "<defs><pattern id=\"hatch\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\" \
+    let y = caption_lines(&mut body, h.caption.as_deref(), width, y + 4.0);
+    // The hatch of cells without a value is defined once, with the body.
+    let body = "<defs><pattern id=\"hatch\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\" \
 patternTransform=\"rotate(45)\"><rect width=\"6\" height=\"6\" fill=\"#d9d9d9\"/>\
-<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#a6a6a6\" stroke-width=\"2\"/></pattern></defs>\n";
-    let _ = writeln!(
-        out,
-        r#"<text x="{}" y="24" text-anchor="middle" font-size="15" font-weight="bold">{}</text>"#,
-        num(width / 2.0),
-        esc(&h.title)
-    );
-    out += &body;
-    out += "</svg>\n";
-    out
+<line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#a6a6a6\" stroke-width=\"2\"/></pattern></defs>\n"
+        .to_string()
+        + &body;
+    document(width, y + 10.0, &h.title, 24.0, &body)
 }
 
 /// A five-pointed star (the best cell's mark), black with a white rim.
@@ -280,7 +269,11 @@ fn panel(out: &mut String, p: &HeatPanel, l: &Layout, (x0, y0): (f64, f64)) {
     let (lo, hi, bar_ticks) = scale(p);
     let t_of = |v: f64| {
         let t = if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
-        if p.lower_is_better { 1.0 - t } else { t }
+        if p.better == Better::Lower {
+            1.0 - t
+        } else {
+            t
+        }
     };
     out.push_str("<g class=\"panel\">\n");
     let _ = writeln!(
@@ -378,7 +371,7 @@ fn panel(out: &mut String, p: &HeatPanel, l: &Layout, (x0, y0): (f64, f64)) {
             esc(label)
         );
     }
-    let col_every = thin(nx, 24);
+    let col_every = thin(nx, 40);
     for (col, label) in p.columns.iter().enumerate().step_by(col_every) {
         let (cx, _) = cell_xy(0, col);
         let (tx, ty) = (cx + l.cw / 2.0, gy + gh + 13.0);
@@ -454,17 +447,19 @@ fn panel(out: &mut String, p: &HeatPanel, l: &Layout, (x0, y0): (f64, f64)) {
             tick_label(v, step)
         );
     }
-    let better_y = if p.lower_is_better {
-        gy + gh + 11.0
-    } else {
-        gy - 3.0
-    };
-    let _ = writeln!(
-        out,
-        r#"<text x="{}" y="{}" text-anchor="middle" font-size="9">better</text>"#,
-        num(bx + BAR_W / 2.0),
-        num(better_y)
-    );
+    if p.better != Better::Neither {
+        let better_y = if p.better == Better::Lower {
+            gy + gh + 11.0
+        } else {
+            gy - 3.0
+        };
+        let _ = writeln!(
+            out,
+            r#"<text x="{}" y="{}" text-anchor="middle" font-size="9">better</text>"#,
+            num(bx + BAR_W / 2.0),
+            num(better_y)
+        );
+    }
     out.push_str("</g>\n");
     let (sx, sy) = (bx + BAR_W + 40.0, gy + gh / 2.0);
     let _ = writeln!(
@@ -497,7 +492,7 @@ mod tests {
                 vec![Shade::Value(2.0), Shade::Value(0.0), Shade::Blank],
             ],
             scale_label: "mean gap above A* (%)".into(),
-            lower_is_better: true,
+            better: Better::Lower,
             range: None,
             best: Some((1, 1)),
             outlined: Some((0, 1)),
@@ -540,7 +535,7 @@ mod tests {
         assert!(text.contains("url(#hatch)"));
         let mut fixed = panel();
         fixed.range = Some((0.0, 100.0));
-        fixed.lower_is_better = false;
+        fixed.better = Better::Higher;
         assert_eq!(scale(&fixed).2, vec![0.0, 25.0, 50.0, 75.0, 100.0]);
     }
 }

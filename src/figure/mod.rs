@@ -9,9 +9,12 @@
 //! reports that must be byte-identical run to run) and the dependency tree small. Uses only
 //! `grid`.
 
+pub mod bars;
+pub mod boxplot;
 pub mod chart;
 pub mod heatmap;
 pub mod map;
+pub mod parallel;
 
 use std::fmt::Write;
 
@@ -300,6 +303,38 @@ pub fn tick_label(v: f64, step: f64) -> String {
         Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
         _ => s,
     }
+}
+
+/// Writes `caption` wrapped to `width` pixels as grey lines from `y` on; returns the `y`
+/// after them.
+pub fn caption_lines(out: &mut String, caption: Option<&str>, width: f64, y: f64) -> f64 {
+    let mut y = y;
+    for line in caption
+        .iter()
+        .flat_map(|c| wrap(c, ((width - 40.0) / 6.2).max(20.0) as usize))
+    {
+        let _ = writeln!(
+            out,
+            r##"<text x="20" y="{}" font-size="11" fill="#333333">{}</text>"##,
+            num(y + 6.0),
+            esc(&line)
+        );
+        y += 15.0;
+    }
+    y
+}
+
+/// A whole SVG document: `body` under a bold centred `title` at `title_y`.
+pub fn document(width: f64, height: f64, title: &str, title_y: f64, body: &str) -> String {
+    let mut out = header(width.ceil(), height.ceil(), title);
+    let _ = writeln!(
+        out,
+        r#"<text x="{}" y="{}" text-anchor="middle" font-size="15" font-weight="bold">{}</text>"#,
+        num(width / 2.0),
+        num(title_y),
+        esc(title)
+    );
+    out + body + "</svg>\n"
 }
 
 /// The opening of an SVG document of `w × h` pixels with a white background.

@@ -4,7 +4,7 @@ use super::{Cell, CellMetrics, Landscape, Metric};
 use crate::experiment::output::{config_json, stats_json};
 use crate::experiment::stats::Spread;
 use crate::experiment::table::{Table, num, percent};
-use crate::figure::heatmap::{HeatMap, HeatPanel, Shade};
+use crate::figure::heatmap::{Better, HeatMap, HeatPanel, Shade};
 use serde_json::{Value, json};
 
 fn spread_json(s: Option<Spread>) -> Value {
@@ -332,7 +332,11 @@ pub fn heatmap(l: &Landscape, metric: Metric, title: &str) -> HeatMap {
                 },
                 cells,
                 scale_label: metric.label().to_string(),
-                lower_is_better: !metric.higher_is_better(),
+                better: if metric.higher_is_better() {
+                    Better::Higher
+                } else {
+                    Better::Lower
+                },
                 range: (metric == Metric::Success).then_some((0.0, 100.0)),
                 best: l.best(metric, map).map(position),
                 outlined: l.base_cell.map(position),

@@ -6,6 +6,7 @@
 //! {"antlab_race":1,"inputs":{…}}                      maps, base, space, budget, seed, …
 //! {"candidate":3,"config":{…}}                          each candidate when it is created
 //! {"run":[3,0,1],"outcome":{"seed":1,"found":true,…}}   candidate 3, round 0, map 1
+//! {"race_end":{"race":1,"entrants":[…],"elites":[…],…}} what a race decided, when it ends
 //! {"finished":true}                                     the race ended
 //! ```
 //!
@@ -98,9 +99,28 @@ enum Line {
         run: (usize, usize, usize),
         outcome: Recorded,
     },
+    RaceEnd {
+        race_end: RaceEnd,
+    },
     Finished {
         finished: bool,
     },
+}
+
+/// What one race decided, written when it ends: the tuner's own record of who raced and
+/// who went on, so that `antlab race` need not replay the tuner to know it. A resumed
+/// tune writes a replayed race's record again; the reader keeps the first.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RaceEnd {
+    /// 1-based, in the order the races ran (the post-selection race last).
+    pub race: usize,
+    /// The final race among the elites, which picks the winner.
+    pub post_selection: bool,
+    pub entrants: Vec<usize>,
+    /// Best first.
+    pub survivors: Vec<usize>,
+    /// Those passed on to the next race (the post-selection race: the winner).
+    pub elites: Vec<usize>,
 }
 
 /// What a race file held: every candidate by id and every run by (candidate, round, map).
@@ -108,6 +128,28 @@ enum Line {
 pub struct Journal {
     pub candidates: HashMap<usize, Config>,
     pub runs: HashMap<(usize, usize, usize), RunOutcome>,
+    /// The races that ended, in order.
+    pub races: Vec<RaceEnd>,
+}
+
+/// A race file as it stands, read without changing it (`antlab race`).
+#[derive(Debug)]
+pub struct RaceLog {
+    /// The tune's inputs (see [`super::inputs`]).
+    pub inputs: Value,
+    pub journal: Journal,
+    /// The race ended (an interrupted one can still be read).
+    pub finished: bool,
+}
+
+/// Reads the race file at `path` (finished or not) without opening it for writing.
+pub fn load(path: &Path) -> Result<RaceLog, RaceFileError> {
+    let (inputs, journal, finished) = read(path)?;
+    Ok(RaceLog {
+        inputs,
+        journal,
+        finished,
+    })
 }
 
 /// An open race file, appended to as the tune goes.
@@ -224,6 +266,13 @@ impl RaceFile {
         self.append(&text)
     }
 
+    /// Records what a race decided.
+    pub fn race_end(&mut self, end: &RaceEnd) -> Result<(), RaceFileError> {
+        self.append(&line(&Line::RaceEnd {
+            race_end: end.clone(),
+        }))
+    }
+
     /// Marks the race finished.
     pub fn finish(&mut self) -> Result<(), RaceFileError> {
         self.append(&line(&Line::Finished { finished: true }))
@@ -276,7 +325,7 @@ fn read(path: &Path) -> Result<(Value, Journal, bool), RaceFileError> {
         }
         let parsed: Line = serde_json::from_str(text).map_err(|e| {
             let message = if e.is_data() {
-                "not a race file line (expected a header, candidate, run or finished record)"
+                "not a race file line (expected a header, candidate, run, race end or finished record)"
                     .to_string()
             } else {
                 e.to_string()
@@ -310,6 +359,11 @@ fn read(path: &Path) -> Result<(Value, Journal, bool), RaceFileError> {
             }
             (Line::Run { run, outcome }, true) => {
                 journal.runs.insert(run, outcome.into());
+            }
+            (Line::RaceEnd { race_end }, true) => {
+                if journal.races.iter().all(|r| r.race != race_end.race) {
+                    journal.races.push(race_end);
+                }
             }
             (Line::Finished { finished: f }, true) => finished |= f,
         }

@@ -346,6 +346,15 @@ pub fn tune(bench: &mut Bench<'_>, space: &Space, spec: &TuneSpec) -> Result<Tun
             .take(plan.min_survivors)
             .copied()
             .collect();
+        if let Some(f) = bench.file_mut() {
+            f.race_end(&file::RaceEnd {
+                race: j,
+                post_selection: false,
+                entrants: record.entrants.clone(),
+                survivors: record.survivors.clone(),
+                elites: elites.clone(),
+            })?;
+        }
         let spent = record.runs;
         races.push(record);
         if spent == 0 {
@@ -368,6 +377,15 @@ pub fn tune(bench: &mut Bench<'_>, space: &Space, spec: &TuneSpec) -> Result<Tun
         .as_ref()
         .map_or(elites.first().copied().unwrap_or(0), |p| p.survivors[0]);
     if let Some(f) = bench.file_mut() {
+        if let Some(p) = &post {
+            f.race_end(&file::RaceEnd {
+                race: races.len() + 1,
+                post_selection: true,
+                entrants: p.entrants.clone(),
+                survivors: p.survivors.clone(),
+                elites: vec![winner],
+            })?;
+        }
         f.finish()?;
     }
     Ok(Tuned {
