@@ -3,30 +3,28 @@
 //! optimum, its turns are counted right; an unreachable target ends with `found: false`;
 //! the same seed gives the same JSON in two processes.
 
+use crate::common::cli::{antlab, json};
+use crate::common::root;
 use antlab::colony::{Colony, Config, DeadEnd, Variant};
 use antlab::grid::{Diagonal, Map, Pos, check_path, path_length, turns};
 use antlab::search::{Algo, plan};
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::PathBuf;
 
-fn manifest() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// Our own maps (with S and T) and the public 20×20/30×30 maps (corner to corner).
-fn maps() -> Vec<(String, Map, Pos, Pos)> {
+/// Our own maps, with their S and T.
+fn own_maps() -> Vec<(String, Map, Pos, Pos)> {
     let mut out = Vec::new();
     for name in ["paper20", "paper30", "u-trap", "maze"] {
-        let m = Map::load(&manifest().join("maps").join(format!("{name}.txt"))).unwrap();
+        let m = Map::load(&root().join("maps").join(format!("{name}.txt"))).unwrap();
         let (s, t) = (m.start.unwrap(), m.target.unwrap());
         out.push((name.to_string(), m, s, t));
     }
-    let found = manifest().join("../shared/maps-found");
-    assert!(
-        found.is_dir(),
-        "the public maps are missing: expected them in {} (CI puts shared/ beside the clone)",
-        found.display()
-    );
+    out
+}
+
+/// Every third public 20×20/30×30 map, corner to corner.
+fn public_maps() -> Vec<(String, Map, Pos, Pos)> {
+    let mut out = Vec::new();
+    let found = crate::common::shared::public_maps();
     let mut files: Vec<PathBuf> = std::fs::read_dir(&found)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -48,12 +46,28 @@ fn maps() -> Vec<(String, Map, Pos, Pos)> {
 }
 
 #[test]
-fn every_reported_path_is_legal_and_never_beats_astar() {
-    let maps = maps();
-    assert!(maps.len() >= 8, "too few maps: {}", maps.len());
+fn every_reported_path_is_legal_and_never_beats_astar_on_our_maps() {
+    check_every_run(&own_maps());
+}
+
+#[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
+fn every_reported_path_is_legal_and_never_beats_astar_on_the_public_maps() {
+    let maps = public_maps();
+    assert!(maps.len() >= 4, "too few maps: {}", maps.len());
+    check_every_run(&maps);
+}
+
+/// Each variant under a diagonal rule, three seeds (the last backtracking) on each map: the
+/// reported path is legal, its length is the sum of its steps and never below A*'s, its
+/// turns are counted right, and most runs find one.
+fn check_every_run(maps: &[(String, Map, Pos, Pos)]) {
     let mut runs = 0;
     let mut found = 0;
-    for (name, map, s, t) in &maps {
+    for (name, map, s, t) in maps {
         for (vi, variant) in Variant::ALL.into_iter().enumerate() {
             let rule = Diagonal::ALL[vi % 4];
             let astar = plan(Algo::AStar, &map.grid, *s, *t, rule);
@@ -96,7 +110,7 @@ fn every_reported_path_is_legal_and_never_beats_astar() {
 
 #[test]
 fn unreachable_target_ends_found_false() {
-    let m = Map::load(&manifest().join("maps/no-path.txt")).unwrap();
+    let m = Map::load(&root().join("maps/no-path.txt")).unwrap();
     let (s, t) = (m.start.unwrap(), m.target.unwrap());
     for variant in Variant::ALL {
         for dead_end in [DeadEnd::Die, DeadEnd::Backtrack] {
@@ -117,24 +131,16 @@ fn unreachable_target_ends_found_false() {
     assert!(!plan(Algo::AStar, &m.grid, s, t, Diagonal::NoCornerCut).found);
 }
 
+/// The JSON of `antlab ARGS…` without its wall-clock time.
 fn run_json(args: &[&str]) -> serde_json::Value {
-    let out = Command::new(env!("CARGO_BIN_EXE_antlab"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let mut v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let mut v = json(&antlab(args));
     v.as_object_mut().unwrap().remove("seconds");
     v
 }
 
 #[test]
 fn two_processes_with_the_same_seed_agree() {
-    let map = manifest().join("maps/paper20.txt");
+    let map = root().join("maps/paper20.txt");
     let map = map.to_str().unwrap();
     let args = [
         "run",
@@ -182,7 +188,7 @@ fn two_processes_with_the_same_seed_agree() {
 
 #[test]
 fn run_rejects_bad_sets_and_presets_with_one_line() {
-    let map = manifest().join("maps/paper20.txt");
+    let map = root().join("maps/paper20.txt");
     let map = map.to_str().unwrap();
     for (args, needle) in [
         (
@@ -196,10 +202,7 @@ fn run_rejects_bad_sets_and_presets_with_one_line() {
     ] {
         let mut all = vec!["run", "--map", map];
         all.extend(args.iter());
-        let out = Command::new(env!("CARGO_BIN_EXE_antlab"))
-            .args(&all)
-            .output()
-            .unwrap();
+        let out = antlab(&all);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{all:?}: {err}");
         assert_eq!(err.lines().count(), 1, "{err}");

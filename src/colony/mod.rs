@@ -3,7 +3,6 @@
 //! steppable run with its statistics. No I/O, no terminal, no files: a pure state machine
 //! that the TUI steps, the CLI scripts and the tests drive in isolation.
 
-pub mod ant;
 mod engine;
 pub mod guided_optimum;
 pub mod heuristic;
@@ -11,8 +10,8 @@ mod lazy;
 pub mod params;
 pub mod pheromone;
 pub mod registry;
+pub mod walk;
 
-pub use ant::{Ant, AntStatus};
 pub use engine::{
     CandidateView, Colony, ColonyError, FoundPath, Grain, IterationStats, MoveView, RunResult,
 };
@@ -20,10 +19,11 @@ pub use guided_optimum::{
     Budget, GapSplit, GuidedOptimum, GuidedOutcome, GuidedWalk, gap_split, guided_optimum,
 };
 pub use params::{
-    BestTiebreak, Config, DeadEnd, Deposit, GuidanceReference, GuidanceRule, ParamError, Params,
-    Q0Schedule, StartDistance, Strategies, Variant,
+    BestTiebreak, Config, DeadEnd, Deposit, EtaDistance, GuidanceReference, GuidanceRule,
+    ParamError, Params, Q0Schedule, StartDistance, Strategies, Variant,
 };
 pub use registry::{PARAMS, ParamSpec, SetError, Value};
+pub use walk::{Ant, AntStatus, uniform};
 
 #[cfg(test)]
 mod tests;

@@ -11,12 +11,14 @@
 
 pub mod ablate;
 pub mod compare;
+pub mod differences;
 pub mod friedman;
 pub mod guided;
 pub mod importance;
 pub mod landscape;
 pub mod output;
 pub mod paired;
+pub mod paper;
 pub mod plot;
 pub mod race_analysis;
 pub mod report;
