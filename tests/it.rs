@@ -22,6 +22,7 @@ mod maps_found;
 mod movingai;
 mod paper_claims;
 mod parsers_fuzz;
+mod race_cli;
 mod readme_keys;
 mod registry_panel;
 mod render_cli;

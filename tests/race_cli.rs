@@ -3,10 +3,7 @@
 //! parses, the file left as it was; `tune` itself names its most important parameters;
 //! a missing or corrupt file is one line with exit code 2.
 
-#[path = "common/cli.rs"]
-mod cli;
-use cli::{antlab, stderr, stdout};
-use serde_json::Value;
+use crate::common::cli::{antlab, json, stderr, stdout};
 
 fn tune(dir: &std::path::Path) -> (std::process::Output, std::path::PathBuf) {
     let out = dir.join("t.ron");
@@ -52,13 +49,12 @@ fn a_tunes_race_file_reads_back_with_importance_races_and_figures() {
     let figs = dir.path().join("figs");
     let (race_s, figs_s) = (race.display().to_string(), figs.display().to_string());
     let o = antlab(&["race", &race_s, "--json", "--out", &figs_s]);
-    assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(
         std::fs::read(&race).unwrap(),
         before,
         "the race file is only read"
     );
-    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let v = json(&o);
     assert_eq!(v["finished"], true);
     let mut names: Vec<&str> = v["importance"]
         .as_array()
