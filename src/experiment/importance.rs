@@ -255,7 +255,7 @@ fn categorical(counts: &[f64]) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::colony::ant::uniform;
+    use crate::colony::uniform;
     use crate::colony::registry::find;
     use rand::SeedableRng;
 

@@ -5,7 +5,7 @@ use super::figures::{
     elites_svg, experiments_svg, importance_svg, parallel_svg, race_json, sampling_svg,
 };
 use super::*;
-use crate::colony::ant::uniform;
+use crate::colony::uniform;
 use crate::colony::registry::{Domain, Value};
 use crate::experiment::tune::file::RaceFile;
 use rand::SeedableRng;
