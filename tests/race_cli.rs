@@ -1,7 +1,7 @@
 //! `antlab race` through the binary on the race file of a real (tiny) tune: the importance
 //! of every tuned parameter, the races as the tune ran them, the five figures as SVG that
 //! parses, the file left as it was; `tune` itself names its most important parameters;
-//! a missing or corrupt file is one line with exit code 2.
+//! a missing or changed file is one line with exit code 2.
 
 use crate::common::cli::{antlab, json, stderr, stdout};
 
@@ -117,17 +117,24 @@ fn a_tunes_race_file_reads_back_with_importance_races_and_figures() {
 }
 
 #[test]
-fn a_missing_or_corrupt_race_file_is_one_line_and_exit_2() {
+fn a_missing_or_changed_race_file_is_one_line_and_exit_2() {
     let dir = tempfile::tempdir().unwrap();
-    let bad = dir.path().join("bad.jsonl");
-    std::fs::write(
-        &bad,
-        "{\"antlab_race\":1,\"inputs\":{}}\n{\"run\":[0,0,0],\"outcome\":7}\n",
-    )
-    .unwrap();
-    let bad_s = bad.display().to_string();
+    let (t, race) = tune(dir.path());
+    assert!(t.status.success(), "{}", stderr(&t));
+    // One record changed: its hash no longer follows.
+    let text = std::fs::read_to_string(&race).unwrap();
+    let changed = dir.path().join("changed.jsonl");
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let at = lines
+        .iter()
+        .position(|l| l.starts_with("{\"run\"") && l.contains("\"found\":true"))
+        .expect("a run that found a path");
+    lines[at] = lines[at].replacen("\"found\":true", "\"found\":false", 1);
+    std::fs::write(&changed, lines.join("\n") + "\n").unwrap();
+    let changed_s = changed.display().to_string();
     let missing = dir.path().join("none.jsonl").display().to_string();
-    for (file, expect) in [(&bad_s, format!("{bad_s}:2:")), (&missing, missing.clone())] {
+    let line = format!("{changed_s}:{}:", at + 1);
+    for (file, expect) in [(&changed_s, line), (&missing, missing.clone())] {
         let o = antlab(&["race", file]);
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{err}");

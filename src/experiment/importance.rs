@@ -255,8 +255,8 @@ fn categorical(counts: &[f64]) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::colony::uniform;
     use crate::colony::registry::find;
+    use crate::colony::uniform;
     use rand::SeedableRng;
 
     #[test]

@@ -5,8 +5,8 @@ use super::figures::{
     elites_svg, experiments_svg, importance_svg, parallel_svg, race_json, sampling_svg,
 };
 use super::*;
-use crate::colony::uniform;
 use crate::colony::registry::{Domain, Value};
+use crate::colony::uniform;
 use crate::experiment::tune::file::RaceFile;
 use rand::SeedableRng;
 use serde_json::json;
@@ -49,7 +49,7 @@ fn synthetic(path: &std::path::Path, finish: bool) {
         "seed": 1,
         "first_test": 5,
     });
-    let mut f = RaceFile::create(path, &inputs).unwrap();
+    let mut f = RaceFile::create(path, &inputs, false).unwrap();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
     let mut entrants = Vec::new();
     for id in 0..60 {
@@ -185,7 +185,7 @@ fn a_tiny_tune_reads_back_with_its_races_and_its_winner() {
     let spec = TuneSpec::new(vec!["beta".into(), "dead_end".into(), "rho".into()], 150, 2);
     let space = Space::new(&spec.params, &base).unwrap();
     let path = scratch("tune.jsonl");
-    let file = RaceFile::create(&path, &inputs(&instances, &space, &spec)).unwrap();
+    let file = RaceFile::create(&path, &inputs(&instances, &space, &spec), false).unwrap();
     let mut bench = Bench::new(&instances, spec.seed, crate::experiment::Control::none());
     bench.record(file, Default::default());
     let t = tune(&mut bench, &space, &spec).unwrap();
@@ -214,4 +214,47 @@ fn a_tiny_tune_reads_back_with_its_races_and_its_winner() {
         }
     }
     assert_eq!(a.runs, t.runs_used);
+}
+
+#[test]
+fn a_stopped_and_resumed_tune_records_each_race_end_once() {
+    use crate::experiment::tune::{Bench, Space, TuneError, TuneSpec, inputs, tune};
+    let instances = [crate::experiment::testing::paper20()];
+    let mut base = crate::experiment::testing::small("msaaco");
+    base.params.ants = 6;
+    base.params.iterations = 6;
+    let spec = TuneSpec::new(vec!["beta".into(), "rho".into()], 150, 4);
+    let space = Space::new(&spec.params, &base).unwrap();
+    let path = scratch("resumed.jsonl");
+    let inputs = inputs(&instances, &space, &spec);
+    let control = crate::experiment::Control::none();
+    let mut bench = Bench::new(&instances, spec.seed, control);
+    bench.record(
+        RaceFile::create(&path, &inputs, false).unwrap(),
+        Default::default(),
+    );
+    bench.stop_after = Some(90);
+    assert!(matches!(
+        tune(&mut bench, &space, &spec),
+        Err(TuneError::Stopped { .. })
+    ));
+    drop(bench);
+    let held = load(&path).unwrap().races.len();
+    assert!(held >= 1, "a race ended before the stop");
+    let resume = || {
+        let (file, journal) = RaceFile::resume(&path, &inputs, &instances).unwrap();
+        let mut bench = Bench::new(&instances, spec.seed, control);
+        bench.record(file, journal);
+        tune(&mut bench, &space, &spec).unwrap()
+    };
+    let t = resume();
+    let a = load(&path).unwrap();
+    assert!(a.finished);
+    assert_eq!(a.races.len(), t.races.len() + usize::from(t.post.is_some()));
+    let numbers: Vec<usize> = a.races.iter().map(|r| r.race).collect();
+    assert_eq!(numbers, (1..=a.races.len()).collect::<Vec<_>>());
+    // Resuming the finished race (to print its report again) writes nothing.
+    let before = std::fs::read(&path).unwrap();
+    resume();
+    assert_eq!(std::fs::read(&path).unwrap(), before);
 }
