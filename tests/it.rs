@@ -24,6 +24,7 @@ mod maps_found;
 mod movingai;
 mod paper_claims;
 mod parsers_fuzz;
+mod race_cli;
 mod race_file_props;
 mod readme_keys;
 mod registry_panel;

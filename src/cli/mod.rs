@@ -8,6 +8,7 @@ pub mod completions;
 pub mod man;
 pub mod merge;
 pub mod path;
+pub mod race;
 pub mod render;
 pub mod replay;
 pub mod report;
