@@ -179,7 +179,9 @@ fn trials_sweep_compare_and_tune_record_what_ran() {
     assert_eq!(c["map"]["hash"], sha256sum("maps/paper20.txt").as_str());
 
     let out = scratch("cli_records").join("tuned-records.ron");
-    let _ = std::fs::remove_file(scratch("cli_records").join("tuned-records.race.jsonl")); // a stale race
+    // A stale race and winner of an earlier run (a tune replaces them only with --force).
+    let _ = std::fs::remove_file(scratch("cli_records").join("tuned-records.race.jsonl"));
+    let _ = std::fs::remove_file(&out);
     let out_s = out.display().to_string();
     let r = json(&antlab(&small(&[
         "tune",
@@ -268,7 +270,9 @@ fn a_closed_stdout_ends_every_command_quietly() {
         .join("tuned-pipe.ron")
         .display()
         .to_string();
-    let _ = std::fs::remove_file(scratch("cli_records").join("tuned-pipe.race.jsonl")); // a stale race
+    // A stale race and winner of an earlier run (a tune replaces them only with --force).
+    let _ = std::fs::remove_file(scratch("cli_records").join("tuned-pipe.race.jsonl"));
+    let _ = std::fs::remove_file(&out);
     let log = scratch("cli_records")
         .join("race-pipe.txt")
         .display()

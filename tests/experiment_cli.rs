@@ -277,7 +277,9 @@ fn compare_lists_every_baseline_and_preset() {
 fn tune_writes_a_preset_the_workbench_loads_and_a_log() {
     let out = scratch("experiment_cli").join("tuned.ron");
     let log = scratch("experiment_cli").join("race.txt");
-    let _ = std::fs::remove_file(scratch("experiment_cli").join("tuned.race.jsonl")); // a stale race
+    // A stale race and winner of an earlier run (a tune replaces them only with --force).
+    let _ = std::fs::remove_file(scratch("experiment_cli").join("tuned.race.jsonl"));
+    let _ = std::fs::remove_file(&out);
     let (out_s, log_s) = (out.display().to_string(), log.display().to_string());
     let o = antlab(&with_small(&[
         "tune",
