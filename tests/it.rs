@@ -38,6 +38,8 @@ mod tui_e2e;
 mod tui_files;
 mod tui_guided;
 mod tui_input;
+mod tui_inspector;
+mod tui_live_edits;
 mod tui_panels;
 mod tui_presets;
 mod tui_pty;

@@ -9,7 +9,7 @@ use crate::common::tui::{app_on_with, frame_at};
 use antlab::preset::Preset;
 use antlab::tui::app::AppSetup;
 use antlab::tui::effect::Effect;
-use antlab::tui::jobs::{Flags, JobEvent, spawn_thread};
+use antlab::tui::jobs::{Flags, JobEvent};
 use antlab::tui::{Action, App, Command, Event};
 use ratatui::crossterm::event::KeyCode;
 use serde_json::Value;
@@ -206,19 +206,7 @@ fn snapshot_verdict_table_at_160x50() {
 /// Runs the effects the event loop would for this test: jobs on their threads (reporting
 /// into `tx` as [`Event::Job`]), cancels; nothing else is asked for here.
 fn host(effects: Vec<Effect>, flags: &mut Flags, tx: &mpsc::Sender<Event>) {
-    for e in effects {
-        match e {
-            Effect::Spawn(job) => {
-                let flag = flags.add(job.id);
-                let tx = tx.clone();
-                spawn_thread(job, flag, move |ev| {
-                    let _ = tx.send(Event::Job(ev));
-                });
-            }
-            Effect::Cancel(id) => flags.cancel(id),
-            _ => {}
-        }
-    }
+    crate::common::tui::host_jobs(effects, flags, tx);
 }
 
 #[test]

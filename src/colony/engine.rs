@@ -102,6 +102,8 @@ pub enum ColonyError {
     BadTarget(Pos),
     #[error(transparent)]
     Param(#[from] super::params::ParamError),
+    #[error("a live edit keeps the map's size: {0}×{1} is not {2}×{3}")]
+    EditedSize(usize, usize, usize, usize),
 }
 
 /// Ants are spread over threads only when the rest of an iteration is expected to take at
@@ -624,6 +626,87 @@ impl Colony {
         }
         self.q0 = self.q0_for(self.done + 1);
         Ok(false)
+    }
+
+    /// The map edited while the run goes on (a live edit, SPEC 3 "Reproducibility": a
+    /// replay makes it at the same position): the iteration, its ants and random streams,
+    /// the statistics and the best paths so far are kept, and so is the pheromone of every
+    /// edge that is still a move ([`Pheromone::carried_over`]: edges into new obstacles
+    /// drop, edges new to the map start at their initial τ). The ant walking (if any)
+    /// starts again from S, with its stream from the start, when it stands on a cell that
+    /// changed; the others walk on, on the new map's moves (an ant already done keeps its
+    /// path, and deposits on the edges of it that are still moves). `grid` must have the
+    /// map's size; S and T stay where they are. Returns the ants restarted.
+    pub fn edit_map(&mut self, grid: &Grid) -> Result<Vec<usize>, ColonyError> {
+        let (old, new) = (
+            (self.grid.rows(), self.grid.cols()),
+            (grid.rows(), grid.cols()),
+        );
+        if old != new {
+            return Err(ColonyError::EditedSize(new.0, new.1, old.0, old.1));
+        }
+        let mut fresh = Colony::new(
+            grid,
+            self.start,
+            self.target,
+            self.config.clone(),
+            self.seed,
+        )?;
+        let ends = (self.start, self.target);
+        let nonuniform = self.config.strategies.nonuniform_pheromone;
+        fresh.pheromone =
+            Pheromone::carried_over(&self.pheromone, grid, &fresh.nb, ends, nonuniform);
+        let changed = |c: CellIndex| self.grid.blocked()[c] != grid.blocked()[c];
+        let mut restarted = Vec::new();
+        for (i, a) in self.ants.iter_mut().enumerate() {
+            if a.status() == AntStatus::Walking && changed(a.position()) {
+                a.reset(self.start_cell);
+                restarted.push(i);
+            }
+        }
+        // Every field named, so that a new one has to be placed here: kept or rebuilt.
+        let Colony {
+            grid: _,
+            nb: _,
+            start: _,
+            target: _,
+            start_cell: _,
+            target_cell: _,
+            config: _,
+            seed: _,
+            streams,
+            heuristic: _,
+            pheromone: _,
+            guidance: _,
+            done,
+            in_iteration,
+            iteration_total,
+            iteration_ants,
+            q0,
+            ants,
+            current,
+            marks,
+            best,
+            iteration_best,
+            stats,
+            moves,
+            moves_at_begin,
+            views,
+            eager_updates,
+            ahead: _,
+            peaks: _,
+            last_moves,
+            parallel_min_moves,
+        } = std::mem::replace(self, fresh);
+        (self.streams, self.done, self.in_iteration) = (streams, done, in_iteration);
+        (self.iteration_total, self.iteration_ants, self.q0) =
+            (iteration_total, iteration_ants, q0);
+        (self.ants, self.current, self.marks) = (ants, current, marks);
+        (self.best, self.iteration_best, self.stats) = (best, iteration_best, stats);
+        (self.moves, self.moves_at_begin, self.views) = (moves, moves_at_begin, views);
+        (self.eager_updates, self.last_moves) = (eager_updates, last_moves);
+        self.parallel_min_moves = parallel_min_moves;
+        Ok(restarted)
     }
 
     /// Starts over from iteration 1 with `seed` (same map and configuration): the run is

@@ -16,15 +16,17 @@ use super::command::Answer;
 use super::ctx::{Ctx, Outbox, job_running};
 use super::effect::{self, Effect, Host, Inline, TerminalEffect, Written};
 use super::export;
-use super::jobs::{JobEvent, JobResult};
+use super::jobs::{JobEvent, JobResult, REBUILD_JOB};
 use super::keymap::{Key, Keymap, Scope};
 use super::layout::{Areas, Viewport, help_layout, param_at};
 use super::mode::{Listing, Mode, PickerKind, PresetEntry, Prompt, PromptKind, Question};
 use super::model::baselines::Baselines;
 use super::model::bench::{self, Bench, Deaths};
 use super::model::guided::Guided;
+use super::model::inspector::Inspect;
 use super::model::log::Log;
 use super::model::preset::{LoadedPreset, transitions};
+use super::model::rebuild::BACKGROUND_CELLS;
 use super::model::reference::MapView;
 use super::model::timeline::{Goal, Replayed};
 use super::model::verdict::{VerdictInputs, VerdictResult};
@@ -670,6 +672,15 @@ impl App {
             Command::Redraw => self.effect(Effect::Terminal(TerminalEffect::Redraw)),
             Command::Help => self.ui.open_help(),
             Command::CloseHelp | Command::CloseVerdict => self.ui.close_popup(),
+            Command::Inspect => self.inspect(None),
+            Command::ToggleLiveEdits => {
+                let on = self.bench.toggle_live_edits();
+                self.ui.say(if on {
+                    "live edits on: an edit keeps the pheromone and the iteration (only ants on changed cells restart)"
+                } else {
+                    "live edits off: an edit restarts the run on the new map (same seed)"
+                });
+            }
             Command::HelpScroll(d) => {
                 let (w, h) = self.ui.size;
                 let max = help_layout(Rect::new(0, 0, w, h), &self.keymap.help_rows()).max_scroll();
@@ -779,13 +790,32 @@ impl App {
 
     // ----- what one component's change means for the others ------------------------
 
-    /// Builds the colonies again if the map changed, and plans the baselines anew in the
-    /// background.
+    /// Builds the colonies again if the map changed, now (a rebuild under way in the
+    /// background is replaced: what follows acts on the colony of the map shown), and
+    /// plans the baselines anew in the background.
     fn sync(&mut self) {
+        let pending = job_running(&self.ui, REBUILD_JOB);
+        if !self.workspace.take_stale() && !pending {
+            return;
+        }
+        if pending {
+            cx!(self).cancel_jobs_named(REBUILD_JOB);
+        }
+        self.bench.rebuild(&self.workspace, cx!(self));
+        self.replan_baselines();
+    }
+
+    /// [`App::sync`] for a frame: on a large map the colonies are rebuilt in the
+    /// background (the colony waits for it, the frame does not).
+    fn sync_in_frame(&mut self) {
+        if self.workspace.grid().len() <= BACKGROUND_CELLS {
+            return self.sync();
+        }
         if !self.workspace.take_stale() {
             return;
         }
-        self.bench.rebuild(&self.workspace, cx!(self));
+        cx!(self).cancel_jobs_named(REBUILD_JOB);
+        self.bench.rebuild_in_background(&self.workspace, cx!(self));
         self.replan_baselines();
     }
 
@@ -1006,10 +1036,12 @@ impl App {
 
     // ----- running ------------------------------------------------------------------
 
-    /// One frame passed: rebuild on an edited map, and run within the budget.
+    /// One frame passed: rebuild on an edited map, and run within the budget (in edit mode
+    /// too with live edits on).
     fn tick(&mut self) {
-        self.sync();
-        if !self.ui.running() || self.ui.mode.is_editing() {
+        self.sync_in_frame();
+        let editing = self.ui.mode.is_editing() && !self.bench.live_edits();
+        if !self.ui.running() || editing || job_running(&self.ui, REBUILD_JOB) {
             return;
         }
         let (speed, now) = (self.ui.speed(), self.scene().guided_for());
@@ -1026,8 +1058,13 @@ impl App {
 
     /// One move, ant or iteration now.
     fn step_now(&mut self, grain: Grain) {
-        self.sync();
-        if self.ui.mode.is_editing() {
+        self.sync_in_frame();
+        if job_running(&self.ui, REBUILD_JOB) {
+            self.ui
+                .say(format!("{REBUILD_JOB}: a moment, then the colony steps"));
+            return;
+        }
+        if self.ui.mode.is_editing() && !self.bench.live_edits() {
             self.ui.warn(format!(
                 "leave edit mode ({}) to step the colony",
                 self.key(Command::ToggleEdit)
@@ -1101,7 +1138,7 @@ impl App {
 
     /// Whether the colony may start running now; says why not when it may not.
     fn may_run(&mut self) -> bool {
-        if self.ui.mode.is_editing() {
+        if self.ui.mode.is_editing() && !self.bench.live_edits() {
             self.ui.warn(format!(
                 "leave edit mode ({}) to run the colony",
                 self.key(Command::ToggleEdit)
@@ -1218,16 +1255,25 @@ impl App {
         self.ui.editor.drag = None;
         if !self.ui.mode.is_editing() {
             self.ui.mode = Mode::Edit;
-            self.ui.run = Run::Paused;
             let c = self.ui.editor.cursor;
             self.ensure_visible(c);
-            self.ui.say(format!(
-                "edit mode: {} — each edit restarts the run on the new map (same seed)",
-                self.workspace.cursor_info(c)
-            ));
+            if self.bench.live_edits() {
+                self.ui.say(format!(
+                    "edit mode: {} — live edits: the run goes on on the edited map ({} turns them off)",
+                    self.workspace.cursor_info(c),
+                    self.key(Command::ToggleLiveEdits)
+                ));
+            } else {
+                self.ui.run = Run::Paused;
+                self.ui.say(format!(
+                    "edit mode: {} — each edit restarts the run on the new map (same seed; {} keeps τ instead)",
+                    self.workspace.cursor_info(c),
+                    self.key(Command::ToggleLiveEdits)
+                ));
+            }
         } else {
             self.ui.mode = Mode::Normal;
-            self.sync();
+            self.sync_in_frame();
             self.ui.say(if self.workspace.is_dirty() {
                 format!(
                     "left edit mode: unsaved edits ({} saves)",
@@ -1236,6 +1282,33 @@ impl App {
             } else {
                 "left edit mode".to_string()
             });
+        }
+    }
+
+    /// The inspector on `cell` (a click), or the key: open on the moving ant's cell,
+    /// following it, or close.
+    fn inspect(&mut self, cell: Option<Pos>) {
+        match (cell, self.ui.inspect) {
+            (Some(c), _) => {
+                self.ui.inspect = Some(Inspect::Cell(c));
+                self.ui.say(format!(
+                    "inspecting {} ({} closes; press {} to edit the map, then click and drag to paint)",
+                    self.workspace.cursor_info(c),
+                    self.key(Command::Inspect),
+                    self.key(Command::ToggleEdit)
+                ));
+            }
+            (None, Some(_)) => {
+                self.ui.inspect = None;
+                self.ui.say("inspector closed");
+            }
+            (None, None) => {
+                self.ui.inspect = Some(Inspect::MovingAnt);
+                self.ui.say(format!(
+                    "inspecting the moving ant's cell (follows it; a click picks another; {} closes)",
+                    self.key(Command::Inspect)
+                ));
+            }
         }
     }
 
@@ -1308,6 +1381,7 @@ impl App {
                 self.ui.say("cancelled");
             }
             Mode::Help { .. } | Mode::Verdict { .. } => self.ui.close_popup(),
+            Mode::Edit | Mode::Normal if self.ui.inspect.is_some() => self.ui.inspect = None,
             Mode::Edit => self.toggle_edit(),
             Mode::Normal => {
                 if let Some(what) = cx!(self).cancel_newest_job() {
@@ -1529,6 +1603,7 @@ impl App {
                 }
                 let on_chart = super::view::chart_iteration_at(&self.scene(), areas.chart, x, y);
                 if let Some(k) = on_chart.filter(|_| self.ui.mode == Mode::Normal) {
+                    self.ui.inspect = Some(Inspect::Iteration(k));
                     self.go_to_iteration(k);
                     return;
                 }
@@ -1536,10 +1611,7 @@ impl App {
                     return;
                 };
                 if self.ui.mode != Mode::Edit {
-                    self.ui.say(format!(
-                        "{cell}: press {} to edit the map, then click and drag to paint",
-                        self.key(Command::ToggleEdit)
-                    ));
+                    self.inspect(Some(cell));
                     return;
                 }
                 let erase = erase || self.ui.editor.eraser;
@@ -1673,6 +1745,9 @@ impl App {
             }
             JobResult::Verdict(v) => self.bench.reference_mut().verdict_finished(*v, cx!(self)),
             JobResult::Travelled(r) => self.travelled(*r),
+            JobResult::Rebuilt(r) => {
+                self.bench.rebuilt(*r, &self.workspace, cx!(self));
+            }
             JobResult::Failed(why) => self.ui.warn(why),
             JobResult::Cancelled => {}
         }

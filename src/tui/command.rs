@@ -94,6 +94,10 @@ pub enum Command {
     VerdictSeeds,
     /// Close the verdict table.
     CloseVerdict,
+    /// Open the inspector on the moving ant's cell, or close it.
+    Inspect,
+    /// Keep the pheromone and the iteration when the map is edited (or rebuild on it).
+    ToggleLiveEdits,
     // Edit mode.
     MoveCursor(i32, i32),
     ToggleObstacle,

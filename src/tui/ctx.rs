@@ -142,7 +142,12 @@ impl<'a> Ctx<'a> {
 
     /// Cancels the newest job still running; what it was, if any.
     pub fn cancel_newest_job(&mut self) -> Option<&'static str> {
-        let j = self.ui.jobs.iter().rev().find(|j| !j.cancelling)?;
+        let j = self
+            .ui
+            .jobs
+            .iter()
+            .rev()
+            .find(|j| !j.cancelling && j.what != crate::tui::jobs::REBUILD_JOB)?;
         let (id, what) = (j.id, j.what);
         self.cancel_job(id);
         Some(what)

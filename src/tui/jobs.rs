@@ -16,6 +16,10 @@ use crate::search::SearchResult;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+/// What the status line calls the rebuild of the colonies on an edited large map. Esc
+/// does not cancel it: the colony must run on the map shown, and it takes a moment.
+pub const REBUILD_JOB: &str = "rebuilding the colony on the edited map";
+
 /// Which job a report is about.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct JobId(pub u64);
@@ -64,6 +68,8 @@ pub enum JobResult {
     Verdict(Box<super::model::verdict::VerdictResult>),
     /// The run replayed to where a jump in it goes.
     Travelled(Box<super::model::timeline::Replayed>),
+    /// The colonies on an edited map.
+    Rebuilt(Box<super::model::rebuild::Rebuilt>),
     /// The job could not do its work: why, in a line for the status line.
     Failed(String),
     /// The job saw its cancel flag and stopped.

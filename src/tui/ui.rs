@@ -9,6 +9,7 @@
 use super::action::Speed;
 use super::jobs::Running;
 use super::mode::{Mode, Picker, PickerKind, Prompt, PromptKind, Question};
+use super::model::inspector::Inspect;
 pub use super::overlay::{Overlay, Overlays};
 pub use super::viewport::View;
 use crate::grid::Pos;
@@ -69,6 +70,8 @@ pub struct Ui {
     pub interactive: bool,
     /// The mouse is captured (clicks paint); off, the terminal selects text.
     pub mouse: bool,
+    /// The inspector, when open (over the map; the keys act as without it).
+    pub inspect: Option<Inspect>,
     pub quit: bool,
 }
 
@@ -93,6 +96,7 @@ impl Ui {
             color: true,
             interactive: true,
             mouse: true,
+            inspect: None,
             quit: false,
         }
     }

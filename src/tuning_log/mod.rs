@@ -180,6 +180,15 @@ pub struct MapChange {
     pub text: Option<String>,
     /// [`canonical_hash`] of the map after the change.
     pub hash: String,
+    /// A live edit: the run went on on the edited map, its pheromone and iteration kept
+    /// (`Colony::edit_map`); otherwise it started over on it. Written only when true, so
+    /// that a log without live edits reads as before.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub live: bool,
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 /// What happened.
@@ -414,7 +423,8 @@ impl Change {
     /// [`Config::needs_restart`]).
     pub fn restarts(&self) -> bool {
         match self {
-            Change::Restart { .. } | Change::Map(_) => true,
+            Change::Restart { .. } => true,
+            Change::Map(m) => !m.live,
             Change::Set { params, .. } => params.iter().any(|p| {
                 p.checked().is_ok_and(|(spec, old, new)| {
                     spec.effect == registry::Effect::Restart && old != new

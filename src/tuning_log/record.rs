@@ -95,16 +95,18 @@ impl Recorder {
     }
 
     /// The colony was rebuilt at `at` on this map (edited, reloaded or another one),
-    /// called `name`, with the file `path`. Logged even when no cell differs (an edit
-    /// undone within a frame): the rebuild restarted the run all the same.
+    /// called `name`, with the file `path`; or, `live`, the map was edited under the run
+    /// going on. Logged even when no cell differs (an edit undone within a frame): the
+    /// rebuild restarted the run all the same.
+    #[allow(clippy::too_many_arguments)]
     pub fn map(
         &mut self,
         at: Position,
         grid: &Grid,
-        start: Pos,
-        target: Pos,
+        (start, target): (Pos, Pos),
         name: &str,
         path: Option<PathBuf>,
+        live: bool,
     ) {
         let old = &self.problem;
         let same_size = old.grid().rows() == grid.rows() && old.grid().cols() == grid.cols();
@@ -125,11 +127,12 @@ impl Recorder {
             text: (!same_size).then(|| map.to_text()),
             cells,
             hash: canonical_hash(&map),
+            live,
         };
         change
             .apply(&mut self.problem)
             .expect("a map the workbench runs on is a valid change");
-        self.push(at, Change::Map(change), true);
+        self.push(at, Change::Map(change), !live);
     }
 
     /// Every entry so far.

@@ -76,6 +76,13 @@ pub fn replay(f: &LogFile, dir: Option<&Path>) -> Result<Replayed, SourceError> 
                     .map_err(|e| f.error_at(&here(&[Step::Field("params")]), e.to_string()))?;
             }
             Change::Restart { seed } => colony.restart(*seed),
+            Change::Map(m) if m.live => {
+                m.apply(&mut problem)
+                    .map_err(|e| f.error_at(&here(&[Step::Field("change")]), e))?;
+                colony
+                    .edit_map(problem.grid())
+                    .map_err(|e| f.error_at(&here(&[Step::Field("change")]), e.to_string()))?;
+            }
             Change::Map(m) => {
                 m.apply(&mut problem)
                     .map_err(|e| f.error_at(&here(&[Step::Field("change")]), e))?;

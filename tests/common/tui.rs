@@ -138,3 +138,26 @@ pub fn run_to_end(a: &mut App) {
     }
     panic!("the run did not finish");
 }
+
+/// Runs `effects` the way the event loop does for jobs: each on its own thread, reporting
+/// on `tx` (cancels set the job's flag); the other effects are dropped.
+pub fn host_jobs(
+    effects: Vec<antlab::tui::effect::Effect>,
+    flags: &mut antlab::tui::jobs::Flags,
+    tx: &std::sync::mpsc::Sender<Event>,
+) {
+    use antlab::tui::effect::Effect;
+    for e in effects {
+        match e {
+            Effect::Spawn(job) => {
+                let flag = flags.add(job.id);
+                let tx = tx.clone();
+                antlab::tui::jobs::spawn_thread(job, flag, move |ev| {
+                    let _ = tx.send(Event::Job(ev));
+                });
+            }
+            Effect::Cancel(id) => flags.cancel(id),
+            _ => {}
+        }
+    }
+}

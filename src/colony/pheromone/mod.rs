@@ -180,6 +180,41 @@ impl Pheromone {
         }
     }
 
+    /// The pheromone of an edited map (a live edit): every edge a move may take both before
+    /// and after keeps its τ as of now, an edge into a new obstacle drops (0: no move takes
+    /// it), and an edge new to the map (into or out of a cell freed) starts at its initial
+    /// τ. The bounds in force stay in force. Every edge is stored: `old`'s lazy record of
+    /// past updates does not carry over.
+    pub fn carried_over(
+        old: &Pheromone,
+        grid: &Grid,
+        nb: &Neighbourhood,
+        ends: (Pos, Pos),
+        nonuniform: bool,
+    ) -> Pheromone {
+        let mut p = Pheromone::build(grid, nb, ends, nonuniform, old.alpha, true);
+        for cell in 0..p.masks.len().min(old.masks.len()) {
+            let kept = p.masks[cell] & old.masks[cell];
+            if kept == 0 {
+                continue;
+            }
+            let edges = old.current(cell);
+            let tau = &mut p.tau.get_mut()[cell * 8..cell * 8 + 8];
+            for (d, (t, &e)) in tau.iter_mut().zip(&edges).enumerate() {
+                if kept & (1 << d) != 0 {
+                    *t = e;
+                }
+            }
+            p.refresh_alpha(cell);
+        }
+        p.limits = old.limits;
+        #[cfg(any(test, debug_assertions))]
+        {
+            p.twin = eager::EagerTwin::of(&p);
+        }
+        p
+    }
+
     /// Whether some cells' initial τ is not stored yet (see [`Pheromone::store_initial`]).
     pub fn unstored(&self) -> bool {
         self.unstored

@@ -163,6 +163,7 @@ pub const TABLE: &[Section] = &[
             row("ants", &["a"], Command::Toggle(Overlay::Ants), "ants: walking, dead, the moving one").hint(6, "layers"),
             row("candidates", &["c"], Command::Toggle(Overlay::Candidates), "the moving ant's candidates, chance %").hint(6, "layers"),
             row("baseline", &["o"], Command::CycleBaseline, "cycle a baseline path (A*, JPS, …)").hint(6, "layers"),
+            row("inspect", &["I"], Command::Inspect, "inspect the moving ant's cell / close").hint(8, "inspect"),
             row("zoom", &["z"], Command::Zoom, "zoom: 2 or 1 characters per cell"),
             row("page_up", &["pgup"], Command::Scroll(-10, 0), "scroll the map by a page"),
             row("page_down", &["pgdn"], Command::Scroll(10, 0), "scroll the map by a page"),
@@ -187,6 +188,7 @@ pub const TABLE: &[Section] = &[
         scope: Scope::Screen,
         rows: &[
             row("edit", &["e"], Command::ToggleEdit, "enter / leave edit mode").hint(1, "edit"),
+            row("live_edits", &["F"], Command::ToggleLiveEdits, "live map edits (keep τ, no restart)").hint(8, "live"),
             row("help", &["?", "f1"], Command::Help, "this help").hint(0, "help"),
             row("messages", &["v"], Command::Messages, "every message so far, in full").hint(9, "messages"),
             row("tuning_log", &["T"], Command::TuningLog, "tuning log: each change, where applied").hint(9, "log"),

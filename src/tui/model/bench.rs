@@ -12,15 +12,17 @@
 
 use super::log::Log;
 use super::preset::LoadedPreset;
+use super::rebuild::{Rebuilt, Work};
 use super::reference::Reference;
-pub use super::timeline::Deaths;
 use super::timeline::{self, Goal, Origin, Replayed};
+pub use super::timeline::{Deaths, Visits};
 use super::travel::Travel;
 use super::workspace::Workspace;
 use crate::colony::registry::{self, Value};
 use crate::colony::{Colony, ColonyError, Config, Grain};
 use crate::tui::action::{Command, Speed};
 use crate::tui::ctx::Ctx;
+use crate::tui::jobs::{JobResult, REBUILD_JOB};
 use crate::tuning_log::Position;
 use std::time::{Duration, Instant};
 
@@ -47,8 +49,16 @@ pub struct Bench {
     log: Log,
     pace: Pace,
     deaths: Deaths,
+    visits: Visits,
     /// The run's history, for going back in it (and forward again).
     travel: Travel,
+    /// An edit of the map keeps the pheromone and the iteration (a live edit).
+    live: bool,
+    /// Where the last live edit of this run was made, and whether between iterations:
+    /// going back stops there (the map before it is not the one shown).
+    floor: Option<(Position, bool)>,
+    /// Rebuilds asked for so far (the token of the newest).
+    rebuilds: u64,
 }
 
 impl Bench {
@@ -60,7 +70,11 @@ impl Bench {
             log,
             pace: Pace::default(),
             deaths: Deaths::default(),
+            visits: Visits::default(),
             travel: Travel::new(origin),
+            live: false,
+            floor: None,
+            rebuilds: 0,
         }
     }
 
@@ -100,6 +114,11 @@ impl Bench {
         &self.deaths
     }
 
+    /// Where this run's ants went so far (the iterations finished).
+    pub fn visits(&self) -> &Visits {
+        &self.visits
+    }
+
     /// Where B is in its run now.
     pub fn position(&self) -> Position {
         Position::of(&self.colony)
@@ -126,6 +145,8 @@ impl Bench {
     fn measures_reset(&mut self, cx: &mut Ctx) {
         self.pace = Pace::default();
         self.deaths = Deaths::default();
+        self.visits = Visits::default();
+        self.floor = None;
         self.travel.began(origin(&self.colony, &self.log), cx);
         cx.run_restarted();
     }
@@ -139,29 +160,111 @@ impl Bench {
         self.measures_reset(cx);
     }
 
-    /// B (and A) built again on the workspace's map as it is now, same settings and seed;
-    /// logged as a map edit.
-    pub fn rebuild(&mut self, ws: &Workspace, cx: &mut Ctx) {
-        let at = self.position();
+    /// Whether an edit of the map keeps the pheromone and the iteration.
+    pub fn live_edits(&self) -> bool {
+        self.live
+    }
+
+    /// Live edits on or off; whether they are on now.
+    pub fn toggle_live_edits(&mut self) -> bool {
+        self.live = !self.live;
+        self.live
+    }
+
+    /// What a rebuild on the workspace's map needs: a live edit when live edits are on and
+    /// the map keeps its size, S and T; else B (and A) built anew, same settings and seed.
+    fn rebuild_work(&mut self, ws: &Workspace) -> Work {
+        self.rebuilds += 1;
+        let c = &self.colony;
         let ends = (ws.start(), ws.target());
-        match Colony::new(
-            ws.grid(),
-            ends.0,
-            ends.1,
-            self.colony.config().clone(),
-            self.colony.seed(),
-        ) {
-            Ok(c) => {
-                self.colony = c;
-                self.log
-                    .map(at, ws.grid(), ends, ws.name(), ws.path().map(Into::into));
-                self.reference
-                    .rebuild(ws.grid(), ends, self.colony.seed(), cx);
-            }
-            // S and T are kept free by every edit, so this cannot happen; say so if it does.
-            Err(e) => cx.warn(format!("cannot run on this map: {e}")),
+        let (g, h) = (ws.grid(), c.grid());
+        let same = (g.rows(), g.cols(), ends) == (h.rows(), h.cols(), (c.start(), c.target()));
+        Work {
+            token: self.rebuilds,
+            grid: g.clone(),
+            ends,
+            config: c.config().clone(),
+            a_config: self.reference.config().cloned(),
+            seed: c.seed(),
+            live: (self.live && same).then(|| (c.clone(), self.reference.colony().cloned())),
         }
-        self.measures_reset(cx);
+    }
+
+    /// B (and A) on the workspace's map as it is now, within the frame (see
+    /// [`Bench::rebuilt`]).
+    pub fn rebuild(&mut self, ws: &Workspace, cx: &mut Ctx) {
+        let work = self.rebuild_work(ws);
+        self.rebuilt(work.run(), ws, cx);
+    }
+
+    /// [`Bench::rebuild`] as a background job (a large map): B waits for it, the frame
+    /// does not.
+    pub fn rebuild_in_background(&mut self, ws: &Workspace, cx: &mut Ctx) {
+        let work = self.rebuild_work(ws);
+        cx.spawn(REBUILD_JOB, move |_| {
+            JobResult::Rebuilt(Box::new(work.run()))
+        });
+    }
+
+    /// A rebuild came: B (and A) run on its map from now on, and the change is logged —
+    /// built anew (a new run, same seed) or a live edit (the run goes on). False when a
+    /// newer rebuild was asked for since (this one is dropped).
+    pub fn rebuilt(&mut self, r: Rebuilt, ws: &Workspace, cx: &mut Ctx) -> bool {
+        if r.token != self.rebuilds {
+            return false;
+        }
+        let at = self.position();
+        let file = (ws.name(), ws.path().map(Into::into));
+        let b = match r.b {
+            Ok(b) => b,
+            // S and T are kept free by every edit, so this cannot happen; say so if it does.
+            Err(e) => {
+                cx.warn(format!("cannot run on this map: {e}"));
+                return true;
+            }
+        };
+        self.colony = b;
+        self.reference.install(r.a, cx);
+        self.log.map(at, &r.grid, r.ends, file, r.live.is_some());
+        let Some(restarted) = r.live else {
+            self.measures_reset(cx);
+            return true;
+        };
+        self.floor = Some((at, !self.colony.in_iteration()));
+        self.pace = Pace::default();
+        let dropped = self.travel.changed();
+        let ants = match restarted.as_slice() {
+            [] => String::new(),
+            [a] => format!(
+                "; ant {} stood on a changed cell and starts again from S",
+                a + 1
+            ),
+            many => format!("; {} ants on changed cells start again from S", many.len()),
+        };
+        cx.say(format!(
+            "live edit at {at}: pheromone and iteration kept, edges into new walls dropped{ants}{}",
+            dropped_note(dropped)
+        ));
+        true
+    }
+
+    /// Whether going to `goal` stays after the last live edit of the run (the map before
+    /// it is not the one shown); else why not.
+    fn after_floor(&self, goal: Goal) -> Result<(), String> {
+        let Some((at, between)) = self.floor else {
+            return Ok(());
+        };
+        let ok = match goal {
+            Goal::At(p) => p.moves >= at.moves,
+            Goal::EndOf(k) => k >= at.iteration || (between && k + 1 == at.iteration),
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(format!(
+                "refused: the map was edited live at {at}; going back stops there (the map before it is not the one shown)"
+            ))
+        }
     }
 
     /// Applies a validated configuration to B: live for numbers, a restart with the same
@@ -295,6 +398,7 @@ impl Bench {
         let ended = self.colony.iterations_done() > before;
         if ended {
             self.deaths.count(&self.colony);
+            self.visits.count(&self.colony);
             on_iteration(&self.colony);
         }
         if stepped {
@@ -309,7 +413,9 @@ impl Bench {
     fn make_due(&mut self) {
         let here = self.position();
         while let Some(e) = self.travel.take_due(here) {
-            if timeline::apply(&e.change, &mut self.colony).is_err() {
+            let mut problem = self.log.recorder().problem().clone();
+            let a = self.reference.colony_mut();
+            if timeline::apply(&e.change, &mut problem, &mut self.colony, a).is_err() {
                 // Cannot happen (they were made in this very run): the history ends here.
                 self.travel.changed();
                 break;
@@ -324,6 +430,10 @@ impl Bench {
     /// Goes to `goal` in the run: a replay from its start in the background (see
     /// [`super::travel`]).
     pub fn travel_to(&mut self, goal: Goal, cx: &mut Ctx) {
+        if let Err(why) = self.after_floor(goal) {
+            cx.warn(why);
+            return;
+        }
         let a = self.reference.config().cloned();
         self.travel
             .jump(goal, &self.colony, a.as_ref(), self.log.recorder(), cx);
@@ -340,6 +450,7 @@ impl Bench {
             self.reference.travelled(a);
         }
         self.deaths = r.deaths;
+        self.visits = r.visits;
         self.pace = Pace::default();
         true
     }

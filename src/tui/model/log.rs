@@ -64,16 +64,17 @@ impl Log {
         self.recorder.restart(at, seed);
     }
 
-    /// The colony was rebuilt on the map as it is now (at `at` of the run before).
+    /// The colony was rebuilt on the map as it is now (at `at` of the run before), or
+    /// (`live`) the map was edited under the run.
     pub fn map(
         &mut self,
         at: Position,
         grid: &Grid,
-        (start, target): (Pos, Pos),
-        name: &str,
-        path: Option<PathBuf>,
+        ends: (Pos, Pos),
+        (name, path): (&str, Option<PathBuf>),
+        live: bool,
     ) {
-        self.recorder.map(at, grid, start, target, name, path);
+        self.recorder.map(at, grid, ends, name, path, live);
     }
 
     /// The log up to `at`, the preset named as results name it now.

@@ -11,7 +11,10 @@
 //!   recorded beside it: the [`reference`] A (and the [`verdict`] of B against it) and the
 //!   tuning [`log`].
 //! - [`preset`]: the preset loaded, saved and picked.
+//! - [`rebuild`]: the colonies made again on an edited map (anew, or a live edit), in
+//!   the background on a large map.
 //! - [`guided`]: the guided optimum of the map and setting in force.
+//! - [`inspector`]: what the inspector shows of a cell or an iteration, read from the colony.
 //! - [`travel`]: going back in the run under way (and forward again), a replay from its
 //!   start ([`timeline`]) in the background.
 //!
@@ -22,8 +25,10 @@
 pub mod baselines;
 pub mod bench;
 pub mod guided;
+pub mod inspector;
 pub mod log;
 pub mod preset;
+pub mod rebuild;
 pub mod reference;
 pub mod timeline;
 pub mod travel;

@@ -22,7 +22,6 @@
 
 use super::verdict::{self, VerdictInputs, VerdictResult};
 use crate::colony::{Colony, Config, Grain};
-use crate::grid::{Grid, Pos};
 use crate::tui::action::Command;
 use crate::tui::ctx::Ctx;
 use crate::tui::jobs::JobResult;
@@ -175,21 +174,25 @@ impl Reference {
         }
     }
 
-    /// B was rebuilt on a changed map: A is rebuilt on the same map with B's seed.
-    pub fn rebuild(&mut self, grid: &Grid, (start, target): (Pos, Pos), seed: u64, cx: &mut Ctx) {
-        let Some(a) = self.colony.as_ref() else {
-            return;
-        };
-        let config = a.config().clone();
-        match Colony::new(grid, start, target, config, seed) {
-            Ok(a) => self.colony = Some(a),
-            Err(e) => {
+    /// B was rebuilt on a changed map: A is what the rebuild made of it (`None`: none is
+    /// pinned), or dropped when it cannot run there.
+    pub fn install(&mut self, a: Option<Result<Colony, String>>, cx: &mut Ctx) {
+        match a {
+            Some(Ok(a)) if self.colony.is_some() => self.colony = Some(a),
+            Some(Err(e)) if self.colony.is_some() => {
                 self.colony = None;
+                self.view = MapView::B;
                 cx.warn(format!(
                     "the reference A was dropped: cannot run it here: {e}"
                 ));
             }
+            _ => {}
         }
+    }
+
+    /// A, to make a change of the run to it too.
+    pub fn colony_mut(&mut self) -> Option<&mut Colony> {
+        self.colony.as_mut()
     }
 
     // ----- the verdict ----------------------------------------------------------------

@@ -3,9 +3,9 @@
 //! its position in the run (SPEC 3, "Reproducibility"; the tuning log's entries), so the
 //! state at any earlier point is the one a replay from the run's start reaches there: B,
 //! the reference A stepped beside it as the bench steps it (lockstep), and what the bench
-//! counts at the end of each iteration (where ants died). [`replay`] is that replay, as
-//! pure work for a background job: this module imports nothing of the workbench, so a job
-//! may hand its result back.
+//! counts at the end of each iteration (where ants died, where they went). [`replay`] is
+//! that replay, as pure work for a background job: this module imports nothing of the
+//! workbench, so a job may hand its result back.
 
 use crate::colony::{AntStatus, Colony, Config, Grain};
 use crate::grid::Problem;
@@ -32,6 +32,11 @@ impl Deaths {
         v
     }
 
+    /// Ants of the iterations counted that died on `cell`.
+    pub fn at(&self, cell: usize) -> u64 {
+        self.cells.get(&cell).map_or(0, |&n| u64::from(n))
+    }
+
     /// Counts the dead ants of the iteration `colony` just finished.
     pub fn count(&mut self, colony: &Colony) {
         let done = colony.iterations_done();
@@ -49,6 +54,44 @@ impl Deaths {
                 self.total += 1;
             }
         }
+    }
+}
+
+/// How many ants of this run went through each cell, counted at the end of each
+/// iteration (an ant counts once per cell of its path; a backtracking ant's path is what
+/// it kept). A count per cell of the map, made at the first count.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Visits {
+    cells: Vec<u32>,
+    /// Iterations counted.
+    iterations: usize,
+}
+
+impl Visits {
+    /// Counts the paths of the ants of the iteration `colony` just finished.
+    pub fn count(&mut self, colony: &Colony) {
+        let done = colony.iterations_done();
+        if done != self.iterations + 1 {
+            // The run was restarted since the last count.
+            *self = Visits::default();
+            if done != 1 {
+                return;
+            }
+        }
+        self.iterations = done;
+        self.cells.resize(colony.grid().len(), 0);
+        for ant in colony.ants() {
+            for &c in ant.path() {
+                if let Some(n) = self.cells.get_mut(c) {
+                    *n = n.saturating_add(1);
+                }
+            }
+        }
+    }
+
+    /// Ants of the iterations counted that went through `cell`.
+    pub fn of(&self, cell: usize) -> u64 {
+        self.cells.get(cell).map_or(0, |&n| u64::from(n))
     }
 }
 
@@ -106,6 +149,7 @@ pub struct Replayed {
     pub b: Colony,
     pub a: Option<Colony>,
     pub deaths: Deaths,
+    pub visits: Visits,
     /// The moves made by the end of each iteration finished (where a move back lands).
     pub ends: Vec<u64>,
     /// How many of the changes given were made by the goal (the others come after it).
@@ -128,10 +172,24 @@ impl PartialEq for Replayed {
 /// Steps the reference A to where B is (the bench's lockstep rule).
 pub type Follow = fn(&mut Colony, &Colony);
 
-/// Applies one change of the run under way — live parameters; never one that starts the
-/// run over, which begins another run — to B (and the problem), as the bench applied it.
-pub fn apply(change: &Change, b: &mut Colony) -> Result<(), String> {
+/// Applies one change of the run under way — live parameters, a live map edit; never one
+/// that starts the run over, which begins another run — to B (and the problem), as the
+/// bench applied it. A live map edit is made to A too (both run on the map shown).
+pub fn apply(
+    change: &Change,
+    problem: &mut Problem,
+    b: &mut Colony,
+    a: Option<&mut Colony>,
+) -> Result<(), String> {
     match change {
+        Change::Map(m) if m.live => {
+            m.apply(problem)?;
+            b.edit_map(problem.grid()).map_err(|e| e.to_string())?;
+            if let Some(a) = a {
+                a.edit_map(problem.grid()).map_err(|e| e.to_string())?;
+            }
+            Ok(())
+        }
         Change::Set { params, .. } => {
             let next = set_params(b.config(), params).map_err(|(_, _, why)| why)?;
             match b.reconfigure(next) {
@@ -167,7 +225,9 @@ pub fn replay(
     };
     let mut b = build(&origin.config)?;
     let mut a = a.map(build).transpose()?;
+    let mut problem = origin.problem.clone();
     let mut deaths = Deaths::default();
+    let mut visits = Visits::default();
     let mut ends = Vec::new();
     let mut applied = 0;
     let total = goal.iteration().saturating_sub(1);
@@ -176,7 +236,7 @@ pub fn replay(
         while let Some(e) = changes.get(applied)
             && e.at == Position::of(&b)
         {
-            apply(&e.change, &mut b)?;
+            apply(&e.change, &mut problem, &mut b, a.as_mut())?;
             applied += 1;
         }
         if let Some(e) = changes.get(applied)
@@ -204,6 +264,7 @@ pub fn replay(
         }
         if b.iterations_done() > before {
             deaths.count(&b);
+            visits.count(&b);
             ends.push(b.moves());
             if !go_on(b.iterations_done(), total) {
                 return Ok(None);
@@ -220,9 +281,10 @@ pub fn replay(
         b,
         a,
         deaths,
+        visits,
         ends,
         applied,
-        problem: origin.problem.clone(),
+        problem,
         version: 0,
     }))
 }

@@ -49,58 +49,12 @@ const ANT_BIT: u8 = 8;
 const TRAIL_BIT: u8 = 16;
 const DEAD_BIT: u8 = 32;
 
-/// One candidate of the moving ant and its chance of being the next cell.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Odds {
-    pub cell: Pos,
-    /// Survived direction guidance (or the guidance fell back to all candidates).
-    pub kept: bool,
-    /// The chance of this move: Eq. 9's greedy choice with probability q0, else Eq. 2's
-    /// roulette wheel.
-    pub chance: f64,
-    /// The greedy (argmax) candidate the ant takes with probability q0.
-    pub greedy: bool,
-}
+pub use crate::tui::model::inspector::Odds;
 
 /// The moving ant's candidates with the chance of each, and the q0 in force (0 when the
 /// deterministic transition is off or the guidance fell back to the roulette wheel).
 pub fn odds(scene: &Scene) -> Option<(Vec<Odds>, f64)> {
-    odds_of(scene.colony())
-}
-
-/// [`odds`] of colony `c`.
-fn odds_of(c: &crate::colony::Colony) -> Option<(Vec<Odds>, f64)> {
-    let m = c.next_move()?;
-    let greedy_on = c.config().strategies.deterministic_transition && !m.fallback;
-    let q0 = if greedy_on { m.q0 } else { 0.0 };
-    let considered = |k: &crate::colony::CandidateView| k.guided || m.fallback;
-    let best = m
-        .candidates
-        .iter()
-        .filter(|k| considered(k))
-        .map(|k| k.weight)
-        .fold(f64::NEG_INFINITY, f64::max);
-    let ties = m
-        .candidates
-        .iter()
-        .filter(|k| considered(k) && k.weight == best)
-        .count()
-        .max(1);
-    let odds = m
-        .candidates
-        .iter()
-        .map(|k| {
-            let greedy = q0 > 0.0 && considered(k) && k.weight == best;
-            let chance = (1.0 - q0) * k.probability + if greedy { q0 / ties as f64 } else { 0.0 };
-            Odds {
-                cell: k.cell,
-                kept: considered(k),
-                chance,
-                greedy,
-            }
-        })
-        .collect();
-    Some((odds, q0))
+    crate::tui::model::inspector::odds(scene.colony())
 }
 
 /// Everything drawn over the cells, gathered once per frame.
@@ -203,7 +157,9 @@ impl Layers {
             if let Some(m) = c.next_move() {
                 moving = o.ants.then_some(m.from);
                 if o.candidates {
-                    candidates = odds_of(c).map(|(v, _)| v).unwrap_or_default();
+                    candidates = crate::tui::model::inspector::odds(c)
+                        .map(|(v, _)| v)
+                        .unwrap_or_default();
                 }
             }
         }
@@ -347,6 +303,9 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
     );
     if let Some(view) = super::ab::map_title(scene) {
         tail.push_str(&view);
+    }
+    if scene.bench.live_edits() {
+        tail.push_str(" · live edits");
     }
     if editing {
         tail.push_str(if scene.ui.editor.eraser {

@@ -6,6 +6,7 @@
 mod ab;
 mod chart;
 pub(crate) mod help;
+pub mod inspector;
 mod legend;
 pub mod map;
 mod marks;
@@ -111,6 +112,11 @@ impl Widget for &Scene<'_> {
         chart::render(self, a.chart, buf);
         params::render(self, a.params, buf);
         status::render(self, a.status, buf);
+        if let Some(what) = self.ui.inspect
+            && !self.ui.mode.is_popup()
+        {
+            inspector::render(self, what, area, buf);
+        }
         match &self.ui.mode {
             Mode::Help { scroll, .. } => help::render(self, *scroll, area, buf),
             Mode::Picker { picker, .. } => picker::render(self, picker, area, buf),

@@ -13,6 +13,7 @@ use crate::tui::layout::{Areas, Viewport};
 use crate::tui::model::baselines::Baselines;
 use crate::tui::model::bench::{Bench, Deaths};
 use crate::tui::model::guided::Guided;
+use crate::tui::model::inspector::{self, CellFacts, IterationFacts};
 use crate::tui::model::preset::{LoadedPreset, changes};
 use crate::tui::model::reference::{MapView, Reference};
 use crate::tui::model::verdict::{VerdictInputs, VerdictResult};
@@ -107,6 +108,21 @@ impl<'a> Scene<'a> {
 
     pub fn baselines_pending(&self) -> bool {
         self.baselines.pending()
+    }
+
+    /// What the inspector shows of `cell` in B.
+    pub fn cell_facts(&self, cell: Pos) -> CellFacts {
+        inspector::cell_facts(self.colony(), self.deaths(), self.bench.visits(), cell)
+    }
+
+    /// What the inspector shows of iteration `k` (of B, and of A when pinned).
+    pub fn iteration_facts(&self, k: usize) -> IterationFacts {
+        inspector::iteration_facts(self.colony(), self.reference(), k)
+    }
+
+    /// Where B's ant about to move stands (S before it leaves, and between iterations).
+    pub fn moving_ant_cell(&self) -> Pos {
+        self.colony().next_move().map_or(self.start(), |m| m.from)
     }
 
     pub fn deaths(&self) -> &'a Deaths {

@@ -151,6 +151,9 @@ fn wrap(text: &str, width: usize) -> Vec<String> {
     out
 }
 
+/// The hint row's mark while live edits are on.
+const LIVE: &str = " LIVE EDITS";
+
 pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
     let (text, style) = match &scene.ui.mode {
         Mode::Question { question, .. } => (
@@ -197,6 +200,16 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
     if hint_row && lines.len() == 1 && scene.interactive {
         let mut spans = Vec::new();
         let mut room = width.saturating_sub(1);
+        if scene.bench.live_edits() {
+            room = room.saturating_sub(LIVE.chars().count());
+            spans.push(Span::styled(
+                LIVE,
+                paint(
+                    scene,
+                    Style::new().fg(Color::Green).add_modifier(Modifier::BOLD),
+                ),
+            ));
+        }
         if let Some(j) = jobs(scene) {
             room = room.saturating_sub(j.chars().count() + 1);
             spans.push(Span::styled(
