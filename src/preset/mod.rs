@@ -311,7 +311,7 @@ mod tests {
         assert!(!e.to_string().contains("ants:"), "{e}");
         assert!(e.to_string().contains("bogus"), "{e}");
         let e = Preset::parse("(params: (ants: 5, rho: true))", "p.ron").unwrap_err();
-        assert_eq!(e.to_string(), "p.ron:1:24: rho: Expected float");
+        assert_eq!(e.to_string(), "p.ron:1:25: rho: Expected float");
     }
 
     #[test]

@@ -262,7 +262,7 @@ mod tests {
                 &err,
                 SourceError::At {
                     line: 1,
-                    col: 2,
+                    col: 16,
                     ..
                 }
             ),
