@@ -4,8 +4,9 @@
 
 use super::heuristic::Heuristic;
 use super::lazy_cells::EAGER_CELLS;
-use super::params::{Config, Deposit};
+use super::params::{BestTiebreak, Config, Deposit};
 use super::pheromone::{Pheromone, bounds};
+use super::upkeep::{self, Update, Upkeep, Work};
 use super::walk::{
     Ahead, Ant, AntStatus, Candidate, Guidance, Marks, PeakMoves, Reference, Stand, Streams, Walk,
     WalkSettings, q0, threshold,
@@ -13,7 +14,7 @@ use super::walk::{
 use crate::grid::{CellIndex, Dir, Grid, Neighbourhood, Pos, turns};
 use rayon::prelude::*;
 use serde::Serialize;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::ops::Range;
 use thiserror::Error;
 
 /// How far one call to [`Colony::step`] goes.
@@ -105,30 +106,10 @@ pub enum ColonyError {
 }
 
 /// Ants are spread over threads only when the rest of an iteration is expected to take at
-/// least this many moves (about a quarter of a millisecond); below it the hand-off between
-/// threads costs more than it saves (on a 20×20 map an ant walks ~30 moves in ~1 µs).
+/// least this many moves: below it the hand-off between threads costs more than the walks
+/// it shares out (`run_m50_k100` in `benches/colony.rs` times a 20×20 run on two threads
+/// with this threshold and spread whatever the work).
 const PARALLEL_MIN_MOVES: u64 = 10_000;
-
-/// Set once a caller has looked at the whole pheromone map through a shared reference (a
-/// flag that a `&Colony` can set and that clones with the colony).
-#[derive(Debug, Default)]
-struct WholeMapViews(AtomicBool);
-
-impl WholeMapViews {
-    fn want_all(&self) {
-        self.0.store(true, Ordering::Relaxed);
-    }
-
-    fn wants_all(&self) -> bool {
-        self.0.load(Ordering::Relaxed)
-    }
-}
-
-impl Clone for WholeMapViews {
-    fn clone(&self) -> Self {
-        WholeMapViews(AtomicBool::new(self.wants_all()))
-    }
-}
 
 /// The MsAACO colony on one map.
 #[derive(Clone, Debug)]
@@ -165,10 +146,8 @@ pub struct Colony {
     moves: u64,
     /// `moves` when the current iteration began.
     moves_at_begin: u64,
-    /// Whether the whole pheromone map has been asked for.
-    views: WholeMapViews,
-    /// Forces the pheromone updates eager or lazy (tests); None: chosen per update.
-    eager_updates: Option<bool>,
+    /// When the tables are brought up to date (the update policy).
+    upkeep: Upkeep,
     /// See [`WalkSettings::ahead`].
     ahead: Option<Ahead>,
     /// The moves at an ant's peak, for `ahead` (empty on a large map).
@@ -250,8 +229,7 @@ impl Colony {
             stats: Vec::new(),
             moves: 0,
             moves_at_begin: 0,
-            views: WholeMapViews::default(),
-            eager_updates: None,
+            upkeep: Upkeep::default(),
             ahead,
             peaks,
             last_moves: 0,
@@ -338,8 +316,8 @@ impl Colony {
     /// after the last.
     fn retire_current_if_done(&mut self) {
         if self.ants[self.current].is_done() {
-            let walked = self.moves - self.moves_at_begin;
-            store_initial_once_walked(&mut self.pheromone, walked, self.grid.len());
+            let work = self.work();
+            upkeep::after_ants(&mut self.pheromone, work);
             self.current += 1;
             if self.current == self.iteration_ants {
                 self.end_iteration();
@@ -358,9 +336,43 @@ impl Colony {
                 return;
             }
         }
-        let (first, last) = (self.current, self.iteration_ants);
-        let (streams, iteration) = (&self.streams, self.done + 1);
         let moves_before = self.moves;
+        let ants = self.current..self.iteration_ants;
+        let moves = if self.spread_over_threads(ants.len()) {
+            self.walk_in_parallel(ants.clone())
+        } else if self.pheromone.unstored() {
+            self.walk_storing_initial(ants.clone())
+        } else {
+            self.walk_in_turn(ants.clone())
+        };
+        self.moves += moves;
+        self.current = ants.end;
+        self.end_iteration();
+        self.last_moves = self.moves - moves_before;
+    }
+
+    /// Whether the `ants` left of the iteration are expected to walk enough to be spread
+    /// over threads: the last iteration's moves per ant (or the map's half-perimeter) times
+    /// `ants` reaches [`Colony::set_parallel_min_moves`].
+    fn spread_over_threads(&self, ants: usize) -> bool {
+        let per_ant = match self.stats.last() {
+            Some(s) if s.succeeded + s.dead > 0 => self.last_moves / (s.succeeded + s.dead) as u64,
+            _ => (self.grid.rows() + self.grid.cols()) as u64,
+        };
+        let expected = per_ant.max(1) * ants as u64;
+        rayon::current_num_threads() > 1 && ants >= 2 && expected >= self.parallel_min_moves
+    }
+
+    /// The iteration's `ants` walked in one chunk per thread, each chunk with its own
+    /// visited marks; every ant still draws from its own stream, so the split does not
+    /// change the result. Returns their moves.
+    fn walk_in_parallel(&mut self, ants: Range<usize>) -> u64 {
+        let chunk = ants.len().div_ceil(rayon::current_num_threads());
+        let chunks = ants.len().div_ceil(chunk);
+        while self.marks.len() < chunks + 1 {
+            self.marks.push(Marks::new(&self.grid));
+        }
+        let (streams, iteration, first) = (&self.streams, self.done + 1, ants.start);
         let walk = Walk {
             nb: &self.nb,
             pheromone: &self.pheromone,
@@ -368,66 +380,58 @@ impl Colony {
             peaks: &self.peaks,
             settings: self.settings(),
         };
-        let threads = rayon::current_num_threads();
-        // Expected work: the last iteration's moves per ant, or the map's half-perimeter.
-        let per_ant = match self.stats.last() {
-            Some(s) if s.succeeded + s.dead > 0 => self.last_moves / (s.succeeded + s.dead) as u64,
-            _ => (self.grid.rows() + self.grid.cols()) as u64,
+        self.ants[ants]
+            .par_chunks_mut(chunk)
+            .zip(self.marks[1..].par_iter_mut())
+            .enumerate()
+            .map(|(c, (ants, marks))| {
+                let base = first + c * chunk;
+                ants.iter_mut()
+                    .enumerate()
+                    .map(|(o, ant)| walk_ant(&walk, ant, marks, streams, iteration, base + o))
+                    .sum::<u64>()
+            })
+            .sum()
+    }
+
+    /// The iteration's `ants` walked one after the other, the initial τ stored once they
+    /// have walked enough (see [`upkeep::after_ants`]): while some of it is not stored (a
+    /// large map). The loop of [`Colony::walk_in_turn`] has no such check between ants.
+    fn walk_storing_initial(&mut self, ants: Range<usize>) -> u64 {
+        let (iteration, settings, work) = (self.done + 1, self.settings(), self.work());
+        let mut moves = 0;
+        for index in ants {
+            let walk = Walk {
+                nb: &self.nb,
+                pheromone: &self.pheromone,
+                heuristic: &self.heuristic,
+                peaks: &self.peaks,
+                settings,
+            };
+            let (ant, marks) = (&mut self.ants[index], &mut self.marks[0]);
+            moves += walk_ant(&walk, ant, marks, &self.streams, iteration, index);
+            let walked = self.moves + moves - self.moves_at_begin;
+            upkeep::after_ants(&mut self.pheromone, Work { walked, ..work });
+        }
+        moves
+    }
+
+    /// The iteration's `ants` walked one after the other on the sequential walker.
+    fn walk_in_turn(&mut self, ants: Range<usize>) -> u64 {
+        let walk = Walk {
+            nb: &self.nb,
+            pheromone: &self.pheromone,
+            heuristic: &self.heuristic,
+            peaks: &self.peaks,
+            settings: self.settings(),
         };
-        let expected = per_ant.max(1) * (last - first) as u64;
-        let moves: u64 = if threads > 1 && last - first >= 2 && expected >= self.parallel_min_moves
-        {
-            // One chunk of ants per thread, each chunk with its own visited marks; every ant
-            // still draws from its own stream, so the split does not change the result.
-            let chunk = (last - first).div_ceil(threads);
-            let chunks = (last - first).div_ceil(chunk);
-            while self.marks.len() < chunks + 1 {
-                self.marks.push(Marks::new(&self.grid));
-            }
-            self.ants[first..last]
-                .par_chunks_mut(chunk)
-                .zip(self.marks[1..].par_iter_mut())
-                .enumerate()
-                .map(|(c, (ants, marks))| {
-                    let base = first + c * chunk;
-                    ants.iter_mut()
-                        .enumerate()
-                        .map(|(o, ant)| walk_ant(&walk, ant, marks, streams, iteration, base + o))
-                        .sum::<u64>()
-                })
-                .sum()
-        } else if self.pheromone.unstored() {
-            // Ant by ant, so that the initial τ can be stored once they have walked enough.
-            // Only while some is unstored (a large map): the loop below has no check between
-            // ants (merged into this one, the 20×20 trap run took 0.8 % more instructions).
-            let settings = walk.settings;
-            let mut moves = 0;
-            for index in first..last {
-                let walk = Walk {
-                    nb: &self.nb,
-                    pheromone: &self.pheromone,
-                    heuristic: &self.heuristic,
-                    peaks: &self.peaks,
-                    settings,
-                };
-                let (ant, marks) = (&mut self.ants[index], &mut self.marks[0]);
-                moves += walk_ant(&walk, ant, marks, streams, iteration, index);
-                let walked = self.moves + moves - self.moves_at_begin;
-                store_initial_once_walked(&mut self.pheromone, walked, self.grid.len());
-            }
-            moves
-        } else {
-            let marks = &mut self.marks[0];
-            self.ants[first..last]
-                .iter_mut()
-                .enumerate()
-                .map(|(o, ant)| walk_ant(&walk, ant, marks, streams, iteration, first + o))
-                .sum()
-        };
-        self.moves += moves;
-        self.current = last;
-        self.end_iteration();
-        self.last_moves = self.moves - moves_before;
+        let (streams, iteration, first) = (&self.streams, self.done + 1, ants.start);
+        let marks = &mut self.marks[0];
+        self.ants[ants]
+            .iter_mut()
+            .enumerate()
+            .map(|(o, ant)| walk_ant(&walk, ant, marks, streams, iteration, first + o))
+            .sum()
     }
 
     fn begin_iteration(&mut self) {
@@ -463,43 +467,53 @@ impl Colony {
         }
     }
 
+    /// The work of the iteration under way, for the update policy ([`Upkeep`]).
+    fn work(&self) -> Work {
+        Work {
+            walked: self.moves - self.moves_at_begin,
+            remaining: self.iteration_total.saturating_sub(self.done + 1) as u64,
+            cells: self.grid.len(),
+        }
+    }
+
+    /// The end of an iteration, in the paper's steps (Algorithm 1, lines 48–51): the ants
+    /// tallied, the iteration best and the best so far kept, the pheromone updated (Eq.
+    /// 4–5: evaporation and the deposits of `deposit`'s ants; Eq. 12–13: the bounds), and
+    /// the iteration's statistics recorded.
     fn end_iteration(&mut self) {
         let k = self.done + 1;
-        let p = &self.config.params;
+        let tally = Tally::of(
+            &self.ants[..self.iteration_ants],
+            &self.grid,
+            self.config.strategies.best_tiebreak,
+        );
+        self.keep_best(tally.best, k);
+        let deposits = deposits(
+            &self.config,
+            &self.ants[..self.iteration_ants],
+            self.iteration_best.as_ref(),
+            self.best.as_ref(),
+        );
+        let update = Update {
+            rho: self.config.params.rho,
+            deposits: &deposits,
+            bounds: self.bounds(),
+        };
+        let work = self.work();
+        let tables = (&mut self.pheromone, &mut self.heuristic);
         let ants = &self.ants[..self.iteration_ants];
-        let mut succeeded = 0usize;
-        let mut sum = 0.0;
-        // The iteration best by `best_tiebreak` (SPEC 3); turns are counted only on ties.
+        self.upkeep.update(tables, &self.nb, update, ants, work);
+        self.record(k, &tally);
+        self.done = k;
+        self.in_iteration = false;
+        self.current = 0;
+    }
+
+    /// The iteration best (the ant `best` of [`Tally`]) and, when it is better by
+    /// `best_tiebreak` (SPEC 3), the best so far.
+    fn keep_best(&mut self, best: Option<usize>, k: usize) {
+        self.iteration_best = best.map(|i| self.found(&self.ants[i], k));
         let tiebreak = self.config.strategies.best_tiebreak;
-        let path_turns = |a: &Ant| cell_turns(&self.grid, a.path());
-        let mut it_best: Option<(usize, Option<usize>)> = None;
-        for (i, a) in ants.iter().enumerate() {
-            if a.status() == AntStatus::Arrived {
-                succeeded += 1;
-                sum += a.length();
-                let replaces = match &mut it_best {
-                    None => true,
-                    Some((b, b_turns)) => {
-                        let best = &ants[*b];
-                        tiebreak.replaces(
-                            a.length(),
-                            || path_turns(a),
-                            best.length(),
-                            || *b_turns.get_or_insert_with(|| path_turns(best)),
-                        )
-                    }
-                };
-                if replaces {
-                    it_best = Some((i, None));
-                }
-            }
-        }
-        let it_best = it_best.map(|(i, _)| i);
-        let dead = ants
-            .iter()
-            .filter(|a| a.status() == AntStatus::Dead)
-            .count();
-        self.iteration_best = it_best.map(|i| self.found(&ants[i], k));
         if let Some(ib) = &self.iteration_best {
             let better = match &self.best {
                 None => true,
@@ -509,71 +523,35 @@ impl Colony {
                 self.best = Some(ib.clone());
             }
         }
-        // Eq. 4–5: evaporate, then deposit Q/L on the depositing paths.
-        let deposits: Vec<(&[CellIndex], f64)> = match self.config.strategies.deposit {
-            Deposit::All => ants
-                .iter()
-                .filter(|a| a.status() == AntStatus::Arrived)
-                .filter_map(|a| deposit(a.path(), a.length(), p.q))
-                .collect(),
-            Deposit::IterationBest => self
-                .iteration_best
-                .iter()
-                .filter_map(|b| deposit(&b.cells, b.length, p.q))
-                .collect(),
-            Deposit::BestSoFar => self
-                .best
-                .iter()
-                .filter_map(|b| deposit(&b.cells, b.length, p.q))
-                .collect(),
-        };
-        // Eq. 12–13, with mpl the iteration's shortest path; without one, the last bounds.
-        let clamp = if self.config.strategies.pheromone_bounds {
-            match &self.iteration_best {
-                Some(ib) if ib.length > 0.0 => Some(bounds(p.rho, ib.length, p.z)),
-                _ => self.pheromone.limits(),
-            }
-        } else {
-            None
-        };
-        // Eagerly when the ants walked through more cells than the map has (updating every
-        // edge is then the cheaper way) or when the whole map is being looked at (the
-        // pheromone overlay reads all of it); else lazily, the walked cells that ants read
-        // brought up to date now, as they are likely to be read again next iteration. The
-        // values are the same.
-        let walked = self.moves - self.moves_at_begin;
-        let eager = self
-            .eager_updates
-            .unwrap_or(self.views.wants_all() || walked >= self.grid.len() as u64);
-        let remaining = self.iteration_total.saturating_sub(k) as u64;
-        if walked.saturating_mul(remaining) >= 16 * self.grid.len() as u64 {
-            // The iterations left are expected to read η' many times over the map: the
-            // whole table (η' of a cell costs about what 16 reads through the test of a
-            // table filled on first read cost) and the walks without the test.
-            self.heuristic.fill_all();
+    }
+
+    /// Eq. 12–13 with mpl the iteration's shortest path, when `pheromone_bounds` is on;
+    /// without a path this iteration, the bounds in force.
+    fn bounds(&self) -> Option<(f64, f64)> {
+        let p = &self.config.params;
+        if !self.config.strategies.pheromone_bounds {
+            return None;
         }
-        self.pheromone
-            .update(&self.nb, p.rho, &deposits, clamp, eager);
-        if !eager {
-            store_initial_once_walked(&mut self.pheromone, walked, self.grid.len());
-            self.pheromone
-                .settle_read(ants.iter().flat_map(|a| a.path().iter().copied()));
+        match &self.iteration_best {
+            Some(ib) if ib.length > 0.0 => Some(bounds(p.rho, ib.length, p.z)),
+            _ => self.pheromone.limits(),
         }
+    }
+
+    /// The statistics of iteration `k` (SPEC 3).
+    fn record(&mut self, k: usize, tally: &Tally) {
         let limits = self.pheromone.limits();
         self.stats.push(IterationStats {
             k,
             best: self.iteration_best.as_ref().map(|b| b.length),
-            mean: (succeeded > 0).then(|| sum / succeeded as f64),
+            mean: (tally.succeeded > 0).then(|| tally.lengths / tally.succeeded as f64),
             best_so_far: self.best.as_ref().map(|b| b.length),
-            succeeded,
-            dead,
+            succeeded: tally.succeeded,
+            dead: tally.dead,
             q0: self.q0,
             tau_min: limits.map(|l| l.0),
             tau_max: limits.map(|l| l.1),
         });
-        self.done = k;
-        self.in_iteration = false;
-        self.current = 0;
     }
 
     fn found(&self, ant: &Ant, iteration: usize) -> FoundPath {
@@ -660,8 +638,7 @@ impl Colony {
             stats,
             moves,
             moves_at_begin,
-            views,
-            eager_updates,
+            upkeep,
             ahead: _,
             peaks: _,
             last_moves,
@@ -681,18 +658,17 @@ impl Colony {
         stats.clear();
         *moves = 0;
         *moves_at_begin = 0;
-        *views = WholeMapViews::default();
-        *eager_updates = None;
+        *upkeep = Upkeep::default();
         *last_moves = 0;
         *parallel_min_moves = PARALLEL_MIN_MOVES;
         self.q0 = self.q0_for(1);
     }
 
     /// Makes every pheromone update eager or lazy (None: chosen per update, the default).
-    /// Results do not depend on it.
-    #[cfg(test)]
-    pub(crate) fn force_eager_updates(&mut self, eager: Option<bool>) {
-        self.eager_updates = eager;
+    /// Results do not depend on it; the `shortcuts` benchmarks compare the choices.
+    #[doc(hidden)]
+    pub fn force_eager_updates(&mut self, eager: Option<bool>) {
+        self.upkeep.forced = eager;
     }
 
     /// Lets the ants skip the visited marks where they can (the default) or never.
@@ -795,7 +771,7 @@ impl Colony {
     /// Per cell, the largest τ on an edge entering it. From now on every update keeps the
     /// whole map up to date (see [`Pheromone`]), as the caller is likely to ask again.
     pub fn cell_pheromone(&self) -> Vec<f64> {
-        self.views.want_all();
+        self.upkeep.want_all();
         self.pheromone.cell_max(&self.nb)
     }
 
@@ -938,14 +914,81 @@ fn walk_ant(
     walk.walk_to_end(ant, marks)
 }
 
-/// Once the ants of an iteration have walked a quarter of the map's `cells` (`walked`
-/// moves), the initial τ of every cell not yet stored in one pass: from then on the cells
-/// they read are stored, where computing each as it is read costs more than the pass
-/// (backtracking ants on a 512×512 map). Called between ants and at the end of an
-/// iteration; the values do not depend on when.
-fn store_initial_once_walked(pheromone: &mut Pheromone, walked: u64, cells: usize) {
-    if walked.saturating_mul(4) >= cells as u64 {
-        pheromone.store_initial();
+/// The ants of a finished iteration, counted (SPEC 3).
+struct Tally {
+    /// Ants that reached T, and the sum of their lengths.
+    succeeded: usize,
+    lengths: f64,
+    dead: usize,
+    /// The iteration best by `best_tiebreak`: the ant that reached T on the shortest path
+    /// (turns counted only on ties).
+    best: Option<usize>,
+}
+
+impl Tally {
+    fn of(ants: &[Ant], grid: &Grid, tiebreak: BestTiebreak) -> Tally {
+        let path_turns = |a: &Ant| cell_turns(grid, a.path());
+        let mut tally = Tally {
+            succeeded: 0,
+            lengths: 0.0,
+            dead: 0,
+            best: None,
+        };
+        // The best's turns, once counted.
+        let mut best_turns = None;
+        for (i, a) in ants.iter().enumerate() {
+            match a.status() {
+                AntStatus::Arrived => {}
+                AntStatus::Dead => {
+                    tally.dead += 1;
+                    continue;
+                }
+                AntStatus::Waiting | AntStatus::Walking => continue,
+            }
+            tally.succeeded += 1;
+            tally.lengths += a.length();
+            let replaces = tally.best.is_none_or(|b| {
+                let best = &ants[b];
+                tiebreak.replaces(
+                    a.length(),
+                    || path_turns(a),
+                    best.length(),
+                    || *best_turns.get_or_insert_with(|| path_turns(best)),
+                )
+            });
+            if replaces {
+                tally.best = Some(i);
+                best_turns = None;
+            }
+        }
+        tally
+    }
+}
+
+/// The paths that deposit after an iteration and their amounts Q/L (Eq. 5), by `deposit`:
+/// every ant that reached T (Eq. 4–5 as printed), the iteration's best, or the best so far
+/// (the max–min ant system).
+fn deposits<'a>(
+    config: &Config,
+    ants: &'a [Ant],
+    iteration_best: Option<&'a FoundPath>,
+    best: Option<&'a FoundPath>,
+) -> Vec<(&'a [CellIndex], f64)> {
+    let q = config.params.q;
+    match config.strategies.deposit {
+        Deposit::All => ants
+            .iter()
+            .filter(|a| a.status() == AntStatus::Arrived)
+            .filter_map(|a| deposit(a.path(), a.length(), q))
+            .collect(),
+        Deposit::IterationBest => iteration_best
+            .into_iter()
+            .filter_map(|b| deposit(&b.cells, b.length, q))
+            .collect(),
+        Deposit::BestSoFar => best
+            .into_iter()
+            .filter_map(|b| deposit(&b.cells, b.length, q))
+            .collect(),
     }
 }
 

@@ -10,6 +10,7 @@ mod lazy_cells;
 pub mod params;
 pub mod pheromone;
 pub mod registry;
+mod upkeep;
 pub mod walk;
 
 pub use engine::{

@@ -4,7 +4,7 @@
 //! holds it to the reference move by move.
 
 use super::ant::{Ant, AntStatus, Marks};
-use super::peaks::Ahead;
+use super::peaks::{Ahead, PeakMove};
 use super::streams::{AntRng, Split, uniform};
 use super::tally::{Way, tally};
 use super::{Guidance, Walk, dir_between, step_of};
@@ -122,85 +122,26 @@ impl Walk<'_> {
         // Read through a local slice, not `self` (so not loaded again every move).
         let peaks = &self.peaks.0[..];
         let mut moves = 0;
-        'moves: while moves < limit {
+        while moves < limit {
+            moves += 1;
             // At the ant's peak, from the table when there is one: no visited marks to look
             // at, and the candidates' cells without the loads that wait on one another.
-            // One to three moves (with none guided the ant draws among the others, and a
-            // potential allows no more than three).
-            if at.phi == at.peak
+            let (d, j) = if at.phi == at.peak
                 && let Some(p) = peaks.get(at.pos).filter(|p| p.n != 0)
             {
-                moves += 1;
-                tally([Way::PeakLone, Way::PeakTwo, Way::PeakThree][usize::from(p.n - 1) % 3]);
-                let k = if p.n == 1 {
-                    // One candidate: it, and no draw.
-                    0
-                } else {
-                    let tau = edges.out_of(at.pos, &mut buf);
-                    let weight = |k: usize| {
-                        let (d, j) = p.step(k);
-                        at.weight(tau, d, j, &eta)
-                    };
-                    if p.n == 2 {
-                        self.choose(&[weight(0), weight(1)], &mut ant.rng) % 2
-                    } else {
-                        self.choose(&[weight(0), weight(1), weight(2)], &mut ant.rng) % 3
-                    }
-                };
-                let (d, j) = p.step(k);
-                at.step(d, j, rise[d], &mut ant.path, marks);
-                if j == target {
-                    ant.status = AntStatus::Arrived;
-                    break 'moves;
-                }
-                continue;
-            }
-            moves += 1;
-            let mask = self.nb.mask(at.pos);
-            let gmask = fixed.unwrap_or_else(|| self.guidance_mask(at.pos));
-            // The unvisited neighbours, once read (not at the ant's peak).
-            let mut free = None;
-            // The candidates direction guidance keeps: only the allowed, guided directions
-            // are visited (three of eight for a diagonal S→T), the others only when none of
-            // these is free.
-            let guided = if at.phi == at.peak {
-                // Every guided step leads higher than any cell visited (see `Ahead`).
-                tally(Way::AheadWithoutTable);
-                mask & gmask
+                self.peak_step(p, &at, edges, &eta, &mut buf, &mut ant.rng)
             } else {
-                *free.insert(marks.free_around(at.pos, at.generation)) & mask & gmask
-            };
-            let d = if guided != 0 {
-                if guided & (guided - 1) == 0 {
-                    // One candidate: it, and no draw (whatever q or the wheel's number, the
-                    // ant takes it).
-                    tally(Way::GuidedLone);
-                    guided.trailing_zeros() as u8
-                } else {
-                    // τ^α is read only for a choice (a lone candidate needs no weight).
-                    let tau = edges.out_of(at.pos, &mut buf);
-                    match self.few(&at, tau, guided, &eta) {
-                        Few::Two(d, w) => {
-                            tally(Way::GuidedTwo);
-                            d[self.choose(&w, &mut ant.rng) % 2] as u8
-                        }
-                        Few::Three(d, w) => {
-                            tally(Way::GuidedThree);
-                            d[self.choose(&w, &mut ant.rng) % 3] as u8
-                        }
-                        Few::More => {
-                            tally(Way::GuidedMore);
-                            self.weigh(&at, tau, guided, &eta, &mut c);
-                            c.dirs[self.choose(&c.weights[..c.n], &mut ant.rng) & 7]
-                        }
-                    }
-                }
-            } else {
-                // No candidate survived guidance: the roulette wheel over all of them (3.1,
-                // Fig. 3(b)); with none at all the ant is at a dead end.
-                let free = free.unwrap_or_else(|| marks.free_around(at.pos, at.generation));
-                let others = free & mask & !gmask;
-                if others == 0 {
+                let gmask = fixed.unwrap_or_else(|| self.guidance_mask(at.pos));
+                let chosen = self.step_from(
+                    &at,
+                    marks,
+                    gmask,
+                    (edges, &eta),
+                    (&mut c, &mut buf),
+                    &mut ant.rng,
+                );
+                let Some(d) = chosen else {
+                    // A dead end: the ant dies, or steps back.
                     at.store(ant);
                     let undone = self.dead_end(ant);
                     if ant.status != AntStatus::Walking {
@@ -219,31 +160,9 @@ impl Walk<'_> {
                         None => Stride::of(ant, ahead),
                     };
                     continue;
-                }
-                if others & (others - 1) == 0 {
-                    tally(Way::FallbackLone);
-                    others.trailing_zeros() as u8
-                } else {
-                    let tau = edges.out_of(at.pos, &mut buf);
-                    match self.few(&at, tau, others, &eta) {
-                        Few::Two(d, w) => {
-                            tally(Way::FallbackTwo);
-                            d[wheel(&w, uniform(&mut ant.rng)) % 2] as u8
-                        }
-                        Few::Three(d, w) => {
-                            tally(Way::FallbackThree);
-                            d[wheel(&w, uniform(&mut ant.rng)) % 3] as u8
-                        }
-                        Few::More => {
-                            tally(Way::FallbackMore);
-                            self.weigh(&at, tau, others, &eta, &mut c);
-                            c.dirs[c.roulette(&mut ant.rng) & 7]
-                        }
-                    }
-                }
+                };
+                (d, self.nb.neighbour(at.pos, d))
             };
-            let d = usize::from(d & 7);
-            let j = self.nb.neighbour(at.pos, d);
             at.step(d, j, rise[d], &mut ant.path, marks);
             if j == target {
                 ant.status = AntStatus::Arrived;
@@ -252,6 +171,121 @@ impl Walk<'_> {
         }
         at.store(ant);
         moves
+    }
+
+    /// A move from the ant's peak by the peak table's entry `p` (one to three guided moves:
+    /// with none guided the ant draws among the others, and a potential allows no more than
+    /// three): the direction and the cell it enters.
+    #[inline(always)]
+    fn peak_step(
+        &self,
+        p: &PeakMove,
+        at: &Stride,
+        edges: &impl Edges,
+        eta: &impl Fn(CellIndex, bool, bool, f64) -> f64,
+        buf: &mut CellEdges,
+        rng: &mut AntRng,
+    ) -> (usize, CellIndex) {
+        tally([Way::PeakLone, Way::PeakTwo, Way::PeakThree][usize::from(p.n - 1) % 3]);
+        let k = if p.n == 1 {
+            // One candidate: it, and no draw.
+            0
+        } else {
+            let tau = edges.out_of(at.pos, buf);
+            let weight = |k: usize| {
+                let (d, j) = p.step(k);
+                at.weight(tau, d, j, eta)
+            };
+            if p.n == 2 {
+                self.choose(&[weight(0), weight(1)], rng) % 2
+            } else {
+                self.choose(&[weight(0), weight(1), weight(2)], rng) % 3
+            }
+        };
+        p.step(k)
+    }
+
+    /// A move anywhere else: the direction the ant takes among its candidates (guided by
+    /// `gmask`), or None at a dead end.
+    #[inline(always)]
+    fn step_from<E: Edges, F: Fn(CellIndex, bool, bool, f64) -> f64>(
+        &self,
+        at: &Stride,
+        marks: &Marks,
+        gmask: u8,
+        (edges, eta): (&E, &F),
+        (c, buf): (&mut Gathered, &mut CellEdges),
+        rng: &mut AntRng,
+    ) -> Option<usize> {
+        let mask = self.nb.mask(at.pos);
+        // The unvisited neighbours, once read (not at the ant's peak).
+        let mut free = None;
+        // The candidates direction guidance keeps: only the allowed, guided directions are
+        // visited (three of eight for a diagonal S→T), the others only when none of these is
+        // free.
+        let guided = if at.phi == at.peak {
+            // Every guided step leads higher than any cell visited (see `Ahead`).
+            tally(Way::AheadWithoutTable);
+            mask & gmask
+        } else {
+            *free.insert(marks.free_around(at.pos, at.generation)) & mask & gmask
+        };
+        let d = if guided != 0 {
+            if guided & (guided - 1) == 0 {
+                // One candidate: it, and no draw (whatever q or the wheel's number, the ant
+                // takes it).
+                tally(Way::GuidedLone);
+                guided.trailing_zeros() as u8
+            } else {
+                // τ^α is read only for a choice (a lone candidate needs no weight).
+                let tau = edges.out_of(at.pos, buf);
+                match self.few(at, tau, guided, eta) {
+                    Few::Two(d, w) => {
+                        tally(Way::GuidedTwo);
+                        d[self.choose(&w, rng) % 2] as u8
+                    }
+                    Few::Three(d, w) => {
+                        tally(Way::GuidedThree);
+                        d[self.choose(&w, rng) % 3] as u8
+                    }
+                    Few::More => {
+                        tally(Way::GuidedMore);
+                        self.weigh(at, tau, guided, eta, c);
+                        c.dirs[self.choose(&c.weights[..c.n], rng) & 7]
+                    }
+                }
+            }
+        } else {
+            // No candidate survived guidance: the roulette wheel over all of them (3.1,
+            // Fig. 3(b)); with none at all the ant is at a dead end.
+            let free = free.unwrap_or_else(|| marks.free_around(at.pos, at.generation));
+            let others = free & mask & !gmask;
+            if others == 0 {
+                return None;
+            }
+            if others & (others - 1) == 0 {
+                tally(Way::FallbackLone);
+                others.trailing_zeros() as u8
+            } else {
+                let tau = edges.out_of(at.pos, buf);
+                match self.few(at, tau, others, eta) {
+                    Few::Two(d, w) => {
+                        tally(Way::FallbackTwo);
+                        d[wheel(&w, uniform(rng)) % 2] as u8
+                    }
+                    Few::Three(d, w) => {
+                        tally(Way::FallbackThree);
+                        d[wheel(&w, uniform(rng)) % 3] as u8
+                    }
+                    Few::More => {
+                        tally(Way::FallbackMore);
+                        self.weigh(at, tau, others, eta, c);
+                        c.dirs[c.roulette(rng) & 7]
+                    }
+                }
+            }
+        };
+        Some(usize::from(d & 7))
     }
 
     /// The candidates of `dirs` (a bit set of at least two) with their weights τ^α·η^β,
