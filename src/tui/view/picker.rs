@@ -13,12 +13,12 @@ use ratatui::widgets::{Block, Clear, List, ListItem, ListState, StatefulWidget, 
 
 /// `text` in lines of at most `width` characters.
 fn wrapped(text: &str, width: usize) -> Text<'static> {
-    let chars: Vec<char> = text.chars().collect();
-    let lines: Vec<Line> = chars
-        .chunks(width.max(1))
-        .map(|c| Line::raw(c.iter().collect::<String>()))
-        .collect();
-    Text::from(lines)
+    Text::from(
+        super::wrap_whole(text, width)
+            .into_iter()
+            .map(Line::raw)
+            .collect::<Vec<_>>(),
+    )
 }
 
 pub fn render(scene: &Scene, picker: &Picker, area: Rect, buf: &mut Buffer) {
@@ -40,7 +40,7 @@ pub fn render(scene: &Scene, picker: &Picker, area: Rect, buf: &mut Buffer) {
     let popup = if wrap {
         let lines = labels
             .iter()
-            .map(|l| l.chars().count().div_ceil(room.max(1)).max(1))
+            .map(|l| super::wrap_whole(l, room).len().max(1))
             .sum::<usize>();
         list_popup(area, widest, lines)
     } else {

@@ -68,8 +68,10 @@ fn cells(label: &str, a: String, b: String, d: String, p: String, w: String) -> 
     format!("{label:<LABEL$}{a:<SIDE$}{b:<SIDE$}{d:<DIFF$}{p:<P$}{w}")
 }
 
-/// Every line of the pop-up, for a result and the inside width.
-fn lines(scene: &Scene, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
+/// Every line of the pop-up, for a result, the inside width and the most lines the
+/// inside holds (the sentence and the footnote take what the table leaves, whole when it
+/// is enough; shortened with `…`, never cut off by the border, when it is not).
+fn lines(scene: &Scene, v: &VerdictResult, width: usize, max_rows: usize) -> Vec<Line<'static>> {
     let i = &v.inputs;
     let gray = paint(scene, Style::new().fg(Color::Gray));
     let bold = Style::new().add_modifier(Modifier::BOLD);
@@ -153,22 +155,34 @@ fn lines(scene: &Scene, v: &VerdictResult, width: usize) -> Vec<Line<'static>> {
         2,
     ));
     out.push(Line::raw(""));
-    for l in wrap_words(&v.verdict.sentence, width, 4) {
-        out.push(Line::styled(l, bold));
-    }
-    out.push(Line::raw(""));
     let runs = v.a_runs.len() + v.b_runs.len();
-    let mut foot = format!(
-        "{runs} runs in {:.1} s. p: two-sided Wilcoxon signed-rank, paired by seed (success: McNemar's exact test); win/loss/tie: seeds where B is better/worse/the same, a failed run worse than any success; B − A: mean over seeds both solved.",
-        v.seconds
-    );
+    // A stale table says so first: of the footnote, that matters most.
+    let mut foot = String::new();
     if scene.verdict_inputs() != v.inputs {
         foot.push_str(&format!(
-            " The map or the settings changed since: {} runs a new verdict.",
+            "The map or the settings changed since: {} runs a new verdict. ",
             scene.key(Command::Verdict)
         ));
     }
-    for l in wrap_words(&foot, width, 4) {
+    foot.push_str(&format!(
+        "{runs} runs in {:.1} s. p: two-sided Wilcoxon signed-rank, paired by seed (success: McNemar's exact test); win/loss/tie: seeds where B is better/worse/the same, a failed run worse than any success; B − A: mean over seeds both solved.",
+        v.seconds
+    ));
+    // The sentence first, then the footnote, each in what is left (a blank line after
+    // the sentence); when the whole does not fit, the blank line above the table goes
+    // before any text is shortened.
+    let whole = |t: &str| wrap_words(t, width, usize::MAX).len();
+    if out.len() + whole(&v.verdict.sentence) + 1 + whole(&foot) > max_rows {
+        out.remove(2);
+    }
+    let left = max_rows.saturating_sub(out.len() + 1);
+    let sentence = wrap_words(&v.verdict.sentence, width, left.max(1));
+    let left = left.saturating_sub(sentence.len());
+    for l in sentence {
+        out.push(Line::styled(l, bold));
+    }
+    out.push(Line::raw(""));
+    for l in wrap_words(&foot, width, left.max(1)) {
         out.push(Line::styled(l, gray));
     }
     out
@@ -184,7 +198,7 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
     };
     let w = (WIDTH + 2).min(room.width);
     let inner_w = w.saturating_sub(2) as usize;
-    let body = lines(scene, v, inner_w);
+    let body = lines(scene, v, inner_w, room.height.saturating_sub(2) as usize);
     let h = (body.len() as u16 + 2).min(room.height);
     let popup = centered(room, w, h);
     let i = &v.inputs;
