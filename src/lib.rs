@@ -6,10 +6,12 @@
 //! Arrows point one way: `colony` and `search` use only `grid`.
 
 pub mod colony;
+pub mod config_dir;
 pub mod experiment;
 pub mod figure;
 pub mod fsio;
 pub mod grid;
+pub mod limits;
 pub mod preset;
 pub mod search;
 pub mod snap;

@@ -152,6 +152,8 @@ fn the_report_opens_with_how_it_differs_from_the_paper(index: &str, files: &[(St
         "ACO1's best length 32.3248 is no length a grid path can have",
         "MsAACO's mean convergence 5.33 ± 0.22 over 20 runs is impossible",
         "does not implement IACO, IAACO, PS-ACO",
+        "| `eta_distance` | step (aco, aco1) |",
+        "η = 1/d (Eq. 3) in the rows without adaptive_heuristic: eta_distance = step (aco, aco1)",
     ] {
         assert!(section.contains(want), "{want:?} missing from:\n{section}");
     }
@@ -221,7 +223,13 @@ fn ctrl_c_leaves_a_valid_partial_report_that_says_what_is_missing() {
         .unwrap();
     assert!(killed.success());
     let o = child.wait_with_output().unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // Partial results exit 130, as every stopped command does.
+    assert_eq!(
+        o.status.code(),
+        Some(130),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let index = std::fs::read_to_string(out.join("index.md")).unwrap();
     assert!(index.contains("PARTIAL REPORT (stopped early)"), "{index}");
     assert!(

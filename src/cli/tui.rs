@@ -51,8 +51,8 @@ impl TuiArgs {
 
 pub fn run(args: TuiArgs) -> CliResult {
     let mut app = args.app()?;
-    // The user's keys.ron ($XDG_CONFIG_HOME/antlab, else ~/.config/antlab): a typo is bad
-    // input; overrides that collide are dropped and named on the status line.
+    // The user's keys.ron (in antlab's configuration folder): a typo is bad input;
+    // overrides that collide are dropped and named on the status line.
     if let Some(dir) = keys::default_dir()
         && let Some(loaded) = keys::load(&dir, app.keymap()).map_err(bad)?
     {
@@ -61,6 +61,13 @@ pub fn run(args: TuiArgs) -> CliResult {
         if let Some(m) = message {
             app.dispatch(antlab::tui::Action::Warn(m));
         }
+    }
+    if std::env::var_os("TERM").is_some_and(|t| t == "dumb") {
+        return Err(bad(
+            "TERM=dumb: the workbench moves the cursor and colours cells, which a dumb \
+             terminal cannot show; run it in a terminal such as xterm (`antlab render` prints \
+             a frame as text)",
+        ));
     }
     use std::io::IsTerminal;
     if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
