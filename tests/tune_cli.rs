@@ -69,7 +69,10 @@ fn comparable(text: &str) -> Value {
     fn strip(v: &mut Value) {
         match v {
             Value::Object(map) => {
-                map.retain(|k, _| !k.contains("seconds") && k != "out" && k != "race_file");
+                map.retain(|k, _| {
+                    !k.contains("seconds")
+                        && !["out", "race_file", "preset_files", "front_svg"].contains(&k.as_str())
+                });
                 map.values_mut().for_each(strip);
             }
             Value::Array(items) => items.iter_mut().for_each(strip),
@@ -286,6 +289,166 @@ fn holdout_reports_every_unseen_map_for_the_base_and_the_winner() {
         rows[1]
     );
     assert_eq!(v["on_race_maps"]["maps"].as_array().unwrap().len(), 2);
+}
+
+/// A point in SPEC 7's three objectives pooled over maps from `trials --json` of each:
+/// (success rate, mean gap %, mean turns, mean moves per run).
+fn pooled(trials: &[Value]) -> (f64, f64, f64, f64) {
+    let f = |v: &Value| v.as_f64().unwrap_or(0.0);
+    let runs: f64 = trials.iter().map(|t| f(&t["runs"])).sum();
+    let found: f64 = trials.iter().map(|t| f(&t["succeeded"])).sum();
+    let over_found = |key: &str, sub: &str| {
+        trials
+            .iter()
+            .map(|t| f(&t[key][sub]) * f(&t["succeeded"]))
+            .sum::<f64>()
+            / found
+    };
+    let moves = trials
+        .iter()
+        .map(|t| f(&t["moves_per_run"]) * f(&t["runs"]))
+        .sum::<f64>()
+        / runs;
+    (
+        found / runs,
+        over_found("gap_percent", "mean"),
+        over_found("turns", "mean"),
+        moves,
+    )
+}
+
+#[test]
+fn a_pareto_tune_writes_a_front_that_is_mutually_non_dominated_on_the_race_maps() {
+    let dir = empty_scratch("tune_cli/pareto");
+    let out = path(&dir, "front.ron");
+    let maps = ["maps/paper20.txt", "maps/u-trap.txt"];
+    let mut args = vec![
+        "tune",
+        "--maps",
+        maps[0],
+        maps[1],
+        "--budget",
+        "200",
+        "--set",
+        "ants=8",
+        "--set",
+        "iterations=10",
+        "--params",
+        "dead_end,deposit,beta",
+        "--objective",
+        "pareto",
+        "--guided-budget",
+        "off",
+        "--out",
+        &out,
+        "--json",
+    ];
+    let log = path(&dir, "front.log");
+    args.extend(["--log", &log]);
+    let o = antlab(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["objective"], "pareto");
+    let front = v["front"].as_array().unwrap();
+    let files: Vec<&str> = v["preset_files"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f.as_str().unwrap())
+        .collect();
+    assert!(
+        front.len() >= 2 && front.len() <= 8,
+        "a front of a trade-off: {front:?}"
+    );
+    assert_eq!(files.len(), front.len());
+    assert_eq!(files[0], path(&dir, "front-1.ron"));
+    assert!(
+        !dir.join("front.ron").exists(),
+        "a front is written as front-1.ron …"
+    );
+    let svg = std::fs::read_to_string(dir.join("front-front.svg")).unwrap();
+    roxmltree::Document::parse(&svg).unwrap();
+    assert_eq!(svg.matches("class=\"dot\"").count(), front.len());
+    // Each written preset, run by `trials` on the race's maps with the race's seeds (round
+    // r: seed 1 + r), pooled: no member dominates another (SPEC 7, at equal success rate).
+    let rounds = front[0]["rounds"].as_u64().unwrap().to_string();
+    let points: Vec<(f64, f64, f64, f64)> = files
+        .iter()
+        .map(|f| {
+            let per_map: Vec<Value> = maps
+                .iter()
+                .map(|m| {
+                    let t = antlab(&[
+                        "trials", "--map", m, "--preset", f, "--runs", &rounds, "--seed", "1",
+                        "--json",
+                    ]);
+                    assert!(t.status.success(), "{}", stderr(&t));
+                    serde_json::from_str(&stdout(&t)).unwrap()
+                })
+                .collect();
+            pooled(&per_map)
+        })
+        .collect();
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0);
+    for (p, row) in points.iter().zip(front) {
+        // The tune's own figures are these.
+        assert!(
+            close(p.1, row["gap_percent"].as_f64().unwrap()),
+            "{p:?} {row}"
+        );
+        assert!(
+            close(p.3, row["moves_per_run"].as_f64().unwrap()),
+            "{p:?} {row}"
+        );
+    }
+    for (i, a) in points.iter().enumerate() {
+        for (j, b) in points.iter().enumerate() {
+            let no_worse = [(a.1, b.1), (a.2, b.2), (a.3, b.3)]
+                .iter()
+                .all(|(x, y)| x <= y || close(*x, *y));
+            let better = [(a.1, b.1), (a.2, b.2), (a.3, b.3)]
+                .iter()
+                .any(|(x, y)| x < y && !close(*x, *y));
+            assert!(
+                i == j || !(close(a.0, b.0) && no_worse && better),
+                "{} dominates {}: {a:?} {b:?}",
+                files[i],
+                files[j]
+            );
+        }
+    }
+    let log = std::fs::read_to_string(&log).unwrap();
+    assert!(
+        log.contains("objective: success rate, then non-domination"),
+        "{log}"
+    );
+}
+
+#[test]
+fn a_weighted_tune_ranks_by_the_weighted_sum_and_says_so() {
+    let dir = empty_scratch("tune_cli/weighted");
+    let mut args = tune_args(&dir, "w", "120");
+    args.extend([
+        "--objective".into(),
+        "weighted:1,0,2".into(),
+        "--json".into(),
+    ]);
+    let o = antlab(&refs(&args));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["objective"], "weighted:1,0,2");
+    let log = String::from_utf8(read(&dir, "w.log")).unwrap();
+    assert!(
+        log.contains("objective: success rate, then 1·gap + 0·turns + 2·moves per run"),
+        "{log}"
+    );
+    for bad in ["weighted:1,2", "weighted:0,0,0", "weighted:-1,1,1", "best"] {
+        let mut a = tune_args(&dir, "bad", "120");
+        a.extend(["--objective".into(), bad.into()]);
+        let o = antlab(&refs(&a));
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+        assert_eq!(stderr(&o).lines().count(), 1, "{bad}: {}", stderr(&o));
+    }
 }
 
 #[test]

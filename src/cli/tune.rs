@@ -10,7 +10,7 @@ use antlab::experiment::guided::{self, RowGuided};
 use antlab::experiment::stats::TrialStats;
 use antlab::experiment::tune::file::RaceFile;
 use antlab::experiment::tune::{
-    self, Bench, Plan, Space, TuneError, TuneSpec, Tuned, by_map, log, run_each, summarise,
+    self, Bench, Goal, Plan, Space, TuneError, TuneSpec, Tuned, by_map, log, run_each, summarise,
 };
 use antlab::experiment::{Problem, output, seeds, table};
 use antlab::preset::Preset;
@@ -58,6 +58,13 @@ pub struct TuneArgs {
     /// stay reproducible. Where the base's ants die early, the base is cheap and the limit tight
     #[arg(long, value_name = "FACTOR")]
     pub max_slowdown: Option<f64>,
+    /// What the races optimise: `lexicographic` (success rate, then mean length, turns,
+    /// convergence), `weighted:WG,WT,WC` (success rate, then WG·gap + WT·turns + WC·moves of
+    /// each run, each over the base's mean on its map) or `pareto` (non-domination in gap,
+    /// turns and moves; writes each non-dominated elite, at most 8, as OUT-1.ron, OUT-2.ron …
+    /// and the front as OUT-front.svg)
+    #[arg(long, value_name = "GOAL", default_value = "lexicographic", value_parser = Goal::parse)]
+    pub objective: Goal,
     /// Maps the race never sees: the winner and the base are run there and compared
     #[arg(long, value_name = "FILE", num_args = 1..)]
     pub holdout: Vec<PathBuf>,
@@ -103,8 +110,11 @@ narrows every race, switches and options from probabilities that lean ever more 
 elite's). A parameter that matters only under a switch that is off is not drawn. Round r runs \
 every candidate once per map with colony seed --seed + r; a Friedman test with Conover's \
 post-hoc drops candidates worse than the best; elites keep their results. A tenth of the \
-budget goes to a final post-selection race among the elites. Objective: success rate, then \
-mean length, mean turns, mean convergence iteration; with --max-slowdown X a run making more \
+budget goes to a final post-selection race among the elites. Objective (--objective): \
+success rate, then mean length, mean turns, mean convergence iteration (lexicographic); or the \
+weighted sum WG·gap + WT·turns + WC·moves, each over the base's mean on the map (weighted); or \
+non-domination in gap, turns and moves, ending with up to 8 non-dominated elites written as \
+OUT-1.ron … with OUT-front.svg (pareto); with --max-slowdown X a run making more \
 than X times the base's ant moves on its map counts as a failure (so a much slower setting \
 cannot win on a hair), with --max-seconds-per-run the same by the wall clock. Same inputs, same \
 log and winner, on any number of threads (except with --max-seconds-per-run). Ctrl-C saves \
@@ -115,6 +125,76 @@ the race (exit 130); --resume continues it to the same end. A map without S or T
             .collect::<Vec<_>>()
             .join(", ")
     )
+}
+
+/// `tuned.ron`, member `k` of a Pareto front → `tuned-k.ron`.
+fn front_path(out: &Path, k: usize) -> PathBuf {
+    let stem = out
+        .file_stem()
+        .map_or("tuned".into(), |s| s.to_string_lossy());
+    let ext = out
+        .extension()
+        .map_or("ron".into(), |e| e.to_string_lossy());
+    out.with_file_name(format!("{stem}-{k}.{ext}"))
+}
+
+/// `tuned.ron` → `tuned-front.svg`.
+fn front_svg_path(out: &Path) -> PathBuf {
+    let stem = out
+        .file_stem()
+        .map_or("tuned".into(), |s| s.to_string_lossy());
+    out.with_file_name(format!("{stem}-front.svg"))
+}
+
+/// The presets a tune writes, one per member of its front: `--out` itself, or for a Pareto
+/// tune OUT-1.ron, OUT-2.ron, ….
+fn out_files(out: &Path, tuned: &Tuned) -> Vec<PathBuf> {
+    match tuned.goal {
+        Goal::Pareto => (1..=tuned.front.len())
+            .map(|k| front_path(out, k))
+            .collect(),
+        _ => vec![out.to_path_buf()],
+    }
+}
+
+/// The front as a figure: mean gap above A* against moves per run, each member a marker
+/// labelled with its mean turns.
+fn front_svg(tuned: &Tuned, files: &[PathBuf]) -> String {
+    use antlab::figure::scatter::{Dot, Scatter, svg};
+    let rows = log::front_json(tuned);
+    let dots = rows
+        .as_array()
+        .into_iter()
+        .flatten()
+        .zip(files)
+        .filter_map(|(r, f)| {
+            Some(Dot {
+                x: r["moves_per_run"].as_f64()?,
+                y: r["gap_percent"].as_f64()?,
+                label: format!("{:.2} turns", r["turns"].as_f64()?),
+                name: format!(
+                    "#{} {}",
+                    r["id"],
+                    f.file_name()
+                        .map_or(f.display().to_string(), |n| n.to_string_lossy().into())
+                ),
+            })
+        })
+        .collect();
+    svg(&Scatter {
+        title: format!(
+            "Pareto front of the tune on {} map(s)",
+            tuned.instances.len()
+        ),
+        x_label: "cost: ant moves per run (counted)".into(),
+        y_label: "mean gap above A* (%)".into(),
+        dots,
+        caption: Some(format!(
+            "each non-dominated elite over the {} round(s) the front holds in common, at the \
+best success rate; label: mean turns of its paths",
+            log::front_rounds(tuned)
+        )),
+    })
 }
 
 /// `tuned.ron` → `tuned.race.jsonl`.
@@ -147,6 +227,7 @@ pub fn run(args: TuneArgs) -> CliResult {
     spec.first_test = args.first_test;
     spec.max_seconds = args.max_seconds_per_run;
     spec.max_slowdown = args.max_slowdown;
+    spec.goal = args.objective;
     for name in &args.initial {
         let (preset, file) =
             antlab::preset::builtin::resolve(name).map_err(|e| bad(format!("--initial {e}")))?;
@@ -164,10 +245,15 @@ pub fn run(args: TuneArgs) -> CliResult {
     if let Some(log) = &args.log {
         check_output_file("--log", log)?;
     }
-    if args.resume.is_none() && !args.force && args.out.exists() {
+    // A Pareto tune writes OUT-1.ron … instead of OUT.ron.
+    let first_out = match args.objective {
+        Goal::Pareto => front_path(&args.out, 1),
+        _ => args.out.clone(),
+    };
+    if args.resume.is_none() && !args.force && first_out.exists() {
         return Err(bad(format!(
             "--out {}: exists; pass --force to replace it (or --resume its race file)",
-            args.out.display()
+            first_out.display()
         )));
     }
     let inputs = tune::inputs(&instances, &space, &spec);
@@ -216,10 +302,16 @@ pub fn run(args: TuneArgs) -> CliResult {
             r = race_path.display()
         )
     };
-    let winner = tuned.winner();
-    Preset::from_config("tuned", &winner.config, None)
-        .save(&args.out)
-        .map_err(|e| again("--out", &args.out, e))?;
+    for (path, &c) in out_files(&args.out, &tuned).iter().zip(&tuned.front) {
+        Preset::from_config("tuned", &tuned.candidates[c].config, None)
+            .save(path)
+            .map_err(|e| again("--out", path, e))?;
+    }
+    if tuned.goal == Goal::Pareto {
+        let svg = front_svg(&tuned, &out_files(&args.out, &tuned));
+        let path = front_svg_path(&args.out);
+        antlab::fsio::write_atomic(&path, svg.as_bytes()).map_err(|e| again("--out", &path, e))?;
+    }
     let text = log::race_log(&tuned);
     match &args.log {
         Some(path) => antlab::fsio::write_atomic(path, text.as_bytes())
@@ -311,6 +403,13 @@ fn report(
     if args.json {
         let mut v = log::tune_json(tuned);
         v["out"] = args.out.display().to_string().into();
+        v["preset_files"] = out_files(&args.out, tuned)
+            .iter()
+            .map(|f| f.display().to_string())
+            .collect();
+        if tuned.goal == Goal::Pareto {
+            v["front_svg"] = front_svg_path(&args.out).display().to_string().into();
+        }
         v["race_file"] = race_path.display().to_string().into();
         v["base_preset"] = base_label.into();
         v["maps"] = instances.iter().map(output::map_json).collect();
@@ -339,15 +438,35 @@ fn report(
         },
         tuned.runs_used,
         tuned.plan.budget,
-        args.out.display(),
+        out_files(&args.out, tuned)
+            .iter()
+            .map(|f| f.display().to_string())
+            .collect::<Vec<_>>()
+            .join(", "),
         race_path.display()
     );
     out += &format!(
-        "winner #{} (race {}): {}\n",
+        "winner #{} (race {}{}): {}\n",
         winner.id,
         winner.born,
+        if tuned.goal == Goal::Pareto {
+            ", the first of the front"
+        } else {
+            ""
+        },
         log::changes_text(&changes)
     );
+    if tuned.goal == Goal::Pareto {
+        let files: Vec<String> = out_files(&args.out, tuned)
+            .iter()
+            .map(|f| f.display().to_string())
+            .collect();
+        out += &format!(
+            "\n{}figure of the front: {}\n",
+            log::front_table(tuned, &files),
+            front_svg_path(&args.out).display()
+        );
+    }
     let rounds = winner.rounds();
     out += &format!(
         "\non the race's maps, the winner's {rounds} round(s) (colony seeds {}..{}):\n",

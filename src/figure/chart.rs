@@ -2,7 +2,7 @@
 //! legend; each series a line in its own [`Style`](super::Style), with ± spread drawn as
 //! error bars (a few x values: sweeps) or as a shaded band (many: convergence curves).
 
-use super::{esc, header, legend, marker, num, style, tick_label, ticks, wrap};
+use super::{esc, marker, num, style, ticks};
 use std::fmt::Write;
 
 /// One point of a series: its mean and the ± spread around it (a standard deviation).
@@ -82,32 +82,14 @@ pub fn svg(chart: &Chart) -> String {
         draw_panel(&mut body, panel, (p as f64 * panel_w, panel_w), &names);
     }
     let legend_y = TOP + PANEL_H + 6.0;
-    let legend_h = legend(&mut body, &entries, (20.0, legend_y), width - 40.0, true);
-    let mut height = legend_y + legend_h + 8.0;
-    for line in chart
-        .caption
-        .iter()
-        .flat_map(|c| wrap(c, ((width - 40.0) / 6.2) as usize))
-    {
-        let _ = writeln!(
-            body,
-            r##"<text x="20" y="{}" font-size="11" fill="#333333">{}</text>"##,
-            num(height + 6.0),
-            esc(&line)
-        );
-        height += 15.0;
-    }
-    height += 5.0;
-    let mut out = header(width, height.ceil(), &chart.title);
-    let _ = writeln!(
-        out,
-        r#"<text x="{}" y="24" text-anchor="middle" font-size="15" font-weight="bold">{}</text>"#,
-        num(width / 2.0),
-        esc(&chart.title)
-    );
-    out += &body;
-    out += "</svg>\n";
-    out
+    super::finish(
+        body,
+        &entries,
+        legend_y,
+        width,
+        &chart.title,
+        chart.caption.as_deref(),
+    )
 }
 
 fn draw_panel(out: &mut String, panel: &Panel, (left, w): (f64, f64), names: &[String]) {
@@ -195,33 +177,8 @@ fn draw_panel(out: &mut String, panel: &Panel, (left, w): (f64, f64), names: &[S
             num(y_of(y))
         );
     }
-    out.push_str("</g>\n<g font-size=\"11\">\n");
-    let x_step = xt.get(1).map_or(1.0, |b| b - xt[0]);
-    let y_step = yt.get(1).map_or(1.0, |b| b - yt[0]);
-    for &x in &xt {
-        let _ = writeln!(
-            out,
-            r##"<line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="#000000"/><text x="{0}" y="{3}" text-anchor="middle">{4}</text>"##,
-            num(x_of(x)),
-            num(oy + ph),
-            num(oy + ph + 5.0),
-            num(oy + ph + 18.0),
-            tick_label(x, x_step)
-        );
-    }
-    for &y in &yt {
-        let _ = writeln!(
-            out,
-            r##"<line x1="{0}" y1="{1}" x2="{2}" y2="{1}" stroke="#000000"/><text x="{3}" y="{4}" text-anchor="end">{5}</text>"##,
-            num(ox - 5.0),
-            num(y_of(y)),
-            num(ox),
-            num(ox - 8.0),
-            num(y_of(y) + 4.0),
-            tick_label(y, y_step)
-        );
-    }
     out.push_str("</g>\n");
+    super::axis_ticks(out, (ox, oy, pw, ph), (&xt, &yt), &x_of, &y_of);
     let count = panel.series.len();
     let style_of =
         |s: &Series, i: usize| style(names.iter().position(|n| *n == s.name).unwrap_or(i));

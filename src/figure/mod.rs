@@ -12,6 +12,7 @@
 pub mod chart;
 pub mod heatmap;
 pub mod map;
+pub mod scatter;
 
 use std::fmt::Write;
 
@@ -300,6 +301,81 @@ pub fn tick_label(v: f64, step: f64) -> String {
         Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_string(),
         _ => s,
     }
+}
+
+/// The ticks and tick labels of both axes of the plot area `(ox, oy, pw, ph)` at the values
+/// `xt` and `yt` (as [`ticks`] gives them), placed by `x_of` and `y_of`, in one group.
+pub fn axis_ticks(
+    out: &mut String,
+    (ox, oy, _pw, ph): (f64, f64, f64, f64),
+    (xt, yt): (&[f64], &[f64]),
+    x_of: &dyn Fn(f64) -> f64,
+    y_of: &dyn Fn(f64) -> f64,
+) {
+    out.push_str("<g font-size=\"11\">\n");
+    let step = |t: &[f64]| t.get(1).map_or(1.0, |b| b - t[0]);
+    let (x_step, y_step) = (step(xt), step(yt));
+    for &x in xt {
+        let _ = writeln!(
+            out,
+            r##"<line x1="{0}" y1="{1}" x2="{0}" y2="{2}" stroke="#000000"/><text x="{0}" y="{3}" text-anchor="middle">{4}</text>"##,
+            num(x_of(x)),
+            num(oy + ph),
+            num(oy + ph + 5.0),
+            num(oy + ph + 18.0),
+            tick_label(x, x_step)
+        );
+    }
+    for &y in yt {
+        let _ = writeln!(
+            out,
+            r##"<line x1="{0}" y1="{1}" x2="{2}" y2="{1}" stroke="#000000"/><text x="{3}" y="{4}" text-anchor="end">{5}</text>"##,
+            num(ox - 5.0),
+            num(y_of(y)),
+            num(ox),
+            num(ox - 8.0),
+            num(y_of(y) + 4.0),
+            tick_label(y, y_step)
+        );
+    }
+    out.push_str("</g>\n");
+}
+
+/// The document around `body` (a figure `width` wide): the legend of `entries` at
+/// `legend_y`, the caption wrapped below it, the bold title on top.
+pub fn finish(
+    mut body: String,
+    entries: &[(String, Style, f64)],
+    legend_y: f64,
+    width: f64,
+    title: &str,
+    caption: Option<&str>,
+) -> String {
+    let legend_h = legend(&mut body, entries, (20.0, legend_y), width - 40.0, true);
+    let mut height = legend_y + legend_h + 8.0;
+    for line in caption
+        .iter()
+        .flat_map(|c| wrap(c, ((width - 40.0) / 6.2) as usize))
+    {
+        let _ = writeln!(
+            body,
+            r##"<text x="20" y="{}" font-size="11" fill="#333333">{}</text>"##,
+            num(height + 6.0),
+            esc(&line)
+        );
+        height += 15.0;
+    }
+    height += 5.0;
+    let mut out = header(width, height.ceil(), title);
+    let _ = writeln!(
+        out,
+        r#"<text x="{}" y="24" text-anchor="middle" font-size="15" font-weight="bold">{}</text>"#,
+        num(width / 2.0),
+        esc(title)
+    );
+    out += &body;
+    out += "</svg>\n";
+    out
 }
 
 /// The opening of an SVG document of `w × h` pixels with a white background.

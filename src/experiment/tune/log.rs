@@ -1,10 +1,11 @@
 //! The tune as text (the race log) and as JSON. Neither holds a wall-clock time: the same
 //! inputs give the same log byte for byte, on any number of threads, resumed or not.
 
-use super::race::{Candidate, Objective, Origin, RaceRecord};
+use super::race::{Candidate, Goal, MAX_FRONT, Objective, Origin, RaceRecord, judged_objectives};
 use super::{End, MapResult, Tuned};
 use crate::colony::Config;
 use crate::colony::registry::{self, Value};
+use crate::experiment::objectives::Objectives;
 use crate::experiment::output::config_json;
 use crate::experiment::table::{Table, num, percent};
 use serde_json::{Value as Json, json};
@@ -43,6 +44,37 @@ fn origin_text(c: &Candidate) -> String {
         Origin::Child { parent } => format!("around #{parent}"),
         Origin::Step => "step".into(),
     }
+}
+
+/// What the goal ranks by, in words.
+pub fn goal_text(goal: &Goal) -> String {
+    match goal {
+        Goal::Lexicographic => {
+            "success rate, then mean length, mean turns, mean convergence iteration".into()
+        }
+        Goal::Weighted { gap, turns, cost } => format!(
+            "success rate, then {gap}·gap + {turns}·turns + {cost}·moves per run, each over the \
+base's mean on the run's map (weighted:{gap},{turns},{cost})"
+        ),
+        Goal::Pareto => format!(
+            "success rate, then non-domination in gap %, turns and moves per run (pareto: a \
+block ranks runs by their non-dominated depth; a candidate is dropped only when the best one \
+dominates it; the tune ends with at most {MAX_FRONT} non-dominated elites)"
+        ),
+    }
+}
+
+/// A candidate's gap and cost as the log shows them (its turns are in [`objective_text`]).
+pub fn objectives_text(o: &Objectives) -> String {
+    format!(
+        "gap {:>7}%  moves {:>9}",
+        num(o.gap, 2),
+        format!("{:.0}", o.cost)
+    )
+}
+
+fn objectives(t: &Tuned, c: usize, rounds: usize) -> Objectives {
+    judged_objectives(&t.candidates[c], rounds, &t.scorer, &t.optima)
 }
 
 /// One objective as the log shows it.
@@ -91,7 +123,7 @@ pub fn race_log(t: &Tuned) -> String {
          for the post-selection race\n",
         p.races, p.min_survivors, p.first_test_rounds, p.post_budget
     );
-    out += "objective: success rate, then mean length, mean turns, mean convergence iteration\n";
+    out += &format!("objective: {}\n", goal_text(&t.goal));
     if let Some(s) = t.scorer.max_seconds {
         out += &format!("a run slower than {s} s counts as not found\n");
     }
@@ -158,6 +190,13 @@ pub fn race_log(t: &Tuned) -> String {
         );
         out += &race_body(t, post);
     }
+    if t.goal == Goal::Pareto {
+        out += &format!(
+            "front: {} non-dominated elite(s) at the best success rate: {}\n",
+            t.front.len(),
+            ids(&t.front)
+        );
+    }
     let w = t.winner();
     out += &format!(
         "winner #{} ({}, race {}): {}\n  over its {} round(s): {}\nruns used: {} of {}\n",
@@ -204,8 +243,13 @@ fn race_body(t: &Tuned, race: &RaceRecord) -> String {
         }
         if !r.spared.is_empty() {
             out += &format!(
-                "    kept {}: worse by ranks, better by mean objective\n",
-                ids(&list(&r.spared))
+                "    kept {}: worse by ranks, {}\n",
+                ids(&list(&r.spared)),
+                match t.goal {
+                    Goal::Lexicographic => "not worse by mean objective",
+                    Goal::Weighted { .. } => "not worse by mean weighted score",
+                    Goal::Pareto => "not dominated by the best-ranked candidate's means",
+                }
             );
         }
         if !r.protected.is_empty() {
@@ -221,9 +265,10 @@ fn race_body(t: &Tuned, race: &RaceRecord) -> String {
     );
     for &c in &race.survivors {
         out += &format!(
-            "    #{:<4} {}\n",
+            "    #{:<4} {}  {}\n",
             c,
-            objective_text(&objective(t, c, race.common_rounds))
+            objective_text(&objective(t, c, race.common_rounds)),
+            objectives_text(&objectives(t, c, race.common_rounds))
         );
     }
     out
@@ -267,6 +312,73 @@ fn race_json(t: &Tuned, race: &RaceRecord) -> Json {
         "survivors": race.survivors,
         "common_rounds": race.common_rounds,
     })
+}
+
+/// The front: each member's values, objectives over the rounds the front holds in common,
+/// and preset (a lexicographic or weighted tune's front is its winner).
+pub fn front_json(t: &Tuned) -> Json {
+    let rounds = front_rounds(t);
+    let rows: Vec<Json> = t
+        .front
+        .iter()
+        .map(|&c| {
+            let o = objectives(t, c, rounds);
+            json!({
+                "id": c,
+                "values": changes_json(&changes(&t.params, base(t), &t.candidates[c].config)),
+                "rounds": rounds,
+                "success_rate": o.success_rate,
+                "gap_percent": o.gap,
+                "turns": o.turns,
+                "moves_per_run": o.cost,
+                "preset": config_json(&t.candidates[c].config),
+            })
+        })
+        .collect();
+    json!(rows)
+}
+
+/// The rounds every member of the front holds.
+pub fn front_rounds(t: &Tuned) -> usize {
+    t.front
+        .iter()
+        .map(|&c| t.candidates[c].rounds())
+        .min()
+        .unwrap_or(0)
+}
+
+/// The front as a table: each member's changes and its three objectives.
+pub fn front_table(t: &Tuned, files: &[String]) -> String {
+    let rounds = front_rounds(t);
+    let mut table = Table::new(
+        &[
+            "#",
+            "preset",
+            "success",
+            "gap %",
+            "turns",
+            "moves/run",
+            "values",
+        ],
+        2,
+    );
+    for (k, &c) in t.front.iter().enumerate() {
+        let o = objectives(t, c, rounds);
+        table.push(vec![
+            format!("#{c}"),
+            files.get(k).cloned().unwrap_or_default(),
+            percent(o.success_rate),
+            num(o.gap, 2),
+            num(o.turns, 2),
+            format!("{:.0}", o.cost),
+            changes_text(&changes(&t.params, base(t), &t.candidates[c].config)),
+        ]);
+    }
+    format!(
+        "front over the {rounds} round(s) its members hold in common: none of them is \
+dominated by another in gap %, turns and moves per run\n{}",
+        table.render()
+    )
 }
 
 /// The values of `changes` as a JSON object.
@@ -313,6 +425,8 @@ pub fn tune_json(t: &Tuned) -> Json {
         "end": match t.end { End::Budget => "budget", End::Converged => "converged" },
         "post_selection": t.post.as_ref().map(|r| race_json(t, r)),
         "elites": t.elites,
+        "objective": t.goal.text(),
+        "front": front_json(t),
         "winner": {
             "id": w.id,
             "values": changes_json(&changes(&t.params, base(t), &w.config)),

@@ -51,7 +51,8 @@ pub mod race;
 pub mod space;
 
 pub use race::{
-    Bench, Candidate, Objective, Origin, RaceRecord, Rules, RunScore, Scorer, TuneError,
+    Bench, Candidate, Goal, MAX_FRONT, Objective, Origin, RaceRecord, Rules, RunScore, Scorer,
+    TuneError,
 };
 pub use space::Space;
 
@@ -87,6 +88,8 @@ pub struct TuneSpec {
     /// Runs with more than this many times the base's moves on their map count as not
     /// found (counted: reproducible).
     pub max_slowdown: Option<f64>,
+    /// What the races optimise (`--objective`).
+    pub goal: Goal,
 }
 
 impl TuneSpec {
@@ -100,6 +103,7 @@ impl TuneSpec {
             initial: Vec::new(),
             max_seconds: None,
             max_slowdown: None,
+            goal: Goal::Lexicographic,
         }
     }
 
@@ -205,6 +209,11 @@ pub struct Tuned {
     pub elites: Vec<usize>,
     pub winner: usize,
     pub runs_used: usize,
+    pub goal: Goal,
+    /// The non-dominated elites, best first ([`Goal::Pareto`]; the winner alone otherwise).
+    pub front: Vec<usize>,
+    /// Each map's A* length: the gaps' reference.
+    pub optima: Vec<Option<f64>>,
 }
 
 impl Tuned {
@@ -240,7 +249,7 @@ pub fn inputs(instances: &[Problem], space: &Space, spec: &TuneSpec) -> Value {
             })
         })
         .collect();
-    json!({
+    let mut v = json!({
         "maps": maps,
         "base": super::output::config_json(space.base()),
         "params": space.names(),
@@ -251,7 +260,12 @@ pub fn inputs(instances: &[Problem], space: &Space, spec: &TuneSpec) -> Value {
         "initial": spec.initial.iter().map(|(_, c)| super::output::config_json(c)).collect::<Vec<_>>(),
         "max_seconds_per_run": spec.max_seconds,
         "max_slowdown": spec.max_slowdown,
-    })
+    });
+    // Only when not the default, so that race files written before `--objective` resume.
+    if spec.goal != Goal::Lexicographic {
+        v["objective"] = json!(spec.goal.text());
+    }
+    v
 }
 
 /// Tunes on `bench`'s instances (see the module doc). `bench` may hold a race file (see
@@ -264,6 +278,7 @@ pub fn tune(bench: &mut Bench<'_>, space: &Space, spec: &TuneSpec) -> Result<Tun
     let d = space.params().len();
     let plan = Plan::new(spec, d, m)?;
     bench.scorer = spec.scorer();
+    bench.goal = spec.goal;
     bench.reference_rounds = plan.first_test_rounds;
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
     rng.set_stream(STREAM);
@@ -352,6 +367,8 @@ pub fn tune(bench: &mut Bench<'_>, space: &Space, spec: &TuneSpec) -> Result<Tun
             break;
         }
     }
+    // A Pareto tune's post-selection drops only candidates the best one dominates, so the
+    // front survives it; it spends the budget left like any other.
     let post = if elites.len() > 1 {
         let rules = Rules {
             budget: plan.budget.saturating_sub(bench.runs_used),
@@ -364,9 +381,13 @@ pub fn tune(bench: &mut Bench<'_>, space: &Space, spec: &TuneSpec) -> Result<Tun
     } else {
         None
     };
-    let winner = post
-        .as_ref()
-        .map_or(elites.first().copied().unwrap_or(0), |p| p.survivors[0]);
+    let last = post.as_ref().map_or(&elites, |p| &p.survivors);
+    let winner = last.first().copied().unwrap_or(0);
+    let front = if spec.goal == Goal::Pareto {
+        front_of(bench, last)
+    } else {
+        vec![winner]
+    };
     if let Some(f) = bench.file_mut() {
         f.finish()?;
     }
@@ -383,7 +404,28 @@ pub fn tune(bench: &mut Bench<'_>, space: &Space, spec: &TuneSpec) -> Result<Tun
         elites,
         winner,
         runs_used: bench.runs_used,
+        goal: spec.goal,
+        front,
+        optima: bench.optima.clone(),
     })
+}
+
+/// The non-dominated among `survivors` (best first) over the rounds they all hold, at the
+/// best success rate among them (SPEC 7 compares at equal success rate), at most
+/// [`MAX_FRONT`].
+fn front_of(bench: &Bench<'_>, survivors: &[usize]) -> Vec<usize> {
+    let (order, rounds) = bench.rank(survivors);
+    let points: Vec<_> = order.iter().map(|&c| bench.objectives(c, rounds)).collect();
+    let best = points.iter().map(|p| p.success_rate).fold(0.0, f64::max);
+    let top: Vec<usize> = (0..order.len())
+        .filter(|&i| (points[i].success_rate - best).abs() <= 1e-12)
+        .collect();
+    let at_best: Vec<_> = top.iter().map(|&i| points[i]).collect();
+    crate::experiment::objectives::front(&at_best)
+        .into_iter()
+        .map(|k| order[top[k]])
+        .take(MAX_FRONT)
+        .collect()
 }
 
 /// Draws `count` new candidates for race `race`: uniformly for the first, else around

@@ -142,6 +142,122 @@ impl Objective {
     }
 }
 
+/// What a tune optimises (`--objective`). Every goal puts success first — a run that
+/// found a path before one that did not, a higher success rate before a lower one — and
+/// then:
+/// - `Lexicographic`: mean length, then turns, then convergence ([`Objective::compare`]);
+/// - `Weighted`: `WG·gap + WT·turns + WC·moves` of each run, each term over the base
+///   preset's mean on the run's map (its first rounds, [`Bench::norms`]), so that the
+///   weights mean the same on a 20×20 map and a 512×512 one; a base mean of 0 (a base on
+///   the optimum, or one that never turns) is replaced by 1 (one percentage point, one
+///   turn, one move);
+/// - `Pareto`: non-domination in SPEC 7's three objectives (gap, turns, moves): a block
+///   ranks the runs by their depth in non-dominated sorting, a candidate is dropped only
+///   when the best one dominates it, and the tune ends with the front ([`MAX_FRONT`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Goal {
+    Lexicographic,
+    Weighted { gap: f64, turns: f64, cost: f64 },
+    Pareto,
+}
+
+/// The most non-dominated elites a Pareto tune keeps (and writes as presets).
+pub const MAX_FRONT: usize = 8;
+
+impl Goal {
+    /// `lexicographic`, `weighted:WG,WT,WC` (non-negative, not all 0) or `pareto`.
+    pub fn parse(s: &str) -> Result<Goal, String> {
+        let s = s.trim();
+        match s {
+            "lexicographic" => return Ok(Goal::Lexicographic),
+            "pareto" => return Ok(Goal::Pareto),
+            _ => {}
+        }
+        let Some(weights) = s.strip_prefix("weighted:") else {
+            return Err(format!(
+                "{s:?}: expected lexicographic, weighted:WG,WT,WC or pareto"
+            ));
+        };
+        let w: Vec<f64> = weights
+            .split(',')
+            .map(|x| x.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .map_err(|_| format!("{s:?}: the weights must be three numbers, WG,WT,WC"))?;
+        match w[..] {
+            [gap, turns, cost]
+                if w.iter().all(|x| x.is_finite() && *x >= 0.0) && w.iter().any(|x| *x > 0.0) =>
+            {
+                Ok(Goal::Weighted { gap, turns, cost })
+            }
+            [_, _, _] => Err(format!(
+                "{s:?}: the weights must be finite, at least 0, and not all 0"
+            )),
+            _ => Err(format!(
+                "{s:?}: the weights must be three numbers, WG,WT,WC"
+            )),
+        }
+    }
+
+    /// The text `parse` reads back.
+    pub fn text(&self) -> String {
+        match self {
+            Goal::Lexicographic => "lexicographic".into(),
+            Goal::Weighted { gap, turns, cost } => format!("weighted:{gap},{turns},{cost}"),
+            Goal::Pareto => "pareto".into(),
+        }
+    }
+}
+
+/// A run's point in SPEC 7's three objectives: gap above the A* length in percent, turns,
+/// moves (`None` when it found no path, or there is no optimum).
+pub fn run_point(o: &RunOutcome, optimum: Option<f64>) -> Option<[f64; 3]> {
+    let gap = crate::experiment::stats::gap_percent(o.length.filter(|_| o.found)?, optimum)?;
+    Some([gap, o.turns? as f64, o.moves as f64])
+}
+
+/// A candidate's point in the three objectives over `runs` (map, outcome): success rate,
+/// mean gap and turns over the found paths, mean moves over every run.
+pub fn candidate_objectives<'a>(
+    runs: impl IntoIterator<Item = (usize, &'a RunOutcome)>,
+    optima: &[Option<f64>],
+) -> crate::experiment::objectives::Objectives {
+    let (mut n, mut found, mut measured, mut moves) = (0usize, 0usize, 0usize, 0.0);
+    let (mut gap, mut turns) = (0.0, 0.0);
+    for (map, o) in runs {
+        n += 1;
+        found += usize::from(o.found);
+        moves += o.moves as f64;
+        if let Some([g, t, _]) = run_point(o, optima[map]) {
+            measured += 1;
+            gap += g;
+            turns += t;
+        }
+    }
+    let mean = |sum: f64, k: usize| (k > 0).then(|| sum / k as f64);
+    crate::experiment::objectives::Objectives {
+        success_rate: if n == 0 { 0.0 } else { found as f64 / n as f64 },
+        gap: mean(gap, measured),
+        turns: mean(turns, measured),
+        cost: mean(moves, n).unwrap_or(0.0),
+    }
+}
+
+/// `candidate`'s point in the three objectives on rounds `0..rounds`, each run judged by
+/// `scorer` (a run over a cost limit counts as not found).
+pub fn judged_objectives(
+    candidate: &Candidate,
+    rounds: usize,
+    scorer: &Scorer,
+    optima: &[Option<f64>],
+) -> crate::experiment::objectives::Objectives {
+    let judged: Vec<(usize, RunOutcome)> = candidate.results[..rounds]
+        .iter()
+        .flat_map(|row| row.iter().enumerate())
+        .map(|(map, o)| (map, scorer.judge(o, map)))
+        .collect();
+    candidate_objectives(judged.iter().map(|(m, o)| (*m, o)), optima)
+}
+
 /// How a run's outcome is judged: as it is, or with a limit on its cost — a run over the
 /// limit counts as one that found no path (irace's timeout), so a setting that is better
 /// but several times slower does not win by default.
@@ -280,8 +396,15 @@ pub struct Bench<'a> {
     /// Test hook: stop before the first batch that starts at or after this many runs.
     pub stop_after: Option<usize>,
     /// With a slowdown limit: the base's (candidate #0's) first rounds that set the
-    /// scorer's reference moves.
+    /// scorer's reference moves (and the weighted goal's norms).
     pub reference_rounds: usize,
+    /// What the races optimise.
+    pub goal: Goal,
+    /// Each map's A* length (under its problem's diagonal rule): the gaps' reference.
+    pub optima: Vec<Option<f64>>,
+    /// The base's mean gap, turns and moves per map over its first rounds, each at least 1:
+    /// what the weighted goal divides by ([`Goal::Weighted`]).
+    pub norms: Option<Vec<[f64; 3]>>,
     control: Control<'a>,
     file: Option<RaceFile>,
     journal: Journal,
@@ -298,6 +421,12 @@ impl<'a> Bench<'a> {
             runs_used: 0,
             stop_after: None,
             reference_rounds: 1,
+            goal: Goal::Lexicographic,
+            optima: instances
+                .iter()
+                .map(|p| crate::experiment::Optimum::of(p, p.diagonal).length)
+                .collect(),
+            norms: None,
             control,
             file: None,
             journal: Journal::default(),
@@ -421,15 +550,26 @@ impl<'a> Bench<'a> {
         Ok(())
     }
 
-    /// With a slowdown limit, the reference moves once the base holds its first rounds.
+    /// With a slowdown limit, the reference moves once the base holds its first rounds;
+    /// the weighted goal's norms at the same time.
     fn set_reference(&mut self) {
         let rounds = self.reference_rounds.max(1);
-        if self.scorer.max_slowdown.is_none() || self.scorer.reference.is_some() {
-            return;
-        }
         let Some(base) = self.candidates.first().filter(|c| c.rounds() >= rounds) else {
             return;
         };
+        if self.norms.is_none() {
+            let norms = (0..self.instances.len())
+                .map(|map| {
+                    let runs = base.results[..rounds].iter().map(|row| (map, &row[map]));
+                    let o = candidate_objectives(runs, &self.optima);
+                    [o.gap.unwrap_or(1.0), o.turns.unwrap_or(1.0), o.cost].map(|v| v.max(1.0))
+                })
+                .collect();
+            self.norms = Some(norms);
+        }
+        if self.scorer.max_slowdown.is_none() || self.scorer.reference.is_some() {
+            return;
+        }
         let reference = (0..self.instances.len())
             .map(|map| {
                 base.results[..rounds]
@@ -465,23 +605,102 @@ impl<'a> Bench<'a> {
         Objective::of(&self.outcomes(c, rounds))
     }
 
-    /// `ids` best first by mean objective over the rounds they all hold (then by id).
+    /// `ids` best first under the goal over the rounds they all hold (then by id), and
+    /// those rounds.
     pub fn rank(&self, ids: &[usize]) -> (Vec<usize>, usize) {
         let common = ids
             .iter()
             .map(|&c| self.candidates[c].rounds())
             .min()
             .unwrap_or(0);
-        let mut sorted = ids.to_vec();
-        let objective: Vec<Objective> = sorted.iter().map(|&c| self.objective(c, common)).collect();
-        let mut order: Vec<usize> = (0..sorted.len()).collect();
+        (self.standing(ids, common), common)
+    }
+
+    /// Candidate `c`'s point in the three objectives on rounds `0..rounds`, judged.
+    pub fn objectives(&self, c: usize, rounds: usize) -> crate::experiment::objectives::Objectives {
+        judged_objectives(&self.candidates[c], rounds, &self.scorer, &self.optima)
+    }
+
+    /// A run's weighted score on `map` ([`Goal::Weighted`]); equal weights for the Pareto
+    /// goal's tie-breaks. `None` when it found no path.
+    fn weighted(&self, o: &RunOutcome, map: usize) -> Option<f64> {
+        let w = match self.goal {
+            Goal::Weighted { gap, turns, cost } => [gap, turns, cost],
+            _ => [1.0; 3],
+        };
+        let norm = self.norms.as_ref().map_or([1.0; 3], |n| n[map]);
+        let p = run_point(o, self.optima[map])?;
+        Some((0..3).map(|i| w[i] * p[i] / norm[i]).sum())
+    }
+
+    /// Candidate `c`'s mean weighted score over its judged runs that found a path, on
+    /// rounds `0..rounds` (∞ when none did).
+    pub fn weighted_mean(&self, c: usize, rounds: usize) -> f64 {
+        let scores: Vec<f64> = self.candidates[c].results[..rounds]
+            .iter()
+            .flat_map(|row| row.iter().enumerate())
+            .filter_map(|(map, o)| self.weighted(&self.scorer.judge(o, map), map))
+            .collect();
+        if scores.is_empty() {
+            f64::INFINITY
+        } else {
+            scores.iter().sum::<f64>() / scores.len() as f64
+        }
+    }
+
+    /// `ids` best first on rounds `0..rounds` under the goal: lexicographic by
+    /// [`Objective::compare`]; weighted by success rate, then mean weighted score; Pareto
+    /// by success rate, then depth in non-dominated sorting (among those of the same
+    /// success rate), then the equal-weight score. Ties by id.
+    pub fn standing(&self, ids: &[usize], rounds: usize) -> Vec<usize> {
+        let objective: Vec<Objective> = ids.iter().map(|&c| self.objective(c, rounds)).collect();
+        let points: Vec<crate::experiment::objectives::Objectives> =
+            ids.iter().map(|&c| self.objectives(c, rounds)).collect();
+        let scores: Vec<f64> = ids.iter().map(|&c| self.weighted_mean(c, rounds)).collect();
+        let depth = crate::experiment::objectives::depths(&points, |a, b| a.dominates(b));
+        let mut order: Vec<usize> = (0..ids.len()).collect();
         order.sort_by(|&a, &b| {
-            objective[a]
-                .compare(&objective[b])
-                .then(sorted[a].cmp(&sorted[b]))
+            let by_goal = match self.goal {
+                Goal::Lexicographic => objective[a].compare(&objective[b]),
+                Goal::Weighted { .. } => points[b]
+                    .success_rate
+                    .total_cmp(&points[a].success_rate)
+                    .then_with(|| cmp_len(scores[a], scores[b])),
+                Goal::Pareto => points[b]
+                    .success_rate
+                    .total_cmp(&points[a].success_rate)
+                    .then(depth[a].cmp(&depth[b]))
+                    .then_with(|| cmp_len(scores[a], scores[b])),
+            };
+            by_goal.then(ids[a].cmp(&ids[b]))
         });
-        sorted = order.into_iter().map(|i| sorted[i]).collect();
-        (sorted, common)
+        order.into_iter().map(|i| ids[i]).collect()
+    }
+
+    /// True when candidate `h` beats `j` on rounds `0..rounds` by the goal's means: a
+    /// higher success rate, or at the same rate a better mean (lexicographic, weighted)
+    /// or dominance (Pareto).
+    fn beats(&self, h: usize, j: usize, rounds: usize) -> bool {
+        match self.goal {
+            Goal::Lexicographic => {
+                self.objective(j, rounds)
+                    .compare(&self.objective(h, rounds))
+                    == Ordering::Greater
+            }
+            Goal::Weighted { .. } | Goal::Pareto => {
+                let (a, b) = (self.objectives(h, rounds), self.objectives(j, rounds));
+                if cmp_len(a.success_rate, b.success_rate) != Ordering::Equal {
+                    return a.success_rate > b.success_rate;
+                }
+                match self.goal {
+                    Goal::Pareto => a.dominates(&b),
+                    _ => {
+                        cmp_len(self.weighted_mean(h, rounds), self.weighted_mean(j, rounds))
+                            == Ordering::Less
+                    }
+                }
+            }
+        }
     }
 
     /// Races `alive` under `rules` (see the module doc).
@@ -560,22 +779,57 @@ impl<'a> Bench<'a> {
         (0..rounds)
             .flat_map(|r| (0..m).map(move |map| (r, map)))
             .map(|(r, map)| {
-                let scores: Vec<RunScore> = alive
+                let runs: Vec<RunOutcome> = alive
                     .iter()
-                    .map(|&c| {
-                        RunScore::of(&self.scorer.judge(&self.candidates[c].results[r][map], map))
-                    })
+                    .map(|&c| self.scorer.judge(&self.candidates[c].results[r][map], map))
                     .collect();
-                ranks_by(&scores, RunScore::compare)
+                self.block_ranks(&runs, map)
             })
             .collect()
     }
 
+    /// The ranks of one block's runs (on `map`) under the goal: a failed run after every
+    /// success, then by length, turns, convergence (lexicographic), by weighted score, or by
+    /// depth in non-dominated sorting of the runs' (gap, turns, moves) (Pareto).
+    fn block_ranks(&self, runs: &[RunOutcome], map: usize) -> Vec<f64> {
+        match self.goal {
+            Goal::Lexicographic => {
+                let scores: Vec<RunScore> = runs.iter().map(RunScore::of).collect();
+                ranks_by(&scores, RunScore::compare)
+            }
+            Goal::Weighted { .. } => {
+                let keys: Vec<f64> = runs
+                    .iter()
+                    .map(|o| self.weighted(o, map).unwrap_or(f64::INFINITY))
+                    .collect();
+                ranks_by(&keys, |a, b| cmp_len(*a, *b))
+            }
+            Goal::Pareto => {
+                let points: Vec<Option<[f64; 3]>> = runs
+                    .iter()
+                    .map(|o| run_point(o, self.optima[map]))
+                    .collect();
+                let found: Vec<[f64; 3]> = points.iter().flatten().copied().collect();
+                let depth = crate::experiment::objectives::depths(&found, point_dominates);
+                let mut next = depth.iter();
+                let worst = depth.iter().max().map_or(0, |d| d + 1);
+                let keys: Vec<usize> = points
+                    .iter()
+                    .map(|p| match p {
+                        Some(_) => *next.next().unwrap_or(&worst),
+                        None => worst,
+                    })
+                    .collect();
+                ranks_by(&keys, |a, b| a.cmp(b))
+            }
+        }
+    }
+
     /// Splits the test's "worse" candidates (columns of `alive`) into those dropped and
-    /// those spared: a candidate is dropped only when its mean objective is also worse
-    /// than that of the best-ranked candidate. Ranks break length ties by turns and
+    /// those spared: a candidate is dropped only when the best-ranked candidate also beats
+    /// it by the goal's means ([`Bench::beats`]). Ranks break length ties by turns and
     /// convergence block by block, so a candidate can rank worse yet have the shorter mean
-    /// length; the winner is chosen by mean objective, so such a candidate stays.
+    /// length; the winner is chosen by means, so such a candidate stays.
     fn confirm_by_means(
         &self,
         test: &Friedman,
@@ -587,11 +841,15 @@ impl<'a> Bench<'a> {
         else {
             return (Vec::new(), Vec::new());
         };
-        let best_mean = self.objective(alive[best], rounds);
-        test.worse.iter().partition(|&&j| {
-            self.objective(alive[j], rounds).compare(&best_mean) == Ordering::Greater
-        })
+        test.worse
+            .iter()
+            .partition(|&&j| self.beats(alive[best], alive[j], rounds))
     }
+}
+
+/// Pareto dominance of two runs' (gap, turns, moves): no worse on each, better on one.
+fn point_dominates(a: &[f64; 3], b: &[f64; 3]) -> bool {
+    a.iter().zip(b).all(|(x, y)| x <= y) && a.iter().zip(b).any(|(x, y)| x < y)
 }
 
 #[cfg(test)]
@@ -610,6 +868,86 @@ mod tests {
             moves: 100,
             curve: None,
         }
+    }
+
+    /// A found run of `length`, `turns` and `moves` on paper20.
+    fn run_of(length: f64, turns: usize, moves: u64) -> RunOutcome {
+        RunOutcome {
+            moves,
+            ..o(true, length, turns)
+        }
+    }
+
+    #[test]
+    fn goals_parse_and_read_back() {
+        assert_eq!(Goal::parse("pareto"), Ok(Goal::Pareto));
+        let w = Goal::parse("weighted:1, 0.5,2").unwrap();
+        assert_eq!(
+            w,
+            Goal::Weighted {
+                gap: 1.0,
+                turns: 0.5,
+                cost: 2.0
+            }
+        );
+        assert_eq!(Goal::parse(&w.text()), Ok(w));
+        for bad in [
+            "weighted:1,2",
+            "weighted:0,0,0",
+            "weighted:1,x,1",
+            "weighted:-1,1,1",
+            "fast",
+        ] {
+            assert!(Goal::parse(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn a_block_ranks_by_the_goal() {
+        let instances = [paper20()];
+        let mut bench = Bench::new(&instances, 1, Control::none());
+        let optimum = bench.optima[0].unwrap();
+        // Short but costly, long but cheap, and a failure.
+        let runs = [
+            run_of(optimum, 10, 9000),
+            run_of(optimum * 1.1, 12, 1000),
+            o(false, 0.0, 0),
+        ];
+        bench.norms = Some(vec![[1.0, 1.0, 1.0]]);
+        bench.goal = Goal::Weighted {
+            gap: 1.0,
+            turns: 0.0,
+            cost: 0.0,
+        };
+        assert_eq!(bench.block_ranks(&runs, 0), [1.0, 2.0, 3.0]);
+        bench.goal = Goal::Weighted {
+            gap: 0.0,
+            turns: 0.0,
+            cost: 1.0,
+        };
+        assert_eq!(bench.block_ranks(&runs, 0), [2.0, 1.0, 3.0]);
+        // The norms make the terms comparable: 10 % of gap against 8000 moves.
+        bench.goal = Goal::Weighted {
+            gap: 1.0,
+            turns: 0.0,
+            cost: 1.0,
+        };
+        bench.norms = Some(vec![[1.0, 1.0, 1000.0]]);
+        assert_eq!(
+            bench.block_ranks(&runs, 0),
+            [1.0, 2.0, 3.0],
+            "10 + 1 < 0 + 9"
+        );
+        // Pareto: neither of the first two dominates the other; a dominated run ranks after.
+        bench.goal = Goal::Pareto;
+        let with_worse = [
+            runs[0].clone(),
+            runs[1].clone(),
+            run_of(optimum * 1.2, 13, 9500),
+            o(false, 0.0, 0),
+        ];
+        assert_eq!(bench.block_ranks(&with_worse, 0), [1.5, 1.5, 3.0, 4.0]);
+        assert_eq!(bench.block_ranks(&runs, 0), [1.5, 1.5, 3.0]);
     }
 
     #[test]
