@@ -64,6 +64,7 @@ fn environment(cmd: &mut Command, config: &std::path::Path) {
     cmd.current_dir(env!("CARGO_MANIFEST_DIR"))
         .env("TERM", "xterm-256color")
         .env("XDG_CONFIG_HOME", config)
+        .env_remove("ANTLAB_CONFIG_DIR")
         .env_remove("ANTLAB_TEST_PANIC")
         .env_remove("NO_COLOR");
 }
@@ -322,6 +323,36 @@ fn a_colliding_keys_ron_is_reported_at_start_and_the_rest_applies() {
 }
 
 #[test]
+fn antlab_config_dir_names_the_folder_of_keys_ron_over_xdg() {
+    // XDG_CONFIG_HOME's antlab/keys.ron unbinds nothing; ANTLAB_CONFIG_DIR's moves quit.
+    let xdg = tempfile::tempdir().expect("temp dir");
+    std::fs::create_dir_all(xdg.path().join("antlab")).expect("mkdir");
+    std::fs::write(xdg.path().join("antlab/keys.ron"), "{}").expect("write");
+    let mine = tempfile::tempdir().expect("temp dir");
+    std::fs::write(
+        mine.path().join("keys.ron"),
+        "{\"screen.quit\": \"ctrl-q\"}",
+    )
+    .expect("write");
+    let mut cmd = Command::new("sh");
+    cmd.arg("-c")
+        .arg("stty cols 120 rows 40 && exec \"$0\" \"$@\"")
+        .arg(env!("CARGO_BIN_EXE_antlab"))
+        .args(["tui", "--map", "maps/paper20.txt"]);
+    environment(&mut cmd, xdg.path());
+    cmd.env("ANTLAB_CONFIG_DIR", mine.path());
+    let Some(mut pty) = start(cmd) else {
+        return;
+    };
+    let mark = pty.first_frame();
+    pty.send("q");
+    pty.send("n");
+    pty.expect(mark, "one iteration");
+    pty.send("\x11");
+    assert_eq!(pty.exit_code(), 0);
+}
+
+#[test]
 fn ctrl_z_suspends_like_any_terminal_program_and_fg_resumes() {
     // A shell with job control in the pty, as a user has; antlab runs as its job.
     let mut cmd = Command::new("bash");
@@ -355,4 +386,41 @@ fn ctrl_z_suspends_like_any_terminal_program_and_fg_resumes() {
     assert_restored(&pty.out, mark);
     pty.send("exit\n");
     assert_eq!(pty.exit_code(), 0);
+}
+
+#[test]
+fn typing_the_path_of_a_fifo_into_the_map_picker_never_freezes_the_workbench() {
+    // A FIFO opened for reading waits for a writer: the workbench must neither open it
+    // on its UI thread nor take it for a map.
+    let dir = std::env::temp_dir().join(format!("antlab-pty-fifo-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary folder");
+    let fifo = dir.join("pipe.map");
+    let _ = std::fs::remove_file(&fifo);
+    let made = Command::new("mkfifo").arg(&fifo).status();
+    if !made.is_ok_and(|s| s.success()) {
+        eprintln!("\n!!!!! SKIPPED: mkfifo is not available here !!!!!\n");
+        return;
+    }
+    let Some(mut pty) = spawn(false) else { return };
+    let mut mark = pty.first_frame();
+    // M, the first row ("type a path…"), Enter; only the status line is read back (a
+    // frame writes only the cells that changed).
+    let pause = || std::thread::sleep(Duration::from_millis(300));
+    pty.send("M");
+    pause();
+    pty.send("\x1b[H");
+    pause();
+    pty.send("\r");
+    pause();
+    pty.send("\x15");
+    pty.send(&fifo.display().to_string());
+    pty.send("\r");
+    pty.expect(mark, "FIFO");
+    // Keys still act: a step, then q.
+    mark = pty.out.len();
+    pty.send("n");
+    pty.expect(mark, "one iteration");
+    pty.send("q");
+    assert_eq!(pty.exit_code(), 0);
+    let _ = std::fs::remove_dir_all(&dir);
 }

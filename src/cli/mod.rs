@@ -4,8 +4,11 @@
 pub mod ablate;
 pub mod common;
 pub mod compare;
+pub mod completions;
+pub mod man;
 pub mod merge;
 pub mod path;
+pub mod race;
 pub mod render;
 pub mod replay;
 pub mod report;

@@ -651,7 +651,7 @@ fn lazy_set_up_gives_the_eager_runs() {
         ("maze", map(MAZE)),
         ("paper30 × 25", tiled(PAPER30, 5)),
     ];
-    assert!(maps[2].1.0.len() > lazy::EAGER_CELLS);
+    assert!(maps[2].1.0.len() > lazy_cells::EAGER_CELLS);
     let settings: &[&[&str]] = &[
         &[],
         &["dead_end=backtrack", "alpha=1.5"],

@@ -9,9 +9,12 @@
 //! reports that must be byte-identical run to run) and the dependency tree small. Uses only
 //! `grid`.
 
+pub mod bars;
+pub mod boxplot;
 pub mod chart;
 pub mod heatmap;
 pub mod map;
+pub mod parallel;
 pub mod scatter;
 
 use std::fmt::Write;
@@ -352,30 +355,40 @@ pub fn finish(
     caption: Option<&str>,
 ) -> String {
     let legend_h = legend(&mut body, entries, (20.0, legend_y), width - 40.0, true);
-    let mut height = legend_y + legend_h + 8.0;
+    let height = caption_lines(&mut body, caption, width, legend_y + legend_h + 8.0);
+    document(width, height + 5.0, title, 24.0, &body)
+}
+
+/// Writes `caption` wrapped to `width` pixels as grey lines from `y` on; returns the `y`
+/// after them.
+pub fn caption_lines(out: &mut String, caption: Option<&str>, width: f64, y: f64) -> f64 {
+    let mut y = y;
     for line in caption
         .iter()
-        .flat_map(|c| wrap(c, ((width - 40.0) / 6.2) as usize))
+        .flat_map(|c| wrap(c, ((width - 40.0) / 6.2).max(20.0) as usize))
     {
         let _ = writeln!(
-            body,
+            out,
             r##"<text x="20" y="{}" font-size="11" fill="#333333">{}</text>"##,
-            num(height + 6.0),
+            num(y + 6.0),
             esc(&line)
         );
-        height += 15.0;
+        y += 15.0;
     }
-    height += 5.0;
-    let mut out = header(width, height.ceil(), title);
+    y
+}
+
+/// A whole SVG document: `body` under a bold centred `title` at `title_y`.
+pub fn document(width: f64, height: f64, title: &str, title_y: f64, body: &str) -> String {
+    let mut out = header(width.ceil(), height.ceil(), title);
     let _ = writeln!(
         out,
-        r#"<text x="{}" y="24" text-anchor="middle" font-size="15" font-weight="bold">{}</text>"#,
+        r#"<text x="{}" y="{}" text-anchor="middle" font-size="15" font-weight="bold">{}</text>"#,
         num(width / 2.0),
+        num(title_y),
         esc(title)
     );
-    out += &body;
-    out += "</svg>\n";
-    out
+    out + body + "</svg>\n"
 }
 
 /// The opening of an SVG document of `w × h` pixels with a white background.

@@ -6,6 +6,7 @@
 //! {"antlab_race":2,"inputs":{…},"hash":"…"}                   maps, base, space, budget, seed, …
 //! {"candidate":3,"config":{…},"hash":"…"}                       each candidate when it is created
 //! {"run":[3,0,1],"outcome":{"seed":1,"found":true,…},"hash":"…"}  candidate 3, round 0, map 1
+//! {"race_end":{"race":1,"entrants":[…],…},"hash":"…"}          what a race decided, at its end
 //! {"finished":true,"hash":"…"}                                  the race ended
 //! ```
 //!
@@ -115,9 +116,28 @@ enum Line {
         run: (usize, usize, usize),
         outcome: Recorded,
     },
+    RaceEnd {
+        race_end: RaceEnd,
+    },
     Finished {
         finished: bool,
     },
+}
+
+/// What one race decided, written when it ends: the tuner's own record of who raced and
+/// who went on, so that `antlab race` need not replay the tuner to know it. A resumed
+/// tune writes a replayed race's record again; the reader keeps the first.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RaceEnd {
+    /// 1-based, in the order the races ran (the post-selection race last).
+    pub race: usize,
+    /// The final race among the elites, which picks the winner.
+    pub post_selection: bool,
+    pub entrants: Vec<usize>,
+    /// Best first.
+    pub survivors: Vec<usize>,
+    /// Those passed on to the next race (the post-selection race: the winner).
+    pub elites: Vec<usize>,
 }
 
 /// What a race file held: every candidate by id and every run by (candidate, round, map).
@@ -125,6 +145,29 @@ enum Line {
 pub struct Journal {
     pub candidates: HashMap<usize, Config>,
     pub runs: HashMap<(usize, usize, usize), RunOutcome>,
+    /// The races that ended, in order.
+    pub races: Vec<RaceEnd>,
+}
+
+/// A race file as it stands, read without changing it (`antlab race`).
+#[derive(Debug)]
+pub struct RaceLog {
+    /// The tune's inputs (see [`super::inputs`]).
+    pub inputs: Value,
+    pub journal: Journal,
+    /// The race ended (an interrupted one can still be read).
+    pub finished: bool,
+}
+
+/// Reads the race file at `path` (finished or not) without opening it for writing. Its
+/// hash chain is checked; its runs are not checked against the maps (they may be gone).
+pub fn load(path: &Path) -> Result<RaceLog, RaceFileError> {
+    let read = read(path)?;
+    Ok(RaceLog {
+        inputs: read.inputs.unwrap_or(Value::Null),
+        journal: read.journal,
+        finished: read.finished,
+    })
 }
 
 /// An open race file, appended to as the tune goes; locked while it is open.
@@ -136,6 +179,8 @@ pub struct RaceFile {
     last: String,
     /// The file says the race finished (a resumed finished race is not marked again).
     finished: bool,
+    /// The races whose end the file records.
+    races: usize,
 }
 
 impl RaceFile {
@@ -186,6 +231,7 @@ impl RaceFile {
             file,
             last: String::new(),
             finished: false,
+            races: 0,
         };
         race.append(&[Line::Header {
             antlab_race: FORMAT,
@@ -236,6 +282,7 @@ impl RaceFile {
                 file,
                 last: read.last,
                 finished: read.finished,
+                races: read.journal.races.len(),
             },
             read.journal,
         ))
@@ -266,6 +313,19 @@ impl RaceFile {
             })
             .collect();
         self.append(&lines)
+    }
+
+    /// Records what a race decided, unless the file holds it already (a resumed tune
+    /// replays the races it had run).
+    pub fn race_end(&mut self, end: &RaceEnd) -> Result<(), RaceFileError> {
+        if self.finished || end.race <= self.races {
+            return Ok(());
+        }
+        self.append(&[Line::RaceEnd {
+            race_end: end.clone(),
+        }])?;
+        self.races = end.race;
+        Ok(())
     }
 
     /// Marks the race finished (once).
@@ -397,7 +457,7 @@ fn read(path: &Path) -> Result<Read, RaceFileError> {
         out.last = line[line.len() - HASH_LEN - 2..line.len() - 2].to_string();
         let parsed: Line = serde_json::from_str(&body).map_err(|e| {
             let message = if e.is_data() {
-                "not a race file line (expected a header, candidate, run or finished record)"
+                "not a race file line (expected a header, candidate, run, race end or finished record)"
                     .to_string()
             } else {
                 e.to_string()
@@ -452,6 +512,19 @@ fn read(path: &Path) -> Result<Read, RaceFileError> {
                     return Err(at(1, &format!("run {run:?} is recorded twice")));
                 }
                 out.run_lines.insert(run, i + 1);
+            }
+            (Line::RaceEnd { race_end }, true) => {
+                if race_end.race != out.journal.races.len() + 1 {
+                    return Err(at(
+                        1,
+                        &format!(
+                            "the end of race {}, but the next race to end is race {}",
+                            race_end.race,
+                            out.journal.races.len() + 1
+                        ),
+                    ));
+                }
+                out.journal.races.push(race_end);
             }
             (Line::Finished { finished: f }, true) => out.finished |= f,
         }
