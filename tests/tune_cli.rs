@@ -289,6 +289,54 @@ fn holdout_reports_every_unseen_map_for_the_base_and_the_winner() {
         rows[1]
     );
     assert_eq!(v["on_race_maps"]["maps"].as_array().unwrap().len(), 2);
+    // Every race and holdout map, winner against base, flagged by the numbers beside it.
+    let per_map = v["per_map"].as_array().unwrap();
+    let sets: Vec<&str> = per_map.iter().map(|r| r["set"].as_str().unwrap()).collect();
+    assert_eq!(sets, ["race", "race", "holdout", "holdout"]);
+    assert_eq!(per_map[3]["base"]["success_rate"], t["success_rate"]);
+    let mut flagged = Vec::new();
+    for row in per_map {
+        let (b, w) = (&row["base"], &row["winner"]);
+        let rate = |s: &Value| s["success_rate"].as_f64().unwrap();
+        let gap = |s: &Value| s["mean_gap_percent"].as_f64();
+        let worse =
+            rate(w) < rate(b) || matches!((gap(w), gap(b)), (Some(x), Some(y)) if x > y + 1e-9);
+        assert_eq!(row["regression"], worse, "{row}");
+        let length = &row["paired"]["length"];
+        assert_eq!(
+            length["n"].as_u64(),
+            b["runs"].as_u64(),
+            "every seed is paired: {row}"
+        );
+        if worse {
+            flagged.push(format!(
+                "{} {}",
+                row["set"].as_str().unwrap(),
+                row["map"].as_str().unwrap()
+            ));
+        }
+    }
+    let named: Vec<String> = v["regressions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r.as_str().unwrap().to_string())
+        .collect();
+    assert_eq!(named, flagged);
+    // The printed summary names them first, before the pooled figures.
+    let head: String = out.split("tuned on").next().unwrap().to_string();
+    if flagged.is_empty() {
+        assert!(head.starts_with("no regression"), "{out}");
+    } else {
+        assert!(head.starts_with("REGRESSIONS"), "{out}");
+        for f in &flagged {
+            assert!(head.contains(f.as_str()), "{f} in\n{head}");
+        }
+    }
+    assert!(
+        out.contains("the winner against the base, map by map"),
+        "{out}"
+    );
 }
 
 /// A point in SPEC 7's three objectives pooled over maps from `trials --json` of each:

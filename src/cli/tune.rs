@@ -9,6 +9,7 @@ use antlab::colony::Config;
 use antlab::experiment::guided::{self, RowGuided};
 use antlab::experiment::race_analysis::figures;
 use antlab::experiment::stats::TrialStats;
+use antlab::experiment::tune::check::{self, MapSet};
 use antlab::experiment::tune::file::RaceFile;
 use antlab::experiment::tune::{
     self, Bench, Goal, Plan, Space, TuneError, TuneSpec, Tuned, by_map, log, run_each, summarise,
@@ -394,12 +395,17 @@ fn report(
         summarise(instances, base, &base_runs),
         summarise(instances, &winner.config, &won),
     );
-    let held = held.map(|h| {
+    let mut checks = check::check_maps(MapSet::Race, &train.0, &train.1, &base_runs, &won);
+    let held_results = held.as_ref().map(|h| {
         (
             summarise(holdout, base, &h[1]),
             summarise(holdout, &winner.config, &h[0]),
         )
     });
+    if let (Some(h), Some((b, w))) = (&held, &held_results) {
+        checks.extend(check::check_maps(MapSet::Holdout, b, w, &h[1], &h[0]));
+    }
+    let held = held_results;
     let changes = log::changes(&tuned.params, &tuned.candidates[0].config, &winner.config);
     // Which parameters mattered, as `antlab race` reads the same file.
     let importance = antlab::experiment::race_analysis::load(race_path).ok();
@@ -424,6 +430,12 @@ fn report(
                 .collect::<Vec<_>>()
                 .into();
         }
+        v["per_map"] = check::checks_json(&checks);
+        v["regressions"] = checks
+            .iter()
+            .filter(|c| c.regression())
+            .map(|c| format!("{} {}", c.set.name(), c.winner.map))
+            .collect();
         v["winner_gap"] = gaps_json(&train_gaps);
         if held.is_some() {
             v["holdout"]["winner_gap"] = gaps_json(&held_gaps);
@@ -433,7 +445,9 @@ fn report(
         }
         return emit(&format!("{}\n", serde_json::to_string(&v)?));
     }
-    let mut out = format!(
+    // Regressions first: a pooled line below can hide a map the winner loses.
+    let mut out = check::regressions_text(&checks);
+    out += &format!(
         "tuned on {} map(s): {} race(s){}, {} of {} runs; wrote {} (race file {})\n",
         m,
         tuned.races.len(),
@@ -492,6 +506,7 @@ fn report(
     }
     out += "gap %: mean length of the found paths above A*; time/run: wall clock, as measured; \
 moves/run: ant moves, counted\n";
+    out += &format!("\n{}", check::checks_table(base_label, &checks));
     out += &gaps_text("the winner on the race's maps", &train_gaps);
     out += &gaps_text("the winner on the holdout maps", &held_gaps);
     if let Some(a) = &importance {

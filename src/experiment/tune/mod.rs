@@ -45,6 +45,7 @@
 //! and winner on any number of threads; the race file ([`file`]) lets `--resume` replay
 //! an interrupted tune to the same end.
 
+pub mod check;
 pub mod file;
 pub mod log;
 pub mod race;
@@ -530,6 +531,8 @@ pub struct MapResult {
     /// Mean gap of the found paths above A*, in percent.
     pub mean_gap: Option<f64>,
     pub mean_length: Option<f64>,
+    /// Mean turns of the found paths.
+    pub mean_turns: Option<f64>,
     /// Wall clock, as measured.
     pub seconds_per_run: f64,
     /// Ant moves per run (counted).
@@ -548,6 +551,11 @@ impl MapResult {
             .iter()
             .filter_map(|&l| super::stats::gap_percent(l, optimum))
             .collect();
+        let turns: Vec<f64> = outcomes
+            .iter()
+            .filter(|o| o.found)
+            .filter_map(|o| o.turns.map(|t| t as f64))
+            .collect();
         let runs = outcomes.len();
         let per_run = |total: f64| if runs == 0 { 0.0 } else { total / runs as f64 };
         MapResult {
@@ -557,6 +565,7 @@ impl MapResult {
             found: found.len(),
             mean_gap: mean(&gaps),
             mean_length: mean(&found),
+            mean_turns: mean(&turns),
             seconds_per_run: per_run(outcomes.iter().map(|o| o.seconds).sum()),
             moves_per_run: per_run(outcomes.iter().map(|o| o.moves as f64).sum()),
         }
@@ -589,6 +598,7 @@ impl MapResult {
                     / gap_found as f64
             }),
             mean_length: None,
+            mean_turns: None,
             seconds_per_run: per_run(rows.iter().map(|r| r.seconds_per_run * r.runs as f64).sum()),
             moves_per_run: per_run(rows.iter().map(|r| r.moves_per_run * r.runs as f64).sum()),
         }
