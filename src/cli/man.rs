@@ -1,6 +1,7 @@
 //! `antlab man [--out DIR]`: the manual pages (clap_mangen), made from the same clap
 //! definitions as `--help`: antlab.1 on stdout, or antlab.1 and a page per subcommand
-//! (antlab-run.1, …) written into DIR.
+//! (antlab-run.1, …) written into DIR; or, with `--markdown`, the command-line reference
+//! `docs/cli.md` holds (a test keeps that page equal to it).
 
 use super::{CliResult, bad, emit};
 use antlab::fsio::write_atomic;
@@ -16,10 +17,17 @@ pub struct ManArgs {
     /// need be, instead of printing antlab.1
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Print the whole command-line reference as Markdown instead: every subcommand's
+    /// --help under its own heading (docs/cli.md is this)
+    #[arg(long, conflicts_with = "out")]
+    pub markdown: bool,
 }
 
 /// Prints or writes the pages of `cli` (the whole command line, from main).
 pub fn run(args: ManArgs, cli: Command) -> CliResult {
+    if args.markdown {
+        return emit(&markdown(cli));
+    }
     let Some(dir) = args.out else {
         return emit(&page(&Man::new(cli))?);
     };
@@ -65,4 +73,27 @@ fn page(man: &Man) -> anyhow::Result<String> {
         lines.insert(0, title);
     }
     Ok(lines.join("\n") + "\n")
+}
+
+/// Every visible command's long help, `antlab` first and then its subcommands in the order
+/// `--help` lists them, each under a `##` heading with the help as a text block.
+pub fn markdown(cli: Command) -> String {
+    let mut cli = cli.disable_help_subcommand(true);
+    cli.build();
+    let mut out = String::new();
+    section(&mut cli, "antlab", &mut out);
+    out
+}
+
+fn section(cmd: &mut Command, path: &str, out: &mut String) {
+    let help = cmd.render_long_help().to_string();
+    let help: Vec<&str> = help.lines().map(str::trim_end).collect();
+    out.push_str(&format!(
+        "## {path}\n\n```text\n{}\n```\n\n",
+        help.join("\n").trim_end()
+    ));
+    for sub in cmd.get_subcommands_mut().filter(|s| !s.is_hide_set()) {
+        let name = format!("{path} {}", sub.get_name());
+        section(sub, &name, out);
+    }
 }

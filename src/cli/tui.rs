@@ -13,7 +13,7 @@ use clap::Args;
     after_help = "Without --map (or --scen) the workbench opens the bundled paper20 map. A map \
 without S/T gets them on its top-left and bottom-right free cells (--start/--target override).\n\n\
 Keys: press ? in the workbench; change them in $XDG_CONFIG_HOME/antlab/keys.ron (else \
-~/.config/antlab/keys.ron), e.g. {\"normal.run\": \"ctrl-r\"} (README: the key table).\n\n\
+~/.config/antlab/keys.ron), e.g. {\"normal.run\": \"ctrl-r\"} (docs/workbench.md: the key table).\n\n\
 Examples:\n  antlab\n  antlab tui --map maps/paper30.txt --preset aco3 --seed 7\n  antlab tui --map arena.map --start 11,1 --target 12,3\n\nPress ? in the workbench for every key."
 )]
 pub struct TuiArgs {

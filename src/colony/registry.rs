@@ -4,7 +4,7 @@
 //! meaning, the valid range (open or closed ends), the arrow-key step, when a change takes
 //! effect, when it matters at all ([`Condition`]) and how the tuner may draw it.
 //! Everything else reads it: [`Config::set`] and [`Config::validate`], the preset checks,
-//! the sweep and tune search spaces, the panel, the README's parameter table.
+//! the sweep and tune search spaces, the panel, the parameter table of docs/parameters.md.
 //!
 //! Values are typed ([`Value`]): a key press steps a [`Value`] and writes it into the
 //! [`Config`] without going through text; text is parsed once, at the edge (`--set`, a
@@ -1018,8 +1018,8 @@ pub fn validate(config: &Config) -> Result<(), ParamError> {
     }
 }
 
-/// The README's parameter table (Markdown), one row per name; a test keeps the README's
-/// copy equal to it.
+/// The parameter table of docs/parameters.md (Markdown), one row per name; a test
+/// (tests/docs.rs) keeps the page's copy equal to it.
 pub fn markdown_table() -> String {
     let mut out = String::from(
         "| name | symbol | where | meaning | values | default | change | matters when |\n\
@@ -1278,38 +1278,5 @@ mod tests {
         e.params.diagonal = Diagonal::Always;
         assert!(c.needs_restart(&e));
         assert_eq!(differences(&c, &e).len(), 1);
-    }
-}
-
-#[cfg(test)]
-mod readme {
-    /// The README's parameter table is [`super::markdown_table`]: every registry name is
-    /// listed with its range, default and meaning. `ANTLAB_UPDATE_README=1 cargo test`
-    /// rewrites it.
-    #[test]
-    fn readme_lists_every_registry_name() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md");
-        let readme = std::fs::read_to_string(&path).unwrap();
-        let (begin, end) = ("<!-- parameters:begin -->\n", "<!-- parameters:end -->");
-        let (Some(a), Some(b)) = (readme.find(begin), readme.find(end)) else {
-            panic!("README.md has no {begin:?} … {end:?} section");
-        };
-        let table = super::markdown_table();
-        let current = &readme[a + begin.len()..b];
-        if current != table && std::env::var_os("ANTLAB_UPDATE_README").is_some() {
-            let updated = format!("{}{table}{}", &readme[..a + begin.len()], &readme[b..]);
-            std::fs::write(&path, updated).unwrap();
-            return;
-        }
-        for name in super::NAMES {
-            assert!(
-                current.contains(&format!("| `{name}` |")),
-                "README.md does not list `{name}` (ANTLAB_UPDATE_README=1 cargo test rewrites the table)"
-            );
-        }
-        assert_eq!(
-            current, table,
-            "README.md's parameter table is out of date (ANTLAB_UPDATE_README=1 cargo test rewrites it)"
-        );
     }
 }

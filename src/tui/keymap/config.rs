@@ -1,7 +1,7 @@
 //! `keys.ron`: a user's changes to the default keys, read at start from antlab's
 //! configuration folder (`crate::config_dir`: `$ANTLAB_CONFIG_DIR`, else
 //! `~/.config/antlab` or the platform's; gitui's `key_bindings.ron` is the model). It names only the bindings it changes, by the names
-//! of the README's key table, each with one key or a list (an empty list unbinds):
+//! of the key table of docs/workbench.md, each with one key or a list (an empty list unbinds):
 //!
 //! ```ron
 //! {
@@ -121,7 +121,8 @@ pub fn parse(
                 .map(|b| b.full_name())
                 .collect();
             let hint = if like.is_empty() {
-                "names are scope.name, as in the README's key table (e.g. normal.run)".to_string()
+                "names are scope.name, as in the key table of docs/workbench.md (e.g. normal.run)"
+                    .to_string()
             } else {
                 format!("did you mean {}?", like.join(" or "))
             };

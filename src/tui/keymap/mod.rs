@@ -1,7 +1,7 @@
 //! The keymap: one table ([`table::TABLE`]) of (scope, key with modifiers, command, help
 //! text, hint priority) from which key handling ([`Keymap::command`]), the help overlay
-//! ([`Keymap::help`]), the status-line hints ([`Keymap::hints`]) and the README's key table
-//! ([`Keymap::markdown`]) are all derived; `keys.ron` ([`config`]) overrides single rows.
+//! ([`Keymap::help`]), the status-line hints ([`Keymap::hints`]) and the key table of
+//! docs/workbench.md ([`Keymap::markdown`]) are all derived; `keys.ron` ([`config`]) overrides single rows.
 //!
 //! A mode looks keys up in its own scope and the scopes under it ([`Scope::layers`]); two
 //! bindings of one mode may not share a key ([`Keymap::collisions`], checked by a test for
@@ -91,7 +91,7 @@ impl Scope {
         }
     }
 
-    /// Where its keys act, in words (the README's mode column).
+    /// Where its keys act, in words (the key table's mode column).
     pub fn description(self) -> &'static str {
         match self {
             Scope::Global => "anywhere",
@@ -174,9 +174,9 @@ impl std::fmt::Display for Collision {
 pub struct HelpLine {
     pub keys: String,
     pub text: &'static str,
-    /// The bindings on this line (`scope.name`), for the README.
+    /// The bindings on this line (`scope.name`), for the key table of docs/workbench.md.
     pub names: Vec<String>,
-    /// The keys in `keys.ron` spelling, for the README.
+    /// The keys in `keys.ron` spelling, for the key table of docs/workbench.md.
     pub spelled: Vec<String>,
 }
 
@@ -452,7 +452,7 @@ impl Keymap {
             .and_then(|b| b.hint.map(|h| h.label))
     }
 
-    /// The README's key table (Markdown), one row per help line.
+    /// The key table of docs/workbench.md (Markdown), one row per help line.
     pub fn markdown(&self) -> String {
         let mut out =
             String::from("| mode | keys | what they do | `keys.ron` names |\n|---|---|---|---|\n");

@@ -1,6 +1,6 @@
 //! The default key bindings: the one table that key handling, the help, the status-line
-//! hints and the README's key table are derived from (see [`super::Keymap`]). To add a
-//! key, add a row here (and a [`Command`] if it does something new).
+//! hints and the key table of docs/workbench.md are derived from (see [`super::Keymap`]).
+//! To add a key, add a row here (and a [`Command`] if it does something new).
 
 use crate::colony::{Grain, Variant};
 use crate::tui::command::{Answer, Command};
