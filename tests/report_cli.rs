@@ -96,6 +96,9 @@ fn report_files_are_complete_parse_and_do_not_depend_on_threads() {
         "sensitivity-a.svg",
         "sensitivity-rho.csv",
         "sensitivity.json",
+        "grid-a-rho.csv",
+        "grid-a-rho-gap.svg",
+        "grid-w_hmax-w_hmin-turns.svg",
     ] {
         assert!(names.contains(&want), "{want} missing: {names:?}");
     }
@@ -117,7 +120,14 @@ fn report_files_are_complete_parse_and_do_not_depend_on_threads() {
             .clone(),
     )
     .unwrap();
-    assert!(index.contains("Complete: 206 colony runs."), "{index}");
+    // The comparisons and one-parameter curves make 206 runs; the grids add 2 runs per cell
+    // per map: a × rho's 9 × 9 cells, and the 45 of w_hmax × w_hmin's 81 with w_hmin ≤ w_hmax.
+    let grid_runs = (81 + 45) * 2 * 2;
+    assert!(
+        index.contains(&format!("Complete: {} colony runs.", 206 + grid_runs)),
+        "{index}"
+    );
+    assert!(index.contains("### a × rho"), "{index}");
     the_report_opens_with_how_it_differs_from_the_paper(&index, &one);
     assert!(index.contains(&format!("`antlab report --maps maps/paper20.txt maps/u-trap.txt --presets aco,aco1,aco2,aco3,msaaco --reference msaaco --runs 3 --sweep-runs 2 --seed 1 --set ants=8 --set iterations=10 --out {out_s}`")), "{index}");
     assert!(index.contains("Not run: w_hmax = 0.1"), "{index}");

@@ -5,7 +5,7 @@
 use super::common::{check_output_dir, check_runs, contenders};
 use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit_err};
-use antlab::experiment::report::{self, ReportSpec, job_count, paper_sensitivity};
+use antlab::experiment::report::{self, ReportSpec, job_count, paper_grids, paper_sensitivity};
 use antlab::grid::{Endpoints, ProblemSpec};
 use clap::Args;
 use std::path::PathBuf;
@@ -128,6 +128,7 @@ pub fn run_with(args: ReportArgs, source: &Source<'_>) -> CliResult {
         sweep_runs: args.sweep_runs,
         seed: args.seed,
         sensitivity: paper_sensitivity(),
+        grids: paper_grids(),
         command: words
             .iter()
             .map(|w| shell_word(w))

@@ -251,7 +251,7 @@ fn run_landscape(args: &SweepArgs, source: &Source<'_>, axes: Vec<Axis>) -> CliR
         format!("{} maps", problems.len())
     };
     if let Some(path) = &args.csv {
-        write(path, "--csv", &landscape_csv(&l))?;
+        write(path, "--csv", &landscape_csv(&l, true))?;
     }
     if let Some(dir) = &args.heatmaps {
         for metric in Metric::ALL {

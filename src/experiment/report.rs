@@ -10,6 +10,8 @@
 //! report: it says which runs are missing.
 
 use super::compare::{Comparison, Contender, compare_with};
+use super::landscape::output::{heatmap, landscape_csv};
+use super::landscape::{self, Axis, Landscape, LandscapeSpec, Metric as Metric3};
 use super::output::{config_json, map_json};
 use super::paired::Metric;
 use super::stats::{TrialStats, spread};
@@ -40,6 +42,8 @@ pub struct ReportSpec {
     pub seed: u64,
     /// The parameters of the sensitivity study and their ranges.
     pub sensitivity: Vec<SweepSpec>,
+    /// The two-parameter grids of the sensitivity study (heat maps beside the curves).
+    pub grids: Vec<(Axis, Axis)>,
     /// The command line that regenerates the report (written into it).
     pub command: String,
     /// The `--set` overrides applied to every preset (the difference section lists them).
@@ -81,6 +85,24 @@ pub struct MapResult {
     pub best: Vec<Option<BestRun>>,
 }
 
+/// Section 3.6's pairs over the paper's ranges: a × ρ, w_hmax × w_hmin.
+pub fn paper_grids() -> Vec<(Axis, Axis)> {
+    let axis = |text: &str| Axis::parse(text).expect("a valid paper range");
+    vec![
+        (axis("a=1:9:1"), axis("rho=0.1:0.9:0.1")),
+        (axis("w_hmax=0.1:0.9:0.1"), axis("w_hmin=0.1:0.9:0.1")),
+    ]
+}
+
+/// A grid's landscape specification at the report's seeds and runs.
+fn grid_spec(spec: &ReportSpec, (x, y): &(Axis, Axis)) -> LandscapeSpec {
+    LandscapeSpec {
+        axes: vec![x.clone(), y.clone()],
+        runs: spec.sweep_runs,
+        seed: spec.seed,
+    }
+}
+
 /// One parameter of the sensitivity study: a sweep per map.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sensitivity {
@@ -97,6 +119,7 @@ pub struct Report {
     pub spec: ReportSpec,
     pub maps: Vec<MapResult>,
     pub sensitivity: Vec<Sensitivity>,
+    pub grids: Vec<Landscape>,
 }
 
 /// How many runs a report makes: comparisons, then the sensitivity study.
@@ -107,7 +130,13 @@ pub fn job_count(spec: &ReportSpec) -> usize {
         .iter()
         .map(|s| sensitivity_values(spec, s).map_or(0, |(v, _)| v.len()))
         .sum();
-    spec.maps.len() * (per_map + values * spec.sweep_runs)
+    let base = &spec.contenders[spec.reference].config;
+    let grids: usize = spec
+        .grids
+        .iter()
+        .map(|g| landscape::jobs(base, &grid_spec(spec, g), spec.maps.len()).unwrap_or(0))
+        .sum();
+    spec.maps.len() * (per_map + values * spec.sweep_runs) + grids
 }
 
 /// The values a sweep runs (with their configurations) and those it cannot, with why.
@@ -213,10 +242,17 @@ pub fn run(spec: ReportSpec, run: &mut Runner<'_>) -> Result<Report, ExperimentE
             sweeps,
         });
     }
+    let base = &spec.contenders[spec.reference].config;
+    let grids = spec
+        .grids
+        .iter()
+        .map(|g| landscape::landscape_with(&spec.maps, base, &grid_spec(&spec, g), run))
+        .collect::<Result<Vec<_>, _>>()?;
     Ok(Report {
         spec,
         maps,
         sensitivity,
+        grids,
     })
 }
 
@@ -339,7 +375,8 @@ impl Report {
                 .flat_map(|s| &s.sweeps)
                 .flat_map(|s| &s.rows)
                 .map(|r| r.stats.runs)
-                .sum::<usize>();
+                .sum::<usize>()
+            + self.grids.iter().map(grid_runs).sum::<usize>();
         (done, job_count(&self.spec))
     }
 
@@ -375,6 +412,18 @@ impl Report {
                         short.join(", ")
                     ));
                 }
+            }
+        }
+        let base = &self.spec.contenders[self.spec.reference].config;
+        for (g, spec) in self.grids.iter().zip(&self.spec.grids) {
+            let want =
+                landscape::jobs(base, &grid_spec(&self.spec, spec), g.maps.len()).unwrap_or(0);
+            if grid_runs(g) < want {
+                out.push(format!(
+                    "grid {}: {} of {want} runs",
+                    grid_name(g, " × "),
+                    grid_runs(g)
+                ));
             }
         }
         out
@@ -424,6 +473,23 @@ impl Report {
             ));
         }
         files.push(("sensitivity.json".into(), pretty(&self.sensitivity_json())));
+        for g in &self.grids {
+            let name = grid_name(g, "-");
+            files.push((format!("grid-{name}.csv"), landscape_csv(g, false)));
+            for metric in GRID_METRICS {
+                let title = format!(
+                    "{} over {} ({}, section 3.6)",
+                    metric.label(),
+                    grid_name(g, " × "),
+                    self.spec.contenders[self.spec.reference].name
+                );
+                let h = heatmap(g, metric, &title);
+                files.push((
+                    format!("grid-{name}-{}.svg", metric.name()),
+                    crate::figure::heatmap::svg(&h),
+                ));
+            }
+        }
         files.push(("report.json".into(), pretty(&self.header_json())));
         let index = self.index(&files);
         files.insert(0, ("index.md".into(), index));
@@ -639,6 +705,7 @@ they are the only figures that change from run to run\n\n";
             self.map_section(&mut out, i, m);
         }
         self.sensitivity_section(&mut out);
+        self.grids_section(&mut out);
         out += "## Files\n\n";
         for (name, _) in files {
             let _ = writeln!(out, "- [{name}]({name})");
@@ -830,6 +897,73 @@ bars ± 1 population std.\n",
 [sensitivity.json](sensitivity.json).\n",
                 sens.param
             );
+        }
+    }
+}
+
+/// The grids' metrics: Figs. 7–11's three panels (length as the gap above A*).
+const GRID_METRICS: [Metric3; 3] = [Metric3::Gap, Metric3::Turns, Metric3::Convergence];
+
+/// A grid's axes joined by `sep` (`a × rho`, `a-rho`).
+fn grid_name(g: &Landscape, sep: &str) -> String {
+    let names: Vec<&str> = g.axes.iter().map(|a| a.name()).collect();
+    names.join(sep)
+}
+
+/// The runs a grid made.
+fn grid_runs(g: &Landscape) -> usize {
+    g.cells.iter().map(|c| c.all.runs).sum()
+}
+
+impl Report {
+    fn grids_section(&self, out: &mut String) {
+        if self.grids.is_empty() {
+            return;
+        }
+        let s = &self.spec;
+        let _ = writeln!(
+            out,
+            "## {}. Two parameters at once (section 3.6's pairs)\n\nEvery pair of values of \
+{} over the paper's ranges, {} runs per cell on every map (seeds {}..{}), one panel per map; \
+★ the best cell (highest success rate, then the lowest value), the outlined cell {}'s own \
+values. Hatched cells: no run found a path, or a pair SPEC 6 forbids (w_hmin > w_hmax).\n",
+            s.maps.len() + 2,
+            s.contenders[s.reference].name,
+            s.sweep_runs,
+            s.seed,
+            s.seed + s.sweep_runs as u64 - 1,
+            s.contenders[s.reference].name
+        );
+        for g in &self.grids {
+            let (name, file) = (grid_name(g, " × "), grid_name(g, "-"));
+            let _ = writeln!(out, "### {name}\n");
+            for m in GRID_METRICS {
+                let _ = writeln!(
+                    out,
+                    "![{} over {name}](grid-{file}-{}.svg)\n",
+                    m.label(),
+                    m.name()
+                );
+            }
+            if let Some(best) = g.best(Metric3::Gap, None) {
+                let c = &g.cells[best];
+                let values: Vec<String> = g
+                    .axes
+                    .iter()
+                    .zip(&c.values)
+                    .map(|(a, v)| format!("{} = {v}", a.name()))
+                    .collect();
+                let _ = writeln!(
+                    out,
+                    "Best cell over every map: {} — success {:.0}%, mean gap {} % above A*.\n",
+                    values.join(", "),
+                    c.all.success_rate * 100.0,
+                    c.all
+                        .gap
+                        .map_or("-".into(), |g| format!("{:.2} ± {:.2}", g.mean, g.std))
+                );
+            }
+            let _ = writeln!(out, "Data: [grid-{file}.csv](grid-{file}.csv).\n");
         }
     }
 }

@@ -91,10 +91,17 @@ fn cell_json(l: &Landscape, c: &Cell) -> Value {
 
 /// One CSV row per cell and map (and per cell for every map pooled, `map` = `all`, when
 /// there are several): the axes' values, then the metrics; a forbidden cell's row says so.
-pub fn landscape_csv(l: &Landscape) -> String {
+/// `clock`: with the wall-clock seconds per run (a report leaves them out, to stay the same
+/// bytes on every machine).
+pub fn landscape_csv(l: &Landscape, clock: bool) -> String {
     let mut out: String = l.axes.iter().map(|a| format!("{},", a.name())).collect();
     out += "map,runs,succeeded,success_rate,gap_mean,gap_std,turns_mean,turns_std,\
-convergence_mean,convergence_std,moves_mean,moves_std,seconds_per_run,note\n";
+convergence_mean,convergence_std,moves_mean,moves_std,";
+    out += if clock {
+        "seconds_per_run,note\n"
+    } else {
+        "note\n"
+    };
     let opt = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
     let row = |c: &Cell, map: &str, m: Option<&CellMetrics>| {
         let mut cells: Vec<String> = c.values.iter().map(|v| v.to_string()).collect();
@@ -112,14 +119,16 @@ convergence_mean,convergence_std,moves_mean,moves_std,seconds_per_run,note\n";
                 opt(m.convergence.map(|s| s.std)),
                 opt(m.cost.map(|s| s.mean)),
                 opt(m.cost.map(|s| s.std)),
-                m.seconds_per_run.to_string(),
-                String::new(),
             ]),
-            None => {
-                cells.extend(std::iter::repeat_n(String::new(), 13));
-                cells.push(c.forbidden.clone().unwrap_or_default());
-            }
+            None => cells.extend(std::iter::repeat_n(String::new(), 11)),
         }
+        if clock {
+            cells.push(m.map_or(String::new(), |m| m.seconds_per_run.to_string()));
+        }
+        cells.push(match m {
+            Some(_) => String::new(),
+            None => c.forbidden.clone().unwrap_or_default(),
+        });
         csv_line(&cells)
     };
     for c in &l.cells {
@@ -411,8 +420,16 @@ mod tests {
     #[test]
     fn csv_json_and_table_have_every_cell() {
         let l = grid();
-        let csv = landscape_csv(&l);
+        let csv = landscape_csv(&l, true);
         assert_eq!(csv.lines().count(), 1 + 4);
+        let width = |line: &str| line.split(',').count();
+        assert!(
+            csv.lines()
+                .all(|r| width(r) == width(csv.lines().next().unwrap()))
+        );
+        let timeless = landscape_csv(&l, false);
+        // The same rows, one column fewer: 2 axes, map, 11 numbers, the note.
+        assert!(!timeless.contains("seconds") && timeless.lines().all(|r| width(r) == 15));
         assert!(csv.starts_with("w_hmax,w_hmin,map,runs,"));
         assert!(
             csv.lines()
