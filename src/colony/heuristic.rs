@@ -5,7 +5,7 @@
 //! map the table is filled as the ants first read each cell (they see a few thousand of a
 //! 512×512 map's 262,144 cells), with the same operations, so the values are the same.
 
-use super::lazy::{EAGER_CELLS, LazyCells};
+use super::lazy_cells::{EAGER_CELLS, LazyCells};
 use super::params::{EtaDistance, Params, StartDistance, Strategies};
 use crate::grid::{CellIndex, Grid, Pos, euclidean};
 
@@ -20,6 +20,17 @@ pub fn pow(x: f64, e: f64) -> f64 {
         x.powi(e as i32)
     } else {
         x.powf(e)
+    }
+}
+
+/// η = 1/d_ij of Eq. 3 read with d the step (`eta_distance = step`): 1 for an orthogonal
+/// step, 1/√2 (the correctly rounded constant, not 1 / `SQRT_2`, which is one unit of the
+/// last place lower) for a diagonal one.
+pub fn step_eta(diagonal: bool) -> f64 {
+    if diagonal {
+        std::f64::consts::FRAC_1_SQRT_2
+    } else {
+        1.0
     }
 }
 
@@ -161,7 +172,7 @@ impl Heuristic {
         let mode = if !s.adaptive_heuristic || d_st == 0.0 {
             match s.eta_distance {
                 EtaDistance::Step => Mode::Distance {
-                    diagonal_beta: pow(std::f64::consts::FRAC_1_SQRT_2, p.beta),
+                    diagonal_beta: pow(step_eta(true), p.beta),
                 },
                 EtaDistance::Target => table(TableForm::Target),
             }

@@ -11,6 +11,10 @@ pub enum Answer {
     No,
     /// Save the map first (the quit question).
     SaveFirst,
+    /// Save the map as native text, which keeps S and T (a MovingAI map's question).
+    NativeText,
+    /// Save the MovingAI map, and S and T as a problem line of its `.scen`.
+    ScenLine,
 }
 
 /// What a key binding does: the keymap ([`crate::tui::keymap`]) maps a key in a mode to
@@ -58,6 +62,11 @@ pub enum Command {
     Step(Grain),
     /// Run to the end (within the frame budget, so the interface stays live).
     RunToEnd,
+    /// One move back ([`Grain::Move`]) or one iteration back ([`Grain::Iteration`]) in
+    /// the run, exactly (a replay from its start).
+    StepBack(Grain),
+    /// Type the iteration to go to (back or forward).
+    GoToIteration,
     Restart,
     RestartNewSeed,
     Faster,
