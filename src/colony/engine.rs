@@ -615,6 +615,10 @@ impl Colony {
     /// changed; the others walk on, on the new map's moves (an ant already done keeps its
     /// path, and deposits on the edges of it that are still moves). `grid` must have the
     /// map's size; S and T stay where they are. Returns the ants restarted.
+    ///
+    /// In two halves for a caller that makes the slow one elsewhere (the workbench, on a
+    /// large map, on a background thread): [`Colony::edited_from`] and
+    /// [`Colony::continue_run`].
     pub fn edit_map(&mut self, grid: &Grid) -> Result<Vec<usize>, ColonyError> {
         let (old, new) = (
             (self.grid.rows(), self.grid.cols()),
@@ -623,28 +627,36 @@ impl Colony {
         if old != new {
             return Err(ColonyError::EditedSize(new.0, new.1, old.0, old.1));
         }
-        let mut fresh = Colony::new(
-            grid,
-            self.start,
-            self.target,
-            self.config.clone(),
-            self.seed,
-        )?;
-        let ends = (self.start, self.target);
-        let nonuniform = self.config.strategies.nonuniform_pheromone;
-        fresh.pheromone =
-            Pheromone::carried_over(&self.pheromone, grid, &fresh.nb, ends, nonuniform);
-        let changed = |c: CellIndex| self.grid.blocked()[c] != grid.blocked()[c];
-        let mut restarted = Vec::new();
-        for (i, a) in self.ants.iter_mut().enumerate() {
-            if a.status() == AntStatus::Walking && changed(a.position()) {
-                a.reset(self.start_cell);
-                restarted.push(i);
-            }
-        }
+        let (ends, config) = ((self.start, self.target), self.config.clone());
+        let edited = Colony::edited_from(&self.pheromone, grid, ends, config, self.seed)?;
+        let old = std::mem::replace(self, edited);
+        Ok(self.continue_run(old))
+    }
+
+    /// The first half of [`Colony::edit_map`], which reads nothing of the run but its
+    /// `pheromone`: a colony on the edited `grid` (the map's size) with that pheromone
+    /// carried over, ready for [`Colony::continue_run`].
+    pub fn edited_from(
+        pheromone: &Pheromone,
+        grid: &Grid,
+        (start, target): (Pos, Pos),
+        config: Config,
+        seed: u64,
+    ) -> Result<Colony, ColonyError> {
+        let nonuniform = config.strategies.nonuniform_pheromone;
+        let mut c = Colony::new(grid, start, target, config, seed)?;
+        c.pheromone = Pheromone::carried_over(pheromone, grid, &c.nb, (start, target), nonuniform);
+        Ok(c)
+    }
+
+    /// The second half of [`Colony::edit_map`]: this colony (made by
+    /// [`Colony::edited_from`] from `old`'s pheromone, on a map of `old`'s size) takes
+    /// over `old`'s run; the ant walking on a changed cell starts again. Returns the ants
+    /// restarted.
+    pub fn continue_run(&mut self, old: Colony) -> Vec<usize> {
         // Every field named, so that a new one has to be placed here: kept or rebuilt.
         let Colony {
-            grid: _,
+            grid,
             nb: _,
             start: _,
             target: _,
@@ -661,7 +673,7 @@ impl Colony {
             iteration_total,
             iteration_ants,
             q0,
-            ants,
+            mut ants,
             current,
             marks,
             best,
@@ -674,7 +686,15 @@ impl Colony {
             peaks: _,
             last_moves,
             parallel_min_moves,
-        } = std::mem::replace(self, fresh);
+        } = old;
+        let changed = |c: CellIndex| grid.blocked()[c] != self.grid.blocked()[c];
+        let mut restarted = Vec::new();
+        for (i, a) in ants.iter_mut().enumerate() {
+            if a.status() == AntStatus::Walking && changed(a.position()) {
+                a.reset(self.start_cell);
+                restarted.push(i);
+            }
+        }
         (self.streams, self.done, self.in_iteration) = (streams, done, in_iteration);
         (self.iteration_total, self.iteration_ants, self.q0) =
             (iteration_total, iteration_ants, q0);
@@ -683,7 +703,7 @@ impl Colony {
         (self.moves, self.moves_at_begin, self.upkeep) = (moves, moves_at_begin, upkeep);
         self.last_moves = last_moves;
         self.parallel_min_moves = parallel_min_moves;
-        Ok(restarted)
+        restarted
     }
 
     /// Starts over from iteration 1 with `seed` (same map and configuration): the run is

@@ -186,7 +186,12 @@ impl Bench {
             config: c.config().clone(),
             a_config: self.reference.config().cloned(),
             seed: c.seed(),
-            live: (self.live && same).then(|| (c.clone(), self.reference.colony().cloned())),
+            // The pheromone only: B (and A) do not step until the rebuild is in, and then
+            // hand their runs over; a copy of a 512×512 colony would hold the frame.
+            live: (self.live && same).then(|| {
+                let a = self.reference.colony().map(|a| a.pheromone().clone());
+                (c.pheromone().clone(), a)
+            }),
         }
     }
 
@@ -223,13 +228,14 @@ impl Bench {
                 return true;
             }
         };
-        self.colony = b;
-        self.reference.install(r.a, cx);
-        self.log.map(at, &r.grid, r.ends, file, r.live.is_some());
-        let Some(restarted) = r.live else {
+        let old = std::mem::replace(&mut self.colony, b);
+        self.reference.install(r.a, r.live, cx);
+        self.log.map(at, &r.grid, r.ends, file, r.live);
+        if !r.live {
             self.measures_reset(cx);
             return true;
-        };
+        }
+        let restarted = self.colony.continue_run(old);
         self.floor = Some((at, !self.colony.in_iteration()));
         self.pace = Pace::default();
         let dropped = self.travel.changed();

@@ -1,9 +1,11 @@
 //! The colonies made again on an edited map, as pure work: built anew (the run starts over
-//! on the map, same seed), or — a live edit — the running colonies edited in place
-//! ([`Colony::edit_map`]: pheromone and iteration kept). On a large map this runs as a
+//! on the map, same seed), or — a live edit — built with the running colonies' pheromone
+//! carried over, for the bench to hand the runs over to ([`Colony::edited_from`], then
+//! [`Colony::continue_run`]: the two halves of [`Colony::edit_map`]). On a large map this runs as a
 //! background job (on a 512×512 map the set-up of a colony is more than a frame), so this
 //! module imports nothing of the workbench and a job may hand its result back.
 
+use crate::colony::pheromone::Pheromone;
 use crate::colony::{Colony, Config};
 use crate::grid::{Grid, Pos};
 
@@ -22,8 +24,9 @@ pub struct Work {
     /// A's settings, when a reference is pinned.
     pub a_config: Option<Config>,
     pub seed: u64,
-    /// A live edit: the colonies B (and A) as they are, to be edited.
-    pub live: Option<(Colony, Option<Colony>)>,
+    /// A live edit: the pheromone of B (and of A) as it is, to be carried over
+    /// ([`Colony::edited_from`]; the bench then hands the run over, [`Colony::continue_run`]).
+    pub live: Option<(Pheromone, Option<Pheromone>)>,
 }
 
 /// The colonies on the edited map.
@@ -36,8 +39,8 @@ pub struct Rebuilt {
     pub b: Result<Colony, String>,
     /// A, when one is pinned (an error: it cannot run on this map).
     pub a: Option<Result<Colony, String>>,
-    /// Whether it was a live edit, and the ants of B that started again from S.
-    pub live: Option<Vec<usize>>,
+    /// A live edit: the colonies carry the pheromone over and wait for the run.
+    pub live: bool,
 }
 
 /// Rebuilds are told apart by their token (the colony has no equality of its own).
@@ -48,7 +51,8 @@ impl PartialEq for Rebuilt {
 }
 
 impl Work {
-    /// The colonies on the map: edited in place for a live edit, else built anew.
+    /// The colonies on the map: with the pheromone carried over for a live edit, else
+    /// built anew.
     pub fn run(self) -> Rebuilt {
         let Work {
             token,
@@ -59,23 +63,21 @@ impl Work {
             seed,
             live,
         } = self;
-        let fresh = |config: Config| {
-            Colony::new(&grid, ends.0, ends.1, config, seed).map_err(|e| e.to_string())
+        let build = |config: Config, pheromone: Option<&Pheromone>| {
+            match pheromone {
+                Some(p) => Colony::edited_from(p, &grid, ends, config, seed),
+                None => Colony::new(&grid, ends.0, ends.1, config, seed),
+            }
+            .map_err(|e| e.to_string())
         };
-        let edited = |mut c: Colony| {
-            let restarted = c.edit_map(&grid).map_err(|e| e.to_string())?;
-            Ok((c, restarted))
+        let (b, a) = match &live {
+            Some((b, a)) => (
+                build(config, Some(b)),
+                a_config.zip(a.as_ref()).map(|(c, p)| build(c, Some(p))),
+            ),
+            None => (build(config, None), a_config.map(|c| build(c, None))),
         };
-        let (b, a, live) = match live {
-            Some((b, a)) => match edited(b) {
-                Ok((b, restarted)) => {
-                    let a = a.map(|a| edited(a).map(|(a, _)| a));
-                    (Ok(b), a, Some(restarted))
-                }
-                Err(e) => (Err(e), None, Some(Vec::new())),
-            },
-            None => (fresh(config), a_config.map(fresh), None),
-        };
+        let live = live.is_some();
         Rebuilt {
             token,
             grid,

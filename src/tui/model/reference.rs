@@ -175,10 +175,16 @@ impl Reference {
     }
 
     /// B was rebuilt on a changed map: A is what the rebuild made of it (`None`: none is
-    /// pinned), or dropped when it cannot run there.
-    pub fn install(&mut self, a: Option<Result<Colony, String>>, cx: &mut Ctx) {
+    /// pinned) — for a `live` edit, a colony that takes A's run over — or dropped when it
+    /// cannot run there.
+    pub fn install(&mut self, a: Option<Result<Colony, String>>, live: bool, cx: &mut Ctx) {
         match a {
-            Some(Ok(a)) if self.colony.is_some() => self.colony = Some(a),
+            Some(Ok(mut a)) if self.colony.is_some() => {
+                if let (true, Some(old)) = (live, self.colony.take()) {
+                    a.continue_run(old);
+                }
+                self.colony = Some(a);
+            }
             Some(Err(e)) if self.colony.is_some() => {
                 self.colony = None;
                 self.view = MapView::B;
