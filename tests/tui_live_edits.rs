@@ -107,7 +107,7 @@ fn a_live_edit_keeps_the_edges_still_moves_drops_those_into_new_walls_and_restar
 fn live_edits_while_running_are_logged_and_replay_bit_for_bit() {
     let dir = tempfile::tempdir().expect("temp dir");
     let mut a = app_on(MAP, 120, 40);
-    a.press(KeyCode::Char('F'));
+    a.press(KeyCode::Char('d'));
     assert!(frame(&a).contains("LIVE EDITS"), "{}", frame(&a));
     press_n(&mut a, KeyCode::Char('n'), 4);
     press_n(&mut a, KeyCode::Char('.'), 5);
@@ -180,7 +180,7 @@ fn live_edits_while_running_are_logged_and_replay_bit_for_bit() {
     a.tuning_log_now().save(&path).expect("save the log");
     assert_eq!(replay_json(&path), a.result_json());
     // Off again, an edit restarts the run.
-    a.press(KeyCode::Char('F'));
+    a.press(KeyCode::Char('d'));
     assert!(!frame(&a).contains("LIVE EDITS"));
     a.press(KeyCode::Char('e'));
     a.press(KeyCode::Char('x'));
@@ -195,7 +195,7 @@ fn live_edits_while_running_are_logged_and_replay_bit_for_bit() {
 #[test]
 fn going_back_stops_at_a_live_edit() {
     let mut a = app_on(MAP, 120, 40);
-    a.press(KeyCode::Char('F'));
+    a.press(KeyCode::Char('d'));
     press_n(&mut a, KeyCode::Char('n'), 6);
     a.press(KeyCode::Char('e'));
     let p = Pos::new(a.start().row, a.start().col + 3);

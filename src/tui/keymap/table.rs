@@ -188,7 +188,7 @@ pub const TABLE: &[Section] = &[
         scope: Scope::Screen,
         rows: &[
             row("edit", &["e"], Command::ToggleEdit, "enter / leave edit mode").hint(1, "edit"),
-            row("live_edits", &["F"], Command::ToggleLiveEdits, "live map edits (keep τ, no restart)").hint(8, "live"),
+            row("live_edits", &["d"], Command::ToggleLiveEdits, "live map edits (keep τ, no restart)").hint(8, "live"),
             row("help", &["?", "f1"], Command::Help, "this help").hint(0, "help"),
             row("messages", &["v"], Command::Messages, "every message so far, in full").hint(9, "messages"),
             row("tuning_log", &["T"], Command::TuningLog, "tuning log: each change, where applied").hint(9, "log"),
