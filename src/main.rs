@@ -2,7 +2,7 @@
 
 mod cli;
 
-use clap::{CommandFactory, Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -61,12 +61,42 @@ enum Command {
     Man(cli::man::ManArgs),
 }
 
+impl Cli {
+    /// Parses `args` (the program's name first) as the command line: the derived one, with
+    /// a value that is a negative number (`--runs -5`, `--seed -1`, `--from -2`) taken as
+    /// the value of its flag, which then names what is wrong with it, instead of as an
+    /// unknown flag `-5` (no flag of antlab is a digit).
+    fn parse_from_args<I, T>(args: I) -> Result<Cli, clap::Error>
+    where
+        I: IntoIterator<Item = T>,
+        T: Into<std::ffi::OsString> + Clone,
+    {
+        let mut command = negative_values(Cli::command());
+        let mut matches = command.try_get_matches_from_mut(args)?;
+        Cli::from_arg_matches_mut(&mut matches).map_err(|e| e.format(&mut command))
+    }
+}
+
+/// `command` with every flag that takes a value, in every subcommand, taking negative
+/// numbers as values.
+fn negative_values(command: clap::Command) -> clap::Command {
+    command
+        .mut_args(|a| {
+            if a.get_action().takes_values() && !a.is_positional() {
+                a.allow_negative_numbers(true)
+            } else {
+                a
+            }
+        })
+        .mut_subcommands(negative_values)
+}
+
 /// Running out of memory is one line and exit code 2, not an abort (see `antlab::limits`).
 #[global_allocator]
 static ALLOCATOR: antlab::limits::Guarded = antlab::limits::Guarded;
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match Cli::parse_from_args(std::env::args_os()) {
         Ok(cli) => cli,
         Err(e) => return cli::clap_exit(e),
     };

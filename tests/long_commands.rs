@@ -117,6 +117,13 @@ fn merge_refuses_a_shard_out_of_range_and_a_run_that_cannot_be_true() {
         let out = antlab_within(&args, &[], 20);
         bad_input(&args, &out, &[&file, "expected I/N with 1 ≤ I ≤ N"]);
     }
+    // A part that is not JSON of a part: the place once, then what is wrong.
+    let edited = parts[1].replacen("\"turns\":", "\"turns\":-", 1);
+    let file = write("turns.json", &edited);
+    let args = ["merge", &good[0], &file, &good[2]];
+    let out = antlab_within(&args, &[], 20);
+    let e = bad_input(&args, &out, &[&format!("{file}:1:"), "expected usize"]);
+    assert!(!e.contains(" at line "), "{e}");
     // A best of −5.0: no path is that short.
     let v: serde_json::Value = serde_json::from_str(&parts[2]).unwrap();
     let first = v["outcomes"][0]["length"].to_string();
@@ -287,6 +294,14 @@ fn outputs_are_checked_before_the_first_run() {
     let f = file.display().to_string();
     let missing = dir.path().join("missing/out").display().to_string();
     let under_file = format!("{f}/sub");
+    let fifo_path = dir.path().join("pipe");
+    let made = Command::new("mkfifo").arg(&fifo_path).status().unwrap();
+    assert!(made.success());
+    let fifo = fifo_path.display().to_string();
+    // A link to /dev/null: were it replaced, the link would be, not the device.
+    let link = dir.path().join("null.svg");
+    std::os::unix::fs::symlink("/dev/null", &link).unwrap();
+    let null_link = link.display().to_string();
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (
             vec!["report", "--maps", MAP, "--runs", "1000", "--out", &f],
@@ -335,16 +350,90 @@ fn outputs_are_checked_before_the_first_run() {
             "does not exist",
         ),
         (vec!["render", "--svg", &missing], "does not exist"),
+        // A landscape's heat maps, and a one-parameter sweep that cannot draw them.
+        (
+            vec![
+                "sweep",
+                "--param",
+                "a=0:4:1",
+                "--param",
+                "rho=0.1:0.9:0.1",
+                "--runs",
+                "500",
+                "--heatmaps",
+                &f,
+            ],
+            "is a file; expected a folder",
+        ),
+        (
+            vec![
+                "sweep",
+                "--param",
+                "a=0:4:1",
+                "--param",
+                "rho=0.1:0.9:0.1",
+                "--runs",
+                "500",
+                "--heatmaps",
+                &under_file,
+            ],
+            "is a file, so no folder can be made in it",
+        ),
+        (
+            vec![
+                "sweep",
+                "--param",
+                "a",
+                "--from",
+                "0",
+                "--to",
+                "9",
+                "--step",
+                "1",
+                "--runs",
+                "500",
+                "--heatmaps",
+                &missing,
+            ],
+            "--heatmaps draws a landscape",
+        ),
+        // A device or a FIFO is never replaced by an output file.
+        (
+            vec![
+                "sweep", "--param", "a", "--from", "0", "--to", "9", "--step", "1", "--runs",
+                "500", "--csv", &fifo,
+            ],
+            "is a FIFO (named pipe), not a regular file",
+        ),
+        (
+            vec!["render", "--svg", &null_link],
+            "is a character device, not a regular file",
+        ),
+        (
+            vec![
+                "tune", "--maps", MAP, "--budget", "4000", "--log", &fifo, "--out", &f, "--force",
+            ],
+            "is a FIFO (named pipe), not a regular file",
+        ),
+        (
+            vec!["race", "x.jsonl", "--out", &f],
+            "is a file; expected a folder",
+        ),
+        (vec!["man", "--out", &under_file], "is a file, so no folder"),
     ];
     for (args, why) in cases {
         let clock = Instant::now();
         let out = antlab_within(&args, &[], 20);
-        bad_input(&args, &out, &[why]);
+        let e = bad_input(&args, &out, &[why]);
+        assert!(!e.contains("os error"), "{e}");
         assert!(
             clock.elapsed() < Duration::from_secs(3),
             "{args:?} ran first"
         );
     }
+    use std::os::unix::fs::FileTypeExt;
+    assert!(std::fs::metadata(&fifo_path).unwrap().file_type().is_fifo());
+    assert!(std::fs::symlink_metadata(&link).unwrap().is_symlink());
 }
 
 #[test]
@@ -470,10 +559,23 @@ fn a_race_file_changed_by_hand_is_refused_at_the_line_and_other_inputs_name_the_
 
 #[test]
 fn the_command_line_says_what_is_wrong_with_a_value() {
-    let args = ["path", "--start", "-1,0"];
-    let out = antlab_within(&args, &[], 20);
-    let e = bad_input(&args, &out, &["--start", "-1,0"]);
-    assert!(!e.contains("unexpected argument"), "{e}");
+    // A negative value is the value of its flag, never an unknown flag `-1`.
+    let negative: [&[&str]; 8] = [
+        &["path", "--start", "-1,0"],
+        &["trials", "--runs", "-5"],
+        &["run", "--seed", "-1"],
+        &["path", "--scen-index", "-1"],
+        &["path", "--algo", "guided", "--budget", "-1s"],
+        &["trials", "--guided-budget", "-5"],
+        &["render", "--size", "-5x3"],
+        &["tune", "--maps", MAP, "--max-seconds-per-run", "-1"],
+    ];
+    for args in negative {
+        let out = antlab_within(args, &[], 20);
+        let (flag, value) = (args[args.len() - 2], args[args.len() - 1]);
+        let e = bad_input(args, &out, &[flag, value]);
+        assert!(!e.contains("unexpected argument"), "{e}");
+    }
     for sets in [["w_hmin=0.95", "w_hmax=1"], ["w_hmax=1", "w_hmin=0.95"]] {
         let args = [
             "run",
@@ -498,6 +600,19 @@ fn the_command_line_says_what_is_wrong_with_a_value() {
     let args = ["path", "--map", MAP, "--scen", &name];
     let out = antlab_within(&args, &[], 20);
     bad_input(&args, &out, &["has no problems"]);
+    // `F.scen:N` names itself, not a --scen-index that was never passed.
+    std::fs::write(
+        dir.path().join("p.map"),
+        "type octile\nheight 2\nwidth 2\nmap\n..\n..\n",
+    )
+    .unwrap();
+    let scen = dir.path().join("p.scen");
+    std::fs::write(&scen, "version 1\n0\tp.map\t2\t2\t0\t0\t1\t1\t1.41421356\n").unwrap();
+    let problem = format!("{}:9", scen.display());
+    let args = ["tune", "--maps", &problem, "--budget", "10"];
+    let out = antlab_within(&args, &[], 20);
+    let e = bad_input(&args, &out, &[&problem, "has 1 problem"]);
+    assert!(!e.contains("--scen-index"), "{e}");
     // A race file that cannot be made is bad input (exit 2), like every other output.
     let mut tune = tiny_tune(dir.path(), "60");
     tune.extend(["--race".into(), "/proc/antlab.race.jsonl".into()]);
@@ -520,12 +635,33 @@ fn a_file_size_limit_fails_a_write_with_a_line_and_stale_temporary_files_go() {
     let out = sh(&args, 60);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(!stale.exists(), "the stale temporary file was removed");
-    // ulimit -f 0: no byte may be written; the write fails with a line, not SIGXFSZ.
+    // ulimit -f 0: no byte may be written; the write fails with a line, not SIGXFSZ, and
+    // the line names the file, not the temporary one nor the OS's error number.
     let out = sh(&format!("ulimit -f 0; {args}"), 60);
     let err = stderr(&out);
     assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains("--csv") && err.contains("File too large"),
-        "{err}"
+    assert_eq!(
+        err,
+        format!("antlab: --csv {}: File too large\n", csv.display())
     );
+    // Results sent to a file through stdout: the line says they are not there.
+    let script = format!(
+        "ulimit -f 0; antlab trials --runs 2 --set iterations=2 --json > {}",
+        dir.path().join("t.json").display()
+    );
+    let out = sh(&script, 60);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert_eq!(
+        stderr(&out),
+        "antlab: cannot write the results to stdout: File too large\n"
+    );
+    // A race file whose first line could not be written is not left to block the next
+    // tune ("exists and is not a race file").
+    let tune = tiny_tune(dir.path(), "20").join(" ");
+    let out = sh(&format!("ulimit -f 0; antlab {tune}"), 60);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("File too large"), "{}", stderr(&out));
+    assert!(!dir.path().join("tuned.race.jsonl").exists());
+    let out = sh(&format!("antlab {tune}"), 120);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
 }

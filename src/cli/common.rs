@@ -92,14 +92,22 @@ impl MapsArgs {
                     Some((scen, index)) => (None, Some(scen), index),
                     None => (Some(f.clone()), None, 0),
                 };
-                MapArgs {
+                let loaded = MapArgs {
                     map,
                     start: self.start,
                     target: self.target,
-                    scen,
+                    scen: scen.clone(),
                     scen_index,
                 }
-                .load_with(diagonal, Endpoints::Place)
+                .load_with(diagonal, Endpoints::Place);
+                // `F.scen:N` gave the index, not a --scen-index the user never passed.
+                loaded.map_err(|e| {
+                    let text = e.to_string();
+                    match text.strip_prefix(&format!("--scen-index {scen_index}: ")) {
+                        Some(rest) if scen.is_some() => bad(format!("{}: {rest}", f.display())),
+                        _ => e,
+                    }
+                })
             })
             .collect()
     }
@@ -248,12 +256,14 @@ pub fn check_runs(runs: usize) -> anyhow::Result<()> {
 }
 
 /// Checks, before any work, that `path` (the value of `flag`) can be written as a file: not
-/// a folder, in a folder that exists and takes new files. Nothing is left behind.
+/// a folder, a device or a FIFO, in a folder that exists and takes new files. Nothing is
+/// left behind.
 pub fn check_output_file(flag: &str, path: &Path) -> anyhow::Result<()> {
     let fail = |why: String| bad(format!("{flag} {}: {why}", path.display()));
     if path.is_dir() {
         return Err(fail("is a folder; expected a file name".into()));
     }
+    antlab::fsio::check_target(path).map_err(|e| fail(e.to_string()))?;
     let folder = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
@@ -282,11 +292,15 @@ pub fn check_output_dir(flag: &str, path: &Path) -> anyhow::Result<()> {
         };
     }
     if !existing.is_dir() {
+        let kind = match std::fs::metadata(existing) {
+            Ok(meta) if !meta.is_file() => antlab::fsio::file_kind(&meta),
+            _ => "a file",
+        };
         return Err(fail(if existing == path {
-            "is a file; expected a folder".into()
+            format!("is {kind}; expected a folder")
         } else {
             format!(
-                "{} is a file, so no folder can be made in it",
+                "{} is {kind}, so no folder can be made in it",
                 existing.display()
             )
         }));
@@ -500,7 +514,12 @@ pub struct GuidedArgs {
     /// as STATES, SECONDSs or STATES,SECONDSs (default: states scaled to the map — 16000
     /// on 20×20, 50 on 512×512 — and 5s; when it runs out the table says so and gives the
     /// proven bound)
-    #[arg(long, value_name = "BUDGET|off", value_parser = parse_guided_budget)]
+    #[arg(
+        long,
+        value_name = "BUDGET|off",
+        value_parser = parse_guided_budget,
+        allow_hyphen_values = true
+    )]
     pub guided_budget: Option<GuidedBudget>,
 }
 

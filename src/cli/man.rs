@@ -27,7 +27,14 @@ pub fn run(args: ManArgs, cli: Command) -> CliResult {
     cli.build();
     let mut pages = Vec::new();
     collect(cli, &mut pages);
-    let fail = |e: std::io::Error| bad(format!("--out {}: {e}", dir.display()));
+    super::common::check_output_dir("--out", &dir)?;
+    let fail = |e: std::io::Error| {
+        bad(format!(
+            "--out {}: {}",
+            dir.display(),
+            antlab::fsio::describe(&e)
+        ))
+    };
     std::fs::create_dir_all(&dir).map_err(fail)?;
     let mut names = Vec::new();
     for man in &pages {

@@ -7,7 +7,8 @@
 use super::shard::Source;
 use super::{CliResult, bad};
 use antlab::experiment::shard::{PART_FILE, Part, combine};
-use clap::{Args, Parser};
+use antlab::fsio::SourceError;
+use clap::Args;
 use std::path::PathBuf;
 
 #[derive(Args, Debug)]
@@ -28,17 +29,17 @@ pub fn run(args: MergeArgs) -> CliResult {
         let file = path.display().to_string();
         let text = antlab::fsio::read_text(path, PART_FILE).map_err(bad)?;
         let part: Part = serde_json::from_str(&text).map_err(|e| {
-            bad(format!(
-                "{file}:{}:{}: not a partial result of `--shard`: {e}",
-                e.line(),
-                e.column()
-            ))
+            // serde_json ends its message with the place, which the error names first.
+            let text = e.to_string();
+            let why = text.split(" at line ").next().unwrap_or_default();
+            let message = format!("not a partial result of `--shard`: {why}");
+            bad(SourceError::at(&file, e.line(), e.column(), message))
         })?;
         parts.push((file, part));
     }
     let merged = combine(parts).map_err(bad)?;
     let argv = std::iter::once("antlab".to_string()).chain(merged.args.iter().cloned());
-    let cli = crate::Cli::try_parse_from(argv).map_err(|e| {
+    let cli = crate::Cli::parse_from_args(argv).map_err(|e| {
         bad(format!(
             "the parts' command line does not parse: {}",
             e.kind()

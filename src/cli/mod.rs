@@ -65,7 +65,17 @@ impl std::error::Error for ClosedPipe {}
 /// Writes `text` to stdout (every command's output goes through here, never `print!`,
 /// which panics on a closed pipe); a closed pipe is [`ClosedPipe`].
 pub fn emit(text: &str) -> CliResult {
-    write_to(&mut std::io::stdout().lock(), text)
+    write_to(&mut std::io::stdout().lock(), text).map_err(|e| {
+        match e.downcast::<std::io::Error>() {
+            // A full disk or `ulimit -f` under `> file`: the results are not where they
+            // were sent, and the line says where that was.
+            Ok(io) => anyhow::anyhow!(
+                "cannot write the results to stdout: {}",
+                antlab::fsio::describe(&io)
+            ),
+            Err(other) => other,
+        }
+    })
 }
 
 /// [`emit`] for stderr (the race log, notes, errors). A stderr that cannot be written to

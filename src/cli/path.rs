@@ -43,7 +43,7 @@ pub struct PathArgs {
     pub set: Vec<String>,
     /// With --algo guided: how much search before settling for a lower bound: STATES, a time
     /// as SECONDSs, or both as STATES,SECONDSs (default 1000000,30s)
-    #[arg(long, value_name = "BUDGET", value_parser = parse_budget)]
+    #[arg(long, value_name = "BUDGET", value_parser = parse_budget, allow_hyphen_values = true)]
     pub budget: Option<Budget>,
     /// Print JSON instead of a table: one object, or an array of objects with --algo all
     #[arg(long)]

@@ -34,11 +34,20 @@ pub struct RaceArgs {
 }
 
 pub fn run(args: RaceArgs) -> CliResult {
+    if let Some(dir) = &args.out {
+        super::common::check_output_dir("--out", dir)?;
+    }
     let analysis = race_analysis::load(&args.file).map_err(|e| match e {
         RaceFileError::Bad(m) | RaceFileError::Io(m) => bad(m),
     })?;
     if let Some(dir) = &args.out {
-        std::fs::create_dir_all(dir).map_err(|e| bad(format!("--out {}: {e}", dir.display())))?;
+        std::fs::create_dir_all(dir).map_err(|e| {
+            bad(format!(
+                "--out {}: {}",
+                dir.display(),
+                antlab::fsio::describe(&e)
+            ))
+        })?;
         let figures: [(&str, String); 5] = [
             ("importance.svg", figures::importance_svg(&analysis)),
             ("parallel.svg", figures::parallel_svg(&analysis)),

@@ -37,7 +37,12 @@ pub struct RenderArgs {
     )]
     pub overlays: Vec<String>,
     /// Frame size as COLSxROWS (at least the workbench's 80x24)
-    #[arg(long, value_name = "WxH", default_value = "160x50")]
+    #[arg(
+        long,
+        value_name = "WxH",
+        default_value = "160x50",
+        allow_hyphen_values = true
+    )]
     pub size: String,
     /// Also write the figure as SVG to this file
     #[arg(long, value_name = "FILE")]

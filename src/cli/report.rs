@@ -142,8 +142,10 @@ pub fn run_with(args: ReportArgs, source: &Source<'_>) -> CliResult {
     })?;
     let Some(report) = done else { return Ok(()) };
     let wall = clock.elapsed().as_secs_f64();
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| bad(format!("--out {}: {e}", args.out.display())))?;
+    std::fs::create_dir_all(&args.out).map_err(|e| {
+        let why = antlab::fsio::describe(&e);
+        bad(format!("--out {}: {why}", args.out.display()))
+    })?;
     let mut files = report.files();
     let threads = rayon::current_num_threads();
     let timing = serde_json::to_string_pretty(&report.timing(threads, wall))? + "\n";

@@ -4,7 +4,7 @@
 //! landscape: every pair of values × the same seeds, a table, CSV, JSON and one heat map
 //! per metric.
 
-use super::common::{ColonyArgs, MapsArgs, check_output_file, check_runs};
+use super::common::{ColonyArgs, MapsArgs, check_output_dir, check_output_file, check_runs};
 use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit};
 use antlab::experiment::landscape::output::{
@@ -94,6 +94,11 @@ fn plan(args: &SweepArgs) -> anyhow::Result<Plan> {
         let [Some(from), Some(to), Some(step)] = old else {
             return Err(bad("--from, --to and --step go together"));
         };
+        if args.heatmaps.is_some() {
+            return Err(bad(
+                "--heatmaps draws a landscape: write --param NAME=FROM:TO:STEP; --from/--to/--step make a one-parameter sweep, drawn with --svg FILE",
+            ));
+        }
         let [param] = args.param.as_slice() else {
             return Err(bad(
                 "--from/--to/--step need exactly one --param NAME (or write --param NAME=FROM:TO:STEP)",
@@ -149,6 +154,9 @@ pub fn run_with(args: SweepArgs, source: &Source<'_>) -> CliResult {
         if let Some(path) = path {
             check_output_file(flag, path)?;
         }
+    }
+    if let Some(dir) = &args.heatmaps {
+        check_output_dir("--heatmaps", dir)?;
     }
     let plan = plan(&args)?;
     let setup = args.colony.load()?;
@@ -237,8 +245,10 @@ fn run_landscape(args: &SweepArgs, source: &Source<'_>, axes: Vec<Axis>) -> CliR
     if let Some(dir) = &args.heatmaps
         && !matches!(source, Source::Here(Some(_)))
     {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| bad(format!("--heatmaps {}: {e}", dir.display())))?;
+        std::fs::create_dir_all(dir).map_err(|e| {
+            let why = antlab::fsio::describe(&e);
+            bad(format!("--heatmaps {}: {why}", dir.display()))
+        })?;
     }
     let done = campaign("sweep", source, total, |c| {
         landscape_with(&problems, &setup.config, &spec, &mut |a, k| c.run(a, k)).map_err(bad)

@@ -9,7 +9,7 @@ mod write;
 
 pub use error::SourceError;
 pub use read::{
-    Input, check_regular, decode_utf8, describe, read_bytes, read_bytes_if_exists, read_text,
-    read_text_if_exists,
+    Input, check_regular, decode_utf8, describe, file_kind, read_bytes, read_bytes_if_exists,
+    read_text, read_text_if_exists,
 };
-pub use write::{write_atomic, write_atomic_with};
+pub use write::{check_target, write_atomic, write_atomic_with};

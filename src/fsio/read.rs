@@ -146,7 +146,8 @@ fn not_regular(meta: &std::fs::Metadata, what: &str) -> String {
     }
 }
 
-fn file_kind(meta: &std::fs::Metadata) -> &'static str {
+/// What `meta` is, in words: "a directory", "a FIFO (named pipe)", "a character device"…
+pub fn file_kind(meta: &std::fs::Metadata) -> &'static str {
     let t = meta.file_type();
     if t.is_dir() {
         return "a directory";

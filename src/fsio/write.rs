@@ -17,6 +17,7 @@ pub fn write_atomic_with(
     contents: &[u8],
     rename: impl FnOnce(&Path, &Path) -> io::Result<()>,
 ) -> io::Result<()> {
+    check_target(path)?;
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
@@ -29,9 +30,11 @@ pub fn write_atomic_with(
     let mut tmp = tempfile::Builder::new()
         .prefix(&prefix)
         .suffix(".tmp")
-        .tempfile_in(dir)?;
-    tmp.write_all(contents)?;
-    tmp.as_file().sync_all()?;
+        .tempfile_in(dir)
+        .map_err(plain)?;
+    // Through the `File`, not the `NamedTempFile`, whose errors carry the temporary path.
+    tmp.as_file_mut().write_all(contents).map_err(plain)?;
+    tmp.as_file().sync_all().map_err(plain)?;
     // Keep the permissions of the file it replaces; a new file gets the usual 0644 rather
     // than the temporary file's private 0600.
     match std::fs::metadata(path) {
@@ -48,10 +51,34 @@ pub fn write_atomic_with(
         }
     }
     let tmp_path = tmp.into_temp_path();
-    rename(&tmp_path, path)?;
+    rename(&tmp_path, path).map_err(plain)?;
     // The rename consumed the temporary file; forget it so its drop does not delete `path`.
     let _ = tmp_path.keep();
     Ok(())
+}
+
+/// Refuses a target that exists and is not a regular file (followed through a link), the
+/// check every save makes and commands make on their outputs before any work: the rename
+/// would put a file in place of a device, a FIFO or a socket (for root, in place of
+/// `/dev/null` itself), and a folder cannot be renamed over.
+pub fn check_target(path: &Path) -> io::Result<()> {
+    let Ok(meta) = std::fs::metadata(path) else {
+        return Ok(());
+    };
+    if meta.is_file() {
+        return Ok(());
+    }
+    let what = super::read::file_kind(&meta);
+    Err(io::Error::new(
+        io::ErrorKind::InvalidInput,
+        format!("is {what}, not a regular file: antlab writes its files only as regular files"),
+    ))
+}
+
+/// An I/O error as the few words of [`super::describe`], without the OS's error number or
+/// the temporary file's path that `tempfile` adds: the caller names the file it saves.
+fn plain(e: io::Error) -> io::Error {
+    io::Error::new(e.kind(), super::describe(&e))
 }
 
 /// What the temporary files of saves of `name` start with; then the writer's process id,
@@ -164,6 +191,60 @@ mod tests {
         assert_eq!(writer_of("12.abcdef.tmp"), Some(12));
         assert_eq!(writer_of("12.abc.tmp"), None);
         assert_eq!(writer_of("x.abcdef.tmp"), None);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_device_a_fifo_or_a_folder_is_never_replaced_by_a_save() {
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("pipe");
+        let status = std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let folder = dir.path().join("folder");
+        std::fs::create_dir(&folder).unwrap();
+        let link = dir.path().join("null-link");
+        std::os::unix::fs::symlink("/dev/null", &link).unwrap();
+        for (target, what) in [
+            (&fifo, "a FIFO (named pipe)"),
+            (&folder, "a directory"),
+            (&link, "a character device"),
+        ] {
+            let e = write_atomic(target, b"x").unwrap_err().to_string();
+            assert_eq!(
+                e,
+                format!(
+                    "is {what}, not a regular file: antlab writes its files only as regular files"
+                )
+            );
+        }
+        use std::os::unix::fs::FileTypeExt;
+        assert!(std::fs::metadata(&fifo).unwrap().file_type().is_fifo());
+        assert!(
+            std::fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
+        assert_eq!(
+            std::fs::read_dir(dir.path()).unwrap().count(),
+            3,
+            "no temporary file left"
+        );
+    }
+
+    #[test]
+    fn a_failed_save_says_why_without_the_temporary_path_or_an_error_number() {
+        let dir = tempfile::tempdir().unwrap();
+        let e = write_atomic(&dir.path().join("missing/x.txt"), b"x").unwrap_err();
+        assert_eq!(e.to_string(), "no such file");
+        let e = write_atomic_with(&dir.path().join("x.txt"), b"x", |_, _| {
+            Err(io::Error::from_raw_os_error(27))
+        })
+        .unwrap_err();
+        assert_eq!(e.to_string(), "File too large");
     }
 
     #[test]

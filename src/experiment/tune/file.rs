@@ -233,10 +233,16 @@ impl RaceFile {
             finished: false,
             races: 0,
         };
-        race.append(&[Line::Header {
+        let header = race.append(&[Line::Header {
             antlab_race: FORMAT,
             inputs: inputs.clone(),
-        }])?;
+        }]);
+        if let Err(e) = header {
+            // A race file without its header holds nothing to resume, and would only stand
+            // in the way of the next tune ("exists and is not a race file").
+            let _ = std::fs::remove_file(path);
+            return Err(e);
+        }
         Ok(race)
     }
 
@@ -434,7 +440,7 @@ fn read(path: &Path) -> Result<Read, RaceFileError> {
     // Lines after the last newline were cut by a crash while they were written: ignored.
     for (i, line) in text[..whole].lines().enumerate() {
         let at = |col: usize, message: &str| {
-            RaceFileError::Bad(format!("{name}:{}:{col}: {message}", i + 1))
+            RaceFileError::Bad(crate::fsio::SourceError::at(&name, i + 1, col, message).to_string())
         };
         if line.trim().is_empty() {
             continue;

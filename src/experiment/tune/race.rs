@@ -337,8 +337,9 @@ impl<'a> Bench<'a> {
             if held != &config {
                 let file = self.file.as_ref().map(|f| f.path().display().to_string());
                 return Err(TuneError::Spec(format!(
-                    "{}: candidate #{id} is not the one this tune draws ({}): the file was \
-                     written by another antlab version",
+                    "{}: candidate #{id} is not the one this tune draws ({}): its record was \
+                     changed (and its hash made again), or the file was written by another \
+                     antlab version",
                     file.unwrap_or_default(),
                     super::file::config_difference(held, &config)
                 )));
