@@ -470,6 +470,20 @@ fn a_pareto_tune_writes_a_front_that_is_mutually_non_dominated_on_the_race_maps(
         log.contains("objective: success rate, then non-domination"),
         "{log}"
     );
+    // irace's markers on every round, Kendall's W on every tested one, the rule stated.
+    assert!(log.contains("rule: the Friedman test"), "{log}");
+    for line in log
+        .lines()
+        .filter(|l| l.contains(" round ") && l.contains("(seed "))
+    {
+        let marker = line.trim_start().chars().nth(1).unwrap();
+        assert!("x-!=.".contains(marker), "{line}");
+        if line.contains("Friedman T") {
+            assert!(line.contains("Kendall's W = ") && marker != 'x', "{line}");
+        } else {
+            assert!(marker == 'x' || marker == '.', "{line}");
+        }
+    }
 }
 
 #[test]

@@ -82,6 +82,11 @@ pub struct Friedman {
     pub worse: Vec<usize>,
     /// The post-hoc critical difference of rank sums (0 when every block agrees).
     pub critical_difference: f64,
+    /// Kendall's coefficient of concordance W = T / (b (k − 1)), tie-corrected as T is: 1
+    /// when every block (every map and seed) ranks the candidates alike, 0 when the blocks'
+    /// rankings cancel out. `None` when there is nothing to rank (fewer than two candidates
+    /// or blocks, or every run tied).
+    pub kendall_w: Option<f64>,
 }
 
 /// Runs the test on `ranks` (one row per block, one column per candidate).
@@ -105,6 +110,7 @@ pub fn friedman(ranks: &[Vec<f64>]) -> Friedman {
         worse: Vec::new(),
         critical_difference: f64::INFINITY,
         rank_sums: rank_sums.clone(),
+        kendall_w: None,
     };
     // Fewer than two candidates or blocks, or all ties everywhere: nothing to tell apart.
     if k < 2 || b < 2 || a - c <= 1e-12 {
@@ -113,6 +119,7 @@ pub fn friedman(ranks: &[Vec<f64>]) -> Friedman {
     let centre = bf * (kf + 1.0) / 2.0;
     let spread: f64 = rank_sums.iter().map(|r| (r - centre).powi(2)).sum();
     result.statistic = (kf - 1.0) * spread / (a - c);
+    result.kendall_w = Some(result.statistic / (bf * (kf - 1.0)));
     if result.statistic <= threshold {
         return result;
     }
@@ -133,6 +140,22 @@ pub fn friedman(ranks: &[Vec<f64>]) -> Friedman {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn kendalls_w_is_one_when_the_blocks_agree_and_zero_when_they_cancel() {
+        let agree = vec![vec![1.0, 2.0, 3.0]; 4];
+        assert!((friedman(&agree).kendall_w.unwrap() - 1.0).abs() < 1e-12);
+        let cancel = vec![vec![1.0, 2.0, 3.0], vec![3.0, 2.0, 1.0]];
+        assert!(friedman(&cancel).kendall_w.unwrap().abs() < 1e-12);
+        // Textbook case (no ties): S = Σ(R_j − b(k+1)/2)² = 2 + 0 + 2 over b = 2, k = 3, so
+        // W = 12 S / (b² (k³ − k)) = 48 / 96.
+        let half = vec![vec![1.0, 2.0, 3.0], vec![2.0, 1.0, 3.0]];
+        let w = friedman(&half).kendall_w.unwrap();
+        let (r, centre) = ([3.0f64, 3.0, 6.0], 4.0);
+        let s_sum: f64 = r.iter().map(|x| (x - centre).powi(2)).sum();
+        assert!((w - 12.0 * s_sum / (4.0 * 24.0)).abs() < 1e-12, "{w}");
+        assert_eq!(friedman(&[vec![1.5, 1.5], vec![1.5, 1.5]]).kendall_w, None);
+    }
 
     #[test]
     fn quantiles_match_tables() {

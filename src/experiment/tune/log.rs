@@ -46,6 +46,21 @@ fn origin_text(c: &Candidate) -> String {
     }
 }
 
+/// The dropping rule, in the log's header (and the README's words).
+pub const RULE: &str = "rule: the Friedman test with Conover's post-hoc finds who ranks \
+worse than the best-ranked candidate, block by block (a block: one map, one seed); such a \
+candidate is dropped only when the best-ranked one is also better by the objective's means \
+over their common rounds, because the winner is chosen by those means — one that ranks \
+worse yet is not worse by means is kept (\"kept …: worse by ranks\"), in every race and in \
+the post-selection race";
+
+/// The legend of the rounds' markers (irace's).
+pub const MARKERS: &str = "markers: |x| no test; |-| the test dropped some; |!| the test \
+found some worse but they were kept (elites on rounds they had run, or not worse by means); \
+|=| the test found none worse; |.| every alive candidate an elite replaying its rounds. \
+Kendall's W: how alike the blocks rank the candidates (1: every map and seed agrees, 0: \
+they cancel out)";
+
 /// What the goal ranks by, in words.
 pub fn goal_text(goal: &Goal) -> String {
     match goal {
@@ -124,6 +139,7 @@ pub fn race_log(t: &Tuned) -> String {
         p.races, p.min_survivors, p.first_test_rounds, p.post_budget
     );
     out += &format!("objective: {}\n", goal_text(&t.goal));
+    out += &format!("{RULE}\n{MARKERS}\n");
     if let Some(s) = t.scorer.max_seconds {
         out += &format!("a run slower than {s} s counts as not found\n");
     }
@@ -216,7 +232,8 @@ fn race_body(t: &Tuned, race: &RaceRecord) -> String {
     let mut out = String::new();
     for r in &race.rounds {
         out += &format!(
-            "  round {} (seed {}): {} alive, {} ran, {} runs used",
+            "  |{}| round {} (seed {}): {} alive, {} ran, {} runs used",
+            r.marker(),
             r.round + 1,
             t.seed.wrapping_add(r.round as u64),
             r.alive,
@@ -235,6 +252,7 @@ fn race_body(t: &Tuned, race: &RaceRecord) -> String {
                     test.statistic, test.threshold
                 );
             }
+            out += &format!("; Kendall's W = {}", num(test.kendall_w, 3));
         }
         out += "\n";
         let list = |v: &[(usize, f64)]| v.iter().map(|(c, _)| *c).collect::<Vec<_>>();
@@ -296,6 +314,8 @@ fn race_json(t: &Tuned, race: &RaceRecord) -> Json {
                 "alive": r.alive,
                 "ran": r.ran,
                 "runs_used": r.runs_used,
+                "marker": r.marker().to_string(),
+                "kendall_w": r.test.as_ref().and_then(|x| x.kendall_w),
                 "statistic": r.test.as_ref().map(|x| x.statistic),
                 "threshold": r.test.as_ref().map(|x| x.threshold),
                 "dropped": r.dropped.iter().map(|d| d.0).collect::<Vec<_>>(),

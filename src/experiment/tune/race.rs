@@ -372,6 +372,23 @@ pub struct RoundRecord {
     pub protected: Vec<usize>,
 }
 
+impl RoundRecord {
+    /// irace's marker of the round's test: `x` no test; `-` a test that dropped some;
+    /// `!` one that found some worse but kept them (elites on rounds they had run, or not
+    /// worse by the goal's means); `=` one that found none worse; `.` every alive candidate
+    /// an elite replaying rounds it held, nothing dropped. (irace's `c`, dropped by capping
+    /// alone, never occurs: a run over a cost limit counts as failed, it drops no one.)
+    pub fn marker(&self) -> char {
+        match &self.test {
+            _ if !self.dropped.is_empty() => '-',
+            Some(_) if !self.protected.is_empty() || !self.spared.is_empty() => '!',
+            _ if self.ran == 0 => '.',
+            Some(_) => '=',
+            None => 'x',
+        }
+    }
+}
+
 /// One race: who entered, what each round did, who survived (best first).
 #[derive(Clone, Debug, PartialEq)]
 pub struct RaceRecord {
@@ -1032,6 +1049,10 @@ mod tests {
         assert_eq!(bench.runs_used, race.runs);
         assert_eq!(race.runs, race.rounds.iter().map(|r| r.ran).sum::<usize>());
         assert_eq!(race.rounds[5].ran, 2, "a dropped candidate runs no more");
+        let markers: String = race.rounds.iter().map(RoundRecord::marker).collect();
+        assert!(markers.starts_with("xxxx-"), "{markers}");
+        let w = race.rounds[4].test.as_ref().unwrap().kendall_w.unwrap();
+        assert!(w > 0.0 && w <= 1.0, "{w}");
     }
 
     #[test]
@@ -1045,6 +1066,7 @@ mod tests {
         let race = bench.race(vec![0, 1, h], RULES).unwrap();
         for r in &race.rounds[4..7] {
             assert!(r.protected.contains(&h), "round {}: {r:?}", r.round);
+            assert!(matches!(r.marker(), '!' | '-'), "round {}: {r:?}", r.round);
             assert!(r.dropped.iter().all(|d| d.0 != h));
         }
         assert_eq!(
