@@ -669,8 +669,7 @@ impl Colony {
             stats,
             moves,
             moves_at_begin,
-            views,
-            eager_updates,
+            upkeep,
             ahead: _,
             peaks: _,
             last_moves,
@@ -681,8 +680,8 @@ impl Colony {
             (iteration_total, iteration_ants, q0);
         (self.ants, self.current, self.marks) = (ants, current, marks);
         (self.best, self.iteration_best, self.stats) = (best, iteration_best, stats);
-        (self.moves, self.moves_at_begin, self.views) = (moves, moves_at_begin, views);
-        (self.eager_updates, self.last_moves) = (eager_updates, last_moves);
+        (self.moves, self.moves_at_begin, self.upkeep) = (moves, moves_at_begin, upkeep);
+        self.last_moves = last_moves;
         self.parallel_min_moves = parallel_min_moves;
         Ok(restarted)
     }
