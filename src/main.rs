@@ -2,7 +2,7 @@
 
 mod cli;
 
-use clap::{CommandFactory, Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -25,6 +25,18 @@ struct Cli {
     /// `antlab tui --map F --preset P`).
     #[command(flatten)]
     tui: cli::tui::TuiArgs,
+    /// When to colour: auto (a terminal, unless NO_COLOR is set or TERM=dumb), always or
+    /// never; `--color` alone is always
+    #[arg(
+        long,
+        global = true,
+        value_name = "WHEN",
+        value_enum,
+        default_value_t = cli::color::ColorWhen::Auto,
+        num_args = 0..=1,
+        default_missing_value = "always"
+    )]
+    color: cli::color::ColorWhen,
 }
 
 #[derive(Subcommand)]
@@ -66,10 +78,17 @@ enum Command {
 static ALLOCATOR: antlab::limits::Guarded = antlab::limits::Guarded;
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    // clap's help follows --color too, so it is read before clap parses.
+    let when = cli::color::ColorWhen::scan(std::env::args_os());
+    let parsed = Cli::command()
+        .color(when.clap())
+        .try_get_matches()
+        .and_then(|m| Cli::from_arg_matches(&m));
+    let cli = match parsed {
         Ok(cli) => cli,
         Err(e) => return cli::clap_exit(e),
     };
+    let color = cli.color;
     match antlab::limits::start() {
         Ok(note) => {
             if let Some(line) = note {
@@ -79,8 +98,8 @@ fn main() -> ExitCode {
         Err(e) => return cli::exit_code(Err(cli::bad(e))),
     }
     let result = match cli.command {
-        None => cli::tui::run(cli.tui),
-        Some(Command::Tui(a)) => cli::tui::run(a),
+        None => cli::tui::run(cli.tui, color),
+        Some(Command::Tui(a)) => cli::tui::run(a, color),
         Some(Command::Path(a)) => cli::path::run(a),
         Some(Command::Run(a)) => cli::run::run(a),
         Some(Command::Trials(a)) => cli::trials::run(a),
@@ -88,7 +107,7 @@ fn main() -> ExitCode {
         Some(Command::Compare(a)) => cli::compare::run(a),
         Some(Command::Tune(a)) => cli::tune::run(a),
         Some(Command::Ablate(a)) => cli::ablate::run(a),
-        Some(Command::Render(a)) => cli::render::run(a),
+        Some(Command::Render(a)) => cli::render::run(a, color),
         Some(Command::Report(a)) => cli::report::run(a),
         Some(Command::Race(a)) => cli::race::run(a),
         Some(Command::Merge(a)) => cli::merge::run(a),

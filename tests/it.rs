@@ -33,6 +33,7 @@ mod report_cli;
 mod search_props;
 mod shared_data;
 mod snap_cli;
+mod themes;
 mod tui_ab;
 mod tui_e2e;
 mod tui_files;

@@ -2,6 +2,7 @@
 //! problem from flags, and turning errors into one line on stderr and an exit code.
 
 pub mod ablate;
+pub mod color;
 pub mod common;
 pub mod compare;
 pub mod completions;

@@ -15,7 +15,7 @@ use std::path::PathBuf;
 
 #[derive(Args, Debug, Default)]
 #[command(
-    after_help = "Examples:\n  antlab render --map maps/paper20.txt --iterations 10 --overlays heat,best\n  antlab render --map maps/paper30.txt --overlays best,astar,fewest-turns --svg fig.svg\n  antlab render --iterations 3 --moves 20 --overlays ants,candidates --size 120x40 --color"
+    after_help = "Examples:\n  antlab render --map maps/paper20.txt --iterations 10 --overlays heat,best\n  antlab render --map maps/paper30.txt --overlays best,astar,fewest-turns --svg fig.svg\n  antlab render --iterations 3 --moves 20 --overlays ants,candidates --size 120x40 --color always --theme light"
 )]
 pub struct RenderArgs {
     #[command(flatten)]
@@ -42,12 +42,11 @@ pub struct RenderArgs {
     /// Also write the figure as SVG to this file
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
-    /// Colour the text with ANSI escapes
-    #[arg(long)]
-    pub color: bool,
 }
 
-pub fn run(args: RenderArgs) -> CliResult {
+pub fn run(args: RenderArgs, color: super::color::ColorWhen) -> CliResult {
+    use std::io::IsTerminal;
+    let color = color.on(std::io::stdout().is_terminal());
     let (w, h) = antlab::tui::parse_size(&args.size).ok_or_else(|| {
         let (min, max) = (antlab::snap::MIN_SIZE, antlab::snap::MAX_SIZE);
         bad(format!(
@@ -69,7 +68,7 @@ pub fn run(args: RenderArgs) -> CliResult {
         super::common::check_output_file("--svg", svg)?;
     }
     let mut app = args.setup.app()?;
-    app.dispatch(Action::Set(Setting::Color(args.color)));
+    app.dispatch(Action::Set(Setting::Color(color)));
     // A printed frame: no key hints (nobody can press them).
     app.dispatch(Action::Set(Setting::Interactive(false)));
     app.dispatch(Action::Resize(w as u16, h as u16));
@@ -120,7 +119,7 @@ pub fn run(args: RenderArgs) -> CliResult {
     }));
     app.dispatch(Action::AtOnce(AtOnce::Steps(Grain::Move, args.moves)));
     let buf = export::printed(&app, w as u16, h as u16);
-    let text = if args.color {
+    let text = if color {
         export::to_ansi(&buf)
     } else {
         export::to_text(&buf)

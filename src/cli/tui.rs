@@ -1,11 +1,13 @@
 //! `antlab` / `antlab tui` (SPEC 7): open the workbench on a map (default: the bundled
 //! paper20 map) with a preset (default: msaaco).
 
+use super::color::ColorWhen;
 use super::common::{ColonyArgs, load_config};
 use super::{CliResult, bad};
 use antlab::grid::Endpoints;
 use antlab::tui::app::{App, AppSetup};
 use antlab::tui::keymap::config as keys;
+use antlab::tui::theme::{self, Theme};
 use clap::Args;
 
 #[derive(Args, Debug, Default, Clone)]
@@ -13,7 +15,8 @@ use clap::Args;
     after_help = "Without --map (or --scen) the workbench opens the bundled paper20 map. A map \
 without S/T gets them on its top-left and bottom-right free cells (--start/--target override).\n\n\
 Keys: press ? in the workbench; change them in $XDG_CONFIG_HOME/antlab/keys.ron (else \
-~/.config/antlab/keys.ron), e.g. {\"normal.run\": \"ctrl-r\"} (docs/workbench.md: the key table).\n\n\
+~/.config/antlab/keys.ron), e.g. {\"normal.run\": \"ctrl-r\"} (docs/workbench.md: the key table). \
+Colours: --theme, or theme.ron in the same folder, e.g. (base: \"light\", colors: {\"yellow\": \"#af5f00\"}).\n\n\
 Examples:\n  antlab\n  antlab tui --map maps/paper30.txt --preset aco3 --seed 7\n  antlab tui --map arena.map --start 11,1 --target 12,3\n\nPress ? in the workbench for every key."
 )]
 pub struct TuiArgs {
@@ -22,6 +25,10 @@ pub struct TuiArgs {
     /// Where the export key (X) writes its files (default: ./antlab-export)
     #[arg(long, value_name = "DIR")]
     pub export_dir: Option<std::path::PathBuf>,
+    /// The colours: dark, light (for a light terminal background) or mono (none); the
+    /// workbench's default is theme.ron beside keys.ron, else dark
+    #[arg(long, value_name = "NAME", value_parser = clap::builder::PossibleValuesParser::new(theme::BUILTIN))]
+    pub theme: Option<String>,
 }
 
 impl TuiArgs {
@@ -45,12 +52,27 @@ impl TuiArgs {
         if let Some(dir) = &self.export_dir {
             app.set_export_dir(dir.clone());
         }
+        if let Some(name) = &self.theme {
+            app.ui.theme = Theme::builtin(name).ok_or_else(|| bad(format!("--theme {name}")))?;
+        }
         Ok(app)
     }
 }
 
-pub fn run(args: TuiArgs) -> CliResult {
+pub fn run(args: TuiArgs, color: ColorWhen) -> CliResult {
     let mut app = args.app()?;
+    // The workbench draws only on a terminal (checked below), so `auto` is the
+    // environment's say.
+    app.dispatch(antlab::tui::Action::Set(
+        antlab::tui::action::Setting::Color(color.on(true)),
+    ));
+    // theme.ron beside keys.ron, unless --theme names one: a typo is bad input.
+    if args.theme.is_none()
+        && let Some(dir) = keys::default_dir()
+        && let Some(theme) = Theme::load(&dir).map_err(bad)?
+    {
+        app.ui.theme = theme;
+    }
     // The user's keys.ron (in antlab's configuration folder): a typo is bad input;
     // overrides that collide are dropped and named on the status line.
     if let Some(dir) = keys::default_dir()

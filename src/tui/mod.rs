@@ -38,6 +38,7 @@ pub mod model;
 mod mouse;
 pub mod overlay;
 pub mod svg;
+pub mod theme;
 pub mod ui;
 pub mod view;
 mod viewport;

@@ -65,6 +65,9 @@ pub struct Ui {
     pub size: (u16, u16),
     /// Colour on (off with NO_COLOR): glyphs carry all meaning, colour only helps.
     pub color: bool,
+    /// What the drawn colours look like (`dark`, `light`, `mono`, or theme.ron's); off
+    /// colour draws as `mono`.
+    pub theme: super::theme::Theme,
     /// False for a frame printed by `antlab render`: no key hints.
     pub interactive: bool,
     /// The mouse is captured (clicks paint); off, the terminal selects text.
@@ -91,6 +94,7 @@ impl Ui {
             jobs: Vec::new(),
             size: (120, 40),
             color: true,
+            theme: super::theme::Theme::dark(),
             interactive: true,
             mouse: true,
             quit: false,

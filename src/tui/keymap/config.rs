@@ -178,7 +178,7 @@ fn line_col(text: &str, at: usize) -> (usize, usize) {
 }
 
 /// Where `needle` first appears outside a `//` comment.
-fn find(text: &str, needle: &str) -> Option<(usize, usize)> {
+pub(crate) fn find(text: &str, needle: &str) -> Option<(usize, usize)> {
     find_from(text, 0, needle).map(|at| line_col(text, at))
 }
 
@@ -201,7 +201,7 @@ fn find_from(text: &str, from: usize, needle: &str) -> Option<usize> {
 }
 
 /// Where the value `value` of the binding `name` stands (the first after the name).
-fn find_value(text: &str, name: &str, value: &str) -> Option<(usize, usize)> {
+pub(crate) fn find_value(text: &str, name: &str, value: &str) -> Option<(usize, usize)> {
     let at = find_from(text, 0, name)?;
     find_from(text, at + name.len(), value).map(|v| line_col(text, v))
 }

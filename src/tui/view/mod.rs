@@ -149,5 +149,12 @@ impl Widget for &Scene<'_> {
 
 /// Draws `scene` (an `&App` is one) into a frame: what the event loop calls.
 pub fn draw<'a>(scene: impl Into<Scene<'a>>, frame: &mut ratatui::Frame) {
-    frame.render_widget(&scene.into(), frame.area());
+    let scene = scene.into();
+    frame.render_widget(&scene, frame.area());
+    // The theme recolours the finished frame, so no view needs to know it; without colour
+    // every frame is drawn as `mono`.
+    match scene.ui.color {
+        true => scene.ui.theme.apply(frame.buffer_mut()),
+        false => super::theme::Theme::MONO.apply(frame.buffer_mut()),
+    }
 }
