@@ -25,6 +25,18 @@ struct Cli {
     /// `antlab tui --map F --preset P`).
     #[command(flatten)]
     tui: cli::tui::TuiArgs,
+    /// When to colour: auto (a terminal, unless NO_COLOR is set or TERM=dumb), always or
+    /// never; `--color` alone is always
+    #[arg(
+        long,
+        global = true,
+        value_name = "WHEN",
+        value_enum,
+        default_value_t = cli::color::ColorWhen::Auto,
+        num_args = 0..=1,
+        default_missing_value = "always"
+    )]
+    color: cli::color::ColorWhen,
 }
 
 #[derive(Subcommand)]
@@ -66,12 +78,12 @@ impl Cli {
     /// a value that is a negative number (`--runs -5`, `--seed -1`, `--from -2`) taken as
     /// the value of its flag, which then names what is wrong with it, instead of as an
     /// unknown flag `-5` (no flag of antlab is a digit).
-    fn parse_from_args<I, T>(args: I) -> Result<Cli, clap::Error>
+    fn parse_from_args<I, T>(args: I, color: clap::ColorChoice) -> Result<Cli, clap::Error>
     where
         I: IntoIterator<Item = T>,
         T: Into<std::ffi::OsString> + Clone,
     {
-        let mut command = negative_values(Cli::command());
+        let mut command = negative_values(Cli::command()).color(color);
         let mut matches = command.try_get_matches_from_mut(args)?;
         Cli::from_arg_matches_mut(&mut matches).map_err(|e| e.format(&mut command))
     }
@@ -96,10 +108,13 @@ fn negative_values(command: clap::Command) -> clap::Command {
 static ALLOCATOR: antlab::limits::Guarded = antlab::limits::Guarded;
 
 fn main() -> ExitCode {
-    let cli = match Cli::parse_from_args(std::env::args_os()) {
+    // clap's help follows --color too, so it is read before clap parses.
+    let when = cli::color::ColorWhen::scan(std::env::args_os());
+    let cli = match Cli::parse_from_args(std::env::args_os(), when.clap()) {
         Ok(cli) => cli,
         Err(e) => return cli::clap_exit(e),
     };
+    let color = cli.color;
     match antlab::limits::start() {
         Ok(note) => {
             if let Some(line) = note {
@@ -109,8 +124,8 @@ fn main() -> ExitCode {
         Err(e) => return cli::exit_code(Err(cli::bad(e))),
     }
     let result = match cli.command {
-        None => cli::tui::run(cli.tui),
-        Some(Command::Tui(a)) => cli::tui::run(a),
+        None => cli::tui::run(cli.tui, color),
+        Some(Command::Tui(a)) => cli::tui::run(a, color),
         Some(Command::Path(a)) => cli::path::run(a),
         Some(Command::Run(a)) => cli::run::run(a),
         Some(Command::Trials(a)) => cli::trials::run(a),
@@ -118,7 +133,7 @@ fn main() -> ExitCode {
         Some(Command::Compare(a)) => cli::compare::run(a),
         Some(Command::Tune(a)) => cli::tune::run(a),
         Some(Command::Ablate(a)) => cli::ablate::run(a),
-        Some(Command::Render(a)) => cli::render::run(a),
+        Some(Command::Render(a)) => cli::render::run(a, color),
         Some(Command::Report(a)) => cli::report::run(a),
         Some(Command::Race(a)) => cli::race::run(a),
         Some(Command::Merge(a)) => cli::merge::run(a),

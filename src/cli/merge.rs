@@ -39,7 +39,7 @@ pub fn run(args: MergeArgs) -> CliResult {
     }
     let merged = combine(parts).map_err(bad)?;
     let argv = std::iter::once("antlab".to_string()).chain(merged.args.iter().cloned());
-    let cli = crate::Cli::parse_from_args(argv).map_err(|e| {
+    let cli = crate::Cli::parse_from_args(argv, clap::ColorChoice::Never).map_err(|e| {
         bad(format!(
             "the parts' command line does not parse: {}",
             e.kind()
