@@ -38,6 +38,7 @@ pub fn run(args: RaceArgs) -> CliResult {
         super::common::check_output_dir("--out", dir)?;
     }
     let analysis = race_analysis::load(&args.file).map_err(|e| match e {
+        RaceFileError::Source(e) => bad(e),
         RaceFileError::Bad(m) | RaceFileError::Io(m) => bad(m),
     })?;
     if let Some(dir) = &args.out {

@@ -28,7 +28,7 @@
 use crate::colony::Config;
 use crate::experiment::RunOutcome;
 use crate::experiment::plausible::{Optima, impossible};
-use crate::fsio::Input;
+use crate::fsio::{Input, SourceError};
 use crate::grid::{Problem, content_hash};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -51,7 +51,11 @@ const HASH_LEN: usize = 64;
 /// Why a race file cannot be used.
 #[derive(Debug, Error, PartialEq)]
 pub enum RaceFileError {
-    /// The file is corrupt, holds an unfinished race, or belongs to other inputs (bad input).
+    /// A line of the file is malformed, broken off its hash chain, or cannot be true: the
+    /// input files' one error type, with the line and column.
+    #[error(transparent)]
+    Source(#[from] SourceError),
+    /// The file holds an unfinished race or belongs to other inputs (bad input).
     #[error("{0}")]
     Bad(String),
     /// Reading or writing failed.
@@ -419,11 +423,11 @@ struct Read {
 fn read(path: &Path) -> Result<Read, RaceFileError> {
     let name = path.display().to_string();
     let bytes = crate::fsio::read_bytes(path, RACE_FILE).map_err(|e| match e.position() {
-        Some(_) => RaceFileError::Bad(e.to_string()),
+        Some(_) => RaceFileError::Source(e),
         None => RaceFileError::Io(e.to_string()),
     })?;
-    let text = crate::fsio::decode_utf8(&bytes, &name, RACE_FILE.what)
-        .map_err(|e| RaceFileError::Bad(e.to_string()))?;
+    let text =
+        crate::fsio::decode_utf8(&bytes, &name, RACE_FILE.what).map_err(RaceFileError::Source)?;
     // A BOM was taken off: offsets below are of the text, the file's length of the bytes.
     let skipped = bytes.len() - text.len();
     let whole = text.rfind('\n').map_or(0, |i| i + 1);
@@ -440,7 +444,7 @@ fn read(path: &Path) -> Result<Read, RaceFileError> {
     // Lines after the last newline were cut by a crash while they were written: ignored.
     for (i, line) in text[..whole].lines().enumerate() {
         let at = |col: usize, message: &str| {
-            RaceFileError::Bad(crate::fsio::SourceError::at(&name, i + 1, col, message).to_string())
+            RaceFileError::Source(SourceError::at(&name, i + 1, col, message))
         };
         if line.trim().is_empty() {
             continue;
@@ -536,7 +540,7 @@ fn read(path: &Path) -> Result<Read, RaceFileError> {
         }
     }
     if out.inputs.is_none() {
-        return Err(RaceFileError::Bad(format!("{name}:1:1: empty race file")));
+        return Err(SourceError::at(&name, 1, 1, "empty race file").into());
     }
     Ok(out)
 }
@@ -563,11 +567,9 @@ impl Read {
         runs.sort_by_key(|(key, _)| self.run_lines[*key]);
         for (&(c, round, map), o) in runs {
             let at = |message: String| {
-                RaceFileError::Bad(format!(
-                    "{}:{}:1: run [{c},{round},{map}]: {message}",
-                    self.name,
-                    self.run_lines[&(c, round, map)]
-                ))
+                let line = self.run_lines[&(c, round, map)];
+                let message = format!("run [{c},{round},{map}]: {message}");
+                RaceFileError::Source(SourceError::at(&self.name, line, 1, message))
             };
             let Some(problem) = instances.get(map) else {
                 return Err(at(format!(

@@ -38,6 +38,7 @@ pub enum TuneError {
 impl From<RaceFileError> for TuneError {
     fn from(e: RaceFileError) -> Self {
         match e {
+            RaceFileError::Source(e) => TuneError::Spec(e.to_string()),
             RaceFileError::Bad(m) => TuneError::Spec(m),
             RaceFileError::Io(m) => TuneError::Io(m),
         }
