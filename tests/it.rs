@@ -39,6 +39,8 @@ mod tui_files;
 mod tui_guided;
 mod tui_input;
 mod tui_panels;
+mod tui_params;
+mod tui_pickers;
 mod tui_presets;
 mod tui_pty;
 mod tui_snapshots;

@@ -40,14 +40,14 @@ fn between_iterations_the_statistics_show_the_q0_of_the_next_iteration() {
     assert_eq!(format!("{:.3}", a.colony().q0()), format!("{next:.3}"));
 }
 
-#[test]
-fn a_reloaded_preset_file_is_named_by_its_file() {
-    let dir = scratch("tui_panels_reload");
-    let path = dir.join("mine.ron");
+/// The workbench on the bundled map with the msaaco preset read from its file
+/// `mine.ron` in the scratch folder `dir` (120×40): the app, the preset as saved, its path.
+pub fn on_a_preset_file(dir: &str) -> (antlab::tui::App, Preset, std::path::PathBuf) {
+    let path = scratch(dir).join("mine.ron");
     let mut p = antlab::preset::builtin::builtin("msaaco").expect("shipped");
     p.name = "msaaco".into();
     p.save(&path).expect("saved");
-    let mut a = app_on_with(
+    let a = app_on_with(
         "maps/paper20.txt",
         Preset::load(&path).unwrap(),
         Some(&path),
@@ -55,6 +55,12 @@ fn a_reloaded_preset_file_is_named_by_its_file() {
         120,
         40,
     );
+    (a, p, path)
+}
+
+#[test]
+fn a_reloaded_preset_file_is_named_by_its_file() {
+    let (mut a, mut p, path) = on_a_preset_file("tui_panels_reload");
     p.params.beta = 6.0;
     a.apply_preset(Ok(p));
     let m = &a.ui.message.text;
@@ -156,11 +162,17 @@ impl antlab::tui::effect::Host for Held {
     fn watch_preset(&mut self, _: Option<&std::path::Path>) {}
 }
 
-#[test]
-fn the_verdict_footnote_is_whole_at_80x24() {
-    let mut a = app(80, 24);
-    a.set_param("ants", "5");
-    a.set_param("iterations", "5");
+/// Pins A, sets B's a to 3 and asks for the verdict, its job held (not run): the app at
+/// `w × h` and the job.
+fn verdict_held(
+    w: u16,
+    h: u16,
+    setup: &[(&str, &str)],
+) -> (antlab::tui::App, antlab::tui::jobs::Job) {
+    let mut a = app(w, h);
+    for (name, value) in setup {
+        a.set_param(name, value);
+    }
     a.press(KeyCode::Char('A'));
     a.set_param("a", "3");
     let mut held = Held::default();
@@ -168,13 +180,19 @@ fn the_verdict_footnote_is_whole_at_80x24() {
         antlab::tui::Action::Command(antlab::tui::Command::Verdict),
         &mut held,
     );
-    // B changes while the verdict runs: its table says so in its footnote.
-    a.set_param("rho", "0.3");
     let job = held
         .jobs
         .into_iter()
         .find(|j| j.what.contains("verdict"))
         .expect("the verdict's job");
+    (a, job)
+}
+
+#[test]
+fn the_verdict_footnote_is_whole_at_80x24() {
+    let (mut a, job) = verdict_held(80, 24, &[("ants", "5"), ("iterations", "5")]);
+    // B changes while the verdict runs: its table says so in its footnote.
+    a.set_param("rho", "0.3");
     let result = (job.work)(&antlab::tui::jobs::JobContext::inline());
     a.dispatch(antlab::tui::Action::Job(
         antlab::tui::jobs::JobEvent::Done { id: job.id, result },
@@ -184,4 +202,46 @@ fn the_verdict_footnote_is_whole_at_80x24() {
     let text = rows.join(" ");
     assert!(text.contains("runs a new verdict."), "{f}");
     assert!(!text.contains('…'), "{text}\n{f}");
+}
+
+#[test]
+fn a_sure_move_names_no_greedy_cell_and_the_legend_explains_the_greedy_background() {
+    let corridor = "#######\n#S...T#\n#######\n";
+    let map = antlab::grid::Map::parse(corridor, "corridor", antlab::grid::MapFormat::Native)
+        .expect("a map");
+    let mut a = crate::common::tui::app_on_unsaved(map, "corridor", 120, 40);
+    assert!(a.colony().config().strategies.deterministic_transition);
+    a.press(KeyCode::Char('.'));
+    let f = frame(&a);
+    assert!(f.contains("a sure move"), "{f}");
+    assert!(!f.contains("greedy 3,"), "{f}");
+    assert!(f.contains("greedy (q0)"), "{f}");
+}
+
+#[test]
+fn the_heat_legend_names_its_scale_only_when_it_knows_it() {
+    let mut a = app(160, 50);
+    let off = frame(&a);
+    assert!(off.contains("heat τ off"), "{off}");
+    assert!(!off.contains("log scale"), "{off}");
+    a.press(KeyCode::Char('p'));
+    a.iterations_now(3);
+    let f = frame(&a);
+    assert!(f.contains("τ log ") || f.contains("τ linear "), "{f}");
+}
+
+#[test]
+fn a_running_verdict_shows_its_progress_and_time_left_under_its_message_at_80x24() {
+    let (mut a, job) = verdict_held(80, 24, &[]);
+    a.dispatch(antlab::tui::Action::Job(
+        antlab::tui::jobs::JobEvent::Progress {
+            id: job.id,
+            done: 400,
+            total: 20_000,
+        },
+    ));
+    let f = frame(&a);
+    let last = f.lines().last().expect("rows");
+    assert!(last.contains("400/20000"), "{f}");
+    assert!(last.contains(" left"), "{f}");
 }

@@ -178,6 +178,57 @@ fn a_best_so_far_equal_to_the_optimum_is_drawn_on_its_row() {
     );
 }
 
+#[test]
+fn a_best_above_the_optimum_never_shares_its_row_and_the_optimum_line_stays_whole() {
+    // At 80×24 the plot is a few rows high: a best a few per cent above the optimum fell
+    // on the optimum's row and hid its line where it ran.
+    let mut a = app(80, 24);
+    let mut tried = 0;
+    loop {
+        a.press(KeyCode::Char('n'));
+        tried += 1;
+        let opt = a
+            .baseline(antlab::search::Algo::AStar)
+            .expect("planned")
+            .length;
+        let best = a.colony().best().map(|b| b.length);
+        if best.is_some_and(|b| b > opt + 1e-9) && tried >= 3 {
+            break;
+        }
+        assert!(tried < 50, "no iteration ends above the optimum");
+    }
+    let buf = export::render_buffer(&a, 80, 24);
+    let chart = a.areas().chart;
+    let plot = chart.x + 1..chart.right() - 1;
+    let opt_row = rows_with(&buf, Color::Green, plot.clone())
+        .into_iter()
+        .filter(|&y| y > chart.y && y + 1 < chart.bottom())
+        .max_by_key(|&y| {
+            plot.clone()
+                .filter(|&x| buf[(x, y)].fg == Color::Green)
+                .count()
+        })
+        .expect("the optimum line");
+    let cyan = rows_with(&buf, Color::Cyan, plot.clone());
+    assert!(
+        cyan.iter().all(|&y| y < opt_row),
+        "best so far on rows {cyan:?}, the optimum on {opt_row}:\n{}",
+        frame_at(&a, 80, 24)
+    );
+    // The optimum's line runs from the y axis to the border, unbroken.
+    let green: Vec<u16> = plot
+        .clone()
+        .filter(|&x| buf[(x, opt_row)].fg == Color::Green && buf[(x, opt_row)].symbol() != " ")
+        .collect();
+    let first = *green.first().expect("green cells");
+    assert_eq!(
+        green.len(),
+        (chart.right() - 1 - first) as usize,
+        "{}",
+        frame_at(&a, 80, 24)
+    );
+}
+
 // ----- 5 -------------------------------------------------------------------------------
 
 #[test]

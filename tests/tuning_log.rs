@@ -468,6 +468,7 @@ fn variants_restarts_presets_and_map_edits_replay_to_the_same_result() {
             Change::Set { .. } => "set",
             Change::Restart { .. } => "restart",
             Change::Map(_) => "map",
+            Change::Reference { .. } => "reference",
         })
         .collect();
     assert!(
@@ -647,4 +648,46 @@ fn x_in_the_tuning_log_exports_with_the_log_and_the_log_replays_to_the_export() 
         std::fs::read_to_string(json).expect("read the export"),
         "the exported log replays to the exported result"
     );
+}
+
+#[test]
+fn pinning_and_dropping_a_are_logged_and_replay_to_the_same_result() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let map = dir.path().join("map.txt");
+    std::fs::copy(MAP, &map).expect("copy the map");
+    let mut a = app_on(&map.display().to_string(), 120, 40);
+    type_param(&mut a, "iterations", "6");
+    press_n(&mut a, KeyCode::Char('m'), 3);
+    a.press(KeyCode::Char('A')); // pin: both restart
+    press_n(&mut a, KeyCode::Char('.'), 4);
+    type_param(&mut a, "a", "3");
+    press_n(&mut a, KeyCode::Char('m'), 2);
+    a.press(KeyCode::Char('D')); // drop: B runs on
+    press_n(&mut a, KeyCode::Char('.'), 3);
+    let kinds: Vec<Option<bool>> = a
+        .tuning_log()
+        .entries()
+        .iter()
+        .map(|e| match e.change {
+            Change::Reference { pinned, .. } => Some(pinned),
+            _ => None,
+        })
+        .filter(Option::is_some)
+        .collect();
+    assert_eq!(kinds, [Some(true), Some(false)]);
+    let rows: Vec<String> = a
+        .tuning_log()
+        .entries()
+        .iter()
+        .map(|e| e.describe())
+        .collect();
+    assert!(
+        rows.iter().any(|r| r.contains("pinned the reference A")),
+        "{rows:?}"
+    );
+    assert!(
+        rows.iter().any(|r| r.contains("dropped the reference A")),
+        "{rows:?}"
+    );
+    assert_replays(&a, dir.path(), "pinned.log.ron");
 }

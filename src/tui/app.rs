@@ -436,7 +436,7 @@ impl App {
             Some(Command::TestPanic) if !self.test_panic => None,
             Some(c) => Some(Action::Command(c)),
             None => match &self.ui.mode {
-                Mode::Prompt { .. } => key.typed_char().map(Action::Type),
+                Mode::Prompt { .. } | Mode::Picker { .. } => key.typed_char().map(Action::Type),
                 Mode::Help { .. } => Some(Action::Command(Command::CloseHelp)),
                 Mode::Verdict { .. } => Some(Action::Command(Command::CloseVerdict)),
                 _ => None,
@@ -553,13 +553,16 @@ impl App {
     /// terminal actions, exports), in order, for the caller to run. Nothing else changes
     /// the app, and `update` itself touches no file, thread or terminal; the one outside
     /// thing it reads is the clock, for the colony's per-frame time budget on
-    /// [`Action::Tick`].
+    /// [`Action::Tick`] and a background job's time left.
     #[must_use = "the effects must be run (App::apply does)"]
     pub fn update(&mut self, action: Action) -> Vec<Effect> {
         // A setting or a warning changes nothing a guided optimum depends on.
         let refresh = !matches!(action, Action::Set(_) | Action::Warn(_));
         match action {
             Action::Command(c) => self.command(c),
+            Action::Type(c) if self.ui.mode.picker().is_some() => {
+                self.ui.edit_filter(|f| f.push(c));
+            }
             Action::Type(c) => self.ui.edit_prompt(|t| t.push(c)),
             Action::Tick => self.tick(),
             Action::Pointer(p) => self.pointer(p),
@@ -582,7 +585,7 @@ impl App {
             Action::PresetChanged(r) => {
                 if self.preset.is_news(&r) {
                     let label = self.preset.label();
-                    self.apply_preset_as(r, &label, "reloaded");
+                    self.apply_preset_as(r, &label, "reloaded", true);
                 }
             }
             Action::PresetRemoved => self.ui.warn(format!(
@@ -683,6 +686,16 @@ impl App {
             Command::OpenPresets => self.preset.open_list(cx!(self)),
             Command::OpenMaps => self.workspace.open_maps(cx!(self)),
             Command::Zoom => self.zoom(),
+            Command::CentreOn(start) => {
+                let p = if start {
+                    self.workspace.start()
+                } else {
+                    self.workspace.target()
+                };
+                let size = self.ui.size;
+                self.ui.view.centre_on(p, size, self.workspace.grid());
+                self.ui.editor.cursor = p;
+            }
             Command::Toggle(o) => self.ui.toggle_overlay(o),
             Command::CycleBaseline => self.cycle_baseline(),
             Command::Scroll(dr, dc) => {
@@ -736,7 +749,7 @@ impl App {
             Command::ResetParam => self.reset_param(),
             Command::ResetParams => self.reset_params(),
             Command::PinReference => self.pin_reference(),
-            Command::DropReference => self.bench.reference_mut().drop_reference(cx!(self)),
+            Command::DropReference => self.bench.drop_reference(cx!(self)),
             Command::CycleMapView => self.bench.reference_mut().cycle_view(cx!(self)),
             Command::Verdict => self.verdict(),
             Command::VerdictSeeds => self.bench.reference().ask_seeds(cx!(self)),
@@ -767,6 +780,11 @@ impl App {
             Command::NewMap => self.ui.open_prompt(PromptKind::NewMap, "40x40"),
             Command::RandomMap => self.workspace.ask_random_map(cx!(self)),
             Command::PickerMove(d) => self.ui.move_picker(d),
+            Command::PickerPage(d) => self.ui.page_picker(d),
+            Command::PickerBackspace => self.ui.edit_filter(|f| {
+                f.pop();
+            }),
+            Command::PickerSort => self.ui.sort_picker(),
             Command::PickerChoose => self.choose(),
             Command::PromptSubmit => self.submit_prompt(),
             Command::PromptBackspace => self.ui.edit_prompt(|t| {
@@ -835,10 +853,13 @@ impl App {
     fn map_opened(&mut self, opened: super::model::workspace::Opened) {
         self.keep_cursor_on_map();
         self.sync();
-        let s = self.workspace.start();
+        let (s, t) = (self.workspace.start(), self.workspace.target());
         self.ui.view = Default::default();
         self.ui.editor.cursor = s;
-        self.clamp_view();
+        let size = self.ui.size;
+        self.ui
+            .view
+            .centre_on_ends(s, t, size, self.workspace.grid());
         self.ui
             .say(opened.message(s, self.workspace.target(), self.bench.seed()));
     }
@@ -920,13 +941,15 @@ impl App {
 
     /// A preset (loaded or reloaded, `done` says which) applied like key presses: numbers
     /// live, a restart only when a switch changed; a broken one shows its error and the
-    /// last good values keep running. True when it was valid (applied, or equal to the
-    /// running values).
+    /// last good values keep running. `touched_only` (a reload of the file): only the
+    /// fields the file change touched are applied, a live change of another stays. True
+    /// when it was valid (applied, or equal to the running values).
     fn apply_preset_as(
         &mut self,
         preset: Result<Preset, SourceError>,
         label: &str,
         done: &str,
+        touched_only: bool,
     ) -> bool {
         let preset = match preset {
             Ok(p) => p,
@@ -938,7 +961,12 @@ impl App {
                 return false;
             }
         };
-        let next = preset.config();
+        let next = if touched_only {
+            self.preset
+                .reloaded_onto(&preset.config(), self.bench.config())
+        } else {
+            preset.config()
+        };
         if let Err(e) = next.validate() {
             self.ui.warn(format!(
                 "preset {label}: {e} — not applied, the last good values keep running"
@@ -963,7 +991,7 @@ impl App {
         self.preset.forget_own_save();
         match result {
             Ok(p) => {
-                if self.apply_preset_as(Ok(p), &path.display().to_string(), "loaded") {
+                if self.apply_preset_as(Ok(p), &path.display().to_string(), "loaded", false) {
                     self.preset.set_path(Some(path), cx!(self));
                 }
             }
@@ -981,7 +1009,10 @@ impl App {
     fn pin_reference(&mut self) {
         self.sync();
         if let Some(what) = self.bench.pin(&self.workspace, &self.preset, cx!(self)) {
-            self.restart(self.bench.seed(), &what);
+            let seed = self.bench.seed();
+            self.bench.restart_pinned(seed, cx!(self));
+            self.ui.run = Run::Paused;
+            self.ui.say(format!("{what} (seed {seed})"));
         }
     }
 
@@ -1350,6 +1381,10 @@ impl App {
                 self.preset.save_to(text.trim(), config, seed, cx!(self));
             }
             PromptKind::OpenMap => self.workspace.open_map_path(text.trim(), cx!(self)),
+            PromptKind::OpenPreset => match text.trim() {
+                "" => self.ui.warn("no preset loaded: an empty path"),
+                path => self.effect(Effect::LoadPreset(PathBuf::from(path))),
+            },
             PromptKind::VerdictSeeds => {
                 self.bench.reference_mut().set_seeds(text.trim(), cx!(self))
             }
@@ -1387,13 +1422,20 @@ impl App {
             PickerKind::Presets(entries) => match entries.into_iter().nth(selected) {
                 Some(PresetEntry::Shipped(name)) => {
                     if let Some(p) = builtin::builtin(name)
-                        && self.apply_preset_as(Ok(p), name, "loaded")
+                        && self.apply_preset_as(Ok(p), name, "loaded", false)
                     {
                         self.preset.set_path(None, cx!(self));
                     }
                     self.preset.forget_own_save();
                 }
                 Some(PresetEntry::File(path)) => self.effect(Effect::LoadPreset(path)),
+                Some(PresetEntry::Typed) => {
+                    let now = self.preset.path().map_or_else(
+                        || format!("{}/", super::model::preset::PRESET_DIR),
+                        |p| p.display().to_string(),
+                    );
+                    self.ui.open_prompt(PromptKind::OpenPreset, &now);
+                }
                 None => {}
             },
             PickerKind::Maps(entries) => {
@@ -1640,7 +1682,7 @@ impl App {
         match ev {
             JobEvent::Progress { id, done, total } => {
                 if let Some(j) = self.ui.jobs.iter_mut().find(|j| j.id == id) {
-                    (j.done, j.total) = (done, total);
+                    j.progressed(done, total);
                 }
             }
             JobEvent::Done { id, result } => {

@@ -40,6 +40,8 @@ pub enum Command {
     OpenPresets,
     OpenMaps,
     Zoom,
+    /// Centres the map on S (true) or on T.
+    CentreOn(bool),
     Toggle(Overlay),
     /// No baseline → A* → … → fewest-turns → none.
     CycleBaseline,
@@ -109,6 +111,12 @@ pub enum Command {
     CloseHelp,
     // A list (a picker, the messages).
     PickerMove(i32),
+    /// By this many pages of the rows the list shows.
+    PickerPage(i32),
+    /// Deletes the filter's last character.
+    PickerBackspace,
+    /// Problems by optimal length, or in their file's order.
+    PickerSort,
     PickerChoose,
     // The prompt.
     PromptSubmit,

@@ -104,6 +104,8 @@ impl<'a> Ctx<'a> {
             done: 0,
             total: 0,
             cancelling: false,
+            started: std::time::Instant::now(),
+            left: None,
         });
         self.effect(Effect::Spawn(Job {
             id,

@@ -240,10 +240,32 @@ fn file_work(effect: Effect) -> Option<Action> {
                 result: Err(e),
             },
         },
-        Effect::LoadMap(path) => {
-            let result = load_map(&path);
-            Action::MapLoaded { path, result }
-        }
+        Effect::LoadMap(path) => match map_of_scen(&path) {
+            // A typed .scen: the map its problems name, and its problems.
+            Some(Ok((map, scen))) => {
+                let result = load_map(&map).map(|(m, mut problems)| {
+                    let shown = scen.display().to_string();
+                    if let Ok(own) = crate::grid::problem::read_scen(&scen) {
+                        problems = own
+                            .into_iter()
+                            .filter(|s| {
+                                names_map(&s.map, &map) && s.check_against(&m.grid, &shown).is_ok()
+                            })
+                            .collect();
+                    }
+                    (m, problems)
+                });
+                Action::MapLoaded { path: map, result }
+            }
+            Some(Err(e)) => Action::MapLoaded {
+                path,
+                result: Err(e),
+            },
+            None => {
+                let result = load_map(&path);
+                Action::MapLoaded { path, result }
+            }
+        },
         Effect::ListPresets {
             dirs,
             current,
@@ -511,18 +533,97 @@ fn load_map(path: &Path) -> Result<(Map, Vec<crate::grid::Scenario>), String> {
     let map = Map::load(path).map_err(|e| e.to_string())?;
     let mut problems = Vec::new();
     if map.format == crate::grid::MapFormat::MovingAi {
-        let beside = [
-            PathBuf::from(format!("{}.scen", path.display())),
-            path.with_extension("scen"),
-        ];
-        if let Some(scen) = beside.iter().find(|p| p.is_file()) {
+        for scen in scens_naming(path) {
             let name = scen.display().to_string();
-            problems = crate::grid::problem::read_scen(scen).map_err(|e| e.to_string())?;
-            // Only the problems that fit this map (a .scen may list several maps).
-            problems.retain(|s| s.check_against(&map.grid, &name).is_ok());
+            let mut found = crate::grid::problem::read_scen(&scen).map_err(|e| e.to_string())?;
+            // Only the problems of this map that fit it (a .scen may list several maps).
+            found.retain(|s| names_map(&s.map, path) && s.check_against(&map.grid, &name).is_ok());
+            problems.extend(found);
         }
     }
     Ok((map, problems))
+}
+
+/// For a `.scen` file: the map its first problem names (beside the `.scen`, as the field
+/// has it or by its file name), or why there is none; None for any other file.
+fn map_of_scen(path: &Path) -> Option<Result<(PathBuf, PathBuf), String>> {
+    if path.extension().is_none_or(|e| e != "scen") {
+        return None;
+    }
+    let shown = path.display().to_string();
+    if !path.is_file() {
+        return Some(Err(format!("{shown}: not a regular file")));
+    }
+    let problems = match crate::grid::problem::read_scen(path) {
+        Ok(p) => p,
+        Err(e) => return Some(Err(e.to_string())),
+    };
+    let Some(first) = problems.first() else {
+        return Some(Err(format!("{shown}: no problem lines, so no map named")));
+    };
+    let dir = path.parent().unwrap_or(Path::new(""));
+    let field = Path::new(&first.map);
+    let candidates = [
+        dir.join(field),
+        dir.join(field.file_name().unwrap_or_default()),
+    ];
+    Some(
+        candidates
+            .iter()
+            .find(|p| p.is_file())
+            .map(|m| (m.clone(), path.to_path_buf()))
+            .ok_or_else(|| {
+                format!(
+                    "{shown}: its problems name the map {}, which is not beside it",
+                    first.map
+                )
+            }),
+    )
+}
+
+/// True when a `.scen` line's map field (`room-32-32-4.map`, `maps/x.map`) names the map
+/// file `map`: its file name is the map's.
+fn names_map(field: &str, map: &Path) -> bool {
+    let field = field.rsplit(['/', '\\']).next().unwrap_or(field);
+    map.file_name()
+        .is_some_and(|n| n.to_string_lossy() == field)
+}
+
+/// Every `.scen` of the map's folder that names the map `map`: `X.map.scen` and `X.scen`
+/// first, then any other (MovingAI ships `room-32-32-4-random-1.scen` for
+/// `room-32-32-4.map`), known by the map its first problem line names.
+fn scens_naming(map: &Path) -> Vec<PathBuf> {
+    let mut out: Vec<PathBuf> = [
+        PathBuf::from(format!("{}.scen", map.display())),
+        map.with_extension("scen"),
+    ]
+    .into_iter()
+    .filter(|p| p.is_file())
+    .collect();
+    let dir = map
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let others = files(&[dir.to_path_buf()], &|p| {
+        p.extension().is_some_and(|e| e == "scen")
+    });
+    for scen in others {
+        if out.iter().any(|o| same_file(o, &scen)) {
+            continue;
+        }
+        let first_map = crate::fsio::read_text(&scen, crate::grid::format::SCEN_FILE)
+            .ok()
+            .and_then(|t| {
+                // `version 1`, then `bucket map width height …` per line.
+                t.lines()
+                    .skip(1)
+                    .find_map(|l| l.split_whitespace().nth(1).map(str::to_string))
+            });
+        if first_map.is_some_and(|m| names_map(&m, map)) {
+            out.push(scen);
+        }
+    }
+    out
 }
 
 /// The `*.ext` files of `dirs`, sorted, each once (two names for one folder count once).
@@ -550,7 +651,7 @@ fn files(dirs: &[PathBuf], wanted: &dyn Fn(&Path) -> bool) -> Vec<PathBuf> {
     out
 }
 
-fn same_file(a: &Path, b: &Path) -> bool {
+pub(crate) fn same_file(a: &Path, b: &Path) -> bool {
     match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
         (Ok(a), Ok(b)) => a == b,
         _ => a == b,
@@ -558,10 +659,12 @@ fn same_file(a: &Path, b: &Path) -> bool {
 }
 
 fn list_presets(dirs: &[PathBuf], current: Option<&Path>, shipped: Option<&str>) -> Listing {
-    let mut entries: Vec<PresetEntry> = builtin::BUILTIN
-        .iter()
-        .map(|(n, _)| PresetEntry::Shipped(n))
-        .collect();
+    let mut entries = vec![PresetEntry::Typed];
+    entries.extend(
+        builtin::BUILTIN
+            .iter()
+            .map(|(n, _)| PresetEntry::Shipped(n)),
+    );
     let is_ron =
         |p: &Path| p.extension().is_some_and(|x| x == "ron") && !crate::tuning_log::is_log_file(p);
     entries.extend(files(dirs, &is_ron).into_iter().map(PresetEntry::File));

@@ -144,6 +144,22 @@ pub struct Running {
     pub done: u64,
     pub total: u64,
     pub cancelling: bool,
+    /// When it was started, and the time it has left at the pace so far (once it has
+    /// reported progress).
+    pub started: std::time::Instant,
+    pub left: Option<std::time::Duration>,
+}
+
+impl Running {
+    /// `done` of `total` finished (a progress report): the time left at the pace so far.
+    pub fn progressed(&mut self, done: u64, total: u64) {
+        (self.done, self.total) = (done, total);
+        self.left = (done > 0 && total >= done).then(|| {
+            self.started
+                .elapsed()
+                .mul_f64((total - done) as f64 / done as f64)
+        });
+    }
 }
 
 /// The cancel flags of the jobs running on threads, by id (the loop keeps one of these).

@@ -245,6 +245,33 @@ pub fn centered(area: Rect, w: u16, h: u16) -> Rect {
 
 /// A list pop-up of `rows` rows whose widest row is `widest` characters, centred, leaving
 /// the status line below free (a broken file's error shows there).
+/// `text` in lines of at most `width` characters, broken at spaces (a word longer than a
+/// line is broken where it must): the whole text, however many lines it takes.
+pub(crate) fn wrap_whole(text: &str, width: usize) -> Vec<String> {
+    let width = width.max(1);
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in text.split(' ') {
+        let mut word: Vec<char> = word.chars().collect();
+        let n = line.chars().count();
+        if n > 0 && n + 1 + word.len() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        // A word that fits no line: as much as the line holds, the rest on the next.
+        while line.chars().count() + word.len() > width {
+            let room = width - line.chars().count();
+            line.extend(word.drain(..room));
+            lines.push(std::mem::take(&mut line));
+        }
+        line.extend(word);
+    }
+    lines.push(line);
+    lines
+}
+
 pub fn list_popup(area: Rect, widest: u16, rows: usize) -> Rect {
     let w = widest.saturating_add(6).max(30).min(area.width);
     let h = (rows as u16)

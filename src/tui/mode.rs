@@ -4,6 +4,7 @@
 //! hints on the status line.
 
 use crate::grid::{Map, Pos, Scenario};
+use crate::tui::layout::{list_popup, wrap_whole};
 use std::path::PathBuf;
 
 /// The mode under a pop-up, where closing it returns.
@@ -107,6 +108,8 @@ pub enum PromptKind {
     SavePreset,
     /// A map file to open.
     OpenMap,
+    /// A preset file to load.
+    OpenPreset,
     /// How many seeds the verdict runs.
     VerdictSeeds,
     /// The iteration to go to in the run.
@@ -161,6 +164,8 @@ pub enum Question {
 /// One preset the preset picker offers.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum PresetEntry {
+    /// Type a path instead.
+    Typed,
     /// A preset compiled into the binary ([`crate::preset::builtin::BUILTIN`]).
     Shipped(&'static str),
     /// A `*.ron` file found in a `presets/` directory.
@@ -170,6 +175,7 @@ pub enum PresetEntry {
 impl PresetEntry {
     pub fn label(&self) -> String {
         match self {
+            PresetEntry::Typed => "type a path…".into(),
             PresetEntry::Shipped(name) => format!("{name} (shipped)"),
             PresetEntry::File(path) => path.display().to_string(),
         }
@@ -210,14 +216,150 @@ pub enum PickerKind {
     TuningLog(Vec<String>),
 }
 
-/// A list pop-up: its rows and which one is chosen.
+/// A list pop-up: its rows, which one is chosen (an index into all of them), the filter
+/// typed so far and, for problems, whether they are sorted by optimal length.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Picker {
     pub kind: PickerKind,
     pub selected: usize,
+    pub filter: String,
+    pub by_length: bool,
 }
 
 impl Picker {
+    pub fn new(kind: PickerKind, selected: usize) -> Picker {
+        let mut p = Picker {
+            kind,
+            selected: 0,
+            filter: String::new(),
+            by_length: false,
+        };
+        p.selected = selected.min(p.len().saturating_sub(1));
+        p
+    }
+
+    /// The rows shown, as indices into all of them, in the order shown: those whose text
+    /// holds the filter (any case); a filter `<N`, `>N` (or `<=`, `>=`) keeps the problems
+    /// whose optimal length is so; a filter of digits only filters nothing (it is a row
+    /// number to jump to). Problems sorted by optimal length when asked.
+    pub fn rows(&self) -> Vec<usize> {
+        let labels = self.labels();
+        let filter = self.filter.trim().to_lowercase();
+        let optimal = |i: usize| match &self.kind {
+            PickerKind::Problems { problems, .. } => problems.get(i).map(|s| s.optimal),
+            _ => None,
+        };
+        let bound = length_filter(&filter);
+        let mut rows: Vec<usize> = (0..labels.len())
+            .filter(|&i| match &bound {
+                Some(keep) => optimal(i).is_some_and(keep),
+                None if filter.chars().all(|c| c.is_ascii_digit()) => true,
+                None => labels[i].to_lowercase().contains(&filter),
+            })
+            .collect();
+        if self.by_length {
+            rows.sort_by(|&a, &b| {
+                optimal(a)
+                    .partial_cmp(&optimal(b))
+                    .unwrap_or(std::cmp::Ordering::Equal)
+                    .then(a.cmp(&b))
+            });
+        }
+        rows
+    }
+
+    /// Where the chosen row stands among the rows shown (None: filtered out).
+    pub fn position(&self) -> Option<usize> {
+        self.rows().iter().position(|&i| i == self.selected)
+    }
+
+    /// Moves the choice `delta` rows shown (clamped to the first and the last shown).
+    pub fn step(&mut self, delta: i64) {
+        let rows = self.rows();
+        if rows.is_empty() {
+            return;
+        }
+        let at = self.position().unwrap_or(0) as i64;
+        let to = (at + delta).clamp(0, rows.len() as i64 - 1) as usize;
+        self.selected = rows[to];
+    }
+
+    /// The filter is now `filter`: a row number jumps there, else the choice stays if it
+    /// is still shown, or goes to the first row shown.
+    pub fn set_filter(&mut self, filter: String) {
+        self.filter = filter;
+        let f = self.filter.trim();
+        if !f.is_empty() && f.chars().all(|c| c.is_ascii_digit()) {
+            if let Ok(n) = f.parse::<usize>() {
+                self.selected = n.min(self.len().saturating_sub(1));
+            }
+            return;
+        }
+        if self.position().is_none() {
+            self.selected = self.rows().first().copied().unwrap_or(0);
+        }
+    }
+
+    /// The messages and the tuning log wrap their rows (they are read whole).
+    pub fn wraps(&self) -> bool {
+        matches!(
+            self.kind,
+            PickerKind::Messages(_) | PickerKind::TuningLog(_)
+        )
+    }
+
+    /// The title with what shapes the list: the filter typed, the sort.
+    pub fn title_with_filter(&self) -> String {
+        let mut t = format!(" {} ", self.title());
+        if self.by_length {
+            t.push_str("· by length ");
+        }
+        if self.filter.is_empty() && matches!(self.kind, PickerKind::Problems { .. }) {
+            t.push_str("· type: filter, N: row N, >N <N: length ");
+        }
+        if !self.filter.is_empty() {
+            let shown = self.rows().len();
+            t.push_str(&format!("· “{}” {shown}/{} ", self.filter, self.len()));
+        }
+        t
+    }
+
+    /// Where the pop-up stands on a terminal of `area`: as wide as its widest row, as high
+    /// as its rows (wrapped ones as many lines as they take), within the screen.
+    pub fn popup(&self, area: ratatui::layout::Rect) -> ratatui::layout::Rect {
+        let labels = self.labels();
+        let rows = self.rows();
+        let title = self.title_with_filter();
+        // As wide as all its rows, so the pop-up keeps its width while the filter changes.
+        let widest = labels
+            .iter()
+            .map(|l| l.chars().count())
+            .chain([title.chars().count()])
+            .max()
+            .unwrap_or(0) as u16;
+        let popup = list_popup(area, widest, rows.len().max(1));
+        if !self.wraps() {
+            return popup;
+        }
+        let room = (popup.width as usize).saturating_sub(4);
+        let lines = rows
+            .iter()
+            .map(|&i| wrap_whole(&labels[i], room).len().max(1))
+            .sum::<usize>();
+        list_popup(area, widest, lines)
+    }
+
+    /// Rows one page of the pop-up shows on a terminal of `area` (PgDn moves by it).
+    pub fn page(&self, area: ratatui::layout::Rect) -> usize {
+        (self.popup(area).height as usize).saturating_sub(2).max(1)
+    }
+
+    /// Problems sorted by optimal length, or by their order in the file again.
+    pub fn toggle_sort(&mut self) {
+        if matches!(self.kind, PickerKind::Problems { .. }) {
+            self.by_length = !self.by_length;
+        }
+    }
     pub fn len(&self) -> usize {
         match &self.kind {
             PickerKind::Presets(e) => e.len(),
@@ -264,11 +406,25 @@ impl Picker {
         match &self.kind {
             PickerKind::Presets(_) => "load a preset",
             PickerKind::Maps(_) => "open a map",
-            PickerKind::Problems { .. } => "choose a problem of the .scen file",
+            PickerKind::Problems { .. } => "choose a problem of the .scen files",
             PickerKind::Messages(_) => "messages, newest first",
             PickerKind::TuningLog(_) => "tuning log, oldest first (P saves it beside the preset)",
         }
     }
+}
+
+/// A filter of the optimal length: `<N`, `<=N`, `>N`, `>=N`.
+fn length_filter(filter: &str) -> Option<impl Fn(f64) -> bool> {
+    let (op, rest) = ["<=", ">=", "<", ">"]
+        .iter()
+        .find_map(|op| filter.strip_prefix(op).map(|r| (*op, r)))?;
+    let n: f64 = rest.trim().parse().ok()?;
+    Some(move |v: f64| match op {
+        "<=" => v <= n,
+        ">=" => v >= n,
+        "<" => v < n,
+        _ => v > n,
+    })
 }
 
 /// What a directory listing found, for a picker to open with.

@@ -200,18 +200,41 @@ impl Ui {
 
     /// Opens a list over the current mode, `selected` chosen (within its rows).
     pub fn open_picker(&mut self, kind: PickerKind, selected: usize) {
-        let picker = Picker { kind, selected };
-        let selected = selected.min(picker.len().saturating_sub(1));
         self.mode = Mode::Picker {
-            picker: Picker { selected, ..picker },
+            picker: Picker::new(kind, selected),
             back: self.mode.base(),
         };
     }
 
+    /// Moves the list's choice `delta` rows (among those shown).
     pub fn move_picker(&mut self, delta: i32) {
         if let Mode::Picker { picker, .. } = &mut self.mode {
-            let last = picker.len().saturating_sub(1) as i64;
-            picker.selected = (picker.selected as i64 + delta as i64).clamp(0, last) as usize;
+            picker.step(delta as i64);
+        }
+    }
+
+    /// Moves the list's choice by `pages` of the rows its pop-up shows at this size.
+    pub fn page_picker(&mut self, pages: i32) {
+        let (w, h) = self.size;
+        if let Mode::Picker { picker, .. } = &mut self.mode {
+            let page = picker.page(ratatui::layout::Rect::new(0, 0, w, h));
+            picker.step(pages as i64 * page as i64);
+        }
+    }
+
+    /// Changes the list's filter with `edit` (a character typed, one deleted).
+    pub fn edit_filter(&mut self, edit: impl FnOnce(&mut String)) {
+        if let Mode::Picker { picker, .. } = &mut self.mode {
+            let mut f = picker.filter.clone();
+            edit(&mut f);
+            picker.set_filter(f);
+        }
+    }
+
+    /// Problems sorted by optimal length, or in their file's order again.
+    pub fn sort_picker(&mut self) {
+        if let Mode::Picker { picker, .. } = &mut self.mode {
+            picker.toggle_sort();
         }
     }
 

@@ -85,6 +85,29 @@ impl View {
         self.clamp(size, grid);
     }
 
+    /// Scrolls so `p` is in the middle of the view (as near as the map's edges allow).
+    pub fn centre_on(&mut self, p: Pos, size: (u16, u16), grid: &Grid) {
+        let vp = self.viewport(size, grid);
+        self.row = p.row.saturating_sub(vp.rows / 2);
+        self.col = p.col.saturating_sub(vp.cols / 2);
+        self.clamp(size, grid);
+    }
+
+    /// Centres the view on S and T together when both fit in it, else on S.
+    pub fn centre_on_ends(&mut self, s: Pos, t: Pos, size: (u16, u16), grid: &Grid) {
+        let vp = self.viewport(size, grid);
+        let fits = s.row.abs_diff(t.row) < vp.rows && s.col.abs_diff(t.col) < vp.cols;
+        let at = if fits {
+            Pos {
+                row: (s.row + t.row) / 2,
+                col: (s.col + t.col) / 2,
+            }
+        } else {
+            s
+        };
+        self.centre_on(at, size, grid);
+    }
+
     /// Scrolls to `p` only when it is off screen (the view follows the moving ant).
     pub fn follow(&mut self, p: Pos, size: (u16, u16), grid: &Grid) {
         if !self.viewport(size, grid).shows(p) {

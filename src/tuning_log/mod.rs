@@ -196,6 +196,10 @@ pub enum Change {
     Restart { seed: u64 },
     /// The map changed; the run starts over on it (same seed).
     Map(MapChange),
+    /// The workbench pinned its settings as the reference A (`pinned`: both colonies start
+    /// over with `seed`, so B does too) or dropped A (B runs on unchanged). A replay of B
+    /// restarts it at a pin and changes nothing at a drop.
+    Reference { pinned: bool, seed: u64 },
 }
 
 /// A change and where in the run it applied.
@@ -370,7 +374,7 @@ impl LogFile {
                         }
                     }
                 }
-                Change::Restart { .. } => {}
+                Change::Restart { .. } | Change::Reference { .. } => {}
                 Change::Map(_) => {}
             }
             if entry.change.restarts() {
@@ -415,6 +419,7 @@ impl Change {
     pub fn restarts(&self) -> bool {
         match self {
             Change::Restart { .. } | Change::Map(_) => true,
+            Change::Reference { pinned, .. } => *pinned,
             Change::Set { params, .. } => params.iter().any(|p| {
                 p.checked().is_ok_and(|(spec, old, new)| {
                     spec.effect == registry::Effect::Restart && old != new

@@ -94,6 +94,11 @@ impl Recorder {
         self.push(at, Change::Restart { seed }, true);
     }
 
+    /// The reference A was pinned (both runs started over with `seed`) or dropped at `at`.
+    pub fn reference(&mut self, at: Position, pinned: bool, seed: u64) {
+        self.push(at, Change::Reference { pinned, seed }, pinned);
+    }
+
     /// The colony was rebuilt at `at` on this map (edited, reloaded or another one),
     /// called `name`, with the file `path`. Logged even when no cell differs (an edit
     /// undone within a frame): the rebuild restarted the run all the same.
@@ -280,6 +285,10 @@ impl Entry {
                 }
             }
             Change::Restart { seed } => format!("restart, seed {seed}"),
+            Change::Reference { pinned: true, seed } => {
+                format!("pinned the reference A; both restarted, seed {seed}")
+            }
+            Change::Reference { pinned: false, .. } => "dropped the reference A".into(),
             Change::Map(m) => match &m.text {
                 Some(_) => format!(
                     "map {} ({}), S {} → T {}",

@@ -75,7 +75,10 @@ pub fn replay(f: &LogFile, dir: Option<&Path>) -> Result<Replayed, SourceError> 
                     .reconfigure(next)
                     .map_err(|e| f.error_at(&here(&[Step::Field("params")]), e.to_string()))?;
             }
-            Change::Restart { seed } => colony.restart(*seed),
+            Change::Restart { seed } | Change::Reference { pinned: true, seed } => {
+                colony.restart(*seed)
+            }
+            Change::Reference { pinned: false, .. } => {}
             Change::Map(m) => {
                 m.apply(&mut problem)
                     .map_err(|e| f.error_at(&here(&[Step::Field("change")]), e))?;

@@ -139,6 +139,23 @@ impl Bench {
         self.measures_reset(cx);
     }
 
+    /// After pinning A: both restarted with `seed`, logged as the pin.
+    pub fn restart_pinned(&mut self, seed: u64, cx: &mut Ctx) {
+        let at = self.position();
+        self.colony.restart(seed);
+        self.log.reference(at, true, seed);
+        self.reference.restart(seed);
+        self.measures_reset(cx);
+    }
+
+    /// Drops the reference A (logged; B runs on).
+    pub fn drop_reference(&mut self, cx: &mut Ctx) {
+        if self.reference.drop_reference(cx) {
+            let at = self.position();
+            self.log.reference(at, false, self.colony.seed());
+        }
+    }
+
     /// B (and A) built again on the workspace's map as it is now, same settings and seed;
     /// logged as a map edit.
     pub fn rebuild(&mut self, ws: &Workspace, cx: &mut Ctx) {

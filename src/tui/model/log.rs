@@ -11,7 +11,7 @@ use crate::preset::Preset;
 use crate::tui::action::Written;
 use crate::tui::ctx::Ctx;
 use crate::tui::effect::Effect;
-use crate::tuning_log::{self, Position, PresetLabel, Recorder, TuningLog};
+use crate::tuning_log::{self, Change, Entry, Position, PresetLabel, Recorder, TuningLog};
 use std::path::{Path, PathBuf};
 
 /// The tuning log of the session.
@@ -54,14 +54,45 @@ impl Log {
     }
 
     /// The configuration changed from `old` (at `at`) to `new`; `what` is the message's
-    /// subject ("a = 2", "variant aco3", "preset x reloaded").
+    /// subject ("a = 2", "variant aco3", "preset x reloaded"). A change of the one
+    /// parameter the last entry changed, with no move between them (arrow steps held
+    /// down), joins that entry: one entry from its first old value to this new one, none
+    /// when the steps came back to where they began.
     pub fn set(&mut self, at: Position, what: &str, old: &Config, new: &Config) {
-        self.recorder.set(at, what, old, new);
+        let changed = crate::colony::registry::differences(old, new);
+        let before = match (self.recorder.this_run().last(), changed.as_slice()) {
+            (
+                Some(Entry {
+                    at: last_at,
+                    change: Change::Set { params, .. },
+                }),
+                [(spec, _, _)],
+            ) if *last_at == at && params.len() == 1 && params[0].param == spec.name => params[0]
+                .checked()
+                .ok()
+                .map(|(spec, first, _)| (spec, first)),
+            _ => None,
+        };
+        let Some((spec, first)) = before else {
+            self.recorder.set(at, what, old, new);
+            return;
+        };
+        let keep = self.recorder.this_run().len() - 1;
+        self.recorder.take_after(keep);
+        let mut from = old.clone();
+        // The value the entry began from, of this very parameter: put takes it.
+        spec.put(&mut from, first).ok();
+        self.recorder.set(at, what, &from, new);
     }
 
     /// The run restarted with `seed` at `at` of the run before.
     pub fn restart(&mut self, at: Position, seed: u64) {
         self.recorder.restart(at, seed);
+    }
+
+    /// The reference A was pinned (both restarted with `seed`) or dropped at `at`.
+    pub fn reference(&mut self, at: Position, pinned: bool, seed: u64) {
+        self.recorder.reference(at, pinned, seed);
     }
 
     /// The colony was rebuilt on the map as it is now (at `at` of the run before).

@@ -80,6 +80,18 @@ impl LoadedPreset {
         self.config = preset.config();
     }
 
+    /// What a reload of the preset file as `file` makes of the `running` values: only the
+    /// fields the file change touched (those where `file` differs from the preset loaded)
+    /// take the file's values; a live change of any other field stays.
+    pub fn reloaded_onto(&self, file: &Config, running: &Config) -> Config {
+        let mut next = running.clone();
+        for (spec, _, value) in registry::differences(&self.config, file) {
+            // Both values are of the one spec's kind and range: put cannot refuse them.
+            spec.put(&mut next, value).ok();
+        }
+        next
+    }
+
     /// The loaded preset's file from now on (None: a shipped one), watched.
     pub fn set_path(&mut self, path: Option<PathBuf>, cx: &mut Ctx) {
         cx.effect(Effect::WatchPreset(path.clone()));

@@ -123,16 +123,17 @@ impl Reference {
     }
 
     /// Forgets A: one colony again (B runs on undisturbed).
-    pub fn drop_reference(&mut self, cx: &mut Ctx) {
+    pub fn drop_reference(&mut self, cx: &mut Ctx) -> bool {
         if self.colony.take().is_none() {
             say_no_reference(cx);
-            return;
+            return false;
         }
         self.view = MapView::B;
         cx.say(format!(
             "dropped the reference A; B runs on alone ({} pins again)",
             cx.key(Command::PinReference)
         ));
+        true
     }
 
     /// The map shows B, then A, then where their best paths differ.

@@ -140,7 +140,9 @@ pub fn apply(change: &Change, b: &mut Colony) -> Result<(), String> {
                 Err(e) => Err(e.to_string()),
             }
         }
-        Change::Restart { .. } | Change::Map(_) => {
+        // Dropping A leaves B as it is.
+        Change::Reference { pinned: false, .. } => Ok(()),
+        Change::Restart { .. } | Change::Map(_) | Change::Reference { pinned: true, .. } => {
             Err("a change along the run starts it over".into())
         }
     }

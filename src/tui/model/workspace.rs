@@ -688,17 +688,25 @@ impl Workspace {
             }
             Ok((map, problems)) if !problems.is_empty() => {
                 cx.say(format!(
-                    "{}: {} problems in its .scen; choose one for S and T",
+                    "{}: {} problems in its .scen files; choose one for S and T (type to filter)",
                     path.display(),
                     problems.len()
                 ));
+                // The same map again: the problem it runs on now is the one chosen.
+                let same = self
+                    .path
+                    .as_deref()
+                    .is_some_and(|p| crate::tui::effect::same_file(p, &path));
+                let current = problems
+                    .iter()
+                    .position(|s| same && (s.start, s.goal) == (self.start, self.target));
                 cx.open_picker(
                     PickerKind::Problems {
                         map: Box::new(map),
                         path,
                         problems,
                     },
-                    0,
+                    current.unwrap_or(0),
                 );
                 None
             }

@@ -256,6 +256,17 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
         return;
     }
     let ((x_start, x_end), (lo, hi)) = (plot.x, plot.y);
+    // A value above the optimum is drawn above the optimum's row (see [`Squeeze`]).
+    let rows = plot.graph_area(area.inner(Margin::new(1, 1))).height;
+    let squeeze = Squeeze::of(plot.optimum, (lo, hi), rows);
+    let lift = |points: &[(f64, f64)]| lifted(points, squeeze.as_ref());
+    let (best, mean) = (lift(&plot.best), lift(&plot.mean));
+    let reference = plot.reference.as_deref().map(lift);
+    // The middle label says the value drawn at the middle.
+    let mut y_labels = plot.y_labels.clone();
+    if let Some(s) = &squeeze {
+        y_labels[1] = format!("{:.1}", s.value_at((lo + hi) / 2.0));
+    }
     let opt_line: Vec<(f64, f64)> = plot
         .optimum
         .map_or(Vec::new(), |o| vec![(x_start, o), (x_end, o)]);
@@ -268,11 +279,11 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
     if !opt_line.is_empty() {
         sets.push(dataset(scene, Color::Green, &opt_line));
     }
-    sets.push(dataset(scene, Color::Yellow, &plot.mean));
-    if let Some(a) = plot.reference.as_ref().filter(|a| !a.is_empty()) {
+    sets.push(dataset(scene, Color::Yellow, &mean));
+    if let Some(a) = reference.as_ref().filter(|a| !a.is_empty()) {
         sets.push(dataset(scene, super::ab::A_COLOR, a));
     }
-    sets.push(dataset(scene, Color::Cyan, &plot.best));
+    sets.push(dataset(scene, Color::Cyan, &best));
     let gray = paint(scene, Style::new().fg(Color::Gray));
     Chart::new(sets)
         .block(block)
@@ -287,7 +298,7 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
             Axis::default()
                 .style(gray)
                 .bounds([lo, hi])
-                .labels(plot.y_labels.clone()),
+                .labels(y_labels),
         )
         .render(area, buf);
 }
@@ -312,6 +323,58 @@ pub fn iteration_at(scene: &Scene, area: Rect, x: u16, y: u16) -> Option<usize> 
     let k = (start + at / dots * (end - start)).round().max(1.0) as usize;
     let done = scene.colony().stats().last().map_or(0, |s| s.k);
     (done > 0).then(|| k.min(done))
+}
+
+/// The optimum's row of a plot `rows` cells high over `y` = (optimum, top) kept for the
+/// optimum alone: values above it are drawn on (optimum, top] squeezed linearly onto
+/// [`floor`, top], so none lands in the optimum's row of Braille dots (where it would
+/// look equal to the optimum and cover its line, a cell showing one line's colour),
+/// and their order and proportions stay; a value equal to the optimum stays on it.
+/// `y_at` is the value drawn at a height (for the axis's labels).
+struct Squeeze {
+    opt: f64,
+    floor: f64,
+    hi: f64,
+}
+
+impl Squeeze {
+    fn of(optimum: Option<f64>, y: (f64, f64), rows: u16) -> Option<Squeeze> {
+        let (lo, hi) = y;
+        let opt = optimum.filter(|_| rows > 1 && hi > lo)?;
+        // The canvas puts v on dot row (hi − v)/(hi − lo)·(4·rows − 1) from the top,
+        // rounded to the nearest; the optimum's cell row holds the bottom four: 4.5 dots
+        // up is above it.
+        let dots = f64::from(4 * rows - 1);
+        Some(Squeeze {
+            opt,
+            floor: lo + 4.5 / dots * (hi - lo),
+            hi,
+        })
+    }
+
+    fn drawn(&self, v: f64) -> f64 {
+        if v > self.opt + 1e-9 * self.opt.abs().max(1.0) {
+            self.floor + (v - self.opt) / (self.hi - self.opt) * (self.hi - self.floor)
+        } else {
+            v
+        }
+    }
+
+    /// The value drawn at height `h` (above the floor; the optimum below it).
+    fn value_at(&self, h: f64) -> f64 {
+        if h <= self.floor {
+            self.opt
+        } else {
+            self.opt + (h - self.floor) / (self.hi - self.floor) * (self.hi - self.opt)
+        }
+    }
+}
+
+fn lifted(points: &[(f64, f64)], squeeze: Option<&Squeeze>) -> Vec<(f64, f64)> {
+    match squeeze {
+        Some(s) => points.iter().map(|&(x, v)| (x, s.drawn(v))).collect(),
+        None => points.to_vec(),
+    }
 }
 
 fn dataset<'a>(scene: &Scene, color: Color, data: &'a [(f64, f64)]) -> Dataset<'a> {

@@ -34,6 +34,16 @@ impl Item {
     }
 }
 
+/// A pheromone level for the heat scale: three decimals where they say something, else
+/// scientific notation (a backtracking run's 0.000…0.001 is 4.1e-5…8.2e-4).
+fn tau_text(v: f64) -> String {
+    if v == 0.0 || (0.01..1000.0).contains(&v.abs()) {
+        format!("{v:.3}")
+    } else {
+        format!("{v:.1e}")
+    }
+}
+
 fn items(scene: &Scene) -> Vec<Item> {
     let o = &scene.ui.overlays;
     let st = |c: Color| paint(scene, Style::new().fg(c).add_modifier(Modifier::BOLD));
@@ -44,6 +54,15 @@ fn items(scene: &Scene) -> Vec<Item> {
             String::new()
         }
     };
+    let candidate = |bg: Color| {
+        paint(
+            scene,
+            Style::new()
+                .fg(Color::Black)
+                .bg(bg)
+                .add_modifier(Modifier::BOLD),
+        )
+    };
     let heat: Vec<Span> = HEAT_RAMP
         .iter()
         .zip(HEAT_COLORS)
@@ -52,9 +71,10 @@ fn items(scene: &Scene) -> Vec<Item> {
     // The scale the levels are drawn on: log (or linear) between the least and the most
     // pheromone on the map.
     let scale = match o.heat.then(|| heat_scale(scene)).flatten() {
-        Some((lo, hi, true)) => format!("τ log {lo:.3}…{hi:.3}"),
-        Some((lo, hi, false)) => format!("τ linear {lo:.3}…{hi:.3}"),
-        None => "heat τ (log scale)".into(),
+        Some((lo, hi, true)) => format!("τ log {}…{}", tau_text(lo), tau_text(hi)),
+        Some((lo, hi, false)) => format!("τ linear {}…{}", tau_text(lo), tau_text(hi)),
+        // Off, the scale is not known yet (log or linear is chosen by the spread of τ).
+        None => "heat τ".into(),
     };
     let baseline = o
         .baseline
@@ -105,14 +125,25 @@ fn items(scene: &Scene) -> Vec<Item> {
             },
             Item {
                 key: key(Command::Toggle(Overlay::Candidates)),
+                // As the map draws them: a candidate's chance on green.
                 glyph: vec![
-                    Span::styled("37", st(Color::LightGreen)),
+                    Span::styled("37", candidate(Color::LightGreen)),
                     Span::raw(" "),
-                    Span::styled(sure, st(Color::LightGreen)),
+                    Span::styled(sure, candidate(Color::LightGreen)),
                     Span::raw(" "),
                     Span::styled(format!("{DISCARDED}{DISCARDED}"), st(Color::Red)),
                 ],
                 name: "chance %, sure, cut".into(),
+                on: Some(o.candidates),
+            },
+            // The greedy candidate (taken with probability q0) on yellow.
+            Item {
+                key: String::new(),
+                glyph: vec![Span::styled(
+                    "52",
+                    candidate(Color::Yellow).add_modifier(Modifier::UNDERLINED),
+                )],
+                name: "greedy (q0)".into(),
                 on: Some(o.candidates),
             },
             Item {
@@ -182,4 +213,18 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
         lines.push(Line::from(current));
     }
     Paragraph::new(lines).block(block).render(area, buf);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tau_text;
+
+    #[test]
+    fn small_and_large_pheromone_levels_are_in_scientific_notation() {
+        assert_eq!(tau_text(0.29), "0.290");
+        assert_eq!(tau_text(4.1e-5), "4.1e-5");
+        assert_eq!(tau_text(8.24e-4), "8.2e-4");
+        assert_eq!(tau_text(25000.0), "2.5e4");
+        assert_eq!(tau_text(0.0), "0.000");
+    }
 }

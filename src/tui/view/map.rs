@@ -86,11 +86,13 @@ fn odds_of(c: &crate::colony::Colony) -> Option<(Vec<Odds>, f64)> {
         .filter(|k| considered(k) && k.weight == best)
         .count()
         .max(1);
+    // One candidate: the move is sure, there is no greedy choice to tell apart.
+    let choice = m.candidates.iter().filter(|k| considered(k)).count() > 1;
     let odds = m
         .candidates
         .iter()
         .map(|k| {
-            let greedy = q0 > 0.0 && considered(k) && k.weight == best;
+            let greedy = q0 > 0.0 && choice && considered(k) && k.weight == best;
             let chance = (1.0 - q0) * k.probability + if greedy { q0 / ties as f64 } else { 0.0 };
             Odds {
                 cell: k.cell,

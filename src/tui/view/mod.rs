@@ -61,33 +61,6 @@ pub(crate) fn fit_end(text: &str, room: usize) -> String {
     out
 }
 
-/// `text` in lines of at most `width` characters, broken at spaces (a word longer than a
-/// line is broken where it must): the whole text, however many lines it takes.
-pub(crate) fn wrap_whole(text: &str, width: usize) -> Vec<String> {
-    let width = width.max(1);
-    let mut lines = Vec::new();
-    let mut line = String::new();
-    for word in text.split(' ') {
-        let mut word: Vec<char> = word.chars().collect();
-        let n = line.chars().count();
-        if n > 0 && n + 1 + word.len() > width {
-            lines.push(std::mem::take(&mut line));
-        }
-        if !line.is_empty() {
-            line.push(' ');
-        }
-        // A word that fits no line: as much as the line holds, the rest on the next.
-        while line.chars().count() + word.len() > width {
-            let room = width - line.chars().count();
-            line.extend(word.drain(..room));
-            lines.push(std::mem::take(&mut line));
-        }
-        line.extend(word);
-    }
-    lines.push(line);
-    lines
-}
-
 /// Like [`fit_end`] but keeps the end (a path's file name): `…/presets/my.ron`.
 pub(crate) fn fit_start(text: &str, room: usize) -> String {
     let n = text.chars().count();
@@ -100,6 +73,18 @@ pub(crate) fn fit_start(text: &str, room: usize) -> String {
     let mut out = String::from("…");
     out.extend(text.chars().skip(n - (room - 1)));
     out
+}
+
+/// A parameter's value as the panels show it: a number far from 1 in scientific notation
+/// (`1e-320`, `1e300`; plain `{}` would print hundreds of digits), either form the
+/// shortest that reads back to the same number, as `--set` and the prompt take it.
+pub(crate) fn value_text(v: &crate::colony::registry::Value) -> String {
+    match *v {
+        crate::colony::registry::Value::Float(x) if x != 0.0 && !(1e-4..1e6).contains(&x.abs()) => {
+            format!("{x:e}")
+        }
+        _ => v.to_string(),
+    }
 }
 
 /// Width of the statistics panel's row labels.

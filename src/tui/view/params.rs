@@ -6,7 +6,7 @@
 //! shortened at a word with `…` when the panel has no room for all of it.
 
 use super::Scene;
-use super::{fit_start, paint};
+use super::{fit_end, fit_start, paint};
 use crate::colony::Variant;
 use crate::colony::registry::{Effect, ParamSpec};
 use crate::colony::registry::{PARAMS, Value};
@@ -25,6 +25,23 @@ fn title(scene: &Scene, area: Rect) -> String {
     let variant = Variant::of(&config.strategies).map_or("custom switches", |v| v.name());
     let source = scene.preset_label();
     let room = (area.width as usize).saturating_sub(4);
+    // While A is pinned the rows show A │ B: the title says which side is which (the
+    // column heads have no row on a short panel).
+    let room = if scene.reference_config().is_some() {
+        room.saturating_sub(6)
+    } else {
+        room
+    };
+    let text = title_of(variant, &source, room);
+    if scene.reference_config().is_some() {
+        format!("{text} · A│B")
+    } else {
+        text
+    }
+}
+
+/// [`title`]'s text for the variant and the preset's label in `room` characters.
+fn title_of(variant: &str, source: &str, room: usize) -> String {
     if source == variant {
         return format!("parameters · {variant}");
     }
@@ -35,7 +52,7 @@ fn title(scene: &Scene, area: Rect) -> String {
         head
     };
     let left = room.saturating_sub(head.chars().count());
-    format!("{head}{}", fit_start(&source, left))
+    format!("{head}{}", fit_start(source, left))
 }
 
 pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
@@ -62,37 +79,90 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
     };
     let layout = param_rows(area, scene.ui.selected, PARAMS.len());
     let (first, rows) = (layout.first, layout.rows);
+    let preset = scene.preset_config();
+    let w = inner.width as usize;
+    let reference = scene.reference_config();
+    // B's value of each visible row, `* ` before one that differs from the loaded preset.
+    let b_values: Vec<String> = PARAMS
+        .iter()
+        .enumerate()
+        .skip(first)
+        .take(rows)
+        .map(|(k, spec)| {
+            let shown = shown_value(spec, config, k == scene.ui.selected);
+            if spec.differs(config, preset) {
+                format!("{CHANGED} {shown}")
+            } else {
+                shown
+            }
+        })
+        .collect();
+    // While A is pinned, A | B side by side: each column as wide as its widest visible
+    // value, together at most half the row (the names keep the rest). An option equal on
+    // both sides is shown once across both columns (`no-corner-cut` twice would take the
+    // names' room), so it does not widen them.
+    let once = |spec: &ParamSpec, a: &crate::colony::Config| {
+        !spec.is_number() && !spec.is_switch() && !spec.differs(config, a)
+    };
+    let half = (w.saturating_sub(2) / 2).max(8);
+    let (a_w, b_w) = match reference {
+        Some(a) => {
+            let (mut a_w, mut b_w) = (1, 1);
+            for (k, spec) in PARAMS.iter().enumerate().skip(first).take(rows) {
+                if !once(spec, a) {
+                    a_w = a_w.max(shown_value(spec, a, false).chars().count());
+                    b_w = b_w.max(b_values[k - first].chars().count());
+                }
+            }
+            let room = half.saturating_sub(3);
+            // A keeps half when B needs more, else what B leaves.
+            let a_w = a_w.min((room / 2).max(room.saturating_sub(b_w)));
+            (a_w, b_w.min(room.saturating_sub(a_w)))
+        }
+        None => (0, 0),
+    };
     if layout.header {
+        let heads = match reference {
+            Some(_) => format!("{:>a_w$}   {:>b_w$}", "A", "B"),
+            None => String::new(),
+        };
+        let hw = heads.chars().count();
+        let gray = paint(scene, Style::new().fg(Color::Gray));
         buf.set_stringn(
             inner.x,
             inner.y,
-            variant,
-            inner.width as usize,
-            paint(scene, Style::new().fg(Color::Gray)),
+            fit_end(&variant, w.saturating_sub(hw + usize::from(hw > 0))),
+            w,
+            gray,
+        );
+        buf.set_stringn(
+            inner.x + w.saturating_sub(hw) as u16,
+            inner.y,
+            heads,
+            w,
+            gray.add_modifier(Modifier::BOLD),
         );
     }
-    let preset = scene.preset_config();
-    let w = inner.width as usize;
     for (k, spec) in PARAMS.iter().enumerate().skip(first).take(rows) {
         let name = spec.name;
         let y = inner.y + layout.list_top() + (k - first) as u16;
         let changed = spec.differs(config, preset);
         let selected = k == scene.ui.selected;
-        let value = spec.get(config);
-        let shown = if let Value::Bool(on) = value {
-            if on { "[x]" } else { "[ ]" }.to_string()
-        } else if !spec.is_number() && selected {
-            format!("‹{value}›")
-        } else {
-            value.to_string()
-        };
         let marker = if selected { "▶ " } else { "  " };
-        // `* ` before a value that differs from the loaded preset.
-        let shown = if changed {
-            format!("{CHANGED} {shown}")
-        } else {
-            shown
+        let shown = b_values[k - first].clone();
+        // While A is pinned: A's value, then B's; `≠` between them where they differ.
+        let differs = reference.is_some_and(|a| spec.differs(config, a));
+        let shown = match reference {
+            Some(a) if once(spec, a) => shown,
+            Some(a) => {
+                let a_shown = fit_start(&shown_value(spec, a, false), a_w);
+                let sep = if differs { DIFFERS } else { '│' };
+                format!("{a_shown:>a_w$} {sep} {:>b_w$}", fit_start(&shown, b_w))
+            }
+            None => shown,
         };
+        // The value never takes the name's room: at most half the row.
+        let shown = fit_start(&shown, half);
         let vw = shown.chars().count();
         let name_w = w.saturating_sub(2 + vw + 1).min(24);
         let mut label: String = name.chars().take(name_w).collect();
@@ -108,6 +178,11 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
                 .add_modifier(Modifier::BOLD)
         } else if selected {
             Style::new().add_modifier(Modifier::REVERSED | Modifier::BOLD)
+        } else if differs {
+            paint(
+                scene,
+                Style::new().fg(DIFFERS_COLOR).add_modifier(Modifier::BOLD),
+            )
         } else if changed {
             paint(scene, Style::new().fg(Color::Yellow))
         } else if spec.is_switch() {
@@ -172,6 +247,23 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
 
 /// Marks a value that differs from the loaded preset.
 pub const CHANGED: char = '*';
+/// Stands between A's and B's values where they differ (`│` where they are equal), and
+/// the colour of such a row.
+pub const DIFFERS: char = '≠';
+const DIFFERS_COLOR: Color = Color::LightMagenta;
+
+/// `spec`'s value in `config` as a row shows it: a switch as a check box, an option
+/// between ‹ › when `selected` (←→ cycle it), a number in [`super::value_text`] form.
+fn shown_value(spec: &ParamSpec, config: &crate::colony::Config, selected: bool) -> String {
+    let value = spec.get(config);
+    if let Value::Bool(on) = value {
+        if on { "[x]" } else { "[ ]" }.to_string()
+    } else if !spec.is_number() && selected {
+        format!("‹{value}›")
+    } else {
+        super::value_text(&value)
+    }
+}
 
 /// When a change of `spec` applies, in a word.
 fn applies(spec: &ParamSpec) -> &'static str {
@@ -193,21 +285,24 @@ fn details(scene: &Scene, spec: &ParamSpec, width: usize, rows: usize) -> Vec<Li
     // (priority, text) in the order shown; 0 is kept longest.
     let mut facts: Vec<(u8, String)> = Vec::new();
     if !spec.symbol.is_empty() && spec.symbol != spec.name {
-        facts.push((5, spec.symbol.to_string()));
+        facts.push((0, spec.symbol.to_string()));
     }
     facts.push((1, spec.equation.to_string()));
     facts.push((0, spec.range_text()));
     facts.push((3, applies(spec).to_string()));
     let preset = scene.preset_config();
     if spec.differs(config, preset) {
-        facts.push((1, format!("{CHANGED}preset {}", spec.get(preset))));
+        facts.push((
+            1,
+            format!("{CHANGED}preset {}", super::value_text(&spec.get(preset))),
+        ));
     }
     // A's value, when it is neither B's nor (already said) the preset's.
     if let Some(a) = scene.reference_config()
         && spec.differs(config, a)
         && spec.differs(preset, a)
     {
-        facts.push((2, format!("A {}", spec.get(a))));
+        facts.push((2, format!("A {}", super::value_text(&spec.get(a)))));
     }
     if !spec.is_active(config)
         && let Some(c) = spec.condition

@@ -3,8 +3,7 @@
 
 use super::Scene;
 use super::fit_end;
-use crate::tui::layout::list_popup;
-use crate::tui::mode::{Picker, PickerKind};
+use crate::tui::mode::Picker;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
@@ -14,7 +13,7 @@ use ratatui::widgets::{Block, Clear, List, ListItem, ListState, StatefulWidget, 
 /// `text` in lines of at most `width` characters.
 fn wrapped(text: &str, width: usize) -> Text<'static> {
     Text::from(
-        super::wrap_whole(text, width)
+        crate::tui::layout::wrap_whole(text, width)
             .into_iter()
             .map(Line::raw)
             .collect::<Vec<_>>(),
@@ -23,40 +22,23 @@ fn wrapped(text: &str, width: usize) -> Text<'static> {
 
 pub fn render(scene: &Scene, picker: &Picker, area: Rect, buf: &mut Buffer) {
     let labels = picker.labels();
-    let title = format!(" {} ", picker.title());
-    let widest = labels
-        .iter()
-        .map(|l| l.chars().count())
-        .chain([title.chars().count()])
-        .max()
-        .unwrap_or(0) as u16;
-    let wrap = matches!(
-        picker.kind,
-        PickerKind::Messages(_) | PickerKind::TuningLog(_)
-    );
-    let popup = list_popup(area, widest, labels.len().max(1));
+    let rows = picker.rows();
+    let title = picker.title_with_filter();
+    let popup = picker.popup(area);
     let room = (popup.width as usize).saturating_sub(4);
-    // Wrapped rows take as many lines as they need.
-    let popup = if wrap {
-        let lines = labels
-            .iter()
-            .map(|l| super::wrap_whole(l, room).len().max(1))
-            .sum::<usize>();
-        list_popup(area, widest, lines)
-    } else {
-        popup
-    };
     let items: Vec<ListItem> = if labels.is_empty() {
         vec![ListItem::new("(nothing here)")]
-    } else if wrap {
-        labels
-            .iter()
-            .map(|l| ListItem::new(wrapped(l, room)))
+    } else if rows.is_empty() {
+        vec![ListItem::new(
+            "(no row holds the filter; backspace deletes)",
+        )]
+    } else if picker.wraps() {
+        rows.iter()
+            .map(|&i| ListItem::new(wrapped(&labels[i], room)))
             .collect()
     } else {
-        labels
-            .iter()
-            .map(|l| ListItem::new(fit_end(l, room)))
+        rows.iter()
+            .map(|&i| ListItem::new(fit_end(&labels[i], room)))
             .collect()
     };
     Clear.render(popup, buf);
@@ -71,6 +53,6 @@ pub fn render(scene: &Scene, picker: &Picker, area: Rect, buf: &mut Buffer) {
         .block(Block::bordered().title(fit_end(&title, room + 2)))
         .highlight_symbol("▶ ")
         .highlight_style(highlight);
-    let mut state = ListState::default().with_selected(Some(picker.selected));
+    let mut state = ListState::default().with_selected(picker.position());
     StatefulWidget::render(list, popup, buf, &mut state);
 }

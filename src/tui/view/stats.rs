@@ -233,14 +233,13 @@ fn lines(scene: &Scene, width: usize) -> Vec<(u8, Line<'static>)> {
                 .filter(|o| o.greedy)
                 .map(|o| o.cell.to_string())
                 .collect();
-            out.push((
-                3,
-                row(
-                    scene,
-                    "",
-                    format!("greedy {} with q0 {q0:.3}", greedy.join(" or ")),
-                ),
-            ));
+            // A sure move (one candidate) has no greedy choice: q0 changes nothing.
+            let text = if greedy.is_empty() {
+                "a sure move: one candidate".to_string()
+            } else {
+                format!("greedy {} with q0 {q0:.3}", greedy.join(" or "))
+            };
+            out.push((3, row(scene, "", text)));
         }
     }
     out.push((

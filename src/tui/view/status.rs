@@ -60,7 +60,8 @@ fn prompt_label(kind: &PromptKind) -> String {
         PromptKind::NewMap => "new map size (ROWSxCOLS): ".into(),
         PromptKind::RandomMap => "random obstacles, density 0–0.9: ".into(),
         PromptKind::SavePreset => "save the parameters as a preset: ".into(),
-        PromptKind::OpenMap => "open the map file: ".into(),
+        PromptKind::OpenMap => "open the map file (or a .scen): ".into(),
+        PromptKind::OpenPreset => "load the preset file: ".into(),
         PromptKind::VerdictSeeds => "verdict seeds (runs of A and of B each): ".into(),
         PromptKind::GoToIteration => "go to the end of iteration (0: the start): ".into(),
     }
@@ -75,6 +76,13 @@ fn hints(scene: &Scene, width: usize) -> String {
     {
         let open = scene.keymap().hint_label(Command::PickerChoose);
         all.retain(|(_, label, _)| Some(*label) != open);
+    }
+    // Only problems sort (by optimal length).
+    if let Mode::Picker { picker, .. } = &scene.ui.mode
+        && !matches!(picker.kind, crate::tui::mode::PickerKind::Problems { .. })
+    {
+        let sort = scene.keymap().hint_label(Command::PickerSort);
+        all.retain(|(_, label, _)| Some(*label) != sort);
     }
     // With a reference A pinned, tuning B and comparing it with A is what comes next: the
     // comparison's keys go before the others of the screen and editing the map (which
@@ -118,10 +126,12 @@ fn hints(scene: &Scene, width: usize) -> String {
 /// The background jobs, for the hint row: what runs, how far, and how to cancel it.
 fn jobs(scene: &Scene) -> Option<String> {
     let j = scene.ui.jobs.last()?;
-    let progress = if j.total > 0 {
-        format!(" {}/{}", j.done, j.total)
-    } else {
-        String::new()
+    let progress = match (j.total > 0, j.left) {
+        (true, Some(left)) if j.done < j.total => {
+            format!(" {}/{} · {}", j.done, j.total, left_text(left))
+        }
+        (true, _) => format!(" {}/{}", j.done, j.total),
+        _ => String::new(),
     };
     let cancel = if j.cancelling {
         String::new()
@@ -129,6 +139,17 @@ fn jobs(scene: &Scene) -> Option<String> {
         format!(" · {} cancels", scene.key(Command::Cancel))
     };
     Some(format!("[{}{progress}…{cancel}]", j.what))
+}
+
+/// A job's time left, rounded as a person would say it: `<1 s left`, `40 s left`,
+/// `2 min 5 s left`.
+fn left_text(left: std::time::Duration) -> String {
+    let s = left.as_secs_f64().round() as u64;
+    match s {
+        0 => "<1 s left".into(),
+        1..60 => format!("{s} s left"),
+        _ => format!("{} min {} s left", s / 60, s % 60),
+    }
 }
 
 /// `text` cut into lines of at most `width` characters, at spaces where possible.
@@ -178,12 +199,17 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
     let hint_row = area.height > 1;
     let gray = paint(scene, Style::new().fg(Color::DarkGray));
     // A message of two lines takes the hints' row; a longer one ends in an ellipsis and
-    // the messages list shows it whole.
-    if lines.len() > 2 {
+    // the messages list shows it whole. While a job runs, its progress keeps that row.
+    // (A question or a prompt is never cut: the user answers or types it.)
+    let asking = matches!(scene.ui.mode, Mode::Question { .. } | Mode::Prompt { .. });
+    let job = jobs(scene).filter(|_| scene.interactive && !asking);
+    let keep_lines = if job.is_some() { 1 } else { 2 };
+    if lines.len() > keep_lines {
         let more = format!("… ({} shows it all)", scene.key(Command::Messages));
         let keep = width.saturating_sub(more.chars().count());
-        lines[1] = lines[1].chars().take(keep).collect::<String>() + &more;
-        lines.truncate(2);
+        let last = keep_lines - 1;
+        lines[last] = lines[last].chars().take(keep).collect::<String>() + &more;
+        lines.truncate(keep_lines);
     }
     for (i, l) in lines.iter().enumerate().take(area.height as usize) {
         let row = Rect {
@@ -197,7 +223,7 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
     if hint_row && lines.len() == 1 && scene.interactive {
         let mut spans = Vec::new();
         let mut room = width.saturating_sub(1);
-        if let Some(j) = jobs(scene) {
+        if let Some(j) = job {
             room = room.saturating_sub(j.chars().count() + 1);
             spans.push(Span::styled(
                 format!(" {j}"),
