@@ -2,7 +2,7 @@
 //! PgDn moves by the rows the pop-up shows, problems sort and filter by optimal length, and
 //! `M` offers the problems of every `.scen` that names the map.
 
-use crate::common::tui::{app, frame, retype};
+use crate::common::tui::{app, frame, press_n, retype};
 use antlab::tui::App;
 use antlab::tui::mode::PickerKind;
 use ratatui::crossterm::event::KeyCode;
@@ -154,11 +154,12 @@ fn problems_sort_and_filter_by_optimal_length() {
         lengths(p.rows()),
         truth.iter().map(|s| s.optimal).collect::<Vec<_>>()
     );
-    a.press(KeyCode::Tab);
+    a.type_str(">0");
     let sorted = lengths(a.ui.mode.picker().unwrap().rows());
     assert!(sorted.windows(2).all(|w| w[0] <= w[1]), "{sorted:?}");
     assert_eq!(sorted.len(), truth.len());
-    a.type_str(">40");
+    press_n(&mut a, KeyCode::Backspace, 1);
+    a.type_str("40");
     let long = lengths(a.ui.mode.picker().unwrap().rows());
     assert_eq!(
         long.len(),
@@ -184,7 +185,6 @@ fn snapshot_problems_filtered_by_optimal_length() {
     for (w, h) in [(80, 24), (160, 50)] {
         let mut a = app(w, h);
         open_typed(&mut a, &typed_path("arena.map"));
-        a.press(KeyCode::Tab);
         a.type_str(">40");
         insta::assert_snapshot!(format!("problems_filtered_at_{w}x{h}"), frame(&a));
     }
@@ -200,7 +200,7 @@ fn a_picked_problem_is_shown_centred_on_s_and_the_keys_go_to_s_and_t() {
     let mut a = app(80, 24);
     open_typed(&mut a, &map);
     // The longest problem: S and T far apart on the 512×512 map.
-    a.press(KeyCode::Tab);
+    a.type_str(">0");
     a.press(KeyCode::End);
     a.press(KeyCode::Enter);
     let (s, t) = (a.start(), a.target());

@@ -5,7 +5,7 @@
 use super::common::{check_output_dir, check_runs, contenders};
 use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit_err};
-use antlab::experiment::report::{self, ReportSpec, job_count, paper_sensitivity};
+use antlab::experiment::report::{self, ReportSpec, job_count, paper_grids, paper_sensitivity};
 use antlab::grid::{Endpoints, ProblemSpec};
 use clap::Args;
 use std::path::PathBuf;
@@ -128,6 +128,7 @@ pub fn run_with(args: ReportArgs, source: &Source<'_>) -> CliResult {
         sweep_runs: args.sweep_runs,
         seed: args.seed,
         sensitivity: paper_sensitivity(),
+        grids: paper_grids(),
         command: words
             .iter()
             .map(|w| shell_word(w))
@@ -142,8 +143,10 @@ pub fn run_with(args: ReportArgs, source: &Source<'_>) -> CliResult {
     })?;
     let Some(report) = done else { return Ok(()) };
     let wall = clock.elapsed().as_secs_f64();
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| bad(format!("--out {}: {e}", args.out.display())))?;
+    std::fs::create_dir_all(&args.out).map_err(|e| {
+        let why = antlab::fsio::describe(&e);
+        bad(format!("--out {}: {why}", args.out.display()))
+    })?;
     let mut files = report.files();
     let threads = rayon::current_num_threads();
     let timing = serde_json::to_string_pretty(&report.timing(threads, wall))? + "\n";

@@ -96,6 +96,10 @@ pub enum Command {
     VerdictSeeds,
     /// Close the verdict table.
     CloseVerdict,
+    /// Open the inspector on the moving ant's cell, or close it.
+    Inspect,
+    /// Keep the pheromone and the iteration when the map is edited (or rebuild on it).
+    ToggleLiveEdits,
     // Edit mode.
     MoveCursor(i32, i32),
     ToggleObstacle,
@@ -115,8 +119,6 @@ pub enum Command {
     PickerPage(i32),
     /// Deletes the filter's last character.
     PickerBackspace,
-    /// Problems by optimal length, or in their file's order.
-    PickerSort,
     PickerChoose,
     // The prompt.
     PromptSubmit,

@@ -217,13 +217,12 @@ pub enum PickerKind {
 }
 
 /// A list pop-up: its rows, which one is chosen (an index into all of them), the filter
-/// typed so far and, for problems, whether they are sorted by optimal length.
+/// typed so far.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Picker {
     pub kind: PickerKind,
     pub selected: usize,
     pub filter: String,
-    pub by_length: bool,
 }
 
 impl Picker {
@@ -232,7 +231,6 @@ impl Picker {
             kind,
             selected: 0,
             filter: String::new(),
-            by_length: false,
         };
         p.selected = selected.min(p.len().saturating_sub(1));
         p
@@ -241,7 +239,7 @@ impl Picker {
     /// The rows shown, as indices into all of them, in the order shown: those whose text
     /// holds the filter (any case); a filter `<N`, `>N` (or `<=`, `>=`) keeps the problems
     /// whose optimal length is so; a filter of digits only filters nothing (it is a row
-    /// number to jump to). Problems sorted by optimal length when asked.
+    /// number to jump to). A length filter orders its problems by optimal length.
     pub fn rows(&self) -> Vec<usize> {
         let labels = self.labels();
         let filter = self.filter.trim().to_lowercase();
@@ -257,7 +255,8 @@ impl Picker {
                 None => labels[i].to_lowercase().contains(&filter),
             })
             .collect();
-        if self.by_length {
+        // A length filter shows its problems by optimal length.
+        if bound.is_some() {
             rows.sort_by(|&a, &b| {
                 optimal(a)
                     .partial_cmp(&optimal(b))
@@ -311,11 +310,11 @@ impl Picker {
     /// The title with what shapes the list: the filter typed, the sort.
     pub fn title_with_filter(&self) -> String {
         let mut t = format!(" {} ", self.title());
-        if self.by_length {
+        if length_filter(&self.filter.trim().to_lowercase()).is_some() {
             t.push_str("· by length ");
         }
         if self.filter.is_empty() && matches!(self.kind, PickerKind::Problems { .. }) {
-            t.push_str("· type: filter, N: row N, >N <N: length ");
+            t.push_str("· type: filter, N: row N, >N <N: by length ");
         }
         if !self.filter.is_empty() {
             let shown = self.rows().len();
@@ -354,12 +353,6 @@ impl Picker {
         (self.popup(area).height as usize).saturating_sub(2).max(1)
     }
 
-    /// Problems sorted by optimal length, or by their order in the file again.
-    pub fn toggle_sort(&mut self) {
-        if matches!(self.kind, PickerKind::Problems { .. }) {
-            self.by_length = !self.by_length;
-        }
-    }
     pub fn len(&self) -> usize {
         match &self.kind {
             PickerKind::Presets(e) => e.len(),

@@ -79,6 +79,13 @@ pub fn replay(f: &LogFile, dir: Option<&Path>) -> Result<Replayed, SourceError> 
                 colony.restart(*seed)
             }
             Change::Reference { pinned: false, .. } => {}
+            Change::Map(m) if m.live => {
+                m.apply(&mut problem)
+                    .map_err(|e| f.error_at(&here(&[Step::Field("change")]), e))?;
+                colony
+                    .edit_map(problem.grid())
+                    .map_err(|e| f.error_at(&here(&[Step::Field("change")]), e.to_string()))?;
+            }
             Change::Map(m) => {
                 m.apply(&mut problem)
                     .map_err(|e| f.error_at(&here(&[Step::Field("change")]), e))?;

@@ -1,7 +1,7 @@
 //! `keys.ron`: a user's changes to the default keys, read at start from antlab's
 //! configuration folder (`crate::config_dir`: `$ANTLAB_CONFIG_DIR`, else
 //! `~/.config/antlab` or the platform's; gitui's `key_bindings.ron` is the model). It names only the bindings it changes, by the names
-//! of the README's key table, each with one key or a list (an empty list unbinds):
+//! of the key table of docs/workbench.md, each with one key or a list (an empty list unbinds):
 //!
 //! ```ron
 //! {
@@ -121,7 +121,8 @@ pub fn parse(
                 .map(|b| b.full_name())
                 .collect();
             let hint = if like.is_empty() {
-                "names are scope.name, as in the README's key table (e.g. normal.run)".to_string()
+                "names are scope.name, as in the key table of docs/workbench.md (e.g. normal.run)"
+                    .to_string()
             } else {
                 format!("did you mean {}?", like.join(" or "))
             };
@@ -177,7 +178,7 @@ fn line_col(text: &str, at: usize) -> (usize, usize) {
 }
 
 /// Where `needle` first appears outside a `//` comment.
-fn find(text: &str, needle: &str) -> Option<(usize, usize)> {
+pub(crate) fn find(text: &str, needle: &str) -> Option<(usize, usize)> {
     find_from(text, 0, needle).map(|at| line_col(text, at))
 }
 
@@ -200,7 +201,7 @@ fn find_from(text: &str, from: usize, needle: &str) -> Option<usize> {
 }
 
 /// Where the value `value` of the binding `name` stands (the first after the name).
-fn find_value(text: &str, name: &str, value: &str) -> Option<(usize, usize)> {
+pub(crate) fn find_value(text: &str, name: &str, value: &str) -> Option<(usize, usize)> {
     let at = find_from(text, 0, name)?;
     find_from(text, at + name.len(), value).map(|v| line_col(text, v))
 }
@@ -262,7 +263,7 @@ mod tests {
                 &err,
                 SourceError::At {
                     line: 1,
-                    col: 2,
+                    col: 16,
                     ..
                 }
             ),

@@ -1,6 +1,6 @@
 //! The default key bindings: the one table that key handling, the help, the status-line
-//! hints and the README's key table are derived from (see [`super::Keymap`]). To add a
-//! key, add a row here (and a [`Command`] if it does something new).
+//! hints and the key table of docs/workbench.md are derived from (see [`super::Keymap`]).
+//! To add a key, add a row here (and a [`Command`] if it does something new).
 
 use crate::colony::{Grain, Variant};
 use crate::tui::command::{Answer, Command};
@@ -163,6 +163,7 @@ pub const TABLE: &[Section] = &[
             row("ants", &["a"], Command::Toggle(Overlay::Ants), "ants: walking, dead, the moving one").hint(6, "layers"),
             row("candidates", &["c"], Command::Toggle(Overlay::Candidates), "the moving ant's candidates, chance %").hint(6, "layers"),
             row("baseline", &["o"], Command::CycleBaseline, "cycle a baseline path (A*, JPS, …)").hint(6, "layers"),
+            row("inspect", &["I"], Command::Inspect, "inspect the moving ant's cell / close").hint(8, "inspect"),
             row("zoom", &["z"], Command::Zoom, "zoom: 2 or 1 characters per cell"),
             row("go_to_start", &["["], Command::CentreOn(true), "centre the map on S / on T"),
             row("go_to_target", &["]"], Command::CentreOn(false), "centre the map on S / on T"),
@@ -189,6 +190,7 @@ pub const TABLE: &[Section] = &[
         scope: Scope::Screen,
         rows: &[
             row("edit", &["e"], Command::ToggleEdit, "enter / leave edit mode").hint(1, "edit"),
+            row("live_edits", &["d"], Command::ToggleLiveEdits, "live map edits (keep τ, no restart)").hint(8, "live"),
             row("help", &["?", "f1"], Command::Help, "this help").hint(0, "help"),
             row("messages", &["v"], Command::Messages, "every message so far, in full").hint(9, "messages"),
             row("tuning_log", &["T"], Command::TuningLog, "tuning log: each change, where applied").hint(9, "log"),
@@ -234,8 +236,7 @@ pub const TABLE: &[Section] = &[
             row("last", &["end"], Command::PickerMove(i32::MAX), "by a page, to the first or the last"),
             row("choose", &["enter"], Command::PickerChoose, "open the chosen row").hint(0, "open"),
             row("close", &["esc"], Command::Cancel, "close, choosing nothing").hint(0, "close"),
-            row("filter_delete", &["backspace"], Command::PickerBackspace, "typing filters; this deletes a letter"),
-            row("sort", &["tab"], Command::PickerSort, "sort problems by optimal length, or not").hint(3, "sort"),
+            row("filter_delete", &["backspace"], Command::PickerBackspace, "typing filters (>N <N: by length)"),
             row("export", &["X"], Command::Export, "close it and export (the log too)").hint(2, "export"),
         ],
         notes: &[],

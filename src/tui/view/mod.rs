@@ -6,6 +6,7 @@
 mod ab;
 mod chart;
 pub(crate) mod help;
+pub mod inspector;
 mod legend;
 pub mod map;
 mod marks;
@@ -123,6 +124,11 @@ impl Widget for &Scene<'_> {
         chart::render(self, a.chart, buf);
         params::render(self, a.params, buf);
         status::render(self, a.status, buf);
+        if let Some(what) = self.ui.inspect
+            && !self.ui.mode.is_popup()
+        {
+            inspector::render(self, what, area, buf);
+        }
         match &self.ui.mode {
             Mode::Help { scroll, .. } => help::render(self, *scroll, area, buf),
             Mode::Picker { picker, .. } => picker::render(self, picker, area, buf),
@@ -134,5 +140,12 @@ impl Widget for &Scene<'_> {
 
 /// Draws `scene` (an `&App` is one) into a frame: what the event loop calls.
 pub fn draw<'a>(scene: impl Into<Scene<'a>>, frame: &mut ratatui::Frame) {
-    frame.render_widget(&scene.into(), frame.area());
+    let scene = scene.into();
+    frame.render_widget(&scene, frame.area());
+    // The theme recolours the finished frame, so no view needs to know it; without colour
+    // every frame is drawn as `mono`.
+    match scene.ui.color {
+        true => scene.ui.theme.apply(frame.buffer_mut()),
+        false => super::theme::Theme::MONO.apply(frame.buffer_mut()),
+    }
 }

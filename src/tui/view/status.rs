@@ -77,13 +77,6 @@ fn hints(scene: &Scene, width: usize) -> String {
         let open = scene.keymap().hint_label(Command::PickerChoose);
         all.retain(|(_, label, _)| Some(*label) != open);
     }
-    // Only problems sort (by optimal length).
-    if let Mode::Picker { picker, .. } = &scene.ui.mode
-        && !matches!(picker.kind, crate::tui::mode::PickerKind::Problems { .. })
-    {
-        let sort = scene.keymap().hint_label(Command::PickerSort);
-        all.retain(|(_, label, _)| Some(*label) != sort);
-    }
     // With a reference A pinned, tuning B and comparing it with A is what comes next: the
     // comparison's keys go before the others of the screen and editing the map (which
     // rebuilds both) after them, so that at 80 columns the row shows run, step, tune, the
@@ -172,6 +165,9 @@ fn wrap(text: &str, width: usize) -> Vec<String> {
     out
 }
 
+/// The hint row's mark while live edits are on.
+const LIVE: &str = " LIVE EDITS";
+
 pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
     let (text, style) = match &scene.ui.mode {
         Mode::Question { question, .. } => (
@@ -223,6 +219,16 @@ pub fn render(scene: &Scene, area: Rect, buf: &mut Buffer) {
     if hint_row && lines.len() == 1 && scene.interactive {
         let mut spans = Vec::new();
         let mut room = width.saturating_sub(1);
+        if scene.bench.live_edits() {
+            room = room.saturating_sub(LIVE.chars().count());
+            spans.push(Span::styled(
+                LIVE,
+                paint(
+                    scene,
+                    Style::new().fg(Color::Green).add_modifier(Modifier::BOLD),
+                ),
+            ));
+        }
         if let Some(j) = job {
             room = room.saturating_sub(j.chars().count() + 1);
             spans.push(Span::styled(
