@@ -42,6 +42,8 @@ mod tui_input;
 mod tui_inspector;
 mod tui_live_edits;
 mod tui_panels;
+mod tui_params;
+mod tui_pickers;
 mod tui_presets;
 mod tui_pty;
 mod tui_snapshots;

@@ -40,6 +40,8 @@ pub enum Command {
     OpenPresets,
     OpenMaps,
     Zoom,
+    /// Centres the map on S (true) or on T.
+    CentreOn(bool),
     Toggle(Overlay),
     /// No baseline → A* → … → fewest-turns → none.
     CycleBaseline,
@@ -113,6 +115,10 @@ pub enum Command {
     CloseHelp,
     // A list (a picker, the messages).
     PickerMove(i32),
+    /// By this many pages of the rows the list shows.
+    PickerPage(i32),
+    /// Deletes the filter's last character.
+    PickerBackspace,
     PickerChoose,
     // The prompt.
     PromptSubmit,
