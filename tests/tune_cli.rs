@@ -487,6 +487,70 @@ fn a_pareto_tune_writes_a_front_that_is_mutually_non_dominated_on_the_race_maps(
 }
 
 #[test]
+fn blocks_make_a_group_of_maps_one_block_and_the_check_reports_each_group() {
+    let dir = empty_scratch("tune_cli/blocks");
+    let mut args = tune_args(&dir, "b", "120");
+    args.extend(
+        [
+            "--blocks",
+            "folder",
+            "--maps",
+            "../shared/maps-found/rps_test0_20x20.txt",
+            "--holdout",
+            "maps/maze.txt",
+            "../shared/maps-found/rps_test1_20x20.txt",
+            "--holdout-runs",
+            "2",
+            "--guided-budget",
+            "off",
+            "--json",
+        ]
+        .map(String::from),
+    );
+    let o = antlab(&refs(&args));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let log = String::from_utf8(read(&dir, "b.log")).unwrap();
+    assert!(
+        log.contains("blocks (--blocks folder)")
+            && log.contains("maps (2), ../shared/maps-found (1)"),
+        "{log}"
+    );
+    let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let groups: Vec<(String, String)> = v["per_group"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|g| {
+            (
+                g["set"].as_str().unwrap().to_string(),
+                g["map"].as_str().unwrap().to_string(),
+            )
+        })
+        .collect();
+    let want = [
+        ("race", "maps"),
+        ("race", "../shared/maps-found"),
+        ("holdout", "maps"),
+        ("holdout", "../shared/maps-found"),
+    ]
+    .map(|(a, b)| (a.to_string(), b.to_string()));
+    assert_eq!(groups, want);
+    // A group of one map is that map's own figures.
+    let per_map = v["per_map"].as_array().unwrap();
+    let group = &v["per_group"][1];
+    assert_eq!(
+        group["winner"]["success_rate"],
+        per_map[2]["winner"]["success_rate"]
+    );
+    let gap = |v: &Value| v["base"]["mean_gap_percent"].as_f64();
+    match (gap(group), gap(&per_map[2])) {
+        (Some(a), Some(b)) => assert!((a - b).abs() < 1e-9, "{a} {b}"),
+        (a, b) => assert_eq!(a, b),
+    }
+    assert_eq!(v["per_group"][3]["regression"], per_map[4]["regression"]);
+}
+
+#[test]
 fn a_weighted_tune_ranks_by_the_weighted_sum_and_says_so() {
     let dir = empty_scratch("tune_cli/weighted");
     let mut args = tune_args(&dir, "w", "120");

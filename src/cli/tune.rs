@@ -12,7 +12,8 @@ use antlab::experiment::stats::TrialStats;
 use antlab::experiment::tune::check::{self, MapSet};
 use antlab::experiment::tune::file::RaceFile;
 use antlab::experiment::tune::{
-    self, Bench, Goal, Plan, Space, TuneError, TuneSpec, Tuned, by_map, log, run_each, summarise,
+    self, Bench, Blocks, Goal, Plan, Space, TuneError, TuneSpec, Tuned, by_map, log, run_each,
+    summarise,
 };
 use antlab::experiment::{Problem, output, seeds, table};
 use antlab::preset::Preset;
@@ -67,6 +68,12 @@ pub struct TuneArgs {
     /// and the front as OUT-front.svg)
     #[arg(long, value_name = "GOAL", default_value = "lexicographic", value_parser = Goal::parse)]
     pub objective: Goal,
+    /// The Friedman test's blocks (irace's blockSize): `map` (each map its own, the
+    /// default), N (consecutive groups of N maps in --maps order) or `folder` (a group per
+    /// folder of the map files). Each group weighs the same in every test, so one class of
+    /// maps cannot decide the race; the check reports the holdout maps per group too
+    #[arg(long, value_name = "GROUPS", default_value = "map", value_parser = Blocks::parse)]
+    pub blocks: Blocks,
     /// Maps the race never sees: the winner and the base are run there and compared
     #[arg(long, value_name = "FILE", num_args = 1..)]
     pub holdout: Vec<PathBuf>,
@@ -230,6 +237,7 @@ pub fn run(args: TuneArgs) -> CliResult {
     spec.max_seconds = args.max_seconds_per_run;
     spec.max_slowdown = args.max_slowdown;
     spec.goal = args.objective;
+    spec.blocks = args.blocks;
     for name in &args.initial {
         let (preset, file) =
             antlab::preset::builtin::resolve(name).map_err(|e| bad(format!("--initial {e}")))?;
@@ -406,6 +414,13 @@ fn report(
         checks.extend(check::check_maps(MapSet::Holdout, b, w, &h[1], &h[0]));
     }
     let held = held_results;
+    let groups = (tuned.blocks != Blocks::PerMap).then(|| {
+        let (index, names) = &tuned.groups;
+        let mut of: Vec<String> = index.iter().map(|&g| names[g].clone()).collect();
+        let (h_index, h_names) = tuned.blocks.groups(holdout);
+        of.extend(h_index.iter().map(|&g| h_names[g].clone()));
+        check::by_group(&checks, &of)
+    });
     let changes = log::changes(&tuned.params, &tuned.candidates[0].config, &winner.config);
     // Which parameters mattered, as `antlab race` reads the same file.
     let importance = antlab::experiment::race_analysis::load(race_path).ok();
@@ -431,6 +446,9 @@ fn report(
                 .into();
         }
         v["per_map"] = check::checks_json(&checks);
+        if let Some(g) = &groups {
+            v["per_group"] = check::checks_json(g);
+        }
         v["regressions"] = checks
             .iter()
             .filter(|c| c.regression())
@@ -507,6 +525,9 @@ fn report(
     out += "gap %: mean length of the found paths above A*; time/run: wall clock, as measured; \
 moves/run: ant moves, counted\n";
     out += &format!("\n{}", check::checks_table(base_label, &checks));
+    if let Some(g) = &groups {
+        out += &format!("\n{}", check::groups_table(base_label, g));
+    }
     out += &gaps_text("the winner on the race's maps", &train_gaps);
     out += &gaps_text("the winner on the holdout maps", &held_gaps);
     if let Some(a) = &importance {

@@ -75,7 +75,9 @@ impl MapCheck {
         };
         MapCheck {
             set,
-            paired: paired::paired(base_runs, winner_runs).ok(),
+            paired: paired::paired(base_runs, winner_runs)
+                .ok()
+                .filter(|p| p.seeds > 0),
             base,
             winner,
             worse,
@@ -157,17 +159,36 @@ base and its mean gap is no higher\n",
     out
 }
 
+/// The columns both tables open with: what, the set, both sides' success and gap.
+fn first_columns(what: &str, base_label: &str) -> Vec<String> {
+    vec![
+        what.into(),
+        "set".into(),
+        format!("{base_label} success"),
+        "winner success".into(),
+        format!("{base_label} gap %"),
+        "winner gap %".into(),
+    ]
+}
+
+/// The cells under [`first_columns`].
+fn first_cells(c: &MapCheck) -> Vec<String> {
+    vec![
+        c.winner.map.clone(),
+        c.set.name().into(),
+        percent(c.base.success_rate()),
+        percent(c.winner.success_rate()),
+        num(c.base.mean_gap, 2),
+        num(c.winner.mean_gap, 2),
+    ]
+}
+
 /// The per-map table: both sides' success, gap, turns and cost, the paired length test
 /// and the regression flag.
 pub fn checks_table(base_label: &str, checks: &[MapCheck]) -> String {
     let b = |what: &str| format!("{base_label} {what}");
-    let header = [
-        "map".to_string(),
-        "set".into(),
-        b("success"),
-        "winner success".into(),
-        b("gap %"),
-        "winner gap %".into(),
+    let mut header = first_columns("map", base_label);
+    header.extend([
         b("turns"),
         "winner turns".into(),
         b("moves/run"),
@@ -175,7 +196,7 @@ pub fn checks_table(base_label: &str, checks: &[MapCheck]) -> String {
         "length W/L/T".into(),
         "p".into(),
         "regression".into(),
-    ];
+    ]);
     let header: Vec<&str> = header.iter().map(String::as_str).collect();
     let mut table = Table::new(&header, 2);
     for c in checks {
@@ -186,13 +207,8 @@ pub fn checks_table(base_label: &str, checks: &[MapCheck]) -> String {
                 paired::p_digits(t.p()),
             )
         });
-        table.push(vec![
-            c.winner.map.clone(),
-            c.set.name().into(),
-            percent(c.base.success_rate()),
-            percent(c.winner.success_rate()),
-            num(c.base.mean_gap, 2),
-            num(c.winner.mean_gap, 2),
+        let mut row = first_cells(c);
+        row.extend([
             num(c.base.mean_turns, 2),
             num(c.winner.mean_turns, 2),
             format!("{:.0}", c.base.moves_per_run),
@@ -205,11 +221,64 @@ pub fn checks_table(base_label: &str, checks: &[MapCheck]) -> String {
                 None => String::new(),
             },
         ]);
+        table.push(row);
     }
     format!(
         "the winner against the base, map by map (W/L/T: seeds where the winner's path is \
 shorter / longer / the same, a failure longer than any path; p: two-sided Wilcoxon \
 signed-rank):\n{}",
+        table.render()
+    )
+}
+
+/// The checks pooled per group (`--blocks`): `groups[i]` is the group of `checks[i]`. Each
+/// row: the set, the group, both sides pooled over its maps (success over every run, gap
+/// over every found path) and whether the winner regresses on the pooled figures.
+pub fn by_group(checks: &[MapCheck], groups: &[String]) -> Vec<MapCheck> {
+    let mut keys: Vec<(MapSet, &str)> = Vec::new();
+    for (c, g) in checks.iter().zip(groups) {
+        if !keys.contains(&(c.set, g.as_str())) {
+            keys.push((c.set, g.as_str()));
+        }
+    }
+    keys.into_iter()
+        .map(|(set, g)| {
+            let members: Vec<&MapCheck> = checks
+                .iter()
+                .zip(groups)
+                .filter(|(c, name)| c.set == set && name.as_str() == g)
+                .map(|(c, _)| c)
+                .collect();
+            let pool = |side: fn(&MapCheck) -> &MapResult| {
+                let rows: Vec<MapResult> = members.iter().map(|c| side(c).clone()).collect();
+                MapResult {
+                    map: g.to_string(),
+                    ..MapResult::pooled(&rows)
+                }
+            };
+            MapCheck::of(set, pool(|c| &c.base), pool(|c| &c.winner), &[], &[])
+        })
+        .collect()
+}
+
+/// [`by_group`] as a table.
+pub fn groups_table(base_label: &str, groups: &[MapCheck]) -> String {
+    let mut header = first_columns("group", base_label);
+    header.push("regression".into());
+    let header: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut table = Table::new(&header, 2);
+    for c in groups {
+        let mut row = first_cells(c);
+        row.push(if c.regression() {
+            "REGRESSION".into()
+        } else {
+            String::new()
+        });
+        table.push(row);
+    }
+    format!(
+        "the winner against the base, group by group (--blocks; pooled over the group's \
+maps):\n{}",
         table.render()
     )
 }

@@ -140,6 +140,20 @@ pub fn race_log(t: &Tuned) -> String {
     );
     out += &format!("objective: {}\n", goal_text(&t.goal));
     out += &format!("{RULE}\n{MARKERS}\n");
+    if t.blocks != super::race::Blocks::PerMap {
+        let (index, names) = &t.groups;
+        let sizes: Vec<String> = names
+            .iter()
+            .enumerate()
+            .map(|(g, n)| format!("{n} ({})", index.iter().filter(|&&i| i == g).count()))
+            .collect();
+        out += &format!(
+            "blocks (--blocks {}): a test's block is one round on one group of maps, each \
+group weighing the same: {}\n",
+            t.blocks.text(),
+            sizes.join(", ")
+        );
+    }
     if let Some(s) = t.scorer.max_seconds {
         out += &format!("a run slower than {s} s counts as not found\n");
     }

@@ -52,8 +52,8 @@ pub mod race;
 pub mod space;
 
 pub use race::{
-    Bench, Candidate, Goal, MAX_FRONT, Objective, Origin, RaceRecord, Rules, RunScore, Scorer,
-    TuneError,
+    Bench, Blocks, Candidate, Goal, MAX_FRONT, Objective, Origin, RaceRecord, Rules, RunScore,
+    Scorer, TuneError,
 };
 pub use space::Space;
 
@@ -91,6 +91,8 @@ pub struct TuneSpec {
     pub max_slowdown: Option<f64>,
     /// What the races optimise (`--objective`).
     pub goal: Goal,
+    /// The Friedman test's blocks (`--blocks`).
+    pub blocks: Blocks,
 }
 
 impl TuneSpec {
@@ -105,6 +107,7 @@ impl TuneSpec {
             max_seconds: None,
             max_slowdown: None,
             goal: Goal::Lexicographic,
+            blocks: Blocks::PerMap,
         }
     }
 
@@ -211,6 +214,9 @@ pub struct Tuned {
     pub winner: usize,
     pub runs_used: usize,
     pub goal: Goal,
+    pub blocks: Blocks,
+    /// Each race map's group and the groups' names ([`Blocks::groups`]).
+    pub groups: (Vec<usize>, Vec<String>),
     /// The non-dominated elites, best first ([`Goal::Pareto`]; the winner alone otherwise).
     pub front: Vec<usize>,
     /// Each map's A* length: the gaps' reference.
@@ -266,6 +272,9 @@ pub fn inputs(instances: &[Problem], space: &Space, spec: &TuneSpec) -> Value {
     if spec.goal != Goal::Lexicographic {
         v["objective"] = json!(spec.goal.text());
     }
+    if spec.blocks != Blocks::PerMap {
+        v["blocks"] = json!(spec.blocks.text());
+    }
     v
 }
 
@@ -280,6 +289,7 @@ pub fn tune(bench: &mut Bench<'_>, space: &Space, spec: &TuneSpec) -> Result<Tun
     let plan = Plan::new(spec, d, m)?;
     bench.scorer = spec.scorer();
     bench.goal = spec.goal;
+    bench.groups = spec.blocks.groups(bench.instances).0;
     bench.reference_rounds = plan.first_test_rounds;
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
     rng.set_stream(STREAM);
@@ -424,6 +434,8 @@ pub fn tune(bench: &mut Bench<'_>, space: &Space, spec: &TuneSpec) -> Result<Tun
         winner,
         runs_used: bench.runs_used,
         goal: spec.goal,
+        blocks: spec.blocks,
+        groups: spec.blocks.groups(bench.instances),
         front,
         optima: bench.optima.clone(),
     })

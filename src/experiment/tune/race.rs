@@ -208,6 +208,79 @@ impl Goal {
     }
 }
 
+/// How the maps form the Friedman test's blocks (`--blocks`, irace's blockSize). Each map
+/// its own block by default; with groups, a round's block is a group: a candidate's rank
+/// there is the rank of its mean rank over the group's maps, so each group weighs the same
+/// in the test whatever its number of maps, and one class of maps cannot decide the race.
+/// Every round runs every map, so a candidate has always run on every group before a test.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Blocks {
+    PerMap,
+    /// Consecutive groups of this many maps, in `--maps` order (the last may be smaller).
+    Size(usize),
+    /// One group per folder of the map files.
+    Folder,
+}
+
+impl Blocks {
+    /// `map`, a number of maps per group, or `folder`.
+    pub fn parse(s: &str) -> Result<Blocks, String> {
+        match s.trim() {
+            "map" => Ok(Blocks::PerMap),
+            "folder" => Ok(Blocks::Folder),
+            n => match n.parse::<usize>() {
+                Ok(0) | Err(_) => Err(format!(
+                    "{s:?}: expected map, folder or a number of maps per group (at least 1)"
+                )),
+                Ok(1) => Ok(Blocks::PerMap),
+                Ok(k) => Ok(Blocks::Size(k)),
+            },
+        }
+    }
+
+    /// The text `parse` reads back.
+    pub fn text(&self) -> String {
+        match self {
+            Blocks::PerMap => "map".into(),
+            Blocks::Size(k) => k.to_string(),
+            Blocks::Folder => "folder".into(),
+        }
+    }
+
+    /// Each problem's group (0, 1, … in order of first appearance) and the groups' names.
+    pub fn groups(&self, problems: &[Problem]) -> (Vec<usize>, Vec<String>) {
+        let keys: Vec<String> = problems
+            .iter()
+            .enumerate()
+            .map(|(i, p)| match self {
+                Blocks::PerMap => super::instance_name(p),
+                Blocks::Size(k) => format!(
+                    "maps {}–{}",
+                    i / k * k + 1,
+                    ((i / k + 1) * k).min(problems.len())
+                ),
+                Blocks::Folder => std::path::Path::new(p.name())
+                    .parent()
+                    .map(|d| d.display().to_string())
+                    .filter(|d| !d.is_empty())
+                    .unwrap_or_else(|| ".".into()),
+            })
+            .collect();
+        let mut names: Vec<String> = Vec::new();
+        let index = keys
+            .iter()
+            .map(|k| match names.iter().position(|n| n == k) {
+                Some(i) => i,
+                None => {
+                    names.push(k.clone());
+                    names.len() - 1
+                }
+            })
+            .collect();
+        (index, names)
+    }
+}
+
 /// A run's point in SPEC 7's three objectives: gap above the A* length in percent, turns,
 /// moves (`None` when it found no path, or there is no optimum).
 pub fn run_point(o: &RunOutcome, optimum: Option<f64>) -> Option<[f64; 3]> {
@@ -417,6 +490,8 @@ pub struct Bench<'a> {
     pub reference_rounds: usize,
     /// What the races optimise.
     pub goal: Goal,
+    /// Each map's block group ([`Blocks`]); every map its own when empty.
+    pub groups: Vec<usize>,
     /// Each map's A* length (under its problem's diagonal rule): the gaps' reference.
     pub optima: Vec<Option<f64>>,
     /// The base's mean gap, turns and moves per map over its first rounds, each at least 1:
@@ -439,6 +514,7 @@ impl<'a> Bench<'a> {
             stop_after: None,
             reference_rounds: 1,
             goal: Goal::Lexicographic,
+            groups: Vec::new(),
             optima: instances
                 .iter()
                 .map(|p| crate::experiment::Optimum::of(p, p.diagonal).length)
@@ -790,17 +866,36 @@ impl<'a> Bench<'a> {
         })
     }
 
-    /// Ranks of the `alive` candidates on every block of rounds `0..rounds`.
+    /// Ranks of the `alive` candidates on every block of rounds `0..rounds`: one block per
+    /// round and map, or with groups ([`Blocks`]) per round and group, ranked by the mean of
+    /// the candidates' ranks on the group's maps.
     fn rank_matrix(&self, alive: &[usize], rounds: usize) -> Vec<Vec<f64>> {
         let m = self.instances.len();
+        let map_ranks = |r: usize, map: usize| {
+            let runs: Vec<RunOutcome> = alive
+                .iter()
+                .map(|&c| self.scorer.judge(&self.candidates[c].results[r][map], map))
+                .collect();
+            self.block_ranks(&runs, map)
+        };
+        let groups = self.groups.iter().copied().max().map_or(m, |g| g + 1);
+        if self.groups.len() != m || groups == m {
+            return (0..rounds)
+                .flat_map(|r| (0..m).map(move |map| (r, map)))
+                .map(|(r, map)| map_ranks(r, map))
+                .collect();
+        }
         (0..rounds)
-            .flat_map(|r| (0..m).map(move |map| (r, map)))
-            .map(|(r, map)| {
-                let runs: Vec<RunOutcome> = alive
-                    .iter()
-                    .map(|&c| self.scorer.judge(&self.candidates[c].results[r][map], map))
-                    .collect();
-                self.block_ranks(&runs, map)
+            .flat_map(|r| (0..groups).map(move |g| (r, g)))
+            .map(|(r, g)| {
+                let members: Vec<usize> = (0..m).filter(|&map| self.groups[map] == g).collect();
+                let mut mean = vec![0.0; alive.len()];
+                for &map in &members {
+                    for (sum, rank) in mean.iter_mut().zip(map_ranks(r, map)) {
+                        *sum += rank / members.len() as f64;
+                    }
+                }
+                ranks_by(&mean, |a, b| cmp_len(*a, *b))
             })
             .collect()
     }
@@ -893,6 +988,35 @@ mod tests {
             moves,
             ..o(true, length, turns)
         }
+    }
+
+    #[test]
+    fn blocks_group_maps_by_count_or_folder_and_each_group_weighs_once() {
+        assert_eq!(Blocks::parse("3"), Ok(Blocks::Size(3)));
+        assert_eq!(Blocks::parse("1"), Ok(Blocks::PerMap));
+        assert_eq!(Blocks::parse("folder"), Ok(Blocks::Folder));
+        assert!(Blocks::parse("0").is_err() && Blocks::parse("x").is_err());
+        let instances = [paper20(), paper20(), paper20()];
+        let (index, names) = Blocks::Size(2).groups(&instances);
+        assert_eq!(index, [0, 0, 1]);
+        assert_eq!(names, ["maps 1–2", "maps 3–3"]);
+        assert_eq!(Blocks::Folder.groups(&instances).0, [0, 0, 0]);
+        // Two maps where #1 beats #0, one where #0 beats #1: per map #1 ranks first on two
+        // blocks of three; grouped (the first two as one group) the two groups cancel out.
+        let mut bench = Bench::new(&instances, 1, Control::none());
+        for (z, lengths) in [(400.0, [40.0, 40.0, 30.0]), (500.0, [35.0, 35.0, 35.0])] {
+            let mut c = small("aco3");
+            c.params.z = z;
+            let id = bench.add(c, Origin::Uniform, 1, Vec::new()).unwrap();
+            bench.candidates[id].results = vec![lengths.map(|l| o(true, l, 5)).to_vec()];
+        }
+        let per_map = bench.rank_matrix(&[0, 1], 1);
+        assert_eq!(per_map, [vec![2.0, 1.0], vec![2.0, 1.0], vec![1.0, 2.0]]);
+        bench.groups = index;
+        assert_eq!(
+            bench.rank_matrix(&[0, 1], 1),
+            [vec![2.0, 1.0], vec![1.0, 2.0]]
+        );
     }
 
     #[test]
