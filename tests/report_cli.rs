@@ -118,6 +118,30 @@ fn report_files_are_complete_parse_and_do_not_depend_on_threads() {
     )
     .unwrap();
     assert!(index.contains("Complete: 206 colony runs."), "{index}");
+    // Figures name a map by its file stem, and the convergence figure draws A* as a line.
+    let text = |name: &str| {
+        String::from_utf8(
+            one[names.iter().position(|n| *n == name).unwrap()]
+                .1
+                .clone(),
+        )
+        .unwrap()
+    };
+    let convergence = text("paper20-convergence.svg");
+    assert!(
+        convergence.contains("<title>Convergence on paper20 (3 runs per preset)</title>"),
+        "{convergence}"
+    );
+    assert!(convergence.contains(">A* length 33.3137<"), "{convergence}");
+    assert!(convergence.contains("path length (cells)"));
+    for name in [
+        "paper20-convergence.svg",
+        "paper20-paths.svg",
+        "sensitivity-a.svg",
+    ] {
+        assert!(!text(name).contains("maps/"), "{name} names a path");
+    }
+    assert!(text("paper20-paths.svg").contains("Best paths on paper20"));
     the_report_opens_with_how_it_differs_from_the_paper(&index, &one);
     assert!(index.contains(&format!("`antlab report --maps maps/paper20.txt maps/u-trap.txt --presets aco,aco1,aco2,aco3,msaaco --reference msaaco --runs 3 --sweep-runs 2 --seed 1 --set ants=8 --set iterations=10 --out {out_s}`")), "{index}");
     assert!(index.contains("Not run: w_hmax = 0.1"), "{index}");
@@ -130,6 +154,49 @@ fn report_files_are_complete_parse_and_do_not_depend_on_threads() {
         serde_json::from_slice(&std::fs::read(out.join("timing.json")).unwrap()).unwrap();
     assert_eq!(timing["threads"], 2);
     assert!(timing["wall_seconds"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn report_y_gap_plots_convergence_as_the_gap_above_astar() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("g");
+    let out_s = out.display().to_string();
+    let mut args = vec![
+        "report",
+        "--maps",
+        "maps/paper20.txt",
+        "--presets",
+        "aco1,msaaco",
+        "--runs",
+        "2",
+        "--sweep-runs",
+        "1",
+        "--y",
+        "gap",
+        "--out",
+        &out_s,
+    ];
+    args.extend(TINY);
+    ok(antlab_in(root(), "2", &args));
+    let svg = std::fs::read_to_string(out.join("paper20-convergence.svg")).unwrap();
+    assert!(svg.contains("gap above A* (%)"), "{svg}");
+    assert!(svg.contains(">A* length 33.3137<"), "{svg}");
+    let index = std::fs::read_to_string(out.join("index.md")).unwrap();
+    assert!(index.contains("--y gap --out"), "{index}");
+    let bad = antlab_in(
+        root(),
+        "1",
+        &[
+            "report",
+            "--maps",
+            "maps/paper20.txt",
+            "--y",
+            "cost",
+            "--out",
+            &out_s,
+        ],
+    );
+    assert_eq!(bad.status.code(), Some(2));
 }
 
 /// The first section says how the runs differ from the paper; for the shipped paper20 it

@@ -5,7 +5,7 @@
 use super::common::{check_output_dir, check_runs, contenders};
 use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit_err};
-use antlab::experiment::report::{self, ReportSpec, job_count, paper_sensitivity};
+use antlab::experiment::report::{self, ReportSpec, YAxis, job_count, paper_sensitivity};
 use antlab::grid::{Endpoints, ProblemSpec};
 use clap::Args;
 use std::path::PathBuf;
@@ -53,6 +53,10 @@ pub struct ReportArgs {
     /// The folder to write the report into (created if needed)
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// The convergence figures' y axis: `length` (the best length so far) or `gap` (its gap
+    /// above the A* length in percent, for variants that crowd near the optimum)
+    #[arg(long, value_name = "AXIS", default_value = "length", value_parser = YAxis::parse)]
+    pub y: YAxis,
     #[command(flatten)]
     pub shard: super::shard::ShardArg,
 }
@@ -119,6 +123,9 @@ pub fn run_with(args: ReportArgs, source: &Source<'_>) -> CliResult {
     for s in &args.set {
         words.extend(["--set".into(), s.clone()]);
     }
+    if args.y == YAxis::Gap {
+        words.extend(["--y".into(), "gap".into()]);
+    }
     words.extend(["--out".into(), args.out.display().to_string()]);
     let spec = ReportSpec {
         maps,
@@ -134,6 +141,7 @@ pub fn run_with(args: ReportArgs, source: &Source<'_>) -> CliResult {
             .collect::<Vec<_>>()
             .join(" "),
         sets: args.set.clone(),
+        y: args.y,
     };
     let total = job_count(&spec);
     let clock = Instant::now();

@@ -44,6 +44,43 @@ pub struct ReportSpec {
     pub command: String,
     /// The `--set` overrides applied to every preset (the difference section lists them).
     pub sets: Vec<String>,
+    /// The convergence figures' y axis (`--y`).
+    pub y: YAxis,
+}
+
+/// What the convergence figures plot (`report --y`): the best length so far, or its gap
+/// above the A* length in percent — when the variants crowd within a few percent of the
+/// optimum, the length axis draws them as one line at the bottom.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum YAxis {
+    #[default]
+    Length,
+    Gap,
+}
+
+impl YAxis {
+    /// `length` or `gap`.
+    pub fn parse(s: &str) -> Result<YAxis, String> {
+        match s.trim() {
+            "length" => Ok(YAxis::Length),
+            "gap" => Ok(YAxis::Gap),
+            other => Err(format!("{other:?}: expected length or gap")),
+        }
+    }
+}
+
+/// How a figure names a map: the file's stem (`paper30`), with the scenario's problem
+/// number for a MovingAI one (`room-32-32-4 #3`) — not the path it was given, which would
+/// end up in a paper's legend.
+pub fn figure_name(p: &Problem) -> String {
+    let stem = std::path::Path::new(p.name()).file_stem().map_or_else(
+        || p.name().to_string(),
+        |s| s.to_string_lossy().into_owned(),
+    );
+    match &p.source.scenario {
+        Some(s) => format!("{stem} #{}", s.index),
+        None => stem,
+    }
 }
 
 /// Section 3.6's ranges: a over [1, 9] by 1; w_hmax, w_hmin, q0_initial and ρ over
@@ -408,7 +445,7 @@ impl Report {
             files.push((format!("{slug}-convergence.csv"), curves_csv(m)));
             files.push((
                 format!("{slug}-convergence.svg"),
-                chart::svg(&convergence_chart(p, m, self.spec.runs)),
+                chart::svg(&convergence_chart(p, m, self.spec.runs, self.spec.y)),
             ));
             files.push((format!("{slug}-paths.json"), pretty(&paths_json(p, m))));
             files.push((format!("{slug}-paths.svg"), paths_svg(p, m)));
@@ -431,12 +468,7 @@ impl Report {
     }
 
     fn sensitivity_svg(&self, s: &Sensitivity) -> String {
-        let names: Vec<String> = self
-            .spec
-            .maps
-            .iter()
-            .map(|p| p.name().to_string())
-            .collect();
+        let names: Vec<String> = self.spec.maps.iter().map(figure_name).collect();
         let pairs: Vec<(&str, &Sweep)> = names.iter().map(String::as_str).zip(&s.sweeps).collect();
         let reference = &self.spec.contenders[self.spec.reference].name;
         let mut c = super::plot::sweeps_chart(
@@ -980,9 +1012,21 @@ fn curves_csv(m: &MapResult) -> String {
     out
 }
 
-/// Figs. 15 and 18: best length so far per iteration, one line per preset, ± std band.
-fn convergence_chart(p: &Problem, m: &MapResult, runs: usize) -> Chart {
-    let series = m
+/// Figs. 15 and 18: best length so far per iteration, one line per preset, ± std band;
+/// the A* length as a line, and each exact guided optimum that lies above it (no colony of
+/// that guidance can go below it). With [`YAxis::Gap`] every value is a gap above A* in
+/// percent.
+fn convergence_chart(p: &Problem, m: &MapResult, runs: usize, y: YAxis) -> Chart {
+    let optimum = m.comparison.optimum.length;
+    let scale = |v: f64| match (y, optimum) {
+        (YAxis::Gap, Some(a)) if a > 0.0 => (v - a) / a * 100.0,
+        _ => v,
+    };
+    let spread_scale = |v: f64| match (y, optimum) {
+        (YAxis::Gap, Some(a)) if a > 0.0 => v / a * 100.0,
+        _ => v,
+    };
+    let mut series: Vec<Series> = m
         .comparison
         .colonies
         .iter()
@@ -993,29 +1037,59 @@ fn convergence_chart(p: &Problem, m: &MapResult, runs: usize) -> Chart {
                 .map(|p| {
                     p.mean_std.map(|(mean, std)| Point {
                         x: p.iteration as f64,
-                        y: mean,
-                        spread: Some(std),
+                        y: scale(mean),
+                        spread: Some(spread_scale(std)),
                     })
                 })
                 .collect(),
         })
         .collect();
+    let iterations = series.iter().map(|s| s.points.len()).max().unwrap_or(0);
+    let level = |name: String, v: f64| Series {
+        name,
+        points: (1..=iterations)
+            .map(|k| {
+                Some(Point {
+                    x: k as f64,
+                    y: scale(v),
+                    spread: None,
+                })
+            })
+            .collect(),
+    };
+    if let Some(a) = optimum.filter(|_| iterations > 0) {
+        series.push(level(format!("A* length {a:.4}"), a));
+        let mut guided: Vec<f64> = Vec::new();
+        for r in &m.comparison.colonies {
+            let walk = r.guided.as_ref().filter(|g| g.optimum.outcome.is_exact());
+            if let Some(w) = walk.and_then(|g| g.optimum.outcome.walk()) {
+                let l = w.length;
+                if l > a + 1e-9 && !guided.iter().any(|g| (g - l).abs() <= 1e-9) {
+                    guided.push(l);
+                    series.push(level(format!("guided optimum {l:.4} ({})", r.name), l));
+                }
+            }
+        }
+    }
+    let (panel_title, y_label) = match y {
+        YAxis::Length => ("best length so far", "path length (cells)"),
+        YAxis::Gap => ("best length so far, above A*", "gap above A* (%)"),
+    };
     Chart {
-        title: format!("Convergence on {} ({runs} runs per preset)", p.name()),
+        title: format!("Convergence on {} ({runs} runs per preset)", figure_name(p)),
         panels: vec![Panel {
-            title: "best length so far".into(),
+            title: panel_title.into(),
             x_label: "iteration k".into(),
-            y_label: "path length (cells)".into(),
+            y_label: y_label.into(),
             series,
             spread: Spread::Band,
         }],
         caption: Some(format!(
             "line: mean over the runs that had found a path by iteration k; band: ± 1 \
 population std{}",
-            m.comparison
-                .optimum
-                .length
-                .map_or(String::new(), |l| format!("; A* length {l:.4}"))
+            optimum.map_or(String::new(), |l| format!(
+                "; flat lines: the A* length {l:.4} and any exact guided optimum above it"
+            ))
         )),
     }
 }
@@ -1056,7 +1130,7 @@ fn paths_svg(p: &Problem, m: &MapResult) -> String {
         });
     }
     crate::figure::map::svg(&MapFigure {
-        title: format!("Best paths on {}", p.name()),
+        title: format!("Best paths on {}", figure_name(p)),
         grid: p.grid(),
         start: p.start,
         target: p.target,
