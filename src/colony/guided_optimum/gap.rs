@@ -31,6 +31,10 @@ fn pct(x: f64) -> String {
     format!("{x:.2} %")
 }
 
+/// A bound's range of the structural gap wider than this share of the whole gap is shown
+/// as unknown rather than as a range.
+pub const LOOSE: f64 = 0.5;
+
 /// Splits a colony's gap to A* (`astar`, the shortest length; > 0) using the guided optimum
 /// (`None` when it was not computed) — e.g. "3.73 % above A*, all of it structural (guided
 /// optimum 39.3137)" or "1.20 % above A*, 0 % structural: a search gap". A colony below the
@@ -122,12 +126,22 @@ pub fn gap_split(astar: f64, guided: Option<&GuidedOutcome>, colony: Option<f64>
                 let hi = rel(ub).max(lo);
                 split.structural = Some([lo, hi]);
                 split.search = Some([total - hi, total - lo]);
-                format!(
-                    "{above}, {} to {} structural (guided optimum between {lb:.4} and \
-                     {ub:.4}: its budget ran out)",
-                    pct(lo),
-                    pct(hi)
-                )
+                // A range over more than half the gap ("4.32 % to 1659.91 %") says nothing
+                // about which part dominates: the text says so instead of printing it (the
+                // bounds stay in `structural` and `search`).
+                if hi - lo > LOOSE * total {
+                    format!(
+                        "{above}, structural share unknown (search ran out: the guided \
+                         optimum is at least {lb:.4}, its budget ran out before settling it)"
+                    )
+                } else {
+                    format!(
+                        "{above}, {} to {} structural (guided optimum between {lb:.4} and \
+                         {ub:.4}: its budget ran out)",
+                        pct(lo),
+                        pct(hi)
+                    )
+                }
             }
         }
     };
@@ -214,6 +228,15 @@ mod tests {
             "6.67 % above A*, 3.33 % to 6.67 % structural (guided optimum between 155.0000 \
              and 160.0000: its budget ran out)"
         );
+        // The bound far below the colony's length: the split is unknown, not a range.
+        let loose = gap_split(150.0, Some(&bound), Some(300.0));
+        assert_eq!(
+            loose.to_string(),
+            "100.00 % above A*, structural share unknown (search ran out: the guided \
+             optimum is at least 155.0000, its budget ran out before settling it)"
+        );
+        let [lo, hi] = loose.structural.unwrap();
+        assert!(lo < 4.0 && hi == 100.0, "{lo} {hi}");
         assert_eq!(
             gap_split(150.0, Some(&bound), None).to_string(),
             "no path found; the guided optimum is at least 155.0000 (its budget ran out \
