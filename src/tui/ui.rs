@@ -9,6 +9,7 @@
 use super::action::Speed;
 use super::jobs::Running;
 use super::mode::{Mode, Picker, PickerKind, Prompt, PromptKind, Question};
+use super::model::inspector::Inspect;
 pub use super::overlay::{Overlay, Overlays};
 pub use super::viewport::View;
 use crate::grid::Pos;
@@ -65,10 +66,15 @@ pub struct Ui {
     pub size: (u16, u16),
     /// Colour on (off with NO_COLOR): glyphs carry all meaning, colour only helps.
     pub color: bool,
+    /// What the drawn colours look like (`dark`, `light`, `mono`, or theme.ron's); off
+    /// colour draws as `mono`.
+    pub theme: super::theme::Theme,
     /// False for a frame printed by `antlab render`: no key hints.
     pub interactive: bool,
     /// The mouse is captured (clicks paint); off, the terminal selects text.
     pub mouse: bool,
+    /// The inspector, when open (over the map; the keys act as without it).
+    pub inspect: Option<Inspect>,
     pub quit: bool,
 }
 
@@ -91,8 +97,10 @@ impl Ui {
             jobs: Vec::new(),
             size: (120, 40),
             color: true,
+            theme: super::theme::Theme::dark(),
             interactive: true,
             mouse: true,
+            inspect: None,
             quit: false,
         }
     }

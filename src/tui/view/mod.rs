@@ -6,6 +6,7 @@
 mod ab;
 mod chart;
 pub(crate) mod help;
+pub mod inspector;
 mod legend;
 pub mod map;
 mod marks;
@@ -61,6 +62,33 @@ pub(crate) fn fit_end(text: &str, room: usize) -> String {
     out
 }
 
+/// `text` in lines of at most `width` characters, broken at spaces (a word longer than a
+/// line is broken where it must): the whole text, however many lines it takes.
+pub(crate) fn wrap_whole(text: &str, width: usize) -> Vec<String> {
+    let width = width.max(1);
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in text.split(' ') {
+        let mut word: Vec<char> = word.chars().collect();
+        let n = line.chars().count();
+        if n > 0 && n + 1 + word.len() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        // A word that fits no line: as much as the line holds, the rest on the next.
+        while line.chars().count() + word.len() > width {
+            let room = width - line.chars().count();
+            line.extend(word.drain(..room));
+            lines.push(std::mem::take(&mut line));
+        }
+        line.extend(word);
+    }
+    lines.push(line);
+    lines
+}
+
 /// Like [`fit_end`] but keeps the end (a path's file name): `…/presets/my.ron`.
 pub(crate) fn fit_start(text: &str, room: usize) -> String {
     let n = text.chars().count();
@@ -111,6 +139,11 @@ impl Widget for &Scene<'_> {
         chart::render(self, a.chart, buf);
         params::render(self, a.params, buf);
         status::render(self, a.status, buf);
+        if let Some(what) = self.ui.inspect
+            && !self.ui.mode.is_popup()
+        {
+            inspector::render(self, what, area, buf);
+        }
         match &self.ui.mode {
             Mode::Help { scroll, .. } => help::render(self, *scroll, area, buf),
             Mode::Picker { picker, .. } => picker::render(self, picker, area, buf),
@@ -122,5 +155,12 @@ impl Widget for &Scene<'_> {
 
 /// Draws `scene` (an `&App` is one) into a frame: what the event loop calls.
 pub fn draw<'a>(scene: impl Into<Scene<'a>>, frame: &mut ratatui::Frame) {
-    frame.render_widget(&scene.into(), frame.area());
+    let scene = scene.into();
+    frame.render_widget(&scene, frame.area());
+    // The theme recolours the finished frame, so no view needs to know it; without colour
+    // every frame is drawn as `mono`.
+    match scene.ui.color {
+        true => scene.ui.theme.apply(frame.buffer_mut()),
+        false => super::theme::Theme::MONO.apply(frame.buffer_mut()),
+    }
 }
