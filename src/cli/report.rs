@@ -5,11 +5,9 @@
 use super::common::{check_output_dir, check_runs, contenders};
 use super::shard::{Source, campaign};
 use super::{CliResult, bad, emit_err};
-<<<<<<< HEAD
-use antlab::experiment::report::{self, ReportSpec, YAxis, job_count, paper_sensitivity};
-=======
-use antlab::experiment::report::{self, ReportSpec, job_count, paper_grids, paper_sensitivity};
->>>>>>> main
+use antlab::experiment::report::{
+    self, ReportSpec, YAxis, job_count, paper_grids, paper_sensitivity,
+};
 use antlab::grid::{Endpoints, ProblemSpec};
 use clap::Args;
 use std::path::PathBuf;
