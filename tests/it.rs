@@ -41,6 +41,7 @@ mod tui_guided;
 mod tui_input;
 mod tui_inspector;
 mod tui_live_edits;
+mod tui_palette;
 mod tui_panels;
 mod tui_presets;
 mod tui_pty;

@@ -438,7 +438,7 @@ impl App {
             Some(Command::TestPanic) if !self.test_panic => None,
             Some(c) => Some(Action::Command(c)),
             None => match &self.ui.mode {
-                Mode::Prompt { .. } => key.typed_char().map(Action::Type),
+                Mode::Prompt { .. } | Mode::Palette { .. } => key.typed_char().map(Action::Type),
                 Mode::Help { .. } => Some(Action::Command(Command::CloseHelp)),
                 Mode::Verdict { .. } => Some(Action::Command(Command::CloseVerdict)),
                 _ => None,
@@ -562,7 +562,10 @@ impl App {
         let refresh = !matches!(action, Action::Set(_) | Action::Warn(_));
         match action {
             Action::Command(c) => self.command(c),
-            Action::Type(c) => self.ui.edit_prompt(|t| t.push(c)),
+            Action::Type(c) => {
+                self.ui.edit_prompt(|t| t.push(c));
+                self.ui.edit_query(|q| q.push(c));
+            }
             Action::Tick => self.tick(),
             Action::Pointer(p) => self.pointer(p),
             Action::Resize(w, h) => {
@@ -785,6 +788,35 @@ impl App {
             }),
             Command::PromptClear => self.ui.edit_prompt(String::clear),
             Command::Answer(a) => self.answer(a),
+            Command::Palette => self.ui.open_palette(),
+            Command::PaletteMove(d) => {
+                let n = match &self.ui.mode {
+                    Mode::Palette { palette, back } => {
+                        super::palette::shown(&self.keymap, *back, &palette.query).len()
+                    }
+                    _ => 0,
+                };
+                self.ui.move_palette(d, n);
+            }
+            Command::PaletteBackspace => self.ui.edit_query(|q| {
+                q.pop();
+            }),
+            Command::PaletteRun => self.run_palette(),
+        }
+    }
+
+    /// Runs the palette's chosen action as its key would, from the mode under the palette.
+    fn run_palette(&mut self) {
+        let Mode::Palette { palette, back } = &self.ui.mode else {
+            return;
+        };
+        let chosen = super::palette::shown(&self.keymap, *back, &palette.query)
+            .get(palette.selected)
+            .map(|b| b.command);
+        self.ui.close_popup();
+        match chosen {
+            Some(c) => self.command(c),
+            None => self.ui.say("no action matches"),
         }
     }
 
@@ -1380,7 +1412,9 @@ impl App {
                 self.ui.close_popup();
                 self.ui.say("cancelled");
             }
-            Mode::Help { .. } | Mode::Verdict { .. } => self.ui.close_popup(),
+            Mode::Help { .. } | Mode::Verdict { .. } | Mode::Palette { .. } => {
+                self.ui.close_popup()
+            }
             Mode::Edit | Mode::Normal if self.ui.inspect.is_some() => self.ui.inspect = None,
             Mode::Edit => self.toggle_edit(),
             Mode::Normal => {

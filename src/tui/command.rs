@@ -120,4 +120,9 @@ pub enum Command {
     PromptClear,
     // A question.
     Answer(Answer),
+    // The palette: open it, move the choice, delete a typed character, run the choice.
+    Palette,
+    PaletteMove(i32),
+    PaletteBackspace,
+    PaletteRun,
 }

@@ -37,6 +37,7 @@ pub mod mode;
 pub mod model;
 mod mouse;
 pub mod overlay;
+pub mod palette;
 pub mod svg;
 pub mod theme;
 pub mod ui;

@@ -30,6 +30,16 @@ pub enum Mode {
     Picker { picker: Picker, back: Base },
     /// The verdict of B against A over many seeds (the table of [`crate::tui::verdict`]).
     Verdict { back: Base },
+    /// Every action by name, filtered by what is typed (`:`).
+    Palette { palette: Palette, back: Base },
+}
+
+/// The palette's state (see [`crate::tui::palette`]): what is typed, and the chosen row
+/// among the actions it matches.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Palette {
+    pub query: String,
+    pub selected: usize,
 }
 
 impl Mode {
@@ -42,7 +52,8 @@ impl Mode {
             | Mode::Prompt { back, .. }
             | Mode::Question { back, .. }
             | Mode::Picker { back, .. }
-            | Mode::Verdict { back } => *back,
+            | Mode::Verdict { back }
+            | Mode::Palette { back, .. } => *back,
         }
     }
 

@@ -34,6 +34,8 @@ pub enum Scope {
     Question,
     /// The verdict table.
     Verdict,
+    /// The palette: every action by name.
+    Palette,
 }
 
 impl Scope {
@@ -47,11 +49,12 @@ impl Scope {
             Mode::Question { .. } => Scope::Question,
             Mode::Picker { .. } => Scope::Picker,
             Mode::Verdict { .. } => Scope::Verdict,
+            Mode::Palette { .. } => Scope::Palette,
         }
     }
 
     /// The scopes of the modes a user can be in.
-    pub const MODES: [Scope; 7] = [
+    pub const MODES: [Scope; 8] = [
         Scope::Normal,
         Scope::Edit,
         Scope::Help,
@@ -59,6 +62,7 @@ impl Scope {
         Scope::Prompt,
         Scope::Question,
         Scope::Verdict,
+        Scope::Palette,
     ];
 
     /// The scopes whose bindings act in this one's mode, in the order they are looked up.
@@ -73,6 +77,7 @@ impl Scope {
             Scope::Prompt => &[Scope::Global, Scope::Prompt],
             Scope::Question => &[Scope::Global, Scope::Question],
             Scope::Verdict => &[Scope::Global, Scope::Verdict],
+            Scope::Palette => &[Scope::Global, Scope::Palette],
         }
     }
 
@@ -88,6 +93,7 @@ impl Scope {
             Scope::Prompt => "prompt",
             Scope::Question => "question",
             Scope::Verdict => "verdict",
+            Scope::Palette => "palette",
         }
     }
 
@@ -103,13 +109,14 @@ impl Scope {
             Scope::Prompt => "a prompt",
             Scope::Question => "a question",
             Scope::Verdict => "the verdict",
+            Scope::Palette => "the palette",
         }
     }
 
     /// A mode where characters are typed as text: a binding of a bare character there (or
     /// in [`Scope::Global`], which acts there too) would take that character away.
     fn takes_text(self) -> bool {
-        matches!(self, Scope::Global | Scope::Prompt)
+        matches!(self, Scope::Global | Scope::Prompt | Scope::Palette)
     }
 }
 

@@ -190,6 +190,7 @@ pub const TABLE: &[Section] = &[
             row("edit", &["e"], Command::ToggleEdit, "enter / leave edit mode").hint(1, "edit"),
             row("live_edits", &["d"], Command::ToggleLiveEdits, "live map edits (keep τ, no restart)").hint(8, "live"),
             row("help", &["?", "f1"], Command::Help, "this help").hint(0, "help"),
+            row("palette", &[":"], Command::Palette, "find an action by name, Enter runs it"),
             row("messages", &["v"], Command::Messages, "every message so far, in full").hint(9, "messages"),
             row("tuning_log", &["T"], Command::TuningLog, "tuning log: each change, where applied").hint(9, "log"),
             row("mouse", &["Y"], Command::MouseCapture, "free the mouse to select and copy text").hint(9, "mouse"),
@@ -246,6 +247,22 @@ pub const TABLE: &[Section] = &[
             row("cancel", &["esc"], Command::Cancel, "cancel").hint(0, "cancel"),
             row("backspace", &["backspace"], Command::PromptBackspace, "delete a character").hint(1, "delete"),
             row("clear", &["ctrl-u"], Command::PromptClear, "clear the line").hint(2, "clear"),
+        ],
+        notes: &[],
+    },
+    // The palette's own keys are not in the help (which must fit 160×50 at once): the
+    // screen's `:` line names them, and the palette's status line shows them.
+    Section {
+        title: "The palette (:)",
+        scope: Scope::Palette,
+        rows: &[
+            row("up", &["up"], Command::PaletteMove(-1), "").hint(1, "choose"),
+            row("down", &["down"], Command::PaletteMove(1), "").hint(1, "choose"),
+            row("page_up", &["pgup"], Command::PaletteMove(-10), ""),
+            row("page_down", &["pgdn"], Command::PaletteMove(10), ""),
+            row("run", &["enter"], Command::PaletteRun, "").hint(0, "run"),
+            row("backspace", &["backspace"], Command::PaletteBackspace, "").hint(2, "delete"),
+            row("close", &["esc"], Command::Cancel, "").hint(0, "close"),
         ],
         notes: &[],
     },

@@ -10,6 +10,7 @@ pub mod inspector;
 mod legend;
 pub mod map;
 mod marks;
+mod palette;
 mod params;
 mod picker;
 mod scene;
@@ -148,6 +149,7 @@ impl Widget for &Scene<'_> {
             Mode::Help { scroll, .. } => help::render(self, *scroll, area, buf),
             Mode::Picker { picker, .. } => picker::render(self, picker, area, buf),
             Mode::Verdict { .. } => verdict::render(self, area, buf),
+            Mode::Palette { palette, back } => palette::render(self, palette, *back, area, buf),
             _ => {}
         }
     }
