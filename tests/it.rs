@@ -38,6 +38,7 @@ mod tui_e2e;
 mod tui_files;
 mod tui_guided;
 mod tui_input;
+mod tui_landscape;
 mod tui_panels;
 mod tui_presets;
 mod tui_pty;

@@ -23,6 +23,8 @@ use super::mode::{Listing, Mode, PickerKind, PresetEntry, Prompt, PromptKind, Qu
 use super::model::baselines::Baselines;
 use super::model::bench::{self, Bench, Deaths};
 use super::model::guided::Guided;
+use super::model::landscape::{LANDSCAPE_JOB, LandscapeInputs};
+use super::model::landscape_view::LandscapeView;
 use super::model::log::Log;
 use super::model::preset::{LoadedPreset, transitions};
 use super::model::reference::MapView;
@@ -92,6 +94,7 @@ pub struct App {
     bench: Bench,
     preset: LoadedPreset,
     guided: Guided,
+    landscape: LandscapeView,
     keymap: Keymap,
     outbox: Outbox,
     /// Where the export key writes.
@@ -131,6 +134,7 @@ impl App {
             preset: LoadedPreset::new(&preset, preset_path),
             workspace,
             guided: Guided::default(),
+            landscape: LandscapeView::default(),
             keymap: Keymap::defaults(),
             outbox: Outbox::default(),
             export_dir: PathBuf::from(export::EXPORT_DIR),
@@ -175,6 +179,7 @@ impl App {
             bench: &self.bench,
             preset: &self.preset,
             guided: &self.guided,
+            landscape: &self.landscape,
             keymap: &self.keymap,
             ui: &self.ui,
             message: Cow::Borrowed(&self.ui.message),
@@ -316,6 +321,16 @@ impl App {
     /// The last verdict that finished.
     pub fn last_verdict(&self) -> Option<&VerdictResult> {
         self.bench.reference().last_verdict()
+    }
+
+    /// The landscape view's state (its last grid, cursor and metric).
+    pub fn landscape(&self) -> &LandscapeView {
+        &self.landscape
+    }
+
+    /// A landscape is being computed.
+    pub fn landscape_running(&self) -> bool {
+        job_running(&self.ui, LANDSCAPE_JOB)
     }
 
     /// The guided optimum of the setting in force, once computed (and the A* length).
@@ -740,6 +755,14 @@ impl App {
             Command::CycleMapView => self.bench.reference_mut().cycle_view(cx!(self)),
             Command::Verdict => self.verdict(),
             Command::VerdictSeeds => self.bench.reference().ask_seeds(cx!(self)),
+            Command::Landscape => {
+                let first = self.selected_spec();
+                self.landscape.ask_second(first, cx!(self));
+            }
+            Command::LandscapeMove(dx, dy) => self.landscape.move_cursor(dx, dy),
+            Command::LandscapeMetric => self.landscape.cycle_metric(cx!(self)),
+            Command::LandscapeApply => self.landscape_apply(),
+            Command::LandscapeSeeds => self.landscape.ask_seeds(cx!(self)),
             Command::MoveCursor(dr, dc) => {
                 let p = self.workspace.moved(cursor, dr, dc);
                 self.ui.editor.cursor = p;
@@ -1002,6 +1025,37 @@ impl App {
         self.bench
             .reference_mut()
             .verdict(inputs, || ws.problem(diagonal), cx);
+    }
+
+    /// The landscape of the selected parameter × `second` around the live settings.
+    fn open_landscape(&mut self, first: &str, second: &str) {
+        let (Some(x), Some(y)) = (
+            crate::colony::registry::find(first),
+            crate::colony::registry::find(second),
+        ) else {
+            return;
+        };
+        self.sync();
+        let live = self.bench.config();
+        let inputs = LandscapeInputs::around(
+            (self.workspace.name(), self.baselines.generation()),
+            live,
+            (x, y),
+            self.bench.seed(),
+            self.landscape.seeds(),
+        );
+        let diagonal = live.params.diagonal;
+        let ws = &self.workspace;
+        let cx = cx!(self);
+        self.landscape.start(inputs, || ws.problem(diagonal), cx);
+    }
+
+    /// Enter in the landscape: B takes the cursor cell's two values (one log entry).
+    fn landscape_apply(&mut self) {
+        match self.landscape.cursor_config(self.bench.config()) {
+            Ok((next, what)) => self.apply_config(next, &what),
+            Err(why) => self.ui.warn(format!("not set: {why}")),
+        }
     }
 
     // ----- running ------------------------------------------------------------------
@@ -1308,6 +1362,14 @@ impl App {
                 self.ui.say("cancelled");
             }
             Mode::Help { .. } | Mode::Verdict { .. } => self.ui.close_popup(),
+            Mode::Landscape { .. } => {
+                self.ui.close_popup();
+                if self.landscape_running() {
+                    cx!(self).cancel_jobs_named(LANDSCAPE_JOB);
+                    self.landscape.stopped();
+                    self.ui.say(format!("cancelling: {LANDSCAPE_JOB}"));
+                }
+            }
             Mode::Edit => self.toggle_edit(),
             Mode::Normal => {
                 if let Some(what) = cx!(self).cancel_newest_job() {
@@ -1353,6 +1415,7 @@ impl App {
             PromptKind::VerdictSeeds => {
                 self.bench.reference_mut().set_seeds(text.trim(), cx!(self))
             }
+            PromptKind::LandscapeSeeds => self.landscape.set_seeds(text.trim(), cx!(self)),
             PromptKind::GoToIteration => match text.trim().parse::<usize>() {
                 Ok(k) => self.go_to_iteration(k),
                 Err(_) => self.ui.warn(format!(
@@ -1415,6 +1478,11 @@ impl App {
                 }
             }
             PickerKind::Messages(_) | PickerKind::TuningLog(_) => {}
+            PickerKind::LandscapeSecond { first, choices } => {
+                if let Some(second) = choices.get(selected) {
+                    self.open_landscape(first, second);
+                }
+            }
         }
     }
 
@@ -1648,6 +1716,12 @@ impl App {
                     return;
                 };
                 let job = self.ui.jobs.remove(i);
+                if job.what == LANDSCAPE_JOB
+                    && !job_running(&self.ui, LANDSCAPE_JOB)
+                    && !matches!(result, JobResult::Landscape(_))
+                {
+                    self.landscape.stopped();
+                }
                 if job.cancelling {
                     // A superseded job says nothing: a newer one of its kind is on its way.
                     if !job_running(&self.ui, job.what) {
@@ -1672,6 +1746,7 @@ impl App {
                 self.guided.done(of, optimum, astar, now);
             }
             JobResult::Verdict(v) => self.bench.reference_mut().verdict_finished(*v, cx!(self)),
+            JobResult::Landscape(r) => self.landscape.finished(*r, cx!(self)),
             JobResult::Travelled(r) => self.travelled(*r),
             JobResult::Failed(why) => self.ui.warn(why),
             JobResult::Cancelled => {}

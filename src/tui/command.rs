@@ -94,6 +94,17 @@ pub enum Command {
     VerdictSeeds,
     /// Close the verdict table.
     CloseVerdict,
+    /// Open the landscape of the selected parameter × one chosen from a list (in the
+    /// landscape: choose the second parameter again).
+    Landscape,
+    /// Move the landscape's cursor by (x, y) values.
+    LandscapeMove(i32, i32),
+    /// The landscape shows the next metric.
+    LandscapeMetric,
+    /// Set B to the landscape cell under the cursor.
+    LandscapeApply,
+    /// Type how many seeds each landscape cell runs.
+    LandscapeSeeds,
     // Edit mode.
     MoveCursor(i32, i32),
     ToggleObstacle,

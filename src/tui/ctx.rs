@@ -83,6 +83,10 @@ impl<'a> Ctx<'a> {
         self.ui.show_verdict();
     }
 
+    pub fn show_landscape(&mut self) {
+        self.ui.show_landscape();
+    }
+
     /// The run restarted (see [`Ui::run_restarted`]).
     pub fn run_restarted(&mut self) {
         self.ui.run_restarted();

@@ -62,6 +62,8 @@ pub enum JobResult {
     },
     /// A verdict of B against A over many seeds.
     Verdict(Box<super::model::verdict::VerdictResult>),
+    /// The landscape of two parameters around the live settings.
+    Landscape(Box<super::model::landscape::LandscapeResult>),
     /// The run replayed to where a jump in it goes.
     Travelled(Box<super::model::timeline::Replayed>),
     /// The job could not do its work: why, in a line for the status line.

@@ -30,6 +30,8 @@ pub enum Mode {
     Picker { picker: Picker, back: Base },
     /// The verdict of B against A over many seeds (the table of [`crate::tui::verdict`]).
     Verdict { back: Base },
+    /// The landscape of two parameters (the view of [`crate::tui::model::landscape`]).
+    Landscape { back: Base },
 }
 
 impl Mode {
@@ -42,7 +44,8 @@ impl Mode {
             | Mode::Prompt { back, .. }
             | Mode::Question { back, .. }
             | Mode::Picker { back, .. }
-            | Mode::Verdict { back } => *back,
+            | Mode::Verdict { back }
+            | Mode::Landscape { back } => *back,
         }
     }
 
@@ -109,6 +112,8 @@ pub enum PromptKind {
     OpenMap,
     /// How many seeds the verdict runs.
     VerdictSeeds,
+    /// How many seeds each landscape cell runs.
+    LandscapeSeeds,
     /// The iteration to go to in the run.
     GoToIteration,
 }
@@ -208,6 +213,11 @@ pub enum PickerKind {
     Messages(Vec<String>),
     /// The tuning log's rows, oldest first (read only).
     TuningLog(Vec<String>),
+    /// The second parameter of a landscape of `first`.
+    LandscapeSecond {
+        first: &'static str,
+        choices: Vec<&'static str>,
+    },
 }
 
 /// A list pop-up: its rows and which one is chosen.
@@ -224,6 +234,7 @@ impl Picker {
             PickerKind::Maps(e) => e.len(),
             PickerKind::Problems { problems, .. } => problems.len(),
             PickerKind::Messages(m) | PickerKind::TuningLog(m) => m.len(),
+            PickerKind::LandscapeSecond { choices, .. } => choices.len(),
         }
     }
 
@@ -256,6 +267,9 @@ impl Picker {
                 })
                 .collect(),
             PickerKind::Messages(m) | PickerKind::TuningLog(m) => m.clone(),
+            PickerKind::LandscapeSecond { first, choices } => {
+                choices.iter().map(|c| format!("{first} × {c}")).collect()
+            }
         }
     }
 
@@ -267,6 +281,7 @@ impl Picker {
             PickerKind::Problems { .. } => "choose a problem of the .scen file",
             PickerKind::Messages(_) => "messages, newest first",
             PickerKind::TuningLog(_) => "tuning log, oldest first (P saves it beside the preset)",
+            PickerKind::LandscapeSecond { .. } => "landscape: the second parameter",
         }
     }
 }

@@ -229,6 +229,12 @@ impl Ui {
         };
     }
 
+    pub fn show_landscape(&mut self) {
+        self.mode = Mode::Landscape {
+            back: self.mode.base(),
+        };
+    }
+
     fn show(&mut self, m: Message) {
         if m == self.message {
             return;

@@ -191,8 +191,13 @@ impl Axis {
             _ => (live, live + step * steps as f64),
         };
         let steps = steps.max(1);
-        let span = step * (steps - 1) as f64;
-        let first = (live - step * (steps / 2) as f64).min(hi - span).max(lo);
+        // The live value stays a point of the grid: the window moves along its lattice
+        // (live ± whole steps), as far as the domain lets it, so the landscape shows where
+        // B is and Enter on a cell changes nothing but what the cell says.
+        let fit = |room: f64| ((room / step) + 1e-9).floor().max(0.0) as usize;
+        let (below, above) = (fit(live - lo), fit(hi - live));
+        let wanted_below = (steps / 2).max((steps - 1).saturating_sub(above));
+        let first = live - step * wanted_below.min(below) as f64;
         let mut values: Vec<Value> = Vec::new();
         for i in 0..steps {
             let v = ((first + step * i as f64) * 1e9).round() / 1e9;
@@ -338,6 +343,12 @@ mod tests {
             ["0.05", "0.1", "0.15", "0.2", "0.25", "0.3", "0.35"],
             "0.05 is the domain's end: the window moves up"
         );
+        // The live value off the domain's lattice stays on the grid.
+        let q = registry::find("q").unwrap();
+        c.params.q = 1.0;
+        let a = Axis::around(q, &c, 7);
+        assert_eq!(a.values.len(), 7, "{:?}", show(a.clone()));
+        assert!(a.index_of(&c).is_some(), "{:?}", show(a));
         c.params.rho = 0.5;
         let a = Axis::around(rho, &c, 5);
         assert_eq!(show(a.clone()), ["0.4", "0.45", "0.5", "0.55", "0.6"]);

@@ -34,6 +34,8 @@ pub enum Scope {
     Question,
     /// The verdict table.
     Verdict,
+    /// The landscape view.
+    Landscape,
 }
 
 impl Scope {
@@ -47,11 +49,12 @@ impl Scope {
             Mode::Question { .. } => Scope::Question,
             Mode::Picker { .. } => Scope::Picker,
             Mode::Verdict { .. } => Scope::Verdict,
+            Mode::Landscape { .. } => Scope::Landscape,
         }
     }
 
     /// The scopes of the modes a user can be in.
-    pub const MODES: [Scope; 7] = [
+    pub const MODES: [Scope; 8] = [
         Scope::Normal,
         Scope::Edit,
         Scope::Help,
@@ -59,6 +62,7 @@ impl Scope {
         Scope::Prompt,
         Scope::Question,
         Scope::Verdict,
+        Scope::Landscape,
     ];
 
     /// The scopes whose bindings act in this one's mode, in the order they are looked up.
@@ -73,6 +77,7 @@ impl Scope {
             Scope::Prompt => &[Scope::Global, Scope::Prompt],
             Scope::Question => &[Scope::Global, Scope::Question],
             Scope::Verdict => &[Scope::Global, Scope::Verdict],
+            Scope::Landscape => &[Scope::Global, Scope::Landscape],
         }
     }
 
@@ -88,6 +93,7 @@ impl Scope {
             Scope::Prompt => "prompt",
             Scope::Question => "question",
             Scope::Verdict => "verdict",
+            Scope::Landscape => "landscape",
         }
     }
 
@@ -103,6 +109,7 @@ impl Scope {
             Scope::Prompt => "a prompt",
             Scope::Question => "a question",
             Scope::Verdict => "the verdict",
+            Scope::Landscape => "the landscape",
         }
     }
 

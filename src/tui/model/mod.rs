@@ -12,6 +12,8 @@
 //!   tuning [`log`].
 //! - [`preset`]: the preset loaded, saved and picked.
 //! - [`guided`]: the guided optimum of the map and setting in force.
+//! - [`landscape_view`]: the selected parameter × a second one over N seeds per cell
+//!   ([`landscape`]), in the background, and the cell Enter makes B.
 //! - [`travel`]: going back in the run under way (and forward again), a replay from its
 //!   start ([`timeline`]) in the background.
 //!
@@ -22,6 +24,8 @@
 pub mod baselines;
 pub mod bench;
 pub mod guided;
+pub mod landscape;
+pub mod landscape_view;
 pub mod log;
 pub mod preset;
 pub mod reference;

@@ -6,6 +6,7 @@
 mod ab;
 mod chart;
 pub(crate) mod help;
+mod landscape;
 mod legend;
 pub mod map;
 mod marks;
@@ -115,6 +116,7 @@ impl Widget for &Scene<'_> {
             Mode::Help { scroll, .. } => help::render(self, *scroll, area, buf),
             Mode::Picker { picker, .. } => picker::render(self, picker, area, buf),
             Mode::Verdict { .. } => verdict::render(self, area, buf),
+            Mode::Landscape { .. } => landscape::render(self, area, buf),
             _ => {}
         }
     }

@@ -13,6 +13,7 @@ use crate::tui::layout::{Areas, Viewport};
 use crate::tui::model::baselines::Baselines;
 use crate::tui::model::bench::{Bench, Deaths};
 use crate::tui::model::guided::Guided;
+use crate::tui::model::landscape_view::LandscapeView;
 use crate::tui::model::preset::{LoadedPreset, changes};
 use crate::tui::model::reference::{MapView, Reference};
 use crate::tui::model::verdict::{VerdictInputs, VerdictResult};
@@ -31,6 +32,7 @@ pub struct Scene<'a> {
     pub bench: &'a Bench,
     pub preset: &'a LoadedPreset,
     pub guided: &'a Guided,
+    pub landscape: &'a LandscapeView,
     pub keymap: &'a Keymap,
     pub ui: &'a Ui,
     /// The status line's message (a printed frame's is its summary).

@@ -62,6 +62,7 @@ fn prompt_label(kind: &PromptKind) -> String {
         PromptKind::SavePreset => "save the parameters as a preset: ".into(),
         PromptKind::OpenMap => "open the map file: ".into(),
         PromptKind::VerdictSeeds => "verdict seeds (runs of A and of B each): ".into(),
+        PromptKind::LandscapeSeeds => "landscape seeds per cell: ".into(),
         PromptKind::GoToIteration => "go to the end of iteration (0: the start): ".into(),
     }
 }
