@@ -105,6 +105,10 @@ pub enum Command {
     LandscapeApply,
     /// Type how many seeds each landscape cell runs.
     LandscapeSeeds,
+    /// Open the inspector on the moving ant's cell, or close it.
+    Inspect,
+    /// Keep the pheromone and the iteration when the map is edited (or rebuild on it).
+    ToggleLiveEdits,
     // Edit mode.
     MoveCursor(i32, i32),
     ToggleObstacle,
