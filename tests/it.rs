@@ -40,6 +40,7 @@ mod tui_files;
 mod tui_guided;
 mod tui_input;
 mod tui_inspector;
+mod tui_landscape;
 mod tui_live_edits;
 mod tui_palette;
 mod tui_panels;

@@ -96,6 +96,17 @@ pub enum Command {
     VerdictSeeds,
     /// Close the verdict table.
     CloseVerdict,
+    /// Open the landscape of the selected parameter × one chosen from a list (in the
+    /// landscape: choose the second parameter again).
+    Landscape,
+    /// Move the landscape's cursor by (x, y) values.
+    LandscapeMove(i32, i32),
+    /// The landscape shows the next metric.
+    LandscapeMetric,
+    /// Set B to the landscape cell under the cursor.
+    LandscapeApply,
+    /// Type how many seeds each landscape cell runs.
+    LandscapeSeeds,
     /// Open the inspector on the moving ant's cell, or close it.
     Inspect,
     /// Keep the pheromone and the iteration when the map is edited (or rebuild on it).

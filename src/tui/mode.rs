@@ -33,6 +33,8 @@ pub enum Mode {
     Verdict { back: Base },
     /// Every action by name, filtered by what is typed (`:`).
     Palette { palette: Palette, back: Base },
+    /// The landscape of two parameters (the view of [`crate::tui::model::landscape`]).
+    Landscape { back: Base },
 }
 
 /// The palette's state (see [`crate::tui::palette`]): what is typed, and the chosen row
@@ -54,7 +56,8 @@ impl Mode {
             | Mode::Question { back, .. }
             | Mode::Picker { back, .. }
             | Mode::Verdict { back }
-            | Mode::Palette { back, .. } => *back,
+            | Mode::Palette { back, .. }
+            | Mode::Landscape { back } => *back,
         }
     }
 
@@ -123,6 +126,8 @@ pub enum PromptKind {
     OpenPreset,
     /// How many seeds the verdict runs.
     VerdictSeeds,
+    /// How many seeds each landscape cell runs.
+    LandscapeSeeds,
     /// The iteration to go to in the run.
     GoToIteration,
 }
@@ -225,6 +230,11 @@ pub enum PickerKind {
     Messages(Vec<String>),
     /// The tuning log's rows, oldest first (read only).
     TuningLog(Vec<String>),
+    /// The second parameter of a landscape of `first`.
+    LandscapeSecond {
+        first: &'static str,
+        choices: Vec<&'static str>,
+    },
 }
 
 /// A list pop-up: its rows, which one is chosen (an index into all of them), the filter
@@ -370,6 +380,7 @@ impl Picker {
             PickerKind::Maps(e) => e.len(),
             PickerKind::Problems { problems, .. } => problems.len(),
             PickerKind::Messages(m) | PickerKind::TuningLog(m) => m.len(),
+            PickerKind::LandscapeSecond { choices, .. } => choices.len(),
         }
     }
 
@@ -402,6 +413,9 @@ impl Picker {
                 })
                 .collect(),
             PickerKind::Messages(m) | PickerKind::TuningLog(m) => m.clone(),
+            PickerKind::LandscapeSecond { first, choices } => {
+                choices.iter().map(|c| format!("{first} × {c}")).collect()
+            }
         }
     }
 
@@ -413,6 +427,7 @@ impl Picker {
             PickerKind::Problems { .. } => "choose a problem of the .scen files",
             PickerKind::Messages(_) => "messages, newest first",
             PickerKind::TuningLog(_) => "tuning log, oldest first (P saves it beside the preset)",
+            PickerKind::LandscapeSecond { .. } => "landscape: the second parameter",
         }
     }
 }

@@ -36,6 +36,8 @@ pub enum Scope {
     Verdict,
     /// The palette: every action by name.
     Palette,
+    /// The landscape view.
+    Landscape,
 }
 
 impl Scope {
@@ -50,11 +52,12 @@ impl Scope {
             Mode::Picker { .. } => Scope::Picker,
             Mode::Verdict { .. } => Scope::Verdict,
             Mode::Palette { .. } => Scope::Palette,
+            Mode::Landscape { .. } => Scope::Landscape,
         }
     }
 
     /// The scopes of the modes a user can be in.
-    pub const MODES: [Scope; 8] = [
+    pub const MODES: [Scope; 9] = [
         Scope::Normal,
         Scope::Edit,
         Scope::Help,
@@ -63,6 +66,7 @@ impl Scope {
         Scope::Question,
         Scope::Verdict,
         Scope::Palette,
+        Scope::Landscape,
     ];
 
     /// The scopes whose bindings act in this one's mode, in the order they are looked up.
@@ -78,6 +82,7 @@ impl Scope {
             Scope::Question => &[Scope::Global, Scope::Question],
             Scope::Verdict => &[Scope::Global, Scope::Verdict],
             Scope::Palette => &[Scope::Global, Scope::Palette],
+            Scope::Landscape => &[Scope::Global, Scope::Landscape],
         }
     }
 
@@ -94,6 +99,7 @@ impl Scope {
             Scope::Question => "question",
             Scope::Verdict => "verdict",
             Scope::Palette => "palette",
+            Scope::Landscape => "landscape",
         }
     }
 
@@ -110,6 +116,7 @@ impl Scope {
             Scope::Question => "a question",
             Scope::Verdict => "the verdict",
             Scope::Palette => "the palette",
+            Scope::Landscape => "the landscape",
         }
     }
 

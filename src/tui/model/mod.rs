@@ -14,6 +14,8 @@
 //! - [`rebuild`]: the colonies made again on an edited map (anew, or a live edit), in
 //!   the background on a large map.
 //! - [`guided`]: the guided optimum of the map and setting in force.
+//! - [`landscape_view`]: the selected parameter × a second one over N seeds per cell
+//!   ([`landscape`]), in the background, and the cell Enter makes B.
 //! - [`inspector`]: what the inspector shows of a cell or an iteration, read from the colony.
 //! - [`travel`]: going back in the run under way (and forward again), a replay from its
 //!   start ([`timeline`]) in the background.
@@ -26,6 +28,8 @@ pub mod baselines;
 pub mod bench;
 pub mod guided;
 pub mod inspector;
+pub mod landscape;
+pub mod landscape_view;
 pub mod log;
 pub mod preset;
 pub mod rebuild;

@@ -7,6 +7,7 @@ mod ab;
 mod chart;
 pub(crate) mod help;
 pub mod inspector;
+mod landscape;
 mod legend;
 pub mod map;
 mod marks;
@@ -135,6 +136,7 @@ impl Widget for &Scene<'_> {
             Mode::Picker { picker, .. } => picker::render(self, picker, area, buf),
             Mode::Verdict { .. } => verdict::render(self, area, buf),
             Mode::Palette { palette, back } => palette::render(self, palette, *back, area, buf),
+            Mode::Landscape { .. } => landscape::render(self, area, buf),
             _ => {}
         }
     }

@@ -63,6 +63,7 @@ fn prompt_label(kind: &PromptKind) -> String {
         PromptKind::OpenMap => "open the map file (or a .scen): ".into(),
         PromptKind::OpenPreset => "load the preset file: ".into(),
         PromptKind::VerdictSeeds => "verdict seeds (runs of A and of B each): ".into(),
+        PromptKind::LandscapeSeeds => "landscape seeds per cell: ".into(),
         PromptKind::GoToIteration => "go to the end of iteration (0: the start): ".into(),
     }
 }
