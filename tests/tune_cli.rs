@@ -6,7 +6,7 @@
 //! iterations) so every tune takes well under a second of runs.
 
 use crate::common::cli::{antlab, antlab_with, command, stderr, stdout};
-use crate::common::empty_scratch;
+use crate::common::{empty_scratch, shared};
 use serde_json::Value;
 use std::path::Path;
 use std::process::{Command, Stdio};
@@ -487,32 +487,34 @@ fn a_pareto_tune_writes_a_front_that_is_mutually_non_dominated_on_the_race_maps(
 }
 
 #[test]
+#[cfg_attr(
+    not(shared_public_maps),
+    ignore = "needs the public ACO maps: looked in ../shared/maps-found (or $ANTLAB_SHARED_DIR/maps-found); they come from public ACO repositories on GitHub, each named in that folder's INDEX.md"
+)]
 fn blocks_make_a_group_of_maps_one_block_and_the_check_reports_each_group() {
     let dir = empty_scratch("tune_cli/blocks");
+    let folder = shared::public_maps().display().to_string();
     let mut args = tune_args(&dir, "b", "120");
-    args.extend(
-        [
-            "--blocks",
-            "folder",
-            "--maps",
-            "../shared/maps-found/rps_test0_20x20.txt",
-            "--holdout",
-            "maps/maze.txt",
-            "../shared/maps-found/rps_test1_20x20.txt",
-            "--holdout-runs",
-            "2",
-            "--guided-budget",
-            "off",
-            "--json",
-        ]
-        .map(String::from),
-    );
+    args.extend([
+        "--blocks".to_string(),
+        "folder".to_string(),
+        "--maps".to_string(),
+        shared::public_map("rps_test0_20x20.txt"),
+        "--holdout".to_string(),
+        "maps/maze.txt".to_string(),
+        shared::public_map("rps_test1_20x20.txt"),
+        "--holdout-runs".to_string(),
+        "2".to_string(),
+        "--guided-budget".to_string(),
+        "off".to_string(),
+        "--json".to_string(),
+    ]);
     let o = antlab(&refs(&args));
     assert!(o.status.success(), "{}", stderr(&o));
     let log = String::from_utf8(read(&dir, "b.log")).unwrap();
     assert!(
         log.contains("blocks (--blocks folder)")
-            && log.contains("maps (2), ../shared/maps-found (1)"),
+            && log.contains(&format!("maps (2), {folder} (1)")),
         "{log}"
     );
     let v: Value = serde_json::from_str(&stdout(&o)).unwrap();
@@ -529,9 +531,9 @@ fn blocks_make_a_group_of_maps_one_block_and_the_check_reports_each_group() {
         .collect();
     let want = [
         ("race", "maps"),
-        ("race", "../shared/maps-found"),
+        ("race", folder.as_str()),
         ("holdout", "maps"),
-        ("holdout", "../shared/maps-found"),
+        ("holdout", folder.as_str()),
     ]
     .map(|(a, b)| (a.to_string(), b.to_string()));
     assert_eq!(groups, want);
