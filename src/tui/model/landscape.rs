@@ -10,7 +10,7 @@
 use crate::colony::Config;
 use crate::colony::registry::{self, ParamSpec, Value};
 use crate::experiment::landscape::{self, Axis, Cell, Landscape, LandscapeSpec};
-use crate::experiment::{Control, ExperimentError, Problem, Tick};
+use crate::experiment::{Control, ExperimentError, Problem};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
@@ -120,19 +120,8 @@ pub fn run_alone(
     stop: &AtomicBool,
     progress: &(dyn Fn(u64, u64) + Sync),
 ) -> Result<Option<LandscapeResult>, String> {
-    let on_run = |t: Tick| progress(t.done as u64, t.total as u64);
-    let control = Control {
-        stop,
-        on_run: &on_run,
-    };
-    let go = || run(problem, inputs, control);
-    // Its own pool, as the verdict's: the live colony's parallel iteration uses the global
-    // pool, and a frame would wait for a worker busy with a landscape run.
-    let result = match rayon::ThreadPoolBuilder::new().build() {
-        Ok(pool) => pool.install(go),
-        Err(_) => go(),
-    };
-    result.map_err(|e| format!("the landscape could not run: {e}"))
+    super::alone::run_alone(stop, progress, |control| run(problem, inputs, control))
+        .map_err(|e| format!("the landscape could not run: {e}"))
 }
 
 /// The parameters a landscape of `first` may take as its second axis: the registry's

@@ -24,6 +24,7 @@
 //! messages) is [`crate::tui::ui::Ui`]; drawing reads all of them through
 //! [`crate::tui::view::Scene`].
 
+pub mod alone;
 pub mod baselines;
 pub mod bench;
 pub mod guided;

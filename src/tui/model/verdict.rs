@@ -9,7 +9,7 @@ use crate::colony::Config;
 use crate::experiment::paired::{self, Metric};
 use crate::experiment::stats::TrialStats;
 use crate::experiment::{
-    Arm, ArmRuns, Control, ExperimentError, Keep, Problem, RunOutcome, Tick, run_batch,
+    Arm, ArmRuns, Control, ExperimentError, Keep, Problem, RunOutcome, run_batch,
 };
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
@@ -109,19 +109,8 @@ pub fn run_alone(
     stop: &AtomicBool,
     progress: &(dyn Fn(u64, u64) + Sync),
 ) -> Result<Option<VerdictResult>, String> {
-    let on_run = |t: Tick| progress(t.done as u64, t.total as u64);
-    let control = Control {
-        stop,
-        on_run: &on_run,
-    };
-    let go = || run(problem, inputs, control);
-    // Its own pool: the live colony's parallel iteration (the global pool) would otherwise
-    // wait for a worker busy with a verdict run, and a frame would wait with it.
-    let result = match rayon::ThreadPoolBuilder::new().build() {
-        Ok(pool) => pool.install(go),
-        Err(_) => go(),
-    };
-    result.map_err(|e| format!("the verdict could not run: {e}"))
+    super::alone::run_alone(stop, progress, |control| run(problem, inputs, control))
+        .map_err(|e| format!("the verdict could not run: {e}"))
 }
 
 #[cfg(test)]
